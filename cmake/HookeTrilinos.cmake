@@ -1,0 +1,50 @@
+# Finds Trilinos 13.2 (Debian's packages by default; any other install through Trilinos_DIR or
+# CMAKE_PREFIX_PATH) and exposes it as one interface target, hooke::trilinos.
+#
+# Two things in Trilinos 13.2's exported configuration need mending (measured on Debian 12):
+#  * its imported targets carry no include directories, no MPI and no OpenMP flags, so we add them;
+#  * Debian's Tacho target names scotch .so symlinks that trilinos-all-dev does not install, which
+#    breaks the link. No library of ours needs scotch, so absolute paths that do not exist are dropped.
+
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(Trilinos 13.2 REQUIRED
+  COMPONENTS Teuchos Kokkos KokkosKernels TpetraCore Belos Ifpack2 Amesos2 NOX Thyra
+             ThyraTpetraAdapters Stratimikos MueLu)
+
+function(_hooke_drop_missing_paths out_var)
+  set(kept)
+  foreach(lib IN LISTS ARGN)
+    if(IS_ABSOLUTE "${lib}" AND NOT EXISTS "${lib}")
+      continue()
+    endif()
+    list(APPEND kept "${lib}")
+  endforeach()
+  set(${out_var} "${kept}" PARENT_SCOPE)
+endfunction()
+
+foreach(target IN LISTS Trilinos_LIBRARIES)
+  if(TARGET ${target})
+    get_target_property(deps ${target} INTERFACE_LINK_LIBRARIES)
+    if(deps)
+      _hooke_drop_missing_paths(deps ${deps})
+      set_target_properties(${target} PROPERTIES INTERFACE_LINK_LIBRARIES "${deps}")
+    endif()
+  endif()
+endforeach()
+_hooke_drop_missing_paths(Trilinos_TPL_LIBRARIES ${Trilinos_TPL_LIBRARIES})
+
+add_library(hooke_trilinos INTERFACE)
+add_library(hooke::trilinos ALIAS hooke_trilinos)
+target_include_directories(hooke_trilinos SYSTEM INTERFACE
+  ${Trilinos_INCLUDE_DIRS} ${Trilinos_TPL_INCLUDE_DIRS})
+target_link_libraries(hooke_trilinos INTERFACE
+  ${Trilinos_LIBRARIES} ${Trilinos_TPL_LIBRARIES} MPI::MPI_CXX)
+# An OpenMP build of Trilinos reports -fopenmp here; Debian's Serial build reports nothing.
+if(Trilinos_CXX_COMPILER_FLAGS)
+  separate_arguments(_hooke_trilinos_flags UNIX_COMMAND "${Trilinos_CXX_COMPILER_FLAGS}")
+  list(FILTER _hooke_trilinos_flags INCLUDE REGEX "^-f?openmp|^-pthread")
+  target_compile_options(hooke_trilinos INTERFACE ${_hooke_trilinos_flags})
+  target_link_options(hooke_trilinos INTERFACE ${_hooke_trilinos_flags})
+endif()
+
+message(STATUS "Hooke: Trilinos ${Trilinos_VERSION} from ${Trilinos_DIR}")

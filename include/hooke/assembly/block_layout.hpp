@@ -1,0 +1,46 @@
+#pragma once
+// Where every 3x3 block of the Newton matrix lives in the local CRS values array.
+//
+// The graph is built once (see jacobian_graph.hpp), and its layout is simple: the three rows of
+// an owned node k have the same columns -- three for each neighbour, sorted by column index --
+// so row 3k+a starts at rowStart(k) + a * rowLength(k), and the block of neighbour n starts at
+// the same in-row offset in all three rows. One in-row offset per (row node, column node) pair
+// therefore locates all nine entries of a block.
+//
+// Why precompute: a measured prototype spent 96 % of its matrix fill in sumIntoValues' search
+// for the column in 57-entry rows. With the offsets, a link's contribution is nine plain adds.
+
+#include "hooke/core/types.hpp"
+
+namespace hooke {
+
+struct BlockLayout {
+  /// Per owned node k: index in the values array of the first entry of row 3k.
+  Kokkos::View<size_t*, DeviceType> rowStart;
+  /// Per owned node: entries in each of its three rows (3 * number of column nodes).
+  OrdinalView rowLength;
+  /// Per owned node: in-row offset of its own (diagonal) block.
+  OrdinalView diagonal;
+  /// Per local link: in-row offset of the (k, j) block in k's rows (column 0) and of the (j, k)
+  /// block in j's rows (column 1); -1 where that endpoint is a ghost, whose rows live elsewhere.
+  Kokkos::View<LocalOrdinal* [2], DeviceType> linkBlock;
+
+  /// Adds s * B to the block at in-row offset `offset` of node k's rows (B symmetric, row-major).
+  KOKKOS_INLINE_FUNCTION void addBlock(const ValuesView& values, LocalOrdinal k,
+                                       LocalOrdinal offset, double s, const double B[9]) const {
+    const size_t start = rowStart(k) + offset;
+    const size_t stride = rowLength(k);
+    for (int a = 0; a < kDim; ++a)
+      for (int b = 0; b < kDim; ++b) scatterAdd(values(start + a * stride + b), s * B[3 * a + b]);
+  }
+
+  /// Adds s to the three diagonal entries of node k's own block.
+  KOKKOS_INLINE_FUNCTION void addDiagonal(const ValuesView& values, LocalOrdinal k,
+                                          double s) const {
+    const size_t start = rowStart(k) + diagonal(k);
+    const size_t stride = rowLength(k);
+    for (int a = 0; a < kDim; ++a) scatterAdd(values(start + a * stride + a), s);
+  }
+};
+
+}  // namespace hooke

@@ -1,0 +1,26 @@
+#pragma once
+// The errors Hooke reports to its users. Each names where the problem is (file and line, or the
+// parameter's path) and the offending value, so a user can fix the input without reading code.
+
+#include <stdexcept>
+#include <string>
+
+namespace hooke {
+
+/// A problem with the user's input: a scene, a data file or a command-line option.
+class InputError : public std::runtime_error {
+ public:
+  explicit InputError(const std::string& message) : std::runtime_error(message) {}
+
+  /// "file:line: message [near 'text']".
+  static InputError at(const std::string& file, long line, const std::string& message,
+                       const std::string& text = std::string());
+};
+
+/// A failure of the numerical solution (Newton did not converge, a linear solve broke down...).
+class SolverError : public std::runtime_error {
+ public:
+  explicit SolverError(const std::string& message) : std::runtime_error(message) {}
+};
+
+}  // namespace hooke

@@ -1,0 +1,50 @@
+#pragma once
+// The Hookean law of one link (C. S. Peskin's note): force, 3x3 tangent and energy.
+//
+// For a link from node k to node j with d = X_j - X_k, R = |d|, e = d / R, T = S (R - R0):
+//   force on k:  f = T e                (on j: -f)
+//   df/dX_j   =  B = S P + (T / R)(I - P),  P = e e^T   (stretching + rotation; df/dX_k = -B)
+//   energy:      S (R - R0)^2 / 2
+// so the link adds +B to the K blocks (k,k) and (j,j) and -B to (k,j) and (j,k).
+//
+// Zero rest length (allowed by IBAMR) is handled without dividing by R: f = S d and B = S I
+// exactly. Coincident endpoints with R0 > 0 have no direction; we take +x so the result is
+// finite and deterministic, and drop the (then unbounded) rotational term.
+
+#include <Kokkos_Core.hpp>
+
+namespace hooke {
+
+struct SpringLaw {
+  /// f[3]: force on the first node; B[9]: the symmetric tangent block, row-major.
+  KOKKOS_INLINE_FUNCTION static void evaluate(const double d[3], double S, double R0, double f[3],
+                                              double B[9]) {
+    if (R0 == 0.0) {
+      for (int a = 0; a < 3; ++a) {
+        f[a] = S * d[a];
+        for (int b = 0; b < 3; ++b) B[3 * a + b] = a == b ? S : 0.0;
+      }
+      return;
+    }
+    const double R = Kokkos::Experimental::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    double e[3] = {1.0, 0.0, 0.0};
+    double rotation = 0.0;
+    if (R > 0.0) {
+      for (int a = 0; a < 3; ++a) e[a] = d[a] / R;
+      rotation = S * (R - R0) / R;
+    }
+    const double T = S * (R - R0);
+    for (int a = 0; a < 3; ++a) {
+      f[a] = T * e[a];
+      for (int b = 0; b < 3; ++b)
+        B[3 * a + b] = (S - rotation) * e[a] * e[b] + (a == b ? rotation : 0.0);
+    }
+  }
+
+  KOKKOS_INLINE_FUNCTION static double energy(const double d[3], double S, double R0) {
+    const double R = Kokkos::Experimental::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    return 0.5 * S * (R - R0) * (R - R0);
+  }
+};
+
+}  // namespace hooke

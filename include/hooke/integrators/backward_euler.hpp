@@ -1,0 +1,19 @@
+#pragma once
+// Backward Euler, the seed's method: (U - U^n)/dt = M^-1 F(X), (X - X^n)/dt = U. Eliminating U
+// gives the step problem with Z = X^n + dt U^n and h = dt; then U = (X - X^n)/dt.
+
+#include "hooke/integrators/integrator.hpp"
+
+namespace hooke {
+
+class BackwardEuler final : public Integrator {
+ public:
+  std::string name() const override { return "Backward Euler"; }
+  double predict(const State& state, double dt, Vector& predictor) const override;
+  /// The previous positions X^n: the reference solver's choice, and on stiff networks far
+  /// closer to the root than the inertial predictor Z (4 against 12-17 iterations measured).
+  void initialGuess(const State& state, Vector& guess) const override;
+  void advance(State& state, const Vector& solved, double dt) override;
+};
+
+}  // namespace hooke

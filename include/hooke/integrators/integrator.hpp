@@ -1,0 +1,41 @@
+#pragma once
+// A time integrator turns "advance the state by dt" into one step problem r(X) = M (X - Z) -
+// h^2 F(X) = 0: it supplies the predictor Z, the force scale h^2 and the Newton initial guess,
+// and recovers the velocity once X is known. It knows nothing of the forces.
+
+#include "hooke/problem/step_problem.hpp"
+
+#include <Teuchos_ParameterList.hpp>
+
+#include <memory>
+#include <string>
+
+namespace hooke {
+
+/// The state between steps: positions and velocities of the owned nodes, and the clock.
+struct State {
+  Teuchos::RCP<Vector> positions, velocities;
+  double time = 0;
+  long step = 0;
+};
+
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+  virtual std::string name() const = 0;
+
+  /// Sets Z and returns h^2 for a step of size dt from `state`.
+  virtual double predict(const State& state, double dt, Vector& predictor) const = 0;
+  /// The Newton initial guess for that step.
+  virtual void initialGuess(const State& state, Vector& guess) const = 0;
+  /// Accepts the solved positions: updates positions, velocities, time and step count.
+  virtual void advance(State& state, const Vector& solved, double dt) = 0;
+};
+
+/// The `Time Integration` sublist: every key with its default, validator and documentation.
+Teuchos::RCP<const Teuchos::ParameterList> validTimeIntegrationParameters();
+
+/// The integrator the validated `Time Integration` sublist names.
+std::unique_ptr<Integrator> makeIntegrator(const Teuchos::ParameterList& params);
+
+}  // namespace hooke

@@ -1,0 +1,82 @@
+#pragma once
+// The network as one MPI rank sees it: the nodes it owns, the ghost nodes its links reach, and the
+// links it evaluates, with the Tpetra maps that tie them to the global problem.
+//
+// Partition: nodes are split into contiguous blocks of global index (Tpetra's uniform map), so
+// the global node order of the input is kept and outputs can be gathered in that order.
+//
+// Links: a rank evaluates every link that touches a node it owns ("owner computes"). A link cut
+// by the partition is therefore evaluated on both ranks, each writing only its own rows; no
+// matrix or residual entries travel between ranks, only ghost positions (one Import per
+// evaluation). Local links keep their global order, so each node sums its link contributions
+// in the same order whatever the rank count, and the residual and matrix are bitwise
+// independent of the partition.
+
+#include "hooke/core/types.hpp"
+#include "hooke/network/network.hpp"
+
+#include <Teuchos_Comm.hpp>
+#include <Teuchos_RCP.hpp>
+#include <Tpetra_Import_decl.hpp>
+#include <Tpetra_Map_decl.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace hooke {
+
+using Map = Tpetra::Map<LocalOrdinal, GlobalOrdinal, NodeType>;
+using Import = Tpetra::Import<LocalOrdinal, GlobalOrdinal, NodeType>;
+using Comm = Teuchos::Comm<int>;
+
+class DistributedNetwork {
+ public:
+  /// Every rank passes the same global network; each keeps only what it needs from it.
+  DistributedNetwork(const Network& global, Teuchos::RCP<const Comm> comm);
+
+  Teuchos::RCP<const Comm> comm() const { return comm_; }
+
+  /// Owned nodes (contiguous global block).
+  Teuchos::RCP<const Map> nodeMap() const { return nodeMap_; }
+  /// Owned degrees of freedom, gid = 3 * node + component: the row, domain and range map.
+  Teuchos::RCP<const Map> dofMap() const { return dofMap_; }
+  /// Owned then ghost degrees of freedom (ghosts sorted by gid): the matrix column map.
+  Teuchos::RCP<const Map> overlapDofMap() const { return overlapDofMap_; }
+  /// Brings ghost positions from their owners: dofMap -> overlapDofMap.
+  Teuchos::RCP<const Import> overlapImport() const { return overlapImport_; }
+
+  LocalOrdinal numOwnedNodes() const { return numOwned_; }
+  LocalOrdinal numOverlapNodes() const { return static_cast<LocalOrdinal>(overlapNodes_.size()); }
+  GlobalOrdinal numGlobalNodes() const { return numGlobalNodes_; }
+  std::int64_t numGlobalLinks() const { return numGlobalLinks_; }
+
+  /// Global index of overlap node n (owned nodes first, in global order).
+  const std::vector<GlobalOrdinal>& overlapNodes() const { return overlapNodes_; }
+  /// Global index of each local link, increasing.
+  const std::vector<std::int64_t>& globalLinks() const { return globalLinks_; }
+  /// Endpoints of each local link as overlap node indices (host and device copies).
+  const std::vector<LocalOrdinal>& linkNodesHost() const { return linkNodesHost_; }
+  LinkNodesView linkNodes() const { return linkNodes_; }
+  LocalOrdinal numLocalLinks() const { return static_cast<LocalOrdinal>(globalLinks_.size()); }
+
+  /// A per-link property of the global network restricted to the local links, on the device.
+  ScalarView localLinkValues(const std::vector<double>& global, const char* label) const;
+  /// A per-node property (one value a node) restricted to the owned nodes, on the device.
+  ScalarView ownedNodeValues(const std::vector<double>& global, const char* label) const;
+  /// A per-dof property (3 values a node) restricted to the owned nodes, on the device.
+  DofView ownedDofValues(const std::vector<double>& global, const char* label) const;
+
+ private:
+  Teuchos::RCP<const Comm> comm_;
+  Teuchos::RCP<const Map> nodeMap_, dofMap_, overlapDofMap_;
+  Teuchos::RCP<const Import> overlapImport_;
+  GlobalOrdinal numGlobalNodes_ = 0;
+  std::int64_t numGlobalLinks_ = 0;
+  LocalOrdinal numOwned_ = 0;
+  std::vector<GlobalOrdinal> overlapNodes_;
+  std::vector<std::int64_t> globalLinks_;
+  std::vector<LocalOrdinal> linkNodesHost_;
+  LinkNodesView linkNodes_;
+};
+
+}  // namespace hooke

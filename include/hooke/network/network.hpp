@@ -1,0 +1,35 @@
+#pragma once
+// The whole network as read or generated: node data and link topology in global node order.
+// Plain host arrays, free of Trilinos, so readers, generators and fuzzers can use it alone.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hooke {
+
+struct Network {
+  /// x y z of node k at 3k, 3k+1, 3k+2.
+  std::vector<double> positions;
+  /// Initial velocities, same layout; zero when the scene gives none.
+  std::vector<double> velocities;
+  /// One mass per node, all > 0.
+  std::vector<double> masses;
+  /// Link l joins linkNodes[2l] and linkNodes[2l+1] (0-based global node indices).
+  std::vector<std::int64_t> linkNodes;
+  /// Hookean stiffness S and rest length R0 of each link.
+  std::vector<double> stiffness;
+  std::vector<double> restLength;
+
+  std::int64_t numNodes() const { return static_cast<std::int64_t>(masses.size()); }
+  std::int64_t numLinks() const { return static_cast<std::int64_t>(stiffness.size()); }
+
+  /// Diagonal of the bounding box of the positions: the length scale of the network.
+  double lengthScale() const;
+
+  /// Throws InputError (naming `origin`) if sizes disagree, a value is not finite, a mass is not
+  /// positive, a link index is out of range, a link joins a node to itself, or S or R0 is negative.
+  void check(const std::string& origin) const;
+};
+
+}  // namespace hooke

@@ -1,0 +1,55 @@
+#pragma once
+// Everything a run writes: the final positions and velocities (one node a line, x y z with 17
+// significant digits, global node order), the JSON summary, and a VTK series for ParaView.
+//
+// Node data are gathered to rank 0, which alone writes; every file is written to a temporary
+// name and renamed, so a crash never leaves a truncated file behind.
+
+#include "hooke/integrators/integrator.hpp"
+#include "hooke/network/distribution.hpp"
+#include "hooke/simulation/run_summary.hpp"
+
+#include <Teuchos_ParameterList.hpp>
+
+#include <memory>
+#include <string>
+
+namespace hooke {
+
+namespace output {
+class PvdSeries;
+}
+
+/// The `Output` sublist: every key with its default, validator and documentation.
+Teuchos::RCP<const Teuchos::ParameterList> validOutputParameters();
+
+class RunOutput {
+ public:
+  /// Creates the output folder (or fails naming it) before any work is done.
+  RunOutput(const Teuchos::ParameterList& params, const Network& global,
+            const DistributedNetwork& local);
+  ~RunOutput();
+
+  /// A VTK frame, when the step is a multiple of `VTK Every` (step 0 included).
+  void frame(const State& state);
+  /// The positions and velocities files.
+  void finalState(const State& state);
+  void summary(const RunSummary& summary) const;
+
+  /// Full path of a configured file ("" when that output is switched off).
+  std::string path(const std::string& key) const;
+
+ private:
+  /// x y z of every node on rank 0 (empty elsewhere), in global node order.
+  std::vector<double> gather(const Vector& v) const;
+
+  std::string directory_;
+  Teuchos::ParameterList params_;
+  const Network& global_;
+  Teuchos::RCP<const Import> toRoot_;
+  Teuchos::RCP<Vector> rootVector_;
+  int vtkEvery_ = 0;
+  std::unique_ptr<output::PvdSeries> series_;
+};
+
+}  // namespace hooke

@@ -1,0 +1,56 @@
+#pragma once
+// ParaView output: one VTK XML UnstructuredGrid (.vtu) per frame, in which every link is a line
+// cell, and a .pvd collection that lists the frames with their simulated times.
+//
+// Arrays are inline base64 of raw little-endian values ("binary" format): full double precision
+// in less than half the size of 17-digit ASCII, and no appended-data offsets to compute. They are
+// encoded straight from the caller's vectors, so a frame is never copied.
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace hooke::output {
+
+/// A named per-node or per-link array: `components` values per entry, entry-major.
+struct VtkField {
+  std::string name;
+  int components;
+  const std::vector<double>* values;
+};
+
+/// Views of one frame's data; nothing is owned, the vectors must outlive writeVtu.
+struct VtkFrame {
+  /// x y z of node k at 3k, 3k+1, 3k+2.
+  const std::vector<double>* positions;
+  /// Link l joins nodes links[2l] and links[2l+1] (0-based).
+  const std::vector<std::int64_t>* links;
+  std::vector<VtkField> pointData;
+  std::vector<VtkField> cellData;
+};
+
+/// Writes `frame` to `path` atomically. Throws std::invalid_argument, before creating any file,
+/// if an array is missing or has the wrong size or a link refers to a node that does not exist;
+/// throws runtime_error if the file cannot be written.
+void writeVtu(const std::string& path, const VtkFrame& frame);
+
+/// The .pvd collection of a run's frames. ParaView opens it as one time series and picks up
+/// frames added while it is open, which is why the whole file is rewritten atomically each time.
+class PvdSeries {
+ public:
+  explicit PvdSeries(std::string pvdPath);
+
+  /// `vtuFileName` is relative to the folder of the .pvd. Throws std::invalid_argument if `time`
+  /// is not finite.
+  void add(double time, const std::string& vtuFileName);
+
+  /// Writes every frame added so far, in the order added.
+  void write() const;
+
+ private:
+  std::string pvdPath_;
+  std::vector<std::pair<double, std::string>> frames_;
+};
+
+}  // namespace hooke::output

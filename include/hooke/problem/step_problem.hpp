@@ -1,0 +1,85 @@
+#pragma once
+// The nonlinear problem of one time step, as a Thyra ModelEvaluator for NOX:
+//
+//   r(X) = M (X - Z) - h^2 F(X) = 0,     J(X) = dr/dX = M + h^2 K(X),  K = -dF/dX,
+//
+// which is equation (*) of Peskin's note when h = dt and F is the Hookean link force. The
+// integrator supplies Z and h^2 before each solve; the effects supply F and K. The matrix lives
+// on a graph built once; every evaluation refills its values in place.
+
+#include "hooke/assembly/jacobian_graph.hpp"
+#include "hooke/effects/effect.hpp"
+#include "hooke/network/distribution.hpp"
+
+#include <Thyra_StateFuncModelEvaluatorBase.hpp>
+#include <Tpetra_Vector_decl.hpp>
+
+#include <memory>
+#include <vector>
+
+namespace hooke {
+
+using Vector = Tpetra::Vector<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>;
+
+/// Wall time and counts of the evaluations, accumulated since the last reset().
+struct AssemblyStats {
+  double residualSeconds = 0, jacobianSeconds = 0;
+  int residuals = 0, jacobians = 0;
+};
+
+class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
+ public:
+  StepProblem(const DistributedNetwork& network, const std::vector<double>& masses,
+              std::vector<std::unique_ptr<Effect>> effects);
+
+  /// The step's predictor Z and force scale h^2.
+  void setStep(const Vector& predictor, double h2);
+
+  /// The linear solver NOX's Thyra group uses on J.
+  void setLinearSolverFactory(
+      const Teuchos::RCP<const Thyra::LinearOpWithSolveFactoryBase<double>>& factory);
+
+  /// r(x) into `residual` and/or J(x) into `jacobian` (either may be null).
+  void evaluate(const Vector& x, Vector* residual, CrsMatrix* jacobian) const;
+
+  /// A new matrix on the shared graph.
+  Teuchos::RCP<CrsMatrix> createMatrix() const;
+
+  /// The sum over all ranks of the effects' potential energy at x.
+  double potentialEnergy(const Vector& x) const;
+
+  const std::vector<std::unique_ptr<Effect>>& effects() const { return effects_; }
+  const AssemblyStats& stats() const { return stats_; }
+  void resetStats() const { stats_ = AssemblyStats(); }
+  Teuchos::RCP<const Map> dofMap() const { return network_.dofMap(); }
+
+  // Thyra::ModelEvaluator
+  Teuchos::RCP<const Thyra::VectorSpaceBase<double>> get_x_space() const override;
+  Teuchos::RCP<const Thyra::VectorSpaceBase<double>> get_f_space() const override;
+  Thyra::ModelEvaluatorBase::InArgs<double> getNominalValues() const override;
+  Thyra::ModelEvaluatorBase::InArgs<double> createInArgs() const override;
+  Teuchos::RCP<Thyra::LinearOpBase<double>> create_W_op() const override;
+  Teuchos::RCP<const Thyra::LinearOpWithSolveFactoryBase<double>> get_W_factory() const override;
+
+ private:
+  Thyra::ModelEvaluatorBase::OutArgs<double> createOutArgsImpl() const override;
+  void evalModelImpl(const Thyra::ModelEvaluatorBase::InArgs<double>& inArgs,
+                     const Thyra::ModelEvaluatorBase::OutArgs<double>& outArgs) const override;
+
+  /// Imports ghost positions of x and returns the overlap positions.
+  ConstDofView overlapPositions(const Vector& x) const;
+
+  const DistributedNetwork& network_;
+  JacobianGraph graph_;
+  ScalarView masses_;
+  std::vector<std::unique_ptr<Effect>> effects_;
+  Teuchos::RCP<Vector> predictor_, overlap_;
+  DofView scratchResidual_;
+  double h2_ = 0;
+  Teuchos::RCP<const Thyra::VectorSpaceBase<double>> space_;
+  Teuchos::RCP<const Thyra::LinearOpWithSolveFactoryBase<double>> linearSolverFactory_;
+  Thyra::ModelEvaluatorBase::InArgs<double> nominal_;
+  mutable AssemblyStats stats_;
+};
+
+}  // namespace hooke

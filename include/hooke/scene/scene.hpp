@@ -1,0 +1,37 @@
+#pragma once
+// A scene: the validated parameter list of one run and the network it describes.
+//
+// The XML is read on rank 0 and broadcast; so is the network, so every error is found (and
+// reported) once, with the file, the line and the offending value.
+
+#include "hooke/network/network.hpp"
+
+#include <Teuchos_Comm.hpp>
+#include <Teuchos_ParameterList.hpp>
+
+#include <string>
+#include <vector>
+
+namespace hooke {
+
+struct Scene {
+  std::string path;       ///< the XML file
+  std::string directory;  ///< its folder: data files are found relative to it
+  Teuchos::RCP<Teuchos::ParameterList> params;  ///< validated, every default filled in
+  Network network;
+};
+
+/// How a run was asked for, beyond the XML file itself.
+struct SceneOptions {
+  std::vector<std::string> overrides;  ///< "Sublist/Key=value", applied in order after the file
+  std::string outputDirectory;         ///< replaces Output/Directory when not empty
+  std::string linearSolverFile;        ///< an XML file whose list replaces `Linear Solver`
+};
+
+/// Every key Hooke accepts, with its default, validator and documentation.
+Teuchos::RCP<const Teuchos::ParameterList> validSceneParameters();
+
+/// Reads, validates and builds a scene; throws InputError naming the file, line and value.
+Scene loadScene(const std::string& path, const SceneOptions& options, const Teuchos::Comm<int>& comm);
+
+}  // namespace hooke

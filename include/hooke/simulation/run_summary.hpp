@@ -1,0 +1,43 @@
+#pragma once
+// The record of a run, step by step, as the JSON summary reports it.
+
+#include "hooke/solvers/newton_report.hpp"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace hooke {
+
+/// Conserved or dissipated quantities of a state, summed over all nodes.
+struct Invariants {
+  std::array<double, 3> momentum{};  ///< sum of M U
+  double kinetic = 0;                ///< sum of M |U|^2 / 2
+  double potential = 0;              ///< the effects' potential energy
+};
+
+struct StepRecord {
+  long step = 0;
+  double time = 0;  ///< at the end of the step
+  double dt = 0;
+  NewtonReport newton;
+  double seconds = 0;  ///< wall time of the whole step (solve, velocity update, output)
+  Invariants invariants;
+};
+
+struct RunSummary {
+  std::string scene;
+  std::string status = "running";  ///< "completed", or "failed" with `failure`
+  std::string failure;
+  std::string method;
+  int ranks = 1;
+  int threads = 1;
+  std::string executionSpace;
+  long long nodes = 0, links = 0;
+  std::vector<std::string> effects;
+  double setupSeconds = 0;
+  Invariants initial;
+  std::vector<StepRecord> steps;
+};
+
+}  // namespace hooke

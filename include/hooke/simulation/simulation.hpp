@@ -1,0 +1,49 @@
+#pragma once
+// The time loop: builds the step problem, the solvers and the outputs from a scene, then
+// advances the state step by step, recording what each step cost.
+
+#include "hooke/integrators/integrator.hpp"
+#include "hooke/network/distribution.hpp"
+#include "hooke/output/run_output.hpp"
+#include "hooke/scene/scene.hpp"
+#include "hooke/simulation/run_summary.hpp"
+#include "hooke/solvers/newton_solver.hpp"
+
+#include <memory>
+
+namespace hooke {
+
+class Simulation {
+ public:
+  /// Everything that can fail on bad input fails here, before any output is written.
+  Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm);
+  ~Simulation();
+
+  /// Runs every step and writes the outputs. Throws SolverError (after writing the last good
+  /// state and a summary saying why) when a step fails.
+  const RunSummary& run();
+
+  /// Advances one step; returns its record (converged or not) without writing anything.
+  StepRecord step();
+
+  const State& state() const { return state_; }
+  const StepProblem& problem() const { return *problem_; }
+  const DistributedNetwork& network() const { return *network_; }
+  Invariants invariants() const;
+
+ private:
+  const Scene& scene_;
+  std::unique_ptr<DistributedNetwork> network_;
+  Teuchos::RCP<StepProblem> problem_;
+  std::unique_ptr<Integrator> integrator_;
+  std::unique_ptr<NewtonSolver> newton_;
+  std::unique_ptr<RunOutput> output_;
+  State state_;
+  Teuchos::RCP<Vector> predictor_, iterate_;
+  ScalarView masses_;
+  double dt_ = 0;
+  long numSteps_ = 0;
+  RunSummary summary_;
+};
+
+}  // namespace hooke

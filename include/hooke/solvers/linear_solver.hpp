@@ -1,0 +1,27 @@
+#pragma once
+// The `Linear Solver` sublist: a Stratimikos parameter list, with Ifpack2 and MueLu registered
+// (Debian's Stratimikos 13.2 knows only Epetra preconditioners on its own).
+
+#include <Teuchos_Comm.hpp>
+#include <Teuchos_ParameterList.hpp>
+#include <Thyra_LinearOpWithSolveFactoryBase.hpp>
+
+namespace hooke {
+
+/// Hooke's default: Belos Pseudo Block CG, relative tolerance 1e-10, preconditioned by one
+/// symmetric Gauss-Seidel sweep of Ifpack2 (cheap, symmetric, and strong on the mass-dominated
+/// matrices of implicit mass-spring steps).
+Teuchos::RCP<Teuchos::ParameterList> defaultLinearSolverParameters();
+
+/// Everything Stratimikos (with Ifpack2 and MueLu) accepts, with its documentation.
+Teuchos::RCP<const Teuchos::ParameterList> validLinearSolverParameters();
+
+/// Builds the solver factory; throws InputError for settings Trilinos 13.2 gets wrong on more
+/// than one rank (Amesos2 direct solves, MueLu with a KLU2 coarse solve).
+Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> buildLinearSolverFactory(
+    const Teuchos::ParameterList& params, const Teuchos::Comm<int>& comm);
+
+/// The relative tolerance the list asks of its iterative solver, if it names one.
+double requestedLinearTolerance(const Teuchos::ParameterList& params, double fallback);
+
+}  // namespace hooke

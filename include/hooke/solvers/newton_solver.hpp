@@ -1,0 +1,53 @@
+#pragma once
+// Newton's method for one step's r(X) = 0: NOX's line-search-based solver over the step
+// problem's Thyra model, with the linear solves of the `Linear Solver` list.
+
+#include "hooke/problem/step_problem.hpp"
+#include "hooke/solvers/newton_report.hpp"
+
+#include <Teuchos_ParameterList.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace NOX {
+namespace Solver {
+class Generic;
+}
+namespace Thyra {
+class Group;
+class Vector;
+}  // namespace Thyra
+}  // namespace NOX
+
+namespace hooke {
+
+/// The `Nonlinear Solver` sublist: every key with its default, validator and documentation.
+Teuchos::RCP<const Teuchos::ParameterList> validNonlinearSolverParameters();
+
+class NewtonSolver {
+ public:
+  /// `params` is the validated `Nonlinear Solver` sublist, `linearSolver` the `Linear Solver`
+  /// one; `lengthScale` turns the relative `Update Tolerance` into a distance.
+  NewtonSolver(Teuchos::RCP<StepProblem> problem, const Teuchos::ParameterList& params,
+               const Teuchos::ParameterList& linearSolver, double lengthScale);
+  ~NewtonSolver();
+
+  /// Solves from the guess in x; on return x holds the last iterate (the root when converged).
+  NewtonReport solve(Vector& x);
+
+ private:
+  struct StatusTests;
+
+  Teuchos::RCP<StepProblem> problem_;
+  Teuchos::RCP<Teuchos::ParameterList> noxParams_;
+  Teuchos::RCP<Vector> guess_;
+  Teuchos::RCP<NOX::Thyra::Vector> noxGuess_;
+  Teuchos::RCP<NOX::Thyra::Group> group_;
+  std::unique_ptr<StatusTests> tests_;
+  Teuchos::RCP<NOX::Solver::Generic> solver_;
+  Teuchos::RCP<NewtonReport> current_;
+};
+
+}  // namespace hooke

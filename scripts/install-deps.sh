@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs Hooke's build and run dependencies from Debian 12's own packages.
+# Idempotent: when every package is already installed it only checks and returns (well under a second).
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config
+  trilinos-all-dev         # Trilinos 13.2: Teuchos, Kokkos, KokkosKernels, Tpetra, Belos, Ifpack2, Amesos2, NOX, Thyra, Stratimikos, MueLu
+  libopenmpi-dev openmpi-bin
+  libgtest-dev             # unit tests
+  python3                  # test drivers that compare output files
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q '^install ok installed$'; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -q
+$sudo apt-get install -y -q "${missing[@]}"

@@ -1,0 +1,121 @@
+// hooke: run a scene.
+//
+//   hooke [scene.xml] [--set 'Sublist/Key=value']... [--output-dir DIR]
+//         [--linear-solver FILE] [--print-valid-parameters] [--help] [--version]
+//   mpirun -np 2 hooke scene.xml
+//
+// Exit codes: 0 success; 1 bad input (scene, data file, option); 2 a step failed to converge
+// (the last good state and a summary saying why are written); 3 an internal error.
+
+#include "hooke/core/error.hpp"
+#include "hooke/scene/scene.hpp"
+#include "hooke/simulation/simulation.hpp"
+
+#include <Teuchos_DefaultComm.hpp>
+#include <Teuchos_XMLParameterListHelpers.hpp>
+#include <Tpetra_Core.hpp>
+
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+
+namespace {
+
+constexpr int kInputError = 1, kSolverError = 2, kInternalError = 3;
+
+const char* kUsage = R"(Usage: hooke [scene.xml] [options]
+
+Simulates a network of point masses joined by springs, implicitly in time (backward Euler,
+Newton's method, Belos CG + Ifpack2 on Tpetra). Without a scene, runs the default scene
+xml-params/default-scene.xml. Outputs go to Output/Directory (default ./hooke-output).
+
+Options:
+  --set 'Sublist/Key=value'  override one parameter (repeatable), e.g.
+                             --set 'Time Integration/Time Step=1e-3'
+  --output-dir DIR           write outputs to DIR (Output/Directory)
+  --linear-solver FILE       replace the Linear Solver list by the one in FILE, e.g.
+                             xml-params/linear-solver/cg-riluk.xml
+  --print-valid-parameters   print every parameter with its default and documentation
+  --version                  print the version
+  --help                     print this message
+
+Exit codes: 0 success, 1 bad input, 2 a step did not converge, 3 internal error.
+)";
+
+/// The default scene: installed next to the binary, or in the source tree it was built from.
+std::string defaultScene(const char* argv0) {
+  namespace fs = std::filesystem;
+  const fs::path exe = fs::weakly_canonical(fs::path(argv0));
+  for (const fs::path& candidate :
+       {exe.parent_path().parent_path() / "share/hooke/xml-params/default-scene.xml",
+        fs::path(HOOKE_PARAMS_DIR) / "default-scene.xml"})
+    if (fs::exists(candidate)) return candidate.string();
+  return (fs::path(HOOKE_PARAMS_DIR) / "default-scene.xml").string();
+}
+
+}  // namespace
+
+int main(int argc, char* argv[]) {
+  Tpetra::ScopeGuard tpetra(&argc, &argv);
+  const auto comm = Teuchos::DefaultComm<int>::getComm();
+  const bool root = comm->getRank() == 0;
+  std::string scenePath;
+  hooke::SceneOptions options;
+  try {
+    for (int i = 1; i < argc; ++i) {
+      const std::string arg = argv[i];
+      const auto value = [&]() -> std::string {
+        if (i + 1 >= argc) throw hooke::InputError(arg + " needs a value");
+        return argv[++i];
+      };
+      if (arg == "--help" || arg == "-h") {
+        if (root) std::cout << kUsage;
+        return 0;
+      } else if (arg == "--version") {
+        if (root) std::cout << "hooke " << HOOKE_VERSION << '\n';
+        return 0;
+      } else if (arg == "--print-valid-parameters") {
+        if (root) Teuchos::writeParameterListToXmlOStream(*hooke::validSceneParameters(), std::cout);
+        return 0;
+      } else if (arg == "--set") {
+        options.overrides.push_back(value());
+      } else if (arg == "--output-dir") {
+        options.outputDirectory = value();
+      } else if (arg == "--linear-solver") {
+        options.linearSolverFile = value();
+      } else if (arg.rfind("--", 0) == 0) {
+        throw hooke::InputError("unknown option '" + arg + "' (see hooke --help)");
+      } else if (scenePath.empty()) {
+        scenePath = arg;
+      } else {
+        throw hooke::InputError("more than one scene given: '" + scenePath + "' and '" + arg + "'");
+      }
+    }
+    if (scenePath.empty()) scenePath = defaultScene(argv[0]);
+
+    const hooke::Scene scene = hooke::loadScene(scenePath, options, *comm);
+    hooke::Simulation simulation(scene, comm);
+    const auto& summary = simulation.run();
+    if (root) {
+      long newton = 0, linear = 0;
+      for (const auto& s : summary.steps) {
+        newton += s.newton.iterations();
+        for (int it : s.newton.linearIterations) linear += it;
+      }
+      std::cout << "hooke: " << summary.steps.size() << " steps of " << summary.nodes
+                << " nodes on " << summary.ranks << " rank(s): " << newton
+                << " Newton and " << linear << " linear iterations; outputs in "
+                << scene.params->sublist("Output").get<std::string>("Directory") << '\n';
+    }
+    return 0;
+  } catch (const hooke::InputError& e) {
+    if (root) std::cerr << "hooke: error: " << e.what() << '\n';
+    return kInputError;
+  } catch (const hooke::SolverError& e) {
+    if (root) std::cerr << "hooke: step failed: " << e.what() << '\n';
+    return kSolverError;
+  } catch (const std::exception& e) {
+    std::cerr << "hooke: internal error on rank " << comm->getRank() << ": " << e.what() << '\n';
+    return kInternalError;
+  }
+}

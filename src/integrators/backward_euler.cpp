@@ -1,0 +1,23 @@
+#include "hooke/integrators/backward_euler.hpp"
+
+#include <Tpetra_Vector.hpp>
+
+namespace hooke {
+
+double BackwardEuler::predict(const State& state, double dt, Vector& predictor) const {
+  predictor.update(1.0, *state.positions, dt, *state.velocities, 0.0);
+  return dt * dt;
+}
+
+void BackwardEuler::initialGuess(const State& state, Vector& guess) const {
+  Tpetra::deep_copy(guess, *state.positions);
+}
+
+void BackwardEuler::advance(State& state, const Vector& solved, double dt) {
+  state.velocities->update(1.0 / dt, solved, -1.0 / dt, *state.positions, 0.0);
+  Tpetra::deep_copy(*state.positions, solved);
+  state.time += dt;
+  ++state.step;
+}
+
+}  // namespace hooke

@@ -1,0 +1,32 @@
+#include "hooke/integrators/integrator.hpp"
+
+#include "hooke/integrators/backward_euler.hpp"
+
+#include <Teuchos_StandardParameterEntryValidators.hpp>
+
+#include <limits>
+#include <stdexcept>
+
+namespace hooke {
+
+Teuchos::RCP<const Teuchos::ParameterList> validTimeIntegrationParameters() {
+  auto valid = Teuchos::rcp(new Teuchos::ParameterList("Time Integration"));
+  Teuchos::setStringToIntegralParameter<int>(
+      "Method", "Backward Euler", "Time integrator: Backward Euler (first order, dissipative)",
+      Teuchos::tuple<std::string>("Backward Euler"), valid.get());
+  const auto positive = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<double>());
+  positive->setMin(std::numeric_limits<double>::min());
+  valid->set("Time Step", 1e-2, "Time step dt (> 0)", positive);
+  const auto count = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<int>());
+  count->setMin(0);
+  valid->set("Number of Steps", 10, "Steps to take (>= 0)", count);
+  return valid;
+}
+
+std::unique_ptr<Integrator> makeIntegrator(const Teuchos::ParameterList& params) {
+  const auto method = params.get<std::string>("Method");
+  if (method == "Backward Euler") return std::make_unique<BackwardEuler>();
+  throw std::logic_error("hooke: the validator let through an unknown method '" + method + "'");
+}
+
+}  // namespace hooke

@@ -1,0 +1,98 @@
+#include "hooke/network/distribution.hpp"
+
+#include <Tpetra_Import.hpp>
+#include <Tpetra_Map.hpp>
+
+#include <algorithm>
+
+namespace hooke {
+
+DistributedNetwork::DistributedNetwork(const Network& global, Teuchos::RCP<const Comm> comm)
+    : comm_(std::move(comm)),
+      numGlobalNodes_(global.numNodes()),
+      numGlobalLinks_(global.numLinks()) {
+  using Teuchos::rcp;
+  const GlobalOrdinal indexBase = 0;
+  nodeMap_ = rcp(new Map(static_cast<Tpetra::global_size_t>(numGlobalNodes_), indexBase, comm_));
+  numOwned_ = static_cast<LocalOrdinal>(nodeMap_->getNodeNumElements());
+  const GlobalOrdinal firstOwned = numOwned_ > 0 ? nodeMap_->getMinGlobalIndex() : 0;
+  const auto owned = [&](GlobalOrdinal g) { return g >= firstOwned && g < firstOwned + numOwned_; };
+
+  // The dof blocks line up with the node blocks, so the contiguous dof map has gid 3*node+c.
+  dofMap_ = rcp(new Map(static_cast<Tpetra::global_size_t>(kDim * numGlobalNodes_),
+                        static_cast<size_t>(kDim * numOwned_), indexBase, comm_));
+
+  std::vector<GlobalOrdinal> ghosts;
+  const auto& ends = global.linkNodes;
+  for (std::int64_t l = 0; l < numGlobalLinks_; ++l) {
+    const GlobalOrdinal i = ends[2 * l], j = ends[2 * l + 1];
+    const bool ownI = owned(i), ownJ = owned(j);
+    if (!ownI && !ownJ) continue;
+    globalLinks_.push_back(l);
+    if (!ownI) ghosts.push_back(i);
+    if (!ownJ) ghosts.push_back(j);
+  }
+  std::sort(ghosts.begin(), ghosts.end());
+  ghosts.erase(std::unique(ghosts.begin(), ghosts.end()), ghosts.end());
+
+  overlapNodes_.resize(static_cast<size_t>(numOwned_) + ghosts.size());
+  for (LocalOrdinal k = 0; k < numOwned_; ++k) overlapNodes_[k] = firstOwned + k;
+  std::copy(ghosts.begin(), ghosts.end(), overlapNodes_.begin() + numOwned_);
+
+  const auto overlapIndex = [&](GlobalOrdinal g) -> LocalOrdinal {
+    if (owned(g)) return static_cast<LocalOrdinal>(g - firstOwned);
+    const auto it = std::lower_bound(ghosts.begin(), ghosts.end(), g);
+    return numOwned_ + static_cast<LocalOrdinal>(it - ghosts.begin());
+  };
+  linkNodesHost_.resize(2 * globalLinks_.size());
+  for (size_t a = 0; a < globalLinks_.size(); ++a) {
+    const std::int64_t l = globalLinks_[a];
+    linkNodesHost_[2 * a] = overlapIndex(ends[2 * l]);
+    linkNodesHost_[2 * a + 1] = overlapIndex(ends[2 * l + 1]);
+  }
+  linkNodes_ = LinkNodesView("hooke::linkNodes", globalLinks_.size());
+  auto linkNodesMirror = Kokkos::create_mirror_view(linkNodes_);
+  for (size_t a = 0; a < globalLinks_.size(); ++a) {
+    linkNodesMirror(a, 0) = linkNodesHost_[2 * a];
+    linkNodesMirror(a, 1) = linkNodesHost_[2 * a + 1];
+  }
+  Kokkos::deep_copy(linkNodes_, linkNodesMirror);
+
+  std::vector<GlobalOrdinal> overlapDofs(kDim * overlapNodes_.size());
+  for (size_t n = 0; n < overlapNodes_.size(); ++n)
+    for (int c = 0; c < kDim; ++c) overlapDofs[kDim * n + c] = kDim * overlapNodes_[n] + c;
+  overlapDofMap_ = rcp(new Map(Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid(),
+                               Teuchos::ArrayView<const GlobalOrdinal>(overlapDofs), indexBase,
+                               comm_));
+  overlapImport_ = rcp(new Import(dofMap_, overlapDofMap_));
+}
+
+ScalarView DistributedNetwork::localLinkValues(const std::vector<double>& global,
+                                               const char* label) const {
+  ScalarView values(std::string(label), globalLinks_.size());
+  auto mirror = Kokkos::create_mirror_view(values);
+  for (size_t a = 0; a < globalLinks_.size(); ++a) mirror(a) = global[globalLinks_[a]];
+  Kokkos::deep_copy(values, mirror);
+  return values;
+}
+
+ScalarView DistributedNetwork::ownedNodeValues(const std::vector<double>& global,
+                                               const char* label) const {
+  ScalarView values(std::string(label), numOwned_);
+  auto mirror = Kokkos::create_mirror_view(values);
+  for (LocalOrdinal k = 0; k < numOwned_; ++k) mirror(k) = global[overlapNodes_[k]];
+  Kokkos::deep_copy(values, mirror);
+  return values;
+}
+
+DofView DistributedNetwork::ownedDofValues(const std::vector<double>& global,
+                                           const char* label) const {
+  DofView values(std::string(label), kDim * numOwned_);
+  auto mirror = Kokkos::create_mirror_view(values);
+  for (LocalOrdinal k = 0; k < numOwned_; ++k)
+    for (int c = 0; c < kDim; ++c) mirror(kDim * k + c) = global[kDim * overlapNodes_[k] + c];
+  Kokkos::deep_copy(values, mirror);
+  return values;
+}
+
+}  // namespace hooke

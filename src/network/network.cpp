@@ -1,0 +1,111 @@
+#include "hooke/network/network.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstddef>
+
+#include "hooke/core/error.hpp"
+
+namespace hooke {
+
+namespace {
+
+// Shortest text that reads back as the same double, so a message shows exactly what was stored.
+std::string toText(double value) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
+
+void checkSize(const std::string& origin, const char* what, std::size_t actual,
+               std::int64_t expected, const std::string& why) {
+  if (static_cast<std::int64_t>(actual) != expected) {
+    throw InputError::at(origin, 0,
+                         "network has " + std::to_string(actual) + " " + what + ", expected " +
+                             std::to_string(expected) + " (" + why + ")");
+  }
+}
+
+void checkNodeVector(const std::string& origin, const std::vector<double>& values,
+                     const char* what) {
+  static const char* const kAxes[] = {"x", "y", "z"};
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (!std::isfinite(values[i])) {
+      throw InputError::at(origin, 0,
+                           "node " + std::to_string(i / 3) + " has " + what + " " + kAxes[i % 3] +
+                               " = " + toText(values[i]) + ", which is not finite");
+    }
+  }
+}
+
+}  // namespace
+
+double Network::lengthScale() const {
+  const std::size_t n = positions.size() / 3;
+  if (n < 2) {
+    return 0.0;
+  }
+  double squared = 0.0;
+  for (std::size_t axis = 0; axis < 3; ++axis) {
+    double lo = positions[axis];
+    double hi = lo;
+    for (std::size_t k = 1; k < n; ++k) {
+      lo = std::min(lo, positions[3 * k + axis]);
+      hi = std::max(hi, positions[3 * k + axis]);
+    }
+    squared += (hi - lo) * (hi - lo);
+  }
+  return std::sqrt(squared);
+}
+
+void Network::check(const std::string& origin) const {
+  const std::int64_t n = numNodes();
+  const std::int64_t m = numLinks();
+  const std::string perNode = "3 per node for " + std::to_string(n) + " nodes";
+  checkSize(origin, "position values", positions.size(), 3 * n, perNode);
+  checkSize(origin, "velocity values", velocities.size(), 3 * n, perNode);
+  checkSize(origin, "link node indices", linkNodes.size(), 2 * m,
+            "2 per link for " + std::to_string(m) + " links");
+  checkSize(origin, "rest lengths", restLength.size(), m,
+            "one per link, as many as stiffnesses");
+
+  checkNodeVector(origin, positions, "position");
+  checkNodeVector(origin, velocities, "velocity");
+  for (std::int64_t k = 0; k < n; ++k) {
+    // Written so that NaN fails too.
+    if (!(masses[k] > 0.0 && std::isfinite(masses[k]))) {
+      throw InputError::at(origin, 0,
+                           "node " + std::to_string(k) + " has mass " + toText(masses[k]) +
+                               "; masses must be positive and finite");
+    }
+  }
+
+  for (std::int64_t l = 0; l < m; ++l) {
+    const std::string link = "link " + std::to_string(l);
+    const std::int64_t i = linkNodes[2 * l];
+    const std::int64_t j = linkNodes[2 * l + 1];
+    for (const std::int64_t node : {i, j}) {
+      if (node < 0 || node >= n) {
+        throw InputError::at(origin, 0,
+                             link + " refers to node " + std::to_string(node) +
+                                 ", outside the valid range [0, " + std::to_string(n) + ")");
+      }
+    }
+    if (i == j) {
+      throw InputError::at(origin, 0, link + " joins node " + std::to_string(i) + " to itself");
+    }
+    if (!(stiffness[l] >= 0.0 && std::isfinite(stiffness[l]))) {
+      throw InputError::at(origin, 0,
+                           link + " has stiffness " + toText(stiffness[l]) +
+                               "; stiffness must be non-negative and finite");
+    }
+    if (!(restLength[l] >= 0.0 && std::isfinite(restLength[l]))) {
+      throw InputError::at(origin, 0,
+                           link + " has rest length " + toText(restLength[l]) +
+                               "; rest lengths must be non-negative and finite");
+    }
+  }
+}
+
+}  // namespace hooke

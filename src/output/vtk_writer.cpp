@@ -1,0 +1,245 @@
+#include "hooke/output/vtk_writer.hpp"
+
+#include "hooke/output/atomic_file.hpp"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstddef>
+#include <cstring>
+#include <limits>
+#include <ostream>
+#include <stdexcept>
+
+namespace hooke::output {
+namespace {
+
+static_assert(std::numeric_limits<double>::is_iec559 && sizeof(double) == 8,
+              "VTK's Float64 is an IEEE-754 double");
+
+// VTK line cell.
+constexpr std::uint64_t kVtkLine = 3;
+
+// Encodes a stream of bytes in chunks of whole 3-byte groups, so padding can only come at the
+// end and memory stays constant however large the array.
+class Base64Writer {
+ public:
+  explicit Base64Writer(std::ostream& out) : out_(out) {}
+  Base64Writer(const Base64Writer&) = delete;
+  Base64Writer& operator=(const Base64Writer&) = delete;
+
+  // Emitting the bytes by shifts writes little-endian whatever the host's byte order.
+  void putLittleEndian(std::uint64_t bits, int bytes) {
+    for (int b = 0; b < bytes; ++b) {
+      raw_[size_++] = static_cast<unsigned char>(bits >> (8 * b));
+      if (size_ == raw_.size()) {
+        encode();
+      }
+    }
+  }
+
+  void finish() { encode(); }
+
+ private:
+  void encode();
+
+  std::ostream& out_;
+  std::array<unsigned char, 3 * 4096> raw_{};
+  std::size_t size_ = 0;
+  std::array<char, 4 * 4096> text_{};
+};
+
+void Base64Writer::encode() {
+  static const char kAlphabet[] =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::size_t n = 0;
+  std::size_t i = 0;
+  for (; i + 3 <= size_; i += 3) {
+    const std::uint32_t group = std::uint32_t{raw_[i]} << 16 | std::uint32_t{raw_[i + 1]} << 8 |
+                                std::uint32_t{raw_[i + 2]};
+    text_[n++] = kAlphabet[group >> 18];
+    text_[n++] = kAlphabet[group >> 12 & 63];
+    text_[n++] = kAlphabet[group >> 6 & 63];
+    text_[n++] = kAlphabet[group & 63];
+  }
+  if (i < size_) {
+    const bool twoLeft = i + 1 < size_;
+    const std::uint32_t group =
+        std::uint32_t{raw_[i]} << 16 | (twoLeft ? std::uint32_t{raw_[i + 1]} << 8 : 0);
+    text_[n++] = kAlphabet[group >> 18];
+    text_[n++] = kAlphabet[group >> 12 & 63];
+    text_[n++] = twoLeft ? kAlphabet[group >> 6 & 63] : '=';
+    text_[n++] = '=';
+  }
+  out_.write(text_.data(), static_cast<std::streamsize>(n));
+  size_ = 0;
+}
+
+std::uint64_t bitsOf(double v) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  return bits;
+}
+
+// 17 significant digits read back as the same double, so ParaView's times are the simulation's.
+std::string formatDouble(double v) {
+  char buffer[32];
+  const auto result =
+      std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, 17);
+  return std::string(buffer, result.ptr);
+}
+
+std::string xmlEscaped(const std::string& s) {
+  std::string escaped;
+  escaped.reserve(s.size());
+  for (const char c : s) {
+    switch (c) {
+      case '&': escaped += "&amp;"; break;
+      case '<': escaped += "&lt;"; break;
+      case '>': escaped += "&gt;"; break;
+      case '"': escaped += "&quot;"; break;
+      default: escaped += c;
+    }
+  }
+  return escaped;
+}
+
+// One inline binary DataArray: the UInt64 byte count, then `count` values of `bytesPerValue`
+// bytes given by `valueBits(i)`, all in one base64 stream, which is how VTK reads it back.
+template <class ValueBits>
+void writeDataArray(std::ostream& out, const std::string& attributes, std::uint64_t count,
+                    int bytesPerValue, ValueBits valueBits) {
+  out << "        <DataArray " << attributes << " format=\"binary\">\n          ";
+  Base64Writer encoder(out);
+  encoder.putLittleEndian(count * static_cast<std::uint64_t>(bytesPerValue), 8);
+  for (std::uint64_t i = 0; i < count; ++i) {
+    encoder.putLittleEndian(valueBits(i), bytesPerValue);
+  }
+  encoder.finish();
+  out << "\n        </DataArray>\n";
+}
+
+void writeFloat64(std::ostream& out, const std::string& attributes,
+                  const std::vector<double>& values) {
+  writeDataArray(out, "type=\"Float64\" " + attributes, values.size(), 8,
+                 [&values](std::uint64_t i) { return bitsOf(values[i]); });
+}
+
+void writeFields(std::ostream& out, const char* section, const std::vector<VtkField>& fields) {
+  out << "      <" << section << ">\n";
+  for (const VtkField& field : fields) {
+    writeFloat64(out,
+                 "Name=\"" + xmlEscaped(field.name) +
+                     "\" NumberOfComponents=\"" + std::to_string(field.components) + "\"",
+                 *field.values);
+  }
+  out << "      </" << section << ">\n";
+}
+
+void checkFields(const std::vector<VtkField>& fields, std::size_t count, const char* kind) {
+  for (const VtkField& field : fields) {
+    const std::string name = std::string("writeVtu: ") + kind + " field '" + field.name + "'";
+    if (field.values == nullptr) {
+      throw std::invalid_argument(name + " has no values");
+    }
+    if (field.components < 1) {
+      throw std::invalid_argument(name + " has " + std::to_string(field.components) +
+                                  " components");
+    }
+    const std::size_t expected = count * static_cast<std::size_t>(field.components);
+    if (field.values->size() != expected) {
+      throw std::invalid_argument(name + " has " + std::to_string(field.values->size()) +
+                                  " values, expected " + std::to_string(expected) + " (" +
+                                  std::to_string(field.components) + " per " + kind + ")");
+    }
+  }
+}
+
+void checkFrame(const VtkFrame& frame) {
+  if (frame.positions == nullptr || frame.links == nullptr) {
+    throw std::invalid_argument("writeVtu: the frame has no positions or no links");
+  }
+  if (frame.positions->size() % 3 != 0) {
+    throw std::invalid_argument("writeVtu: " + std::to_string(frame.positions->size()) +
+                                " position values are not x y z triples");
+  }
+  if (frame.links->size() % 2 != 0) {
+    throw std::invalid_argument("writeVtu: " + std::to_string(frame.links->size()) +
+                                " link node indices are not pairs");
+  }
+  // An out-of-range index would make ParaView read past its point array.
+  const auto numNodes = static_cast<std::int64_t>(frame.positions->size() / 3);
+  for (std::size_t i = 0; i < frame.links->size(); ++i) {
+    const std::int64_t node = (*frame.links)[i];
+    if (node < 0 || node >= numNodes) {
+      throw std::invalid_argument("writeVtu: link " + std::to_string(i / 2) + " refers to node " +
+                                  std::to_string(node) + " of a frame with " +
+                                  std::to_string(numNodes) + " nodes");
+    }
+  }
+  checkFields(frame.pointData, frame.positions->size() / 3, "node");
+  checkFields(frame.cellData, frame.links->size() / 2, "link");
+}
+
+}  // namespace
+
+void writeVtu(const std::string& path, const VtkFrame& frame) {
+  checkFrame(frame);
+  const std::vector<double>& positions = *frame.positions;
+  const std::vector<std::int64_t>& links = *frame.links;
+  const std::uint64_t numLinks = links.size() / 2;
+
+  writeFileAtomically(path, [&](std::ostream& out) {
+    out << "<?xml version=\"1.0\"?>\n"
+           "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+           "header_type=\"UInt64\">\n"
+           "  <UnstructuredGrid>\n"
+           "    <Piece NumberOfPoints=\""
+        << positions.size() / 3 << "\" NumberOfCells=\"" << numLinks << "\">\n";
+    writeFields(out, "PointData", frame.pointData);
+    writeFields(out, "CellData", frame.cellData);
+
+    out << "      <Points>\n";
+    writeFloat64(out, "NumberOfComponents=\"3\"", positions);
+    out << "      </Points>\n"
+           "      <Cells>\n";
+    writeDataArray(out, "type=\"Int64\" Name=\"connectivity\"", links.size(), 8,
+                   [&links](std::uint64_t i) { return static_cast<std::uint64_t>(links[i]); });
+    // Offsets and types are implied by every cell being a two-node line, so they are generated
+    // on the fly rather than stored.
+    writeDataArray(out, "type=\"Int64\" Name=\"offsets\"", numLinks, 8,
+                   [](std::uint64_t i) { return 2 * (i + 1); });
+    writeDataArray(out, "type=\"UInt8\" Name=\"types\"", numLinks, 1,
+                   [](std::uint64_t) { return kVtkLine; });
+    out << "      </Cells>\n"
+           "    </Piece>\n"
+           "  </UnstructuredGrid>\n"
+           "</VTKFile>\n";
+  });
+}
+
+PvdSeries::PvdSeries(std::string pvdPath) : pvdPath_(std::move(pvdPath)) {}
+
+void PvdSeries::add(double time, const std::string& vtuFileName) {
+  if (!std::isfinite(time)) {
+    throw std::invalid_argument("PvdSeries: time " + formatDouble(time) + " of '" + vtuFileName +
+                                "' is not finite");
+  }
+  frames_.emplace_back(time, vtuFileName);
+}
+
+void PvdSeries::write() const {
+  writeFileAtomically(pvdPath_, [this](std::ostream& out) {
+    out << "<?xml version=\"1.0\"?>\n"
+           "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+           "  <Collection>\n";
+    for (const auto& [time, file] : frames_) {
+      out << "    <DataSet timestep=\"" << formatDouble(time) << "\" group=\"\" part=\"0\" file=\""
+          << xmlEscaped(file) << "\"/>\n";
+    }
+    out << "  </Collection>\n"
+           "</VTKFile>\n";
+  });
+}
+
+}  // namespace hooke::output

@@ -1,0 +1,355 @@
+#include "hooke/scene/scene.hpp"
+
+#include "hooke/core/error.hpp"
+#include "hooke/integrators/integrator.hpp"
+#include "hooke/io/generators.hpp"
+#include "hooke/io/network_files.hpp"
+#include "hooke/output/run_output.hpp"
+#include "hooke/solvers/linear_solver.hpp"
+#include "hooke/solvers/newton_solver.hpp"
+
+#include <Teuchos_CommHelpers.hpp>
+#include <Teuchos_StandardParameterEntryValidators.hpp>
+#include <Teuchos_XMLParameterListHelpers.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+namespace hooke {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Teuchos::ParameterList;
+
+/// Sublists handed to Trilinos as they are; Trilinos validates them itself.
+const std::set<std::string> kOpaqueLists = {"Nonlinear Solver/NOX/", "Linear Solver/"};
+
+Teuchos::RCP<ParameterList> validSceneSublist() {
+  auto valid = Teuchos::rcp(new ParameterList("Scene"));
+  valid->set("Vertex File", "",
+             "IBAMR .vertex file (first line N, then x y z a line), relative to the XML file's "
+             "folder; give this or a Generator sublist");
+  valid->set("Spring File", "",
+             "IBAMR .spring file (first line M, then i j stiffness rest_length a line), relative "
+             "to the XML file's folder; omit for free particles");
+  valid->set("Mass File", "",
+             "One mass a line after a count line; replaces Node Mass when given");
+  valid->set("Velocity File", "",
+             "Initial velocities (count line, then vx vy vz a line); default: at rest");
+  const auto positive = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<double>());
+  positive->setMin(std::numeric_limits<double>::min());
+  valid->set("Node Mass", 1.0, "Mass of every node (> 0) when no Mass File is given", positive);
+  valid->set("Generator", *io::validGeneratorParameters(),
+             "A built-in network instead of Vertex and Spring files");
+  return valid;
+}
+
+/// Finds the line of a key in the XML text, so errors can point at it.
+class XmlLocator {
+ public:
+  XmlLocator(std::string file, const std::string& text) : file_(std::move(file)) {
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) lines_.push_back(line);
+  }
+  /// The first line naming `key` after the line naming its parent sublist (0 if not found).
+  long line(const std::string& path) const {
+    std::vector<std::string> parts;
+    std::stringstream ss(path);
+    for (std::string part; std::getline(ss, part, '/');)
+      if (!part.empty()) parts.push_back(part);
+    size_t from = 0;
+    long found = 0;
+    for (const auto& part : parts) {
+      const std::string needle = "name=\"" + part + "\"";
+      found = 0;
+      for (size_t i = from; i < lines_.size(); ++i)
+        if (lines_[i].find(needle) != std::string::npos) {
+          found = static_cast<long>(i + 1);
+          from = i + 1;
+          break;
+        }
+      if (!found) return 0;
+    }
+    return found;
+  }
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+  std::vector<std::string> lines_;
+};
+
+std::string joinNames(const ParameterList& list) {
+  std::string names;
+  for (auto it = list.begin(); it != list.end(); ++it)
+    names += (names.empty() ? "'" : ", '") + list.name(it) + "'";
+  return names;
+}
+
+void checkKnownKeys(const ParameterList& user, const ParameterList& valid, const std::string& path,
+                    const XmlLocator& where) {
+  for (auto it = user.begin(); it != user.end(); ++it) {
+    const std::string& name = user.name(it);
+    const std::string key = path + name;
+    if (!valid.isParameter(name))
+      throw InputError::at(where.file(), where.line(key),
+                           "unknown key '" + key + "'; the valid keys in '" +
+                               (path.empty() ? "the top level" : path) +
+                               "' are: " + joinNames(valid));
+    if (user.isSublist(name) != valid.isSublist(name))
+      throw InputError::at(where.file(), where.line(key),
+                           "'" + key + "' must be " +
+                               (valid.isSublist(name) ? "a sublist" : "a parameter, not a sublist"));
+    if (user.isSublist(name) && !kOpaqueLists.count(key + "/"))
+      checkKnownKeys(user.sublist(name), valid.sublist(name), key + "/", where);
+  }
+}
+
+void checkFinite(const ParameterList& list, const std::string& path, const XmlLocator& where) {
+  for (auto it = list.begin(); it != list.end(); ++it) {
+    const std::string key = path + list.name(it);
+    if (list.isSublist(list.name(it))) {
+      checkFinite(list.sublist(list.name(it)), key + "/", where);
+    } else if (list.isType<double>(list.name(it))) {
+      const double v = list.get<double>(list.name(it));
+      if (!std::isfinite(v))
+        throw InputError::at(where.file(), where.line(key),
+                             "'" + key + "' must be a finite number", std::to_string(v));
+    }
+  }
+}
+
+/// Teuchos names the offending parameter in quotes; pull it out to find its line.
+std::string parameterNamed(const std::string& message) {
+  std::smatch m;
+  static const std::regex quoted(R"(parameter\s+(?:\{name=)?"([^"]+)\")");
+  return std::regex_search(message, m, quoted) ? m[1].str() : std::string();
+}
+
+long lineOfName(const XmlLocator& where, const ParameterList& params, const std::string& name,
+                const std::string& path = "") {
+  for (auto it = params.begin(); it != params.end(); ++it) {
+    const std::string key = path + params.name(it);
+    if (params.name(it) == name) return where.line(key);
+    if (params.isSublist(params.name(it))) {
+      const long line = lineOfName(where, params.sublist(params.name(it)), name, key + "/");
+      if (line) return line;
+    }
+  }
+  return 0;
+}
+
+void applyOverride(ParameterList& params, const ParameterList& valid, const std::string& spec) {
+  const auto eq = spec.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError("--set '" + spec + "': expected 'Sublist/Key=value'");
+  const std::string path = spec.substr(0, eq), value = spec.substr(eq + 1);
+  ParameterList* list = &params;
+  const ParameterList* validList = &valid;
+  std::string name;
+  std::stringstream ss(path);
+  std::vector<std::string> parts;
+  for (std::string part; std::getline(ss, part, '/');) parts.push_back(part);
+  for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    list = &list->sublist(parts[i]);
+    validList = validList && validList->isSublist(parts[i]) ? &validList->sublist(parts[i]) : nullptr;
+  }
+  name = parts.back();
+  const Teuchos::ParameterEntry* typed = list->getEntryPtr(name);
+  if (!typed && validList) typed = validList->getEntryPtr(name);
+  try {
+    size_t used = 0;
+    if (typed && typed->isType<int>()) {
+      const int v = std::stoi(value, &used);
+      if (used != value.size()) throw std::invalid_argument(value);
+      list->set(name, v);
+    } else if (typed && typed->isType<double>()) {
+      const double v = std::stod(value, &used);
+      if (used != value.size()) throw std::invalid_argument(value);
+      list->set(name, v);
+    } else if (typed && typed->isType<bool>()) {
+      if (value != "true" && value != "false") throw std::invalid_argument(value);
+      list->set(name, value == "true");
+    } else {
+      list->set(name, value);
+    }
+  } catch (const std::logic_error&) {
+    throw InputError("--set '" + spec + "': '" + value + "' is not a valid value for '" + path + "'");
+  }
+}
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError::at(path, 0, "cannot open the scene file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// Rank 0 runs `work`; its error, if any, is raised on every rank.
+template <class Work>
+void onRootOrThrow(const Teuchos::Comm<int>& comm, Work&& work) {
+  std::string error;
+  if (comm.getRank() == 0) {
+    try {
+      work();
+    } catch (const std::exception& e) {
+      error = e.what();
+      if (error.empty()) error = "unknown error";
+    }
+  }
+  int size = static_cast<int>(error.size());
+  Teuchos::broadcast(comm, 0, &size);
+  error.resize(size);
+  if (size > 0) Teuchos::broadcast(comm, 0, size, &error[0]);
+  if (size > 0) throw InputError(error);
+}
+
+template <class T>
+void broadcastVector(const Teuchos::Comm<int>& comm, std::vector<T>& v) {
+  long long size = static_cast<long long>(v.size());
+  Teuchos::broadcast(comm, 0, &size);
+  v.resize(size);
+  // Teuchos counts in int; send large arrays in pieces.
+  constexpr long long kChunk = 1 << 26;
+  for (long long at = 0; at < size; at += kChunk) {
+    const int count = static_cast<int>(std::min(kChunk, size - at));
+    Teuchos::broadcast(comm, 0, count, v.data() + at);
+  }
+}
+
+std::string resolve(const std::string& directory, const std::string& file) {
+  return fs::path(file).is_absolute() ? file : (fs::path(directory) / file).lexically_normal().string();
+}
+
+Network readNetwork(const ParameterList& scene, const std::string& directory,
+                    const std::string& scenePath, bool hasGenerator) {
+  const auto vertexFile = scene.get<std::string>("Vertex File");
+  const auto springFile = scene.get<std::string>("Spring File");
+  Network network;
+  if (hasGenerator) {
+    if (!vertexFile.empty() || !springFile.empty())
+      throw InputError::at(scenePath, 0,
+                           "Scene: give either a Generator sublist or Vertex/Spring Files, not both");
+    network = io::generateNetwork(scene.sublist("Generator"));
+  } else {
+    if (vertexFile.empty())
+      throw InputError::at(scenePath, 0,
+                           "Scene: no nodes; give 'Vertex File' (and 'Spring File') or a "
+                           "'Generator' sublist");
+    network.positions = io::readVertexFile(resolve(directory, vertexFile));
+    const auto n = static_cast<std::int64_t>(network.positions.size() / 3);
+    if (!springFile.empty()) {
+      auto springs = io::readSpringFile(resolve(directory, springFile), n);
+      network.linkNodes = std::move(springs.nodes);
+      network.stiffness = std::move(springs.stiffness);
+      network.restLength = std::move(springs.restLength);
+    }
+  }
+  const auto n = static_cast<std::int64_t>(network.positions.size() / 3);
+  const auto massFile = scene.get<std::string>("Mass File");
+  network.masses = massFile.empty()
+                       ? std::vector<double>(n, scene.get<double>("Node Mass"))
+                       : io::readMassFile(resolve(directory, massFile), n);
+  const auto velocityFile = scene.get<std::string>("Velocity File");
+  network.velocities = velocityFile.empty()
+                           ? std::vector<double>(3 * n, 0.0)
+                           : io::readVelocityFile(resolve(directory, velocityFile), n);
+  network.check(scenePath);
+  return network;
+}
+
+}  // namespace
+
+Teuchos::RCP<const ParameterList> validSceneParameters() {
+  auto valid = Teuchos::rcp(new ParameterList("Hooke"));
+  valid->set("Scene", *validSceneSublist(), "The network: nodes, links, masses, velocities");
+  valid->set("Time Integration", *validTimeIntegrationParameters(), "Time stepping");
+  valid->set("Nonlinear Solver", *validNonlinearSolverParameters(), "Newton's method per step");
+  valid->set("Linear Solver", *validLinearSolverParameters(),
+             "A Stratimikos list (validated by Stratimikos, Belos and Ifpack2 themselves); "
+             "default: Belos Pseudo Block CG + Ifpack2 symmetric Gauss-Seidel, tolerance 1e-10");
+  valid->sublist("Linear Solver").disableRecursiveValidation();
+  valid->set("Output", *validOutputParameters(), "What is written, and where");
+  return valid;
+}
+
+Scene loadScene(const std::string& path, const SceneOptions& options,
+                const Teuchos::Comm<int>& comm) {
+  Scene scene;
+  scene.path = path;
+  scene.directory = fs::path(path).parent_path().string();
+  if (scene.directory.empty()) scene.directory = ".";
+
+  std::string text;
+  onRootOrThrow(comm, [&] { text = readText(path); });
+  std::vector<char> buffer(text.begin(), text.end());
+  broadcastVector(comm, buffer);
+  text.assign(buffer.begin(), buffer.end());
+  const XmlLocator where(path, text);
+
+  Teuchos::RCP<ParameterList> params;
+  try {
+    params = Teuchos::getParametersFromXmlString(text);
+  } catch (const std::exception& e) {
+    throw InputError::at(path, 0, std::string("not a valid Teuchos XML parameter list: ") + e.what());
+  }
+
+  const auto valid = validSceneParameters();
+  for (const auto& spec : options.overrides) applyOverride(*params, *valid, spec);
+  if (!options.outputDirectory.empty())
+    params->sublist("Output").set("Directory", options.outputDirectory);
+  if (!options.linearSolverFile.empty()) {
+    Teuchos::RCP<ParameterList> solver;
+    onRootOrThrow(comm, [&] { readText(options.linearSolverFile); });
+    try {
+      solver = Teuchos::getParametersFromXmlFile(options.linearSolverFile);
+    } catch (const std::exception& e) {
+      throw InputError::at(options.linearSolverFile, 0, e.what());
+    }
+    params->set("Linear Solver",
+                solver->isSublist("Linear Solver") ? solver->sublist("Linear Solver") : *solver);
+  }
+
+  checkKnownKeys(*params, *valid, "", where);
+  // Teuchos fills defaults only into sublists that exist.
+  for (const char* name : {"Scene", "Time Integration", "Nonlinear Solver", "Output"})
+    params->sublist(name);
+  params->sublist("Nonlinear Solver").sublist("NOX");
+  const bool hasGenerator = params->isSublist("Scene") && params->sublist("Scene").isSublist("Generator");
+  const bool hasLinearSolver = params->isSublist("Linear Solver");
+  try {
+    params->validateParametersAndSetDefaults(*valid);
+  } catch (const std::exception& e) {
+    const std::string name = parameterNamed(e.what());
+    throw InputError::at(path, name.empty() ? 0 : lineOfName(where, *params, name), e.what());
+  }
+  if (!hasLinearSolver) params->set("Linear Solver", *defaultLinearSolverParameters());
+  if (!hasGenerator) params->sublist("Scene").remove("Generator", false);
+  checkFinite(*params, "", where);
+  scene.params = params;
+
+  // Generators are deterministic, so every rank builds its own copy; files are read once.
+  if (hasGenerator) {
+    scene.network = readNetwork(params->sublist("Scene"), scene.directory, path, true);
+  } else {
+    onRootOrThrow(comm, [&] {
+      scene.network = readNetwork(params->sublist("Scene"), scene.directory, path, false);
+    });
+    auto& net = scene.network;
+    broadcastVector(comm, net.positions);
+    broadcastVector(comm, net.velocities);
+    broadcastVector(comm, net.masses);
+    broadcastVector(comm, net.linkNodes);
+    broadcastVector(comm, net.stiffness);
+    broadcastVector(comm, net.restLength);
+  }
+  return scene;
+}
+
+}  // namespace hooke

@@ -1,0 +1,134 @@
+#include "hooke/simulation/simulation.hpp"
+
+#include "hooke/core/error.hpp"
+#include "hooke/effects/springs.hpp"
+#include "hooke/solvers/linear_solver.hpp"
+
+#include <Kokkos_Timer.hpp>
+#include <Teuchos_CommHelpers.hpp>
+#include <Tpetra_Vector.hpp>
+
+namespace hooke {
+
+namespace {
+
+std::vector<std::unique_ptr<Effect>> buildEffects(const Network& global,
+                                                  const DistributedNetwork& local) {
+  std::vector<std::unique_ptr<Effect>> effects;
+  if (global.numLinks() > 0) effects.push_back(std::make_unique<Springs>(global, local));
+  return effects;
+}
+
+}  // namespace
+
+Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm) : scene_(scene) {
+  Kokkos::Timer timer;
+  const auto& params = *scene.params;
+  network_ = std::make_unique<DistributedNetwork>(scene.network, comm);
+  problem_ = Teuchos::rcp(
+      new StepProblem(*network_, scene.network.masses, buildEffects(scene.network, *network_)));
+  const auto& linear = params.sublist("Linear Solver");
+  try {
+    problem_->setLinearSolverFactory(buildLinearSolverFactory(linear, *comm));
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError::at(scene.path, 0, std::string("Linear Solver: ") + e.what());
+  }
+  const auto& time = params.sublist("Time Integration");
+  integrator_ = makeIntegrator(time);
+  dt_ = time.get<double>("Time Step");
+  numSteps_ = time.get<int>("Number of Steps");
+  newton_ = std::make_unique<NewtonSolver>(problem_, params.sublist("Nonlinear Solver"), linear,
+                                           scene.network.lengthScale());
+  output_ = std::make_unique<RunOutput>(params.sublist("Output"), scene.network, *network_);
+
+  state_.positions = Teuchos::rcp(new Vector(network_->dofMap()));
+  state_.velocities = Teuchos::rcp(new Vector(network_->dofMap()));
+  Kokkos::deep_copy(Kokkos::subview(state_.positions->getLocalViewDevice(Tpetra::Access::OverwriteAll),
+                                    Kokkos::ALL(), 0),
+                    network_->ownedDofValues(scene.network.positions, "hooke::x0"));
+  Kokkos::deep_copy(Kokkos::subview(state_.velocities->getLocalViewDevice(Tpetra::Access::OverwriteAll),
+                                    Kokkos::ALL(), 0),
+                    network_->ownedDofValues(scene.network.velocities, "hooke::u0"));
+  predictor_ = Teuchos::rcp(new Vector(network_->dofMap()));
+  iterate_ = Teuchos::rcp(new Vector(network_->dofMap()));
+  masses_ = network_->ownedNodeValues(scene.network.masses, "hooke::masses");
+
+  summary_.scene = scene.path;
+  summary_.method = integrator_->name();
+  summary_.ranks = comm->getSize();
+  summary_.threads = ExecutionSpace::concurrency();
+  summary_.executionSpace = ExecutionSpace::name();
+  summary_.nodes = scene.network.numNodes();
+  summary_.links = scene.network.numLinks();
+  for (const auto& effect : problem_->effects()) summary_.effects.push_back(effect->name());
+  summary_.initial = invariants();
+  summary_.setupSeconds = timer.seconds();
+}
+
+Simulation::~Simulation() = default;
+
+Invariants Simulation::invariants() const {
+  const auto U = Kokkos::subview(state_.velocities->getLocalViewDevice(Tpetra::Access::ReadOnly),
+                                 Kokkos::ALL(), 0);
+  const auto M = masses_;
+  double local[4] = {0, 0, 0, 0};  // momentum x y z, kinetic energy
+  for (int c = 0; c < 3; ++c)
+    Kokkos::parallel_reduce(
+        "hooke::momentum", Kokkos::RangePolicy<ExecutionSpace>(0, M.extent(0)),
+        KOKKOS_LAMBDA(const LocalOrdinal k, double& sum) { sum += M(k) * U(3 * k + c); },
+        local[c]);
+  Kokkos::parallel_reduce(
+      "hooke::kineticEnergy", Kokkos::RangePolicy<ExecutionSpace>(0, U.extent(0)),
+      KOKKOS_LAMBDA(const LocalOrdinal i, double& sum) { sum += 0.5 * M(i / 3) * U(i) * U(i); },
+      local[3]);
+  double global[4];
+  Teuchos::reduceAll(*network_->comm(), Teuchos::REDUCE_SUM, 4, local, global);
+  Invariants inv;
+  for (int c = 0; c < 3; ++c) inv.momentum[c] = global[c];
+  inv.kinetic = global[3];
+  inv.potential = problem_->potentialEnergy(*state_.positions);
+  return inv;
+}
+
+StepRecord Simulation::step() {
+  Kokkos::Timer timer;
+  StepRecord record;
+  record.dt = dt_;
+  problem_->setStep(*predictor_, integrator_->predict(state_, dt_, *predictor_));
+  integrator_->initialGuess(state_, *iterate_);
+  record.newton = newton_->solve(*iterate_);
+  if (record.newton.converged) integrator_->advance(state_, *iterate_, dt_);
+  record.step = state_.step + (record.newton.converged ? 0 : 1);
+  record.time = state_.time + (record.newton.converged ? 0 : dt_);
+  record.invariants = invariants();
+  record.seconds = timer.seconds();
+  return record;
+}
+
+const RunSummary& Simulation::run() {
+  output_->frame(state_);
+  while (state_.step < numSteps_) {
+    Kokkos::Timer timer;
+    auto record = step();
+    if (record.newton.converged) output_->frame(state_);
+    record.seconds = timer.seconds();
+    summary_.steps.push_back(record);
+    if (!record.newton.converged) {
+      summary_.status = "failed";
+      summary_.failure = "step " + std::to_string(record.step) + " (t = " +
+                         std::to_string(record.time) + "): " + record.newton.failure;
+      output_->finalState(state_);
+      output_->summary(summary_);
+      throw SolverError(summary_.failure + "; the last good state (step " +
+                        std::to_string(state_.step) + ") is in " + output_->path("Positions File"));
+    }
+  }
+  summary_.status = "completed";
+  output_->finalState(state_);
+  output_->summary(summary_);
+  return summary_;
+}
+
+}  // namespace hooke

@@ -1,0 +1,104 @@
+// Kept apart from everything else: registering MueLu instantiates its Thyra factory in this
+// translation unit, which costs about 15 s of compile time that no other change should pay.
+
+#include "hooke/solvers/linear_solver.hpp"
+
+#include "hooke/core/error.hpp"
+
+#include <Stratimikos_DefaultLinearSolverBuilder.hpp>
+#include <Stratimikos_MueLuHelpers.hpp>
+#include <Teuchos_AbstractFactoryStd.hpp>
+#include <Thyra_Ifpack2PreconditionerFactory.hpp>
+#include <Tpetra_CrsMatrix.hpp>
+
+#include "hooke/core/types.hpp"
+
+namespace hooke {
+
+namespace {
+
+using TpetraCrs = Tpetra::CrsMatrix<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>;
+
+void registerPreconditioners(Stratimikos::DefaultLinearSolverBuilder& builder) {
+  builder.setPreconditioningStrategyFactory(
+      Teuchos::abstractFactoryStd<Thyra::PreconditionerFactoryBase<double>,
+                                  Thyra::Ifpack2PreconditionerFactory<TpetraCrs>>(),
+      "Ifpack2");
+  Stratimikos::enableMueLu<LocalOrdinal, GlobalOrdinal, NodeType>(builder, "MueLu");
+}
+
+std::string stringOr(const Teuchos::ParameterList& params, const std::string& name,
+                     const std::string& fallback) {
+  return params.isType<std::string>(name) ? params.get<std::string>(name) : fallback;
+}
+
+std::string solverType(const Teuchos::ParameterList& params) {
+  return stringOr(params, "Linear Solver Type", "Belos");
+}
+
+}  // namespace
+
+Teuchos::RCP<Teuchos::ParameterList> defaultLinearSolverParameters() {
+  auto params = Teuchos::rcp(new Teuchos::ParameterList("Linear Solver"));
+  params->set("Linear Solver Type", "Belos");
+  auto& belos = params->sublist("Linear Solver Types").sublist("Belos");
+  belos.set("Solver Type", "Pseudo Block CG");
+  auto& cg = belos.sublist("Solver Types").sublist("Pseudo Block CG");
+  cg.set("Convergence Tolerance", 1e-10);
+  cg.set("Maximum Iterations", 1000);
+  belos.sublist("VerboseObject").set("Verbosity Level", "none");
+  params->set("Preconditioner Type", "Ifpack2");
+  auto& ifpack2 = params->sublist("Preconditioner Types").sublist("Ifpack2");
+  ifpack2.set("Prec Type", "RELAXATION");
+  auto& settings = ifpack2.sublist("Ifpack2 Settings");
+  settings.set("relaxation: type", "Symmetric Gauss-Seidel");
+  settings.set("relaxation: sweeps", 1);
+  return params;
+}
+
+Teuchos::RCP<const Teuchos::ParameterList> validLinearSolverParameters() {
+  Stratimikos::DefaultLinearSolverBuilder builder;
+  registerPreconditioners(builder);
+  return builder.getValidParameters();
+}
+
+Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> buildLinearSolverFactory(
+    const Teuchos::ParameterList& params, const Teuchos::Comm<int>& comm) {
+  const bool distributed = comm.getSize() > 1;
+  if (distributed && solverType(params) == "Amesos2")
+    throw InputError(
+        "Linear Solver: the direct solver (Amesos2 KLU2) returns wrong solutions on more than "
+        "one MPI rank in Trilinos 13.2; run it on 1 rank, or choose an iterative preset such as "
+        "xml-params/linear-solver/cg-jacobi.xml");
+  if (distributed && stringOr(params, "Preconditioner Type", "None") == "MueLu") {
+    const auto* types = params.getPtr<Teuchos::ParameterList>("Preconditioner Types");
+    const std::string coarse =
+        types && types->isSublist("MueLu") ? stringOr(types->sublist("MueLu"), "coarse: type", "KLU2")
+                                           : "KLU2";
+    if (coarse == "KLU2" || coarse == "Klu" || coarse == "KLU" || coarse == "Amesos2")
+      throw InputError(
+          "Linear Solver/Preconditioner Types/MueLu: 'coarse: type' = '" + coarse +
+          "' is a direct solve through Amesos2, which is wrong on more than one MPI rank in "
+          "Trilinos 13.2; set 'coarse: type' to RELAXATION or CHEBYSHEV");
+  }
+  Stratimikos::DefaultLinearSolverBuilder builder;
+  registerPreconditioners(builder);
+  builder.setParameterList(Teuchos::rcp(new Teuchos::ParameterList(params)));
+  return builder.createLinearSolveStrategy("");
+}
+
+double requestedLinearTolerance(const Teuchos::ParameterList& params, double fallback) {
+  if (solverType(params) != "Belos") return fallback;
+  const auto* types = params.getPtr<Teuchos::ParameterList>("Linear Solver Types");
+  if (!types || !types->isSublist("Belos")) return fallback;
+  const auto& belos = types->sublist("Belos");
+  const std::string solver = stringOr(belos, "Solver Type", "Pseudo Block GMRES");
+  if (!belos.isSublist("Solver Types") || !belos.sublist("Solver Types").isSublist(solver))
+    return fallback;
+  const auto& solverParams = belos.sublist("Solver Types").sublist(solver);
+  return solverParams.isParameter("Convergence Tolerance")
+             ? solverParams.get<double>("Convergence Tolerance")
+             : fallback;
+}
+
+}  // namespace hooke

@@ -1,0 +1,244 @@
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "hooke/core/error.hpp"
+#include "hooke/io/network_files.hpp"
+
+namespace {
+
+using hooke::InputError;
+using hooke::io::SpringData;
+
+// Succeeds when `message` contains every one of `parts`, and shows the whole message otherwise.
+::testing::AssertionResult mentions(const std::string& message,
+                                    std::initializer_list<std::string> parts) {
+  for (const std::string& part : parts) {
+    if (message.find(part) == std::string::npos) {
+      return ::testing::AssertionFailure() << "'" << message << "' does not mention '" << part
+                                           << "'";
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
+// The message of the InputError that `read` throws; an empty string (and a failure) otherwise.
+template <class Read>
+std::string inputErrorOf(Read&& read) {
+  try {
+    read();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no InputError was thrown";
+  return std::string();
+}
+
+std::string vertexError(const std::string& text) {
+  return inputErrorOf([&] {
+    std::istringstream in(text);
+    hooke::io::readVertices(in, "net.vertex");
+  });
+}
+
+std::string springError(const std::string& text, std::int64_t numNodes) {
+  return inputErrorOf([&] {
+    std::istringstream in(text);
+    hooke::io::readSprings(in, "net.spring", numNodes);
+  });
+}
+
+std::string massError(const std::string& text, std::int64_t numNodes) {
+  return inputErrorOf([&] {
+    std::istringstream in(text);
+    hooke::io::readMasses(in, "net.mass", numNodes);
+  });
+}
+
+std::string velocityError(const std::string& text, std::int64_t numNodes) {
+  return inputErrorOf([&] {
+    std::istringstream in(text);
+    hooke::io::readVelocities(in, "net.velocity", numNodes);
+  });
+}
+
+TEST(InputError, NamesFileLineMessageAndText) {
+  EXPECT_STREQ(InputError::at("a.vertex", 7, "bad value", "1.5abc").what(),
+               "a.vertex:7: bad value (found: '1.5abc')");
+  EXPECT_STREQ(InputError::at("a.vertex", 7, "bad value").what(), "a.vertex:7: bad value");
+  EXPECT_STREQ(InputError::at("scene.xml", 0, "no line").what(), "scene.xml: no line");
+  EXPECT_STREQ(InputError::at("scene.xml", -3, "no line", "x").what(),
+               "scene.xml: no line (found: 'x')");
+}
+
+TEST(InputError, TruncatesLongTextTo80Characters) {
+  const std::string text = std::string(80, 'a') + std::string(40, 'b');
+  EXPECT_EQ(std::string(InputError::at("f", 1, "m", text).what()),
+            "f:1: m (found: '" + std::string(80, 'a') + "')");
+}
+
+TEST(ReadVertices, ParsesCommentsBlankLinesAndTwoValueLines) {
+  std::istringstream in(
+      "# an IBAMR vertex file\n"
+      "\n"
+      "  4   # vertices\n"
+      "0 0 0\n"
+      "\t1.5  -2e-3\t4\r\n"
+      "   \n"
+      "# comment only\n"
+      "3 4 # 2-D vertex: z = 0\n"
+      "+1E2 .5 -0\n");
+  const std::vector<double> x = hooke::io::readVertices(in, "net.vertex");
+  const std::vector<double> expected = {0, 0, 0, 1.5, -2e-3, 4, 3, 4, 0, 100, 0.5, -0.0};
+  EXPECT_EQ(x, expected);
+}
+
+TEST(ReadVertices, AcceptsAnEmptyNetwork) {
+  std::istringstream in("0\n# nothing else\n");
+  EXPECT_TRUE(hooke::io::readVertices(in, "net.vertex").empty());
+}
+
+TEST(ReadVertices, RejectsAMissingOrBadCount) {
+  EXPECT_TRUE(mentions(vertexError(""), {"net.vertex: ", "number of vertices"}));
+  EXPECT_TRUE(mentions(vertexError("# only a comment\n\n"), {"net.vertex:2: ", "no data"}));
+  EXPECT_TRUE(mentions(vertexError("abc\n"), {"net.vertex:1: ", "not an integer", "'abc'"}));
+  EXPECT_TRUE(mentions(vertexError("\n2.5\n"), {"net.vertex:2: ", "not an integer", "'2.5'"}));
+  EXPECT_TRUE(mentions(vertexError("-3\n"), {"net.vertex:1: ", "negative", "'-3'"}));
+  EXPECT_TRUE(mentions(vertexError("2 3\n"), {"net.vertex:1: ", "only the number", "'2 3'"}));
+  EXPECT_TRUE(mentions(vertexError("99999999999999999999\n"),
+                       {"net.vertex:1: ", "out of range", "'99999999999999999999'"}));
+}
+
+TEST(ReadVertices, RejectsTooFewOrTooManyLines) {
+  EXPECT_TRUE(mentions(vertexError("3\n1 2 3\n# c\n4 5 6\n\n"),
+                       {"net.vertex:5: ", "expected 3 vertices, file ends after 2"}));
+  EXPECT_TRUE(mentions(vertexError("1\n1 2 3\n\n4 5 6\n"),
+                       {"net.vertex:4: ", "extra data after the 1 vertex the first line announces",
+                        "'4 5 6'"}));
+}
+
+TEST(ReadVertices, RejectsLinesWithTheWrongNumberOfValues) {
+  EXPECT_TRUE(mentions(vertexError("2\n1 2 3\n7\n"), {"net.vertex:3: ", "2 or 3", "'7'"}));
+  EXPECT_TRUE(
+      mentions(vertexError("1\n1 2 3 4 # four\n"), {"net.vertex:2: ", "2 or 3", "'1 2 3 4'"}));
+}
+
+TEST(ReadVertices, RejectsNonNumericAndNonFiniteValues) {
+  EXPECT_TRUE(mentions(vertexError("1\n1.5abc 2 3\n"), {"net.vertex:2: ", "'1.5abc'"}));
+  EXPECT_TRUE(mentions(vertexError("1\n1 two 3\n"), {"net.vertex:2: ", "not a number", "'two'"}));
+  EXPECT_TRUE(mentions(vertexError("1\n1 2 nan\n"), {"net.vertex:2: ", "not finite", "'nan'"}));
+  EXPECT_TRUE(mentions(vertexError("1\n-inf 2 3\n"), {"net.vertex:2: ", "not finite", "'-inf'"}));
+  EXPECT_TRUE(mentions(vertexError("1\n1 1e999 3\n"), {"net.vertex:2: ", "'1e999'"}));
+}
+
+TEST(ReadSprings, ParsesSpringsAndIgnoresExtraColumns) {
+  std::istringstream in(
+      "3 # springs\n"
+      "0 1 10.0 1.0\n"
+      "\n"
+      "1 2 2.5e1 0.5 0 # IBAMR's force function index\n"
+      "2 0 0 0 7 8 9\n");
+  const SpringData springs = hooke::io::readSprings(in, "net.spring", 3);
+  EXPECT_EQ(springs.nodes, (std::vector<std::int64_t>{0, 1, 1, 2, 2, 0}));
+  EXPECT_EQ(springs.stiffness, (std::vector<double>{10, 25, 0}));
+  EXPECT_EQ(springs.restLength, (std::vector<double>{1, 0.5, 0}));
+}
+
+TEST(ReadSprings, RejectsBadIndices) {
+  EXPECT_TRUE(
+      mentions(springError("1\n0 3 1 1\n", 3), {"net.spring:2: ", "out of range [0, 3)", "'3'"}));
+  EXPECT_TRUE(
+      mentions(springError("1\n-1 2 1 1\n", 3), {"net.spring:2: ", "out of range", "'-1'"}));
+  EXPECT_TRUE(
+      mentions(springError("1\n0 1.0 1 1\n", 3), {"net.spring:2: ", "not an integer", "'1.0'"}));
+  EXPECT_TRUE(
+      mentions(springError("1\n0 3.5 1 1\n", 9), {"net.spring:2: ", "not an integer", "'3.5'"}));
+  EXPECT_TRUE(mentions(springError("2\n0 1 1 1\n2 2 1 1\n", 3),
+                       {"net.spring:3: ", "spring 1 joins node 2 to itself", "'2 2 1 1'"}));
+}
+
+TEST(ReadSprings, RejectsBadStiffnessAndRestLength) {
+  EXPECT_TRUE(mentions(springError("1\n0 1 -1 1\n", 2),
+                       {"net.spring:2: ", "stiffness is negative", "'-1'"}));
+  EXPECT_TRUE(mentions(springError("1\n0 1 1 -0.5\n", 2),
+                       {"net.spring:2: ", "rest length is negative", "'-0.5'"}));
+  EXPECT_TRUE(mentions(springError("1\n0 1 inf 1\n", 2), {"net.spring:2: ", "'inf'"}));
+  EXPECT_TRUE(mentions(springError("1\n0 1 1 1x\n", 2), {"net.spring:2: ", "'1x'"}));
+}
+
+TEST(ReadSprings, RequiresTheRestLength) {
+  EXPECT_TRUE(mentions(springError("1\n0 1 10\n", 2), {"net.spring:2: ", "at least 4", "'0 1 10'"}));
+}
+
+TEST(ReadSprings, RejectsTooFewOrTooManyLines) {
+  EXPECT_TRUE(mentions(springError("2\n0 1 1 1\n", 2),
+                       {"net.spring:2: ", "expected 2 springs, file ends after 1"}));
+  EXPECT_TRUE(mentions(springError("0\n0 1 1 1\n", 2),
+                       {"net.spring:2: ", "extra data after the 0 springs", "'0 1 1 1'"}));
+}
+
+TEST(ReadMasses, ParsesOneMassPerLine) {
+  std::istringstream in("3\n1\n# heavy node\n2.5e3\n  0.125  \n");
+  EXPECT_EQ(hooke::io::readMasses(in, "net.mass", 3), (std::vector<double>{1, 2500, 0.125}));
+}
+
+TEST(ReadMasses, RejectsBadFiles) {
+  EXPECT_TRUE(mentions(massError("# masses\n2\n1\n1\n", 3),
+                       {"net.mass:2: ", "lists 2 masses but the scene has 3 nodes", "'2'"}));
+  EXPECT_TRUE(mentions(massError("2\n1\n0\n", 2), {"net.mass:3: ", "not positive", "'0'"}));
+  EXPECT_TRUE(mentions(massError("2\n1\n-2\n", 2), {"net.mass:3: ", "not positive", "'-2'"}));
+  EXPECT_TRUE(mentions(massError("1\n1 2\n", 1), {"net.mass:2: ", "exactly 1", "'1 2'"}));
+  EXPECT_TRUE(mentions(massError("1\nheavy\n", 1), {"net.mass:2: ", "not a number", "'heavy'"}));
+  EXPECT_TRUE(mentions(massError("2\n1\n", 2), {"net.mass:2: ", "expected 2 masses"}));
+  EXPECT_TRUE(mentions(massError("1\n1\n1\n", 1), {"net.mass:3: ", "extra data", "'1'"}));
+}
+
+TEST(ReadVelocities, ParsesThreeValuesPerLine) {
+  std::istringstream in("2\n1 2 3\n-1 0 0.5 # leftward\n");
+  EXPECT_EQ(hooke::io::readVelocities(in, "net.velocity", 2),
+            (std::vector<double>{1, 2, 3, -1, 0, 0.5}));
+}
+
+TEST(ReadVelocities, RejectsBadFiles) {
+  EXPECT_TRUE(mentions(velocityError("3\n", 2),
+                       {"net.velocity:1: ", "lists 3 velocities but the scene has 2 nodes", "'3'"}));
+  EXPECT_TRUE(mentions(velocityError("1\n1 2\n", 1), {"net.velocity:2: ", "exactly 3", "'1 2'"}));
+  EXPECT_TRUE(
+      mentions(velocityError("1\n1 2 3 4\n", 1), {"net.velocity:2: ", "exactly 3", "'1 2 3 4'"}));
+  EXPECT_TRUE(mentions(velocityError("1\n1 NaN 3\n", 1), {"net.velocity:2: ", "'NaN'"}));
+}
+
+TEST(NetworkFiles, PathOverloadsReadFilesAndNameThePath) {
+  const std::string dir = ::testing::TempDir();
+  const std::string vertexPath = dir + "hooke_test_net.vertex";
+  const std::string springPath = dir + "hooke_test_net.spring";
+  const std::string massPath = dir + "hooke_test_net.mass";
+  const std::string velocityPath = dir + "hooke_test_net.velocity";
+  std::ofstream(vertexPath) << "2\n0 0 0\n1 0\n";
+  std::ofstream(springPath) << "1\n0 1 5 1\n0 1 5 1\n";
+  std::ofstream(massPath) << "2\n1\n2\n";
+  std::ofstream(velocityPath) << "2\n0 0 0\n0 0 1\n";
+
+  EXPECT_EQ(hooke::io::readVertexFile(vertexPath), (std::vector<double>{0, 0, 0, 1, 0, 0}));
+  EXPECT_EQ(hooke::io::readMassFile(massPath, 2), (std::vector<double>{1, 2}));
+  EXPECT_EQ(hooke::io::readVelocityFile(velocityPath, 2), (std::vector<double>{0, 0, 0, 0, 0, 1}));
+  EXPECT_TRUE(mentions(inputErrorOf([&] { hooke::io::readSpringFile(springPath, 2); }),
+                       {springPath + ":3: ", "extra data"}));
+
+  const std::string missing = dir + "hooke_test_no_such_file.vertex";
+  EXPECT_TRUE(
+      mentions(inputErrorOf([&] { hooke::io::readVertexFile(missing); }), {missing, "cannot open"}));
+  EXPECT_TRUE(mentions(inputErrorOf([&] { hooke::io::readSpringFile(missing, 2); }),
+                       {missing, "cannot open"}));
+  EXPECT_TRUE(mentions(inputErrorOf([&] { hooke::io::readMassFile(missing, 2); }),
+                       {missing, "cannot open"}));
+  EXPECT_TRUE(mentions(inputErrorOf([&] { hooke::io::readVelocityFile(missing, 2); }),
+                       {missing, "cannot open"}));
+}
+
+}  // namespace
