@@ -75,7 +75,8 @@ int main(int argc, char* argv[]) {
         if (root) std::cout << "hooke " << HOOKE_VERSION << '\n';
         return 0;
       } else if (arg == "--print-valid-parameters") {
-        if (root) Teuchos::writeParameterListToXmlOStream(*hooke::validSceneParameters(), std::cout);
+        if (root)
+          Teuchos::writeParameterListToXmlOStream(*hooke::validSceneParameters(), std::cout);
         return 0;
       } else if (arg == "--set") {
         options.overrides.push_back(value());
@@ -103,8 +104,8 @@ int main(int argc, char* argv[]) {
         for (int it : s.newton.linearIterations) linear += it;
       }
       std::cout << "hooke: " << summary.steps.size() << " steps of " << summary.nodes
-                << " nodes on " << summary.ranks << " rank(s): " << newton
-                << " Newton and " << linear << " linear iterations; outputs in "
+                << " nodes on " << summary.ranks << " rank(s): " << newton << " Newton and "
+                << linear << " linear iterations; outputs in "
                 << scene.params->sublist("Output").get<std::string>("Directory") << '\n';
     }
     return 0;

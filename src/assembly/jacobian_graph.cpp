@@ -84,9 +84,9 @@ JacobianGraph buildJacobianGraph(const DistributedNetwork& network) {
   // This constructor views our arrays as they are and returns a fill-complete graph, so the
   // offsets above index the matrix's values directly.
   JacobianGraph result;
-  result.graph = Teuchos::rcp(new CrsGraph(LocalGraph(columns, rowPtr), network.dofMap(),
-                                           network.overlapDofMap(), network.dofMap(),
-                                           network.dofMap()));
+  result.graph =
+      Teuchos::rcp(new CrsGraph(LocalGraph(columns, rowPtr), network.dofMap(),
+                                network.overlapDofMap(), network.dofMap(), network.dofMap()));
   const auto stored = result.graph->getLocalGraphHost();
   if (stored.entries.extent(0) != columnsHost.extent(0) ||
       stored.row_map(numRows) != rowPtrHost(numRows))

@@ -50,8 +50,8 @@ Springs::Springs(const Network& global, const DistributedNetwork& local)
       numOwned_(local.numOwnedNodes()) {}
 
 void Springs::assemble(const AssemblyTargets& t) const {
-  const SpringAssembly kernel{t.positions, t.residual, t.values, t.layout,  ends_,
-                              stiffness_,  restLength_, numOwned_, t.h2, t.wantsTangent()};
+  const SpringAssembly kernel{t.positions, t.residual,  t.values,  t.layout, ends_,
+                              stiffness_,  restLength_, numOwned_, t.h2,     t.wantsTangent()};
   Kokkos::parallel_for("hooke::Springs::assemble",
                        Kokkos::RangePolicy<ExecutionSpace>(0, ends_.extent(0)), kernel);
 }

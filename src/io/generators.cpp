@@ -1,7 +1,6 @@
 #include "hooke/io/generators.hpp"
 
 #include <Teuchos_StandardParameterEntryValidators.hpp>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -117,7 +116,10 @@ Network gridNetwork(const GridIndex& n, double spacing, double stiffness,
   if (diagonalStiffness > 0.0) {
     // Edge axes (u, v) of the faces normal to z, y and x.
     const std::array<std::pair<std::int64_t, std::int64_t>, 3> faces{{{0, 1}, {0, 2}, {1, 2}}};
-    for (const auto& [u, v] : faces) {
+    for (const auto& face : faces) {
+      // Named copies: lambdas cannot capture structured bindings before C++20.
+      const std::int64_t u = face.first;
+      const std::int64_t v = face.second;
       forEachGridNode(n, [&](std::int64_t a, const GridIndex& index) {
         if (index[u] + 1 < n[u] && index[v] + 1 < n[v]) {
           addLink(network, a, a + stride[u] + stride[v], diagonalStiffness);
@@ -189,8 +191,8 @@ std::vector<std::pair<std::int64_t, std::int64_t>> nearestNeighbourPairs(
       for (cell[2] = lo[2]; cell[2] <= hi[2]; ++cell[2]) {
         for (cell[1] = lo[1]; cell[1] <= hi[1]; ++cell[1]) {
           for (cell[0] = lo[0]; cell[0] <= hi[0]; ++cell[0]) {
-            const std::int64_t ring = std::max({std::abs(cell[0] - c[0]), std::abs(cell[1] - c[1]),
-                                                std::abs(cell[2] - c[2])});
+            const std::int64_t ring = std::max(
+                {std::abs(cell[0] - c[0]), std::abs(cell[1] - c[1]), std::abs(cell[2] - c[2])});
             if (ring != r) {
               continue;  // searched in an earlier ring
             }
@@ -224,8 +226,9 @@ Network randomNetwork(std::int64_t numNodes, std::int64_t neighbours, double spa
                       double stiffness, double maxStiffness, UnitRandom& random) {
   if (maxStiffness > 0.0 && !(stiffness > 0.0 && stiffness <= maxStiffness)) {
     std::ostringstream message;
-    message << "a log-uniform stiffness needs 0 < Stiffness <= Maximum Stiffness, found Stiffness = "
-            << stiffness << " and Maximum Stiffness = " << maxStiffness;
+    message
+        << "a log-uniform stiffness needs 0 < Stiffness <= Maximum Stiffness, found Stiffness = "
+        << stiffness << " and Maximum Stiffness = " << maxStiffness;
     throw InputError::at(kOrigin, 0, message.str());
   }
   Network network = withNodes(numNodes);
@@ -257,14 +260,12 @@ Teuchos::RCP<const Teuchos::ParameterList> validGeneratorParameters() {
       "Type", "Lattice", "Which network to build.",
       Teuchos::tuple<std::string>("Chain", "Cloth", "Lattice", "Random Network"),
       Teuchos::tuple<std::string>(
-          "A line of 'Nodes X' nodes along +x.",
-          "A 'Nodes X' x 'Nodes Y' grid in the z = 0 plane.",
+          "A line of 'Nodes X' nodes along +x.", "A 'Nodes X' x 'Nodes Y' grid in the z = 0 plane.",
           "A 'Nodes X' x 'Nodes Y' x 'Nodes Z' grid of cubes.",
           "'Number of Nodes' uniform random points, each linked to its 'Neighbours' nearest."),
-      Teuchos::tuple<int>(static_cast<int>(GeneratorType::Chain),
-                          static_cast<int>(GeneratorType::Cloth),
-                          static_cast<int>(GeneratorType::Lattice),
-                          static_cast<int>(GeneratorType::RandomNetwork)),
+      Teuchos::tuple<int>(
+          static_cast<int>(GeneratorType::Chain), static_cast<int>(GeneratorType::Cloth),
+          static_cast<int>(GeneratorType::Lattice), static_cast<int>(GeneratorType::RandomNetwork)),
       valid.get());
 
   const auto atLeastOne = atLeast<int>(1);
@@ -290,8 +291,8 @@ Teuchos::RCP<const Teuchos::ParameterList> validGeneratorParameters() {
              "If > 0, each Random Network link's stiffness is log-uniform in [Stiffness, "
              "Maximum Stiffness].",
              nonNegative);
-  valid->set("Neighbours", 6,
-             "A Random Network links each node to this many nearest other nodes.", atLeastOne);
+  valid->set("Neighbours", 6, "A Random Network links each node to this many nearest other nodes.",
+             atLeastOne);
   valid->set("Rest Length Factor", 1.0,
              "Rest length of each link as a multiple of its initial (unjittered) length.",
              nonNegative);
@@ -325,9 +326,9 @@ Network generateNetwork(const Teuchos::ParameterList& generator) {
       network = gridNetwork({nx, ny, nz}, spacing, stiffness, diagonalStiffness);
       break;
     case GeneratorType::RandomNetwork:
-      network = randomNetwork(generator.get<int>("Number of Nodes"),
-                              generator.get<int>("Neighbours"), spacing, stiffness,
-                              generator.get<double>("Maximum Stiffness"), random);
+      network =
+          randomNetwork(generator.get<int>("Number of Nodes"), generator.get<int>("Neighbours"),
+                        spacing, stiffness, generator.get<double>("Maximum Stiffness"), random);
       break;
   }
   setRestLengths(network, generator.get<double>("Rest Length Factor"));

@@ -157,9 +157,9 @@ class LineTokenizer {
 /// Reads the first data line, which must hold the number of records alone.
 std::int64_t readCount(LineTokenizer& lines, const Noun& noun) {
   if (!lines.next()) {
-    lines.fail(std::string("the file holds no data; its first line must be the number of ") +
-                   noun.plural,
-               {});
+    lines.fail(
+        std::string("the file holds no data; its first line must be the number of ") + noun.plural,
+        {});
   }
   const std::string what = std::string("the number of ") + noun.plural;
   lines.requireValues(1, 1, ("the first line must hold only " + what + ", as one value").c_str());
@@ -186,8 +186,7 @@ template <class Record>
 void readRecords(LineTokenizer& lines, std::int64_t count, const Noun& noun, Record&& record) {
   for (std::int64_t k = 0; k < count; ++k) {
     if (!lines.next()) {
-      lines.fail("expected " + countOf(count, noun) + ", file ends after " + std::to_string(k),
-                 {});
+      lines.fail("expected " + countOf(count, noun) + ", file ends after " + std::to_string(k), {});
     }
     record(k);
   }
@@ -250,9 +249,9 @@ SpringData readSprings(std::istream& in, const std::string& name, std::int64_t n
     const std::int64_t i = nodeIndex(0);
     const std::int64_t j = nodeIndex(1);
     if (i == j) {
-      lines.fail("spring " + std::to_string(spring) + " joins node " + std::to_string(i) +
-                     " to itself",
-                 lines.data());
+      lines.fail(
+          "spring " + std::to_string(spring) + " joins node " + std::to_string(i) + " to itself",
+          lines.data());
     }
     const double stiffness = lines.real(2, "stiffness");
     if (stiffness < 0.0) {

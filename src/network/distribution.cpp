@@ -61,9 +61,9 @@ DistributedNetwork::DistributedNetwork(const Network& global, Teuchos::RCP<const
   std::vector<GlobalOrdinal> overlapDofs(kDim * overlapNodes_.size());
   for (size_t n = 0; n < overlapNodes_.size(); ++n)
     for (int c = 0; c < kDim; ++c) overlapDofs[kDim * n + c] = kDim * overlapNodes_[n] + c;
-  overlapDofMap_ = rcp(new Map(Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid(),
-                               Teuchos::ArrayView<const GlobalOrdinal>(overlapDofs), indexBase,
-                               comm_));
+  overlapDofMap_ =
+      rcp(new Map(Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid(),
+                  Teuchos::ArrayView<const GlobalOrdinal>(overlapDofs), indexBase, comm_));
   overlapImport_ = rcp(new Import(dofMap_, overlapDofMap_));
 }
 

@@ -67,8 +67,7 @@ void Network::check(const std::string& origin) const {
   checkSize(origin, "velocity values", velocities.size(), 3 * n, perNode);
   checkSize(origin, "link node indices", linkNodes.size(), 2 * m,
             "2 per link for " + std::to_string(m) + " links");
-  checkSize(origin, "rest lengths", restLength.size(), m,
-            "one per link, as many as stiffnesses");
+  checkSize(origin, "rest lengths", restLength.size(), m, "one per link, as many as stiffnesses");
 
   checkNodeVector(origin, positions, "position");
   checkNodeVector(origin, velocities, "velocity");

@@ -118,8 +118,7 @@ void ensureDirectory(const std::string& dir) {
   const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
   if (fd < 0) {
     const int error = errno;
-    throw std::runtime_error("output folder " + name + " is not writable: " +
-                             std::strerror(error));
+    throw std::runtime_error("output folder " + name + " is not writable: " + std::strerror(error));
   }
   ::close(fd);
   ::unlink(probe.c_str());

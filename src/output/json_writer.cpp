@@ -7,9 +7,7 @@
 namespace hooke::output {
 namespace {
 
-[[noreturn]] void misuse(const std::string& what) {
-  throw std::logic_error("JsonWriter: " + what);
-}
+[[noreturn]] void misuse(const std::string& what) { throw std::logic_error("JsonWriter: " + what); }
 
 // std::to_chars ignores the global locale, which could otherwise turn the decimal point into a
 // comma.

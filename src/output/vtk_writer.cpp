@@ -55,8 +55,8 @@ void Base64Writer::encode() {
   std::size_t n = 0;
   std::size_t i = 0;
   for (; i + 3 <= size_; i += 3) {
-    const std::uint32_t group = std::uint32_t{raw_[i]} << 16 | std::uint32_t{raw_[i + 1]} << 8 |
-                                std::uint32_t{raw_[i + 2]};
+    const std::uint32_t group =
+        std::uint32_t{raw_[i]} << 16 | std::uint32_t{raw_[i + 1]} << 8 | std::uint32_t{raw_[i + 2]};
     text_[n++] = kAlphabet[group >> 18];
     text_[n++] = kAlphabet[group >> 12 & 63];
     text_[n++] = kAlphabet[group >> 6 & 63];
@@ -94,11 +94,20 @@ std::string xmlEscaped(const std::string& s) {
   escaped.reserve(s.size());
   for (const char c : s) {
     switch (c) {
-      case '&': escaped += "&amp;"; break;
-      case '<': escaped += "&lt;"; break;
-      case '>': escaped += "&gt;"; break;
-      case '"': escaped += "&quot;"; break;
-      default: escaped += c;
+      case '&':
+        escaped += "&amp;";
+        break;
+      case '<':
+        escaped += "&lt;";
+        break;
+      case '>':
+        escaped += "&gt;";
+        break;
+      case '"':
+        escaped += "&quot;";
+        break;
+      default:
+        escaped += c;
     }
   }
   return escaped;
@@ -129,8 +138,8 @@ void writeFields(std::ostream& out, const char* section, const std::vector<VtkFi
   out << "      <" << section << ">\n";
   for (const VtkField& field : fields) {
     writeFloat64(out,
-                 "Name=\"" + xmlEscaped(field.name) +
-                     "\" NumberOfComponents=\"" + std::to_string(field.components) + "\"",
+                 "Name=\"" + xmlEscaped(field.name) + "\" NumberOfComponents=\"" +
+                     std::to_string(field.components) + "\"",
                  *field.values);
   }
   out << "      </" << section << ">\n";

@@ -10,7 +10,8 @@
 namespace hooke {
 
 namespace {
-using Extract = Thyra::TpetraOperatorVectorExtraction<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>;
+using Extract =
+    Thyra::TpetraOperatorVectorExtraction<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>;
 using MEB = Thyra::ModelEvaluatorBase;
 
 DofView column(const Teuchos::RCP<Vector>& v, Tpetra::Access::OverwriteAllStruct access) {
@@ -128,13 +129,11 @@ MEB::InArgs<double> StepProblem::createInArgs() const {
 }
 
 Teuchos::RCP<Thyra::LinearOpBase<double>> StepProblem::create_W_op() const {
-  Teuchos::RCP<Tpetra::Operator<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>> op =
-      createMatrix();
+  Teuchos::RCP<Tpetra::Operator<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>> op = createMatrix();
   return Thyra::tpetraLinearOp<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>(space_, space_, op);
 }
 
-Teuchos::RCP<const Thyra::LinearOpWithSolveFactoryBase<double>> StepProblem::get_W_factory()
-    const {
+Teuchos::RCP<const Thyra::LinearOpWithSolveFactoryBase<double>> StepProblem::get_W_factory() const {
   return linearSolverFactory_;
 }
 

@@ -37,8 +37,7 @@ Teuchos::RCP<ParameterList> validSceneSublist() {
   valid->set("Spring File", "",
              "IBAMR .spring file (first line M, then i j stiffness rest_length a line), relative "
              "to the XML file's folder; omit for free particles");
-  valid->set("Mass File", "",
-             "One mass a line after a count line; replaces Node Mass when given");
+  valid->set("Mass File", "", "One mass a line after a count line; replaces Node Mass when given");
   valid->set("Velocity File", "",
              "Initial velocities (count line, then vx vy vz a line); default: at rest");
   const auto positive = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<double>());
@@ -102,9 +101,10 @@ void checkKnownKeys(const ParameterList& user, const ParameterList& valid, const
                                (path.empty() ? "the top level" : path) +
                                "' are: " + joinNames(valid));
     if (user.isSublist(name) != valid.isSublist(name))
-      throw InputError::at(where.file(), where.line(key),
-                           "'" + key + "' must be " +
-                               (valid.isSublist(name) ? "a sublist" : "a parameter, not a sublist"));
+      throw InputError::at(
+          where.file(), where.line(key),
+          "'" + key + "' must be " +
+              (valid.isSublist(name) ? "a sublist" : "a parameter, not a sublist"));
     if (user.isSublist(name) && !kOpaqueLists.count(key + "/"))
       checkKnownKeys(user.sublist(name), valid.sublist(name), key + "/", where);
   }
@@ -118,8 +118,8 @@ void checkFinite(const ParameterList& list, const std::string& path, const XmlLo
     } else if (list.isType<double>(list.name(it))) {
       const double v = list.get<double>(list.name(it));
       if (!std::isfinite(v))
-        throw InputError::at(where.file(), where.line(key),
-                             "'" + key + "' must be a finite number", std::to_string(v));
+        throw InputError::at(where.file(), where.line(key), "'" + key + "' must be a finite number",
+                             std::to_string(v));
     }
   }
 }
@@ -157,7 +157,8 @@ void applyOverride(ParameterList& params, const ParameterList& valid, const std:
   for (std::string part; std::getline(ss, part, '/');) parts.push_back(part);
   for (size_t i = 0; i + 1 < parts.size(); ++i) {
     list = &list->sublist(parts[i]);
-    validList = validList && validList->isSublist(parts[i]) ? &validList->sublist(parts[i]) : nullptr;
+    validList =
+        validList && validList->isSublist(parts[i]) ? &validList->sublist(parts[i]) : nullptr;
   }
   name = parts.back();
   const Teuchos::ParameterEntry* typed = list->getEntryPtr(name);
@@ -179,7 +180,8 @@ void applyOverride(ParameterList& params, const ParameterList& valid, const std:
       list->set(name, value);
     }
   } catch (const std::logic_error&) {
-    throw InputError("--set '" + spec + "': '" + value + "' is not a valid value for '" + path + "'");
+    throw InputError("--set '" + spec + "': '" + value + "' is not a valid value for '" + path +
+                     "'");
   }
 }
 
@@ -224,7 +226,8 @@ void broadcastVector(const Teuchos::Comm<int>& comm, std::vector<T>& v) {
 }
 
 std::string resolve(const std::string& directory, const std::string& file) {
-  return fs::path(file).is_absolute() ? file : (fs::path(directory) / file).lexically_normal().string();
+  return fs::path(file).is_absolute() ? file
+                                      : (fs::path(directory) / file).lexically_normal().string();
 }
 
 Network readNetwork(const ParameterList& scene, const std::string& directory,
@@ -234,8 +237,8 @@ Network readNetwork(const ParameterList& scene, const std::string& directory,
   Network network;
   if (hasGenerator) {
     if (!vertexFile.empty() || !springFile.empty())
-      throw InputError::at(scenePath, 0,
-                           "Scene: give either a Generator sublist or Vertex/Spring Files, not both");
+      throw InputError::at(
+          scenePath, 0, "Scene: give either a Generator sublist or Vertex/Spring Files, not both");
     network = io::generateNetwork(scene.sublist("Generator"));
   } else {
     if (vertexFile.empty())
@@ -253,9 +256,8 @@ Network readNetwork(const ParameterList& scene, const std::string& directory,
   }
   const auto n = static_cast<std::int64_t>(network.positions.size() / 3);
   const auto massFile = scene.get<std::string>("Mass File");
-  network.masses = massFile.empty()
-                       ? std::vector<double>(n, scene.get<double>("Node Mass"))
-                       : io::readMassFile(resolve(directory, massFile), n);
+  network.masses = massFile.empty() ? std::vector<double>(n, scene.get<double>("Node Mass"))
+                                    : io::readMassFile(resolve(directory, massFile), n);
   const auto velocityFile = scene.get<std::string>("Velocity File");
   network.velocities = velocityFile.empty()
                            ? std::vector<double>(3 * n, 0.0)
@@ -297,9 +299,13 @@ Scene loadScene(const std::string& path, const SceneOptions& options,
   try {
     params = Teuchos::getParametersFromXmlString(text);
   } catch (const std::exception& e) {
-    throw InputError::at(path, 0, std::string("not a valid Teuchos XML parameter list: ") + e.what());
+    throw InputError::at(path, 0,
+                         std::string("not a valid Teuchos XML parameter list: ") + e.what());
   }
 
+  // Overrides of single solver keys refine Hooke's default list rather than replace it.
+  const bool hasLinearSolver = params->isSublist("Linear Solver");
+  if (!hasLinearSolver) params->set("Linear Solver", *defaultLinearSolverParameters());
   const auto valid = validSceneParameters();
   for (const auto& spec : options.overrides) applyOverride(*params, *valid, spec);
   if (!options.outputDirectory.empty())
@@ -321,15 +327,14 @@ Scene loadScene(const std::string& path, const SceneOptions& options,
   for (const char* name : {"Scene", "Time Integration", "Nonlinear Solver", "Output"})
     params->sublist(name);
   params->sublist("Nonlinear Solver").sublist("NOX");
-  const bool hasGenerator = params->isSublist("Scene") && params->sublist("Scene").isSublist("Generator");
-  const bool hasLinearSolver = params->isSublist("Linear Solver");
+  const bool hasGenerator =
+      params->isSublist("Scene") && params->sublist("Scene").isSublist("Generator");
   try {
     params->validateParametersAndSetDefaults(*valid);
   } catch (const std::exception& e) {
     const std::string name = parameterNamed(e.what());
     throw InputError::at(path, name.empty() ? 0 : lineOfName(where, *params, name), e.what());
   }
-  if (!hasLinearSolver) params->set("Linear Solver", *defaultLinearSolverParameters());
   if (!hasGenerator) params->sublist("Scene").remove("Generator", false);
   checkFinite(*params, "", where);
   scene.params = params;

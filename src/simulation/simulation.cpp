@@ -45,12 +45,14 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm) : scen
 
   state_.positions = Teuchos::rcp(new Vector(network_->dofMap()));
   state_.velocities = Teuchos::rcp(new Vector(network_->dofMap()));
-  Kokkos::deep_copy(Kokkos::subview(state_.positions->getLocalViewDevice(Tpetra::Access::OverwriteAll),
-                                    Kokkos::ALL(), 0),
-                    network_->ownedDofValues(scene.network.positions, "hooke::x0"));
-  Kokkos::deep_copy(Kokkos::subview(state_.velocities->getLocalViewDevice(Tpetra::Access::OverwriteAll),
-                                    Kokkos::ALL(), 0),
-                    network_->ownedDofValues(scene.network.velocities, "hooke::u0"));
+  Kokkos::deep_copy(
+      Kokkos::subview(state_.positions->getLocalViewDevice(Tpetra::Access::OverwriteAll),
+                      Kokkos::ALL(), 0),
+      network_->ownedDofValues(scene.network.positions, "hooke::x0"));
+  Kokkos::deep_copy(
+      Kokkos::subview(state_.velocities->getLocalViewDevice(Tpetra::Access::OverwriteAll),
+                      Kokkos::ALL(), 0),
+      network_->ownedDofValues(scene.network.velocities, "hooke::u0"));
   predictor_ = Teuchos::rcp(new Vector(network_->dofMap()));
   iterate_ = Teuchos::rcp(new Vector(network_->dofMap()));
   masses_ = network_->ownedNodeValues(scene.network.masses, "hooke::masses");
@@ -77,8 +79,7 @@ Invariants Simulation::invariants() const {
   for (int c = 0; c < 3; ++c)
     Kokkos::parallel_reduce(
         "hooke::momentum", Kokkos::RangePolicy<ExecutionSpace>(0, M.extent(0)),
-        KOKKOS_LAMBDA(const LocalOrdinal k, double& sum) { sum += M(k) * U(3 * k + c); },
-        local[c]);
+        KOKKOS_LAMBDA(const LocalOrdinal k, double& sum) { sum += M(k) * U(3 * k + c); }, local[c]);
   Kokkos::parallel_reduce(
       "hooke::kineticEnergy", Kokkos::RangePolicy<ExecutionSpace>(0, U.extent(0)),
       KOKKOS_LAMBDA(const LocalOrdinal i, double& sum) { sum += 0.5 * M(i / 3) * U(i) * U(i); },
@@ -117,8 +118,8 @@ const RunSummary& Simulation::run() {
     summary_.steps.push_back(record);
     if (!record.newton.converged) {
       summary_.status = "failed";
-      summary_.failure = "step " + std::to_string(record.step) + " (t = " +
-                         std::to_string(record.time) + "): " + record.newton.failure;
+      summary_.failure = "step " + std::to_string(record.step) +
+                         " (t = " + std::to_string(record.time) + "): " + record.newton.failure;
       output_->finalState(state_);
       output_->summary(summary_);
       throw SolverError(summary_.failure + "; the last good state (step " +

@@ -72,9 +72,9 @@ Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> buildLinearSolverFacto
         "xml-params/linear-solver/cg-jacobi.xml");
   if (distributed && stringOr(params, "Preconditioner Type", "None") == "MueLu") {
     const auto* types = params.getPtr<Teuchos::ParameterList>("Preconditioner Types");
-    const std::string coarse =
-        types && types->isSublist("MueLu") ? stringOr(types->sublist("MueLu"), "coarse: type", "KLU2")
-                                           : "KLU2";
+    const std::string coarse = types && types->isSublist("MueLu")
+                                   ? stringOr(types->sublist("MueLu"), "coarse: type", "KLU2")
+                                   : "KLU2";
     if (coarse == "KLU2" || coarse == "Klu" || coarse == "KLU" || coarse == "Amesos2")
       throw InputError(
           "Linear Solver/Preconditioner Types/MueLu: 'coarse: type' = '" + coarse +

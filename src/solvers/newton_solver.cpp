@@ -2,11 +2,11 @@
 
 #include "hooke/solvers/linear_solver.hpp"
 
-#include <Kokkos_Timer.hpp>
 #include <NOX.H>
+#include <NOX_Thyra.H>
+#include <Kokkos_Timer.hpp>
 #include <NOX_Observer.hpp>
 #include <NOX_SolverStats.hpp>
-#include <NOX_Thyra.H>
 #include <Teuchos_StandardParameterEntryValidators.hpp>
 #include <Thyra_TpetraThyraWrappers.hpp>
 #include <Tpetra_Vector.hpp>
@@ -15,7 +15,8 @@ namespace hooke {
 
 namespace {
 
-using Extract = Thyra::TpetraOperatorVectorExtraction<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>;
+using Extract =
+    Thyra::TpetraOperatorVectorExtraction<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>;
 
 /// Records, per Newton iteration, the residual norm, the Krylov iterations and the time spent in
 /// the linear solve (the direction's time less the matrix assembly inside it).
@@ -110,9 +111,10 @@ Teuchos::RCP<const Teuchos::ParameterList> validNonlinearSolverParameters() {
   auto valid = Teuchos::rcp(new Teuchos::ParameterList("Nonlinear Solver"));
   const auto nonNegative = Teuchos::rcp(new EnhancedNumberValidator<double>());
   nonNegative->setMin(0.0);
-  valid->set("Relative Tolerance", 1e-10,
-             "Newton stops when ||r|| <= this * ||r0||, r0 the residual at the step's initial guess",
-             nonNegative);
+  valid->set(
+      "Relative Tolerance", 1e-10,
+      "Newton stops when ||r|| <= this * ||r0||, r0 the residual at the step's initial guess",
+      nonNegative);
   valid->set("Absolute Tolerance", 0.0,
              "Newton also stops when ||r|| <= this (2-norm over all dofs); 0 turns the test off",
              nonNegative);
@@ -124,11 +126,12 @@ Teuchos::RCP<const Teuchos::ParameterList> validNonlinearSolverParameters() {
   const auto positive = Teuchos::rcp(new EnhancedNumberValidator<int>());
   positive->setMin(1);
   valid->set("Maximum Iterations", 25, "Newton iterations allowed per step", positive);
-  valid->sublist("NOX", false,
-                 "Handed to NOX as it is (see NOX's documentation): 'Nonlinear Solver', "
-                 "'Direction', 'Line Search', 'Printing', 'Solver Options'. Hooke fills in "
-                 "Line Search Based, Newton, Full Step, quiet printing, and a linear tolerance "
-                 "equal to the Belos 'Convergence Tolerance' where they are not given")
+  valid
+      ->sublist("NOX", false,
+                "Handed to NOX as it is (see NOX's documentation): 'Nonlinear Solver', "
+                "'Direction', 'Line Search', 'Printing', 'Solver Options'. Hooke fills in "
+                "Line Search Based, Newton, Full Step, quiet printing, and a linear tolerance "
+                "equal to the Belos 'Convergence Tolerance' where they are not given")
       .disableRecursiveValidation();
   return valid;
 }
@@ -136,12 +139,13 @@ Teuchos::RCP<const Teuchos::ParameterList> validNonlinearSolverParameters() {
 NewtonSolver::NewtonSolver(Teuchos::RCP<StepProblem> problem, const Teuchos::ParameterList& params,
                            const Teuchos::ParameterList& linearSolver, double lengthScale)
     : problem_(std::move(problem)),
-      noxParams_(noxParameters(params.sublist("NOX"),
-                               requestedLinearTolerance(linearSolver, 1e-10))),
+      noxParams_(
+          noxParameters(params.sublist("NOX"), requestedLinearTolerance(linearSolver, 1e-10))),
       guess_(Teuchos::rcp(new Vector(problem_->dofMap()))),
       tests_(std::make_unique<StatusTests>(params, lengthScale)),
       current_(Teuchos::rcp(new NewtonReport)) {
-  noxGuess_ = Teuchos::rcp(new NOX::Thyra::Vector(Thyra::createVector(guess_, problem_->get_x_space())));
+  noxGuess_ =
+      Teuchos::rcp(new NOX::Thyra::Vector(Thyra::createVector(guess_, problem_->get_x_space())));
   const auto W = problem_->create_W_op();
   const Teuchos::RCP<Thyra::PreconditionerBase<double>> noPrec;
   const Teuchos::RCP<Thyra::PreconditionerFactoryBase<double>> noPrecFactory;

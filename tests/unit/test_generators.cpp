@@ -2,7 +2,6 @@
 
 #include <Teuchos_ParameterList.hpp>
 #include <Teuchos_XMLParameterListHelpers.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -84,10 +83,19 @@ void expectRestLengthsAreInitialLengths(const Network& network) {
 
 TEST(Generators, EveryParameterHasADefaultDocAndValidator) {
   const auto valid = hooke::io::validGeneratorParameters();
-  const std::vector<std::string> keys = {
-      "Type",      "Nodes X",    "Nodes Y",          "Nodes Z",        "Number of Nodes",
-      "Spacing",   "Stiffness",  "Diagonal Stiffness", "Maximum Stiffness", "Neighbours",
-      "Rest Length Factor",      "Position Jitter",  "Seed"};
+  const std::vector<std::string> keys = {"Type",
+                                         "Nodes X",
+                                         "Nodes Y",
+                                         "Nodes Z",
+                                         "Number of Nodes",
+                                         "Spacing",
+                                         "Stiffness",
+                                         "Diagonal Stiffness",
+                                         "Maximum Stiffness",
+                                         "Neighbours",
+                                         "Rest Length Factor",
+                                         "Position Jitter",
+                                         "Seed"};
   EXPECT_EQ(static_cast<std::size_t>(valid->numParams()), keys.size());
   for (const std::string& key : keys) {
     ASSERT_TRUE(valid->isParameter(key)) << key;
@@ -101,8 +109,8 @@ TEST(Generators, EveryParameterHasADefaultDocAndValidator) {
 
 TEST(Generators, ValidParametersWriteToXml) {
   std::ostringstream xml;
-  EXPECT_NO_THROW(Teuchos::writeParameterListToXmlOStream(*hooke::io::validGeneratorParameters(),
-                                                          xml));
+  EXPECT_NO_THROW(
+      Teuchos::writeParameterListToXmlOStream(*hooke::io::validGeneratorParameters(), xml));
   EXPECT_NE(xml.str().find("Random Network"), std::string::npos);
 }
 
@@ -192,7 +200,7 @@ TEST(Generators, LatticeWithoutDiagonals) {
   EXPECT_EQ(network.positions[3 * 59], 2.0);
   EXPECT_EQ(network.positions[3 * 59 + 1], 3.0);
   EXPECT_EQ(network.positions[3 * 59 + 2], 4.0);
-  EXPECT_EQ(network.positions[3 * 13], 1.0);      // 13 = 1 + 3 * (0 + 4 * 1)
+  EXPECT_EQ(network.positions[3 * 13], 1.0);  // 13 = 1 + 3 * (0 + 4 * 1)
   EXPECT_EQ(network.positions[3 * 13 + 2], 1.0);
 }
 
@@ -207,8 +215,7 @@ TEST(Generators, LatticeFaceDiagonalsAppearOnceEach) {
   EXPECT_FALSE(hasDuplicateLinks(network));
   for (std::int64_t l = 0; l < network.numLinks(); ++l) {
     const bool diagonal = l >= axisLinks;
-    EXPECT_DOUBLE_EQ(linkLength(network, l), diagonal ? 2.0 * std::sqrt(2.0) : 2.0)
-        << "link " << l;
+    EXPECT_DOUBLE_EQ(linkLength(network, l), diagonal ? 2.0 * std::sqrt(2.0) : 2.0) << "link " << l;
   }
   expectRestLengthsAreInitialLengths(network);
 }

@@ -20,8 +20,8 @@ using hooke::io::SpringData;
                                     std::initializer_list<std::string> parts) {
   for (const std::string& part : parts) {
     if (message.find(part) == std::string::npos) {
-      return ::testing::AssertionFailure() << "'" << message << "' does not mention '" << part
-                                           << "'";
+      return ::testing::AssertionFailure()
+             << "'" << message << "' does not mention '" << part << "'";
     }
   }
   return ::testing::AssertionSuccess();
@@ -117,9 +117,9 @@ TEST(ReadVertices, RejectsAMissingOrBadCount) {
 TEST(ReadVertices, RejectsTooFewOrTooManyLines) {
   EXPECT_TRUE(mentions(vertexError("3\n1 2 3\n# c\n4 5 6\n\n"),
                        {"net.vertex:5: ", "expected 3 vertices, file ends after 2"}));
-  EXPECT_TRUE(mentions(vertexError("1\n1 2 3\n\n4 5 6\n"),
-                       {"net.vertex:4: ", "extra data after the 1 vertex the first line announces",
-                        "'4 5 6'"}));
+  EXPECT_TRUE(mentions(
+      vertexError("1\n1 2 3\n\n4 5 6\n"),
+      {"net.vertex:4: ", "extra data after the 1 vertex the first line announces", "'4 5 6'"}));
 }
 
 TEST(ReadVertices, RejectsLinesWithTheWrongNumberOfValues) {
@@ -172,7 +172,8 @@ TEST(ReadSprings, RejectsBadStiffnessAndRestLength) {
 }
 
 TEST(ReadSprings, RequiresTheRestLength) {
-  EXPECT_TRUE(mentions(springError("1\n0 1 10\n", 2), {"net.spring:2: ", "at least 4", "'0 1 10'"}));
+  EXPECT_TRUE(
+      mentions(springError("1\n0 1 10\n", 2), {"net.spring:2: ", "at least 4", "'0 1 10'"}));
 }
 
 TEST(ReadSprings, RejectsTooFewOrTooManyLines) {
@@ -205,8 +206,9 @@ TEST(ReadVelocities, ParsesThreeValuesPerLine) {
 }
 
 TEST(ReadVelocities, RejectsBadFiles) {
-  EXPECT_TRUE(mentions(velocityError("3\n", 2),
-                       {"net.velocity:1: ", "lists 3 velocities but the scene has 2 nodes", "'3'"}));
+  EXPECT_TRUE(
+      mentions(velocityError("3\n", 2),
+               {"net.velocity:1: ", "lists 3 velocities but the scene has 2 nodes", "'3'"}));
   EXPECT_TRUE(mentions(velocityError("1\n1 2\n", 1), {"net.velocity:2: ", "exactly 3", "'1 2'"}));
   EXPECT_TRUE(
       mentions(velocityError("1\n1 2 3 4\n", 1), {"net.velocity:2: ", "exactly 3", "'1 2 3 4'"}));
@@ -231,8 +233,8 @@ TEST(NetworkFiles, PathOverloadsReadFilesAndNameThePath) {
                        {springPath + ":3: ", "extra data"}));
 
   const std::string missing = dir + "hooke_test_no_such_file.vertex";
-  EXPECT_TRUE(
-      mentions(inputErrorOf([&] { hooke::io::readVertexFile(missing); }), {missing, "cannot open"}));
+  EXPECT_TRUE(mentions(inputErrorOf([&] { hooke::io::readVertexFile(missing); }),
+                       {missing, "cannot open"}));
   EXPECT_TRUE(mentions(inputErrorOf([&] { hooke::io::readSpringFile(missing, 2); }),
                        {missing, "cannot open"}));
   EXPECT_TRUE(mentions(inputErrorOf([&] { hooke::io::readMassFile(missing, 2); }),

@@ -228,8 +228,7 @@ TEST_F(OutputTest, ThrowingWriterLeavesExistingTargetUnchanged) {
 TEST_F(OutputTest, FailedStreamThrowsRuntimeErrorNamingThePath) {
   writePlainFile(path("old.txt"), "previous content");
   try {
-    writeFileAtomically(path("old.txt"),
-                        [](std::ostream& out) { out.setstate(std::ios::badbit); });
+    writeFileAtomically(path("old.txt"), [](std::ostream& out) { out.setstate(std::ios::badbit); });
     FAIL() << "no exception";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(path("old.txt")), std::string::npos) << e.what();
@@ -276,8 +275,7 @@ TEST_F(OutputTest, EnsureDirectoryUnderARegularFileThrowsNamingThePath) {
 // VTK
 
 std::vector<unsigned char> decodeBase64(const std::string& text) {
-  const std::string alphabet =
-      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  const std::string alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::vector<unsigned char> bytes;
   std::uint32_t bits = 0;
   int count = 0;

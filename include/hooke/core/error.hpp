@@ -12,7 +12,7 @@ class InputError : public std::runtime_error {
  public:
   explicit InputError(const std::string& message) : std::runtime_error(message) {}
 
-  /// "file:line: message [near 'text']".
+  /// "file:line: message (found: 'text')", the text cut to 80 characters; line <= 0: no line.
   static InputError at(const std::string& file, long line, const std::string& message,
                        const std::string& text = std::string());
 };

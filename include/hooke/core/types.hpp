@@ -4,8 +4,8 @@
 // They are Tpetra's defaults, which are the only types Debian's Trilinos 13.2 instantiates
 // (double, int, long long, Serial); an OpenMP build of Trilinos changes only the node type.
 
-#include <Kokkos_Core.hpp>
 #include <KokkosCompat_ClassicNodeAPI_Wrapper.hpp>
+#include <Kokkos_Core.hpp>
 #include <Tpetra_Details_DefaultTypes.hpp>
 
 #include <type_traits>

@@ -7,8 +7,8 @@
 //   Lattice         Nodes X x Nodes Y x Nodes Z nodes at (ix s, iy s, iz s).
 //   Random Network  Number of Nodes points uniform in the cube [0, s cbrt(N))^3, each linked to its
 //                   Neighbours nearest other points (all others if there are fewer).
-// Node ids run x fastest: id = ix + nx (iy + ny iz). Chain and Cloth are the Lattice with
-// ny = nz = 1 and nz = 1, so all three share one link order:
+// Node ids run x fastest: id = ix + nx (iy + ny iz). A Chain is the Lattice with ny = nz = 1 and a
+// Cloth the Lattice with nz = 1, so all three share one link order:
 //   1. axis links (id, id+1), then (id, id+nx), then (id, id+nx ny), each group in order of id;
 //   2. when Diagonal Stiffness > 0 (Cloth, Lattice): for the faces normal to z, then y, then x,
 //      in order of their lowest corner a with edges u, v (u before v in x, y, z order), the

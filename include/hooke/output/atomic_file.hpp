@@ -12,8 +12,7 @@ namespace hooke::output {
 /// and renaming it over `path`. On an I/O failure the temporary is removed and a runtime_error
 /// naming `path` and the system's reason is thrown; an exception from `writer` is rethrown
 /// unchanged after the same clean-up. Either way an existing `path` is left untouched.
-void writeFileAtomically(const std::string& path,
-                         const std::function<void(std::ostream&)>& writer);
+void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& writer);
 
 /// Creates `dir` and its missing parents and checks that files can be created in it, so that a
 /// bad output folder is reported before the simulation runs rather than at its first output.

@@ -15,8 +15,8 @@
 namespace hooke {
 
 struct Scene {
-  std::string path;       ///< the XML file
-  std::string directory;  ///< its folder: data files are found relative to it
+  std::string path;                             ///< the XML file
+  std::string directory;                        ///< its folder: data files are found relative to it
   Teuchos::RCP<Teuchos::ParameterList> params;  ///< validated, every default filled in
   Network network;
 };
@@ -32,6 +32,7 @@ struct SceneOptions {
 Teuchos::RCP<const Teuchos::ParameterList> validSceneParameters();
 
 /// Reads, validates and builds a scene; throws InputError naming the file, line and value.
-Scene loadScene(const std::string& path, const SceneOptions& options, const Teuchos::Comm<int>& comm);
+Scene loadScene(const std::string& path, const SceneOptions& options,
+                const Teuchos::Comm<int>& comm);
 
 }  // namespace hooke

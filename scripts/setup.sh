@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# From a fresh Debian 12 machine to a result in one command:
+#   bash scripts/setup.sh run [hooke arguments]   installs, builds, runs hooke (default scene)
+#   bash scripts/setup.sh test                    installs, builds, runs the whole test suite
+# Environment: HOOKE_BUILD_DIR (default ./build), HOOKE_CMAKE_ARGS (extra CMake arguments, e.g.
+# -DTrilinos_DIR=/opt/trilinos-openmp/lib/cmake/Trilinos for another Trilinos).
+set -euo pipefail
+
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+mode=${1:-run}
+[ $# -gt 0 ] && shift
+
+"$here/scripts/install-deps.sh"
+build=${HOOKE_BUILD_DIR:-$here/build}
+# shellcheck disable=SC2086 # HOOKE_CMAKE_ARGS is a list of arguments
+cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release ${HOOKE_CMAKE_ARGS:-}
+cmake --build "$build" -j "$(nproc)"
+
+# Open MPI refuses to start as root (containers, CI) unless told it may.
+if [ "$(id -u)" -eq 0 ]; then
+  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+fi
+
+case "$mode" in
+  run) exec "$build/bin/hooke" "$@" ;;
+  test) cd "$build" && exec ctest -j "$(nproc)" --output-on-failure "$@" ;;
+  *) echo "usage: $0 run|test [arguments]" >&2; exit 2 ;;
+esac

@@ -1,0 +1,106 @@
+# Hooke's tests. Labels: unit (no MPI), mpi (run through mpiexec on 1 and 2 ranks),
+# regression (reference cases from an independent solver), cli (the hooke executable:
+# presets, bad input, the default scene).
+
+find_package(GTest REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+# Open MPI refuses to run as root (CI, containers) unless told it may.
+set(HOOKE_TEST_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+    OMPI_MCA_rmaps_base_oversubscribe=1)
+set(HOOKE_MPIEXEC ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG})
+
+add_library(hooke_test_support STATIC support/scene_fixture.cpp)
+target_include_directories(hooke_test_support PUBLIC support)
+target_link_libraries(hooke_test_support PUBLIC hooke GTest::gtest PRIVATE hooke_warnings)
+target_compile_definitions(hooke_test_support PUBLIC
+  HOOKE_PARAMS_DIR="${HOOKE_PARAMS_DIR}" HOOKE_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+# hooke_mpi_test(name RANKS 1 2 SOURCES ...): one GoogleTest binary, one test per rank count.
+function(hooke_mpi_test name)
+  cmake_parse_arguments(T "" "" "RANKS;SOURCES;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES} support/mpi_main.cpp)
+  target_link_libraries(${name} PRIVATE hooke_test_support hooke_warnings)
+  foreach(np IN LISTS T_RANKS)
+    add_test(NAME ${name}.np${np} COMMAND ${HOOKE_MPIEXEC} ${np} $<TARGET_FILE:${name}>)
+    set_tests_properties(${name}.np${np} PROPERTIES LABELS "mpi;${T_LABELS}" PROCESSORS ${np}
+      ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 600)
+  endforeach()
+endfunction()
+
+add_executable(hooke_unit_tests
+  unit/test_network_files.cpp unit/test_generators.cpp unit/test_output_writers.cpp
+  core/test_spring_law.cpp)
+target_link_libraries(hooke_unit_tests PRIVATE hooke GTest::gtest_main hooke_warnings)
+add_test(NAME unit COMMAND hooke_unit_tests)
+set_tests_properties(unit PROPERTIES LABELS unit)
+
+hooke_mpi_test(test_numerics RANKS 1 2 SOURCES
+  core/test_jacobian_fd.cpp core/test_two_node_recurrence.cpp core/test_conservation.cpp)
+hooke_mpi_test(test_rank_agreement RANKS 2 SOURCES core/test_rank_agreement.cpp LABELS regression)
+
+# The springs-only reference cases, on 1 and 2 ranks.
+foreach(case random_network free_floating compressed_mild)
+  foreach(np 1 2)
+    add_test(NAME reference.${case}.np${np}
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_case.py
+        --hooke $<TARGET_FILE:hooke_app> --case ${CMAKE_CURRENT_SOURCE_DIR}/reference/${case}
+        "--launcher=${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${np}")
+    set_tests_properties(reference.${case}.np${np} PROPERTIES LABELS "regression;mpi"
+      PROCESSORS ${np} ENVIRONMENT "${HOOKE_TEST_ENV}")
+  endforeach()
+endforeach()
+
+# Every linear-solver preset reaches the reference answer of a compressed case; the direct
+# solve only on one rank, and on two it must refuse with a message.
+foreach(preset cg-jacobi cg-sgs cg-chebyshev cg-riluk cg-muelu direct-klu2)
+  set(ranks 1 2)
+  if(preset STREQUAL "direct-klu2")
+    set(ranks 1)
+  endif()
+  foreach(np IN LISTS ranks)
+    add_test(NAME preset.${preset}.np${np}
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_case.py
+        --hooke $<TARGET_FILE:hooke_app> --case ${CMAKE_CURRENT_SOURCE_DIR}/reference/compressed_mild
+        "--launcher=${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${np}"
+        "--extra=--linear-solver" "--extra=${HOOKE_PARAMS_DIR}/linear-solver/${preset}.xml")
+    set_tests_properties(preset.${preset}.np${np} PROPERTIES LABELS "cli;mpi" PROCESSORS ${np}
+      ENVIRONMENT "${HOOKE_TEST_ENV}")
+  endforeach()
+endforeach()
+
+function(hooke_expect_error name)
+  cmake_parse_arguments(T "" "EXIT;RANKS" "CONTAINS;ARGS" ${ARGN})
+  set(contains)
+  foreach(text IN LISTS T_CONTAINS)
+    list(APPEND contains "--contains=${text}")
+  endforeach()
+  add_test(NAME ${name}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/expect_error.py
+      --exit ${T_EXIT} ${contains} --
+      ${HOOKE_MPIEXEC} ${T_RANKS} $<TARGET_FILE:hooke_app> ${T_ARGS})
+  set_tests_properties(${name} PROPERTIES LABELS cli PROCESSORS ${T_RANKS}
+    ENVIRONMENT "${HOOKE_TEST_ENV}")
+endfunction()
+
+set(bad ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad)
+hooke_expect_error(bad-input.truncated-vertex EXIT 1 RANKS 2 ARGS ${bad}/truncated-vertex.xml
+  CONTAINS "truncated.vertex" "expected 4" "3")
+hooke_expect_error(bad-input.out-of-range-spring EXIT 1 RANKS 2 ARGS ${bad}/out-of-range-spring.xml
+  CONTAINS "out-of-range.spring:3" "7")
+hooke_expect_error(bad-input.unknown-key EXIT 1 RANKS 1 ARGS ${bad}/unknown-key.xml
+  CONTAINS "unknown-key.xml:7" "Time Stepp" "'Time Step'" "'Number of Steps'")
+hooke_expect_error(bad-input.direct-on-two-ranks EXIT 1 RANKS 2
+  ARGS ${CMAKE_CURRENT_SOURCE_DIR}/reference/compressed_mild/scene.xml
+       --linear-solver ${HOOKE_PARAMS_DIR}/linear-solver/direct-klu2.xml
+  CONTAINS "Amesos2" "more than one MPI rank")
+
+# The README's default scene, as the README runs it, on 1 and 2 ranks.
+foreach(np 1 2)
+  add_test(NAME default-scene.np${np}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_run.py
+      --nodes 4096 --steps 40 --vtk 5 --
+      ${HOOKE_MPIEXEC} ${np} $<TARGET_FILE:hooke_app>)
+  set_tests_properties(default-scene.np${np} PROPERTIES LABELS cli PROCESSORS ${np}
+    ENVIRONMENT "${HOOKE_TEST_ENV}")
+endforeach()

@@ -1,0 +1,61 @@
+// The same scenes on one rank and on all ranks of the run, in one process: the 1-rank run uses
+// a communicator holding rank 0 alone. Final positions must agree to 1e-10 of the length scale
+// (the partition changes only the Krylov iterates and the per-rank preconditioner, never the
+// equations), and the reference cases are in tests/reference.
+
+#include "hooke/simulation/simulation.hpp"
+#include "scene_fixture.hpp"
+
+#include <gtest/gtest.h>
+#include <Teuchos_DefaultComm.hpp>
+
+#include <cmath>
+
+namespace {
+
+using namespace hooke;
+
+std::vector<double> finalPositions(const std::string& xml, const Teuchos::RCP<const Comm>& comm,
+                                   const std::string& outDir) {
+  SceneOptions options;
+  options.outputDirectory = outDir;
+  const Scene scene = loadScene(xml, options, *comm);
+  Simulation simulation(scene, comm);
+  simulation.run();
+  return test::gatherAll(*simulation.state().positions);
+}
+
+void expectSameOnOneAndAllRanks(const std::string& xml, const std::string& name) {
+  const auto world = Teuchos::DefaultComm<int>::getComm();
+  const auto alone = world->split(world->getRank() == 0 ? 0 : 1, world->getRank());
+  test::ScratchDir dir(name, *world);
+  const auto all = finalPositions(xml, world, dir.path() + "/all");
+  std::vector<double> one;
+  if (world->getRank() == 0) one = finalPositions(xml, alone, dir.path() + "/one");
+  if (world->getRank() != 0) return;
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for (size_t i = 0; i < one.size(); ++i) {
+    lo[i % 3] = std::min(lo[i % 3], one[i]);
+    hi[i % 3] = std::max(hi[i % 3], one[i]);
+  }
+  const double L = std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
+  ASSERT_EQ(one.size(), all.size());
+  double worst = 0;
+  for (size_t i = 0; i < one.size(); ++i) worst = std::max(worst, std::abs(one[i] - all[i]));
+  EXPECT_LT(worst / L, 1e-10) << name << ": " << world->getSize() << " ranks";
+}
+
+TEST(RankAgreement, DefaultScene) {
+  expectSameOnOneAndAllRanks(HOOKE_PARAMS_DIR "/default-scene.xml", "ranks-default");
+}
+
+TEST(RankAgreement, RandomNetworkReferenceCase) {
+  expectSameOnOneAndAllRanks(HOOKE_TESTS_DIR "/reference/random_network/scene.xml", "ranks-random");
+}
+
+TEST(RankAgreement, CompressedReferenceCase) {
+  expectSameOnOneAndAllRanks(HOOKE_TESTS_DIR "/reference/compressed_mild/scene.xml",
+                             "ranks-compressed");
+}
+
+}  // namespace

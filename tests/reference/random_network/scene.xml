@@ -1,0 +1,13 @@
+<!-- Reference case 'random_network' (see README-cases.md): per-node masses, initial velocities, springs only. -->
+<ParameterList name="Hooke">
+  <ParameterList name="Scene">
+    <Parameter name="Vertex File" type="string" value="net.vertex"/>
+    <Parameter name="Spring File" type="string" value="net.spring"/>
+    <Parameter name="Mass File" type="string" value="net.mass"/>
+    <Parameter name="Velocity File" type="string" value="net.velocity"/>
+  </ParameterList>
+  <ParameterList name="Time Integration">
+    <Parameter name="Time Step" type="double" value="0.02"/>
+    <Parameter name="Number of Steps" type="int" value="8"/>
+  </ParameterList>
+</ParameterList>

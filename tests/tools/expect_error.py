@@ -1,0 +1,37 @@
+#!/usr/bin/env python3
+"""Runs a command that must fail: checks its exit code, that its error output contains every
+--contains text (file, line, offending value...), and that it left no output files behind."""
+import argparse
+import os
+import subprocess
+import sys
+import tempfile
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("--exit", type=int, required=True, help="expected exit code")
+    p.add_argument("--contains", action="append", default=[])
+    p.add_argument("cmd", nargs=argparse.REMAINDER)
+    args = p.parse_args()
+    cmd = args.cmd[1:] if args.cmd and args.cmd[0] == "--" else args.cmd
+    with tempfile.TemporaryDirectory(prefix="hooke-bad-") as out:
+        outdir = os.path.join(out, "out")
+        run = subprocess.run(cmd + ["--output-dir", outdir], capture_output=True, text=True)
+        written = []
+        if os.path.isdir(outdir):
+            written = [f for f in os.listdir(outdir)]
+    message = run.stderr + run.stdout
+    failures = []
+    if run.returncode != args.exit:
+        failures.append(f"exit code {run.returncode}, expected {args.exit}")
+    failures += [f"message lacks {text!r}" for text in args.contains if text not in message]
+    if written:
+        failures.append(f"left output files: {written}")
+    print(message.strip())
+    if failures:
+        sys.exit("FAILED: " + "; ".join(failures))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,31 @@
+<!-- CG preconditioned by MueLu smoothed aggregation (3 dofs a node, Chebyshev smoother). The coarse solve is a relaxation, not KLU2: Amesos2 is wrong on more than one rank in Trilinos 13.2.
+     Use: give xml-params/linear-solver/cg-muelu.xml to the linear-solver option of hooke -->
+<ParameterList name="Linear Solver">
+  <Parameter name="Linear Solver Type" type="string" value="Belos"/>
+  <ParameterList name="Linear Solver Types">
+    <ParameterList name="Belos">
+      <Parameter name="Solver Type" type="string" value="Pseudo Block CG"/>
+      <ParameterList name="Solver Types">
+        <ParameterList name="Pseudo Block CG">
+          <Parameter name="Convergence Tolerance" type="double" value="1e-10"/>
+          <Parameter name="Maximum Iterations" type="int" value="2000"/>
+        </ParameterList>
+      </ParameterList>
+      <ParameterList name="VerboseObject">
+        <Parameter name="Verbosity Level" type="string" value="none"/>
+      </ParameterList>
+    </ParameterList>
+  </ParameterList>
+  <Parameter name="Preconditioner Type" type="string" value="MueLu"/>
+  <ParameterList name="Preconditioner Types">
+    <ParameterList name="MueLu">
+      <Parameter name="verbosity" type="string" value="none"/>
+      <Parameter name="number of equations" type="int" value="3"/>
+      <Parameter name="multigrid algorithm" type="string" value="sa"/>
+      <Parameter name="smoother: type" type="string" value="CHEBYSHEV"/>
+      <Parameter name="max levels" type="int" value="4"/>
+      <Parameter name="coarse: max size" type="int" value="500"/>
+      <Parameter name="coarse: type" type="string" value="RELAXATION"/>
+    </ParameterList>
+  </ParameterList>
+</ParameterList>
