@@ -30,7 +30,7 @@ endfunction()
 
 add_executable(hooke_unit_tests
   unit/test_network_files.cpp unit/test_generators.cpp unit/test_output_writers.cpp
-  core/test_spring_law.cpp)
+  core/test_spring_law.cpp core/test_parameters.cpp)
 target_link_libraries(hooke_unit_tests PRIVATE hooke GTest::gtest_main hooke_warnings)
 add_test(NAME unit COMMAND hooke_unit_tests)
 set_tests_properties(unit PROPERTIES LABELS unit)
@@ -85,7 +85,7 @@ endfunction()
 
 set(bad ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad)
 hooke_expect_error(bad-input.truncated-vertex EXIT 1 RANKS 2 ARGS ${bad}/truncated-vertex.xml
-  CONTAINS "truncated.vertex" "expected 4" "3")
+  CONTAINS "truncated.vertex:5" "expected 4 vertices" "after 3")
 hooke_expect_error(bad-input.out-of-range-spring EXIT 1 RANKS 2 ARGS ${bad}/out-of-range-spring.xml
   CONTAINS "out-of-range.spring:3" "7")
 hooke_expect_error(bad-input.unknown-key EXIT 1 RANKS 1 ARGS ${bad}/unknown-key.xml
@@ -104,3 +104,15 @@ foreach(np 1 2)
   set_tests_properties(default-scene.np${np} PROPERTIES LABELS cli PROCESSORS ${np}
     ENVIRONMENT "${HOOKE_TEST_ENV}")
 endforeach()
+
+add_test(NAME cli.print-valid-parameters COMMAND hooke_app --print-valid-parameters)
+set_tests_properties(cli.print-valid-parameters PROPERTIES LABELS cli ENVIRONMENT "${HOOKE_TEST_ENV}"
+  PASS_REGULAR_EXPRESSION "name=\"Relative Tolerance\".*name=\"Convergence Tolerance\"")
+
+# The NOX sublist is handed to NOX as it is: a backtracking line search reaches the same answer.
+add_test(NAME reference.compressed_mild.backtrack
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_case.py
+    --hooke $<TARGET_FILE:hooke_app> --case ${CMAKE_CURRENT_SOURCE_DIR}/reference/compressed_mild
+    "--extra=--set" "--extra=Nonlinear Solver/NOX/Line Search/Method=Backtrack")
+set_tests_properties(reference.compressed_mild.backtrack PROPERTIES LABELS "regression;cli"
+  ENVIRONMENT "${HOOKE_TEST_ENV}")

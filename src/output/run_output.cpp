@@ -20,22 +20,26 @@ namespace fs = std::filesystem;
 
 Teuchos::RCP<const Teuchos::ParameterList> validOutputParameters() {
   auto valid = Teuchos::rcp(new Teuchos::ParameterList("Output"));
+  const auto fileName = Teuchos::rcp(new Teuchos::FileNameValidator(false));
   valid->set("Directory", "hooke-output",
-             "Folder for every output file, relative to the working directory; created if needed");
+             "Folder for every output file, relative to the working directory; created if needed",
+             fileName);
   valid->set("Positions File", "positions.txt",
-             "Final positions: one node a line, x y z, 17 significant digits; empty: not written");
+             "Final positions: one node a line, x y z, 17 significant digits; empty: not written",
+             fileName);
   valid->set("Velocities File", "velocities.txt",
-             "Final velocities, same format; empty: not written");
+             "Final velocities, same format; empty: not written", fileName);
   valid->set("Summary File", "summary.json",
              "JSON run summary: per step Newton and linear iterations, residual norms, times; "
-             "empty: not written");
+             "empty: not written",
+             fileName);
   const auto count = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<int>());
   count->setMin(0);
   valid->set("VTK Every", 0,
              "Write a ParaView .vtu frame every this many steps (and at step 0), listed in a .pvd "
              "series; 0: no VTK output",
              count);
-  valid->set("VTK Name", "hooke", "Base name of the .pvd series and its .vtu frames");
+  valid->set("VTK Name", "hooke", "Base name of the .pvd series and its .vtu frames", fileName);
   return valid;
 }
 

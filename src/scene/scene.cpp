@@ -29,21 +29,32 @@ using Teuchos::ParameterList;
 /// Sublists handed to Trilinos as they are; Trilinos validates them itself.
 const std::set<std::string> kOpaqueLists = {"Nonlinear Solver/NOX/", "Linear Solver/"};
 
+/// A sublist with documentation (ParameterList::set would drop the doc string of a list).
+void setSublist(ParameterList& parent, const std::string& name, const ParameterList& list,
+                const std::string& doc) {
+  parent.sublist(name, false, doc).setParameters(list);
+}
+
 Teuchos::RCP<ParameterList> validSceneSublist() {
   auto valid = Teuchos::rcp(new ParameterList("Scene"));
+  // Checks the type only: a missing file is reported by its reader, with its path.
+  const auto fileName = Teuchos::rcp(new Teuchos::FileNameValidator(false));
   valid->set("Vertex File", "",
              "IBAMR .vertex file (first line N, then x y z a line), relative to the XML file's "
-             "folder; give this or a Generator sublist");
+             "folder; give this or a Generator sublist",
+             fileName);
   valid->set("Spring File", "",
              "IBAMR .spring file (first line M, then i j stiffness rest_length a line), relative "
-             "to the XML file's folder; omit for free particles");
-  valid->set("Mass File", "", "One mass a line after a count line; replaces Node Mass when given");
+             "to the XML file's folder; omit for free particles",
+             fileName);
+  valid->set("Mass File", "", "One mass a line after a count line; replaces Node Mass when given",
+             fileName);
   valid->set("Velocity File", "",
-             "Initial velocities (count line, then vx vy vz a line); default: at rest");
+             "Initial velocities (count line, then vx vy vz a line); default: at rest", fileName);
   const auto positive = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<double>());
   positive->setMin(std::numeric_limits<double>::min());
   valid->set("Node Mass", 1.0, "Mass of every node (> 0) when no Mass File is given", positive);
-  valid->set("Generator", *io::validGeneratorParameters(),
+  setSublist(*valid, "Generator", *io::validGeneratorParameters(),
              "A built-in network instead of Vertex and Spring files");
   return valid;
 }
@@ -270,14 +281,21 @@ Network readNetwork(const ParameterList& scene, const std::string& directory,
 
 Teuchos::RCP<const ParameterList> validSceneParameters() {
   auto valid = Teuchos::rcp(new ParameterList("Hooke"));
-  valid->set("Scene", *validSceneSublist(), "The network: nodes, links, masses, velocities");
-  valid->set("Time Integration", *validTimeIntegrationParameters(), "Time stepping");
-  valid->set("Nonlinear Solver", *validNonlinearSolverParameters(), "Newton's method per step");
-  valid->set("Linear Solver", *validLinearSolverParameters(),
+  setSublist(*valid, "Scene", *validSceneSublist(),
+             "The network: nodes, links, masses, velocities");
+  setSublist(*valid, "Time Integration", *validTimeIntegrationParameters(), "Time stepping");
+  setSublist(*valid, "Nonlinear Solver", *validNonlinearSolverParameters(),
+             "Newton's method per step");
+  setSublist(*valid, "Linear Solver", *validLinearSolverParameters(),
              "A Stratimikos list (validated by Stratimikos, Belos and Ifpack2 themselves); "
              "default: Belos Pseudo Block CG + Ifpack2 symmetric Gauss-Seidel, tolerance 1e-10");
-  valid->sublist("Linear Solver").disableRecursiveValidation();
-  valid->set("Output", *validOutputParameters(), "What is written, and where");
+  setSublist(*valid, "Output", *validOutputParameters(), "What is written, and where");
+  for (const auto& opaque : kOpaqueLists) {
+    ParameterList* list = valid.get();
+    std::stringstream parts(opaque);
+    for (std::string part; std::getline(parts, part, '/');) list = &list->sublist(part, true);
+    list->disableRecursiveValidation();
+  }
   return valid;
 }
 
@@ -327,6 +345,10 @@ Scene loadScene(const std::string& path, const SceneOptions& options,
   for (const char* name : {"Scene", "Time Integration", "Nonlinear Solver", "Output"})
     params->sublist(name);
   params->sublist("Nonlinear Solver").sublist("NOX");
+  if (params->isSublist("Scene") && params->sublist("Scene").isParameter("Mass File") &&
+      params->sublist("Scene").isParameter("Node Mass"))
+    throw InputError::at(path, where.line("Scene/Mass File"),
+                         "Scene: give 'Node Mass' or 'Mass File', not both");
   const bool hasGenerator =
       params->isSublist("Scene") && params->sublist("Scene").isSublist("Generator");
   try {
