@@ -7,7 +7,14 @@ add_library(hooke
   io/generators.cpp
   scene/scene.cpp
   assembly/jacobian_graph.cpp
+  effects/registry.cpp
   effects/springs.cpp
+  effects/gravity.cpp
+  effects/pinned_nodes.cpp
+  effects/point_loads.cpp
+  effects/dashpots.cpp
+  effects/target_points.cpp
+  effects/ground.cpp
   problem/step_problem.cpp
   solvers/linear_solver.cpp
   solvers/newton_solver.cpp

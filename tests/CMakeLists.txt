@@ -39,8 +39,10 @@ hooke_mpi_test(test_numerics RANKS 1 2 SOURCES
   core/test_jacobian_fd.cpp core/test_two_node_recurrence.cpp core/test_conservation.cpp)
 hooke_mpi_test(test_rank_agreement RANKS 2 SOURCES core/test_rank_agreement.cpp LABELS regression)
 
-# The springs-only reference cases, on 1 and 2 ranks.
-foreach(case random_network free_floating compressed_mild)
+# The backward-Euler reference cases, on 1 and 2 ranks: springs only, then with pins, gravity
+# and dashpots.
+foreach(case random_network free_floating compressed_mild single_spring hanging_chain cloth
+             dashpot_beam)
   foreach(np 1 2)
     add_test(NAME reference.${case}.np${np}
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_case.py
@@ -51,9 +53,18 @@ foreach(case random_network free_floating compressed_mild)
   endforeach()
 endforeach()
 
+# Dashpots with their exact (unsymmetric) tangent, solved by GMRES.
+add_test(NAME reference.dashpot_beam.exact-tangent
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_case.py
+    --hooke $<TARGET_FILE:hooke_app> --case ${CMAKE_CURRENT_SOURCE_DIR}/reference/dashpot_beam
+    "--extra=--set" "--extra=Scene/Effects/Dashpots/Tangent=Exact"
+    "--extra=--linear-solver" "--extra=${HOOKE_PARAMS_DIR}/linear-solver/gmres-sgs.xml")
+set_tests_properties(reference.dashpot_beam.exact-tangent PROPERTIES LABELS regression
+  ENVIRONMENT "${HOOKE_TEST_ENV}")
+
 # Every linear-solver preset reaches the reference answer of a compressed case; the direct
 # solve only on one rank, and on two it must refuse with a message.
-foreach(preset cg-jacobi cg-sgs cg-chebyshev cg-riluk cg-muelu direct-klu2)
+foreach(preset cg-jacobi cg-sgs cg-chebyshev cg-riluk cg-muelu gmres-sgs direct-klu2)
   set(ranks 1 2)
   if(preset STREQUAL "direct-klu2")
     set(ranks 1)
@@ -90,6 +101,12 @@ hooke_expect_error(bad-input.out-of-range-spring EXIT 1 RANKS 2 ARGS ${bad}/out-
   CONTAINS "out-of-range.spring:3" "7")
 hooke_expect_error(bad-input.unknown-key EXIT 1 RANKS 1 ARGS ${bad}/unknown-key.xml
   CONTAINS "unknown-key.xml:7" "Time Stepp" "'Time Step'" "'Number of Steps'")
+hooke_expect_error(bad-input.exact-dashpots-with-cg EXIT 1 RANKS 1
+  ARGS ${CMAKE_CURRENT_SOURCE_DIR}/reference/dashpot_beam/scene.xml
+       --set "Scene/Effects/Dashpots/Tangent=Exact"
+  CONTAINS "Dashpots" "unsymmetric" "gmres-sgs.xml")
+hooke_expect_error(bad-input.unknown-effect EXIT 1 RANKS 1
+  ARGS ${bad}/unknown-effect.xml CONTAINS "unknown-effect.xml:5" "Scene/Effects/Gravityy" "'Gravity'" "'Ground'")
 hooke_expect_error(bad-input.direct-on-two-ranks EXIT 1 RANKS 2
   ARGS ${CMAKE_CURRENT_SOURCE_DIR}/reference/compressed_mild/scene.xml
        --linear-solver ${HOOKE_PARAMS_DIR}/linear-solver/direct-klu2.xml

@@ -56,7 +56,15 @@ void Springs::assemble(const AssemblyTargets& t) const {
                        Kokkos::RangePolicy<ExecutionSpace>(0, ends_.extent(0)), kernel);
 }
 
-double Springs::energy(const ConstDofView& x) const {
+EffectRegistration Springs::registration() {
+  return {"Springs",
+          "Hookean links (Peskin's note): the links of Spring File or the Generator; they exist "
+          "whenever the network has links, and need no sublist",
+          [] { return Teuchos::rcp(new Teuchos::ParameterList("Springs")); },
+          [](const EffectContext& c) { return std::make_unique<Springs>(c.global, c.local); }};
+}
+
+double Springs::energy(const ConstDofView& x, double) const {
   // A cut link lives on two ranks; only the owner of its first endpoint counts it.
   const auto ends = ends_;
   const auto S = stiffness_, R0 = restLength_;

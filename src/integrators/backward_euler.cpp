@@ -4,9 +4,11 @@
 
 namespace hooke {
 
-double BackwardEuler::predict(const State& state, double dt, Vector& predictor) const {
+StepData BackwardEuler::predict(const State& state, double dt, Vector& predictor,
+                                Vector& velocityOrigin) const {
   predictor.update(1.0, *state.positions, dt, *state.velocities, 0.0);
-  return dt * dt;
+  Tpetra::deep_copy(velocityOrigin, *state.positions);
+  return {dt * dt, 1.0 / dt, state.time + dt};
 }
 
 void BackwardEuler::initialGuess(const State& state, Vector& guess) const {

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <limits>
 #include <string_view>
+#include <unordered_map>
 #include <utility>
 
 #include "hooke/core/error.hpp"
@@ -30,6 +31,12 @@ constexpr Noun kVertex{"vertex", "vertices"};
 constexpr Noun kSpring{"spring", "springs"};
 constexpr Noun kMass{"mass", "masses"};
 constexpr Noun kVelocity{"velocity", "velocities"};
+constexpr Noun kAnchor{"anchor", "anchors"};
+constexpr Noun kPointLoad{"point load", "point loads"};
+constexpr Noun kTarget{"target", "targets"};
+// What the scene holds, for the files that must list one record per item.
+constexpr Noun kNode{"node", "nodes"};
+constexpr Noun kLink{"link", "links"};
 
 std::string countOf(std::int64_t n, const Noun& noun) {
   return std::to_string(n) + " " + (n == 1 ? noun.singular : noun.plural);
@@ -75,6 +82,8 @@ class LineTokenizer {
   }
 
   std::size_t size() const { return tokens_.size(); }
+  /// The 1-based physical line the tokens come from.
+  long lineNumber() const { return lineNumber_; }
   std::string_view token(std::size_t i) const { return tokens_[i]; }
 
   /// The current line from its first token to the end of its last: what the user wrote.
@@ -170,14 +179,25 @@ std::int64_t readCount(LineTokenizer& lines, const Noun& noun) {
   return count;
 }
 
-/// The count line just read must announce one record per node of the scene.
-void requireOnePerNode(const LineTokenizer& lines, std::int64_t count, std::int64_t numNodes,
-                       const Noun& noun) {
-  if (count != numNodes) {
-    lines.fail("the file lists " + countOf(count, noun) + " but the scene has " +
-                   std::to_string(numNodes) + " nodes",
-               lines.token(0));
+/// The count line just read must announce one record per item (node, link) of the scene.
+void requireOnePer(const LineTokenizer& lines, std::int64_t count, std::int64_t numItems,
+                   const Noun& noun, const Noun& item) {
+  if (count != numItems) {
+    lines.fail(
+        "the file lists " + countOf(count, noun) + " but the scene has " + countOf(numItems, item),
+        lines.token(0));
   }
+}
+
+/// Token i of the current line as the index of one of the scene's numNodes nodes.
+std::int64_t nodeIndex(const LineTokenizer& lines, std::size_t i, std::int64_t numNodes) {
+  const std::int64_t node = lines.integer(i, "node index");
+  if (node < 0 || node >= numNodes) {
+    lines.fail("node index " + std::to_string(node) + " is out of range [0, " +
+                   std::to_string(numNodes) + ")",
+               lines.token(i));
+  }
+  return node;
 }
 
 /// Hands each of the `count` data lines after the count line to `record`, with its 0-based index,
@@ -233,21 +253,11 @@ SpringData readSprings(std::istream& in, const std::string& name, std::int64_t n
   springs.nodes.reserve(2 * reservation);
   springs.stiffness.reserve(reservation);
   springs.restLength.reserve(reservation);
-
-  const auto nodeIndex = [&](std::size_t i) {
-    const std::int64_t node = lines.integer(i, "node index");
-    if (node < 0 || node >= numNodes) {
-      lines.fail("node index " + std::to_string(node) + " is out of range [0, " +
-                     std::to_string(numNodes) + ")",
-                 lines.token(i));
-    }
-    return node;
-  };
   readRecords(lines, count, kSpring, [&](std::int64_t spring) {
     lines.requireValues(4, std::numeric_limits<std::size_t>::max(),
                         "a spring line must hold at least 4 values (i j stiffness rest_length)");
-    const std::int64_t i = nodeIndex(0);
-    const std::int64_t j = nodeIndex(1);
+    const std::int64_t i = nodeIndex(lines, 0, numNodes);
+    const std::int64_t j = nodeIndex(lines, 1, numNodes);
     if (i == j) {
       lines.fail(
           "spring " + std::to_string(spring) + " joins node " + std::to_string(i) + " to itself",
@@ -277,7 +287,7 @@ SpringData readSpringFile(const std::string& path, std::int64_t numNodes) {
 std::vector<double> readMasses(std::istream& in, const std::string& name, std::int64_t numNodes) {
   LineTokenizer lines(in, name);
   const std::int64_t count = readCount(lines, kMass);
-  requireOnePerNode(lines, count, numNodes, kMass);
+  requireOnePer(lines, count, numNodes, kMass, kNode);
   std::vector<double> masses;
   masses.reserve(lines.reservation(count));
   readRecords(lines, count, kMass, [&](std::int64_t) {
@@ -300,7 +310,7 @@ std::vector<double> readVelocities(std::istream& in, const std::string& name,
                                    std::int64_t numNodes) {
   LineTokenizer lines(in, name);
   const std::int64_t count = readCount(lines, kVelocity);
-  requireOnePerNode(lines, count, numNodes, kVelocity);
+  requireOnePer(lines, count, numNodes, kVelocity, kNode);
   std::vector<double> velocities;
   velocities.reserve(3 * lines.reservation(count));
   readRecords(lines, count, kVelocity, [&](std::int64_t) {
@@ -315,6 +325,121 @@ std::vector<double> readVelocities(std::istream& in, const std::string& name,
 std::vector<double> readVelocityFile(const std::string& path, std::int64_t numNodes) {
   std::ifstream in = openForReading(path);
   return readVelocities(in, path, numNodes);
+}
+
+std::vector<std::int64_t> readAnchors(std::istream& in, const std::string& name,
+                                      std::int64_t numNodes) {
+  LineTokenizer lines(in, name);
+  const std::int64_t count = readCount(lines, kAnchor);
+  std::vector<std::int64_t> anchors;
+  anchors.reserve(lines.reservation(count));
+  readRecords(lines, count, kAnchor, [&](std::int64_t) {
+    lines.requireValues(1, 1, "an anchor line must hold exactly 1 value (a node index)");
+    anchors.push_back(nodeIndex(lines, 0, numNodes));
+  });
+  return anchors;
+}
+
+std::vector<std::int64_t> readAnchorFile(const std::string& path, std::int64_t numNodes) {
+  std::ifstream in = openForReading(path);
+  return readAnchors(in, path, numNodes);
+}
+
+PointLoadData readPointLoads(std::istream& in, const std::string& name, std::int64_t numNodes) {
+  LineTokenizer lines(in, name);
+  const std::int64_t count = readCount(lines, kPointLoad);
+  PointLoadData loads;
+  const std::size_t reservation = lines.reservation(count);
+  loads.nodes.reserve(reservation);
+  loads.forces.reserve(3 * reservation);
+  readRecords(lines, count, kPointLoad, [&](std::int64_t) {
+    lines.requireValues(4, 4, "a point load line must hold exactly 4 values (i fx fy fz)");
+    const std::int64_t node = nodeIndex(lines, 0, numNodes);
+    const double fx = lines.real(1, "x force");
+    const double fy = lines.real(2, "y force");
+    const double fz = lines.real(3, "z force");
+    loads.nodes.push_back(node);
+    loads.forces.push_back(fx);
+    loads.forces.push_back(fy);
+    loads.forces.push_back(fz);
+  });
+  return loads;
+}
+
+PointLoadData readPointLoadFile(const std::string& path, std::int64_t numNodes) {
+  std::ifstream in = openForReading(path);
+  return readPointLoads(in, path, numNodes);
+}
+
+TargetData readTargets(std::istream& in, const std::string& name, std::int64_t numNodes) {
+  LineTokenizer lines(in, name);
+  const std::int64_t count = readCount(lines, kTarget);
+  TargetData targets;
+  const std::size_t reservation = lines.reservation(count);
+  targets.nodes.reserve(reservation);
+  targets.stiffness.reserve(reservation);
+  targets.damping.reserve(reservation);
+  // The line each node was first listed on, to name both lines of a repeat.
+  std::unordered_map<std::int64_t, long> lineOf;
+  lineOf.reserve(reservation);
+  readRecords(lines, count, kTarget, [&](std::int64_t) {
+    lines.requireValues(2, 3, "a target line must hold 2 or 3 values (i kappa [eta])");
+    const std::int64_t node = nodeIndex(lines, 0, numNodes);
+    const auto [first, isNew] = lineOf.emplace(node, lines.lineNumber());
+    if (!isNew) {
+      lines.fail("node " + std::to_string(node) + " has a target on line " +
+                     std::to_string(first->second) + " and again on line " +
+                     std::to_string(lines.lineNumber()),
+                 lines.data());
+    }
+    const double stiffness = lines.real(1, "stiffness (kappa)");
+    if (stiffness < 0.0) {
+      lines.fail("stiffness (kappa) is negative", lines.token(1));
+    }
+    const double damping = lines.size() == 3 ? lines.real(2, "damping (eta)") : 0.0;
+    if (damping < 0.0) {
+      lines.fail("damping (eta) is negative", lines.token(2));
+    }
+    targets.nodes.push_back(node);
+    targets.stiffness.push_back(stiffness);
+    targets.damping.push_back(damping);
+  });
+  return targets;
+}
+
+TargetData readTargetFile(const std::string& path, std::int64_t numNodes) {
+  std::ifstream in = openForReading(path);
+  return readTargets(in, path, numNodes);
+}
+
+std::vector<double> readLinkValues(std::istream& in, const std::string& name, std::int64_t numLinks,
+                                   const char* what) {
+  const std::string quantity = what != nullptr && *what != '\0' ? what : "link";
+  const std::string singular = quantity + " value";
+  const std::string plural = quantity + " values";
+  const Noun noun{singular.c_str(), plural.c_str()};
+  const std::string rule = "each line must hold exactly 1 " + singular;
+
+  LineTokenizer lines(in, name);
+  const std::int64_t count = readCount(lines, noun);
+  requireOnePer(lines, count, numLinks, noun, kLink);
+  std::vector<double> values;
+  values.reserve(lines.reservation(count));
+  readRecords(lines, count, noun, [&](std::int64_t) {
+    lines.requireValues(1, 1, rule.c_str());
+    const double value = lines.real(0, quantity.c_str());
+    if (value < 0.0) {
+      lines.fail(quantity + " is negative", lines.token(0));
+    }
+    values.push_back(value);
+  });
+  return values;
+}
+
+std::vector<double> readLinkValueFile(const std::string& path, std::int64_t numLinks,
+                                      const char* what) {
+  std::ifstream in = openForReading(path);
+  return readLinkValues(in, path, numLinks, what);
 }
 
 }  // namespace hooke::io

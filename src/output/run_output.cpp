@@ -160,7 +160,13 @@ void RunOutput::summary(const RunSummary& s) const {
     json.field("ranks", s.ranks).field("threads", s.threads);
     json.field("execution_space", s.executionSpace);
     json.field("nodes", s.nodes).field("links", s.links);
-    json.array("effects", s.effects);
+    json.key("effects").beginArray();
+    for (const auto& effect : s.effects) {
+      json.beginObject().field("name", effect.name).field("evaluations", effect.evaluations);
+      json.field("seconds", effect.seconds).endObject();
+    }
+    json.endArray();
+    json.field("pinned_nodes", s.pinned);
     json.field("setup_seconds", s.setupSeconds);
     json.key("initial");
     writeInvariants(json, s.initial);

@@ -22,14 +22,15 @@ ConstDofView column(const Vector& v) {
 }
 }  // namespace
 
-StepProblem::StepProblem(const DistributedNetwork& network, const std::vector<double>& masses,
+StepProblem::StepProblem(const DistributedNetwork& network, const Network& global,
                          std::vector<std::unique_ptr<Effect>> effects)
     : network_(network),
       graph_(buildJacobianGraph(network)),
-      masses_(network.ownedNodeValues(masses, "hooke::masses")),
+      masses_(network.ownedNodeValues(global.masses, "hooke::masses")),
       effects_(std::move(effects)),
       predictor_(Teuchos::rcp(new Vector(network.dofMap()))),
       overlap_(Teuchos::rcp(new Vector(network.overlapDofMap()))),
+      originOverlap_(Teuchos::rcp(new Vector(network.overlapDofMap()))),
       scratchResidual_("hooke::scratchResidual", kDim * network.numOwnedNodes()),
       space_(Thyra::createVectorSpace<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>(
           network.dofMap())) {
@@ -38,11 +39,62 @@ StepProblem::StepProblem(const DistributedNetwork& network, const std::vector<do
   inArgs.setSupports(MEB::IN_ARG_x);
   nominal_ = inArgs;
   nominal_.set_x(Thyra::createVector(predictor_, space_));
+  for (const auto& effect : effects_) effectCosts_.push_back({effect->name(), 0, 0.0});
+
+  std::vector<char> pinned(global.numNodes(), 0);
+  for (const auto& effect : effects_)
+    for (auto node : effect->pinnedNodes()) pinned[node] = 1;
+  for (char p : pinned) numPinnedGlobal_ += p;
+  const auto& overlap = network.overlapNodes();
+  std::vector<LocalOrdinal> mine;
+  for (size_t n = 0; n < overlap.size(); ++n)
+    if (pinned[overlap[n]]) mine.push_back(static_cast<LocalOrdinal>(n));
+  pinnedOverlap_ = OrdinalView("hooke::pinnedOverlap", mine.size());
+  pinnedPositions_ = DofView("hooke::pinnedPositions", 3 * mine.size());
+  isPinned_ = Kokkos::View<bool*, DeviceType>("hooke::isPinned", overlap.size());
+  auto index = Kokkos::create_mirror_view(pinnedOverlap_);
+  auto where = Kokkos::create_mirror_view(pinnedPositions_);
+  auto flag = Kokkos::create_mirror_view(isPinned_);
+  for (size_t p = 0; p < mine.size(); ++p) {
+    index(p) = mine[p];
+    flag(mine[p]) = true;
+    for (int a = 0; a < kDim; ++a) where(3 * p + a) = global.positions[3 * overlap[mine[p]] + a];
+  }
+  Kokkos::deep_copy(pinnedOverlap_, index);
+  Kokkos::deep_copy(pinnedPositions_, where);
+  Kokkos::deep_copy(isPinned_, flag);
 }
 
-void StepProblem::setStep(const Vector& predictor, double h2) {
+void StepProblem::setStep(const Vector& predictor, const Vector& velocityOrigin,
+                          const StepData& data) {
   Tpetra::deep_copy(*predictor_, predictor);
-  h2_ = h2;
+  originOverlap_->doImport(velocityOrigin, *network_.overlapImport(), Tpetra::INSERT);
+  step_ = data;
+}
+
+void StepProblem::enforcePins(Vector& x) const {
+  const auto v = Kokkos::subview(x.getLocalViewDevice(Tpetra::Access::ReadWrite), Kokkos::ALL(), 0);
+  const auto index = pinnedOverlap_;
+  const auto where = pinnedPositions_;
+  const LocalOrdinal numOwned = network_.numOwnedNodes();
+  Kokkos::parallel_for(
+      "hooke::StepProblem::enforcePins", Kokkos::RangePolicy<ExecutionSpace>(0, index.extent(0)),
+      KOKKOS_LAMBDA(const LocalOrdinal p) {
+        if (index(p) >= numOwned) return;
+        for (int a = 0; a < kDim; ++a) v(kDim * index(p) + a) = where(kDim * p + a);
+      });
+}
+
+void StepProblem::zeroPinned(Vector& x) const {
+  const auto v = Kokkos::subview(x.getLocalViewDevice(Tpetra::Access::ReadWrite), Kokkos::ALL(), 0);
+  const auto index = pinnedOverlap_;
+  const LocalOrdinal numOwned = network_.numOwnedNodes();
+  Kokkos::parallel_for(
+      "hooke::StepProblem::zeroPinned", Kokkos::RangePolicy<ExecutionSpace>(0, index.extent(0)),
+      KOKKOS_LAMBDA(const LocalOrdinal p) {
+        if (index(p) >= numOwned) return;
+        for (int a = 0; a < kDim; ++a) v(kDim * index(p) + a) = 0.0;
+      });
 }
 
 void StepProblem::setLinearSolverFactory(
@@ -52,15 +104,60 @@ void StepProblem::setLinearSolverFactory(
 
 ConstDofView StepProblem::overlapPositions(const Vector& x) const {
   overlap_->doImport(x, *network_.overlapImport(), Tpetra::INSERT);
+  // Forces see pinned nodes where they are held, whatever the iterate says: r then does not
+  // depend on pinned dofs, which is what zeroing their columns of J asserts.
+  const auto v =
+      Kokkos::subview(overlap_->getLocalViewDevice(Tpetra::Access::ReadWrite), Kokkos::ALL(), 0);
+  const auto index = pinnedOverlap_;
+  const auto where = pinnedPositions_;
+  Kokkos::parallel_for(
+      "hooke::StepProblem::holdPinned", Kokkos::RangePolicy<ExecutionSpace>(0, index.extent(0)),
+      KOKKOS_LAMBDA(const LocalOrdinal p) {
+        for (int a = 0; a < kDim; ++a) v(kDim * index(p) + a) = where(kDim * p + a);
+      });
   return column(*overlap_);
+}
+
+void StepProblem::constrainPinned(const DofView& r, const ValuesView& values) const {
+  const auto pinned = isPinned_;
+  const auto layout = graph_.layout;
+  const auto M = masses_;
+  const auto ends = network_.linkNodes();
+  const LocalOrdinal numOwned = network_.numOwnedNodes();
+  const bool tangent = values.extent(0) > 0;
+  Kokkos::parallel_for(
+      "hooke::StepProblem::pinnedRows", Kokkos::RangePolicy<ExecutionSpace>(0, numOwned),
+      KOKKOS_LAMBDA(const LocalOrdinal k) {
+        if (!pinned(k)) return;
+        for (int a = 0; a < kDim; ++a) r(kDim * k + a) = 0.0;
+        if (!tangent) return;
+        const size_t start = layout.rowStart(k), length = layout.rowLength(k);
+        for (size_t e = start; e < start + kDim * length; ++e) values(e) = 0.0;
+        layout.addDiagonal(values, k, M(k));
+      });
+  if (!tangent) return;
+  // Columns: a free node's block coupling it to a pinned neighbour.
+  Kokkos::parallel_for(
+      "hooke::StepProblem::pinnedColumns", Kokkos::RangePolicy<ExecutionSpace>(0, ends.extent(0)),
+      KOKKOS_LAMBDA(const LocalOrdinal l) {
+        const LocalOrdinal k = ends(l, 0), j = ends(l, 1);
+        const double zero[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+        if (pinned(j) && k < numOwned && !pinned(k))
+          layout.setBlock(values, k, layout.linkBlock(l, 0), zero);
+        if (pinned(k) && j < numOwned && !pinned(j))
+          layout.setBlock(values, j, layout.linkBlock(l, 1), zero);
+      });
 }
 
 void StepProblem::evaluate(const Vector& x, Vector* residual, CrsMatrix* jacobian) const {
   Kokkos::Timer timer;
   AssemblyTargets targets;
   targets.positions = overlapPositions(x);
+  targets.velocityOrigin = column(*originOverlap_);
+  targets.velocityScale = step_.velocityScale;
+  targets.time = step_.time;
   targets.layout = graph_.layout;
-  targets.h2 = h2_;
+  targets.h2 = step_.h2;
   const auto M = masses_;
 
   // The framework's own terms: M (X - Z) in r and M I on J's diagonal. Effects add the rest.
@@ -87,7 +184,14 @@ void StepProblem::evaluate(const Vector& x, Vector* residual, CrsMatrix* jacobia
         Kokkos::RangePolicy<ExecutionSpace>(0, network_.numOwnedNodes()),
         KOKKOS_LAMBDA(const LocalOrdinal k) { layout.addDiagonal(values, k, M(k)); });
   }
-  for (const auto& effect : effects_) effect->assemble(targets);
+  for (size_t e = 0; e < effects_.size(); ++e) {
+    Kokkos::Timer effectTimer;
+    effects_[e]->assemble(targets);
+    Kokkos::fence();
+    effectCosts_[e].seconds += effectTimer.seconds();
+    ++effectCosts_[e].evaluations;
+  }
+  if (numPinnedGlobal_ > 0) constrainPinned(targets.residual, targets.values);
   if (jacobian) jacobian->fillComplete();
   Kokkos::fence();
 
@@ -105,10 +209,10 @@ Teuchos::RCP<CrsMatrix> StepProblem::createMatrix() const {
   return Teuchos::rcp(new CrsMatrix(graph_.graph));
 }
 
-double StepProblem::potentialEnergy(const Vector& x) const {
+double StepProblem::potentialEnergy(const Vector& x, double time) const {
   const auto positions = overlapPositions(x);
   double local = 0;
-  for (const auto& effect : effects_) local += effect->energy(positions);
+  for (const auto& effect : effects_) local += effect->energy(positions, time);
   double global = 0;
   Teuchos::reduceAll(*network_.comm(), Teuchos::REDUCE_SUM, local, Teuchos::outArg(global));
   return global;

@@ -1,6 +1,7 @@
 #include "hooke/scene/scene.hpp"
 
 #include "hooke/core/error.hpp"
+#include "hooke/effects/registry.hpp"
 #include "hooke/integrators/integrator.hpp"
 #include "hooke/io/generators.hpp"
 #include "hooke/io/network_files.hpp"
@@ -54,6 +55,9 @@ Teuchos::RCP<ParameterList> validSceneSublist() {
   const auto positive = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<double>());
   positive->setMin(std::numeric_limits<double>::min());
   valid->set("Node Mass", 1.0, "Mass of every node (> 0) when no Mass File is given", positive);
+  setSublist(*valid, "Effects", *EffectRegistry::builtIn().validParameters(),
+             "The effects the scene simulates, one sublist each; an effect not named here is "
+             "never built. Springs exist whenever there are links");
   setSublist(*valid, "Generator", *io::validGeneratorParameters(),
              "A built-in network instead of Vertex and Spring files");
   return valid;
@@ -349,6 +353,13 @@ Scene loadScene(const std::string& path, const SceneOptions& options,
       params->sublist("Scene").isParameter("Node Mass"))
     throw InputError::at(path, where.line("Scene/Mass File"),
                          "Scene: give 'Node Mass' or 'Mass File', not both");
+  // Teuchos fills in every sublist of the valid list; the scene's choice is what it named.
+  std::set<std::string> namedEffects;
+  if (params->isSublist("Scene") && params->sublist("Scene").isSublist("Effects")) {
+    const auto& effects = params->sublist("Scene").sublist("Effects");
+    for (auto it = effects.begin(); it != effects.end(); ++it)
+      namedEffects.insert(effects.name(it));
+  }
   const bool hasGenerator =
       params->isSublist("Scene") && params->sublist("Scene").isSublist("Generator");
   try {
@@ -358,6 +369,11 @@ Scene loadScene(const std::string& path, const SceneOptions& options,
     throw InputError::at(path, name.empty() ? 0 : lineOfName(where, *params, name), e.what());
   }
   if (!hasGenerator) params->sublist("Scene").remove("Generator", false);
+  auto& effects = params->sublist("Scene").sublist("Effects");
+  std::vector<std::string> unnamed;
+  for (auto it = effects.begin(); it != effects.end(); ++it)
+    if (!namedEffects.count(effects.name(it))) unnamed.push_back(effects.name(it));
+  for (const auto& name : unnamed) effects.remove(name);
   checkFinite(*params, "", where);
   scene.params = params;
 

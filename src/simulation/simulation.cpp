@@ -1,7 +1,7 @@
 #include "hooke/simulation/simulation.hpp"
 
 #include "hooke/core/error.hpp"
-#include "hooke/effects/springs.hpp"
+#include "hooke/effects/registry.hpp"
 #include "hooke/solvers/linear_solver.hpp"
 
 #include <Kokkos_Timer.hpp>
@@ -12,11 +12,24 @@ namespace hooke {
 
 namespace {
 
-std::vector<std::unique_ptr<Effect>> buildEffects(const Network& global,
-                                                  const DistributedNetwork& local) {
-  std::vector<std::unique_ptr<Effect>> effects;
-  if (global.numLinks() > 0) effects.push_back(std::make_unique<Springs>(global, local));
-  return effects;
+/// CG needs a symmetric matrix; an effect with an unsymmetric tangent needs another solver.
+void checkSymmetry(const StepProblem& problem, const Teuchos::ParameterList& linear,
+                   const std::string& scenePath) {
+  for (const auto& effect : problem.effects()) {
+    if (effect->symmetricTangent()) continue;
+    if (!linear.isType<std::string>("Linear Solver Type") ||
+        linear.get<std::string>("Linear Solver Type") != "Belos")
+      continue;
+    const auto& belos = linear.sublist("Linear Solver Types").sublist("Belos");
+    const auto type = belos.isType<std::string>("Solver Type")
+                          ? belos.get<std::string>("Solver Type")
+                          : std::string("Pseudo Block GMRES");
+    if (type.find("CG") != std::string::npos || type == "MINRES")
+      throw InputError(scenePath + ": Scene/Effects/" + effect->name() +
+                       " adds an unsymmetric tangent, which Belos '" + type +
+                       "' cannot solve; use GMRES (xml-params/linear-solver/gmres-sgs.xml) or "
+                       "its 'Tangent' = 'Symmetrized'");
+  }
 }
 
 }  // namespace
@@ -25,9 +38,15 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm) : scen
   Kokkos::Timer timer;
   const auto& params = *scene.params;
   network_ = std::make_unique<DistributedNetwork>(scene.network, comm);
-  problem_ = Teuchos::rcp(
-      new StepProblem(*network_, scene.network.masses, buildEffects(scene.network, *network_)));
+  const auto& sceneParams = params.sublist("Scene");
+  problem_ = Teuchos::rcp(new StepProblem(
+      *network_, scene.network,
+      EffectRegistry::builtIn().build(sceneParams.isSublist("Effects")
+                                          ? sceneParams.sublist("Effects")
+                                          : Teuchos::ParameterList(),
+                                      scene.network, *network_, scene.directory, scene.path)));
   const auto& linear = params.sublist("Linear Solver");
+  checkSymmetry(*problem_, linear, scene.path);
   try {
     problem_->setLinearSolverFactory(buildLinearSolverFactory(linear, *comm));
   } catch (const InputError&) {
@@ -54,6 +73,7 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm) : scen
                       Kokkos::ALL(), 0),
       network_->ownedDofValues(scene.network.velocities, "hooke::u0"));
   predictor_ = Teuchos::rcp(new Vector(network_->dofMap()));
+  origin_ = Teuchos::rcp(new Vector(network_->dofMap()));
   iterate_ = Teuchos::rcp(new Vector(network_->dofMap()));
   masses_ = network_->ownedNodeValues(scene.network.masses, "hooke::masses");
 
@@ -64,7 +84,7 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm) : scen
   summary_.executionSpace = ExecutionSpace::name();
   summary_.nodes = scene.network.numNodes();
   summary_.links = scene.network.numLinks();
-  for (const auto& effect : problem_->effects()) summary_.effects.push_back(effect->name());
+  summary_.pinned = problem_->numPinned();
   summary_.initial = invariants();
   summary_.setupSeconds = timer.seconds();
 }
@@ -89,7 +109,7 @@ Invariants Simulation::invariants() const {
   Invariants inv;
   for (int c = 0; c < 3; ++c) inv.momentum[c] = global[c];
   inv.kinetic = global[3];
-  inv.potential = problem_->potentialEnergy(*state_.positions);
+  inv.potential = problem_->potentialEnergy(*state_.positions, state_.time);
   return inv;
 }
 
@@ -97,10 +117,17 @@ StepRecord Simulation::step() {
   Kokkos::Timer timer;
   StepRecord record;
   record.dt = dt_;
-  problem_->setStep(*predictor_, integrator_->predict(state_, dt_, *predictor_));
+  problem_->setStep(*predictor_, *origin_,
+                    integrator_->predict(state_, dt_, *predictor_, *origin_));
   integrator_->initialGuess(state_, *iterate_);
+  problem_->enforcePins(*iterate_);
   record.newton = newton_->solve(*iterate_);
-  if (record.newton.converged) integrator_->advance(state_, *iterate_, dt_);
+  if (record.newton.converged) {
+    // Pinned dofs are not unknowns; whatever the Krylov solver left there, they stay put.
+    problem_->enforcePins(*iterate_);
+    integrator_->advance(state_, *iterate_, dt_);
+    problem_->zeroPinned(*state_.velocities);
+  }
   record.step = state_.step + (record.newton.converged ? 0 : 1);
   record.time = state_.time + (record.newton.converged ? 0 : dt_);
   record.invariants = invariants();
@@ -118,6 +145,7 @@ const RunSummary& Simulation::run() {
     summary_.steps.push_back(record);
     if (!record.newton.converged) {
       summary_.status = "failed";
+      summary_.effects = problem_->effectCosts();
       summary_.failure = "step " + std::to_string(record.step) +
                          " (t = " + std::to_string(record.time) + "): " + record.newton.failure;
       output_->finalState(state_);
@@ -127,6 +155,7 @@ const RunSummary& Simulation::run() {
     }
   }
   summary_.status = "completed";
+  summary_.effects = problem_->effectCosts();
   output_->finalState(state_);
   output_->summary(summary_);
   return summary_;

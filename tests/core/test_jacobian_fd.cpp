@@ -52,7 +52,7 @@ TEST(JacobianFiniteDifferences, RandomNetworkWithCompressedSprings) {
   DistributedNetwork network(global, comm);
   std::vector<std::unique_ptr<Effect>> effects;
   effects.push_back(std::make_unique<Springs>(global, network));
-  StepProblem problem(network, global.masses, std::move(effects));
+  StepProblem problem(network, global, std::move(effects));
 
   Vector x(network.dofMap()), z(network.dofMap());
   for (size_t i = 0; i < network.dofMap()->getNodeNumElements(); ++i) {
@@ -60,7 +60,7 @@ TEST(JacobianFiniteDifferences, RandomNetworkWithCompressedSprings) {
     x.replaceLocalValue(static_cast<LocalOrdinal>(i), global.positions[gid]);
     z.replaceLocalValue(static_cast<LocalOrdinal>(i), global.positions[gid] + 0.01 * std::sin(gid));
   }
-  problem.setStep(z, 0.1 * 0.1);  // h^2 S / M up to 1e3: the springs dominate J
+  problem.setStep(z, x, {0.1 * 0.1, 10.0, 0.1});  // h^2 S / M up to 1e3: springs dominate J
   const auto J = problem.createMatrix();
   problem.evaluate(x, nullptr, J.get());
 

@@ -13,7 +13,9 @@
 namespace {
 
 using hooke::InputError;
+using hooke::io::PointLoadData;
 using hooke::io::SpringData;
+using hooke::io::TargetData;
 
 // Succeeds when `message` contains every one of `parts`, and shows the whole message otherwise.
 ::testing::AssertionResult mentions(const std::string& message,
@@ -64,6 +66,34 @@ std::string velocityError(const std::string& text, std::int64_t numNodes) {
   return inputErrorOf([&] {
     std::istringstream in(text);
     hooke::io::readVelocities(in, "net.velocity", numNodes);
+  });
+}
+
+std::string anchorError(const std::string& text, std::int64_t numNodes) {
+  return inputErrorOf([&] {
+    std::istringstream in(text);
+    hooke::io::readAnchors(in, "net.anchor", numNodes);
+  });
+}
+
+std::string pointLoadError(const std::string& text, std::int64_t numNodes) {
+  return inputErrorOf([&] {
+    std::istringstream in(text);
+    hooke::io::readPointLoads(in, "net.load", numNodes);
+  });
+}
+
+std::string targetError(const std::string& text, std::int64_t numNodes) {
+  return inputErrorOf([&] {
+    std::istringstream in(text);
+    hooke::io::readTargets(in, "net.target", numNodes);
+  });
+}
+
+std::string dampingError(const std::string& text, std::int64_t numLinks) {
+  return inputErrorOf([&] {
+    std::istringstream in(text);
+    hooke::io::readLinkValues(in, "net.damping", numLinks, "damping");
   });
 }
 
@@ -240,6 +270,210 @@ TEST(NetworkFiles, PathOverloadsReadFilesAndNameThePath) {
   EXPECT_TRUE(mentions(inputErrorOf([&] { hooke::io::readMassFile(missing, 2); }),
                        {missing, "cannot open"}));
   EXPECT_TRUE(mentions(inputErrorOf([&] { hooke::io::readVelocityFile(missing, 2); }),
+                       {missing, "cannot open"}));
+}
+
+TEST(ReadAnchors, ParsesIndicesInFileOrderKeepingRepeats) {
+  std::istringstream in(
+      "# pinned nodes\n"
+      "\n"
+      "4 # anchors\n"
+      "3\n"
+      "\t0\r\n"
+      "# the same node again is harmless\n"
+      "3   # again\n"
+      "\n"
+      "+1\n");
+  EXPECT_EQ(hooke::io::readAnchors(in, "net.anchor", 4), (std::vector<std::int64_t>{3, 0, 3, 1}));
+}
+
+TEST(ReadAnchors, AcceptsAnEmptyFileOfAnchors) {
+  std::istringstream in("0\n");
+  EXPECT_TRUE(hooke::io::readAnchors(in, "net.anchor", 0).empty());
+}
+
+TEST(ReadAnchors, RejectsABadCount) {
+  EXPECT_TRUE(mentions(anchorError("", 3), {"net.anchor: ", "number of anchors"}));
+  EXPECT_TRUE(mentions(anchorError("# c\ntwo\n", 3),
+                       {"net.anchor:2: ", "number of anchors is not an integer", "'two'"}));
+  EXPECT_TRUE(mentions(anchorError("-1\n", 3),
+                       {"net.anchor:1: ", "number of anchors is negative", "'-1'"}));
+  EXPECT_TRUE(
+      mentions(anchorError("2 0 1\n", 3), {"net.anchor:1: ", "only the number", "'2 0 1'"}));
+}
+
+TEST(ReadAnchors, RejectsTooFewOrTooManyLines) {
+  EXPECT_TRUE(mentions(anchorError("3\n0\n\n1\n# end\n", 3),
+                       {"net.anchor:5: ", "expected 3 anchors, file ends after 2"}));
+  EXPECT_TRUE(mentions(
+      anchorError("1\n0\n# more\n2\n", 3),
+      {"net.anchor:4: ", "extra data after the 1 anchor the first line announces", "'2'"}));
+}
+
+TEST(ReadAnchors, RejectsFurtherColumnsAndBadIndices) {
+  EXPECT_TRUE(mentions(anchorError("1\n0 1 # two\n", 3),
+                       {"net.anchor:2: ", "exactly 1 value", "not 2", "'0 1'"}));
+  EXPECT_TRUE(mentions(anchorError("1\n1.5\n", 3), {"net.anchor:2: ", "not an integer", "'1.5'"}));
+  EXPECT_TRUE(mentions(anchorError("1\nfirst\n", 3), {"net.anchor:2: ", "'first'"}));
+  EXPECT_TRUE(mentions(anchorError("2\n0\n3\n", 3),
+                       {"net.anchor:3: ", "node index 3 is out of range [0, 3)", "'3'"}));
+  EXPECT_TRUE(mentions(anchorError("1\n-1\n", 3),
+                       {"net.anchor:2: ", "node index -1 is out of range [0, 3)", "'-1'"}));
+}
+
+TEST(ReadPointLoads, ParsesLoadsInFileOrderKeepingRepeats) {
+  std::istringstream in(
+      "# loads\n"
+      "3\n"
+      "\n"
+      "2 0 0 -9.81 # gravity on node 2\n"
+      "0\t1.5e2 -0.25 0\r\n"
+      "# node 2 again: the loads add\n"
+      "2 1 2 3\n");
+  const PointLoadData loads = hooke::io::readPointLoads(in, "net.load", 3);
+  EXPECT_EQ(loads.nodes, (std::vector<std::int64_t>{2, 0, 2}));
+  EXPECT_EQ(loads.forces, (std::vector<double>{0, 0, -9.81, 150, -0.25, 0, 1, 2, 3}));
+}
+
+TEST(ReadPointLoads, RejectsBadFiles) {
+  EXPECT_TRUE(mentions(pointLoadError("\n1.0\n", 3),
+                       {"net.load:2: ", "number of point loads is not an integer", "'1.0'"}));
+  EXPECT_TRUE(mentions(pointLoadError("2\n0 1 2 3\n", 3),
+                       {"net.load:2: ", "expected 2 point loads, file ends after 1"}));
+  EXPECT_TRUE(mentions(pointLoadError("1\n0 1 2 3\n1 1 1 1\n", 3),
+                       {"net.load:3: ", "extra data after the 1 point load", "'1 1 1 1'"}));
+  EXPECT_TRUE(mentions(pointLoadError("1\n0 1 2\n", 3),
+                       {"net.load:2: ", "exactly 4 values", "not 3", "'0 1 2'"}));
+  EXPECT_TRUE(mentions(pointLoadError("1\n0 1 2 3 4\n", 3),
+                       {"net.load:2: ", "exactly 4 values", "not 5", "'0 1 2 3 4'"}));
+  EXPECT_TRUE(mentions(pointLoadError("1\n0 1 2N 3\n", 3),
+                       {"net.load:2: ", "y force is not a number", "'2N'"}));
+  EXPECT_TRUE(mentions(pointLoadError("1\n0 1 2 nan\n", 3),
+                       {"net.load:2: ", "z force is not finite", "'nan'"}));
+  EXPECT_TRUE(mentions(pointLoadError("1\n0 -inf 2 3\n", 3),
+                       {"net.load:2: ", "x force is not finite", "'-inf'"}));
+  EXPECT_TRUE(mentions(pointLoadError("2\n0 0 0 0\n3 0 0 1\n", 3),
+                       {"net.load:3: ", "node index 3 is out of range [0, 3)", "'3'"}));
+  EXPECT_TRUE(mentions(pointLoadError("1\n-2 0 0 1\n", 3),
+                       {"net.load:2: ", "node index -2 is out of range [0, 3)", "'-2'"}));
+}
+
+TEST(ReadTargets, ParsesTwoAndThreeValueLines) {
+  std::istringstream in(
+      "# IBAMR target points\n"
+      "3\n"
+      "4 1e3 # no damping given: eta = 0\n"
+      "\n"
+      "0\t25 0.5\r\n"
+      "# stiffness may be zero\n"
+      "2 0 0\n");
+  const TargetData targets = hooke::io::readTargets(in, "net.target", 5);
+  EXPECT_EQ(targets.nodes, (std::vector<std::int64_t>{4, 0, 2}));
+  EXPECT_EQ(targets.stiffness, (std::vector<double>{1000, 25, 0}));
+  EXPECT_EQ(targets.damping, (std::vector<double>{0, 0.5, 0}));
+}
+
+TEST(ReadTargets, RejectsABadCountOrLineCount) {
+  EXPECT_TRUE(mentions(targetError("# nothing\n", 3), {"net.target:1: ", "no data"}));
+  EXPECT_TRUE(mentions(targetError("1 2\n", 3), {"net.target:1: ", "only the number", "'1 2'"}));
+  EXPECT_TRUE(mentions(targetError("2\n0 1\n", 3),
+                       {"net.target:2: ", "expected 2 targets, file ends after 1"}));
+  EXPECT_TRUE(mentions(targetError("1\n0 1\n\n1 1\n", 3),
+                       {"net.target:4: ", "extra data after the 1 target", "'1 1'"}));
+}
+
+TEST(ReadTargets, RejectsBadLines) {
+  EXPECT_TRUE(
+      mentions(targetError("1\n0\n", 3), {"net.target:2: ", "2 or 3 values", "not 1", "'0'"}));
+  EXPECT_TRUE(mentions(targetError("1\n0 1 2 3\n", 3),
+                       {"net.target:2: ", "2 or 3 values", "not 4", "'0 1 2 3'"}));
+  EXPECT_TRUE(mentions(targetError("1\n0 stiff\n", 3),
+                       {"net.target:2: ", "stiffness (kappa) is not a number", "'stiff'"}));
+  EXPECT_TRUE(mentions(targetError("1\n0 1 NaN\n", 3),
+                       {"net.target:2: ", "damping (eta) is not finite", "'NaN'"}));
+  EXPECT_TRUE(mentions(targetError("1\n0 -5 1\n", 3),
+                       {"net.target:2: ", "stiffness (kappa) is negative", "'-5'"}));
+  EXPECT_TRUE(mentions(targetError("1\n0 5 -1e-3\n", 3),
+                       {"net.target:2: ", "damping (eta) is negative", "'-1e-3'"}));
+  EXPECT_TRUE(mentions(targetError("1\n3 5\n", 3),
+                       {"net.target:2: ", "node index 3 is out of range [0, 3)", "'3'"}));
+  EXPECT_TRUE(mentions(targetError("1\n-1 5\n", 3),
+                       {"net.target:2: ", "node index -1 is out of range [0, 3)", "'-1'"}));
+  EXPECT_TRUE(mentions(targetError("1\nx 5\n", 3),
+                       {"net.target:2: ", "node index is not an integer", "'x'"}));
+}
+
+TEST(ReadTargets, RejectsANodeListedTwiceNamingBothLines) {
+  EXPECT_TRUE(mentions(
+      targetError("3\n1 10\n# c\n2 10\n\n1 20 1\n", 3),
+      {"net.target:6: ", "node 1 has a target on line 2 and again on line 6", "'1 20 1'"}));
+}
+
+TEST(ReadLinkValues, ParsesOneValuePerLink) {
+  std::istringstream in(
+      "# dashpot damping per link\n"
+      "3\n"
+      "0.5\n"
+      "\n"
+      "  0   # undamped\n"
+      "1e2\r\n");
+  EXPECT_EQ(hooke::io::readLinkValues(in, "net.damping", 3, "damping"),
+            (std::vector<double>{0.5, 0, 100}));
+}
+
+TEST(ReadLinkValues, RejectsBadFiles) {
+  EXPECT_TRUE(mentions(dampingError("", 2), {"net.damping: ", "number of damping values"}));
+  EXPECT_TRUE(
+      mentions(dampingError("# c\n3\n1\n1\n1\n", 2),
+               {"net.damping:2: ", "lists 3 damping values but the scene has 2 links", "'3'"}));
+  EXPECT_TRUE(
+      mentions(dampingError("1\n1\n", 2),
+               {"net.damping:1: ", "lists 1 damping value but the scene has 2 links", "'1'"}));
+  EXPECT_TRUE(mentions(dampingError("2.0\n", 2),
+                       {"net.damping:1: ", "number of damping values is not an integer", "'2.0'"}));
+  EXPECT_TRUE(mentions(dampingError("2\n1\n", 2),
+                       {"net.damping:2: ", "expected 2 damping values, file ends after 1"}));
+  EXPECT_TRUE(mentions(dampingError("1\n1\n2\n", 1),
+                       {"net.damping:3: ", "extra data after the 1 damping value", "'2'"}));
+  EXPECT_TRUE(mentions(dampingError("2\n1\n1 2\n", 2),
+                       {"net.damping:3: ", "exactly 1 damping value", "not 2", "'1 2'"}));
+  EXPECT_TRUE(mentions(dampingError("2\n1\nlots\n", 2),
+                       {"net.damping:3: ", "damping is not a number", "'lots'"}));
+  EXPECT_TRUE(mentions(dampingError("2\n1\nnan\n", 2),
+                       {"net.damping:3: ", "damping is not finite", "'nan'"}));
+  EXPECT_TRUE(mentions(dampingError("2\n-0.1\n1\n", 2),
+                       {"net.damping:2: ", "damping is negative", "'-0.1'"}));
+}
+
+TEST(NetworkFiles, PathOverloadsOfTheNodeAndLinkFilesReadFilesAndNameThePath) {
+  const std::string dir = ::testing::TempDir();
+  const std::string anchorPath = dir + "hooke_test_net.anchor";
+  const std::string loadPath = dir + "hooke_test_net.load";
+  const std::string targetPath = dir + "hooke_test_net.target";
+  const std::string dampingPath = dir + "hooke_test_net.damping";
+  std::ofstream(anchorPath) << "2\n0\n1\n";
+  std::ofstream(loadPath) << "1\n1 0 0 -1\n";
+  std::ofstream(targetPath) << "2\n0 1 0.5\n0 2\n";
+  std::ofstream(dampingPath) << "1\n0.25\n";
+
+  EXPECT_EQ(hooke::io::readAnchorFile(anchorPath, 2), (std::vector<std::int64_t>{0, 1}));
+  const PointLoadData loads = hooke::io::readPointLoadFile(loadPath, 2);
+  EXPECT_EQ(loads.nodes, (std::vector<std::int64_t>{1}));
+  EXPECT_EQ(loads.forces, (std::vector<double>{0, 0, -1}));
+  EXPECT_EQ(hooke::io::readLinkValueFile(dampingPath, 1, "damping"), (std::vector<double>{0.25}));
+  EXPECT_TRUE(mentions(inputErrorOf([&] { hooke::io::readTargetFile(targetPath, 2); }),
+                       {targetPath + ":3: ", "node 0 has a target on line 2 and again on line 3"}));
+  EXPECT_TRUE(mentions(inputErrorOf([&] { hooke::io::readAnchorFile(anchorPath, 1); }),
+                       {anchorPath + ":3: ", "out of range [0, 1)", "'1'"}));
+
+  const std::string missing = dir + "hooke_test_no_such_file.anchor";
+  EXPECT_TRUE(mentions(inputErrorOf([&] { hooke::io::readAnchorFile(missing, 2); }),
+                       {missing, "cannot open"}));
+  EXPECT_TRUE(mentions(inputErrorOf([&] { hooke::io::readPointLoadFile(missing, 2); }),
+                       {missing, "cannot open"}));
+  EXPECT_TRUE(mentions(inputErrorOf([&] { hooke::io::readTargetFile(missing, 2); }),
+                       {missing, "cannot open"}));
+  EXPECT_TRUE(mentions(inputErrorOf([&] { hooke::io::readLinkValueFile(missing, 1, "damping"); }),
                        {missing, "cannot open"}));
 }
 

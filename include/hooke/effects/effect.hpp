@@ -3,23 +3,30 @@
 //
 // Each step solves r(X) = M (X - Z) - h^2 F(X) = 0 with the Newton matrix J = M + h^2 K,
 // K = -dF/dX (see docs/architecture.md). An effect only *adds* its share: -h^2 F_e to r and
-// +h^2 K_e to J. Zeroing, the mass terms and fill are the step problem's job, so an effect
-// knows nothing of time integration or of the other effects.
+// +h^2 K_e to J. Zeroing, the mass terms, pinned rows and fill are the step problem's job, so
+// an effect knows nothing of time integration or of the other effects.
 
 #include "hooke/assembly/block_layout.hpp"
 #include "hooke/core/types.hpp"
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace hooke {
 
 /// What an effect may read and where it adds, for one evaluation on one rank.
 struct AssemblyTargets {
   ConstDofView positions;  ///< x y z of every overlap node (owned first, then ghosts)
-  DofView residual;        ///< owned dofs
-  ValuesView values;       ///< local CRS values of J; empty when only the residual is wanted
-  BlockLayout layout;      ///< where each 3x3 block of J lives in `values`
-  double h2 = 0;           ///< h^2: the force scale of the integrator (dt^2 for backward Euler)
+  /// Velocities at the new time are U = velocityScale * (X - velocityOrigin): backward Euler
+  /// has 1/dt and X^n. Effects that depend on velocity (dashpots) read them this way.
+  ConstDofView velocityOrigin;
+  double velocityScale = 0;
+  double time = 0;     ///< the time at the end of the step
+  DofView residual;    ///< owned dofs
+  ValuesView values;   ///< local CRS values of J; empty when only the residual is wanted
+  BlockLayout layout;  ///< where each 3x3 block of J lives in `values`
+  double h2 = 0;       ///< h^2: the force scale of the integrator (dt^2 for backward Euler)
 
   bool wantsTangent() const { return values.extent(0) > 0; }
 };
@@ -34,9 +41,17 @@ class Effect {
   /// Adds -h^2 F to targets.residual and, when wanted, +h^2 K to targets.values.
   virtual void assemble(const AssemblyTargets& targets) const = 0;
 
-  /// This rank's share of the effect's potential energy at `positions` (overlap nodes); the
-  /// shares of all ranks sum to the total, each term counted on exactly one rank.
-  virtual double energy(const ConstDofView& positions) const = 0;
+  /// This rank's share of the effect's potential energy at `positions` (overlap nodes) and
+  /// `time`; the shares of all ranks sum to the total, each term counted on exactly one rank.
+  /// Dissipative effects have none and return 0.
+  virtual double energy(const ConstDofView& positions, double time) const = 0;
+
+  /// Global indices of the nodes this effect holds fixed (Pinned Nodes); the step problem
+  /// removes them from the unknowns.
+  virtual std::vector<std::int64_t> pinnedNodes() const { return {}; }
+
+  /// False when the tangent it adds is not symmetric (exact dashpots): CG cannot solve with it.
+  virtual bool symmetricTangent() const { return true; }
 };
 
 }  // namespace hooke

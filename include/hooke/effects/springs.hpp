@@ -1,18 +1,18 @@
 #pragma once
 // Springs: the seed's effect, one Hookean link per network link.
 
-#include "hooke/effects/effect.hpp"
-#include "hooke/network/distribution.hpp"
+#include "hooke/effects/registry.hpp"
 
 namespace hooke {
 
 class Springs final : public Effect {
  public:
   Springs(const Network& global, const DistributedNetwork& local);
+  static EffectRegistration registration();
 
   std::string name() const override { return "Springs"; }
   void assemble(const AssemblyTargets& targets) const override;
-  double energy(const ConstDofView& positions) const override;
+  double energy(const ConstDofView& positions, double time) const override;
 
  private:
   LinkNodesView ends_;

@@ -1,6 +1,7 @@
 #pragma once
 // Backward Euler, the seed's method: (U - U^n)/dt = M^-1 F(X), (X - X^n)/dt = U. Eliminating U
-// gives the step problem with Z = X^n + dt U^n and h = dt; then U = (X - X^n)/dt.
+// gives the step problem with Z = X^n + dt U^n and h = dt; then U = (X - X^n)/dt, so the velocity
+// origin is Y = X^n and c = 1/dt.
 
 #include "hooke/integrators/integrator.hpp"
 
@@ -9,7 +10,8 @@ namespace hooke {
 class BackwardEuler final : public Integrator {
  public:
   std::string name() const override { return "Backward Euler"; }
-  double predict(const State& state, double dt, Vector& predictor) const override;
+  StepData predict(const State& state, double dt, Vector& predictor,
+                   Vector& velocityOrigin) const override;
   /// The previous positions X^n: the reference solver's choice, and on stiff networks far
   /// closer to the root than the inertial predictor Z (4 against 12-17 iterations measured).
   void initialGuess(const State& state, Vector& guess) const override;

@@ -1,7 +1,8 @@
 #pragma once
 // A time integrator turns "advance the state by dt" into one step problem r(X) = M (X - Z) -
-// h^2 F(X) = 0: it supplies the predictor Z, the force scale h^2 and the Newton initial guess,
-// and recovers the velocity once X is known. It knows nothing of the forces.
+// h^2 F(X) = 0: it supplies the predictor Z, the force scale h^2, how velocities at the new time
+// follow from X (for dashpots), and the Newton initial guess, and recovers the velocity once X is
+// known. It knows nothing of the forces.
 
 #include "hooke/problem/step_problem.hpp"
 
@@ -24,8 +25,10 @@ class Integrator {
   virtual ~Integrator() = default;
   virtual std::string name() const = 0;
 
-  /// Sets Z and returns h^2 for a step of size dt from `state`.
-  virtual double predict(const State& state, double dt, Vector& predictor) const = 0;
+  /// For a step of size dt from `state`: sets the predictor Z and the velocity origin Y
+  /// (U = c (X - Y) at the new time) and returns h^2, c and the new time.
+  virtual StepData predict(const State& state, double dt, Vector& predictor,
+                           Vector& velocityOrigin) const = 0;
   /// The Newton initial guess for that step.
   virtual void initialGuess(const State& state, Vector& guess) const = 0;
   /// Accepts the solved positions: updates positions, velocities, time and step count.

@@ -10,11 +10,13 @@
 #include "hooke/assembly/jacobian_graph.hpp"
 #include "hooke/effects/effect.hpp"
 #include "hooke/network/distribution.hpp"
+#include "hooke/simulation/run_summary.hpp"
 
 #include <Thyra_StateFuncModelEvaluatorBase.hpp>
 #include <Tpetra_Vector_decl.hpp>
 
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace hooke {
@@ -27,13 +29,26 @@ struct AssemblyStats {
   int residuals = 0, jacobians = 0;
 };
 
+/// One step's data from the integrator: r = M (X - Z) - h^2 F(X), U = velocityScale (X - Y).
+struct StepData {
+  double h2 = 0;
+  double velocityScale = 0;
+  double time = 0;  ///< at the end of the step
+};
+
 class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
  public:
-  StepProblem(const DistributedNetwork& network, const std::vector<double>& masses,
+  /// Pinned nodes (from the effects that pin) are held at their positions in `global`.
+  StepProblem(const DistributedNetwork& network, const Network& global,
               std::vector<std::unique_ptr<Effect>> effects);
 
-  /// The step's predictor Z and force scale h^2.
-  void setStep(const Vector& predictor, double h2);
+  /// The step's predictor Z, velocity origin Y and coefficients.
+  void setStep(const Vector& predictor, const Vector& velocityOrigin, const StepData& data);
+
+  /// Puts the pinned dofs of x at their fixed positions, exactly.
+  void enforcePins(Vector& x) const;
+  /// Sets the pinned dofs of v to zero (their velocities).
+  void zeroPinned(Vector& v) const;
 
   /// The linear solver NOX's Thyra group uses on J.
   void setLinearSolverFactory(
@@ -45,10 +60,13 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
   /// A new matrix on the shared graph.
   Teuchos::RCP<CrsMatrix> createMatrix() const;
 
-  /// The sum over all ranks of the effects' potential energy at x.
-  double potentialEnergy(const Vector& x) const;
+  /// The sum over all ranks of the effects' potential energy at x and time.
+  double potentialEnergy(const Vector& x, double time) const;
 
   const std::vector<std::unique_ptr<Effect>>& effects() const { return effects_; }
+  const std::vector<EffectCost>& effectCosts() const { return effectCosts_; }
+  /// Global number of pinned nodes.
+  long long numPinned() const { return numPinnedGlobal_; }
   const AssemblyStats& stats() const { return stats_; }
   void resetStats() const { stats_ = AssemblyStats(); }
   Teuchos::RCP<const Map> dofMap() const { return network_.dofMap(); }
@@ -66,16 +84,24 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
   void evalModelImpl(const Thyra::ModelEvaluatorBase::InArgs<double>& inArgs,
                      const Thyra::ModelEvaluatorBase::OutArgs<double>& outArgs) const override;
 
-  /// Imports ghost positions of x and returns the overlap positions.
+  /// Imports ghost positions of x, holds pinned nodes in place, returns the overlap positions.
   ConstDofView overlapPositions(const Vector& x) const;
+  /// Pinned rows: zero residual, mass on the diagonal, no coupling in rows or columns.
+  void constrainPinned(const DofView& residual, const ValuesView& values) const;
 
   const DistributedNetwork& network_;
   JacobianGraph graph_;
   ScalarView masses_;
   std::vector<std::unique_ptr<Effect>> effects_;
-  Teuchos::RCP<Vector> predictor_, overlap_;
+  Teuchos::RCP<Vector> predictor_, overlap_, originOverlap_;
   DofView scratchResidual_;
-  double h2_ = 0;
+  StepData step_;
+  // Pinned nodes: overlap index and fixed x y z; owned flags for rows and columns.
+  OrdinalView pinnedOverlap_;
+  DofView pinnedPositions_;
+  Kokkos::View<bool*, DeviceType> isPinned_;  ///< per overlap node
+  long long numPinnedGlobal_ = 0;
+  mutable std::vector<EffectCost> effectCosts_;
   Teuchos::RCP<const Thyra::VectorSpaceBase<double>> space_;
   Teuchos::RCP<const Thyra::LinearOpWithSolveFactoryBase<double>> linearSolverFactory_;
   Thyra::ModelEvaluatorBase::InArgs<double> nominal_;

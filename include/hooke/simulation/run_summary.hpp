@@ -9,6 +9,13 @@
 
 namespace hooke {
 
+/// What one effect cost over the whole run.
+struct EffectCost {
+  std::string name;
+  long evaluations = 0;
+  double seconds = 0;
+};
+
 /// Conserved or dissipated quantities of a state, summed over all nodes.
 struct Invariants {
   std::array<double, 3> momentum{};  ///< sum of M U
@@ -34,7 +41,8 @@ struct RunSummary {
   int threads = 1;
   std::string executionSpace;
   long long nodes = 0, links = 0;
-  std::vector<std::string> effects;
+  std::vector<EffectCost> effects;  ///< the active effects, with their evaluation cost
+  long long pinned = 0;
   double setupSeconds = 0;
   Invariants initial;
   std::vector<StepRecord> steps;

@@ -39,7 +39,7 @@ class Simulation {
   std::unique_ptr<NewtonSolver> newton_;
   std::unique_ptr<RunOutput> output_;
   State state_;
-  Teuchos::RCP<Vector> predictor_, iterate_;
+  Teuchos::RCP<Vector> predictor_, origin_, iterate_;
   ScalarView masses_;
   double dt_ = 0;
   long numSteps_ = 0;

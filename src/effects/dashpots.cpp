@@ -1,0 +1,108 @@
+#include "hooke/effects/dashpots.hpp"
+
+#include "hooke/core/error.hpp"
+#include "hooke/io/network_files.hpp"
+
+#include <Teuchos_StandardParameterEntryValidators.hpp>
+
+namespace hooke {
+
+namespace {
+
+/// One dashpot: its force into both endpoints' rows and, when wanted, its four blocks.
+struct DashpotAssembly {
+  ConstDofView x, y;
+  DofView r;
+  ValuesView values;
+  BlockLayout layout;
+  LinkNodesView ends;
+  ScalarView D;
+  LocalOrdinal numOwned;
+  double c, h2;
+  bool tangent, exact;
+
+  KOKKOS_INLINE_FUNCTION void operator()(const LocalOrdinal l) const {
+    const LocalOrdinal k = ends(l, 0), j = ends(l, 1);
+    double d[3], w[3];
+    for (int a = 0; a < 3; ++a) {
+      d[a] = x(3 * j + a) - x(3 * k + a);
+      w[a] = c * (d[a] - (y(3 * j + a) - y(3 * k + a)));  // U_j - U_k
+    }
+    const double R = Kokkos::Experimental::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    if (R == 0.0) return;  // no direction, no dashpot force
+    double e[3], v[3];
+    for (int a = 0; a < 3; ++a) e[a] = d[a] / R;
+    const double s = w[0] * e[0] + w[1] * e[1] + w[2] * e[2];
+    for (int a = 0; a < 3; ++a) v[a] = w[a] - s * e[a];  // (I - P) w
+    const double Dl = D(l);
+    double f[3], G[9];
+    for (int a = 0; a < 3; ++a) {
+      f[a] = Dl * s * e[a];
+      for (int b = 0; b < 3; ++b) {
+        const double unsymmetric = exact ? e[a] * v[b] : 0.5 * (e[a] * v[b] + v[a] * e[b]);
+        G[3 * a + b] = Dl * (c * e[a] * e[b] + (s * ((a == b) - e[a] * e[b]) + unsymmetric) / R);
+      }
+    }
+    if (k < numOwned) {
+      for (int a = 0; a < 3; ++a) scatterAdd(r(3 * k + a), -h2 * f[a]);
+      if (tangent) {
+        layout.addBlock(values, k, layout.diagonal(k), h2, G);
+        layout.addBlock(values, k, layout.linkBlock(l, 0), -h2, G);
+      }
+    }
+    if (j < numOwned) {
+      for (int a = 0; a < 3; ++a) scatterAdd(r(3 * j + a), h2 * f[a]);
+      if (tangent) {
+        layout.addBlock(values, j, layout.diagonal(j), h2, G);
+        layout.addBlock(values, j, layout.linkBlock(l, 1), -h2, G);
+      }
+    }
+  }
+};
+
+}  // namespace
+
+EffectRegistration Dashpots::registration() {
+  return {"Dashpots", "Linear dampers along every link: F_k = D ((U_j - U_k) . e) e",
+          [] {
+            auto valid = Teuchos::rcp(new Teuchos::ParameterList("Dashpots"));
+            const auto nonNegative = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<double>());
+            nonNegative->setMin(0.0);
+            valid->set("Damping", 0.0, "D of every link, unless a File gives one per link",
+                       nonNegative);
+            valid->set("File", "",
+                       "Per-link damping: first line M (the number of links), then one D a "
+                       "line, relative to the scene's folder",
+                       Teuchos::rcp(new Teuchos::FileNameValidator(false)));
+            Teuchos::setStringToIntegralParameter<int>(
+                "Tangent", "Symmetrized",
+                "Symmetrized: (G + G^T)/2, CG stays valid and Newton converges linearly to the "
+                "exact root; Exact: G, quadratic, needs GMRES",
+                Teuchos::tuple<std::string>("Symmetrized", "Exact"), valid.get());
+            return valid;
+          },
+          [](const EffectContext& c) { return std::make_unique<Dashpots>(c); }};
+}
+
+Dashpots::Dashpots(const EffectContext& context)
+    : ends_(context.local.linkNodes()),
+      numOwned_(context.local.numOwnedNodes()),
+      exact_(context.params.get<std::string>("Tangent") == "Exact") {
+  const auto file = effectFile(context, "File");
+  const auto numLinks = context.global.numLinks();
+  const auto perLink = file.empty()
+                           ? std::vector<double>(numLinks, context.params.get<double>("Damping"))
+                           : io::readLinkValueFile(file, numLinks, "damping");
+  if (numLinks == 0) throw InputError(context.origin + ": the network has no links to damp");
+  damping_ = context.local.localLinkValues(perLink, "hooke::Dashpots::damping");
+}
+
+void Dashpots::assemble(const AssemblyTargets& t) const {
+  const DashpotAssembly kernel{
+      t.positions, t.velocityOrigin, t.residual,      t.values, t.layout,         ends_,
+      damping_,    numOwned_,        t.velocityScale, t.h2,     t.wantsTangent(), exact_};
+  Kokkos::parallel_for("hooke::Dashpots::assemble",
+                       Kokkos::RangePolicy<ExecutionSpace>(0, ends_.extent(0)), kernel);
+}
+
+}  // namespace hooke

@@ -1,0 +1,44 @@
+#include "hooke/effects/pinned_nodes.hpp"
+
+#include "hooke/core/error.hpp"
+#include "hooke/io/network_files.hpp"
+
+#include <Teuchos_StandardParameterEntryValidators.hpp>
+
+namespace hooke {
+
+EffectRegistration PinnedNodes::registration() {
+  return {"Pinned Nodes", "Nodes held exactly at their initial positions (not a penalty)",
+          [] {
+            auto valid = Teuchos::rcp(new Teuchos::ParameterList("Pinned Nodes"));
+            const auto index = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<int>());
+            index->setMin(0);
+            valid->set("Nodes", Teuchos::Array<int>(), "0-based indices of the pinned nodes",
+                       Teuchos::rcp(new Teuchos::ArrayNumberValidator<int>(index)));
+            valid->set("File", "",
+                       "IBAMR .anchor file (first line M, then one node index a line), relative "
+                       "to the scene's folder; adds to Nodes",
+                       Teuchos::rcp(new Teuchos::FileNameValidator(false)));
+            return valid;
+          },
+          [](const EffectContext& c) { return std::make_unique<PinnedNodes>(c); }};
+}
+
+PinnedNodes::PinnedNodes(const EffectContext& context) {
+  const auto n = context.global.numNodes();
+  for (int node : context.params.get<Teuchos::Array<int>>("Nodes")) {
+    if (node >= n)
+      throw InputError(context.origin + "/Nodes: node " + std::to_string(node) +
+                       " is out of range [0, " + std::to_string(n) + ")");
+    nodes_.push_back(node);
+  }
+  const auto file = effectFile(context, "File");
+  if (!file.empty()) {
+    const auto fromFile = io::readAnchorFile(file, n);
+    nodes_.insert(nodes_.end(), fromFile.begin(), fromFile.end());
+  }
+  if (nodes_.empty())
+    throw InputError(context.origin + ": no nodes pinned; give 'Nodes' or 'File'");
+}
+
+}  // namespace hooke

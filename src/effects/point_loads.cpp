@@ -1,0 +1,88 @@
+#include "hooke/effects/point_loads.hpp"
+
+#include "hooke/core/error.hpp"
+#include "hooke/io/network_files.hpp"
+
+#include <Teuchos_StandardParameterEntryValidators.hpp>
+
+#include <algorithm>
+
+namespace hooke {
+
+EffectRegistration PointLoads::registration() {
+  return {"Point Loads", "Constant external forces on listed nodes, optionally ramped",
+          [] {
+            auto valid = Teuchos::rcp(new Teuchos::ParameterList("Point Loads"));
+            valid->set("File", "",
+                       "Loads: first line M, then M lines 'i fx fy fz', relative to the "
+                       "scene's folder (required)",
+                       Teuchos::rcp(new Teuchos::FileNameValidator(false)));
+            const auto nonNegative = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<double>());
+            nonNegative->setMin(0.0);
+            valid->set("Ramp Time", 0.0,
+                       "Scale the loads by min(t / Ramp Time, 1), t the time at the end of the "
+                       "step; 0: full loads from the start",
+                       nonNegative);
+            return valid;
+          },
+          [](const EffectContext& c) { return std::make_unique<PointLoads>(c); }};
+}
+
+PointLoads::PointLoads(const EffectContext& context)
+    : rampTime_(context.params.get<double>("Ramp Time")) {
+  const auto file = effectFile(context, "File");
+  if (file.empty()) throw InputError(context.origin + "/File: a load file is required");
+  const auto loads = io::readPointLoadFile(file, context.global.numNodes());
+  // Keep the loads on owned nodes: each load acts once, on its owner.
+  const auto& owned = context.local.overlapNodes();
+  const LocalOrdinal numOwned = context.local.numOwnedNodes();
+  std::vector<LocalOrdinal> nodes;
+  std::vector<double> forces;
+  for (size_t i = 0; i < loads.nodes.size(); ++i) {
+    const auto first = owned.begin(), last = owned.begin() + numOwned;
+    const auto it = std::lower_bound(first, last, loads.nodes[i]);
+    if (it == last || *it != loads.nodes[i]) continue;
+    nodes.push_back(static_cast<LocalOrdinal>(it - first));
+    forces.insert(forces.end(), loads.forces.begin() + 3 * i, loads.forces.begin() + 3 * i + 3);
+  }
+  nodes_ = OrdinalView("hooke::PointLoads::nodes", nodes.size());
+  forces_ = DofView("hooke::PointLoads::forces", forces.size());
+  const auto nodesHost = Kokkos::create_mirror_view(nodes_);
+  const auto forcesHost = Kokkos::create_mirror_view(forces_);
+  for (size_t i = 0; i < nodes.size(); ++i) nodesHost(i) = nodes[i];
+  for (size_t i = 0; i < forces.size(); ++i) forcesHost(i) = forces[i];
+  Kokkos::deep_copy(nodes_, nodesHost);
+  Kokkos::deep_copy(forces_, forcesHost);
+}
+
+double PointLoads::ramp(double time) const {
+  return rampTime_ > 0 ? std::min(time / rampTime_, 1.0) : 1.0;
+}
+
+void PointLoads::assemble(const AssemblyTargets& t) const {
+  const auto nodes = nodes_;
+  const auto f = forces_;
+  const auto r = t.residual;
+  const double scale = t.h2 * ramp(t.time);
+  // Several loads may share a node, so the scatter is atomic when threads run.
+  Kokkos::parallel_for(
+      "hooke::PointLoads::assemble", Kokkos::RangePolicy<ExecutionSpace>(0, nodes.extent(0)),
+      KOKKOS_LAMBDA(const LocalOrdinal i) {
+        for (int a = 0; a < 3; ++a) scatterAdd(r(3 * nodes(i) + a), -scale * f(3 * i + a));
+      });
+}
+
+double PointLoads::energy(const ConstDofView& x, double time) const {
+  const auto nodes = nodes_;
+  const auto f = forces_;
+  double total = 0;
+  Kokkos::parallel_reduce(
+      "hooke::PointLoads::energy", Kokkos::RangePolicy<ExecutionSpace>(0, nodes.extent(0)),
+      KOKKOS_LAMBDA(const LocalOrdinal i, double& sum) {
+        for (int a = 0; a < 3; ++a) sum -= f(3 * i + a) * x(3 * nodes(i) + a);
+      },
+      total);
+  return ramp(time) * total;
+}
+
+}  // namespace hooke

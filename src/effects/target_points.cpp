@@ -1,0 +1,117 @@
+#include "hooke/effects/target_points.hpp"
+
+#include "hooke/core/error.hpp"
+#include "hooke/io/network_files.hpp"
+
+#include <Teuchos_StandardParameterEntryValidators.hpp>
+
+#include <algorithm>
+
+namespace hooke {
+
+EffectRegistration TargetPoints::registration() {
+  return {"Target Points", "Nodes tied to target positions by zero-rest-length springs",
+          [] {
+            auto valid = Teuchos::rcp(new Teuchos::ParameterList("Target Points"));
+            const auto file = Teuchos::rcp(new Teuchos::FileNameValidator(false));
+            valid->set("File", "",
+                       "IBAMR .target file (first line M, then 'i kappa [eta]' a line), "
+                       "relative to the scene's folder (required)",
+                       file);
+            valid->set("Target Positions File", "",
+                       "Targets in .vertex format, one per line of File in the same order; "
+                       "default: each node's initial position",
+                       file);
+            return valid;
+          },
+          [](const EffectContext& c) { return std::make_unique<TargetPoints>(c); }};
+}
+
+TargetPoints::TargetPoints(const EffectContext& context) {
+  const auto file = effectFile(context, "File");
+  if (file.empty()) throw InputError(context.origin + "/File: a .target file is required");
+  const auto& global = context.global;
+  const auto data = io::readTargetFile(file, global.numNodes());
+  std::vector<double> where;
+  const auto positionsFile = effectFile(context, "Target Positions File");
+  if (!positionsFile.empty()) {
+    where = io::readVertexFile(positionsFile);
+    if (where.size() != 3 * data.nodes.size())
+      throw InputError(positionsFile + ": " + std::to_string(where.size() / 3) +
+                       " target positions for " + std::to_string(data.nodes.size()) + " targets");
+  } else {
+    for (auto node : data.nodes)
+      where.insert(where.end(), global.positions.begin() + 3 * node,
+                   global.positions.begin() + 3 * node + 3);
+  }
+  const auto& overlap = context.local.overlapNodes();
+  const auto first = overlap.begin(), last = overlap.begin() + context.local.numOwnedNodes();
+  std::vector<size_t> mine;
+  std::vector<LocalOrdinal> local;
+  for (size_t i = 0; i < data.nodes.size(); ++i) {
+    const auto it = std::lower_bound(first, last, data.nodes[i]);
+    if (it == last || *it != data.nodes[i]) continue;
+    mine.push_back(i);
+    local.push_back(static_cast<LocalOrdinal>(it - first));
+  }
+  nodes_ = OrdinalView("hooke::TargetPoints::nodes", mine.size());
+  targets_ = DofView("hooke::TargetPoints::targets", 3 * mine.size());
+  stiffness_ = ScalarView("hooke::TargetPoints::kappa", mine.size());
+  damping_ = ScalarView("hooke::TargetPoints::eta", mine.size());
+  auto n = Kokkos::create_mirror_view(nodes_);
+  auto t = Kokkos::create_mirror_view(targets_);
+  auto kappa = Kokkos::create_mirror_view(stiffness_);
+  auto eta = Kokkos::create_mirror_view(damping_);
+  for (size_t m = 0; m < mine.size(); ++m) {
+    n(m) = local[m];
+    kappa(m) = data.stiffness[mine[m]];
+    eta(m) = data.damping[mine[m]];
+    for (int a = 0; a < 3; ++a) t(3 * m + a) = where[3 * mine[m] + a];
+  }
+  Kokkos::deep_copy(nodes_, n);
+  Kokkos::deep_copy(targets_, t);
+  Kokkos::deep_copy(stiffness_, kappa);
+  Kokkos::deep_copy(damping_, eta);
+}
+
+void TargetPoints::assemble(const AssemblyTargets& t) const {
+  const auto nodes = nodes_;
+  const auto target = targets_;
+  const auto kappa = stiffness_, eta = damping_;
+  const auto x = t.positions, y = t.velocityOrigin;
+  const auto r = t.residual;
+  const auto values = t.values;
+  const auto layout = t.layout;
+  const double h2 = t.h2, c = t.velocityScale;
+  const bool tangent = t.wantsTangent();
+  Kokkos::parallel_for(
+      "hooke::TargetPoints::assemble", Kokkos::RangePolicy<ExecutionSpace>(0, nodes.extent(0)),
+      KOKKOS_LAMBDA(const LocalOrdinal m) {
+        const LocalOrdinal k = nodes(m);
+        for (int a = 0; a < 3; ++a) {
+          const double u = c * (x(3 * k + a) - y(3 * k + a));
+          const double f = kappa(m) * (target(3 * m + a) - x(3 * k + a)) - eta(m) * u;
+          r(3 * k + a) -= h2 * f;
+        }
+        if (tangent) layout.addDiagonal(values, k, h2 * (kappa(m) + eta(m) * c));
+      });
+}
+
+double TargetPoints::energy(const ConstDofView& x, double) const {
+  const auto nodes = nodes_;
+  const auto target = targets_;
+  const auto kappa = stiffness_;
+  double total = 0;
+  Kokkos::parallel_reduce(
+      "hooke::TargetPoints::energy", Kokkos::RangePolicy<ExecutionSpace>(0, nodes.extent(0)),
+      KOKKOS_LAMBDA(const LocalOrdinal m, double& sum) {
+        for (int a = 0; a < 3; ++a) {
+          const double d = x(3 * nodes(m) + a) - target(3 * m + a);
+          sum += 0.5 * kappa(m) * d * d;
+        }
+      },
+      total);
+  return total;
+}
+
+}  // namespace hooke
