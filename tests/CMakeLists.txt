@@ -1,4 +1,4 @@
-# Hooke's tests. Labels: unit (no MPI), mpi (run through mpiexec on 1 and 2 ranks),
+# Hooke's tests. Labels: unit (no MPI), mpi (run through mpiexec on 1 and 2 ranks), example,
 # regression (reference cases from an independent solver), cli (the hooke executable:
 # presets, bad input, the default scene).
 
@@ -36,7 +36,8 @@ add_test(NAME unit COMMAND hooke_unit_tests)
 set_tests_properties(unit PROPERTIES LABELS unit)
 
 hooke_mpi_test(test_numerics RANKS 1 2 SOURCES
-  core/test_jacobian_fd.cpp core/test_two_node_recurrence.cpp core/test_conservation.cpp)
+  core/test_jacobian_fd.cpp core/test_two_node_recurrence.cpp core/test_conservation.cpp
+  core/test_effects.cpp)
 hooke_mpi_test(test_rank_agreement RANKS 2 SOURCES core/test_rank_agreement.cpp LABELS regression)
 
 # The backward-Euler reference cases, on 1 and 2 ranks: springs only, then with pins, gravity
@@ -133,3 +134,20 @@ add_test(NAME reference.compressed_mild.backtrack
     "--extra=--set" "--extra=Nonlinear Solver/NOX/Line Search/Method=Backtrack")
 set_tests_properties(reference.compressed_mild.backtrack PROPERTIES LABELS "regression;cli"
   ENVIRONMENT "${HOOKE_TEST_ENV}")
+
+# Every example runs, shortened to 5 steps; the lattice also on 2 ranks.
+foreach(example hanging-chain.xml cloth-drape.xml lattice-on-ground.xml tethered-network/scene.xml)
+  string(REGEX REPLACE "[/.]" "-" name ${example})
+  set(ranks 1)
+  if(example STREQUAL "lattice-on-ground.xml")
+    set(ranks 1 2)
+  endif()
+  foreach(np IN LISTS ranks)
+    add_test(NAME example.${name}.np${np}
+      COMMAND ${HOOKE_MPIEXEC} ${np} $<TARGET_FILE:hooke_app>
+        ${PROJECT_SOURCE_DIR}/examples/${example} --set "Time Integration/Number of Steps=5"
+        --output-dir ${CMAKE_CURRENT_BINARY_DIR}/example-output/${name}-np${np})
+    set_tests_properties(example.${name}.np${np} PROPERTIES LABELS example PROCESSORS ${np}
+      ENVIRONMENT "${HOOKE_TEST_ENV}" PASS_REGULAR_EXPRESSION "hooke: 5 steps")
+  endforeach()
+endforeach()

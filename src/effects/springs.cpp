@@ -2,6 +2,8 @@
 
 #include "hooke/effects/spring_law.hpp"
 
+#include <Teuchos_StandardParameterEntryValidators.hpp>
+
 namespace hooke {
 
 namespace {
@@ -17,13 +19,13 @@ struct SpringAssembly {
   ScalarView S, R0;
   LocalOrdinal numOwned;
   double h2;
-  bool tangent;
+  bool tangent, projected;
 
   KOKKOS_INLINE_FUNCTION void operator()(const LocalOrdinal l) const {
     const LocalOrdinal k = ends(l, 0), j = ends(l, 1);
     double d[3], f[3], B[9];
     for (int a = 0; a < 3; ++a) d[a] = x(3 * j + a) - x(3 * k + a);
-    SpringLaw::evaluate(d, S(l), R0(l), f, B);
+    SpringLaw::evaluate(d, S(l), R0(l), f, B, projected);
     if (k < numOwned) {
       for (int a = 0; a < 3; ++a) scatterAdd(r(3 * k + a), -h2 * f[a]);
       if (tangent) {
@@ -43,15 +45,17 @@ struct SpringAssembly {
 
 }  // namespace
 
-Springs::Springs(const Network& global, const DistributedNetwork& local)
+Springs::Springs(const Network& global, const DistributedNetwork& local, bool projected)
     : ends_(local.linkNodes()),
       stiffness_(local.localLinkValues(global.stiffness, "hooke::stiffness")),
       restLength_(local.localLinkValues(global.restLength, "hooke::restLength")),
-      numOwned_(local.numOwnedNodes()) {}
+      numOwned_(local.numOwnedNodes()),
+      projected_(projected) {}
 
 void Springs::assemble(const AssemblyTargets& t) const {
-  const SpringAssembly kernel{t.positions, t.residual,  t.values,  t.layout, ends_,
-                              stiffness_,  restLength_, numOwned_, t.h2,     t.wantsTangent()};
+  const SpringAssembly kernel{t.positions, t.residual,       t.values,    t.layout,
+                              ends_,       stiffness_,       restLength_, numOwned_,
+                              t.h2,        t.wantsTangent(), projected_};
   Kokkos::parallel_for("hooke::Springs::assemble",
                        Kokkos::RangePolicy<ExecutionSpace>(0, ends_.extent(0)), kernel);
 }
@@ -60,8 +64,21 @@ EffectRegistration Springs::registration() {
   return {"Springs",
           "Hookean links (Peskin's note): the links of Spring File or the Generator; they exist "
           "whenever the network has links, and need no sublist",
-          [] { return Teuchos::rcp(new Teuchos::ParameterList("Springs")); },
-          [](const EffectContext& c) { return std::make_unique<Springs>(c.global, c.local); }};
+          [] {
+            auto valid = Teuchos::rcp(new Teuchos::ParameterList("Springs"));
+            Teuchos::setStringToIntegralParameter<int>(
+                "Tangent", "Exact",
+                "Exact: the full tangent S P + (T/R)(I - P), quadratic convergence; Projected: "
+                "T/R clamped at 0, always symmetric positive definite (safe for CG when "
+                "springs are compressed), same root, slower convergence",
+                Teuchos::tuple<std::string>("Exact", "Projected"), valid.get());
+            return valid;
+          },
+          [](const EffectContext& c) {
+            const bool projected = c.params.isParameter("Tangent") &&
+                                   c.params.get<std::string>("Tangent") == "Projected";
+            return std::make_unique<Springs>(c.global, c.local, projected);
+          }};
 }
 
 double Springs::energy(const ConstDofView& x, double) const {

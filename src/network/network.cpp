@@ -41,6 +41,12 @@ void checkNodeVector(const std::string& origin, const std::vector<double>& value
 
 }  // namespace
 
+double Network::positionScale() const {
+  double largest = 0.0;
+  for (double x : positions) largest = std::max(largest, std::abs(x));
+  return std::max(lengthScale(), largest);
+}
+
 double Network::lengthScale() const {
   const std::size_t n = positions.size() / 3;
   if (n < 2) {

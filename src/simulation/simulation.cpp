@@ -59,7 +59,7 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm) : scen
   dt_ = time.get<double>("Time Step");
   numSteps_ = time.get<int>("Number of Steps");
   newton_ = std::make_unique<NewtonSolver>(problem_, params.sublist("Nonlinear Solver"), linear,
-                                           scene.network.lengthScale());
+                                           scene.network.positionScale());
   output_ = std::make_unique<RunOutput>(params.sublist("Output"), scene.network, *network_);
 
   state_.positions = Teuchos::rcp(new Vector(network_->dofMap()));

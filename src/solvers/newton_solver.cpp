@@ -74,7 +74,7 @@ Teuchos::RCP<Teuchos::ParameterList> noxParameters(const Teuchos::ParameterList&
 
 /// The stopping rule, keeping the tests that tell why a solve failed.
 struct NewtonSolver::StatusTests {
-  StatusTests(const Teuchos::ParameterList& params, double lengthScale) {
+  StatusTests(const Teuchos::ParameterList& params, double positionScale) {
     using namespace NOX::StatusTest;
     auto converged = Teuchos::rcp(new Combo(Combo::OR));
     converged->addStatusTest(
@@ -84,7 +84,7 @@ struct NewtonSolver::StatusTests {
     const double utol = params.get<double>("Update Tolerance");
     if (utol > 0)
       converged->addStatusTest(Teuchos::rcp(new NormUpdate(
-          utol * lengthScale, NOX::Abstract::Vector::MaxNorm, NormUpdate::Unscaled)));
+          utol * positionScale, NOX::Abstract::Vector::MaxNorm, NormUpdate::Unscaled)));
     finite = Teuchos::rcp(new FiniteValue);
     maxIters = Teuchos::rcp(new MaxIters(params.get<int>("Maximum Iterations")));
     all = Teuchos::rcp(new Combo(Combo::OR));
@@ -120,8 +120,9 @@ Teuchos::RCP<const Teuchos::ParameterList> validNonlinearSolverParameters() {
              nonNegative);
   valid->set("Update Tolerance", 1e-13,
              "Newton also stops when the largest change of a coordinate in one iteration is "
-             "below this times the network's bounding-box diagonal: the round-off floor, where "
-             "the residual cannot fall further; 0 turns the test off",
+             "below this times the network's size (the larger of its bounding-box diagonal and "
+             "its largest coordinate): the round-off floor, where the residual cannot fall "
+             "further; 0 turns the test off",
              nonNegative);
   const auto positive = Teuchos::rcp(new EnhancedNumberValidator<int>());
   positive->setMin(1);
@@ -137,12 +138,12 @@ Teuchos::RCP<const Teuchos::ParameterList> validNonlinearSolverParameters() {
 }
 
 NewtonSolver::NewtonSolver(Teuchos::RCP<StepProblem> problem, const Teuchos::ParameterList& params,
-                           const Teuchos::ParameterList& linearSolver, double lengthScale)
+                           const Teuchos::ParameterList& linearSolver, double positionScale)
     : problem_(std::move(problem)),
       noxParams_(
           noxParameters(params.sublist("NOX"), requestedLinearTolerance(linearSolver, 1e-10))),
       guess_(Teuchos::rcp(new Vector(problem_->dofMap()))),
-      tests_(std::make_unique<StatusTests>(params, lengthScale)),
+      tests_(std::make_unique<StatusTests>(params, positionScale)),
       current_(Teuchos::rcp(new NewtonReport)) {
   noxGuess_ =
       Teuchos::rcp(new NOX::Thyra::Vector(Thyra::createVector(guess_, problem_->get_x_space())));

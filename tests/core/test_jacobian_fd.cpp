@@ -1,9 +1,9 @@
 // The assembled Newton matrix J = M + h^2 K against central finite differences of the assembled
 // residual, column by column, on a random 3-D network where many springs are compressed (the
-// rotational term T/R is negative there). Runs on 1 and 2 ranks: the ghost and cut-link paths
-// of the assembly are checked too.
+// rotational term T/R is negative there) -- springs alone, then with each other effect.
+// Runs on 1 and 2 ranks: the ghost and cut-link paths of the assembly are checked too.
 
-#include "hooke/effects/springs.hpp"
+#include "hooke/effects/registry.hpp"
 #include "hooke/problem/step_problem.hpp"
 #include "scene_fixture.hpp"
 
@@ -13,15 +13,25 @@
 #include <Tpetra_Vector.hpp>
 
 #include <cmath>
+#include <set>
 
 namespace {
 
 using namespace hooke;
 
-TEST(JacobianFiniteDifferences, RandomNetworkWithCompressedSprings) {
+struct Case {
+  const char* name;
+  const char* effects;  ///< the Scene/Effects sublist's body
+};
+
+class JacobianFiniteDifferences : public ::testing::TestWithParam<Case> {};
+
+TEST_P(JacobianFiniteDifferences, RandomNetworkWithCompressedSprings) {
   const auto comm = Teuchos::DefaultComm<int>::getComm();
-  test::ScratchDir dir("jacobian-fd", *comm);
-  const auto xml = dir.write("scene.xml", test::sceneXml(R"(
+  test::ScratchDir dir(std::string("jacobian-fd-") + GetParam().name, *comm);
+  dir.write("loads.txt", "3\n4 1 -2 0.5\n9 0 0 3\n4 -1 0 0\n");
+  dir.write("net.target", "3\n2 40\n7 15 0.3\n30 80 1.5\n");
+  const auto xml = dir.write("scene.xml", test::sceneXml(std::string(R"(
     <ParameterList name="Scene">
       <ParameterList name="Generator">
         <Parameter name="Type" type="string" value="Random Network"/>
@@ -34,6 +44,9 @@ TEST(JacobianFiniteDifferences, RandomNetworkWithCompressedSprings) {
         <Parameter name="Seed" type="int" value="3"/>
       </ParameterList>
       <Parameter name="Node Mass" type="double" value="0.01"/>
+      <ParameterList name="Effects">)") + GetParam().effects +
+                                                         R"(
+      </ParameterList>
     </ParameterList>)"));
   const Scene scene = loadScene(xml, SceneOptions(), *comm);
   const Network& global = scene.network;
@@ -50,17 +63,25 @@ TEST(JacobianFiniteDifferences, RandomNetworkWithCompressedSprings) {
   ASSERT_GT(compressed, global.numLinks() / 4);
 
   DistributedNetwork network(global, comm);
-  std::vector<std::unique_ptr<Effect>> effects;
-  effects.push_back(std::make_unique<Springs>(global, network));
-  StepProblem problem(network, global, std::move(effects));
+  StepProblem problem(
+      network, global,
+      EffectRegistry::builtIn().build(scene.params->sublist("Scene").sublist("Effects"), global,
+                                      network, dir.path(), xml));
+  std::set<std::int64_t> pinned;
+  for (const auto& effect : problem.effects())
+    for (auto node : effect->pinnedNodes()) pinned.insert(node);
 
-  Vector x(network.dofMap()), z(network.dofMap());
+  // x: the network's positions; Z and the velocity origin Y nearby, so that inertia, velocity
+  // (dashpots, target damping) and forces all contribute. Half the nodes sit below the ground.
+  Vector x(network.dofMap()), z(network.dofMap()), y(network.dofMap());
   for (size_t i = 0; i < network.dofMap()->getNodeNumElements(); ++i) {
     const auto gid = network.dofMap()->getGlobalElement(i);
-    x.replaceLocalValue(static_cast<LocalOrdinal>(i), global.positions[gid]);
-    z.replaceLocalValue(static_cast<LocalOrdinal>(i), global.positions[gid] + 0.01 * std::sin(gid));
+    const auto li = static_cast<LocalOrdinal>(i);
+    x.replaceLocalValue(li, global.positions[gid]);
+    z.replaceLocalValue(li, global.positions[gid] + 0.01 * std::sin(gid));
+    y.replaceLocalValue(li, global.positions[gid] - 0.02 * std::cos(0.7 * gid));
   }
-  problem.setStep(z, x, {0.1 * 0.1, 10.0, 0.1});  // h^2 S / M up to 1e3: springs dominate J
+  problem.setStep(z, y, {0.1 * 0.1, 10.0, 0.1});  // h^2 S / M up to 1e3: forces dominate J
   const auto J = problem.createMatrix();
   problem.evaluate(x, nullptr, J.get());
 
@@ -70,6 +91,8 @@ TEST(JacobianFiniteDifferences, RandomNetworkWithCompressedSprings) {
   double worst = 0, largest = 0;
   const auto n = static_cast<GlobalOrdinal>(network.dofMap()->getGlobalNumElements());
   for (GlobalOrdinal c = 0; c < n; ++c) {
+    // A pinned dof is not an unknown: its column is zero and its row the identity times M.
+    if (pinned.count(c / 3)) continue;
     Tpetra::deep_copy(xp, x);
     Tpetra::deep_copy(xm, x);
     unit.putScalar(0.0);
@@ -88,6 +111,29 @@ TEST(JacobianFiniteDifferences, RandomNetworkWithCompressedSprings) {
   }
   EXPECT_LT(worst / largest, 1e-6) << "max |J - J_fd| = " << worst << ", max |J| = " << largest;
   EXPECT_GT(largest, 100 * global.masses[0]);  // K, not M, dominates the entries checked
+  if (std::string(GetParam().name) == "pinned") {
+    EXPECT_EQ(pinned.size(), 3u);
+  }
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    Effects, JacobianFiniteDifferences,
+    ::testing::Values(Case{"springs", ""},
+                      Case{"gravity", R"xml(<ParameterList name="Gravity"/>)xml"},
+                      Case{"pinned", R"xml(<ParameterList name="Pinned Nodes">
+            <Parameter name="Nodes" type="Array(int)" value="{0, 5, 17}"/></ParameterList>)xml"},
+                      Case{"loads", R"xml(<ParameterList name="Point Loads">
+            <Parameter name="File" type="string" value="loads.txt"/>
+            <Parameter name="Ramp Time" type="double" value="0.5"/></ParameterList>)xml"},
+                      Case{"dashpots", R"xml(<ParameterList name="Dashpots">
+            <Parameter name="Damping" type="double" value="3"/>
+            <Parameter name="Tangent" type="string" value="Exact"/></ParameterList>)xml"},
+                      Case{"targets", R"xml(<ParameterList name="Target Points">
+            <Parameter name="File" type="string" value="net.target"/></ParameterList>)xml"},
+                      Case{"ground", R"xml(<ParameterList name="Ground">
+            <Parameter name="Normal" type="Array(double)" value="{0.2, 0.1, 1}"/>
+            <Parameter name="Offset" type="double" value="2.5"/>
+            <Parameter name="Stiffness" type="double" value="300"/></ParameterList>)xml"}),
+    [](const ::testing::TestParamInfo<Case>& p) { return std::string(p.param.name); });
 
 }  // namespace

@@ -58,4 +58,8 @@ TEST(RankAgreement, CompressedReferenceCase) {
                              "ranks-compressed");
 }
 
+TEST(RankAgreement, EveryEffectAtOnce) {
+  expectSameOnOneAndAllRanks(HOOKE_TESTS_DIR "/scenes/all-effects.xml", "ranks-all-effects");
+}
+
 }  // namespace

@@ -72,3 +72,34 @@ TEST(SpringLaw, CoincidentEndpointsStayFinite) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(SpringLaw, ProjectedTangentDropsOnlyANegativeRotationTerm) {
+  const double d[3] = {0.3, -0.7, 0.45}, S = 120;
+  double f[3], fp[3], B[9], Bp[9];
+  // Stretched: nothing to project.
+  hooke::SpringLaw::evaluate(d, S, 0.5, f, B);
+  hooke::SpringLaw::evaluate(d, S, 0.5, fp, Bp, true);
+  for (int i = 0; i < 9; ++i) EXPECT_EQ(B[i], Bp[i]);
+  // Compressed: the force is the same, the block is S P, which is positive semidefinite.
+  hooke::SpringLaw::evaluate(d, S, 1.6, f, B);
+  hooke::SpringLaw::evaluate(d, S, 1.6, fp, Bp, true);
+  const double R = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_EQ(f[a], fp[a]);
+    for (int b = 0; b < 3; ++b) EXPECT_NEAR(Bp[3 * a + b], S * d[a] * d[b] / (R * R), 1e-12);
+  }
+  // The exact block has a negative eigenvalue T/R across the link; v . B v < 0 for v ⟂ d.
+  const double v[3] = {0.7, 0.3, 0.0};  // v . d = 0
+  double vBv = 0, vBpv = 0;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) {
+      vBv += v[a] * B[3 * a + b] * v[b];
+      vBpv += v[a] * Bp[3 * a + b] * v[b];
+    }
+  EXPECT_LT(vBv, 0.0);
+  EXPECT_NEAR(vBpv, 0.0, 1e-12);
+}
+
+}  // namespace

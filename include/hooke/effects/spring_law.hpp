@@ -7,6 +7,10 @@
 //   energy:      S (R - R0)^2 / 2
 // so the link adds +B to the K blocks (k,k) and (j,j) and -B to (k,j) and (j,k).
 //
+// The projected tangent clamps the rotational stiffness T/R at zero (a compressed link then
+// adds only S P): J = M + h^2 K stays symmetric positive definite, so CG cannot break down, and
+// since the residual is unchanged Newton still converges to the same root, more slowly.
+//
 // Zero rest length (allowed by IBAMR) is handled without dividing by R: f = S d and B = S I
 // exactly. Coincident endpoints with R0 > 0 have no direction; we take +x so the result is
 // finite and deterministic, and drop the (then unbounded) rotational term.
@@ -18,7 +22,7 @@ namespace hooke {
 struct SpringLaw {
   /// f[3]: force on the first node; B[9]: the symmetric tangent block, row-major.
   KOKKOS_INLINE_FUNCTION static void evaluate(const double d[3], double S, double R0, double f[3],
-                                              double B[9]) {
+                                              double B[9], bool projected = false) {
     if (R0 == 0.0) {
       for (int a = 0; a < 3; ++a) {
         f[a] = S * d[a];
@@ -32,6 +36,7 @@ struct SpringLaw {
     if (R > 0.0) {
       for (int a = 0; a < 3; ++a) e[a] = d[a] / R;
       rotation = S * (R - R0) / R;
+      if (projected && rotation < 0.0) rotation = 0.0;
     }
     const double T = S * (R - R0);
     for (int a = 0; a < 3; ++a) {

@@ -7,7 +7,8 @@ namespace hooke {
 
 class Springs final : public Effect {
  public:
-  Springs(const Network& global, const DistributedNetwork& local);
+  /// `projected`: the SPD tangent of SpringLaw (rotational stiffness clamped at zero).
+  Springs(const Network& global, const DistributedNetwork& local, bool projected = false);
   static EffectRegistration registration();
 
   std::string name() const override { return "Springs"; }
@@ -18,6 +19,7 @@ class Springs final : public Effect {
   LinkNodesView ends_;
   ScalarView stiffness_, restLength_;
   LocalOrdinal numOwned_;
+  bool projected_;
 };
 
 }  // namespace hooke

@@ -27,6 +27,11 @@ struct Network {
   /// Diagonal of the bounding box of the positions: the length scale of the network.
   double lengthScale() const;
 
+  /// The larger of lengthScale() and the largest coordinate's magnitude: the scale of the
+  /// round-off in positions (a single node, or a small network far from the origin, has a
+  /// round-off floor set by its coordinates, not by its size).
+  double positionScale() const;
+
   /// Throws InputError (naming `origin`) if sizes disagree, a value is not finite, a mass is not
   /// positive, a link index is out of range, a link joins a node to itself, or S or R0 is negative.
   void check(const std::string& origin) const;

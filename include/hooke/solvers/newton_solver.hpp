@@ -29,9 +29,10 @@ Teuchos::RCP<const Teuchos::ParameterList> validNonlinearSolverParameters();
 class NewtonSolver {
  public:
   /// `params` is the validated `Nonlinear Solver` sublist, `linearSolver` the `Linear Solver`
-  /// one; `lengthScale` turns the relative `Update Tolerance` into a distance.
+  /// one; `positionScale` (Network::positionScale) turns the relative `Update Tolerance` into
+  /// a distance.
   NewtonSolver(Teuchos::RCP<StepProblem> problem, const Teuchos::ParameterList& params,
-               const Teuchos::ParameterList& linearSolver, double lengthScale);
+               const Teuchos::ParameterList& linearSolver, double positionScale);
   ~NewtonSolver();
 
   /// Solves from the guess in x; on return x holds the last iterate (the root when converged).
