@@ -18,6 +18,7 @@ add_library(hooke
   problem/step_problem.cpp
   solvers/linear_solver.cpp
   solvers/newton_solver.cpp
+  solvers/newton_strategies.cpp
   integrators/integrator.cpp
   integrators/backward_euler.cpp
   simulation/simulation.cpp

@@ -19,7 +19,7 @@ struct DashpotAssembly {
   ScalarView D;
   LocalOrdinal numOwned;
   double c, h2;
-  bool tangent, exact;
+  bool tangent, exact, projected;
 
   KOKKOS_INLINE_FUNCTION void operator()(const LocalOrdinal l) const {
     const LocalOrdinal k = ends(l, 0), j = ends(l, 1);
@@ -40,7 +40,8 @@ struct DashpotAssembly {
       f[a] = Dl * s * e[a];
       for (int b = 0; b < 3; ++b) {
         const double unsymmetric = exact ? e[a] * v[b] : 0.5 * (e[a] * v[b] + v[a] * e[b]);
-        G[3 * a + b] = Dl * (c * e[a] * e[b] + (s * ((a == b) - e[a] * e[b]) + unsymmetric) / R);
+        const double rotation = projected && s < 0 ? 0.0 : s * ((a == b) - e[a] * e[b]);
+        G[3 * a + b] = Dl * (c * e[a] * e[b] + (rotation + unsymmetric) / R);
       }
     }
     if (k < numOwned) {
@@ -99,8 +100,9 @@ Dashpots::Dashpots(const EffectContext& context)
 
 void Dashpots::assemble(const AssemblyTargets& t) const {
   const DashpotAssembly kernel{
-      t.positions, t.velocityOrigin, t.residual,      t.values, t.layout,         ends_,
-      damping_,    numOwned_,        t.velocityScale, t.h2,     t.wantsTangent(), exact_};
+      t.positions,       t.velocityOrigin, t.residual,      t.values, t.layout,         ends_,
+      damping_,          numOwned_,        t.velocityScale, t.h2,     t.wantsTangent(), exact_,
+      t.projectedTangent};
   Kokkos::parallel_for("hooke::Dashpots::assemble",
                        Kokkos::RangePolicy<ExecutionSpace>(0, ends_.extent(0)), kernel);
 }

@@ -2,8 +2,6 @@
 
 #include "hooke/effects/spring_law.hpp"
 
-#include <Teuchos_StandardParameterEntryValidators.hpp>
-
 namespace hooke {
 
 namespace {
@@ -45,17 +43,16 @@ struct SpringAssembly {
 
 }  // namespace
 
-Springs::Springs(const Network& global, const DistributedNetwork& local, bool projected)
+Springs::Springs(const Network& global, const DistributedNetwork& local)
     : ends_(local.linkNodes()),
       stiffness_(local.localLinkValues(global.stiffness, "hooke::stiffness")),
       restLength_(local.localLinkValues(global.restLength, "hooke::restLength")),
-      numOwned_(local.numOwnedNodes()),
-      projected_(projected) {}
+      numOwned_(local.numOwnedNodes()) {}
 
 void Springs::assemble(const AssemblyTargets& t) const {
-  const SpringAssembly kernel{t.positions, t.residual,       t.values,    t.layout,
-                              ends_,       stiffness_,       restLength_, numOwned_,
-                              t.h2,        t.wantsTangent(), projected_};
+  const SpringAssembly kernel{t.positions, t.residual,       t.values,          t.layout,
+                              ends_,       stiffness_,       restLength_,       numOwned_,
+                              t.h2,        t.wantsTangent(), t.projectedTangent};
   Kokkos::parallel_for("hooke::Springs::assemble",
                        Kokkos::RangePolicy<ExecutionSpace>(0, ends_.extent(0)), kernel);
 }
@@ -64,21 +61,8 @@ EffectRegistration Springs::registration() {
   return {"Springs",
           "Hookean links (Peskin's note): the links of Spring File or the Generator; they exist "
           "whenever the network has links, and need no sublist",
-          [] {
-            auto valid = Teuchos::rcp(new Teuchos::ParameterList("Springs"));
-            Teuchos::setStringToIntegralParameter<int>(
-                "Tangent", "Exact",
-                "Exact: the full tangent S P + (T/R)(I - P), quadratic convergence; Projected: "
-                "T/R clamped at 0, always symmetric positive definite (safe for CG when "
-                "springs are compressed), same root, slower convergence",
-                Teuchos::tuple<std::string>("Exact", "Projected"), valid.get());
-            return valid;
-          },
-          [](const EffectContext& c) {
-            const bool projected = c.params.isParameter("Tangent") &&
-                                   c.params.get<std::string>("Tangent") == "Projected";
-            return std::make_unique<Springs>(c.global, c.local, projected);
-          }};
+          [] { return Teuchos::rcp(new Teuchos::ParameterList("Springs")); },
+          [](const EffectContext& c) { return std::make_unique<Springs>(c.global, c.local); }};
 }
 
 double Springs::energy(const ConstDofView& x, double) const {

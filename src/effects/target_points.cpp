@@ -32,6 +32,7 @@ TargetPoints::TargetPoints(const EffectContext& context) {
   if (file.empty()) throw InputError(context.origin + "/File: a .target file is required");
   const auto& global = context.global;
   const auto data = io::readTargetFile(file, global.numNodes());
+  for (double eta : data.damping) damped_ = damped_ || eta > 0;
   std::vector<double> where;
   const auto positionsFile = effectFile(context, "Target Positions File");
   if (!positionsFile.empty()) {

@@ -11,15 +11,10 @@ StepData BackwardEuler::predict(const State& state, double dt, Vector& predictor
   return {dt * dt, 1.0 / dt, state.time + dt};
 }
 
-void BackwardEuler::initialGuess(const State& state, Vector& guess) const {
-  Tpetra::deep_copy(guess, *state.positions);
-}
-
 void BackwardEuler::advance(State& state, const Vector& solved, double dt) {
   state.velocities->update(1.0 / dt, solved, -1.0 / dt, *state.positions, 0.0);
   Tpetra::deep_copy(*state.positions, solved);
   state.time += dt;
-  ++state.step;
 }
 
 }  // namespace hooke

@@ -20,6 +20,11 @@ Teuchos::RCP<const Teuchos::ParameterList> validTimeIntegrationParameters() {
   const auto count = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<int>());
   count->setMin(0);
   valid->set("Number of Steps", 10, "Steps to take (>= 0)", count);
+  valid->set("Maximum Step Halvings", 6,
+             "A step whose Newton solve fails (after trying the other Initial Guess) is redone "
+             "as two half steps, recursively, at most this many times; then the run stops "
+             "with an error (0: no sub-stepping)",
+             count);
   return valid;
 }
 

@@ -183,6 +183,9 @@ void RunOutput::summary(const RunSummary& s) const {
       json.field("newton_iterations", n.iterations());
       json.array("linear_iterations", n.linearIterations);
       json.array("residual_norms", n.residualNorms);
+      json.field("line_search_backtracks", n.backtracks);
+      json.field("projected_tangent_retries", n.projectedRetries);
+      json.field("rejected_solves", step.rejected).field("substeps", step.substeps);
       json.key("wall_seconds").beginObject();
       json.field("assembly", n.assemblySeconds).field("linear_solve", n.linearSolveSeconds);
       json.field("rest", step.seconds - n.assemblySeconds - n.linearSolveSeconds);

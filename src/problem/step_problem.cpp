@@ -39,7 +39,14 @@ StepProblem::StepProblem(const DistributedNetwork& network, const Network& globa
   inArgs.setSupports(MEB::IN_ARG_x);
   nominal_ = inArgs;
   nominal_.set_x(Thyra::createVector(predictor_, space_));
-  for (const auto& effect : effects_) effectCosts_.push_back({effect->name(), 0, 0.0});
+  for (const auto& effect : effects_) {
+    effectCosts_.push_back({effect->name(), 0, 0.0});
+    conservative_ = conservative_ && effect->conservative();
+  }
+  int localConservative = conservative_ ? 1 : 0, globalConservative = 0;
+  Teuchos::reduceAll(*network.comm(), Teuchos::REDUCE_MIN, localConservative,
+                     Teuchos::outArg(globalConservative));
+  conservative_ = globalConservative == 1;
 
   std::vector<char> pinned(global.numNodes(), 0);
   for (const auto& effect : effects_)
@@ -158,6 +165,7 @@ void StepProblem::evaluate(const Vector& x, Vector* residual, CrsMatrix* jacobia
   targets.time = step_.time;
   targets.layout = graph_.layout;
   targets.h2 = step_.h2;
+  targets.projectedTangent = projected_;
   const auto M = masses_;
 
   // The framework's own terms: M (X - Z) in r and M I on J's diagonal. Effects add the rest.
@@ -213,6 +221,28 @@ double StepProblem::potentialEnergy(const Vector& x, double time) const {
   const auto positions = overlapPositions(x);
   double local = 0;
   for (const auto& effect : effects_) local += effect->energy(positions, time);
+  double global = 0;
+  Teuchos::reduceAll(*network_.comm(), Teuchos::REDUCE_SUM, local, Teuchos::outArg(global));
+  return global;
+}
+
+double StepProblem::incrementalPotential(const Vector& x) const {
+  const auto positions = overlapPositions(x);
+  const auto Z = column(*predictor_);
+  const auto M = masses_;
+  const auto pinned = isPinned_;
+  double local = 0;
+  Kokkos::parallel_reduce(
+      "hooke::StepProblem::inertiaEnergy", Kokkos::RangePolicy<ExecutionSpace>(0, Z.extent(0)),
+      KOKKOS_LAMBDA(const LocalOrdinal i, double& sum) {
+        if (pinned(i / kDim)) return;
+        const double d = positions(i) - Z(i);
+        sum += 0.5 * M(i / kDim) * d * d;
+      },
+      local);
+  double potential = 0;
+  for (const auto& effect : effects_) potential += effect->energy(positions, step_.time);
+  local += step_.h2 * potential;
   double global = 0;
   Teuchos::reduceAll(*network_.comm(), Teuchos::REDUCE_SUM, local, Teuchos::outArg(global));
   return global;

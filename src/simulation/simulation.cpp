@@ -57,6 +57,9 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm) : scen
   const auto& time = params.sublist("Time Integration");
   integrator_ = makeIntegrator(time);
   dt_ = time.get<double>("Time Step");
+  maxHalvings_ = time.get<int>("Maximum Step Halvings");
+  inertialGuess_ =
+      params.sublist("Nonlinear Solver").get<std::string>("Initial Guess") == "Inertial Predictor";
   numSteps_ = time.get<int>("Number of Steps");
   newton_ = std::make_unique<NewtonSolver>(problem_, params.sublist("Nonlinear Solver"), linear,
                                            scene.network.positionScale());
@@ -113,23 +116,71 @@ Invariants Simulation::invariants() const {
   return inv;
 }
 
+namespace {
+
+/// Appends one solve's report to a step's: the summary keeps every attempt.
+void append(NewtonReport& step, const NewtonReport& solve) {
+  step.converged = solve.converged;
+  step.failure = solve.failure;
+  step.residualNorms.insert(step.residualNorms.end(), solve.residualNorms.begin(),
+                            solve.residualNorms.end());
+  step.linearIterations.insert(step.linearIterations.end(), solve.linearIterations.begin(),
+                               solve.linearIterations.end());
+  step.backtracks += solve.backtracks;
+  step.projectedRetries += solve.projectedRetries;
+  step.assemblySeconds += solve.assemblySeconds;
+  step.linearSolveSeconds += solve.linearSolveSeconds;
+  step.totalSeconds += solve.totalSeconds;
+}
+
+}  // namespace
+
+bool Simulation::solveStep(double dt, bool inertialGuess, NewtonReport& report) {
+  problem_->setStep(*predictor_, *origin_, integrator_->predict(state_, dt, *predictor_, *origin_));
+  // X^n is the reference solver's choice and, on stiff networks, much nearer the root than the
+  // inertial predictor Z (4 against 12-17 iterations measured on random_network); Z can win
+  // when the motion is fast and smooth.
+  Tpetra::deep_copy(*iterate_, inertialGuess ? *predictor_ : *state_.positions);
+  problem_->enforcePins(*iterate_);
+  report = newton_->solve(*iterate_);
+  if (!report.converged) return false;
+  // Pinned dofs are not unknowns; whatever the Krylov solver left there, they stay put.
+  problem_->enforcePins(*iterate_);
+  integrator_->advance(state_, *iterate_, dt);
+  problem_->zeroPinned(*state_.velocities);
+  return true;
+}
+
+bool Simulation::advance(double dt, int halvings, StepRecord& record) {
+  for (const bool inertial : {inertialGuess_, !inertialGuess_}) {
+    NewtonReport report;
+    const bool solved = solveStep(dt, inertial, report);
+    append(record.newton, report);
+    if (solved) return true;
+    ++record.rejected;
+    record.newton.failure = report.failure;
+  }
+  if (halvings >= maxHalvings_) return false;
+  ++record.substeps;  // one solve becomes two
+  return advance(0.5 * dt, halvings + 1, record) && advance(0.5 * dt, halvings + 1, record);
+}
+
 StepRecord Simulation::step() {
   Kokkos::Timer timer;
   StepRecord record;
   record.dt = dt_;
-  problem_->setStep(*predictor_, *origin_,
-                    integrator_->predict(state_, dt_, *predictor_, *origin_));
-  integrator_->initialGuess(state_, *iterate_);
-  problem_->enforcePins(*iterate_);
-  record.newton = newton_->solve(*iterate_);
-  if (record.newton.converged) {
-    // Pinned dofs are not unknowns; whatever the Krylov solver left there, they stay put.
-    problem_->enforcePins(*iterate_);
-    integrator_->advance(state_, *iterate_, dt_);
-    problem_->zeroPinned(*state_.velocities);
+  const double start = state_.time;
+  const bool done = advance(dt_, 0, record);
+  const std::string why = record.newton.failure;
+  record.newton.converged = done;
+  record.newton.failure = done ? "" : why;
+  if (done) {
+    ++state_.step;
+    // Sub-steps add dt in pieces; the clock of a whole step is exact.
+    state_.time = start + dt_;
   }
-  record.step = state_.step + (record.newton.converged ? 0 : 1);
-  record.time = state_.time + (record.newton.converged ? 0 : dt_);
+  record.step = state_.step + (done ? 0 : 1);
+  record.time = done ? state_.time : start + dt_;
   record.invariants = invariants();
   record.seconds = timer.seconds();
   return record;
@@ -150,8 +201,9 @@ const RunSummary& Simulation::run() {
                          " (t = " + std::to_string(record.time) + "): " + record.newton.failure;
       output_->finalState(state_);
       output_->summary(summary_);
-      throw SolverError(summary_.failure + "; the last good state (step " +
-                        std::to_string(state_.step) + ") is in " + output_->path("Positions File"));
+      throw SolverError(summary_.failure + " (after " + std::to_string(record.rejected) +
+                        " rejected solves); the last good state (t = " +
+                        std::to_string(state_.time) + ") is in " + output_->path("Positions File"));
     }
   }
   summary_.status = "completed";

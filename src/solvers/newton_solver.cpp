@@ -1,6 +1,7 @@
 #include "hooke/solvers/newton_solver.hpp"
 
 #include "hooke/solvers/linear_solver.hpp"
+#include "hooke/solvers/newton_strategies.hpp"
 
 #include <NOX.H>
 #include <NOX_Thyra.H>
@@ -52,18 +53,41 @@ void setIfAbsent(Teuchos::ParameterList& list, const std::string& name, const st
   if (!list.isParameter(name)) list.set(name, v);
 }
 
-/// NOX's own defaults suit neither output nor robustness here: quiet, exact Newton, and a
-/// Newton step whose linear tolerance follows the `Linear Solver` list.
-Teuchos::RCP<Teuchos::ParameterList> noxParameters(const Teuchos::ParameterList& user,
-                                                   double linearTolerance) {
-  auto nox = Teuchos::rcp(new Teuchos::ParameterList(user));
+/// NOX's own defaults suit neither output nor robustness here. Where the user's NOX list is
+/// silent: line-search Newton with Hooke's tangent policy and energy line search, quiet
+/// printing, and a linear tolerance that follows the `Linear Solver` list.
+Teuchos::RCP<Teuchos::ParameterList> noxParameters(const Teuchos::ParameterList& params,
+                                                   double linearTolerance, StepProblem& problem,
+                                                   const Teuchos::RCP<NewtonCounters>& counters) {
+  auto nox = Teuchos::rcp(new Teuchos::ParameterList(params.sublist("NOX")));
   setIfAbsent(*nox, "Nonlinear Solver", "Line Search Based");
-  setIfAbsent(nox->sublist("Direction"), "Method", "Newton");
-  auto& newton = nox->sublist("Direction").sublist("Newton");
+  auto& direction = nox->sublist("Direction");
+  if (!direction.isParameter("Method")) {
+    const auto name = params.get<std::string>("Tangent");
+    const auto policy = name == "Exact"       ? TangentPolicy::Exact
+                        : name == "Projected" ? TangentPolicy::Projected
+                                              : TangentPolicy::OnDemand;
+    direction.set("Method", "User Defined");
+    direction.set<Teuchos::RCP<NOX::Direction::UserDefinedFactory>>(
+        "User Defined Direction Factory",
+        Teuchos::rcp(new TangentPolicyFactory(problem, policy, counters)));
+  }
+  auto& newton = direction.sublist("Newton");
   setIfAbsent(newton, "Forcing Term Method", "Constant");
   if (!newton.sublist("Linear Solver").isParameter("Tolerance"))
     newton.sublist("Linear Solver").set("Tolerance", linearTolerance);
-  setIfAbsent(nox->sublist("Line Search"), "Method", "Full Step");
+  auto& lineSearch = nox->sublist("Line Search");
+  if (!lineSearch.isParameter("Method")) {
+    if (params.get<std::string>("Line Search") == "Energy") {
+      lineSearch.set("Method", "User Defined");
+      lineSearch.set<Teuchos::RCP<NOX::LineSearch::UserDefinedFactory>>(
+          "User Defined Line Search Factory",
+          Teuchos::rcp(new EnergyLineSearchFactory(problem, params.get<int>("Maximum Backtracks"),
+                                                   counters)));
+    } else {
+      lineSearch.set("Method", "Full Step");
+    }
+  }
   auto& printing = nox->sublist("Printing");
   if (!printing.isParameter("Output Information"))
     printing.set("Output Information", NOX::Utils::Error);
@@ -127,12 +151,31 @@ Teuchos::RCP<const Teuchos::ParameterList> validNonlinearSolverParameters() {
   const auto positive = Teuchos::rcp(new EnhancedNumberValidator<int>());
   positive->setMin(1);
   valid->set("Maximum Iterations", 25, "Newton iterations allowed per step", positive);
+  Teuchos::setStringToIntegralParameter<int>(
+      "Tangent", "On Demand",
+      "The Newton matrix: Exact (the full tangent; CG breaks down where compressed springs make "
+      "it indefinite), Projected (negative rotational stiffness clamped at zero: always SPD), "
+      "On Demand (exact, and an iteration whose Krylov solve breaks down or whose direction "
+      "does not descend is redone with the projected tangent). The root is the same",
+      Teuchos::tuple<std::string>("On Demand", "Exact", "Projected"), valid.get());
+  Teuchos::setStringToIntegralParameter<int>(
+      "Line Search", "Energy",
+      "Energy: backtracking (Armijo) on the step's incremental potential, on ||r|| where an "
+      "effect is not conservative; Full Step: plain Newton",
+      Teuchos::tuple<std::string>("Energy", "Full Step"), valid.get());
+  valid->set("Maximum Backtracks", 20, "Step-length reductions allowed per line search", positive);
+  Teuchos::setStringToIntegralParameter<int>(
+      "Initial Guess", "Previous Positions",
+      "Newton's starting point: Previous Positions (X^n) or Inertial Predictor "
+      "(Z = X^n + dt U^n); when a step fails, the other is tried before the step is cut",
+      Teuchos::tuple<std::string>("Previous Positions", "Inertial Predictor"), valid.get());
   valid
       ->sublist("NOX", false,
                 "Handed to NOX as it is (see NOX's documentation): 'Nonlinear Solver', "
-                "'Direction', 'Line Search', 'Printing', 'Solver Options'. Hooke fills in "
-                "Line Search Based, Newton, Full Step, quiet printing, and a linear tolerance "
-                "equal to the Belos 'Convergence Tolerance' where they are not given")
+                "'Direction', 'Line Search', 'Printing', 'Solver Options'. Where it sets no "
+                "'Direction/Method' or 'Line Search/Method', Hooke's Tangent and Line Search "
+                "apply; the linear tolerance is the Belos 'Convergence Tolerance' unless "
+                "'Direction/Newton/Linear Solver/Tolerance' is given")
       .disableRecursiveValidation();
   return valid;
 }
@@ -140,8 +183,9 @@ Teuchos::RCP<const Teuchos::ParameterList> validNonlinearSolverParameters() {
 NewtonSolver::NewtonSolver(Teuchos::RCP<StepProblem> problem, const Teuchos::ParameterList& params,
                            const Teuchos::ParameterList& linearSolver, double positionScale)
     : problem_(std::move(problem)),
-      noxParams_(
-          noxParameters(params.sublist("NOX"), requestedLinearTolerance(linearSolver, 1e-10))),
+      counters_(Teuchos::rcp(new NewtonCounters)),
+      noxParams_(noxParameters(params, requestedLinearTolerance(linearSolver, 1e-10), *problem_,
+                               counters_)),
       guess_(Teuchos::rcp(new Vector(problem_->dofMap()))),
       tests_(std::make_unique<StatusTests>(params, positionScale)),
       current_(Teuchos::rcp(new NewtonReport)) {
@@ -163,6 +207,7 @@ NewtonSolver::~NewtonSolver() = default;
 
 NewtonReport NewtonSolver::solve(Vector& x) {
   *current_ = NewtonReport();
+  counters_->reset();
   problem_->resetStats();
   Kokkos::Timer timer;
   Tpetra::deep_copy(*guess_, x);
@@ -174,7 +219,8 @@ NewtonReport NewtonSolver::solve(Vector& x) {
     current_->residualNorms.push_back(group_->getNormF());
     const auto status = solver_->solve();
     current_->converged = status == NOX::StatusTest::Converged;
-    if (!current_->converged) current_->failure = tests_->failure();
+    if (!current_->converged)
+      current_->failure = counters_->failure.empty() ? tests_->failure() : counters_->failure;
   } catch (const std::exception& e) {
     current_->failure = e.what();
   } catch (const char* e) {
@@ -183,6 +229,8 @@ NewtonReport NewtonSolver::solve(Vector& x) {
   const auto& solution =
       dynamic_cast<const NOX::Thyra::Vector&>(solver_->getSolutionGroup().getX());
   Tpetra::deep_copy(x, *Extract::getConstTpetraVector(solution.getThyraRCPVector()));
+  current_->backtracks = counters_->backtracks;
+  current_->projectedRetries = counters_->projectedRetries;
   current_->assemblySeconds = problem_->stats().residualSeconds + problem_->stats().jacobianSeconds;
   current_->totalSeconds = timer.seconds();
   return *current_;

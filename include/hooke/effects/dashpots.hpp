@@ -10,6 +10,7 @@
 //                          rate of order h^2 D |w| / (M R) (see docs/effects.md);
 //   Exact                  G itself: quadratic convergence, needs an unsymmetric Krylov solver
 //                          (xml-params/linear-solver/gmres-sgs.xml); Hooke refuses it with CG.
+// With the projected tangent (Nonlinear Solver/Tangent), a negative s (I - P)/R is dropped.
 // Dissipative: no energy.
 
 #include "hooke/effects/registry.hpp"
@@ -25,6 +26,7 @@ class Dashpots final : public Effect {
   void assemble(const AssemblyTargets& targets) const override;
   double energy(const ConstDofView&, double) const override { return 0; }
   bool symmetricTangent() const override { return !exact_; }
+  bool conservative() const override { return false; }
 
  private:
   LinkNodesView ends_;

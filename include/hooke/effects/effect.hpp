@@ -27,6 +27,9 @@ struct AssemblyTargets {
   ValuesView values;   ///< local CRS values of J; empty when only the residual is wanted
   BlockLayout layout;  ///< where each 3x3 block of J lives in `values`
   double h2 = 0;       ///< h^2: the force scale of the integrator (dt^2 for backward Euler)
+  /// Add the projected tangent: negative geometric (rotational) stiffness clamped at zero, so
+  /// J stays symmetric positive definite. The residual is never changed.
+  bool projectedTangent = false;
 
   bool wantsTangent() const { return values.extent(0) > 0; }
 };
@@ -52,6 +55,10 @@ class Effect {
 
   /// False when the tangent it adds is not symmetric (exact dashpots): CG cannot solve with it.
   virtual bool symmetricTangent() const { return true; }
+
+  /// False when its force is not minus the gradient of energy() (damping): the step is then not
+  /// the minimum of an incremental potential, and the line search judges by the residual.
+  virtual bool conservative() const { return true; }
 };
 
 }  // namespace hooke

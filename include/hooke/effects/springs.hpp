@@ -7,8 +7,7 @@ namespace hooke {
 
 class Springs final : public Effect {
  public:
-  /// `projected`: the SPD tangent of SpringLaw (rotational stiffness clamped at zero).
-  Springs(const Network& global, const DistributedNetwork& local, bool projected = false);
+  Springs(const Network& global, const DistributedNetwork& local);
   static EffectRegistration registration();
 
   std::string name() const override { return "Springs"; }
@@ -19,7 +18,6 @@ class Springs final : public Effect {
   LinkNodesView ends_;
   ScalarView stiffness_, restLength_;
   LocalOrdinal numOwned_;
-  bool projected_;
 };
 
 }  // namespace hooke

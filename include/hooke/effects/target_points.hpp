@@ -17,11 +17,13 @@ class TargetPoints final : public Effect {
   std::string name() const override { return "Target Points"; }
   void assemble(const AssemblyTargets& targets) const override;
   double energy(const ConstDofView& positions, double time) const override;
+  bool conservative() const override { return !damped_; }
 
  private:
   OrdinalView nodes_;  ///< owned node of each target on this rank
   DofView targets_;
   ScalarView stiffness_, damping_;
+  bool damped_ = false;  ///< any eta > 0, on any rank
 };
 
 }  // namespace hooke

@@ -12,9 +12,6 @@ class BackwardEuler final : public Integrator {
   std::string name() const override { return "Backward Euler"; }
   StepData predict(const State& state, double dt, Vector& predictor,
                    Vector& velocityOrigin) const override;
-  /// The previous positions X^n: the reference solver's choice, and on stiff networks far
-  /// closer to the root than the inertial predictor Z (4 against 12-17 iterations measured).
-  void initialGuess(const State& state, Vector& guess) const override;
   void advance(State& state, const Vector& solved, double dt) override;
 };
 

@@ -29,9 +29,8 @@ class Integrator {
   /// (U = c (X - Y) at the new time) and returns h^2, c and the new time.
   virtual StepData predict(const State& state, double dt, Vector& predictor,
                            Vector& velocityOrigin) const = 0;
-  /// The Newton initial guess for that step.
-  virtual void initialGuess(const State& state, Vector& guess) const = 0;
-  /// Accepts the solved positions: updates positions, velocities, time and step count.
+  /// Accepts the solved positions of a step of size dt: updates positions, velocities and time
+  /// (the step count is the simulation's: a step may be taken in several sub-steps).
   virtual void advance(State& state, const Vector& solved, double dt) = 0;
 };
 

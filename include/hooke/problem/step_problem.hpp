@@ -63,6 +63,17 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
   /// The sum over all ranks of the effects' potential energy at x and time.
   double potentialEnergy(const Vector& x, double time) const;
 
+  /// The incremental potential of the step, E(x) = sum M |x - Z|^2 / 2 + h^2 V(x) over free
+  /// nodes, V the effects' potential at the step's end time. Its gradient is r, its Hessian J:
+  /// backward Euler's step is its minimiser when every effect is conservative().
+  double incrementalPotential(const Vector& x) const;
+  /// Whether every effect is conservative, so that incrementalPotential() is the step's merit.
+  bool conservative() const { return conservative_; }
+
+  /// Assemble the projected (SPD) tangent instead of the exact one; the residual is unchanged.
+  void setProjectedTangent(bool projected) { projected_ = projected; }
+  bool projectedTangent() const { return projected_; }
+
   const std::vector<std::unique_ptr<Effect>>& effects() const { return effects_; }
   const std::vector<EffectCost>& effectCosts() const { return effectCosts_; }
   /// Global number of pinned nodes.
@@ -101,6 +112,8 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
   DofView pinnedPositions_;
   Kokkos::View<bool*, DeviceType> isPinned_;  ///< per overlap node
   long long numPinnedGlobal_ = 0;
+  bool conservative_ = true;
+  bool projected_ = false;
   mutable std::vector<EffectCost> effectCosts_;
   Teuchos::RCP<const Thyra::VectorSpaceBase<double>> space_;
   Teuchos::RCP<const Thyra::LinearOpWithSolveFactoryBase<double>> linearSolverFactory_;

@@ -27,8 +27,10 @@ struct StepRecord {
   long step = 0;
   double time = 0;  ///< at the end of the step
   double dt = 0;
-  NewtonReport newton;
-  double seconds = 0;  ///< wall time of the whole step (solve, velocity update, output)
+  NewtonReport newton;  ///< every solve of the step (rejected ones included), concatenated
+  int rejected = 0;     ///< solves that failed and were redone (other guess, or halved dt)
+  int substeps = 1;     ///< accepted solves the step took
+  double seconds = 0;   ///< wall time of the whole step (solve, velocity update, output)
   Invariants invariants;
 };
 

@@ -23,7 +23,9 @@ class Simulation {
   /// state and a summary saying why) when a step fails.
   const RunSummary& run();
 
-  /// Advances one step; returns its record (converged or not) without writing anything.
+  /// Advances one step; returns its record (converged or not) without writing anything. A
+  /// failed solve is retried from the other initial guess, then as two half steps, recursively
+  /// (Time Integration/Maximum Step Halvings); the step fails only when all of that does.
   StepRecord step();
 
   const State& state() const { return state_; }
@@ -32,6 +34,11 @@ class Simulation {
   Invariants invariants() const;
 
  private:
+  /// One solve of a step of size dt from the current state; advances the state if it converges.
+  bool solveStep(double dt, bool inertialGuess, NewtonReport& report);
+  /// dt from the current state, halving on failure; records every solve.
+  bool advance(double dt, int halvings, StepRecord& record);
+
   const Scene& scene_;
   std::unique_ptr<DistributedNetwork> network_;
   Teuchos::RCP<StepProblem> problem_;
@@ -42,6 +49,8 @@ class Simulation {
   Teuchos::RCP<Vector> predictor_, origin_, iterate_;
   ScalarView masses_;
   double dt_ = 0;
+  int maxHalvings_ = 0;
+  bool inertialGuess_ = false;
   long numSteps_ = 0;
   RunSummary summary_;
 };

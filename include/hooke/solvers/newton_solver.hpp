@@ -23,6 +23,8 @@ class Vector;
 
 namespace hooke {
 
+struct NewtonCounters;
+
 /// The `Nonlinear Solver` sublist: every key with its default, validator and documentation.
 Teuchos::RCP<const Teuchos::ParameterList> validNonlinearSolverParameters();
 
@@ -42,6 +44,7 @@ class NewtonSolver {
   struct StatusTests;
 
   Teuchos::RCP<StepProblem> problem_;
+  Teuchos::RCP<NewtonCounters> counters_;
   Teuchos::RCP<Teuchos::ParameterList> noxParams_;
   Teuchos::RCP<Vector> guess_;
   Teuchos::RCP<NOX::Thyra::Vector> noxGuess_;

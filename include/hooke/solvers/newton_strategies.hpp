@@ -1,0 +1,105 @@
+#pragma once
+// Hooke's Newton direction and line search, plugged into NOX as user-defined strategies.
+//
+// Direction (`Nonlinear Solver/Tangent`):
+//   Exact      the full tangent; CG breaks down when compressed springs make J indefinite;
+//   Projected  rotational stiffness clamped at zero: J is SPD, CG always applies;
+//   On Demand  (default) exact first; if the Krylov solve breaks down (Belos throws), fails
+//              to converge, or returns a direction that does not descend the incremental
+//              potential, that Newton iteration is redone with the projected tangent.
+// The residual is never changed, so every choice converges to the same root of the step.
+//
+// Line search (`Nonlinear Solver/Line Search` = Energy): backtracking with the Armijo condition
+// on the step's incremental potential E (gradient r, Hessian J), so Newton moves downhill
+// towards a minimum, not to a saddle; where an effect is not conservative (dashpots, damped
+// targets) there is no such E and the merit is ||r||^2 / 2. When the change of E is below its
+// round-off, the step is judged by the residual instead.
+
+#include "hooke/problem/step_problem.hpp"
+
+#include <NOX_Direction_Generic.H>
+#include <NOX_Direction_UserDefinedFactory.H>
+#include <NOX_LineSearch_Generic.H>
+#include <NOX_LineSearch_UserDefinedFactory.H>
+
+#include <string>
+
+namespace hooke {
+
+enum class TangentPolicy { Exact, Projected, OnDemand };
+
+/// What the strategies did during one nonlinear solve.
+struct NewtonCounters {
+  int backtracks = 0;        ///< step-length reductions in the line search
+  int projectedRetries = 0;  ///< Newton iterations redone with the projected tangent
+  std::string failure;       ///< why the last direction or line search failed, if it did
+
+  void reset() { *this = NewtonCounters(); }
+};
+
+class TangentPolicyDirection : public NOX::Direction::Generic {
+ public:
+  TangentPolicyDirection(StepProblem& problem, TangentPolicy policy,
+                         Teuchos::RCP<NewtonCounters> counters,
+                         const Teuchos::RCP<NOX::GlobalData>& globalData,
+                         Teuchos::ParameterList& params);
+  bool reset(const Teuchos::RCP<NOX::GlobalData>& gd, Teuchos::ParameterList& params) override;
+  bool compute(NOX::Abstract::Vector& dir, NOX::Abstract::Group& grp,
+               const NOX::Solver::Generic& solver) override;
+
+ private:
+  /// One Newton direction with the exact or projected tangent; "" on success, else why not.
+  std::string solve(NOX::Abstract::Vector& dir, NOX::Abstract::Group& grp, bool projected);
+
+  StepProblem& problem_;
+  TangentPolicy policy_;
+  Teuchos::RCP<NewtonCounters> counters_;
+  Teuchos::RCP<NOX::GlobalData> globalData_;  ///< where NOX keeps its solver statistics
+  Teuchos::ParameterList* params_;
+};
+
+class EnergyLineSearch : public NOX::LineSearch::Generic {
+ public:
+  EnergyLineSearch(const StepProblem& problem, int maxBacktracks,
+                   Teuchos::RCP<NewtonCounters> counters);
+  bool compute(NOX::Abstract::Group& grp, double& step, const NOX::Abstract::Vector& dir,
+               const NOX::Solver::Generic& solver) override;
+
+ private:
+  double energy(const NOX::Abstract::Group& grp) const;
+
+  const StepProblem& problem_;
+  int maxBacktracks_;
+  Teuchos::RCP<NewtonCounters> counters_;
+};
+
+/// NOX builds strategies through factories; these hand it ours.
+class TangentPolicyFactory : public NOX::Direction::UserDefinedFactory {
+ public:
+  TangentPolicyFactory(StepProblem& problem, TangentPolicy policy,
+                       Teuchos::RCP<NewtonCounters> counters)
+      : problem_(problem), policy_(policy), counters_(std::move(counters)) {}
+  Teuchos::RCP<NOX::Direction::Generic> buildDirection(
+      const Teuchos::RCP<NOX::GlobalData>& gd, Teuchos::ParameterList& params) const override;
+
+ private:
+  StepProblem& problem_;
+  TangentPolicy policy_;
+  Teuchos::RCP<NewtonCounters> counters_;
+};
+
+class EnergyLineSearchFactory : public NOX::LineSearch::UserDefinedFactory {
+ public:
+  EnergyLineSearchFactory(const StepProblem& problem, int maxBacktracks,
+                          Teuchos::RCP<NewtonCounters> counters)
+      : problem_(problem), maxBacktracks_(maxBacktracks), counters_(std::move(counters)) {}
+  Teuchos::RCP<NOX::LineSearch::Generic> buildLineSearch(
+      const Teuchos::RCP<NOX::GlobalData>& gd, Teuchos::ParameterList& params) const override;
+
+ private:
+  const StepProblem& problem_;
+  int maxBacktracks_;
+  Teuchos::RCP<NewtonCounters> counters_;
+};
+
+}  // namespace hooke

@@ -1,0 +1,141 @@
+#include "hooke/solvers/newton_strategies.hpp"
+
+#include <NOX_Abstract_Group.H>
+#include <NOX_Abstract_Vector.H>
+#include <NOX_GlobalData.H>
+#include <NOX_Solver_Generic.H>
+#include <NOX_Thyra_Vector.H>
+#include <NOX_SolverStats.hpp>
+#include <Thyra_TpetraThyraWrappers.hpp>
+#include <Tpetra_Vector.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace hooke {
+
+namespace {
+using Extract =
+    Thyra::TpetraOperatorVectorExtraction<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>;
+}  // namespace
+
+TangentPolicyDirection::TangentPolicyDirection(StepProblem& problem, TangentPolicy policy,
+                                               Teuchos::RCP<NewtonCounters> counters,
+                                               const Teuchos::RCP<NOX::GlobalData>& globalData,
+                                               Teuchos::ParameterList& params)
+    : problem_(problem),
+      policy_(policy),
+      counters_(std::move(counters)),
+      globalData_(globalData),
+      params_(&params) {}
+
+bool TangentPolicyDirection::reset(const Teuchos::RCP<NOX::GlobalData>& globalData,
+                                   Teuchos::ParameterList& params) {
+  globalData_ = globalData;
+  params_ = &params;
+  return true;
+}
+
+std::string TangentPolicyDirection::solve(NOX::Abstract::Vector& dir, NOX::Abstract::Group& grp,
+                                          bool projected) {
+  if (projected != problem_.projectedTangent()) {
+    problem_.setProjectedTangent(projected);
+    // The group caches J; setting x again is the way to make it recompute.
+    const auto x = grp.getX().clone();
+    grp.setX(*x);
+  }
+  try {
+    if (grp.computeF() != NOX::Abstract::Group::Ok) return "residual evaluation failed";
+    if (grp.computeJacobian() != NOX::Abstract::Group::Ok) return "matrix assembly failed";
+    const auto status = grp.computeNewton(params_->sublist("Newton").sublist("Linear Solver"));
+    dir = grp.getNewton();
+    grp.logLastLinearSolveStats(*globalData_->getNonConstSolverStatistics());
+    if (status != NOX::Abstract::Group::Ok) return "the linear solve did not converge";
+  } catch (const std::exception& e) {
+    return std::string("the linear solve broke down: ") + e.what();
+  } catch (const char* e) {
+    return std::string("the linear solve broke down: ") + e;
+  }
+  const double slope = dir.innerProduct(grp.getF());
+  if (!std::isfinite(slope)) return "the Newton direction is not finite";
+  // With an incremental potential, a Newton step must go downhill: r . d < 0.
+  if (problem_.conservative() && slope > 0)
+    return "the Newton direction does not descend the incremental potential";
+  return "";
+}
+
+bool TangentPolicyDirection::compute(NOX::Abstract::Vector& dir, NOX::Abstract::Group& grp,
+                                     const NOX::Solver::Generic&) {
+  std::string failure = solve(dir, grp, policy_ == TangentPolicy::Projected);
+  if (!failure.empty() && policy_ == TangentPolicy::OnDemand) {
+    ++counters_->projectedRetries;
+    failure = solve(dir, grp, true);
+    if (!failure.empty()) failure = "with the projected tangent too, " + failure;
+  }
+  // Back to the exact tangent for the next iteration (the line search's evaluations are
+  // residuals only, which the tangent does not affect).
+  if (policy_ == TangentPolicy::OnDemand) problem_.setProjectedTangent(false);
+  counters_->failure = failure;
+  return failure.empty();
+}
+
+EnergyLineSearch::EnergyLineSearch(const StepProblem& problem, int maxBacktracks,
+                                   Teuchos::RCP<NewtonCounters> counters)
+    : problem_(problem), maxBacktracks_(maxBacktracks), counters_(std::move(counters)) {}
+
+double EnergyLineSearch::energy(const NOX::Abstract::Group& grp) const {
+  const auto& x = dynamic_cast<const NOX::Thyra::Vector&>(grp.getX());
+  return problem_.incrementalPotential(*Extract::getConstTpetraVector(x.getThyraRCPVector()));
+}
+
+bool EnergyLineSearch::compute(NOX::Abstract::Group& grp, double& step,
+                               const NOX::Abstract::Vector& dir, const NOX::Solver::Generic& s) {
+  constexpr double alpha = 1e-4;  // Armijo's sufficient-decrease fraction
+  const auto& old = s.getPreviousSolutionGroup();
+  const double r0 = old.getNormF();
+  const double slopeE = dir.innerProduct(old.getF());
+  const bool useEnergy = problem_.conservative() && slopeE < 0;
+  const double phi0 = useEnergy ? energy(old) : 0.5 * r0 * r0;
+  // For ||r||^2/2 the slope along a Newton direction is -||r||^2 (J d = -r).
+  const double slope = useEnergy ? slopeE : -r0 * r0;
+
+  step = 1.0;
+  for (int k = 0; k <= maxBacktracks_; ++k) {
+    grp.computeX(old, dir, step);
+    const bool evaluated = grp.computeF() == NOX::Abstract::Group::Ok;
+    const double r = evaluated ? grp.getNormF() : NAN;
+    if (std::isfinite(r)) {
+      const double phi = useEnergy ? energy(grp) : 0.5 * r * r;
+      if (phi <= phi0 + alpha * step * slope) return true;
+      // An energy change below round-off says nothing; then the residual decides.
+      if (useEnergy && std::abs(phi - phi0) <= 1e-12 * (std::abs(phi) + std::abs(phi0)) &&
+          r < (1 - alpha * step) * r0)
+        return true;
+      if (k == maxBacktracks_) break;
+      // Minimiser of the quadratic through phi0, slope and phi, kept within [0.1, 0.5] step.
+      const double curvature = phi - phi0 - slope * step;
+      const double trial = curvature > 0 ? -slope * step * step / (2 * curvature) : 0.5 * step;
+      step = std::clamp(trial, 0.1 * step, 0.5 * step);
+    } else {
+      if (k == maxBacktracks_) break;
+      step *= 0.5;
+    }
+    ++counters_->backtracks;
+  }
+  counters_->failure = "the line search found no decrease of the " +
+                       std::string(useEnergy ? "incremental potential" : "residual") + " in " +
+                       std::to_string(maxBacktracks_) + " backtracks";
+  return false;
+}
+
+Teuchos::RCP<NOX::Direction::Generic> TangentPolicyFactory::buildDirection(
+    const Teuchos::RCP<NOX::GlobalData>& globalData, Teuchos::ParameterList& params) const {
+  return Teuchos::rcp(new TangentPolicyDirection(problem_, policy_, counters_, globalData, params));
+}
+
+Teuchos::RCP<NOX::LineSearch::Generic> EnergyLineSearchFactory::buildLineSearch(
+    const Teuchos::RCP<NOX::GlobalData>&, Teuchos::ParameterList&) const {
+  return Teuchos::rcp(new EnergyLineSearch(problem_, maxBacktracks_, counters_));
+}
+
+}  // namespace hooke
