@@ -70,6 +70,13 @@ StepProblem::StepProblem(const DistributedNetwork& network, const Network& globa
   Kokkos::deep_copy(pinnedOverlap_, index);
   Kokkos::deep_copy(pinnedPositions_, where);
   Kokkos::deep_copy(isPinned_, flag);
+
+  for (int a = 0; a < kDim; ++a) {
+    translations_[a] = Teuchos::rcp(new Vector(network.dofMap()));
+    auto t = translations_[a]->getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (LocalOrdinal k = 0; k < network.numOwnedNodes(); ++k)
+      for (int b = 0; b < kDim; ++b) t(kDim * k + b, 0) = (b == a && !flag(k)) ? 1.0 : 0.0;
+  }
 }
 
 void StepProblem::setStep(const Vector& predictor, const Vector& velocityOrigin,

@@ -58,7 +58,8 @@ void setIfAbsent(Teuchos::ParameterList& list, const std::string& name, const st
 /// printing, and a linear tolerance that follows the `Linear Solver` list.
 Teuchos::RCP<Teuchos::ParameterList> noxParameters(const Teuchos::ParameterList& params,
                                                    double linearTolerance, StepProblem& problem,
-                                                   const Teuchos::RCP<NewtonCounters>& counters) {
+                                                   const Teuchos::RCP<NewtonCounters>& counters,
+                                                   const Teuchos::RCP<CrsMatrix>& jacobian) {
   auto nox = Teuchos::rcp(new Teuchos::ParameterList(params.sublist("NOX")));
   setIfAbsent(*nox, "Nonlinear Solver", "Line Search Based");
   auto& direction = nox->sublist("Direction");
@@ -70,7 +71,7 @@ Teuchos::RCP<Teuchos::ParameterList> noxParameters(const Teuchos::ParameterList&
     direction.set("Method", "User Defined");
     direction.set<Teuchos::RCP<NOX::Direction::UserDefinedFactory>>(
         "User Defined Direction Factory",
-        Teuchos::rcp(new TangentPolicyFactory(problem, policy, counters)));
+        Teuchos::rcp(new TangentPolicyFactory(problem, policy, counters, jacobian)));
   }
   auto& newton = direction.sublist("Newton");
   setIfAbsent(newton, "Forcing Term Method", "Constant");
@@ -184,18 +185,19 @@ NewtonSolver::NewtonSolver(Teuchos::RCP<StepProblem> problem, const Teuchos::Par
                            const Teuchos::ParameterList& linearSolver, double positionScale)
     : problem_(std::move(problem)),
       counters_(Teuchos::rcp(new NewtonCounters)),
-      noxParams_(noxParameters(params, requestedLinearTolerance(linearSolver, 1e-10), *problem_,
-                               counters_)),
+      W_(problem_->create_W_op()),
+      noxParams_(noxParameters(
+          params, requestedLinearTolerance(linearSolver, 1e-10), *problem_, counters_,
+          Teuchos::rcp_dynamic_cast<CrsMatrix>(Extract::getTpetraOperator(W_), true))),
       guess_(Teuchos::rcp(new Vector(problem_->dofMap()))),
       tests_(std::make_unique<StatusTests>(params, positionScale)),
       current_(Teuchos::rcp(new NewtonReport)) {
   noxGuess_ =
       Teuchos::rcp(new NOX::Thyra::Vector(Thyra::createVector(guess_, problem_->get_x_space())));
-  const auto W = problem_->create_W_op();
   const Teuchos::RCP<Thyra::PreconditionerBase<double>> noPrec;
   const Teuchos::RCP<Thyra::PreconditionerFactoryBase<double>> noPrecFactory;
   // No separate preconditioner: the Stratimikos factory builds Ifpack2/MueLu from W itself.
-  group_ = Teuchos::rcp(new NOX::Thyra::Group(*noxGuess_, problem_, W, problem_->get_W_factory(),
+  group_ = Teuchos::rcp(new NOX::Thyra::Group(*noxGuess_, problem_, W_, problem_->get_W_factory(),
                                               noPrec, noPrecFactory));
   noxParams_->sublist("Solver Options")
       .set<Teuchos::RCP<NOX::Observer>>("Observer",

@@ -21,11 +21,14 @@ using Extract =
 
 TangentPolicyDirection::TangentPolicyDirection(StepProblem& problem, TangentPolicy policy,
                                                Teuchos::RCP<NewtonCounters> counters,
+                                               Teuchos::RCP<CrsMatrix> jacobian,
                                                const Teuchos::RCP<NOX::GlobalData>& globalData,
                                                Teuchos::ParameterList& params)
     : problem_(problem),
       policy_(policy),
       counters_(std::move(counters)),
+      jacobian_(std::move(jacobian)),
+      scratch_(Teuchos::rcp(new Vector(problem.dofMap()))),
       globalData_(globalData),
       params_(&params) {}
 
@@ -56,12 +59,45 @@ std::string TangentPolicyDirection::solve(NOX::Abstract::Vector& dir, NOX::Abstr
   } catch (const char* e) {
     return std::string("the linear solve broke down: ") + e;
   }
+  correctTranslations(dir, grp);
   const double slope = dir.innerProduct(grp.getF());
   if (!std::isfinite(slope)) return "the Newton direction is not finite";
   // With an incremental potential, a Newton step must go downhill: r . d < 0.
   if (problem_.conservative() && slope > 0)
     return "the Newton direction does not descend the incremental potential";
   return "";
+}
+
+void TangentPolicyDirection::correctTranslations(NOX::Abstract::Vector& dir,
+                                                 const NOX::Abstract::Group& grp) const {
+  const auto& T = problem_.translations();
+  auto d = Extract::getTpetraVector(dynamic_cast<NOX::Thyra::Vector&>(dir).getThyraRCPVector());
+  const auto r = Extract::getConstTpetraVector(
+      dynamic_cast<const NOX::Thyra::Vector&>(grp.getF()).getThyraRCPVector());
+  // g = -T^T (r + J d), A = T^T J T.
+  jacobian_->apply(*d, *scratch_);
+  scratch_->update(1.0, *r, 1.0);
+  double g[3], A[3][3];
+  for (int a = 0; a < 3; ++a) g[a] = -T[a]->dot(*scratch_);
+  for (int b = 0; b < 3; ++b) {
+    jacobian_->apply(*T[b], *scratch_);
+    for (int a = 0; a < 3; ++a) A[a][b] = T[a]->dot(*scratch_);
+  }
+  // Cramer's rule; a zero determinant means no free node (nothing to correct).
+  const double det = A[0][0] * (A[1][1] * A[2][2] - A[1][2] * A[2][1]) -
+                     A[0][1] * (A[1][0] * A[2][2] - A[1][2] * A[2][0]) +
+                     A[0][2] * (A[1][0] * A[2][1] - A[1][1] * A[2][0]);
+  if (!(std::abs(det) > 0) || !std::isfinite(det)) return;
+  for (int a = 0; a < 3; ++a) {
+    double M[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) M[i][j] = j == a ? g[i] : A[i][j];
+    const double c = (M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
+                      M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+                      M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0])) /
+                     det;
+    d->update(c, *T[a], 1.0);
+  }
 }
 
 bool TangentPolicyDirection::compute(NOX::Abstract::Vector& dir, NOX::Abstract::Group& grp,
@@ -130,7 +166,8 @@ bool EnergyLineSearch::compute(NOX::Abstract::Group& grp, double& step,
 
 Teuchos::RCP<NOX::Direction::Generic> TangentPolicyFactory::buildDirection(
     const Teuchos::RCP<NOX::GlobalData>& globalData, Teuchos::ParameterList& params) const {
-  return Teuchos::rcp(new TangentPolicyDirection(problem_, policy_, counters_, globalData, params));
+  return Teuchos::rcp(
+      new TangentPolicyDirection(problem_, policy_, counters_, jacobian_, globalData, params));
 }
 
 Teuchos::RCP<NOX::LineSearch::Generic> EnergyLineSearchFactory::buildLineSearch(

@@ -15,6 +15,7 @@
 #include <Thyra_StateFuncModelEvaluatorBase.hpp>
 #include <Tpetra_Vector_decl.hpp>
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -70,6 +71,10 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
   /// Whether every effect is conservative, so that incrementalPotential() is the step's merit.
   bool conservative() const { return conservative_; }
 
+  /// The rigid translations of the free nodes, one vector per axis (1 on free dofs of that
+  /// axis, 0 elsewhere): the near-null space of K that Newton directions are corrected on.
+  const std::array<Teuchos::RCP<Vector>, 3>& translations() const { return translations_; }
+
   /// Assemble the projected (SPD) tangent instead of the exact one; the residual is unchanged.
   void setProjectedTangent(bool projected) { projected_ = projected; }
   bool projectedTangent() const { return projected_; }
@@ -113,6 +118,7 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
   Kokkos::View<bool*, DeviceType> isPinned_;  ///< per overlap node
   long long numPinnedGlobal_ = 0;
   bool conservative_ = true;
+  std::array<Teuchos::RCP<Vector>, 3> translations_;
   bool projected_ = false;
   mutable std::vector<EffectCost> effectCosts_;
   Teuchos::RCP<const Thyra::VectorSpaceBase<double>> space_;

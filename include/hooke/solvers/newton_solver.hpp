@@ -45,6 +45,7 @@ class NewtonSolver {
 
   Teuchos::RCP<StepProblem> problem_;
   Teuchos::RCP<NewtonCounters> counters_;
+  Teuchos::RCP<Thyra::LinearOpBase<double>> W_;  ///< the Newton matrix, refilled in place
   Teuchos::RCP<Teuchos::ParameterList> noxParams_;
   Teuchos::RCP<Vector> guess_;
   Teuchos::RCP<NOX::Thyra::Vector> noxGuess_;

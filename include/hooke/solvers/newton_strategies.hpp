@@ -8,6 +8,10 @@
 //              to converge, or returns a direction that does not descend the incremental
 //              potential, that Newton iteration is redone with the projected tangent.
 // The residual is never changed, so every choice converges to the same root of the step.
+// Every direction is then corrected on the rigid translations of the free nodes (a Galerkin
+// correction, d += T c with T^T J T c = -T^T (r + J d)): the Krylov solve's error no longer
+// carries a net momentum, so a free network conserves momentum to round-off, not to the
+// linear tolerance, and the correction can only reduce the error in J's norm.
 //
 // Line search (`Nonlinear Solver/Line Search` = Energy): backtracking with the Armijo condition
 // on the step's incremental potential E (gradient r, Hessian J), so Newton moves downhill
@@ -40,7 +44,7 @@ struct NewtonCounters {
 class TangentPolicyDirection : public NOX::Direction::Generic {
  public:
   TangentPolicyDirection(StepProblem& problem, TangentPolicy policy,
-                         Teuchos::RCP<NewtonCounters> counters,
+                         Teuchos::RCP<NewtonCounters> counters, Teuchos::RCP<CrsMatrix> jacobian,
                          const Teuchos::RCP<NOX::GlobalData>& globalData,
                          Teuchos::ParameterList& params);
   bool reset(const Teuchos::RCP<NOX::GlobalData>& gd, Teuchos::ParameterList& params) override;
@@ -50,10 +54,14 @@ class TangentPolicyDirection : public NOX::Direction::Generic {
  private:
   /// One Newton direction with the exact or projected tangent; "" on success, else why not.
   std::string solve(NOX::Abstract::Vector& dir, NOX::Abstract::Group& grp, bool projected);
+  /// The Galerkin correction of dir on the free nodes' rigid translations.
+  void correctTranslations(NOX::Abstract::Vector& dir, const NOX::Abstract::Group& grp) const;
 
   StepProblem& problem_;
   TangentPolicy policy_;
   Teuchos::RCP<NewtonCounters> counters_;
+  Teuchos::RCP<CrsMatrix> jacobian_;  ///< the matrix the group solves with
+  Teuchos::RCP<Vector> scratch_;
   Teuchos::RCP<NOX::GlobalData> globalData_;  ///< where NOX keeps its solver statistics
   Teuchos::ParameterList* params_;
 };
@@ -77,8 +85,11 @@ class EnergyLineSearch : public NOX::LineSearch::Generic {
 class TangentPolicyFactory : public NOX::Direction::UserDefinedFactory {
  public:
   TangentPolicyFactory(StepProblem& problem, TangentPolicy policy,
-                       Teuchos::RCP<NewtonCounters> counters)
-      : problem_(problem), policy_(policy), counters_(std::move(counters)) {}
+                       Teuchos::RCP<NewtonCounters> counters, Teuchos::RCP<CrsMatrix> jacobian)
+      : problem_(problem),
+        policy_(policy),
+        counters_(std::move(counters)),
+        jacobian_(std::move(jacobian)) {}
   Teuchos::RCP<NOX::Direction::Generic> buildDirection(
       const Teuchos::RCP<NOX::GlobalData>& gd, Teuchos::ParameterList& params) const override;
 
@@ -86,6 +97,7 @@ class TangentPolicyFactory : public NOX::Direction::UserDefinedFactory {
   StepProblem& problem_;
   TangentPolicy policy_;
   Teuchos::RCP<NewtonCounters> counters_;
+  Teuchos::RCP<CrsMatrix> jacobian_;
 };
 
 class EnergyLineSearchFactory : public NOX::LineSearch::UserDefinedFactory {
