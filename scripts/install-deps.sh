@@ -8,7 +8,7 @@ packages=(
   trilinos-all-dev         # Trilinos 13.2: Teuchos, Kokkos, KokkosKernels, Tpetra, Belos, Ifpack2, Amesos2, NOX, Thyra, Stratimikos, MueLu
   libopenmpi-dev openmpi-bin
   libgtest-dev             # unit tests
-  python3                  # test drivers that compare output files
+  python3 python3-numpy    # test drivers that compare output files; eigenvalues in hard cases
 )
 
 missing=()

@@ -3,6 +3,10 @@
 # presets, bad input, the default scene).
 
 find_package(GTest REQUIRED)
+# Debian's Python, which has the python3-numpy that scripts/install-deps.sh installs.
+if(EXISTS /usr/bin/python3 AND NOT Python3_EXECUTABLE)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 # Open MPI refuses to run as root (CI, containers) unless told it may.
@@ -82,8 +86,11 @@ foreach(preset cg-jacobi cg-sgs cg-chebyshev cg-riluk cg-muelu gmres-sgs direct-
 endforeach()
 
 function(hooke_expect_error name)
-  cmake_parse_arguments(T "" "EXIT;RANKS" "CONTAINS;ARGS" ${ARGN})
+  cmake_parse_arguments(T "FAILED_RUN" "EXIT;RANKS" "CONTAINS;ARGS" ${ARGN})
   set(contains)
+  if(T_FAILED_RUN)
+    list(APPEND contains "--failed-run")
+  endif()
   foreach(text IN LISTS T_CONTAINS)
     list(APPEND contains "--contains=${text}")
   endforeach()
@@ -151,3 +158,31 @@ foreach(example hanging-chain.xml cloth-drape.xml lattice-on-ground.xml tethered
       ENVIRONMENT "${HOOKE_TEST_ENV}" PASS_REGULAR_EXPRESSION "hooke: 5 steps")
   endforeach()
 endforeach()
+
+# The hard-case suite (tests/hard/README.md): each case converges every step on 1 and 2 ranks
+# with the default settings, and meets its checks.json.
+foreach(case stiffness_ratio mass_ratio large_dt all_compressed near_coincident zero_rest_length
+             long_run)
+  foreach(np 1 2)
+    add_test(NAME hard.${case}.np${np}
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_hard.py
+        --hooke $<TARGET_FILE:hooke_app> --case ${CMAKE_CURRENT_SOURCE_DIR}/hard/${case}
+        "--launcher=${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${np}")
+    set_tests_properties(hard.${case}.np${np} PROPERTIES LABELS "hard;mpi" PROCESSORS ${np}
+      ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 900)
+  endforeach()
+endforeach()
+hooke_mpi_test(test_hard_path RANKS 1 2 SOURCES hard/test_indefinite.cpp LABELS hard)
+# ... and the suite shows the failure it guards against: the exact tangent with CG breaks
+# down on the all-compressed case, and the run stops cleanly with exit code 2 and a message.
+hooke_expect_error(hard.all_compressed.exact-tangent-fails FAILED_RUN EXIT 2 RANKS 1
+  ARGS ${CMAKE_CURRENT_SOURCE_DIR}/hard/all_compressed/scene.xml
+       --set "Nonlinear Solver/Tangent=Exact" --set "Time Integration/Maximum Step Halvings=0"
+  CONTAINS "step 1" "the linear solve broke down" "last good state")
+# Both initial guesses reach the reference root.
+add_test(NAME reference.random_network.inertial-guess
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_case.py
+    --hooke $<TARGET_FILE:hooke_app> --case ${CMAKE_CURRENT_SOURCE_DIR}/reference/random_network
+    "--extra=--set" "--extra=Nonlinear Solver/Initial Guess=Inertial Predictor")
+set_tests_properties(reference.random_network.inertial-guess PROPERTIES LABELS "regression;hard"
+  ENVIRONMENT "${HOOKE_TEST_ENV}")

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Runs a command that must fail: checks its exit code, that its error output contains every
---contains text (file, line, offending value...), and that it left no output files behind."""
+--contains text (file, line, offending value...), and that it left no output files behind --
+or, with --failed-run, that it left the last good state and a summary saying why it stopped."""
 import argparse
 import os
 import subprocess
@@ -12,6 +13,8 @@ def main():
     p = argparse.ArgumentParser()
     p.add_argument("--exit", type=int, required=True, help="expected exit code")
     p.add_argument("--contains", action="append", default=[])
+    p.add_argument("--failed-run", action="store_true",
+                   help="a solver failure: positions, velocities and a 'failed' summary expected")
     p.add_argument("cmd", nargs=argparse.REMAINDER)
     args = p.parse_args()
     cmd = args.cmd[1:] if args.cmd and args.cmd[0] == "--" else args.cmd
@@ -21,12 +24,20 @@ def main():
         written = []
         if os.path.isdir(outdir):
             written = [f for f in os.listdir(outdir)]
+        status = None
+        if args.failed_run and "summary.json" in written:
+            import json
+            status = json.load(open(os.path.join(outdir, "summary.json")))["status"]
     message = run.stderr + run.stdout
     failures = []
     if run.returncode != args.exit:
         failures.append(f"exit code {run.returncode}, expected {args.exit}")
     failures += [f"message lacks {text!r}" for text in args.contains if text not in message]
-    if written:
+    if args.failed_run:
+        missing = {"positions.txt", "velocities.txt", "summary.json"} - set(written)
+        if missing or status != "failed":
+            failures.append(f"missing {sorted(missing)} or summary status {status!r}")
+    elif written:
         failures.append(f"left output files: {written}")
     print(message.strip())
     if failures:
