@@ -34,15 +34,12 @@ PointLoads::PointLoads(const EffectContext& context)
   if (file.empty()) throw InputError(context.origin + "/File: a load file is required");
   const auto loads = io::readPointLoadFile(file, context.global.numNodes());
   // Keep the loads on owned nodes: each load acts once, on its owner.
-  const auto& owned = context.local.overlapNodes();
-  const LocalOrdinal numOwned = context.local.numOwnedNodes();
   std::vector<LocalOrdinal> nodes;
   std::vector<double> forces;
   for (size_t i = 0; i < loads.nodes.size(); ++i) {
-    const auto first = owned.begin(), last = owned.begin() + numOwned;
-    const auto it = std::lower_bound(first, last, loads.nodes[i]);
-    if (it == last || *it != loads.nodes[i]) continue;
-    nodes.push_back(static_cast<LocalOrdinal>(it - first));
+    const LocalOrdinal k = context.local.ownedIndex(loads.nodes[i]);
+    if (k < 0) continue;
+    nodes.push_back(k);
     forces.insert(forces.end(), loads.forces.begin() + 3 * i, loads.forces.begin() + 3 * i + 3);
   }
   nodes_ = OrdinalView("hooke::PointLoads::nodes", nodes.size());

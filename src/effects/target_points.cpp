@@ -5,8 +5,6 @@
 
 #include <Teuchos_StandardParameterEntryValidators.hpp>
 
-#include <algorithm>
-
 namespace hooke {
 
 EffectRegistration TargetPoints::registration() {
@@ -45,15 +43,14 @@ TargetPoints::TargetPoints(const EffectContext& context) {
       where.insert(where.end(), global.positions.begin() + 3 * node,
                    global.positions.begin() + 3 * node + 3);
   }
-  const auto& overlap = context.local.overlapNodes();
-  const auto first = overlap.begin(), last = overlap.begin() + context.local.numOwnedNodes();
+  // Keep the targets of owned nodes: each acts once, on its owner.
   std::vector<size_t> mine;
   std::vector<LocalOrdinal> local;
   for (size_t i = 0; i < data.nodes.size(); ++i) {
-    const auto it = std::lower_bound(first, last, data.nodes[i]);
-    if (it == last || *it != data.nodes[i]) continue;
+    const LocalOrdinal k = context.local.ownedIndex(data.nodes[i]);
+    if (k < 0) continue;
     mine.push_back(i);
-    local.push_back(static_cast<LocalOrdinal>(it - first));
+    local.push_back(k);
   }
   nodes_ = OrdinalView("hooke::TargetPoints::nodes", mine.size());
   targets_ = DofView("hooke::TargetPoints::targets", 3 * mine.size());

@@ -50,6 +50,12 @@ class DistributedNetwork {
   GlobalOrdinal numGlobalNodes() const { return numGlobalNodes_; }
   std::int64_t numGlobalLinks() const { return numGlobalLinks_; }
 
+  /// The local index of a global node if this rank owns it, else -1.
+  LocalOrdinal ownedIndex(std::int64_t node) const {
+    const GlobalOrdinal first = numOwned_ > 0 ? overlapNodes_[0] : 0;
+    return node >= first && node < first + numOwned_ ? static_cast<LocalOrdinal>(node - first) : -1;
+  }
+
   /// Global index of overlap node n (owned nodes first, in global order).
   const std::vector<GlobalOrdinal>& overlapNodes() const { return overlapNodes_; }
   /// Global index of each local link, increasing.
