@@ -21,6 +21,7 @@ add_library(hooke
   solvers/newton_strategies.cpp
   integrators/integrator.cpp
   integrators/backward_euler.cpp
+  integrators/bdf2.cpp
   simulation/simulation.cpp
   output/atomic_file.cpp
   output/json_writer.cpp

@@ -41,13 +41,13 @@ set_tests_properties(unit PROPERTIES LABELS unit)
 
 hooke_mpi_test(test_numerics RANKS 1 2 SOURCES
   core/test_jacobian_fd.cpp core/test_two_node_recurrence.cpp core/test_conservation.cpp
-  core/test_effects.cpp)
+  core/test_effects.cpp core/test_integrator_order.cpp)
 hooke_mpi_test(test_rank_agreement RANKS 2 SOURCES core/test_rank_agreement.cpp LABELS regression)
 
-# The backward-Euler reference cases, on 1 and 2 ranks: springs only, then with pins, gravity
-# and dashpots.
+# The reference cases, on 1 and 2 ranks: backward Euler with springs only, then with pins,
+# gravity and dashpots; BDF2 with pins, gravity and point loads.
 foreach(case random_network free_floating compressed_mild single_spring hanging_chain cloth
-             dashpot_beam)
+             dashpot_beam bdf2_cloth bdf2_cloth_forces)
   foreach(np 1 2)
     add_test(NAME reference.${case}.np${np}
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_case.py

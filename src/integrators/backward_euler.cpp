@@ -5,7 +5,7 @@
 namespace hooke {
 
 StepData BackwardEuler::predict(const State& state, double dt, Vector& predictor,
-                                Vector& velocityOrigin) const {
+                                Vector& velocityOrigin) {
   predictor.update(1.0, *state.positions, dt, *state.velocities, 0.0);
   Tpetra::deep_copy(velocityOrigin, *state.positions);
   return {dt * dt, 1.0 / dt, state.time + dt};

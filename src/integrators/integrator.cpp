@@ -1,6 +1,7 @@
 #include "hooke/integrators/integrator.hpp"
 
 #include "hooke/integrators/backward_euler.hpp"
+#include "hooke/integrators/bdf2.hpp"
 
 #include <Teuchos_StandardParameterEntryValidators.hpp>
 
@@ -12,8 +13,10 @@ namespace hooke {
 Teuchos::RCP<const Teuchos::ParameterList> validTimeIntegrationParameters() {
   auto valid = Teuchos::rcp(new Teuchos::ParameterList("Time Integration"));
   Teuchos::setStringToIntegralParameter<int>(
-      "Method", "Backward Euler", "Time integrator: Backward Euler (first order, dissipative)",
-      Teuchos::tuple<std::string>("Backward Euler"), valid.get());
+      "Method", "Backward Euler",
+      "Time integrator: Backward Euler (first order, strongly dissipative) or BDF2 (second "
+      "order; its first step is backward Euler)",
+      Teuchos::tuple<std::string>("Backward Euler", "BDF2"), valid.get());
   const auto positive = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<double>());
   positive->setMin(std::numeric_limits<double>::min());
   valid->set("Time Step", 1e-2, "Time step dt (> 0)", positive);
@@ -28,9 +31,11 @@ Teuchos::RCP<const Teuchos::ParameterList> validTimeIntegrationParameters() {
   return valid;
 }
 
-std::unique_ptr<Integrator> makeIntegrator(const Teuchos::ParameterList& params) {
+std::unique_ptr<Integrator> makeIntegrator(const Teuchos::ParameterList& params,
+                                           const Teuchos::RCP<const Map>& dofMap) {
   const auto method = params.get<std::string>("Method");
   if (method == "Backward Euler") return std::make_unique<BackwardEuler>();
+  if (method == "BDF2") return std::make_unique<Bdf2>(dofMap);
   throw std::logic_error("hooke: the validator let through an unknown method '" + method + "'");
 }
 

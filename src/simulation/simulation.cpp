@@ -55,7 +55,7 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm) : scen
     throw InputError::at(scene.path, 0, std::string("Linear Solver: ") + e.what());
   }
   const auto& time = params.sublist("Time Integration");
-  integrator_ = makeIntegrator(time);
+  integrator_ = makeIntegrator(time, network_->dofMap());
   dt_ = time.get<double>("Time Step");
   maxHalvings_ = time.get<int>("Maximum Step Halvings");
   inertialGuess_ =

@@ -11,7 +11,7 @@ class BackwardEuler final : public Integrator {
  public:
   std::string name() const override { return "Backward Euler"; }
   StepData predict(const State& state, double dt, Vector& predictor,
-                   Vector& velocityOrigin) const override;
+                   Vector& velocityOrigin) override;
   void advance(State& state, const Vector& solved, double dt) override;
 };
 

@@ -26,9 +26,10 @@ class Integrator {
   virtual std::string name() const = 0;
 
   /// For a step of size dt from `state`: sets the predictor Z and the velocity origin Y
-  /// (U = c (X - Y) at the new time) and returns h^2, c and the new time.
+  /// (U = c (X - Y) at the new time) and returns h^2, c and the new time. Called again when a
+  /// solve is retried, so it must not change the history.
   virtual StepData predict(const State& state, double dt, Vector& predictor,
-                           Vector& velocityOrigin) const = 0;
+                           Vector& velocityOrigin) = 0;
   /// Accepts the solved positions of a step of size dt: updates positions, velocities and time
   /// (the step count is the simulation's: a step may be taken in several sub-steps).
   virtual void advance(State& state, const Vector& solved, double dt) = 0;
@@ -37,7 +38,8 @@ class Integrator {
 /// The `Time Integration` sublist: every key with its default, validator and documentation.
 Teuchos::RCP<const Teuchos::ParameterList> validTimeIntegrationParameters();
 
-/// The integrator the validated `Time Integration` sublist names.
-std::unique_ptr<Integrator> makeIntegrator(const Teuchos::ParameterList& params);
+/// The integrator the validated `Time Integration` sublist names, for states on `dofMap`.
+std::unique_ptr<Integrator> makeIntegrator(const Teuchos::ParameterList& params,
+                                           const Teuchos::RCP<const Map>& dofMap);
 
 }  // namespace hooke
