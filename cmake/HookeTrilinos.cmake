@@ -1,10 +1,12 @@
 # Finds Trilinos 13.2 (Debian's packages by default; any other install through Trilinos_DIR or
-# CMAKE_PREFIX_PATH) and exposes it as one interface target, hooke::trilinos.
+# CMAKE_PREFIX_PATH) and exposes it as one interface target, hooke_trilinos. Installed with
+# Hooke, so that find_package(Hooke) finds the same Trilinos the same way.
 #
 # Two things in Trilinos 13.2's exported configuration need mending (measured on Debian 12):
 #  * its imported targets carry no include directories, no MPI and no OpenMP flags, so we add them;
-#  * Debian's Tacho target names scotch .so symlinks that trilinos-all-dev does not install, which
-#    breaks the link. No library of ours needs scotch, so absolute paths that do not exist are dropped.
+#  * Debian's Tacho target names scotch .so symlinks (and a scotch include folder) that
+#    trilinos-all-dev does not install, which breaks the link. Nothing of ours needs scotch, so
+#    absolute paths that do not exist are dropped.
 
 find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(Trilinos 13.2 REQUIRED
@@ -32,9 +34,14 @@ foreach(target IN LISTS Trilinos_LIBRARIES)
   endif()
 endforeach()
 _hooke_drop_missing_paths(Trilinos_TPL_LIBRARIES ${Trilinos_TPL_LIBRARIES})
+# Debian's list also names /usr/include/scotch, absent without libscotch-dev; CMake refuses
+# imported targets (find_package(Hooke)) whose include directories do not exist.
+_hooke_drop_missing_paths(Trilinos_TPL_INCLUDE_DIRS ${Trilinos_TPL_INCLUDE_DIRS})
 
+if(TARGET hooke_trilinos)
+  return()
+endif()
 add_library(hooke_trilinos INTERFACE)
-add_library(hooke::trilinos ALIAS hooke_trilinos)
 target_include_directories(hooke_trilinos SYSTEM INTERFACE
   ${Trilinos_INCLUDE_DIRS} ${Trilinos_TPL_INCLUDE_DIRS})
 target_link_libraries(hooke_trilinos INTERFACE

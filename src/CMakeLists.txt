@@ -30,11 +30,32 @@ add_library(hooke
 )
 target_include_directories(hooke PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(hooke PUBLIC hooke::trilinos PRIVATE hooke_warnings)
+target_link_libraries(hooke
+  PUBLIC $<BUILD_INTERFACE:hooke_trilinos> $<INSTALL_INTERFACE:Hooke::trilinos>
+  PRIVATE $<BUILD_INTERFACE:hooke_warnings>)
 target_compile_definitions(hooke PRIVATE HOOKE_VERSION="${PROJECT_VERSION}")
+add_library(Hooke::hooke ALIAS hooke)
 
 add_executable(hooke_app app/hooke.cpp)
 set_target_properties(hooke_app PROPERTIES OUTPUT_NAME hooke RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_link_libraries(hooke_app PRIVATE hooke hooke_warnings)
 target_compile_definitions(hooke_app PRIVATE HOOKE_VERSION="${PROJECT_VERSION}"
   HOOKE_PARAMS_DIR="${HOOKE_PARAMS_DIR}")
+
+# cmake --install: the library, its headers, the hooke executable, the parameter files, and a
+# package configuration so that other projects can find_package(Hooke) and link Hooke::hooke.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS hooke EXPORT HookeTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS hooke_app RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/hooke DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/xml-params/ DESTINATION ${CMAKE_INSTALL_DATADIR}/hooke/xml-params)
+set(HOOKE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/Hooke)
+install(EXPORT HookeTargets NAMESPACE Hooke:: DESTINATION ${HOOKE_CMAKE_DIR})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/HookeConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/HookeConfig.cmake INSTALL_DESTINATION ${HOOKE_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/HookeConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/HookeConfig.cmake ${PROJECT_BINARY_DIR}/HookeConfigVersion.cmake
+  ${PROJECT_SOURCE_DIR}/cmake/HookeTrilinos.cmake DESTINATION ${HOOKE_CMAKE_DIR})

@@ -16,7 +16,8 @@ set(HOOKE_MPIEXEC ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG})
 
 add_library(hooke_test_support STATIC support/scene_fixture.cpp)
 target_include_directories(hooke_test_support PUBLIC support)
-target_link_libraries(hooke_test_support PUBLIC hooke GTest::gtest PRIVATE hooke_warnings)
+target_link_libraries(hooke_test_support PUBLIC hooke hooke_trilinos GTest::gtest
+  PRIVATE hooke_warnings)
 target_compile_definitions(hooke_test_support PUBLIC
   HOOKE_PARAMS_DIR="${HOOKE_PARAMS_DIR}" HOOKE_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
@@ -186,3 +187,16 @@ add_test(NAME reference.random_network.inertial-guess
     "--extra=--set" "--extra=Nonlinear Solver/Initial Guess=Inertial Predictor")
 set_tests_properties(reference.random_network.inertial-guess PROPERTIES LABELS "regression;hard"
   ENVIRONMENT "${HOOKE_TEST_ENV}")
+
+# cmake --install, then a program built against the installed package (examples/library).
+add_test(NAME install.library-example
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_install.sh ${PROJECT_BINARY_DIR}
+    ${PROJECT_SOURCE_DIR})
+set_tests_properties(install.library-example PROPERTIES LABELS cli ENVIRONMENT "${HOOKE_TEST_ENV}"
+  PASS_REGULAR_EXPRESSION "free end at z = -0\\.[0-9]+" TIMEOUT 600)
+
+# docs/scene-format.md is what --print-valid-parameters says, not a copy that can drift.
+add_test(NAME docs.scene-format
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/scene_format.py
+    --hooke $<TARGET_FILE:hooke_app> --check)
+set_tests_properties(docs.scene-format PROPERTIES LABELS cli ENVIRONMENT "${HOOKE_TEST_ENV}")

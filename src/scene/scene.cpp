@@ -281,6 +281,43 @@ Network readNetwork(const ParameterList& scene, const std::string& directory,
   return network;
 }
 
+/// Checks the keys, fills in every default and checks the values: the one path every scene,
+/// from a file or from code, goes through.
+void validate(ParameterList& params, const ParameterList& valid, const std::string& path,
+              const XmlLocator& where) {
+  checkKnownKeys(params, valid, "", where);
+  // Teuchos fills defaults only into sublists that exist.
+  for (const char* name : {"Scene", "Time Integration", "Nonlinear Solver", "Output"})
+    params.sublist(name);
+  params.sublist("Nonlinear Solver").sublist("NOX");
+  if (params.isSublist("Scene") && params.sublist("Scene").isParameter("Mass File") &&
+      params.sublist("Scene").isParameter("Node Mass"))
+    throw InputError::at(path, where.line("Scene/Mass File"),
+                         "Scene: give 'Node Mass' or 'Mass File', not both");
+  // Teuchos fills in every sublist of the valid list; the scene's choice is what it named.
+  std::set<std::string> namedEffects;
+  if (params.isSublist("Scene") && params.sublist("Scene").isSublist("Effects")) {
+    const auto& effects = params.sublist("Scene").sublist("Effects");
+    for (auto it = effects.begin(); it != effects.end(); ++it)
+      namedEffects.insert(effects.name(it));
+  }
+  const bool hasGenerator =
+      params.isSublist("Scene") && params.sublist("Scene").isSublist("Generator");
+  try {
+    params.validateParametersAndSetDefaults(valid);
+  } catch (const std::exception& e) {
+    const std::string name = parameterNamed(e.what());
+    throw InputError::at(path, name.empty() ? 0 : lineOfName(where, params, name), e.what());
+  }
+  if (!hasGenerator) params.sublist("Scene").remove("Generator", false);
+  auto& effects = params.sublist("Scene").sublist("Effects");
+  std::vector<std::string> unnamed;
+  for (auto it = effects.begin(); it != effects.end(); ++it)
+    if (!namedEffects.count(effects.name(it))) unnamed.push_back(effects.name(it));
+  for (const auto& name : unnamed) effects.remove(name);
+  checkFinite(params, "", where);
+}
+
 }  // namespace
 
 Teuchos::RCP<const ParameterList> validSceneParameters() {
@@ -301,6 +338,19 @@ Teuchos::RCP<const ParameterList> validSceneParameters() {
     list->disableRecursiveValidation();
   }
   return valid;
+}
+
+Scene makeScene(Network network, Teuchos::RCP<Teuchos::ParameterList> params) {
+  Scene scene;
+  scene.path = "(scene built in code)";
+  scene.directory = ".";
+  if (!params->isSublist("Linear Solver"))
+    params->set("Linear Solver", *defaultLinearSolverParameters());
+  validate(*params, *validSceneParameters(), scene.path, XmlLocator(scene.path, ""));
+  network.check(scene.path);
+  scene.params = params;
+  scene.network = std::move(network);
+  return scene;
 }
 
 Scene loadScene(const std::string& path, const SceneOptions& options,
@@ -344,40 +394,11 @@ Scene loadScene(const std::string& path, const SceneOptions& options,
                 solver->isSublist("Linear Solver") ? solver->sublist("Linear Solver") : *solver);
   }
 
-  checkKnownKeys(*params, *valid, "", where);
-  // Teuchos fills defaults only into sublists that exist.
-  for (const char* name : {"Scene", "Time Integration", "Nonlinear Solver", "Output"})
-    params->sublist(name);
-  params->sublist("Nonlinear Solver").sublist("NOX");
-  if (params->isSublist("Scene") && params->sublist("Scene").isParameter("Mass File") &&
-      params->sublist("Scene").isParameter("Node Mass"))
-    throw InputError::at(path, where.line("Scene/Mass File"),
-                         "Scene: give 'Node Mass' or 'Mass File', not both");
-  // Teuchos fills in every sublist of the valid list; the scene's choice is what it named.
-  std::set<std::string> namedEffects;
-  if (params->isSublist("Scene") && params->sublist("Scene").isSublist("Effects")) {
-    const auto& effects = params->sublist("Scene").sublist("Effects");
-    for (auto it = effects.begin(); it != effects.end(); ++it)
-      namedEffects.insert(effects.name(it));
-  }
-  const bool hasGenerator =
-      params->isSublist("Scene") && params->sublist("Scene").isSublist("Generator");
-  try {
-    params->validateParametersAndSetDefaults(*valid);
-  } catch (const std::exception& e) {
-    const std::string name = parameterNamed(e.what());
-    throw InputError::at(path, name.empty() ? 0 : lineOfName(where, *params, name), e.what());
-  }
-  if (!hasGenerator) params->sublist("Scene").remove("Generator", false);
-  auto& effects = params->sublist("Scene").sublist("Effects");
-  std::vector<std::string> unnamed;
-  for (auto it = effects.begin(); it != effects.end(); ++it)
-    if (!namedEffects.count(effects.name(it))) unnamed.push_back(effects.name(it));
-  for (const auto& name : unnamed) effects.remove(name);
-  checkFinite(*params, "", where);
+  validate(*params, *valid, path, where);
   scene.params = params;
 
   // Generators are deterministic, so every rank builds its own copy; files are read once.
+  const bool hasGenerator = params->sublist("Scene").isSublist("Generator");
   if (hasGenerator) {
     scene.network = readNetwork(params->sublist("Scene"), scene.directory, path, true);
   } else {

@@ -31,6 +31,10 @@ struct SceneOptions {
 /// Every key Hooke accepts, with its default, validator and documentation.
 Teuchos::RCP<const Teuchos::ParameterList> validSceneParameters();
 
+/// A scene from a network built in code and parameters (any subset of the keys; the rest take
+/// their defaults); validated exactly as a file would be. Every rank passes the same network.
+Scene makeScene(Network network, Teuchos::RCP<Teuchos::ParameterList> params);
+
 /// Reads, validates and builds a scene; throws InputError naming the file, line and value.
 Scene loadScene(const std::string& path, const SceneOptions& options,
                 const Teuchos::Comm<int>& comm);

@@ -1,0 +1,89 @@
+#!/usr/bin/env python3
+"""Writes docs/scene-format.md from `hooke --print-valid-parameters`, so the reference of every
+key, its type, default and meaning is the program's own. With --check, only compares and
+exits non-zero when the document has drifted (a test runs that).
+
+    python3 scripts/scene_format.py [--hooke build/bin/hooke] [--check]
+"""
+import argparse
+import os
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+DOC = os.path.join(ROOT, "docs", "scene-format.md")
+# Handed to Trilinos as they are: listed by their top level only.
+OPAQUE = {"Linear Solver", "Nonlinear Solver/NOX"}
+
+HEADER = """# Scene format
+
+A scene is a Teuchos XML parameter list. This page is generated from
+`hooke --print-valid-parameters` by `python3 scripts/scene_format.py` (a test fails when it
+drifts). Every key has a default, a validator and a doc string; an unknown or mistyped key is an
+error naming the file and line and listing the valid keys. Paths of data files are relative to
+the scene file's folder. `Scene/Effects/<name>` sublists exist only when the scene names them;
+`Scene/Generator` only when given.
+
+`Linear Solver` is a Stratimikos list (validated by Stratimikos, Belos and Ifpack2 themselves;
+the presets in `xml-params/linear-solver/` are the place to start) and `Nonlinear Solver/NOX` is
+handed to NOX as it is.
+
+File formats (IBAMR's): `.vertex` first line N, then `x y z` a line (two values: z = 0);
+`.spring` first line M, then `i j stiffness rest_length` (0-based, further columns ignored);
+mass file: N, then one mass a line; velocity file: N, then `vx vy vz`; `.anchor`: M, then one
+node index a line; point loads: M, then `i fx fy fz`; `.target`: M, then `i kappa [eta]`;
+per-link values: M (the number of links), then one value a line. `#` starts a comment.
+
+Outputs open in ParaView: `Output/Directory/hooke.pvd` lists the `.vtu` frames with their
+times (File > Open > hooke.pvd, then Apply; colour by `tension` or `velocity`).
+
+| key | type | default | meaning |
+| --- | --- | --- | --- |
+"""
+
+
+def pretty(kind, value):
+    """17-digit XML values as a person writes them: 1e-10, not 1.00000000000000004e-10."""
+    number = lambda v: "%.12g" % float(v)
+    if kind == "double":
+        return number(value)
+    if kind == "Array(double)":
+        items = [v for v in value.strip("{}").split(",") if v.strip()]
+        return "{" + ", ".join(number(v) for v in items) + "}"
+    return value
+
+
+def rows(node, path):
+    for child in node:
+        name = child.get("name")
+        key = f"{path}/{name}" if path else name
+        if child.tag == "ParameterList":
+            yield f"| **{key}** | sublist | | |"
+            if key not in OPAQUE:
+                yield from rows(child, key)
+        elif child.tag == "Parameter":
+            value = pretty(child.get("type"), child.get("value", ""))
+            yield f"| {key} | {child.get('type')} | `{value}` | {child.get('docString', '')} |"
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("--hooke", default=os.path.join(ROOT, "build", "bin", "hooke"))
+    p.add_argument("--check", action="store_true")
+    args = p.parse_args()
+    xml = subprocess.run([args.hooke, "--print-valid-parameters"], check=True,
+                         capture_output=True, text=True).stdout
+    tree = ET.fromstring(xml)
+    text = HEADER + "\n".join(r.replace("\n", " ") for r in rows(tree, "")) + "\n"
+    if args.check:
+        current = open(DOC).read() if os.path.exists(DOC) else ""
+        if current != text:
+            sys.exit(f"{DOC} has drifted from hooke --print-valid-parameters; "
+                     "run python3 scripts/scene_format.py")
+        return
+    open(DOC, "w").write(text)
+
+
+if __name__ == "__main__":
+    main()
