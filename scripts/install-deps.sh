@@ -9,6 +9,8 @@ packages=(
   libopenmpi-dev openmpi-bin
   libgtest-dev             # unit tests
   python3 python3-numpy    # test drivers that compare output files; eigenvalues in hard cases
+  python3-vtk9             # the test that reads the ParaView output back with VTK's reader
+  python3-matplotlib       # scripts/render_gallery.py and the benchmarks' plots
 )
 
 missing=()

@@ -200,3 +200,14 @@ add_test(NAME docs.scene-format
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/scene_format.py
     --hooke $<TARGET_FILE:hooke_app> --check)
 set_tests_properties(docs.scene-format PROPERTIES LABELS cli ENVIRONMENT "${HOOKE_TEST_ENV}")
+
+# The ParaView output, read back by VTK's own reader, on 1 and 2 ranks (gathered on rank 0).
+foreach(np 1 2)
+  add_test(NAME vtk.read-back.np${np}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_vtk.py
+      "--launcher=${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${np}" --
+      $<TARGET_FILE:hooke_app> ${PROJECT_SOURCE_DIR}/examples/cloth-drape.xml
+      --set "Time Integration/Number of Steps=20" --set "Output/VTK Every=10")
+  set_tests_properties(vtk.read-back.np${np} PROPERTIES LABELS cli PROCESSORS ${np}
+    ENVIRONMENT "${HOOKE_TEST_ENV}")
+endforeach()

@@ -10,6 +10,7 @@
 #include <Tpetra_Import.hpp>
 #include <Tpetra_Vector.hpp>
 
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -39,16 +40,24 @@ Teuchos::RCP<const Teuchos::ParameterList> validOutputParameters() {
              "Write a ParaView .vtu frame every this many steps (and at step 0), listed in a .pvd "
              "series; 0: no VTK output",
              count);
+  const auto progress = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<int>());
+  progress->setMin(-1);
+  valid->set("Progress Every", 0,
+             "A progress line (step, simulated time, Newton and CG iterations, ETA) from rank 0 "
+             "every this many steps; 0: on a terminal one line updated in place every step, "
+             "otherwise about ten lines a run; -1: none",
+             progress);
   valid->set("VTK Name", "hooke", "Base name of the .pvd series and its .vtu frames", fileName);
   return valid;
 }
 
 RunOutput::RunOutput(const Teuchos::ParameterList& params, const Network& global,
-                     const DistributedNetwork& local)
+                     const DistributedNetwork& local, std::vector<double> pinned)
     : directory_(params.get<std::string>("Directory")),
       params_(params),
       global_(global),
-      vtkEvery_(params.get<int>("VTK Every")) {
+      vtkEvery_(params.get<int>("VTK Every")),
+      pinned_(std::move(pinned)) {
   const auto& comm = *local.comm();
   std::string error;
   if (comm.getRank() == 0) {
@@ -111,10 +120,31 @@ void writeInvariants(output::JsonWriter& json, const Invariants& inv) {
 
 }  // namespace
 
-void RunOutput::frame(const State& state) {
-  if (vtkEvery_ <= 0 || state.step % vtkEvery_ != 0) return;
+void RunOutput::progress(const StepRecord& record, long numSteps, double elapsed) const {
+  if (rootVector_->getMap()->getComm()->getRank() != 0) return;
+  const int every = params_.get<int>("Progress Every");
+  if (every < 0) return;
+  const bool terminal = ::isatty(STDOUT_FILENO) == 1;
+  const long step = record.step;
+  const long interval = every > 0 ? every : terminal ? 1 : std::max(1L, numSteps / 10);
+  if (step % interval != 0 && step != numSteps) return;
+  long linear = 0;
+  for (int it : record.newton.linearIterations) linear += it;
+  const double eta = step > 0 ? elapsed / step * (numSteps - step) : 0.0;
+  std::printf("%sstep %ld/%ld  t = %.6g  Newton %d  CG %ld  ETA %.1f s%s", terminal ? "\r" : "",
+              step, numSteps, record.time, record.newton.iterations(), linear, eta,
+              terminal && step != numSteps ? "" : "\n");
+  std::fflush(stdout);
+}
+
+bool RunOutput::wantsFrame(const State& state) const {
+  return vtkEvery_ > 0 && state.step % vtkEvery_ == 0;
+}
+
+void RunOutput::frame(const State& state, const Vector& force) {
   const auto x = gather(*state.positions);
   const auto u = gather(*state.velocities);
+  const auto f = gather(force);
   if (!series_) return;
   const auto& g = global_;
   std::vector<double> tension(g.numLinks()), strain(g.numLinks());
@@ -126,15 +156,16 @@ void RunOutput::frame(const State& state) {
     tension[l] = g.stiffness[l] * (R - R0);
     strain[l] = R0 > 0 ? (R - R0) / R0 : 0.0;
   }
-  output::VtkFrame f;
-  f.positions = &x;
-  f.links = &g.linkNodes;
-  f.pointData = {{"velocity", 3, &u}, {"mass", 1, &g.masses}};
-  f.cellData = {{"tension", 1, &tension}, {"strain", 1, &strain}};
+  output::VtkFrame vtk;
+  vtk.positions = &x;
+  vtk.links = &g.linkNodes;
+  vtk.pointData = {
+      {"velocity", 3, &u}, {"force", 3, &f}, {"mass", 1, &g.masses}, {"pinned", 1, &pinned_}};
+  vtk.cellData = {{"tension", 1, &tension}, {"strain", 1, &strain}};
   char name[64];
   std::snprintf(name, sizeof name, "%s_%06ld.vtu", params_.get<std::string>("VTK Name").c_str(),
                 state.step);
-  output::writeVtu((fs::path(directory_) / name).string(), f);
+  output::writeVtu((fs::path(directory_) / name).string(), vtk);
   series_->add(state.time, name);
   series_->write();
 }

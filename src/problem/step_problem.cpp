@@ -52,6 +52,7 @@ StepProblem::StepProblem(const DistributedNetwork& network, const Network& globa
   for (const auto& effect : effects_)
     for (auto node : effect->pinnedNodes()) pinned[node] = 1;
   for (char p : pinned) numPinnedGlobal_ += p;
+  pinnedFlags_.assign(pinned.begin(), pinned.end());
   const auto& overlap = network.overlapNodes();
   std::vector<LocalOrdinal> mine;
   for (size_t n = 0; n < overlap.size(); ++n)
@@ -218,6 +219,20 @@ void StepProblem::evaluate(const Vector& x, Vector* residual, CrsMatrix* jacobia
     stats_.residualSeconds += seconds;
   }
   if (residual) ++stats_.residuals;
+}
+
+void StepProblem::force(const Vector& x, Vector& f) const {
+  AssemblyTargets targets;
+  targets.positions = overlapPositions(x);
+  targets.velocityOrigin = column(*originOverlap_);
+  targets.velocityScale = step_.velocityScale;
+  targets.time = step_.time;
+  targets.layout = graph_.layout;
+  targets.h2 = -1.0;  // effects add -h^2 F: with h^2 = -1 that is F itself
+  targets.residual = column(Teuchos::rcpFromRef(f), Tpetra::Access::OverwriteAll);
+  Kokkos::deep_copy(targets.residual, 0.0);
+  for (const auto& effect : effects_) effect->assemble(targets);
+  Kokkos::fence();
 }
 
 Teuchos::RCP<CrsMatrix> StepProblem::createMatrix() const {

@@ -63,7 +63,8 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm) : scen
   numSteps_ = time.get<int>("Number of Steps");
   newton_ = std::make_unique<NewtonSolver>(problem_, params.sublist("Nonlinear Solver"), linear,
                                            scene.network.positionScale());
-  output_ = std::make_unique<RunOutput>(params.sublist("Output"), scene.network, *network_);
+  output_ = std::make_unique<RunOutput>(params.sublist("Output"), scene.network, *network_,
+                                        problem_->pinnedFlags());
 
   state_.positions = Teuchos::rcp(new Vector(network_->dofMap()));
   state_.velocities = Teuchos::rcp(new Vector(network_->dofMap()));
@@ -78,6 +79,7 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm) : scen
   predictor_ = Teuchos::rcp(new Vector(network_->dofMap()));
   origin_ = Teuchos::rcp(new Vector(network_->dofMap()));
   iterate_ = Teuchos::rcp(new Vector(network_->dofMap()));
+  force_ = Teuchos::rcp(new Vector(network_->dofMap()));
   masses_ = network_->ownedNodeValues(scene.network.masses, "hooke::masses");
 
   summary_.scene = scene.path;
@@ -186,14 +188,22 @@ StepRecord Simulation::step() {
   return record;
 }
 
+void Simulation::writeFrame() {
+  if (!output_->wantsFrame(state_)) return;
+  problem_->force(*state_.positions, *force_);
+  output_->frame(state_, *force_);
+}
+
 const RunSummary& Simulation::run() {
-  output_->frame(state_);
+  writeFrame();
+  Kokkos::Timer clock;
   while (state_.step < numSteps_) {
     Kokkos::Timer timer;
     auto record = step();
-    if (record.newton.converged) output_->frame(state_);
+    if (record.newton.converged) writeFrame();
     record.seconds = timer.seconds();
     summary_.steps.push_back(record);
+    output_->progress(record, numSteps_, clock.seconds());
     if (!record.newton.converged) {
       summary_.status = "failed";
       summary_.effects = problem_->effectCosts();

@@ -26,12 +26,18 @@ Teuchos::RCP<const Teuchos::ParameterList> validOutputParameters();
 class RunOutput {
  public:
   /// Creates the output folder (or fails naming it) before any work is done.
+  /// `pinned`: 1 for each pinned node (global order), shown as point data.
   RunOutput(const Teuchos::ParameterList& params, const Network& global,
-            const DistributedNetwork& local);
+            const DistributedNetwork& local, std::vector<double> pinned);
   ~RunOutput();
 
-  /// A VTK frame, when the step is a multiple of `VTK Every` (step 0 included).
-  void frame(const State& state);
+  /// The progress line of `Progress Every` (rank 0 only).
+  void progress(const StepRecord& record, long numSteps, double elapsed) const;
+  /// Whether the state's step gets a VTK frame (a multiple of `VTK Every`, step 0 included).
+  bool wantsFrame(const State& state) const;
+  /// A VTK frame: positions, and per node velocity, net force, mass and the pinned flag; per
+  /// link tension and strain.
+  void frame(const State& state, const Vector& force);
   /// The positions and velocities files.
   void finalState(const State& state);
   void summary(const RunSummary& summary) const;
@@ -49,6 +55,7 @@ class RunOutput {
   Teuchos::RCP<const Import> toRoot_;
   Teuchos::RCP<Vector> rootVector_;
   int vtkEvery_ = 0;
+  std::vector<double> pinned_;
   std::unique_ptr<output::PvdSeries> series_;
 };
 

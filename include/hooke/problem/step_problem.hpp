@@ -58,6 +58,12 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
   /// r(x) into `residual` and/or J(x) into `jacobian` (either may be null).
   void evaluate(const Vector& x, Vector* residual, CrsMatrix* jacobian) const;
 
+  /// The net force F(x) of all effects on every owned node, at the current step's time and
+  /// velocities (pinned nodes included: there it is the reaction the pin takes up).
+  void force(const Vector& x, Vector& f) const;
+  /// 1 for each pinned node, 0 for a free one, in global node order (every rank).
+  const std::vector<double>& pinnedFlags() const { return pinnedFlags_; }
+
   /// A new matrix on the shared graph.
   Teuchos::RCP<CrsMatrix> createMatrix() const;
 
@@ -117,6 +123,7 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
   DofView pinnedPositions_;
   Kokkos::View<bool*, DeviceType> isPinned_;  ///< per overlap node
   long long numPinnedGlobal_ = 0;
+  std::vector<double> pinnedFlags_;
   bool conservative_ = true;
   std::array<Teuchos::RCP<Vector>, 3> translations_;
   bool projected_ = false;

@@ -36,6 +36,8 @@ class Simulation {
  private:
   /// One solve of a step of size dt from the current state; advances the state if it converges.
   bool solveStep(double dt, bool inertialGuess, NewtonReport& report);
+  /// A VTK frame of the current state, when the output wants one.
+  void writeFrame();
   /// dt from the current state, halving on failure; records every solve.
   bool advance(double dt, int halvings, StepRecord& record);
 
@@ -46,7 +48,7 @@ class Simulation {
   std::unique_ptr<NewtonSolver> newton_;
   std::unique_ptr<RunOutput> output_;
   State state_;
-  Teuchos::RCP<Vector> predictor_, origin_, iterate_;
+  Teuchos::RCP<Vector> predictor_, origin_, iterate_, force_;
   ScalarView masses_;
   double dt_ = 0;
   int maxHalvings_ = 0;
