@@ -21,10 +21,11 @@ from vtk.util.numpy_support import vtk_to_numpy  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 EXAMPLES = {
-    "hanging-chain": "examples/hanging-chain.xml",
-    "cloth-drape": "examples/cloth-drape.xml",
-    "lattice-on-ground": "examples/lattice-on-ground.xml",
-    "tethered-network": "examples/tethered-network/scene.xml",
+    "01-hanging-chain": "examples/01-hanging-chain.xml",
+    "02-cloth-drape": "examples/02-cloth-drape.xml",
+    "03-lattice-on-ground": "examples/03-lattice-on-ground.xml",
+    "04-ibamr-wheel": "examples/04-ibamr-wheel/scene.xml",
+    "05-compressed-lattice": "examples/05-compressed-lattice.xml",
 }
 
 

@@ -143,22 +143,24 @@ add_test(NAME reference.compressed_mild.backtrack
 set_tests_properties(reference.compressed_mild.backtrack PROPERTIES LABELS "regression;cli"
   ENVIRONMENT "${HOOKE_TEST_ENV}")
 
-# Every example runs, shortened to 5 steps; the lattice also on 2 ranks.
-foreach(example hanging-chain.xml cloth-drape.xml lattice-on-ground.xml tethered-network/scene.xml)
+# Every example runs, shortened to 5 steps; the lattice also on 2 ranks (06-two-ranks.sh).
+foreach(example 01-hanging-chain.xml 02-cloth-drape.xml 03-lattice-on-ground.xml
+                04-ibamr-wheel/scene.xml 05-compressed-lattice.xml)
   string(REGEX REPLACE "[/.]" "-" name ${example})
-  set(ranks 1)
-  if(example STREQUAL "lattice-on-ground.xml")
-    set(ranks 1 2)
-  endif()
-  foreach(np IN LISTS ranks)
-    add_test(NAME example.${name}.np${np}
-      COMMAND ${HOOKE_MPIEXEC} ${np} $<TARGET_FILE:hooke_app>
-        ${PROJECT_SOURCE_DIR}/examples/${example} --set "Time Integration/Number of Steps=5"
-        --output-dir ${CMAKE_CURRENT_BINARY_DIR}/example-output/${name}-np${np})
-    set_tests_properties(example.${name}.np${np} PROPERTIES LABELS example PROCESSORS ${np}
-      ENVIRONMENT "${HOOKE_TEST_ENV}" PASS_REGULAR_EXPRESSION "hooke: 5 steps")
-  endforeach()
+  add_test(NAME example.${name}
+    COMMAND $<TARGET_FILE:hooke_app> ${PROJECT_SOURCE_DIR}/examples/${example}
+      --set "Time Integration/Number of Steps=5"
+      --output-dir ${CMAKE_CURRENT_BINARY_DIR}/example-output/${name})
+  set_tests_properties(example.${name} PROPERTIES LABELS example
+    ENVIRONMENT "${HOOKE_TEST_ENV}" PASS_REGULAR_EXPRESSION "hooke: 5 steps")
 endforeach()
+add_test(NAME example.06-two-ranks
+  COMMAND bash ${PROJECT_SOURCE_DIR}/examples/06-two-ranks.sh
+    --set "Time Integration/Number of Steps=5"
+    --output-dir ${CMAKE_CURRENT_BINARY_DIR}/example-output/06-two-ranks)
+set_tests_properties(example.06-two-ranks PROPERTIES LABELS "example;mpi" PROCESSORS 2
+  ENVIRONMENT "HOOKE=$<TARGET_FILE:hooke_app>;${HOOKE_TEST_ENV}"
+  PASS_REGULAR_EXPRESSION "hooke: 5 steps of 1000 nodes on 2 rank")
 
 # The hard-case suite (tests/hard/README.md): each case converges every step on 1 and 2 ranks
 # with the default settings, and meets its checks.json.
@@ -206,7 +208,7 @@ foreach(np 1 2)
   add_test(NAME vtk.read-back.np${np}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_vtk.py
       "--launcher=${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${np}" --
-      $<TARGET_FILE:hooke_app> ${PROJECT_SOURCE_DIR}/examples/cloth-drape.xml
+      $<TARGET_FILE:hooke_app> ${PROJECT_SOURCE_DIR}/examples/02-cloth-drape.xml
       --set "Time Integration/Number of Steps=20" --set "Output/VTK Every=10")
   set_tests_properties(vtk.read-back.np${np} PROPERTIES LABELS cli PROCESSORS ${np}
     ENVIRONMENT "${HOOKE_TEST_ENV}")

@@ -1,6 +1,6 @@
 <!-- A soft 10 x 10 x 10 lattice dropped from 5 cm onto rigid ground, bouncing and settling.
-       hooke examples/lattice-on-ground.xml
-       mpirun -np 2 hooke examples/lattice-on-ground.xml
+       hooke examples/03-lattice-on-ground.xml
+       mpirun -np 2 hooke examples/03-lattice-on-ground.xml
      Effects: Gravity, Ground, Dashpots. -->
 <ParameterList name="Hooke">
   <ParameterList name="Scene">

@@ -1,6 +1,6 @@
 <!-- A cloth drape: a 30 x 30 sheet with structural and shear springs, pinned at two corners,
      falling under gravity, lightly damped along every link.
-       hooke examples/cloth-drape.xml
+       hooke examples/02-cloth-drape.xml
      Effects: Gravity, Pinned Nodes, Dashpots. -->
 <ParameterList name="Hooke">
   <ParameterList name="Scene">

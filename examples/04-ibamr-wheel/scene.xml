@@ -1,7 +1,8 @@
-<!-- An IBAMR-format structure run unchanged: wheel.vertex, wheel.spring and wheel.target as
-     IBAMR writes them, plus two point loads that twist the wheel out of its plane.
-       hooke examples/tethered-network/scene.xml
-     Effects: Target Points, Point Loads (ramped in over 0.2 s). -->
+<!-- An IBAMR-format structure run unchanged: wheel.vertex, wheel.spring, wheel.target and
+     wheel.anchor as IBAMR writes them, plus two point loads that twist the wheel out of its
+     plane.
+       hooke examples/04-ibamr-wheel/scene.xml
+     Effects: Target Points, Pinned Nodes (the hub), Point Loads (ramped in over 0.2 s). -->
 <ParameterList name="Hooke">
   <ParameterList name="Scene">
     <Parameter name="Vertex File" type="string" value="wheel.vertex"/>
@@ -10,6 +11,9 @@
     <ParameterList name="Effects">
       <ParameterList name="Target Points">
         <Parameter name="File" type="string" value="wheel.target"/>
+      </ParameterList>
+      <ParameterList name="Pinned Nodes">
+        <Parameter name="File" type="string" value="wheel.anchor"/>
       </ParameterList>
       <ParameterList name="Point Loads">
         <Parameter name="File" type="string" value="wheel.loads"/>

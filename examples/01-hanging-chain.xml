@@ -1,6 +1,6 @@
 <!-- A hanging chain: 40 nodes, straight and horizontal at the start, swinging down about its
      pinned end under gravity (large rotations of every link).
-       hooke examples/hanging-chain.xml
+       hooke examples/01-hanging-chain.xml
      Effects: Gravity, Pinned Nodes. -->
 <ParameterList name="Hooke">
   <ParameterList name="Scene">
