@@ -164,8 +164,7 @@ void StepProblem::constrainPinned(const DofView& r, const ValuesView& values) co
       });
 }
 
-void StepProblem::evaluate(const Vector& x, Vector* residual, CrsMatrix* jacobian) const {
-  Kokkos::Timer timer;
+AssemblyTargets StepProblem::targetsAt(const Vector& x) const {
   AssemblyTargets targets;
   targets.positions = overlapPositions(x);
   targets.velocityOrigin = column(*originOverlap_);
@@ -174,6 +173,12 @@ void StepProblem::evaluate(const Vector& x, Vector* residual, CrsMatrix* jacobia
   targets.layout = graph_.layout;
   targets.h2 = step_.h2;
   targets.projectedTangent = projected_;
+  return targets;
+}
+
+void StepProblem::evaluate(const Vector& x, Vector* residual, CrsMatrix* jacobian) const {
+  Kokkos::Timer timer;
+  AssemblyTargets targets = targetsAt(x);
   const auto M = masses_;
 
   // The framework's own terms: M (X - Z) in r and M I on J's diagonal. Effects add the rest.
@@ -222,12 +227,7 @@ void StepProblem::evaluate(const Vector& x, Vector* residual, CrsMatrix* jacobia
 }
 
 void StepProblem::force(const Vector& x, Vector& f) const {
-  AssemblyTargets targets;
-  targets.positions = overlapPositions(x);
-  targets.velocityOrigin = column(*originOverlap_);
-  targets.velocityScale = step_.velocityScale;
-  targets.time = step_.time;
-  targets.layout = graph_.layout;
+  AssemblyTargets targets = targetsAt(x);
   targets.h2 = -1.0;  // effects add -h^2 F: with h^2 = -1 that is F itself
   targets.residual = column(Teuchos::rcpFromRef(f), Tpetra::Access::OverwriteAll);
   Kokkos::deep_copy(targets.residual, 0.0);

@@ -106,6 +106,8 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
   void evalModelImpl(const Thyra::ModelEvaluatorBase::InArgs<double>& inArgs,
                      const Thyra::ModelEvaluatorBase::OutArgs<double>& outArgs) const override;
 
+  /// What the effects see at x for the current step (no residual or matrix attached yet).
+  AssemblyTargets targetsAt(const Vector& x) const;
   /// Imports ghost positions of x, holds pinned nodes in place, returns the overlap positions.
   ConstDofView overlapPositions(const Vector& x) const;
   /// Pinned rows: zero residual, mass on the diagonal, no coupling in rows or columns.
