@@ -3,6 +3,7 @@
 # presets, bad input, the default scene).
 
 find_package(GTest REQUIRED)
+set(HOOKE_TESTS_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 # Debian's Python, which has the python3-numpy that scripts/install-deps.sh installs.
 if(EXISTS /usr/bin/python3 AND NOT Python3_EXECUTABLE)
   set(Python3_EXECUTABLE /usr/bin/python3)
@@ -87,16 +88,19 @@ foreach(preset cg-jacobi cg-sgs cg-chebyshev cg-riluk cg-muelu gmres-sgs direct-
 endforeach()
 
 function(hooke_expect_error name)
-  cmake_parse_arguments(T "FAILED_RUN" "EXIT;RANKS" "CONTAINS;ARGS" ${ARGN})
+  cmake_parse_arguments(T "FAILED_RUN;KEEP_OUTPUT_DIR" "EXIT;RANKS" "CONTAINS;ARGS" ${ARGN})
   set(contains)
   if(T_FAILED_RUN)
     list(APPEND contains "--failed-run")
+  endif()
+  if(T_KEEP_OUTPUT_DIR)
+    list(APPEND contains "--keep-output-dir")
   endif()
   foreach(text IN LISTS T_CONTAINS)
     list(APPEND contains "--contains=${text}")
   endforeach()
   add_test(NAME ${name}
-    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/expect_error.py
+    COMMAND ${Python3_EXECUTABLE} ${HOOKE_TESTS_SOURCE_DIR}/tools/expect_error.py
       --exit ${T_EXIT} ${contains} --
       ${HOOKE_MPIEXEC} ${T_RANKS} $<TARGET_FILE:hooke_app> ${T_ARGS})
   set_tests_properties(${name} PROPERTIES LABELS cli PROCESSORS ${T_RANKS}
@@ -104,19 +108,13 @@ function(hooke_expect_error name)
 endfunction()
 
 set(bad ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad)
-hooke_expect_error(bad-input.truncated-vertex EXIT 1 RANKS 2 ARGS ${bad}/truncated-vertex.xml
-  CONTAINS "truncated.vertex:5" "expected 4 vertices" "after 3")
-hooke_expect_error(bad-input.out-of-range-spring EXIT 1 RANKS 2 ARGS ${bad}/out-of-range-spring.xml
-  CONTAINS "out-of-range.spring:3" "7")
-hooke_expect_error(bad-input.unknown-key EXIT 1 RANKS 1 ARGS ${bad}/unknown-key.xml
-  CONTAINS "unknown-key.xml:7" "Time Stepp" "'Time Step'" "'Number of Steps'")
-hooke_expect_error(bad-input.exact-dashpots-with-cg EXIT 1 RANKS 1
+hooke_expect_error(cli.exact-dashpots-with-cg EXIT 1 RANKS 1
   ARGS ${CMAKE_CURRENT_SOURCE_DIR}/reference/dashpot_beam/scene.xml
        --set "Scene/Effects/Dashpots/Tangent=Exact"
   CONTAINS "Dashpots" "unsymmetric" "gmres-sgs.xml")
-hooke_expect_error(bad-input.unknown-effect EXIT 1 RANKS 1
+hooke_expect_error(cli.unknown-effect EXIT 1 RANKS 1
   ARGS ${bad}/unknown-effect.xml CONTAINS "unknown-effect.xml:5" "Scene/Effects/Gravityy" "'Gravity'" "'Ground'")
-hooke_expect_error(bad-input.direct-on-two-ranks EXIT 1 RANKS 2
+hooke_expect_error(cli.direct-on-two-ranks EXIT 1 RANKS 2
   ARGS ${CMAKE_CURRENT_SOURCE_DIR}/reference/compressed_mild/scene.xml
        --linear-solver ${HOOKE_PARAMS_DIR}/linear-solver/direct-klu2.xml
   CONTAINS "Amesos2" "more than one MPI rank")
@@ -213,3 +211,5 @@ foreach(np 1 2)
   set_tests_properties(vtk.read-back.np${np} PROPERTIES LABELS cli PROCESSORS ${np}
     ENVIRONMENT "${HOOKE_TEST_ENV}")
 endforeach()
+
+add_subdirectory(bad-input)

@@ -9,6 +9,8 @@
 #include "hooke/effects/springs.hpp"
 #include "hooke/effects/target_points.hpp"
 
+#include <filesystem>
+
 namespace hooke {
 
 std::array<double, 3> threeVector(const EffectContext& context, const std::string& key) {
@@ -22,7 +24,7 @@ std::array<double, 3> threeVector(const EffectContext& context, const std::strin
 std::string effectFile(const EffectContext& context, const std::string& key) {
   const auto file = context.params.get<std::string>(key);
   if (file.empty() || file.front() == '/') return file;
-  return context.directory + "/" + file;
+  return (std::filesystem::path(context.directory) / file).lexically_normal().string();
 }
 
 const EffectRegistry& EffectRegistry::builtIn() {

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <string_view>
 #include <unordered_map>
 #include <utility>
@@ -249,6 +250,7 @@ SpringData readSprings(std::istream& in, const std::string& name, std::int64_t n
   LineTokenizer lines(in, name);
   const std::int64_t count = readCount(lines, kSpring);
   SpringData springs;
+  std::map<std::pair<std::int64_t, std::int64_t>, long> seen;
   const std::size_t reservation = lines.reservation(count);
   springs.nodes.reserve(2 * reservation);
   springs.stiffness.reserve(reservation);
@@ -275,6 +277,14 @@ SpringData readSprings(std::istream& in, const std::string& name, std::int64_t n
     springs.nodes.push_back(j);
     springs.stiffness.push_back(stiffness);
     springs.restLength.push_back(restLength);
+    // IBAMR allows several springs between one pair (they add); often it is a mistake, so say so.
+    const auto pair = std::make_pair(std::min(i, j), std::max(i, j));
+    const auto [it, fresh] = seen.emplace(pair, lines.lineNumber());
+    if (!fresh)
+      springs.warnings.push_back(name + ":" + std::to_string(lines.lineNumber()) + ": spring " +
+                                 std::to_string(spring) + " joins nodes " + std::to_string(i) +
+                                 " and " + std::to_string(j) + " again (first on line " +
+                                 std::to_string(it->second) + "); both act");
   });
   return springs;
 }

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -139,24 +140,39 @@ void checkFinite(const ParameterList& list, const std::string& path, const XmlLo
   }
 }
 
-/// Teuchos names the offending parameter in quotes; pull it out to find its line.
-std::string parameterNamed(const std::string& message) {
-  std::smatch m;
-  static const std::regex quoted(R"(parameter\s+(?:\{name=)?"([^"]+)\")");
-  return std::regex_search(message, m, quoted) ? m[1].str() : std::string();
+/// Teuchos's messages open with where in Trilinos they were thrown; the user needs the rest,
+/// on one line.
+std::string teuchosReason(const std::string& message) {
+  std::string reason = message;
+  const auto test = reason.rfind("Throw test that evaluated to true:");
+  if (test != std::string::npos) {
+    const auto end = reason.find('\n', test);
+    reason = end == std::string::npos ? std::string() : reason.substr(end + 1);
+  }
+  std::string line;
+  for (char c : reason) line += (c == '\n' ? ' ' : c);
+  const auto first = line.find_first_not_of(' ');
+  line = first == std::string::npos ? std::string() : line.substr(first);
+  while (line.find("  ") != std::string::npos) line.replace(line.find("  "), 2, " ");
+  return line.empty() ? message : line;
 }
 
-long lineOfName(const XmlLocator& where, const ParameterList& params, const std::string& name,
-                const std::string& path = "") {
-  for (auto it = params.begin(); it != params.end(); ++it) {
-    const std::string key = path + params.name(it);
-    if (params.name(it) == name) return where.line(key);
-    if (params.isSublist(params.name(it))) {
-      const long line = lineOfName(where, params.sublist(params.name(it)), name, key + "/");
-      if (line) return line;
-    }
-  }
-  return 0;
+/// A Teuchos validation error as "file:line: 'Sublist/Key': why (with the value)".
+InputError validationError(const std::string& path, const XmlLocator& where,
+                           const std::string& message) {
+  std::smatch m;
+  static const std::regex named(R"re(The "([^"]+)" parameter in the "([^"]+)" sublist)re");
+  if (!std::regex_search(message, m, named)) return InputError::at(path, 0, teuchosReason(message));
+  std::string list = m[2].str();
+  const std::string root = "ANONYMOUS";
+  if (list.rfind(root, 0) == 0) list = list.substr(root.size());
+  for (size_t at; (at = list.find("->")) != std::string::npos;) list.replace(at, 2, "/");
+  if (!list.empty() && list.front() == '/') list.erase(0, 1);
+  const std::string key = (list.empty() ? "" : list + "/") + m[1].str();
+  std::string reason = teuchosReason(message);
+  const auto error = reason.find("Error:");
+  if (error != std::string::npos) reason = reason.substr(error + 7);
+  return InputError::at(path, where.line(key), "'" + key + "': " + reason);
 }
 
 void applyOverride(ParameterList& params, const ParameterList& valid, const std::string& spec) {
@@ -264,6 +280,8 @@ Network readNetwork(const ParameterList& scene, const std::string& directory,
     const auto n = static_cast<std::int64_t>(network.positions.size() / 3);
     if (!springFile.empty()) {
       auto springs = io::readSpringFile(resolve(directory, springFile), n);
+      for (const auto& warning : springs.warnings)
+        std::cerr << "hooke: warning: " << warning << '\n';
       network.linkNodes = std::move(springs.nodes);
       network.stiffness = std::move(springs.stiffness);
       network.restLength = std::move(springs.restLength);
@@ -303,11 +321,11 @@ void validate(ParameterList& params, const ParameterList& valid, const std::stri
   }
   const bool hasGenerator =
       params.isSublist("Scene") && params.sublist("Scene").isSublist("Generator");
+  checkFinite(params, "", where);
   try {
     params.validateParametersAndSetDefaults(valid);
   } catch (const std::exception& e) {
-    const std::string name = parameterNamed(e.what());
-    throw InputError::at(path, name.empty() ? 0 : lineOfName(where, params, name), e.what());
+    throw validationError(path, where, e.what());
   }
   if (!hasGenerator) params.sublist("Scene").remove("Generator", false);
   auto& effects = params.sublist("Scene").sublist("Effects");
@@ -315,7 +333,6 @@ void validate(ParameterList& params, const ParameterList& valid, const std::stri
   for (auto it = effects.begin(); it != effects.end(); ++it)
     if (!namedEffects.count(effects.name(it))) unnamed.push_back(effects.name(it));
   for (const auto& name : unnamed) effects.remove(name);
-  checkFinite(params, "", where);
 }
 
 }  // namespace
@@ -371,8 +388,11 @@ Scene loadScene(const std::string& path, const SceneOptions& options,
   try {
     params = Teuchos::getParametersFromXmlString(text);
   } catch (const std::exception& e) {
-    throw InputError::at(path, 0,
-                         std::string("not a valid Teuchos XML parameter list: ") + e.what());
+    const std::string reason = teuchosReason(e.what());
+    std::smatch m;
+    static const std::regex atLine(R"(at line (\d+))");
+    const long line = std::regex_search(reason, m, atLine) ? std::stol(m[1].str()) : 0;
+    throw InputError::at(path, line, "not a valid Teuchos XML parameter list: " + reason);
   }
 
   // Overrides of single solver keys refine Hooke's default list rather than replace it.

@@ -13,6 +13,8 @@ def main():
     p = argparse.ArgumentParser()
     p.add_argument("--exit", type=int, required=True, help="expected exit code")
     p.add_argument("--contains", action="append", default=[])
+    p.add_argument("--keep-output-dir", action="store_true",
+                   help="the command names its own output folder (do not add --output-dir)")
     p.add_argument("--failed-run", action="store_true",
                    help="a solver failure: positions, velocities and a 'failed' summary expected")
     p.add_argument("cmd", nargs=argparse.REMAINDER)
@@ -20,7 +22,8 @@ def main():
     cmd = args.cmd[1:] if args.cmd and args.cmd[0] == "--" else args.cmd
     with tempfile.TemporaryDirectory(prefix="hooke-bad-") as out:
         outdir = os.path.join(out, "out")
-        run = subprocess.run(cmd + ["--output-dir", outdir], capture_output=True, text=True)
+        extra = [] if args.keep_output_dir else ["--output-dir", outdir]
+        run = subprocess.run(cmd + extra, capture_output=True, text=True)
         written = []
         if os.path.isdir(outdir):
             written = [f for f in os.listdir(outdir)]

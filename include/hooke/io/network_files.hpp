@@ -34,6 +34,8 @@ struct SpringData {
   std::vector<std::int64_t> nodes;
   std::vector<double> stiffness;
   std::vector<double> restLength;
+  /// Springs that repeat a node pair (allowed, as in IBAMR: both act), one message each.
+  std::vector<std::string> warnings;
 };
 
 /// Indices must lie in [0, numNodes) and differ; stiffness and rest length must be >= 0.

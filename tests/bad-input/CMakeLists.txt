@@ -1,0 +1,47 @@
+# The bad-input suite: each case a scene (and data file) here, run on 2 ranks; each must exit
+# with code 1, name the file and line (or key) and the offending value, and leave no output.
+# Three inputs are accepted on purpose (docs/reliability.md): an empty spring file (free
+# particles), 2-D lines mixed into a vertex file (z = 0), and a repeated spring (a warning).
+set(d ${CMAKE_CURRENT_SOURCE_DIR})
+macro(bad name)
+  hooke_expect_error(bad-input.${name} EXIT 1 RANKS 2 ARGS ${d}/${name}.xml ${ARGN})
+endmacro()
+
+bad(malformed CONTAINS "malformed.xml:4:" "not well-formed")
+bad(unknown-key CONTAINS "unknown-key.xml:7:" "'Output/VTK Evry'" "'VTK Every'")
+bad(wrong-type CONTAINS "wrong-type.xml:7:" "'Time Integration/Number of Steps'" "Type specified: double")
+bad(missing-file CONTAINS "nowhere.vertex" "cannot open")
+bad(short-vertex CONTAINS "short.vertex:100:" "expected 100 vertices" "after 99")
+bad(long-vertex CONTAINS "long.vertex:5:" "extra data" "'0 0 1'")
+bad(token-vertex CONTAINS "token.vertex:3:" "not a number" "'abc'")
+bad(nan-vertex CONTAINS "nan.vertex:3:" "not finite" "'nan'")
+bad(inf-vertex CONTAINS "inf.vertex:3:" "not finite" "'inf'")
+bad(range-spring CONTAINS "range.spring:3:" "node index 3 is out of range" "'3'")
+bad(negative-spring CONTAINS "negative.spring:3:" "out of range" "'-1'")
+bad(self-spring CONTAINS "self.spring:3:" "to itself" "'2 2 10 1'")
+bad(stiffness-spring CONTAINS "stiffness.spring:2:" "stiffness is negative" "'-10'")
+bad(rest-spring CONTAINS "rest.spring:3:" "rest length is negative" "'-0.5'")
+bad(zero-mass CONTAINS "zero.mass:3:" "not positive" "'0'")
+bad(negative-mass CONTAINS "negative.mass:4:" "not positive" "'-2'")
+bad(count-mass CONTAINS "count.mass:1:" "2 masses but the scene has 3 nodes")
+bad(mass-zero CONTAINS "mass-zero.xml:5:" "'Scene/Node Mass'" "Value entered: 0")
+bad(dt-zero CONTAINS "dt-zero.xml:7:" "'Time Integration/Time Step'" "Value entered: 0")
+bad(dt-nan CONTAINS "dt-nan.xml:7:" "'Time Integration/Time Step'" "'nan'")
+bad(steps-negative CONTAINS "steps-negative.xml:7:" "'Time Integration/Number of Steps'" "Value entered: -4")
+bad(pin-range CONTAINS "pin-range.xml" "Pinned Nodes/Nodes" "node 5 is out of range")
+bad(load-missing-node CONTAINS "loads.txt:2:" "node index 7 is out of range" "'7'")
+bad(springs-without-nodes CONTAINS "good.spring:2:" "node index 0 is out of range" "0)")
+hooke_expect_error(bad-input.unwritable-output EXIT 1 RANKS 2 KEEP_OUTPUT_DIR
+  ARGS ${d}/good.xml --output-dir ${d}/good.vertex/out
+  CONTAINS "Output/Directory" "good.vertex/out")
+
+# Accepted inputs.
+foreach(name empty-spring mixed-vertex duplicate-spring)
+  add_test(NAME bad-input.accepted.${name}
+    COMMAND ${HOOKE_MPIEXEC} 2 $<TARGET_FILE:hooke_app> ${d}/${name}.xml
+      --output-dir ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  set_tests_properties(bad-input.accepted.${name} PROPERTIES LABELS cli PROCESSORS 2
+    ENVIRONMENT "${HOOKE_TEST_ENV}" PASS_REGULAR_EXPRESSION "hooke: 10 steps of 3 nodes")
+endforeach()
+set_tests_properties(bad-input.accepted.duplicate-spring PROPERTIES PASS_REGULAR_EXPRESSION
+  "duplicate.spring:4: spring 2 joins nodes 1 and 0 again \\\\(first on line 2\\\\); both act")

@@ -1,0 +1,7 @@
+<ParameterList name="Hooke">
+  <ParameterList name="Scene">
+    <Parameter name="Vertex File" type="string" value="good.vertex"/>
+    <Parameter name="Spring File" type="string" value="good.spring"/>
+    <Parameter name="Mass File" type="string" value="count.mass"/>
+  </ParameterList>
+</ParameterList>
