@@ -27,6 +27,7 @@ add_library(hooke
   output/json_writer.cpp
   output/vtk_writer.cpp
   output/run_output.cpp
+  output/checkpoint.cpp
 )
 target_include_directories(hooke PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

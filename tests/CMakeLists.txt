@@ -213,3 +213,12 @@ foreach(np 1 2)
 endforeach()
 
 add_subdirectory(bad-input)
+
+# Checkpoint and restart (BDF2, so that the integrator's history is part of it).
+add_test(NAME restart.bdf2_cloth
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_restart.py
+    --hooke $<TARGET_FILE:hooke_app> --mpiexec ${MPIEXEC_EXECUTABLE}
+    --scene ${CMAKE_CURRENT_SOURCE_DIR}/reference/bdf2_cloth/scene.xml
+    --other-scene ${CMAKE_CURRENT_SOURCE_DIR}/reference/cloth/scene.xml --steps 40)
+set_tests_properties(restart.bdf2_cloth PROPERTIES LABELS "cli;mpi" PROCESSORS 2
+  ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 600)

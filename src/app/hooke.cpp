@@ -1,6 +1,6 @@
 // hooke: run a scene.
 //
-//   hooke [scene.xml] [--set 'Sublist/Key=value']... [--output-dir DIR]
+//   hooke [scene.xml] [--set 'Sublist/Key=value']... [--output-dir DIR] [--restart FILE]
 //         [--linear-solver FILE] [--print-valid-parameters] [--help] [--version]
 //   mpirun -np 2 hooke scene.xml
 //
@@ -33,6 +33,7 @@ Options:
   --set 'Sublist/Key=value'  override one parameter (repeatable), e.g.
                              --set 'Time Integration/Time Step=1e-3'
   --output-dir DIR           write outputs to DIR (Output/Directory)
+  --restart FILE             continue from a checkpoint (see the Checkpoint sublist)
   --linear-solver FILE       replace the Linear Solver list by the one in FILE, e.g.
                              xml-params/linear-solver/cg-riluk.xml
   --print-valid-parameters   print every parameter with its default and documentation
@@ -59,7 +60,7 @@ int main(int argc, char* argv[]) {
   Tpetra::ScopeGuard tpetra(&argc, &argv);
   const auto comm = Teuchos::DefaultComm<int>::getComm();
   const bool root = comm->getRank() == 0;
-  std::string scenePath;
+  std::string scenePath, restartFile;
   hooke::SceneOptions options;
   try {
     for (int i = 1; i < argc; ++i) {
@@ -82,6 +83,8 @@ int main(int argc, char* argv[]) {
         options.overrides.push_back(value());
       } else if (arg == "--output-dir") {
         options.outputDirectory = value();
+      } else if (arg == "--restart") {
+        restartFile = value();
       } else if (arg == "--linear-solver") {
         options.linearSolverFile = value();
       } else if (arg.rfind("--", 0) == 0) {
@@ -96,6 +99,7 @@ int main(int argc, char* argv[]) {
 
     const hooke::Scene scene = hooke::loadScene(scenePath, options, *comm);
     hooke::Simulation simulation(scene, comm);
+    if (!restartFile.empty()) simulation.restart(restartFile);
     const auto& summary = simulation.run();
     if (root) {
       long newton = 0, linear = 0;

@@ -96,6 +96,14 @@ std::vector<double> RunOutput::gather(const Vector& v) const {
   return all;
 }
 
+void RunOutput::scatter(const std::vector<double>& all, Vector& v) const {
+  {
+    auto view = rootVector_->getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (size_t i = 0; i < view.extent(0); ++i) view(i, 0) = all[i];
+  }
+  v.doExport(*rootVector_, *toRoot_, Tpetra::INSERT);
+}
+
 namespace {
 
 void writeNodeTriples(const std::string& file, const std::vector<double>& values) {

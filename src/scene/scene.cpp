@@ -6,6 +6,7 @@
 #include "hooke/io/generators.hpp"
 #include "hooke/io/network_files.hpp"
 #include "hooke/output/run_output.hpp"
+#include "hooke/simulation/simulation.hpp"
 #include "hooke/solvers/linear_solver.hpp"
 #include "hooke/solvers/newton_solver.hpp"
 
@@ -305,7 +306,7 @@ void validate(ParameterList& params, const ParameterList& valid, const std::stri
               const XmlLocator& where) {
   checkKnownKeys(params, valid, "", where);
   // Teuchos fills defaults only into sublists that exist.
-  for (const char* name : {"Scene", "Time Integration", "Nonlinear Solver", "Output"})
+  for (const char* name : {"Scene", "Time Integration", "Nonlinear Solver", "Output", "Checkpoint"})
     params.sublist(name);
   params.sublist("Nonlinear Solver").sublist("NOX");
   if (params.isSublist("Scene") && params.sublist("Scene").isParameter("Mass File") &&
@@ -348,6 +349,8 @@ Teuchos::RCP<const ParameterList> validSceneParameters() {
              "A Stratimikos list (validated by Stratimikos, Belos and Ifpack2 themselves); "
              "default: Belos Pseudo Block CG + Ifpack2 symmetric Gauss-Seidel, tolerance 1e-10");
   setSublist(*valid, "Output", *validOutputParameters(), "What is written, and where");
+  setSublist(*valid, "Checkpoint", *validCheckpointParameters(),
+             "Checkpoints to continue a run from (hooke scene.xml --restart FILE)");
   for (const auto& opaque : kOpaqueLists) {
     ParameterList* list = valid.get();
     std::stringstream parts(opaque);

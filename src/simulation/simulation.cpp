@@ -2,11 +2,15 @@
 
 #include "hooke/core/error.hpp"
 #include "hooke/effects/registry.hpp"
+#include "hooke/output/checkpoint.hpp"
 #include "hooke/solvers/linear_solver.hpp"
 
 #include <Kokkos_Timer.hpp>
+#include <Teuchos_StandardParameterEntryValidators.hpp>
+
 #include <Teuchos_CommHelpers.hpp>
 #include <Tpetra_Vector.hpp>
+#include <filesystem>
 
 namespace hooke {
 
@@ -57,6 +61,12 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm) : scen
   const auto& time = params.sublist("Time Integration");
   integrator_ = makeIntegrator(time, network_->dofMap());
   dt_ = time.get<double>("Time Step");
+  const auto& checkpoints = params.sublist("Checkpoint");
+  checkpointEvery_ = checkpoints.get<int>("Every");
+  checkpointSeconds_ = checkpoints.get<double>("Every Seconds");
+  checkpointFile_ = (std::filesystem::path(params.sublist("Output").get<std::string>("Directory")) /
+                     checkpoints.get<std::string>("File"))
+                        .string();
   maxHalvings_ = time.get<int>("Maximum Step Halvings");
   inertialGuess_ =
       params.sublist("Nonlinear Solver").get<std::string>("Initial Guess") == "Inertial Predictor";
@@ -194,9 +204,79 @@ void Simulation::writeFrame() {
   output_->frame(state_, *force_);
 }
 
+Teuchos::RCP<const Teuchos::ParameterList> validCheckpointParameters() {
+  auto valid = Teuchos::rcp(new Teuchos::ParameterList("Checkpoint"));
+  const auto count = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<int>());
+  count->setMin(0);
+  valid->set("Every", 0, "Write a checkpoint every this many steps; 0: not by step count", count);
+  const auto seconds = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<double>());
+  seconds->setMin(0.0);
+  valid->set("Every Seconds", 0.0,
+             "Write a checkpoint when this much wall time has passed since the last; 0: not by "
+             "time",
+             seconds);
+  valid->set("File", "checkpoint.hkp",
+             "The checkpoint, in Output/Directory; each one replaces the last, atomically. "
+             "Continue with hooke scene.xml --restart <it>",
+             Teuchos::rcp(new Teuchos::FileNameValidator(false)));
+  return valid;
+}
+
+void Simulation::checkpoint() const {
+  CheckpointData data;
+  data.fingerprint = networkFingerprint(scene_.network);
+  data.step = state_.step;
+  data.time = state_.time;
+  data.nodes = scene_.network.numNodes();
+  data.historyDt = integrator_->historyDt();
+  data.vectors.push_back(output_->gather(*state_.positions));
+  data.vectors.push_back(output_->gather(*state_.velocities));
+  for (const auto& v : integrator_->history()) data.vectors.push_back(output_->gather(*v));
+  if (network_->comm()->getRank() == 0) writeCheckpoint(checkpointFile_, data);
+}
+
+void Simulation::restart(const std::string& file) {
+  const auto& comm = *network_->comm();
+  CheckpointData data;
+  std::string error;
+  if (comm.getRank() == 0) {
+    try {
+      data = readCheckpoint(file, scene_.network);
+      const size_t expected = 2 + integrator_->history().size();
+      if (data.vectors.size() != expected)
+        throw InputError::at(file, 0,
+                             "the checkpoint was written by another integrator (" +
+                                 std::to_string(data.vectors.size()) + " vectors, " +
+                                 summary_.method + " needs " + std::to_string(expected) + ")");
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+  }
+  int size = static_cast<int>(error.size());
+  Teuchos::broadcast(comm, 0, &size);
+  if (size > 0) {
+    error.resize(size);
+    Teuchos::broadcast(comm, 0, size, &error[0]);
+    throw InputError(error);
+  }
+  long long step = data.step;
+  Teuchos::broadcast(comm, 0, &step);
+  Teuchos::broadcast(comm, 0, &data.time);
+  Teuchos::broadcast(comm, 0, &data.historyDt);
+  const auto history = integrator_->history();
+  std::vector<Teuchos::RCP<Vector>> targets = {state_.positions, state_.velocities};
+  targets.insert(targets.end(), history.begin(), history.end());
+  for (size_t v = 0; v < targets.size(); ++v)
+    output_->scatter(comm.getRank() == 0 ? data.vectors[v] : std::vector<double>(), *targets[v]);
+  state_.step = static_cast<long>(step);
+  state_.time = data.time;
+  integrator_->setHistoryDt(data.historyDt);
+  summary_.initial = invariants();
+}
+
 const RunSummary& Simulation::run() {
   writeFrame();
-  Kokkos::Timer clock;
+  Kokkos::Timer clock, sinceCheckpoint;
   while (state_.step < numSteps_) {
     Kokkos::Timer timer;
     auto record = step();
@@ -204,6 +284,15 @@ const RunSummary& Simulation::run() {
     record.seconds = timer.seconds();
     summary_.steps.push_back(record);
     output_->progress(record, numSteps_, clock.seconds());
+    if (record.newton.converged) {
+      // Rank 0's clock decides, so that every rank writes the same checkpoints.
+      int byTime = checkpointSeconds_ > 0 && sinceCheckpoint.seconds() >= checkpointSeconds_;
+      Teuchos::broadcast(*network_->comm(), 0, &byTime);
+      if (byTime || (checkpointEvery_ > 0 && state_.step % checkpointEvery_ == 0)) {
+        checkpoint();
+        sinceCheckpoint.reset();
+      }
+    }
     if (!record.newton.converged) {
       summary_.status = "failed";
       summary_.effects = problem_->effectCosts();

@@ -18,6 +18,9 @@ class Bdf2 final : public Integrator {
   StepData predict(const State& state, double dt, Vector& predictor,
                    Vector& velocityOrigin) override;
   void advance(State& state, const Vector& solved, double dt) override;
+  std::vector<Teuchos::RCP<Vector>> history() const override { return {previousX_, previousU_}; }
+  double historyDt() const override { return previousDt_; }
+  void setHistoryDt(double dt) override { previousDt_ = dt; }
 
  private:
   Teuchos::RCP<Vector> previousX_, previousU_, origin_;

@@ -10,6 +10,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace hooke {
 
@@ -33,6 +34,12 @@ class Integrator {
   /// Accepts the solved positions of a step of size dt: updates positions, velocities and time
   /// (the step count is the simulation's: a step may be taken in several sub-steps).
   virtual void advance(State& state, const Vector& solved, double dt) = 0;
+
+  /// What a checkpoint must keep besides the state: history vectors (BDF2's previous step)
+  /// and the step size they belong to. Restoring writes into the same vectors.
+  virtual std::vector<Teuchos::RCP<Vector>> history() const { return {}; }
+  virtual double historyDt() const { return 0; }
+  virtual void setHistoryDt(double) {}
 };
 
 /// The `Time Integration` sublist: every key with its default, validator and documentation.

@@ -45,10 +45,12 @@ class RunOutput {
   /// Full path of a configured file ("" when that output is switched off).
   std::string path(const std::string& key) const;
 
- private:
   /// x y z of every node on rank 0 (empty elsewhere), in global node order.
   std::vector<double> gather(const Vector& v) const;
+  /// The reverse: rank 0's values (global node order) into the distributed v.
+  void scatter(const std::vector<double>& all, Vector& v) const;
 
+ private:
   std::string directory_;
   Teuchos::ParameterList params_;
   const Network& global_;

@@ -13,6 +13,9 @@
 
 namespace hooke {
 
+/// The `Checkpoint` sublist: every key with its default, validator and documentation.
+Teuchos::RCP<const Teuchos::ParameterList> validCheckpointParameters();
+
 class Simulation {
  public:
   /// Everything that can fail on bad input fails here, before any output is written.
@@ -22,6 +25,13 @@ class Simulation {
   /// Runs every step and writes the outputs. Throws SolverError (after writing the last good
   /// state and a summary saying why) when a step fails.
   const RunSummary& run();
+
+  /// Continues from a checkpoint (Checkpoint sublist, or --restart): the state, the step count,
+  /// the time and the integrator's history. Throws InputError if the file is not valid for
+  /// this scene.
+  void restart(const std::string& file);
+  /// Writes a checkpoint of the current state to the `Checkpoint/File`.
+  void checkpoint() const;
 
   /// Advances one step; returns its record (converged or not) without writing anything. A
   /// failed solve is retried from the other initial guess, then as two half steps, recursively
@@ -51,6 +61,9 @@ class Simulation {
   Teuchos::RCP<Vector> predictor_, origin_, iterate_, force_;
   ScalarView masses_;
   double dt_ = 0;
+  int checkpointEvery_ = 0;
+  double checkpointSeconds_ = 0;
+  std::string checkpointFile_;
   int maxHalvings_ = 0;
   bool inertialGuess_ = false;
   long numSteps_ = 0;

@@ -1,0 +1,35 @@
+#pragma once
+// Checkpoints: everything needed to continue a run, in one versioned binary file with a
+// checksum, written atomically (temporary name, then rename).
+//
+// Format (little-endian): "HOOKECKP", uint32 version (1), uint64 network fingerprint, int64
+// step, double time, int64 node count, uint32 number of vectors V, double history dt, then V
+// vectors of 3 * nodes doubles (positions, velocities, then the integrator's history), then the
+// FNV-1a 64-bit checksum of every byte before it.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hooke {
+
+struct Network;
+
+struct CheckpointData {
+  std::uint64_t fingerprint = 0;  ///< of the network: nodes, links, stiffness, rest lengths, masses
+  long step = 0;
+  double time = 0;
+  std::int64_t nodes = 0;
+  double historyDt = 0;
+  std::vector<std::vector<double>> vectors;  ///< positions, velocities, integrator history
+};
+
+/// A fingerprint of the network a checkpoint belongs to.
+std::uint64_t networkFingerprint(const Network& network);
+
+void writeCheckpoint(const std::string& path, const CheckpointData& data);
+/// Throws InputError naming the file when it is truncated, corrupt, of another version, or
+/// does not belong to `network`.
+CheckpointData readCheckpoint(const std::string& path, const Network& network);
+
+}  // namespace hooke

@@ -1,0 +1,107 @@
+#include "hooke/output/checkpoint.hpp"
+
+#include "hooke/core/error.hpp"
+#include "hooke/network/network.hpp"
+#include "hooke/output/atomic_file.hpp"
+
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
+namespace hooke {
+
+namespace {
+
+constexpr char kMagic[8] = {'H', 'O', 'O', 'K', 'E', 'C', 'K', 'P'};
+constexpr std::uint32_t kVersion = 1;
+
+std::uint64_t fnv1a(const char* data, size_t size, std::uint64_t hash = 14695981039346656037ull) {
+  for (size_t i = 0; i < size; ++i) {
+    hash ^= static_cast<unsigned char>(data[i]);
+    hash *= 1099511628211ull;
+  }
+  return hash;
+}
+
+template <class T>
+void put(std::string& out, const T& value) {
+  out.append(reinterpret_cast<const char*>(&value), sizeof value);
+}
+
+template <class T>
+std::uint64_t hashOf(const std::vector<T>& v, std::uint64_t hash) {
+  return fnv1a(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T), hash);
+}
+
+}  // namespace
+
+std::uint64_t networkFingerprint(const Network& n) {
+  std::uint64_t hash = fnv1a(nullptr, 0);
+  hash = hashOf(n.linkNodes, hash);
+  hash = hashOf(n.stiffness, hash);
+  hash = hashOf(n.restLength, hash);
+  hash = hashOf(n.masses, hash);
+  return hash;
+}
+
+void writeCheckpoint(const std::string& path, const CheckpointData& data) {
+  std::string bytes(kMagic, sizeof kMagic);
+  put(bytes, kVersion);
+  put(bytes, data.fingerprint);
+  put(bytes, static_cast<std::int64_t>(data.step));
+  put(bytes, data.time);
+  put(bytes, data.nodes);
+  put(bytes, static_cast<std::uint32_t>(data.vectors.size()));
+  put(bytes, data.historyDt);
+  for (const auto& v : data.vectors)
+    bytes.append(reinterpret_cast<const char*>(v.data()), v.size() * 8);
+  put(bytes, fnv1a(bytes.data(), bytes.size()));
+  output::writeFileAtomically(path,
+                              [&](std::ostream& out) { out.write(bytes.data(), bytes.size()); });
+}
+
+CheckpointData readCheckpoint(const std::string& path, const Network& network) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError::at(path, 0, "cannot open the checkpoint");
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto fail = [&](const std::string& why) { return InputError::at(path, 0, why); };
+  size_t at = 0;
+  const auto take = [&](void* target, size_t size) {
+    if (at + size > bytes.size())
+      throw fail("truncated checkpoint (" + std::to_string(bytes.size()) + " bytes)");
+    std::memcpy(target, bytes.data() + at, size);
+    at += size;
+  };
+  char magic[8];
+  take(magic, sizeof magic);
+  if (std::memcmp(magic, kMagic, sizeof kMagic) != 0) throw fail("not a Hooke checkpoint");
+  std::uint32_t version = 0;
+  take(&version, sizeof version);
+  if (version != kVersion)
+    throw fail("checkpoint version " + std::to_string(version) + "; this Hooke reads version " +
+               std::to_string(kVersion));
+  CheckpointData data;
+  std::int64_t step = 0;
+  std::uint32_t count = 0;
+  take(&data.fingerprint, sizeof data.fingerprint);
+  take(&step, sizeof step);
+  take(&data.time, sizeof data.time);
+  take(&data.nodes, sizeof data.nodes);
+  take(&count, sizeof count);
+  take(&data.historyDt, sizeof data.historyDt);
+  data.step = static_cast<long>(step);
+  if (data.nodes < 0 || count > 16) throw fail("corrupt checkpoint header");
+  data.vectors.assign(count, std::vector<double>(3 * static_cast<size_t>(data.nodes)));
+  for (auto& v : data.vectors) take(v.data(), v.size() * sizeof(double));
+  const std::uint64_t expected = fnv1a(bytes.data(), at);
+  std::uint64_t checksum = 0;
+  take(&checksum, sizeof checksum);
+  if (checksum != expected) throw fail("checksum mismatch: the checkpoint is corrupt");
+  if (at != bytes.size()) throw fail("trailing data after the checkpoint");
+  if (data.nodes != network.numNodes() || data.fingerprint != networkFingerprint(network))
+    throw fail("the checkpoint belongs to another network (" + std::to_string(data.nodes) +
+               " nodes; this scene has " + std::to_string(network.numNodes()) + ")");
+  return data;
+}
+
+}  // namespace hooke
