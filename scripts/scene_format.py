@@ -34,6 +34,15 @@ File formats (IBAMR's): `.vertex` first line N, then `x y z` a line (two values:
 mass file: N, then one mass a line; velocity file: N, then `vx vy vz`; `.anchor`: M, then one
 node index a line; point loads: M, then `i fx fy fz`; `.target`: M, then `i kappa [eta]`;
 per-link values: M (the number of links), then one value a line. `#` starts a comment.
+A chain of three nodes, two springs of stiffness 100 and rest length 1:
+
+```
+# chain.vertex        # chain.spring
+3                     2
+0 0 0                 0 1 100 1.0
+1 0 0                 1 2 100 1.0
+2 0 0
+```
 
 Outputs open in ParaView: `Output/Directory/hooke.pvd` lists the `.vtu` frames with their
 times (File > Open > hooke.pvd, then Apply; colour by `tension` or `velocity`).

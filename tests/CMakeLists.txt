@@ -179,7 +179,7 @@ hooke_mpi_test(test_hard_path RANKS 1 2 SOURCES hard/test_indefinite.cpp LABELS 
 hooke_expect_error(hard.all_compressed.exact-tangent-fails FAILED_RUN EXIT 2 RANKS 1
   ARGS ${CMAKE_CURRENT_SOURCE_DIR}/hard/all_compressed/scene.xml
        --set "Nonlinear Solver/Tangent=Exact" --set "Time Integration/Maximum Step Halvings=0"
-  CONTAINS "step 1" "the linear solve broke down" "last good state")
+  CONTAINS "step 1" "the linear solve broke down" "last good state (step 0" "checkpoint.hkp")
 # Both initial guesses reach the reference root.
 add_test(NAME reference.random_network.inertial-guess
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_case.py

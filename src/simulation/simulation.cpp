@@ -182,6 +182,16 @@ StepRecord Simulation::step() {
   StepRecord record;
   record.dt = dt_;
   const double start = state_.time;
+  // Sub-steps that converged before a later one failed leave the state mid-step; a failed
+  // step restores the start, so the last good state is always the end of a whole step.
+  const auto history = integrator_->history();
+  std::vector<Teuchos::RCP<Vector>> live = {state_.positions, state_.velocities};
+  live.insert(live.end(), history.begin(), history.end());
+  if (backup_.size() != live.size())
+    for (const auto& v : live) backup_.push_back(Teuchos::rcp(new Vector(v->getMap())));
+  for (size_t v = 0; v < live.size(); ++v) Tpetra::deep_copy(*backup_[v], *live[v]);
+  const double historyDt = integrator_->historyDt();
+
   const bool done = advance(dt_, 0, record);
   const std::string why = record.newton.failure;
   record.newton.converged = done;
@@ -190,6 +200,10 @@ StepRecord Simulation::step() {
     ++state_.step;
     // Sub-steps add dt in pieces; the clock of a whole step is exact.
     state_.time = start + dt_;
+  } else {
+    for (size_t v = 0; v < live.size(); ++v) Tpetra::deep_copy(*live[v], *backup_[v]);
+    integrator_->setHistoryDt(historyDt);
+    state_.time = start;
   }
   record.step = state_.step + (done ? 0 : 1);
   record.time = done ? state_.time : start + dt_;
@@ -296,13 +310,16 @@ const RunSummary& Simulation::run() {
     if (!record.newton.converged) {
       summary_.status = "failed";
       summary_.effects = problem_->effectCosts();
+      checkpoint();
       summary_.failure = "step " + std::to_string(record.step) +
                          " (t = " + std::to_string(record.time) + "): " + record.newton.failure;
       output_->finalState(state_);
       output_->summary(summary_);
       throw SolverError(summary_.failure + " (after " + std::to_string(record.rejected) +
-                        " rejected solves); the last good state (t = " +
-                        std::to_string(state_.time) + ") is in " + output_->path("Positions File"));
+                        " rejected solves); the last good state (step " +
+                        std::to_string(state_.step) + ", t = " + std::to_string(state_.time) +
+                        ") is in " + output_->path("Positions File") + " and " + checkpointFile_ +
+                        " (continue with --restart)");
     }
   }
   summary_.status = "completed";

@@ -16,7 +16,8 @@ def main():
     p.add_argument("--keep-output-dir", action="store_true",
                    help="the command names its own output folder (do not add --output-dir)")
     p.add_argument("--failed-run", action="store_true",
-                   help="a solver failure: positions, velocities and a 'failed' summary expected")
+                   help="a solver failure: the last good state (positions, velocities, a "
+                        "checkpoint) and a 'failed' summary expected")
     p.add_argument("cmd", nargs=argparse.REMAINDER)
     args = p.parse_args()
     cmd = args.cmd[1:] if args.cmd and args.cmd[0] == "--" else args.cmd
@@ -37,7 +38,7 @@ def main():
         failures.append(f"exit code {run.returncode}, expected {args.exit}")
     failures += [f"message lacks {text!r}" for text in args.contains if text not in message]
     if args.failed_run:
-        missing = {"positions.txt", "velocities.txt", "summary.json"} - set(written)
+        missing = {"positions.txt", "velocities.txt", "summary.json", "checkpoint.hkp"} - set(written)
         if missing or status != "failed":
             failures.append(f"missing {sorted(missing)} or summary status {status!r}")
     elif written:

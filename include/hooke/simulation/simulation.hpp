@@ -59,6 +59,7 @@ class Simulation {
   std::unique_ptr<RunOutput> output_;
   State state_;
   Teuchos::RCP<Vector> predictor_, origin_, iterate_, force_;
+  std::vector<Teuchos::RCP<Vector>> backup_;  ///< the state at the start of the step
   ScalarView masses_;
   double dt_ = 0;
   int checkpointEvery_ = 0;
