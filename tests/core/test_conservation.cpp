@@ -44,11 +44,7 @@ Scene freeNetwork(const test::ScratchDir& dir, const Teuchos::Comm<int>& comm, i
       <Parameter name="Time Step" type="double" value="0.01"/>
       <Parameter name="Number of Steps" type="int" value=")" +
                                                          std::to_string(steps) + R"("/>
-    </ParameterList>
-    <ParameterList name="Output">
-      <Parameter name="Directory" type="string" value=")" +
-                                                         dir.path() + R"(/out"/>
-    </ParameterList>)"));
+    </ParameterList>)" + test::outputSublist(dir)));
   return loadScene(xml, SceneOptions(), comm);
 }
 
@@ -104,11 +100,7 @@ TEST(NewtonConvergence, QuadraticOnASmoothCase) {
     </ParameterList>
     <ParameterList name="Nonlinear Solver">
       <Parameter name="Relative Tolerance" type="double" value="1e-15"/>
-    </ParameterList>
-    <ParameterList name="Output">
-      <Parameter name="Directory" type="string" value=")" +
-                                                         dir.path() + R"(/out"/>
-    </ParameterList>)"));
+    </ParameterList>)" + test::outputSublist(dir)));
   SceneOptions options;
   options.overrides = {
       "Linear Solver/Linear Solver Types/Belos/Solver Types/Pseudo Block CG/Convergence "

@@ -35,10 +35,7 @@ Scene makeScene(const test::ScratchDir& dir, const Teuchos::Comm<int>& comm,
                      "</ParameterList>\n<ParameterList name=\"Time Integration\">"
                      "<Parameter name=\"Time Step\" type=\"double\" value=\"" +
                      fmt(dt) + "\"/><Parameter name=\"Number of Steps\" type=\"int\" value=\"" +
-                     std::to_string(steps) +
-                     "\"/></ParameterList>\n<ParameterList name=\"Output\">"
-                     "<Parameter name=\"Directory\" type=\"string\" value=\"" +
-                     dir.path() + "/out\"/></ParameterList>"));
+                     std::to_string(steps) + "\"/></ParameterList>\n" + test::outputSublist(dir)));
   return loadScene(xml, SceneOptions(), comm);
 }
 

@@ -34,11 +34,7 @@ Scene mode(const test::ScratchDir& dir, const Teuchos::Comm<int>& comm, const st
       <Parameter name="Spring File" type="string" value="two.spring"/>
       <Parameter name="Velocity File" type="string" value="two.velocity"/>
       <Parameter name="Node Mass" type="double" value="0.5"/>
-    </ParameterList>
-    <ParameterList name="Output">
-      <Parameter name="Directory" type="string" value=")" +
-                                                         dir.path() + R"(/out"/>
-    </ParameterList>)"));
+    </ParameterList>)" + test::outputSublist(dir)));
   SceneOptions options;
   char dtText[64];
   std::snprintf(dtText, sizeof dtText, "%.17g", dt);

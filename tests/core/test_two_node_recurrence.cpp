@@ -39,11 +39,7 @@ TEST(TwoNodeSpring, BackwardEulerRecurrenceOver100Steps) {
     <ParameterList name="Time Integration">
       <Parameter name="Time Step" type="double" value="0.03"/>
       <Parameter name="Number of Steps" type="int" value="100"/>
-    </ParameterList>
-    <ParameterList name="Output">
-      <Parameter name="Directory" type="string" value=")" +
-                                                         dir.path() + R"(/out"/>
-    </ParameterList>)"));
+    </ParameterList>)" + test::outputSublist(dir)));
   const Scene scene = loadScene(xml, SceneOptions(), *comm);
   Simulation simulation(scene, comm);
 

@@ -46,6 +46,11 @@ std::string sceneXml(const std::string& body) {
   return "<ParameterList name=\"Hooke\">\n" + body + "\n</ParameterList>\n";
 }
 
+std::string outputSublist(const ScratchDir& dir) {
+  return "<ParameterList name=\"Output\"><Parameter name=\"Directory\" type=\"string\" value=\"" +
+         dir.path() + "/out\"/></ParameterList>";
+}
+
 std::vector<double> gatherAll(const Vector& v) {
   const auto source = v.getMap();
   const auto n = source->getGlobalNumElements();

@@ -30,6 +30,9 @@ class ScratchDir {
 /// An XML parameter list document from sublists written as XML fragments.
 std::string sceneXml(const std::string& body);
 
+/// The Output sublist that sends a test's outputs to dir/out.
+std::string outputSublist(const ScratchDir& dir);
+
 /// x y z of every node gathered on every rank, in global order.
 std::vector<double> gatherAll(const Vector& v);
 
