@@ -22,6 +22,7 @@ add_library(hooke
   integrators/integrator.cpp
   integrators/backward_euler.cpp
   integrators/bdf2.cpp
+  integrators/step_controller.cpp
   simulation/simulation.cpp
   output/atomic_file.cpp
   output/json_writer.cpp

@@ -222,3 +222,13 @@ add_test(NAME restart.bdf2_cloth
     --other-scene ${CMAKE_CURRENT_SOURCE_DIR}/reference/cloth/scene.xml --steps 40)
 set_tests_properties(restart.bdf2_cloth PROPERTIES LABELS "cli;mpi" PROCESSORS 2
   ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 600)
+# The same with adaptive steps: the controller's next step is part of the checkpoint. Frames
+# every 20 steps' worth of time make the uninterrupted run land on the half-way time too.
+add_test(NAME restart.bdf2_cloth_adaptive
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_restart.py
+    --hooke $<TARGET_FILE:hooke_app> --mpiexec ${MPIEXEC_EXECUTABLE}
+    --scene ${CMAKE_CURRENT_SOURCE_DIR}/reference/bdf2_cloth/scene.xml
+    --other-scene ${CMAKE_CURRENT_SOURCE_DIR}/reference/cloth/scene.xml --steps 40
+    --set "Time Integration/Adaptive/Tolerance=1e-5" --set "Output/VTK Every=20")
+set_tests_properties(restart.bdf2_cloth_adaptive PROPERTIES LABELS "cli;mpi" PROCESSORS 2
+  ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 600)

@@ -17,4 +17,15 @@ void BackwardEuler::advance(State& state, const Vector& solved, double dt) {
   state.time += dt;
 }
 
+int BackwardEuler::localError(const State& state, const Vector& solved, double dt,
+                              Vector& error) const {
+  return backwardEulerError(state, solved, dt, error);
+}
+
+int backwardEulerError(const State& state, const Vector& solved, double dt, Vector& error) {
+  error.update(-0.5, solved, 0.5, *state.positions, 0.0);
+  error.update(0.5 * dt, *state.velocities, 1.0);
+  return 1;
+}
+
 }  // namespace hooke

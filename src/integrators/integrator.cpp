@@ -2,6 +2,7 @@
 
 #include "hooke/integrators/backward_euler.hpp"
 #include "hooke/integrators/bdf2.hpp"
+#include "hooke/integrators/step_controller.hpp"
 
 #include <Teuchos_StandardParameterEntryValidators.hpp>
 
@@ -19,15 +20,28 @@ Teuchos::RCP<const Teuchos::ParameterList> validTimeIntegrationParameters() {
       Teuchos::tuple<std::string>("Backward Euler", "BDF2"), valid.get());
   const auto positive = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<double>());
   positive->setMin(std::numeric_limits<double>::min());
-  valid->set("Time Step", 1e-2, "Time step dt (> 0)", positive);
+  valid->set("Time Step", 1e-2,
+             "Time step dt (> 0); with Adaptive, the first step and the unit of the output "
+             "times",
+             positive);
   const auto count = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<int>());
   count->setMin(0);
-  valid->set("Number of Steps", 10, "Steps to take (>= 0)", count);
+  valid->set("Number of Steps", 10,
+             "Steps to take (>= 0); with Adaptive, the run ends at Number of Steps * Time Step "
+             "whatever steps that takes",
+             count);
   valid->set("Maximum Step Halvings", 6,
              "A step whose Newton solve fails (after trying the other Initial Guess) is redone "
              "as two half steps, recursively, at most this many times; then the run stops "
-             "with an error (0: no sub-stepping)",
+             "with an error (0: no sub-stepping). Not used with Adaptive, whose controller "
+             "shrinks the step instead",
              count);
+  valid
+      ->sublist("Adaptive", false,
+                "Adaptive time steps with local error control; on when the scene names this "
+                "sublist. Frames land at multiples of VTK Every * Time Step, and the run ends "
+                "at Number of Steps * Time Step")
+      .setParameters(*validAdaptiveParameters());
   return valid;
 }
 

@@ -13,7 +13,7 @@ namespace hooke {
 namespace {
 
 constexpr char kMagic[8] = {'H', 'O', 'O', 'K', 'E', 'C', 'K', 'P'};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;
 
 std::uint64_t fnv1a(const char* data, size_t size, std::uint64_t hash = 14695981039346656037ull) {
   for (size_t i = 0; i < size; ++i) {
@@ -53,6 +53,7 @@ void writeCheckpoint(const std::string& path, const CheckpointData& data) {
   put(bytes, data.nodes);
   put(bytes, static_cast<std::uint32_t>(data.vectors.size()));
   put(bytes, data.historyDt);
+  put(bytes, data.controllerDt);
   for (const auto& v : data.vectors)
     bytes.append(reinterpret_cast<const char*>(v.data()), v.size() * 8);
   put(bytes, fnv1a(bytes.data(), bytes.size()));
@@ -89,6 +90,7 @@ CheckpointData readCheckpoint(const std::string& path, const Network& network) {
   take(&data.nodes, sizeof data.nodes);
   take(&count, sizeof count);
   take(&data.historyDt, sizeof data.historyDt);
+  take(&data.controllerDt, sizeof data.controllerDt);
   data.step = static_cast<long>(step);
   if (data.nodes < 0 || count > 16) throw fail("corrupt checkpoint header");
   data.vectors.assign(count, std::vector<double>(3 * static_cast<size_t>(data.nodes)));

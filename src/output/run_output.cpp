@@ -11,6 +11,7 @@
 #include <Tpetra_Vector.hpp>
 
 #include <unistd.h>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -128,25 +129,30 @@ void writeInvariants(output::JsonWriter& json, const Invariants& inv) {
 
 }  // namespace
 
-void RunOutput::progress(const StepRecord& record, long numSteps, double elapsed) const {
+void RunOutput::progress(const StepRecord& record, long numSteps, double done,
+                         double elapsed) const {
   if (rootVector_->getMap()->getComm()->getRank() != 0) return;
   const int every = params_.get<int>("Progress Every");
   if (every < 0) return;
   const bool terminal = ::isatty(STDOUT_FILENO) == 1;
   const long step = record.step;
+  const bool last = done >= 1.0;
   const long interval = every > 0 ? every : terminal ? 1 : std::max(1L, numSteps / 10);
-  if (step % interval != 0 && step != numSteps) return;
+  if (step % interval != 0 && !last) return;
   long linear = 0;
   for (int it : record.newton.linearIterations) linear += it;
-  const double eta = step > 0 ? elapsed / step * (numSteps - step) : 0.0;
-  std::printf("%sstep %ld/%ld  t = %.6g  Newton %d  CG %ld  ETA %.1f s%s", terminal ? "\r" : "",
-              step, numSteps, record.time, record.newton.iterations(), linear, eta,
-              terminal && step != numSteps ? "" : "\n");
+  const double eta = done > 0 ? elapsed / done * (1.0 - done) : 0.0;
+  std::printf("%sstep %ld (%.0f%%)  t = %.6g  dt = %.3g  Newton %d  CG %ld  ETA %.1f s%s",
+              terminal ? "\r" : "", step, 100.0 * done, record.time, record.dt,
+              record.newton.iterations(), linear, eta, terminal && !last ? "" : "\n");
   std::fflush(stdout);
 }
 
 bool RunOutput::wantsFrame(const State& state) const {
-  return vtkEvery_ > 0 && state.step % vtkEvery_ == 0;
+  if (vtkEvery_ <= 0) return false;
+  if (framePeriod_ <= 0) return state.step % vtkEvery_ == 0;
+  const double frames = state.time / framePeriod_;
+  return std::abs(frames - std::round(frames)) <= 1e-9 * std::max(1.0, frames);
 }
 
 void RunOutput::frame(const State& state, const Vector& force) {
@@ -225,6 +231,8 @@ void RunOutput::summary(const RunSummary& s) const {
       json.field("line_search_backtracks", n.backtracks);
       json.field("projected_tangent_retries", n.projectedRetries);
       json.field("rejected_solves", step.rejected).field("substeps", step.substeps);
+      json.field("error_estimate", step.errorEstimate);
+      json.field("error_rejections", step.errorRejections);
       json.key("wall_seconds").beginObject();
       json.field("assembly", n.assemblySeconds).field("linear_solve", n.linearSolveSeconds);
       json.field("rest", step.seconds - n.assemblySeconds - n.linearSolveSeconds);

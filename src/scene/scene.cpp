@@ -322,6 +322,7 @@ void validate(ParameterList& params, const ParameterList& valid, const std::stri
   }
   const bool hasGenerator =
       params.isSublist("Scene") && params.sublist("Scene").isSublist("Generator");
+  const bool adaptive = params.sublist("Time Integration").isSublist("Adaptive");
   checkFinite(params, "", where);
   try {
     params.validateParametersAndSetDefaults(valid);
@@ -329,6 +330,7 @@ void validate(ParameterList& params, const ParameterList& valid, const std::stri
     throw validationError(path, where, e.what());
   }
   if (!hasGenerator) params.sublist("Scene").remove("Generator", false);
+  if (!adaptive) params.sublist("Time Integration").remove("Adaptive", false);
   auto& effects = params.sublist("Scene").sublist("Effects");
   std::vector<std::string> unnamed;
   for (auto it = effects.begin(); it != effects.end(); ++it)

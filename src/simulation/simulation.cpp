@@ -2,6 +2,7 @@
 
 #include "hooke/core/error.hpp"
 #include "hooke/effects/registry.hpp"
+#include "hooke/integrators/step_controller.hpp"
 #include "hooke/output/checkpoint.hpp"
 #include "hooke/solvers/linear_solver.hpp"
 
@@ -10,6 +11,8 @@
 
 #include <Teuchos_CommHelpers.hpp>
 #include <Tpetra_Vector.hpp>
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 namespace hooke {
@@ -71,10 +74,19 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm) : scen
   inertialGuess_ =
       params.sublist("Nonlinear Solver").get<std::string>("Initial Guess") == "Inertial Predictor";
   numSteps_ = time.get<int>("Number of Steps");
+  endTime_ = numSteps_ * dt_;
+  if (time.isSublist("Adaptive"))
+    controller_ = std::make_unique<StepController>(time.sublist("Adaptive"), dt_);
+  const double size = scene.network.lengthScale();
+  errorScale_ = size > 0 ? size : std::max(1.0, scene.network.positionScale());
   newton_ = std::make_unique<NewtonSolver>(problem_, params.sublist("Nonlinear Solver"), linear,
                                            scene.network.positionScale());
   output_ = std::make_unique<RunOutput>(params.sublist("Output"), scene.network, *network_,
                                         problem_->pinnedFlags());
+  if (controller_) {
+    framePeriod_ = params.sublist("Output").get<int>("VTK Every") * dt_;
+    output_->setFramePeriod(framePeriod_);
+  }
 
   state_.positions = Teuchos::rcp(new Vector(network_->dofMap()));
   state_.velocities = Teuchos::rcp(new Vector(network_->dofMap()));
@@ -90,6 +102,7 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm) : scen
   origin_ = Teuchos::rcp(new Vector(network_->dofMap()));
   iterate_ = Teuchos::rcp(new Vector(network_->dofMap()));
   force_ = Teuchos::rcp(new Vector(network_->dofMap()));
+  error_ = Teuchos::rcp(new Vector(network_->dofMap()));
   masses_ = network_->ownedNodeValues(scene.network.masses, "hooke::masses");
 
   summary_.scene = scene.path;
@@ -147,7 +160,7 @@ void append(NewtonReport& step, const NewtonReport& solve) {
 
 }  // namespace
 
-bool Simulation::solveStep(double dt, bool inertialGuess, NewtonReport& report) {
+bool Simulation::solve(double dt, bool inertialGuess, NewtonReport& report) {
   problem_->setStep(*predictor_, *origin_, integrator_->predict(state_, dt, *predictor_, *origin_));
   // X^n is the reference solver's choice and, on stiff networks, much nearer the root than the
   // inertial predictor Z (4 against 12-17 iterations measured on random_network); Z can win
@@ -155,26 +168,104 @@ bool Simulation::solveStep(double dt, bool inertialGuess, NewtonReport& report) 
   Tpetra::deep_copy(*iterate_, inertialGuess ? *predictor_ : *state_.positions);
   problem_->enforcePins(*iterate_);
   report = newton_->solve(*iterate_);
-  if (!report.converged) return false;
   // Pinned dofs are not unknowns; whatever the Krylov solver left there, they stay put.
-  problem_->enforcePins(*iterate_);
-  integrator_->advance(state_, *iterate_, dt);
-  problem_->zeroPinned(*state_.velocities);
-  return true;
+  if (report.converged) problem_->enforcePins(*iterate_);
+  return report.converged;
 }
 
-bool Simulation::advance(double dt, int halvings, StepRecord& record) {
+bool Simulation::solveEither(double dt, StepRecord& record) {
   for (const bool inertial : {inertialGuess_, !inertialGuess_}) {
     NewtonReport report;
-    const bool solved = solveStep(dt, inertial, report);
+    const bool solved = solve(dt, inertial, report);
     append(record.newton, report);
     if (solved) return true;
     ++record.rejected;
     record.newton.failure = report.failure;
   }
+  return false;
+}
+
+double Simulation::localError(double dt, int& order) {
+  order = integrator_->localError(state_, *iterate_, dt, *error_);
+  problem_->zeroPinned(*error_);
+  const auto e =
+      Kokkos::subview(error_->getLocalViewDevice(Tpetra::Access::ReadOnly), Kokkos::ALL(), 0);
+  double local = 0;
+  Kokkos::parallel_reduce(
+      "hooke::localError", Kokkos::RangePolicy<ExecutionSpace>(0, e.extent(0) / 3),
+      KOKKOS_LAMBDA(const LocalOrdinal k, double& largest) {
+        const double squared =
+            e(3 * k) * e(3 * k) + e(3 * k + 1) * e(3 * k + 1) + e(3 * k + 2) * e(3 * k + 2);
+        if (squared > largest) largest = squared;
+      },
+      Kokkos::Max<double>(local));
+  double global = 0;
+  Teuchos::reduceAll(*network_->comm(), Teuchos::REDUCE_MAX, 1, &local, &global);
+  return std::sqrt(global) / errorScale_;
+}
+
+void Simulation::accept(double dt) {
+  integrator_->advance(state_, *iterate_, dt);
+  problem_->zeroPinned(*state_.velocities);
+}
+
+bool Simulation::advance(double dt, int halvings, StepRecord& record) {
+  if (solveEither(dt, record)) {
+    int order = 0;
+    record.errorEstimate = std::max(record.errorEstimate, localError(dt, order));
+    accept(dt);
+    return true;
+  }
   if (halvings >= maxHalvings_) return false;
   ++record.substeps;  // one solve becomes two
   return advance(0.5 * dt, halvings + 1, record) && advance(0.5 * dt, halvings + 1, record);
+}
+
+double Simulation::nextStop() const {
+  const double t = state_.time;
+  if (framePeriod_ <= 0) return endTime_;
+  const double frame = (std::floor(t / framePeriod_ * (1 + 1e-12) + 1e-9) + 1) * framePeriod_;
+  return std::min(frame, endTime_);
+}
+
+bool Simulation::advanceAdaptively(StepRecord& record, double& landing) {
+  const double stop = nextStop();
+  for (;;) {
+    const double before = controller_->proposed();
+    double dt = before;
+    // Land on the stop without leaving a sliver of a step before it.
+    const double remaining = stop - state_.time;
+    const bool lands = remaining <= 1.01 * dt;
+    if (lands)
+      dt = remaining;
+    else if (remaining < 2 * dt)
+      dt = 0.5 * remaining;
+    record.dt = dt;
+    if (!solveEither(dt, record)) {
+      controller_->solveFailed(dt);
+    } else {
+      int order = 0;
+      const double error = localError(dt, order);
+      record.errorEstimate = error;
+      if (controller_->judge(dt, error, order)) {
+        accept(dt);
+        // A step cut short to land says nothing against the size the controller wanted.
+        if (dt < before) controller_->setProposed(std::max(before, controller_->proposed()));
+        landing = lands ? stop : state_.time;
+        record.newton.failure.clear();
+        return true;
+      }
+      ++record.errorRejections;
+      record.newton.failure = "local error estimate " + std::to_string(error) +
+                              " above the Tolerance " + std::to_string(controller_->tolerance());
+    }
+    if (controller_->proposed() < controller_->minimumStep()) {
+      record.newton.failure += " at the Minimum Time Step " +
+                               std::to_string(controller_->minimumStep()) +
+                               " (Time Integration/Adaptive)";
+      return false;
+    }
+  }
 }
 
 StepRecord Simulation::step() {
@@ -192,24 +283,29 @@ StepRecord Simulation::step() {
   for (size_t v = 0; v < live.size(); ++v) Tpetra::deep_copy(*backup_[v], *live[v]);
   const double historyDt = integrator_->historyDt();
 
-  const bool done = advance(dt_, 0, record);
+  // Sub-steps add dt in pieces; the clock of a whole step is exact.
+  double end = start + dt_;
+  const bool done = controller_ ? advanceAdaptively(record, end) : advance(dt_, 0, record);
   const std::string why = record.newton.failure;
   record.newton.converged = done;
   record.newton.failure = done ? "" : why;
   if (done) {
     ++state_.step;
-    // Sub-steps add dt in pieces; the clock of a whole step is exact.
-    state_.time = start + dt_;
+    state_.time = end;
   } else {
     for (size_t v = 0; v < live.size(); ++v) Tpetra::deep_copy(*live[v], *backup_[v]);
     integrator_->setHistoryDt(historyDt);
     state_.time = start;
   }
   record.step = state_.step + (done ? 0 : 1);
-  record.time = done ? state_.time : start + dt_;
+  record.time = done ? state_.time : start + record.dt;
   record.invariants = invariants();
   record.seconds = timer.seconds();
   return record;
+}
+
+bool Simulation::finished() const {
+  return controller_ ? state_.time >= endTime_ : state_.step >= numSteps_;
 }
 
 void Simulation::writeFrame() {
@@ -236,13 +332,15 @@ Teuchos::RCP<const Teuchos::ParameterList> validCheckpointParameters() {
   return valid;
 }
 
-void Simulation::checkpoint() const {
+void Simulation::checkpoint() {
+  checkpointStep_ = state_.step;
   CheckpointData data;
   data.fingerprint = networkFingerprint(scene_.network);
   data.step = state_.step;
   data.time = state_.time;
   data.nodes = scene_.network.numNodes();
   data.historyDt = integrator_->historyDt();
+  data.controllerDt = controller_ ? controller_->proposed() : 0.0;
   data.vectors.push_back(output_->gather(*state_.positions));
   data.vectors.push_back(output_->gather(*state_.velocities));
   for (const auto& v : integrator_->history()) data.vectors.push_back(output_->gather(*v));
@@ -277,6 +375,7 @@ void Simulation::restart(const std::string& file) {
   Teuchos::broadcast(comm, 0, &step);
   Teuchos::broadcast(comm, 0, &data.time);
   Teuchos::broadcast(comm, 0, &data.historyDt);
+  Teuchos::broadcast(comm, 0, &data.controllerDt);
   const auto history = integrator_->history();
   std::vector<Teuchos::RCP<Vector>> targets = {state_.positions, state_.velocities};
   targets.insert(targets.end(), history.begin(), history.end());
@@ -285,19 +384,22 @@ void Simulation::restart(const std::string& file) {
   state_.step = static_cast<long>(step);
   state_.time = data.time;
   integrator_->setHistoryDt(data.historyDt);
+  if (controller_ && data.controllerDt > 0) controller_->setProposed(data.controllerDt);
   summary_.initial = invariants();
 }
 
 const RunSummary& Simulation::run() {
   writeFrame();
   Kokkos::Timer clock, sinceCheckpoint;
-  while (state_.step < numSteps_) {
+  while (!finished()) {
     Kokkos::Timer timer;
     auto record = step();
     if (record.newton.converged) writeFrame();
     record.seconds = timer.seconds();
     summary_.steps.push_back(record);
-    output_->progress(record, numSteps_, clock.seconds());
+    const double done = controller_ ? state_.time / endTime_
+                                    : static_cast<double>(state_.step) / std::max(1L, numSteps_);
+    output_->progress(record, numSteps_, done, clock.seconds());
     if (record.newton.converged) {
       // Rank 0's clock decides, so that every rank writes the same checkpoints.
       int byTime = checkpointSeconds_ > 0 && sinceCheckpoint.seconds() >= checkpointSeconds_;
@@ -322,6 +424,9 @@ const RunSummary& Simulation::run() {
                         " (continue with --restart)");
     }
   }
+  // A run that checkpoints ends with one, so that it can be continued past its end.
+  if ((checkpointEvery_ > 0 || checkpointSeconds_ > 0) && checkpointStep_ != state_.step)
+    checkpoint();
   summary_.status = "completed";
   summary_.effects = problem_->effectCosts();
   output_->finalState(state_);

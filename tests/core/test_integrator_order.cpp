@@ -2,7 +2,11 @@
 // spring along a line, centre of mass at rest, stretch y(t) = y0 cos(w t) + (v0 / w) sin(w t)
 // with w^2 = 2 S / m.
 //  * measured order of accuracy at a fixed final time: backward Euler 1, BDF2 2 (within 0.1);
-//  * backward Euler's energy decays by exactly 1 / (1 + w^2 dt^2) a step.
+//  * backward Euler's energy decays by exactly 1 / (1 + w^2 dt^2) a step;
+//  * the local error estimates are right: backward Euler's matches the true error of a step
+//    from the exact state, BDF2's falls as dt^3;
+//  * adaptive steps keep the estimate within the tolerance, land on the end time, and their
+//    true error falls with the tolerance as tol^(1/2) (BE) and tol^(2/3) (BDF2).
 
 #include "hooke/simulation/simulation.hpp"
 #include "scene_fixture.hpp"
@@ -20,7 +24,7 @@ constexpr double kMass = 0.5, kStiffness = 20, kRest = 1, kStretch = 0.1, kSpeed
 
 /// The two-node scene in `dir`, with the given method, step and step count.
 Scene mode(const test::ScratchDir& dir, const Teuchos::Comm<int>& comm, const std::string& method,
-           double dt, int steps) {
+           double dt, int steps, const std::vector<std::string>& extra = {}) {
   char text[256];
   std::snprintf(text, sizeof text, "2\n0 0 0\n%.17g 0 0\n", kRest + kStretch);
   dir.write("two.vertex", text);
@@ -43,20 +47,30 @@ Scene mode(const test::ScratchDir& dir, const Teuchos::Comm<int>& comm, const st
                        "Time Integration/Number of Steps=" + std::to_string(steps),
                        // Tight solves: the error measured must be the integrator's alone.
                        "Nonlinear Solver/Relative Tolerance=1e-13"};
+  options.overrides.insert(options.overrides.end(), extra.begin(), extra.end());
   return loadScene(xml, options, comm);
 }
 
-double stretchError(const std::string& method, double dt, double T) {
+double exactStretch(double t) {
+  const double w = std::sqrt(2 * kStiffness / kMass);
+  return kStretch * std::cos(w * t) + kSpeed / w * std::sin(w * t);
+}
+
+/// Runs the two-node scene; the error of the stretch at the end, and the run's summary.
+double runError(const std::string& method, double dt, int steps,
+                const std::vector<std::string>& extra, RunSummary* summary = nullptr) {
   const auto comm = Teuchos::DefaultComm<int>::getComm();
   test::ScratchDir dir("order-" + method.substr(0, 4), *comm);
-  const int steps = static_cast<int>(std::lround(T / dt));
-  const Scene scene = mode(dir, *comm, method, dt, steps);
+  const Scene scene = mode(dir, *comm, method, dt, steps, extra);
   Simulation simulation(scene, comm);
-  simulation.run();
+  const auto& run = simulation.run();
+  if (summary) *summary = run;
   const auto X = test::gatherAll(*simulation.state().positions);
-  const double w = std::sqrt(2 * kStiffness / kMass);
-  const double exact = kStretch * std::cos(w * T) + kSpeed / w * std::sin(w * T);
-  return std::abs(X[3] - X[0] - kRest - exact);
+  return std::abs(X[3] - X[0] - kRest - exactStretch(simulation.state().time));
+}
+
+double stretchError(const std::string& method, double dt, double T) {
+  return runError(method, dt, static_cast<int>(std::lround(T / dt)), {});
 }
 
 void expectOrder(const std::string& method, double expected) {
@@ -89,5 +103,67 @@ TEST(IntegratorOrder, BackwardEulerEnergyDecaysByTheAnalyticFactor) {
     previous = energy;
   }
 }
+
+TEST(LocalErrorEstimate, BackwardEulerMatchesTheTrueErrorOfOneStep) {
+  // The estimate is of the largest node displacement error relative to the network's size;
+  // each node carries half the stretch error.
+  const double size = kRest + kStretch;
+  for (double dt : {0.004, 0.002, 0.001}) {
+    RunSummary summary;
+    const double error = runError("Backward Euler", dt, 1, {}, &summary);
+    const double estimate = summary.steps.at(0).errorEstimate * size;
+    EXPECT_NEAR(estimate / (error / 2), 1.0, 10 * dt) << "dt = " << dt;
+  }
+}
+
+TEST(LocalErrorEstimate, Bdf2EstimateFallsAsDtCubed) {
+  // The step ending at t = 0.1: long after the backward-Euler start, whose O(dt^2) history
+  // error Milne's device cannot tell from the step's own until BDF2's parasitic root damps it.
+  double previous = 0;
+  for (double dt : {0.004, 0.002, 0.001}) {
+    RunSummary summary;
+    runError("BDF2", dt, static_cast<int>(std::lround(0.1 / dt)), {}, &summary);
+    const double estimate = summary.steps.back().errorEstimate;
+    if (previous > 0) {
+      EXPECT_NEAR(std::log2(previous / estimate), 3.0, 0.1) << "dt = " << dt;
+    }
+    previous = estimate;
+  }
+}
+
+/// `order`: the method's; the global error then falls as Tolerance^(order / (order + 1)).
+void expectAdaptive(const std::string& method, int order) {
+  const double T = 1.0, dt = 0.001;
+  double previous = 0;
+  for (const char* tolerance : {"1e-4", "1e-5", "1e-6"}) {
+    RunSummary summary;
+    const double error =
+        runError(method, dt, static_cast<int>(std::lround(T / dt)),
+                 {std::string("Time Integration/Adaptive/Tolerance=") + tolerance}, &summary);
+    const double tol = std::stod(tolerance);
+    double largest = 0, time = 0;
+    for (const auto& step : summary.steps) {
+      EXPECT_LE(step.errorEstimate, tol) << method << " step " << step.step;
+      EXPECT_TRUE(step.newton.converged);
+      largest = std::max(largest, step.dt);
+      time += step.dt;
+    }
+    EXPECT_NEAR(time, T, 1e-12) << method << ": the steps must add up to the end time";
+    EXPECT_GT(largest, dt) << method << ": the controller never grew the step";
+    // Local error ~ dt^(order + 1) ~ tol, global error ~ dt^order.
+    if (previous > 0) {
+      EXPECT_NEAR(std::log10(previous / error), order / (order + 1.0), 0.1)
+          << method << " at tolerance " << tol << ": error " << error << " after "
+          << summary.steps.size() << " steps";
+    }
+    previous = error;
+  }
+}
+
+TEST(AdaptiveSteps, BackwardEulerKeepsTheErrorEstimateWithinTolerance) {
+  expectAdaptive("Backward Euler", 1);
+}
+
+TEST(AdaptiveSteps, Bdf2KeepsTheErrorEstimateWithinTolerance) { expectAdaptive("BDF2", 2); }
 
 }  // namespace

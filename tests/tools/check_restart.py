@@ -16,8 +16,11 @@ def main():
     p.add_argument("--scene", required=True, help="a scene with an even Number of Steps")
     p.add_argument("--other-scene", required=True, help="a scene with another network")
     p.add_argument("--steps", type=int, required=True)
+    p.add_argument("--set", action="append", default=[], help="an override for every run")
     args = p.parse_args()
     quiet = ["--set", "Output/Progress Every=-1"]
+    for spec in args.set:
+        quiet += ["--set", spec]
 
     def hooke(ranks, out, *extra, check=True):
         cmd = [args.mpiexec, "--oversubscribe", "-n", str(ranks), args.hooke, args.scene,

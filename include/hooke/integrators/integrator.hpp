@@ -34,6 +34,12 @@ class Integrator {
   /// Accepts the solved positions of a step of size dt: updates positions, velocities and time
   /// (the step count is the simulation's: a step may be taken in several sub-steps).
   virtual void advance(State& state, const Vector& solved, double dt) = 0;
+  /// After predict() and before advance(): writes into `error` the estimated local error of the
+  /// solved positions (Milne's device: the gap to an explicit predictor of the same order,
+  /// scaled by the ratio of the two error constants) and returns the step's order p, so that
+  /// the error is O(dt^(p+1)).
+  virtual int localError(const State& state, const Vector& solved, double dt,
+                         Vector& error) const = 0;
 
   /// What a checkpoint must keep besides the state: history vectors (BDF2's previous step)
   /// and the step size they belong to. Restoring writes into the same vectors.

@@ -2,8 +2,9 @@
 // Checkpoints: everything needed to continue a run, in one versioned binary file with a
 // checksum, written atomically (temporary name, then rename).
 //
-// Format (little-endian): "HOOKECKP", uint32 version (1), uint64 network fingerprint, int64
-// step, double time, int64 node count, uint32 number of vectors V, double history dt, then V
+// Format (little-endian): "HOOKECKP", uint32 version (2), uint64 network fingerprint, int64
+// step, double time, int64 node count, uint32 number of vectors V, double history dt, double
+// controller dt (the adaptive step controller's next step; 0 for fixed steps), then V
 // vectors of 3 * nodes doubles (positions, velocities, then the integrator's history), then the
 // FNV-1a 64-bit checksum of every byte before it.
 
@@ -21,6 +22,7 @@ struct CheckpointData {
   double time = 0;
   std::int64_t nodes = 0;
   double historyDt = 0;
+  double controllerDt = 0;  ///< the adaptive controller's next step; 0: fixed steps
   std::vector<std::vector<double>> vectors;  ///< positions, velocities, integrator history
 };
 

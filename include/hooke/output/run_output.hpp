@@ -31,10 +31,14 @@ class RunOutput {
             const DistributedNetwork& local, std::vector<double> pinned);
   ~RunOutput();
 
-  /// The progress line of `Progress Every` (rank 0 only).
-  void progress(const StepRecord& record, long numSteps, double elapsed) const;
+  /// The progress line of `Progress Every` (rank 0 only); `done`: the fraction of the run's
+  /// simulated time covered, 1 at the end.
+  void progress(const StepRecord& record, long numSteps, double done, double elapsed) const;
   /// Whether the state's step gets a VTK frame (a multiple of `VTK Every`, step 0 included).
   bool wantsFrame(const State& state) const;
+  /// Frames by simulated time instead of step count: at the multiples of `period` (adaptive
+  /// steps land on them).
+  void setFramePeriod(double period) { framePeriod_ = period; }
   /// A VTK frame: positions, and per node velocity, net force, mass and the pinned flag; per
   /// link tension and strain.
   void frame(const State& state, const Vector& force);
@@ -57,6 +61,7 @@ class RunOutput {
   Teuchos::RCP<const Import> toRoot_;
   Teuchos::RCP<Vector> rootVector_;
   int vtkEvery_ = 0;
+  double framePeriod_ = 0;  ///< 0: frames every VTK Every steps
   std::vector<double> pinned_;
   std::unique_ptr<output::PvdSeries> series_;
 };

@@ -30,7 +30,11 @@ struct StepRecord {
   NewtonReport newton;  ///< every solve of the step (rejected ones included), concatenated
   int rejected = 0;     ///< solves that failed and were redone (other guess, or halved dt)
   int substeps = 1;     ///< accepted solves the step took
-  double seconds = 0;   ///< wall time of the whole step (solve, velocity update, output)
+  /// The estimated local error (Time Integration/Adaptive/Tolerance's measure), largest over
+  /// the step's solves
+  double errorEstimate = 0;
+  int errorRejections = 0;  ///< adaptive steps redone smaller because of their error
+  double seconds = 0;       ///< wall time of the whole step (solve, velocity update, output)
   Invariants invariants;
 };
 

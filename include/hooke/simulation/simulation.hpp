@@ -3,6 +3,7 @@
 // advances the state step by step, recording what each step cost.
 
 #include "hooke/integrators/integrator.hpp"
+#include "hooke/integrators/step_controller.hpp"
 #include "hooke/network/distribution.hpp"
 #include "hooke/output/run_output.hpp"
 #include "hooke/scene/scene.hpp"
@@ -31,7 +32,7 @@ class Simulation {
   /// this scene.
   void restart(const std::string& file);
   /// Writes a checkpoint of the current state to the `Checkpoint/File`.
-  void checkpoint() const;
+  void checkpoint();
 
   /// Advances one step; returns its record (converged or not) without writing anything. A
   /// failed solve is retried from the other initial guess, then as two half steps, recursively
@@ -44,30 +45,47 @@ class Simulation {
   Invariants invariants() const;
 
  private:
-  /// One solve of a step of size dt from the current state; advances the state if it converges.
-  bool solveStep(double dt, bool inertialGuess, NewtonReport& report);
+  /// One Newton solve of a step of size dt from the current state, into iterate_.
+  bool solve(double dt, bool inertialGuess, NewtonReport& report);
+  /// solve() from the configured initial guess, then from the other; records both.
+  bool solveEither(double dt, StepRecord& record);
+  /// The solved step's estimated local error, relative to the network's size; its order.
+  double localError(double dt, int& order);
+  /// Makes the solved step the current state.
+  void accept(double dt);
+  /// The next output time or the end, whichever comes first (adaptive steps land on it).
+  double nextStop() const;
+  /// One adaptive step: retried smaller until its error is within tolerance; `landing` gets
+  /// the exact time it ends at.
+  bool advanceAdaptively(StepRecord& record, double& landing);
+  bool finished() const;
   /// A VTK frame of the current state, when the output wants one.
   void writeFrame();
-  /// dt from the current state, halving on failure; records every solve.
+  /// dt from the current state, halving on failure; records every solve (fixed steps).
   bool advance(double dt, int halvings, StepRecord& record);
 
   const Scene& scene_;
   std::unique_ptr<DistributedNetwork> network_;
   Teuchos::RCP<StepProblem> problem_;
   std::unique_ptr<Integrator> integrator_;
+  std::unique_ptr<StepController> controller_;  ///< null: fixed steps
   std::unique_ptr<NewtonSolver> newton_;
   std::unique_ptr<RunOutput> output_;
   State state_;
-  Teuchos::RCP<Vector> predictor_, origin_, iterate_, force_;
+  Teuchos::RCP<Vector> predictor_, origin_, iterate_, force_, error_;
   std::vector<Teuchos::RCP<Vector>> backup_;  ///< the state at the start of the step
   ScalarView masses_;
   double dt_ = 0;
   int checkpointEvery_ = 0;
   double checkpointSeconds_ = 0;
   std::string checkpointFile_;
+  long checkpointStep_ = -1;  ///< the step of the last checkpoint written
   int maxHalvings_ = 0;
   bool inertialGuess_ = false;
   long numSteps_ = 0;
+  double endTime_ = 0;      ///< adaptive: the run ends here
+  double framePeriod_ = 0;  ///< adaptive: frames at its multiples
+  double errorScale_ = 1;   ///< the network's size, which local errors are relative to
   RunSummary summary_;
 };
 
