@@ -12,6 +12,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(HOOKE_ENABLE_TESTS "Build the test suite" ON)
 option(HOOKE_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(HOOKE_ENABLE_BENCH "Build the benchmark kernels (bench/)" ON)
 
 include(cmake/HookeTrilinos.cmake)
 
@@ -23,6 +24,9 @@ target_compile_options(hooke_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshado
 set(HOOKE_PARAMS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/xml-params")
 
 add_subdirectory(src)
+if(HOOKE_ENABLE_BENCH)
+  add_subdirectory(bench)
+endif()
 
 if(HOOKE_ENABLE_TESTS)
   enable_testing()

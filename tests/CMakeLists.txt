@@ -232,3 +232,10 @@ add_test(NAME restart.bdf2_cloth_adaptive
     --set "Time Integration/Adaptive/Tolerance=1e-5" --set "Output/VTK Every=20")
 set_tests_properties(restart.bdf2_cloth_adaptive PROPERTIES LABELS "cli;mpi" PROCESSORS 2
   ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 600)
+
+# The benchmarks, tiny, so that they never rot (no timing is asserted).
+add_test(NAME bench.accuracy
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/accuracy.py --quick
+    --hooke $<TARGET_FILE:hooke_app> --out ${CMAKE_CURRENT_BINARY_DIR}/bench-accuracy)
+set_tests_properties(bench.accuracy PROPERTIES LABELS bench ENVIRONMENT "${HOOKE_TEST_ENV}"
+  TIMEOUT 600)

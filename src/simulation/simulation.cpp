@@ -55,7 +55,15 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm) : scen
   const auto& linear = params.sublist("Linear Solver");
   checkSymmetry(*problem_, linear, scene.path);
   try {
-    problem_->setLinearSolverFactory(buildLinearSolverFactory(linear, *comm));
+    Teuchos::RCP<MultiVector> modes;
+    if (usesMueLu(linear)) {
+      Vector x0(network_->dofMap());
+      Kokkos::deep_copy(
+          Kokkos::subview(x0.getLocalViewDevice(Tpetra::Access::OverwriteAll), Kokkos::ALL(), 0),
+          network_->ownedDofValues(scene.network.positions, "hooke::x0"));
+      modes = rigidBodyModes(x0);
+    }
+    problem_->setLinearSolverFactory(buildLinearSolverFactory(linear, *comm, modes));
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {

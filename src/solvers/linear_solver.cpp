@@ -8,8 +8,10 @@
 #include <Stratimikos_DefaultLinearSolverBuilder.hpp>
 #include <Stratimikos_MueLuHelpers.hpp>
 #include <Teuchos_AbstractFactoryStd.hpp>
+#include <Teuchos_CommHelpers.hpp>
 #include <Thyra_Ifpack2PreconditionerFactory.hpp>
 #include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_MultiVector.hpp>
 
 #include "hooke/core/types.hpp"
 
@@ -62,8 +64,37 @@ Teuchos::RCP<const Teuchos::ParameterList> validLinearSolverParameters() {
   return builder.getValidParameters();
 }
 
+bool usesMueLu(const Teuchos::ParameterList& params) {
+  return stringOr(params, "Preconditioner Type", "None") == "MueLu";
+}
+
+Teuchos::RCP<MultiVector> rigidBodyModes(const MultiVector& positions) {
+  const auto& map = positions.getMap();
+  auto modes = Teuchos::rcp(new MultiVector(map, 6));
+  const auto x = positions.getLocalViewHost(Tpetra::Access::ReadOnly);
+  const size_t nodes = x.extent(0) / 3;
+  double local[4] = {0, 0, 0, static_cast<double>(nodes)}, sum[4];
+  for (size_t k = 0; k < nodes; ++k)
+    for (int c = 0; c < 3; ++c) local[c] += x(3 * k + c, 0);
+  Teuchos::reduceAll(*map->getComm(), Teuchos::REDUCE_SUM, 4, local, sum);
+  const auto m = modes->getLocalViewHost(Tpetra::Access::OverwriteAll);
+  for (size_t k = 0; k < nodes; ++k) {
+    double d[3];
+    for (int c = 0; c < 3; ++c) d[c] = x(3 * k + c, 0) - sum[c] / sum[3];
+    for (int c = 0; c < 3; ++c)
+      for (int j = 0; j < 6; ++j) m(3 * k + c, j) = 0;
+    for (int c = 0; c < 3; ++c) m(3 * k + c, c) = 1;  // translations
+    // rotation about axis a: e_a x d
+    m(3 * k + 1, 3) = -d[2], m(3 * k + 2, 3) = d[1];
+    m(3 * k + 0, 4) = d[2], m(3 * k + 2, 4) = -d[0];
+    m(3 * k + 0, 5) = -d[1], m(3 * k + 1, 5) = d[0];
+  }
+  return modes;
+}
+
 Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> buildLinearSolverFactory(
-    const Teuchos::ParameterList& params, const Teuchos::Comm<int>& comm) {
+    const Teuchos::ParameterList& params, const Teuchos::Comm<int>& comm,
+    const Teuchos::RCP<MultiVector>& nearNullSpace) {
   const bool distributed = comm.getSize() > 1;
   if (distributed && solverType(params) == "Amesos2")
     throw InputError(
@@ -83,7 +114,12 @@ Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> buildLinearSolverFacto
   }
   Stratimikos::DefaultLinearSolverBuilder builder;
   registerPreconditioners(builder);
-  builder.setParameterList(Teuchos::rcp(new Teuchos::ParameterList(params)));
+  auto list = Teuchos::rcp(new Teuchos::ParameterList(params));
+  if (nearNullSpace && usesMueLu(params)) {
+    auto& muelu = list->sublist("Preconditioner Types").sublist("MueLu");
+    if (!muelu.isParameter("Nullspace")) muelu.set("Nullspace", nearNullSpace);
+  }
+  builder.setParameterList(list);
   return builder.createLinearSolveStrategy("");
 }
 

@@ -5,6 +5,9 @@
 #include <Teuchos_Comm.hpp>
 #include <Teuchos_ParameterList.hpp>
 #include <Thyra_LinearOpWithSolveFactoryBase.hpp>
+#include <Tpetra_MultiVector_decl.hpp>
+
+#include "hooke/core/types.hpp"
 
 namespace hooke {
 
@@ -16,10 +19,23 @@ Teuchos::RCP<Teuchos::ParameterList> defaultLinearSolverParameters();
 /// Everything Stratimikos (with Ifpack2 and MueLu) accepts, with its documentation.
 Teuchos::RCP<const Teuchos::ParameterList> validLinearSolverParameters();
 
+using MultiVector = Tpetra::MultiVector<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>;
+
+/// The six rigid-body modes (three translations, three rotations about the centroid) of nodes
+/// at `positions`: the near-null space of a free network's stiffness, which smoothed
+/// aggregation needs to build coarse spaces that can move and turn.
+Teuchos::RCP<MultiVector> rigidBodyModes(const MultiVector& positions);
+
 /// Builds the solver factory; throws InputError for settings Trilinos 13.2 gets wrong on more
-/// than one rank (Amesos2 direct solves, MueLu with a KLU2 coarse solve).
+/// than one rank (Amesos2 direct solves, MueLu with a KLU2 coarse solve). A MueLu
+/// preconditioner is given `nearNullSpace` (when not null) as its "Nullspace" unless the list
+/// names one.
 Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> buildLinearSolverFactory(
-    const Teuchos::ParameterList& params, const Teuchos::Comm<int>& comm);
+    const Teuchos::ParameterList& params, const Teuchos::Comm<int>& comm,
+    const Teuchos::RCP<MultiVector>& nearNullSpace = Teuchos::null);
+
+/// Whether the list's preconditioner is MueLu.
+bool usesMueLu(const Teuchos::ParameterList& params);
 
 /// The relative tolerance the list asks of its iterative solver, if it names one.
 double requestedLinearTolerance(const Teuchos::ParameterList& params, double fallback);
