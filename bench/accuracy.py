@@ -61,7 +61,7 @@ SCENES = {
       <ParameterList name="Pinned Nodes"><Parameter name="Nodes" type="Array(int)" value="{0}"/></ParameterList>
     </ParameterList>"""),
     "lattice": dict(
-        title="stiff jittered 3-D lattice (6x6x6, diagonals)", T=0.02, dt0=2.5e-4, files={},
+        title="stiff jittered 3-D lattice (6x6x6, diagonals)", T=0.005, dt0=1.25e-4, files={},
         scene="""<ParameterList name="Generator">
       <Parameter name="Nodes X" type="int" value="6"/>
       <Parameter name="Nodes Y" type="int" value="6"/>
@@ -362,19 +362,18 @@ def markdown(rows, decay, repeats, runs):
         line = (f"- **{sc['title']}**: measured order {slope(be):.2f} for backward Euler and "
                 f"{slope(bdf2):.2f} for BDF2 over dt = {min(p['dt'] for p in be):.3g} … "
                 f"{max(p['dt'] for p in be):.3g}.")
-        errors = sorted(p["error"] for p in be + bdf2)
-        for target in (1e-2, 1e-3, 1e-4):
+        # The smallest error both fixed-dt sweeps reach.
+        reached = [t for t in (1e-1, 3e-2, 1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5)
+                   if cost_at(be, t) and cost_at(bdf2, t)]
+        if reached:
+            target = reached[-1]
             a, b = cost_at(be, target), cost_at(bdf2, target)
-            if a and b:
-                line += (f" For an error of {target:.0e}, backward Euler needs dt ≈ {a[1]:.2g} and "
-                         f"{a[0]:.3g} s, BDF2 dt ≈ {b[1]:.2g} and {b[0]:.3g} s "
-                         f"(BDF2 {a[0] / b[0]:.1f}× as fast).")
-                break
+            line += (f" For an error of {target:.0e}, backward Euler needs dt ≈ {a[1]:.2g} and "
+                     f"{a[0]:.3g} s, BDF2 dt ≈ {b[1]:.2g} and {b[0]:.3g} s "
+                     f"(BDF2 {a[0] / b[0]:.1f}× as fast).")
         else:
-            if errors:
-                line += (f" The errors span {errors[0]:.1e} … {errors[-1]:.1e}; at the largest dt "
-                         f"BE's is {max(be, key=lambda p: p['dt'])['error']:.1e} and BDF2's "
-                         f"{max(bdf2, key=lambda p: p['dt'])['error']:.1e}.")
+            line += (f" No error is reached by both: BE's smallest is "
+                     f"{min(p['error'] for p in be):.1e}, BDF2's {min(p['error'] for p in bdf2):.1e}.")
         for m in METHODS:
             ad = select(rows, scene=name, sweep="adaptive", method=m)
             fixed = select(rows, scene=name, sweep="dt", method=m)

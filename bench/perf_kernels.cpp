@@ -157,6 +157,15 @@ int main(int argc, char* argv[]) {
   const Vector& x = *simulation.state().positions;
   Vector r(x.getMap()), p(x.getMap()), q(x.getMap()), y(x.getMap());
   out["assembly_seconds"] = median(*comm, o.repeats, [&] { problem.evaluate(x, &r, J.get()); });
+  out["zz_fill_seconds"] = median(*comm, o.repeats, [&] {
+    J->resumeFill();
+    J->fillComplete();
+  });
+  out["zz_zero_seconds"] = median(*comm, o.repeats, [&] {
+    J->resumeFill();
+    J->setAllToScalar(0.0);
+    J->fillComplete();
+  });
   out["residual_seconds"] = median(*comm, o.repeats, [&] { problem.evaluate(x, &r, nullptr); });
   out["spmv_seconds"] = median(*comm, o.repeats, [&] { J->apply(x, y); });
   // One CG iteration as Belos does it, without a preconditioner.

@@ -57,6 +57,7 @@ DistributedNetwork::DistributedNetwork(const Network& global, Teuchos::RCP<const
     linkNodesMirror(a, 1) = linkNodesHost_[2 * a + 1];
   }
   Kokkos::deep_copy(linkNodes_, linkNodesMirror);
+  buildIncidence();
 
   std::vector<GlobalOrdinal> overlapDofs(kDim * overlapNodes_.size());
   for (size_t n = 0; n < overlapNodes_.size(); ++n)
@@ -65,6 +66,35 @@ DistributedNetwork::DistributedNetwork(const Network& global, Teuchos::RCP<const
       rcp(new Map(Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid(),
                   Teuchos::ArrayView<const GlobalOrdinal>(overlapDofs), indexBase, comm_));
   overlapImport_ = rcp(new Import(dofMap_, overlapDofMap_));
+}
+
+void DistributedNetwork::buildIncidence() {
+  const size_t links = globalLinks_.size();
+  std::vector<LocalOrdinal> start(numOwned_ + 1, 0);
+  for (size_t e = 0; e < 2 * links; ++e)
+    if (linkNodesHost_[e] < numOwned_) ++start[linkNodesHost_[e] + 1];
+  for (LocalOrdinal k = 0; k < numOwned_; ++k) start[k + 1] += start[k];
+  std::vector<LocalOrdinal> entries(start[numOwned_]), next(start.begin(), start.end() - 1);
+  for (size_t e = 0; e < 2 * links; ++e)
+    if (linkNodesHost_[e] < numOwned_)
+      entries[next[linkNodesHost_[e]]++] = static_cast<LocalOrdinal>(e);
+  // By the other end's global index, then the link's: the same order on any partition.
+  const auto key = [&](LocalOrdinal e) {
+    return std::make_pair(overlapNodes_[linkNodesHost_[e ^ 1]], globalLinks_[e / 2]);
+  };
+  for (LocalOrdinal k = 0; k < numOwned_; ++k)
+    std::sort(entries.begin() + start[k], entries.begin() + start[k + 1],
+              [&](LocalOrdinal a, LocalOrdinal b) { return key(a) < key(b); });
+  incidence_.start = OrdinalView("hooke::incidenceStart", start.size());
+  incidence_.entries = OrdinalView("hooke::incidence", entries.size());
+  Kokkos::deep_copy(
+      incidence_.start,
+      Kokkos::View<const LocalOrdinal*, Kokkos::HostSpace, Kokkos::MemoryTraits<Kokkos::Unmanaged>>(
+          start.data(), start.size()));
+  Kokkos::deep_copy(
+      incidence_.entries,
+      Kokkos::View<const LocalOrdinal*, Kokkos::HostSpace, Kokkos::MemoryTraits<Kokkos::Unmanaged>>(
+          entries.data(), entries.size()));
 }
 
 ScalarView DistributedNetwork::localLinkValues(const std::vector<double>& global,

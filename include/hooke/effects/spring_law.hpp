@@ -31,18 +31,34 @@ struct SpringLaw {
       return;
     }
     const double R = Kokkos::Experimental::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    // One division a link: they, not the memory, bound the residual kernel.
+    const double inverse = R > 0.0 ? 1.0 / R : 0.0;
     double e[3] = {1.0, 0.0, 0.0};
-    double rotation = 0.0;
-    if (R > 0.0) {
-      for (int a = 0; a < 3; ++a) e[a] = d[a] / R;
-      rotation = S * (R - R0) / R;
-      if (projected && rotation < 0.0) rotation = 0.0;
-    }
+    if (R > 0.0)
+      for (int a = 0; a < 3; ++a) e[a] = d[a] * inverse;
+    double rotation = S * (R - R0) * inverse;
+    if (projected && rotation < 0.0) rotation = 0.0;
     const double T = S * (R - R0);
     for (int a = 0; a < 3; ++a) {
       f[a] = T * e[a];
       for (int b = 0; b < 3; ++b)
         B[3 * a + b] = (S - rotation) * e[a] * e[b] + (a == b ? rotation : 0.0);
+    }
+  }
+
+  /// The force alone, as evaluate() computes it.
+  KOKKOS_INLINE_FUNCTION static void force(const double d[3], double S, double R0, double f[3]) {
+    if (R0 == 0.0) {
+      for (int a = 0; a < 3; ++a) f[a] = S * d[a];
+      return;
+    }
+    const double R = Kokkos::Experimental::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    const double inverse = R > 0.0 ? 1.0 / R : 0.0;
+    const double T = S * (R - R0);
+    if (R > 0.0) {
+      for (int a = 0; a < 3; ++a) f[a] = T * (d[a] * inverse);
+    } else {
+      f[0] = T, f[1] = 0.0, f[2] = 0.0;
     }
   }
 

@@ -16,6 +16,7 @@ class Springs final : public Effect {
 
  private:
   LinkNodesView ends_;
+  DistributedNetwork::Incidence incidence_;
   ScalarView stiffness_, restLength_;
   LocalOrdinal numOwned_;
 };

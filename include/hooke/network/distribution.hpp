@@ -65,6 +65,15 @@ class DistributedNetwork {
   LinkNodesView linkNodes() const { return linkNodes_; }
   LocalOrdinal numLocalLinks() const { return static_cast<LocalOrdinal>(globalLinks_.size()); }
 
+  /// Per owned node k, the link ends at k: entries(start(k)) ... entries(start(k + 1) - 1), each
+  /// 2 l + s for local link l whose end s (0 or 1) is k, ordered by the other end's global
+  /// index. Kernels over nodes gather their links' terms in that order: every row is written by
+  /// one thread (no atomics), in column order, and sums the same way on any partition.
+  struct Incidence {
+    OrdinalView start, entries;
+  };
+  const Incidence& incidence() const { return incidence_; }
+
   /// A per-link property of the global network restricted to the local links, on the device.
   ScalarView localLinkValues(const std::vector<double>& global, const char* label) const;
   /// A per-node property (one value a node) restricted to the owned nodes, on the device.
@@ -83,6 +92,9 @@ class DistributedNetwork {
   std::vector<std::int64_t> globalLinks_;
   std::vector<LocalOrdinal> linkNodesHost_;
   LinkNodesView linkNodes_;
+  Incidence incidence_;
+
+  void buildIncidence();
 };
 
 }  // namespace hooke

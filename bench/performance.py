@@ -1,0 +1,431 @@
+#!/usr/bin/env python3
+"""How fast Hooke runs on this machine, against its memory bandwidth, in one command.
+
+    python3 bench/performance.py [--build build] [--omp-build build-omp] [--quick]
+
+Sections (every timing a median of repeats, every comparison measured in this one run):
+  kernels      STREAM triad; assembly, SpMV and one CG iteration on lattices of 1e4 ... 1e6
+               nodes, as effective GB/s and against the STREAM-bound time of their bytes;
+  step split   one time step split into assembly, preconditioner setup, solve and the rest;
+  scaling      1 -> 2 cores: MPI ranks (Kokkos Serial), OpenMP threads (the OpenMP build, when
+               --omp-build is given), and weak scaling;
+  solvers      CG iterations and time per step against n and against dt / dt_explicit for
+               Jacobi, Chebyshev, symmetric Gauss-Seidel, RILUK and MueLu (smoothed aggregation
+               with the rigid-body modes); Ifpack2's initialize() once against every time, and
+               MueLu's reuse of its aggregates;
+  memory       peak resident memory per link (/usr/bin/time -v), and the largest lattice that
+               steps on this machine.
+Writes docs/performance/performance.json, its PNG plots and docs/performance.md. --quick: tiny
+sizes into a scratch folder, so that the script never rots (tests/CMakeLists.txt runs it).
+"""
+import argparse
+import json
+import math
+import os
+import re
+import subprocess
+import tempfile
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+PRESETS = os.path.join(ROOT, "xml-params", "linear-solver")
+PRECONDITIONERS = ["jacobi", "chebyshev", "sgs", "riluk", "muelu"]
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+           OMP_PROC_BIND="spread", OMP_PLACES="threads")
+# The lattice of bench/perf_kernels.cpp: interior nodes have 6 axis links (300) and 12 face
+# diagonals (150) of mass 0.001; Gershgorin bounds K's largest eigenvalue by 2 sum k.
+OMEGA_MAX = math.sqrt(2 * (6 * 300 + 12 * 150) / 0.001)
+DT_EXPLICIT = 2 / OMEGA_MAX
+
+
+def launch(build, ranks, threads, cmd):
+    """mpirun with the binding that lets threads use both cores (Open MPI binds a rank to one
+    core by default, which would put every OpenMP thread on it)."""
+    env = dict(ENV, OMP_NUM_THREADS=str(threads))
+    full = ["mpirun", "--oversubscribe", "--bind-to", "none", "-np", str(ranks)] + cmd
+    run = subprocess.run(full, capture_output=True, text=True, env=env)
+    if run.returncode != 0:
+        raise SystemExit(f"{' '.join(full)}: exit {run.returncode}\n{run.stderr[-2000:]}")
+    return run
+
+
+def perf(build, ranks, threads, nodes, repeats, steps=2):
+    cmd = [os.path.join(build, "bin", "hooke-perf"), "--nodes", *map(str, nodes),
+           "--repeats", str(repeats), "--steps", str(steps)]
+    out = launch(build, ranks, threads, cmd).stdout
+    return json.loads(out.strip().splitlines()[-1])
+
+
+def lattice_scene(folder, n, dt, steps):
+    path = os.path.join(folder, f"lattice-{n}-{dt:g}.xml")
+    open(path, "w").write(f"""<ParameterList name="Hooke">
+  <ParameterList name="Scene">
+    <ParameterList name="Generator">
+      <Parameter name="Nodes X" type="int" value="{n}"/><Parameter name="Nodes Y" type="int" value="{n}"/>
+      <Parameter name="Nodes Z" type="int" value="{n}"/><Parameter name="Spacing" type="double" value="0.02"/>
+      <Parameter name="Stiffness" type="double" value="300"/><Parameter name="Diagonal Stiffness" type="double" value="150"/>
+      <Parameter name="Position Jitter" type="double" value="0.05"/>
+    </ParameterList>
+    <Parameter name="Node Mass" type="double" value="0.001"/>
+  </ParameterList>
+  <ParameterList name="Time Integration">
+    <Parameter name="Time Step" type="double" value="{dt!r}"/><Parameter name="Number of Steps" type="int" value="{steps}"/>
+  </ParameterList>
+  <ParameterList name="Output">
+    <Parameter name="VTK Every" type="int" value="0"/><Parameter name="Progress Every" type="int" value="-1"/>
+  </ParameterList>
+</ParameterList>
+""")
+    return path
+
+
+def solver_file(folder, preset, extra_muelu=""):
+    path = os.path.join(folder, f"{preset}{'-reuse' if extra_muelu else ''}.xml")
+    text = open(os.path.join(PRESETS, f"cg-{preset}.xml")).read()
+    if extra_muelu:
+        text = text.replace('<ParameterList name="MueLu">', '<ParameterList name="MueLu">' + extra_muelu)
+    open(path, "w").write(text)
+    return path
+
+
+def hooke(build, folder, scene, solver, ranks=1, measure_memory=False):
+    """One run; its summary, and with measure_memory its peak resident set (largest rank)."""
+    out = os.path.join(folder, "out")
+    cmd = [os.path.join(build, "bin", "hooke"), scene, "--output-dir", out, "--linear-solver", solver]
+    if measure_memory:
+        cmd = ["/usr/bin/time", "-v"] + cmd
+    run = launch(build, ranks, 1, cmd)
+    summary = json.load(open(os.path.join(out, "summary.json")))
+    if measure_memory:
+        rss = [int(m) for m in re.findall(r"Maximum resident set size \(kbytes\): (\d+)", run.stderr)]
+        summary["max_rss_bytes"] = 1024 * max(rss)
+    return summary
+
+
+def per_step(summary):
+    steps = summary["steps"]
+    newton = sum(s["newton_iterations"] for s in steps)
+    cg = sum(sum(s["linear_iterations"]) for s in steps)
+    seconds = sorted(s["wall_seconds"]["total"] for s in steps)
+    return dict(step_seconds=seconds[len(seconds) // 2], newton_per_step=newton / len(steps),
+                cg_per_newton=cg / max(1, newton), links=summary["links"], nodes=summary["nodes"])
+
+
+def kernels_section(args, sizes):
+    rows = []
+    for n in sizes:
+        r = perf(args.build, 1, 1, (n, n, n), args.repeats if n < 60 else max(3, args.repeats // 3))
+        bw = r["stream_triad_bytes_per_second"]
+        r["spmv_bound_seconds"] = r["spmv_bytes"] / bw
+        r["cg_bound_seconds"] = r["cg_iteration_bytes"] / bw
+        rows.append(r)
+        print(f"kernels: {r['nodes']:.0f} nodes, assembly {r['assembly_seconds'] * 1e3:.3g} ms, "
+              f"SpMV {r['spmv_seconds'] * 1e3:.3g} ms", flush=True)
+    return rows
+
+
+def scaling_section(args, n):
+    runs = {}
+    runs["serial 1 rank"] = perf(args.build, 1, 1, (n, n, n), args.repeats)
+    runs["serial 2 ranks"] = perf(args.build, 2, 1, (n, n, n), args.repeats)
+    runs["weak 1 rank"] = runs["serial 1 rank"]
+    runs["weak 2 ranks"] = perf(args.build, 2, 1, (n, n, 2 * n), args.repeats)
+    if args.omp_build:
+        runs["OpenMP 1 thread"] = perf(args.omp_build, 1, 1, (n, n, n), args.repeats)
+        runs["OpenMP 2 threads"] = perf(args.omp_build, 1, 2, (n, n, n), args.repeats)
+        runs["OpenMP 2 ranks x 1 thread"] = perf(args.omp_build, 2, 1, (n, n, n), args.repeats)
+        runs["OpenMP weak 2 threads"] = perf(args.omp_build, 1, 2, (n, n, 2 * n), args.repeats)
+    print(f"scaling: {', '.join(runs)}", flush=True)
+    return runs
+
+
+def solvers_section(args, folder, sizes, dt_factors, repeats):
+    by_n, by_dt, reuse = [], [], []
+    for n in sizes:
+        scene = lattice_scene(folder, n, 10 * DT_EXPLICIT, 3)
+        for pc in PRECONDITIONERS:
+            s = per_step(hooke(args.build, folder, scene, solver_file(folder, pc)))
+            by_n.append(dict(s, preconditioner=pc, n=n))
+        print(f"solvers: n = {n}^3 done", flush=True)
+    n = sizes[0]
+    for f in dt_factors:
+        scene = lattice_scene(folder, n, f * DT_EXPLICIT, 3)
+        for pc in PRECONDITIONERS:
+            s = per_step(hooke(args.build, folder, scene, solver_file(folder, pc)))
+            by_dt.append(dict(s, preconditioner=pc, dt_ratio=f))
+    n = sizes[min(1, len(sizes) - 1)]
+    scene = lattice_scene(folder, n, 10 * DT_EXPLICIT, 4)
+    for label, extra in (("rebuilt every Newton iteration", ""),
+                         ("aggregates and tentative P reused (reuse: type = tP)",
+                          '<Parameter name="reuse: type" type="string" value="tP"/>'),
+                         ("P and R reused (reuse: type = RP)",
+                          '<Parameter name="reuse: type" type="string" value="RP"/>')):
+        times = [per_step(hooke(args.build, folder, scene, solver_file(folder, "muelu", extra)))
+                 for _ in range(repeats)]
+        times.sort(key=lambda t: t["step_seconds"])
+        reuse.append(dict(times[len(times) // 2], variant=label, n=n))
+    return by_n, by_dt, reuse
+
+
+def memory_section(args, folder, sizes, largest):
+    rows = []
+    for n in sizes:
+        s = hooke(args.build, folder, lattice_scene(folder, n, 10 * DT_EXPLICIT, 1),
+                  solver_file(folder, "sgs"), measure_memory=True)
+        rows.append(dict(n=n, nodes=s["nodes"], links=s["links"], max_rss_bytes=s["max_rss_bytes"],
+                         step_seconds=s["steps"][0]["wall_seconds"]["total"]))
+    a, b = rows[-2], rows[-1]
+    per_link = (b["max_rss_bytes"] - a["max_rss_bytes"]) / (b["links"] - a["links"])
+    total = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
+    # Links per node of the lattice tend to 9; leave a fifth of the memory to the system.
+    n_max = int(((0.8 * total - a["max_rss_bytes"]) / per_link / 9 + a["nodes"]) ** (1 / 3))
+    result = dict(rows=rows, bytes_per_link=per_link, memory_bytes=total, n_estimate=n_max)
+    if largest:
+        for n in (n_max, int(n_max * 0.9)):
+            try:
+                s = hooke(args.build, folder, lattice_scene(folder, n, 10 * DT_EXPLICIT, 1),
+                          solver_file(folder, "sgs"), measure_memory=True)
+            except SystemExit as e:
+                result.setdefault("failed", []).append(dict(n=n, why=str(e)[-300:]))
+                continue
+            result["largest"] = dict(n=n, nodes=s["nodes"], links=s["links"],
+                                     max_rss_bytes=s["max_rss_bytes"],
+                                     step_seconds=s["steps"][0]["wall_seconds"]["total"],
+                                     newton=s["steps"][0]["newton_iterations"])
+            break
+    return result
+
+
+def plots(data, folder):
+    k = data["kernels"]
+    nodes = [r["nodes"] for r in k]
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+    ax = axes[0]
+    gb = lambda r, kernel: r[f"{kernel}_bytes"] / r[f"{kernel}_seconds"] / 1e9
+    ax.semilogx(nodes, [r["stream_triad_bytes_per_second"] / 1e9 for r in k], "k--", label="STREAM triad")
+    ax.semilogx(nodes, [gb(r, "spmv") for r in k], "o-", label="SpMV")
+    ax.semilogx(nodes, [r["cg_iteration_bytes"] / r["cg_iteration_seconds"] / 1e9 for r in k], "s-",
+                label="CG iteration")
+    ax.semilogx(nodes, [gb(r, "assembly") for r in k], "^-", label="assembly (forces + blocks)")
+    ax.set_xlabel("lattice nodes")
+    ax.set_ylabel("effective GB/s (1 core)")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    ax = axes[1]
+    ax.semilogx(nodes, [r["cg_iteration_seconds"] / r["spmv_bound_seconds"] for r in k], "s-",
+                label="CG iteration / STREAM-bound SpMV")
+    ax.semilogx(nodes, [r["assembly_seconds"] / r["spmv_seconds"] for r in k], "^-",
+                label="assembly / SpMV")
+    ax.axhline(1 / 0.7, color="tab:blue", ls=":", label="target CG: 1/0.7")
+    ax.axhline(2, color="tab:green", ls=":", label="target assembly: 2")
+    ax.set_xlabel("lattice nodes")
+    ax.set_ylabel("ratio")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, "kernels.png"), dpi=110)
+    plt.close(fig)
+
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+    for ax, key, label in ((axes[0], "cg_per_newton", "CG iterations per Newton iteration"),
+                           (axes[1], "step_seconds", "seconds per step")):
+        for pc in PRECONDITIONERS:
+            pts = [r for r in data["solvers"]["by_n"] if r["preconditioner"] == pc]
+            ax.loglog([r["nodes"] for r in pts], [r[key] for r in pts], "o-", label=pc)
+        ax.set_xlabel("lattice nodes (dt = 10 dt_explicit)")
+        ax.set_ylabel(label)
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, "preconditioners-vs-n.png"), dpi=110)
+    plt.close(fig)
+
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    for pc in PRECONDITIONERS:
+        pts = [r for r in data["solvers"]["by_dt"] if r["preconditioner"] == pc]
+        ax.loglog([r["dt_ratio"] for r in pts], [r["cg_per_newton"] for r in pts], "o-", label=pc)
+    ax.set_xlabel("dt / dt_explicit")
+    ax.set_ylabel("CG iterations per Newton iteration")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, "preconditioners-vs-dt.png"), dpi=110)
+    plt.close(fig)
+
+    s = data["scaling"]
+    base = s["serial 1 rank"]
+    labels = [l for l in s if not l.startswith("weak") and "weak" not in l]
+    kernels = ["assembly_seconds", "spmv_seconds", "cg_iteration_seconds", "step_seconds"]
+    fig, ax = plt.subplots(figsize=(9, 4))
+    width = 0.8 / len(labels)
+    for i, l in enumerate(labels):
+        ref = s["OpenMP 1 thread"] if l.startswith("OpenMP") else base
+        ax.bar([j + i * width for j in range(len(kernels))],
+               [ref[kk] / s[l][kk] for kk in kernels], width, label=l)
+    ax.axhline(1.8, color="k", ls=":", label="target 1.8")
+    ax.set_xticks([j + 0.4 - width / 2 for j in range(len(kernels))],
+                  ["assembly", "SpMV", "CG iteration", "time step"])
+    ax.set_ylabel("speed-up over 1 core")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, "scaling.png"), dpi=110)
+    plt.close(fig)
+
+
+def markdown(data):
+    k, s, sol, mem = data["kernels"], data["scaling"], data["solvers"], data["memory"]
+    big = k[-1]
+    out = ["# Performance on this machine", "",
+           "Generated by `python3 bench/performance.py` (with `--omp-build build-omp` for the OpenMP "
+           "rows); do not edit by hand. Every time is a median of repeats (10 for kernels up to "
+           "1e5 nodes, 3 above) and every ratio compares numbers measured in this one run, on a "
+           "shared 2-core machine. The lattice is bench/perf_kernels.cpp's: a jittered cube with "
+           "face diagonals (about 9 links a node), Kokkos Serial on 1 rank unless the row says "
+           "otherwise. Bytes are the least each kernel must move (values, indices, offsets and "
+           "vectors once each; `hooke-perf` documents the model).", "",
+           "![kernels](performance/kernels.png)", "", "## Targets", "",
+           "| target | measured | met |", "|---|---|---|"]
+    cg_ratio = big["cg_iteration_seconds"] / big["spmv_bound_seconds"]
+    as_ratio = big["assembly_seconds"] / big["spmv_seconds"]
+    out.append(f"| one CG iteration within 1/0.7 = 1.43 of the STREAM-bound SpMV time ({big['nodes']:.2g} nodes) "
+               f"| {cg_ratio:.2f} | {'yes' if cg_ratio <= 1 / 0.7 else 'no'} |")
+    out.append(f"| one assembly within 2 SpMVs | {as_ratio:.2f} SpMVs | {'yes' if as_ratio <= 2 else 'no'} |")
+    links = s["serial 1 rank"]["links"]
+    for label, one, two in (("MPI", "serial 1 rank", "serial 2 ranks"),
+                            ("OpenMP", "OpenMP 1 thread", "OpenMP 2 threads")):
+        if two in s:
+            sp = s[one]["step_seconds"] / s[two]["step_seconds"]
+            out.append(f"| 1 → 2 cores ≥ 1.8× at {links:.2g} links, {label} (time step) | {sp:.2f}× | "
+                       f"{'yes' if sp >= 1.8 else 'no'} |")
+        else:
+            out.append(f"| 1 → 2 cores ≥ 1.8×, {label} | not measured (no --omp-build) | — |")
+    if "largest" in mem:
+        L = mem["largest"]
+        out.append(f"| a 10⁶-node lattice (≥ 10⁷ links) steps | {L['nodes']:.3g} nodes, {L['links']:.3g} links "
+                   f"in {L['step_seconds']:.3g} s a step, {L['max_rss_bytes'] / 2**30:.1f} GiB | "
+                   f"{'yes' if L['nodes'] >= 1e6 and L['links'] >= 1e7 else 'no'} |")
+    mu = [r for r in sol["by_n"] if r["preconditioner"] == "muelu"]
+    growth = mu[-1]["cg_per_newton"] / mu[0]["cg_per_newton"]
+    out.append(f"| MueLu CG/Newton grows < 2× from {mu[0]['nodes']:.2g} to {mu[-1]['nodes']:.2g} nodes "
+               f"| {mu[0]['cg_per_newton']:.1f} → {mu[-1]['cg_per_newton']:.1f} ({growth:.2f}×) | "
+               f"{'yes' if growth < 2 else 'no'} |")
+    out += ["", "## Kernels against the memory bandwidth (1 core)", "",
+            "| nodes | links | STREAM GB/s | assembly ms | links/s | assembly GB/s | assembly / SpMV "
+            "| SpMV ms | SpMV GB/s | STREAM-bound SpMV ms | CG iteration ms | CG / bound |",
+            "|" + "---|" * 12]
+    for r in k:
+        out.append(
+            f"| {r['nodes']:.3g} | {r['links']:.3g} | {r['stream_triad_bytes_per_second'] / 1e9:.1f} "
+            f"| {r['assembly_seconds'] * 1e3:.3g} | {r['links'] / r['assembly_seconds']:.3g} "
+            f"| {r['assembly_bytes'] / r['assembly_seconds'] / 1e9:.1f} "
+            f"| {r['assembly_seconds'] / r['spmv_seconds']:.2f} | {r['spmv_seconds'] * 1e3:.3g} "
+            f"| {r['spmv_bytes'] / r['spmv_seconds'] / 1e9:.1f} | {r['spmv_bound_seconds'] * 1e3:.3g} "
+            f"| {r['cg_iteration_seconds'] * 1e3:.3g} | {r['cg_iteration_seconds'] / r['spmv_bound_seconds']:.2f} |")
+    out += ["", "Below about 10⁵ nodes the matrix lives in the last-level cache and beats STREAM; the "
+            "largest size is the honest one.", "", "## One time step, split (1 core, default solver: CG + SGS)", "",
+            "| nodes | step ms | assembly | preconditioner setup | rest of the linear solve | rest | Newton/step | CG/Newton |",
+            "|" + "---|" * 8]
+    for r in k:
+        setup = (r["sgs_initialize_seconds"] + r["sgs_compute_seconds"]) * r["newton_per_step"]
+        solve = r["step_linear_solve_seconds"] - setup
+        rest = r["step_seconds"] - r["step_assembly_seconds"] - r["step_linear_solve_seconds"]
+        pct = lambda v: f"{100 * v / r['step_seconds']:.0f} %"
+        out.append(f"| {r['nodes']:.3g} | {r['step_seconds'] * 1e3:.4g} | {pct(r['step_assembly_seconds'])} "
+                   f"| {pct(setup)} | {pct(solve)} | {pct(rest)} | {r['newton_per_step']:.1f} | {r['cg_per_newton']:.1f} |")
+    out += ["", "Preconditioner setup is Ifpack2's initialize() + compute() for SGS measured on the same "
+            "matrix, times the Newton iterations; Stratimikos does both every Newton iteration.", "",
+            "## Ifpack2: initialize() once instead of every Newton iteration", "",
+            "| nodes | preconditioner | initialize ms | compute ms | apply ms | setup per Newton iteration, now / compute only |",
+            "|" + "---|" * 6]
+    for r in k:
+        for pc in ("sgs", "chebyshev", "riluk"):
+            i, c, a = (r[f"{pc}_{w}_seconds"] for w in ("initialize", "compute", "apply"))
+            out.append(f"| {r['nodes']:.3g} | {pc} | {i * 1e3:.3g} | {c * 1e3:.3g} | {a * 1e3:.3g} | "
+                       f"{(i + c) / c:.2f}× |")
+    out += ["", "MueLu through Stratimikos can keep its aggregation between Newton iterations with its "
+            "own `reuse: type` key (measured through `hooke`, median of repeats):", "",
+            "| MueLu setup | nodes | s per step | Newton/step | CG/Newton |", "|---|---|---|---|---|"]
+    for r in sol["reuse"]:
+        out.append(f"| {r['variant']} | {r['nodes']:.3g} | {r['step_seconds']:.3g} | {r['newton_per_step']:.1f} "
+                   f"| {r['cg_per_newton']:.1f} |")
+    out += ["", "## 1 → 2 cores", "", "![scaling](performance/scaling.png)", "",
+            f"Strong scaling on {s['serial 1 rank']['nodes']:.3g} nodes ({links:.3g} links); weak scaling doubles "
+            "the lattice with the cores. Speed-up = time on 1 core / time on 2.", "",
+            "| run | ranks × threads | assembly ms | SpMV ms | CG iteration ms | step ms | STREAM GB/s | speed-up (step) |",
+            "|" + "---|" * 8]
+    for label, r in s.items():
+        ref = s["OpenMP 1 thread"] if label.startswith("OpenMP") else s["serial 1 rank"]
+        if "weak" in label:
+            speed = f"weak efficiency {ref['step_seconds'] / r['step_seconds']:.2f}"
+        else:
+            speed = f"{ref['step_seconds'] / r['step_seconds']:.2f}×"
+        out.append(f"| {label} | {r['ranks']:.0f} × {r['threads']:.0f} | {r['assembly_seconds'] * 1e3:.3g} "
+                   f"| {r['spmv_seconds'] * 1e3:.3g} | {r['cg_iteration_seconds'] * 1e3:.3g} "
+                   f"| {r['step_seconds'] * 1e3:.4g} | {r['stream_triad_bytes_per_second'] / 1e9:.1f} | {speed} |")
+    out += ["", "The triad's own 1 → 2 core ratio bounds what any bandwidth-bound kernel can gain.", "",
+            "## Preconditioners", "", "![against n](performance/preconditioners-vs-n.png)", "",
+            "![against dt](performance/preconditioners-vs-dt.png)", "",
+            f"dt_explicit = 2 / ω_max = {DT_EXPLICIT:.3g} s (Gershgorin bound on ω_max). Against n at dt = 10 dt_explicit:", "",
+            "| nodes | " + " | ".join(PRECONDITIONERS) + " |", "|" + "---|" * (len(PRECONDITIONERS) + 1)]
+    for n in sorted({r["n"] for r in sol["by_n"]}):
+        pts = {r["preconditioner"]: r for r in sol["by_n"] if r["n"] == n}
+        out.append(f"| {pts['sgs']['nodes']:.3g} | " + " | ".join(
+            f"{pts[p]['cg_per_newton']:.1f} CG/N, {pts[p]['step_seconds']:.3g} s" for p in PRECONDITIONERS) + " |")
+    out += ["", "Against dt / dt_explicit (CG iterations per Newton iteration, s per step):", "",
+            "| dt / dt_explicit | " + " | ".join(PRECONDITIONERS) + " |", "|" + "---|" * (len(PRECONDITIONERS) + 1)]
+    for f in sorted({r["dt_ratio"] for r in sol["by_dt"]}):
+        pts = {r["preconditioner"]: r for r in sol["by_dt"] if r["dt_ratio"] == f}
+        out.append(f"| {f:g} | " + " | ".join(
+            f"{pts[p]['cg_per_newton']:.1f}, {pts[p]['step_seconds']:.3g} s" for p in PRECONDITIONERS) + " |")
+    out += ["", "## Memory", "", "| nodes | links | peak RSS | bytes per link (whole process) |", "|---|---|---|---|"]
+    for r in mem["rows"]:
+        out.append(f"| {r['nodes']:.3g} | {r['links']:.3g} | {r['max_rss_bytes'] / 2**20:.0f} MiB "
+                   f"| {r['max_rss_bytes'] / r['links']:.0f} |")
+    out += ["", f"Marginal cost: {mem['bytes_per_link']:.0f} bytes per link (between the two largest), so "
+            f"{mem['memory_bytes'] / 2**30:.0f} GiB hold a lattice of about {mem['n_estimate']}³ nodes."]
+    if "largest" in mem:
+        L = mem["largest"]
+        out.append(f"Run: {L['n']}³ = {L['nodes']:.3g} nodes, {L['links']:.3g} links, one step in "
+                   f"{L['step_seconds']:.3g} s ({L['newton']} Newton iterations), peak {L['max_rss_bytes'] / 2**30:.1f} GiB.")
+    for f in mem.get("failed", []):
+        out.append(f"Failed at {f['n']}³: {f['why']}")
+    return "\n".join(out) + "\n"
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--build", default=os.path.join(ROOT, "build"), help="Hooke built on Debian's Trilinos")
+    p.add_argument("--omp-build", help="Hooke built on scripts/build-trilinos-openmp.sh's Trilinos")
+    p.add_argument("--repeats", type=int, default=10)
+    p.add_argument("--quick", action="store_true", help="tiny sizes, into a scratch folder")
+    p.add_argument("--out", help="where performance.md and its folder go (default: docs/)")
+    args = p.parse_args()
+    with tempfile.TemporaryDirectory(prefix="hooke-performance-") as work:
+        docs = args.out or (os.path.join(work, "docs") if args.quick else os.path.join(ROOT, "docs"))
+        folder = os.path.join(docs, "performance")
+        os.makedirs(folder, exist_ok=True)
+        if args.quick:
+            args.repeats = 2
+            sizes, scale_n, dts, largest = [6, 8, 10], 8, [1, 10], False
+        else:
+            sizes, scale_n, dts, largest = [22, 47, 101], 50, [1, 4, 16, 64, 256], True
+        data = {"kernels": kernels_section(args, sizes),
+                "scaling": scaling_section(args, scale_n)}
+        by_n, by_dt, reuse = solvers_section(args, work, sizes, dts, 1 if args.quick else 3)
+        data["solvers"] = dict(by_n=by_n, by_dt=by_dt, reuse=reuse)
+        data["memory"] = memory_section(args, work, sizes, largest)
+        json.dump(data, open(os.path.join(folder, "performance.json"), "w"), indent=1)
+        plots(data, folder)
+        text = markdown(data)
+        open(os.path.join(docs, "performance.md"), "w").write(text)
+        print(text.split("## Kernels")[0])
+        print(f"wrote {os.path.join(docs, 'performance.md')} and {folder}/")
+
+
+if __name__ == "__main__":
+    main()
