@@ -9,55 +9,54 @@ namespace hooke {
 
 namespace {
 
-/// One dashpot: its force into both endpoints' rows and, when wanted, its four blocks.
+/// One owned node: the forces and blocks of the dashpots on all its links, gathered as the
+/// springs gather theirs (see springs.cpp: one thread a row, rows in column order). Seen from
+/// either end, d, e and w change sign together, so the block G is the same from both.
+template <bool kTangent>
 struct DashpotAssembly {
   ConstDofView x, y;
   DofView r;
   ValuesView values;
   BlockLayout layout;
   LinkNodesView ends;
+  OrdinalView start, incident;
   ScalarView D;
-  LocalOrdinal numOwned;
   double c, h2;
-  bool tangent, exact, projected;
+  bool exact, projected;
 
-  KOKKOS_INLINE_FUNCTION void operator()(const LocalOrdinal l) const {
-    const LocalOrdinal k = ends(l, 0), j = ends(l, 1);
-    double d[3], w[3];
-    for (int a = 0; a < 3; ++a) {
-      d[a] = x(3 * j + a) - x(3 * k + a);
-      w[a] = c * (d[a] - (y(3 * j + a) - y(3 * k + a)));  // U_j - U_k
-    }
-    const double R = Kokkos::Experimental::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    if (R == 0.0) return;  // no direction, no dashpot force
-    double e[3], v[3];
-    for (int a = 0; a < 3; ++a) e[a] = d[a] / R;
-    const double s = w[0] * e[0] + w[1] * e[1] + w[2] * e[2];
-    for (int a = 0; a < 3; ++a) v[a] = w[a] - s * e[a];  // (I - P) w
-    const double Dl = D(l);
-    double f[3], G[9];
-    for (int a = 0; a < 3; ++a) {
-      f[a] = Dl * s * e[a];
-      for (int b = 0; b < 3; ++b) {
-        const double unsymmetric = exact ? e[a] * v[b] : 0.5 * (e[a] * v[b] + v[a] * e[b]);
-        const double rotation = projected && s < 0 ? 0.0 : s * ((a == b) - e[a] * e[b]);
-        G[3 * a + b] = Dl * (c * e[a] * e[b] + (rotation + unsymmetric) / R);
+  KOKKOS_INLINE_FUNCTION void operator()(const LocalOrdinal k) const {
+    double force[3] = {0, 0, 0}, diagonal[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+    for (LocalOrdinal i = start(k); i < start(k + 1); ++i) {
+      const LocalOrdinal l = incident(i) / 2, side = incident(i) % 2;
+      const LocalOrdinal j = ends(l, 1 - side);
+      double d[3], w[3];
+      for (int a = 0; a < 3; ++a) {
+        d[a] = x(3 * j + a) - x(3 * k + a);
+        w[a] = c * (d[a] - (y(3 * j + a) - y(3 * k + a)));  // U_j - U_k
+      }
+      const double R = Kokkos::Experimental::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+      if (R == 0.0) continue;  // no direction, no dashpot force
+      const double inverse = 1.0 / R;
+      double e[3], v[3];
+      for (int a = 0; a < 3; ++a) e[a] = d[a] * inverse;
+      const double s = w[0] * e[0] + w[1] * e[1] + w[2] * e[2];
+      for (int a = 0; a < 3; ++a) v[a] = w[a] - s * e[a];  // (I - P) w
+      const double Dl = D(l);
+      for (int a = 0; a < 3; ++a) force[a] += Dl * s * e[a];
+      if constexpr (kTangent) {
+        double G[9];
+        for (int a = 0; a < 3; ++a)
+          for (int b = 0; b < 3; ++b) {
+            const double unsymmetric = exact ? e[a] * v[b] : 0.5 * (e[a] * v[b] + v[a] * e[b]);
+            const double rotation = projected && s < 0 ? 0.0 : s * ((a == b) - e[a] * e[b]);
+            G[3 * a + b] = Dl * (c * e[a] * e[b] + (rotation + unsymmetric) * inverse);
+          }
+        for (int a = 0; a < 9; ++a) diagonal[a] += G[a];
+        layout.addBlock(values, k, layout.linkBlock(l, side), -h2, G);
       }
     }
-    if (k < numOwned) {
-      for (int a = 0; a < 3; ++a) scatterAdd(r(3 * k + a), -h2 * f[a]);
-      if (tangent) {
-        layout.addBlock(values, k, layout.diagonal(k), h2, G);
-        layout.addBlock(values, k, layout.linkBlock(l, 0), -h2, G);
-      }
-    }
-    if (j < numOwned) {
-      for (int a = 0; a < 3; ++a) scatterAdd(r(3 * j + a), h2 * f[a]);
-      if (tangent) {
-        layout.addBlock(values, j, layout.diagonal(j), h2, G);
-        layout.addBlock(values, j, layout.linkBlock(l, 1), -h2, G);
-      }
-    }
+    for (int a = 0; a < 3; ++a) r(3 * k + a) -= h2 * force[a];
+    if constexpr (kTangent) layout.addBlock(values, k, layout.diagonal(k), h2, diagonal);
   }
 };
 
@@ -87,6 +86,7 @@ EffectRegistration Dashpots::registration() {
 
 Dashpots::Dashpots(const EffectContext& context)
     : ends_(context.local.linkNodes()),
+      incidence_(context.local.incidence()),
       numOwned_(context.local.numOwnedNodes()),
       exact_(context.params.get<std::string>("Tangent") == "Exact") {
   const auto file = effectFile(context, "File");
@@ -99,12 +99,20 @@ Dashpots::Dashpots(const EffectContext& context)
 }
 
 void Dashpots::assemble(const AssemblyTargets& t) const {
-  const DashpotAssembly kernel{
-      t.positions,       t.velocityOrigin, t.residual,      t.values, t.layout,         ends_,
-      damping_,          numOwned_,        t.velocityScale, t.h2,     t.wantsTangent(), exact_,
-      t.projectedTangent};
-  Kokkos::parallel_for("hooke::Dashpots::assemble",
-                       Kokkos::RangePolicy<ExecutionSpace>(0, ends_.extent(0)), kernel);
+  const auto policy = Kokkos::RangePolicy<ExecutionSpace>(0, numOwned_);
+  const auto& in = incidence_;
+  if (t.wantsTangent()) {
+    const DashpotAssembly<true> kernel{
+        t.positions, t.velocityOrigin, t.residual,        t.values, t.layout,
+        ends_,       in.start,         in.entries,        damping_, t.velocityScale,
+        t.h2,        exact_,           t.projectedTangent};
+    Kokkos::parallel_for("hooke::Dashpots::assemble", policy, kernel);
+  } else {
+    const DashpotAssembly<false> kernel{
+        t.positions, t.velocityOrigin, t.residual,      t.values, t.layout, ends_, in.start,
+        in.entries,  damping_,         t.velocityScale, t.h2,     exact_,   false};
+    Kokkos::parallel_for("hooke::Dashpots::residual", policy, kernel);
+  }
 }
 
 }  // namespace hooke

@@ -9,7 +9,8 @@ namespace {
 /// One owned node: the forces and blocks of all its links, gathered. Each link is evaluated
 /// once from each end; that costs a second square root and saves what dominates, the memory:
 /// a node's rows are written by one thread (no atomics) and in column order (streaming, where
-/// a loop over links scatters into rows far apart; measured 6x faster on a 30^3 lattice).
+/// a loop over links scatters into rows far apart; with one division a link, measured 3.7x
+/// faster on a 30^3 lattice).
 template <bool kTangent>
 struct SpringAssembly {
   ConstDofView x;

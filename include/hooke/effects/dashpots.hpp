@@ -30,6 +30,7 @@ class Dashpots final : public Effect {
 
  private:
   LinkNodesView ends_;
+  DistributedNetwork::Incidence incidence_;
   ScalarView damping_;
   LocalOrdinal numOwned_;
   bool exact_ = false;
