@@ -239,3 +239,10 @@ add_test(NAME bench.accuracy
     --hooke $<TARGET_FILE:hooke_app> --out ${CMAKE_CURRENT_BINARY_DIR}/bench-accuracy)
 set_tests_properties(bench.accuracy PROPERTIES LABELS bench ENVIRONMENT "${HOOKE_TEST_ENV}"
   TIMEOUT 600)
+if(HOOKE_ENABLE_BENCH)
+  add_test(NAME bench.performance
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/performance.py --quick
+      --build ${PROJECT_BINARY_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/bench-performance)
+  set_tests_properties(bench.performance PROPERTIES LABELS bench PROCESSORS 2
+    ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 900)
+endif()

@@ -8,9 +8,9 @@
 // Links: a rank evaluates every link that touches a node it owns ("owner computes"). A link cut
 // by the partition is therefore evaluated on both ranks, each writing only its own rows; no
 // matrix or residual entries travel between ranks, only ghost positions (one Import per
-// evaluation). Local links keep their global order, so each node sums its link contributions
-// in the same order whatever the rank count, and the residual and matrix are bitwise
-// independent of the partition.
+// evaluation). Local links keep their global order and each node sums its link contributions
+// in the order of the incidence (by the other end's global index), the same whatever the rank
+// count, so the residual and matrix are bitwise independent of the partition.
 
 #include "hooke/core/types.hpp"
 #include "hooke/network/network.hpp"
