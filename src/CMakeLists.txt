@@ -1,6 +1,7 @@
 # The library: one source per piece, grouped by the folders of include/hooke.
 add_library(hooke
   core/error.cpp
+  core/interrupt.cpp
   network/network.cpp
   network/distribution.cpp
   io/network_files.cpp

@@ -222,3 +222,18 @@ add_test(NAME restart.bdf2_cloth
     --other-scene ${CMAKE_CURRENT_SOURCE_DIR}/reference/cloth/scene.xml --steps 40)
 set_tests_properties(restart.bdf2_cloth PROPERTIES LABELS "cli;mpi" PROCESSORS 2
   ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 600)
+
+# A signalled job stops after a whole step with a checkpoint, its outputs and the command that
+# resumes it; resumed, it ends bit-identical to a run never stopped (tools/check_signal.py).
+foreach(case mpiexec-sigterm rank-sigterm sigint)
+  set(ranks 2)
+  if(case STREQUAL "sigint")
+    set(ranks 1)
+  endif()
+  add_test(NAME signal.${case}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_signal.py
+      --hooke $<TARGET_FILE:hooke_app> --mpiexec ${MPIEXEC_EXECUTABLE}
+      --scene ${CMAKE_CURRENT_SOURCE_DIR}/reference/bdf2_cloth/scene.xml --case ${case})
+  set_tests_properties(signal.${case} PROPERTIES LABELS "cli;mpi" PROCESSORS ${ranks}
+    ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 600)
+endforeach()

@@ -5,9 +5,11 @@
 //   mpirun -np 2 hooke scene.xml
 //
 // Exit codes: 0 success; 1 bad input (scene, data file, option); 2 a step failed to converge
-// (the last good state and a summary saying why are written); 3 an internal error.
+// (the last good state and a summary saying why are written); 3 an internal error; 128 + the
+// signal (130 SIGINT, 143 SIGTERM) when interrupted (after a checkpoint and the outputs).
 
 #include "hooke/core/error.hpp"
+#include "hooke/core/interrupt.hpp"
 #include "hooke/scene/scene.hpp"
 #include "hooke/simulation/simulation.hpp"
 
@@ -22,6 +24,8 @@
 namespace {
 
 constexpr int kInputError = 1, kSolverError = 2, kInternalError = 3;
+// The shell's convention for a process ended by a signal.
+constexpr int kInterruptedBase = 128;
 
 const char* kUsage = R"(Usage: hooke [scene.xml] [options]
 
@@ -40,7 +44,14 @@ Options:
   --version                  print the version
   --help                     print this message
 
-Exit codes: 0 success, 1 bad input, 2 a step did not converge, 3 internal error.
+SIGINT (Ctrl-C) or SIGTERM: the current step finishes, then a checkpoint (Checkpoint/File) and
+the outputs are written, and hooke prints the command that resumes the run (--restart). A second
+signal ends it at once. Under mpirun, give the step time to finish before mpirun kills the ranks:
+OMPI_MCA_odls_base_sigkill_timeout=60 (seconds; Open MPI 4, default 1).
+
+Exit codes: 0 success, 1 bad input, 2 a step did not converge, 3 internal error,
+130 interrupted by SIGINT, 143 interrupted by SIGTERM (128 + the signal; mpirun itself
+exits with 1 when it is the one signalled).
 )";
 
 /// The default scene: installed next to the binary, or in the source tree it was built from.
@@ -54,12 +65,36 @@ std::string defaultScene(const char* argv0) {
   return (fs::path(HOOKE_PARAMS_DIR) / "default-scene.xml").string();
 }
 
+/// An argument as a POSIX shell reads it back.
+std::string shellQuoted(const std::string& arg) {
+  const char* plain = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_./=:,+-@%";
+  if (!arg.empty() && arg.find_first_not_of(plain) == std::string::npos) return arg;
+  std::string quoted = "'";
+  for (const char c : arg) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+/// This run's command line with --restart `checkpoint` in place of any --restart it had.
+std::string resumeCommand(int argc, char* argv[], const std::string& checkpoint, int ranks) {
+  std::string command = ranks > 1 ? "mpirun -np " + std::to_string(ranks) + " " : "";
+  command += shellQuoted(argv[0]);
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--restart") == 0) {
+      ++i;
+      continue;
+    }
+    command += " " + shellQuoted(argv[i]);
+  }
+  return command + " --restart " + shellQuoted(checkpoint);
+}
+
 }  // namespace
 
 int main(int argc, char* argv[]) {
   Tpetra::ScopeGuard tpetra(&argc, &argv);
   const auto comm = Teuchos::DefaultComm<int>::getComm();
   const bool root = comm->getRank() == 0;
+  hooke::installInterruptHandlers();
   std::string scenePath, restartFile;
   hooke::SceneOptions options;
   try {
@@ -119,6 +154,12 @@ int main(int argc, char* argv[]) {
   } catch (const hooke::SolverError& e) {
     if (root) std::cerr << "hooke: step failed: " << e.what() << '\n';
     return kSolverError;
+  } catch (const hooke::Interrupted& e) {
+    if (root)
+      std::cerr << "hooke: " << e.what() << "; checkpoint written to " << e.checkpoint()
+                << "\nhooke: resume with: "
+                << resumeCommand(argc, argv, e.checkpoint(), comm->getSize()) << '\n';
+    return kInterruptedBase + e.signal();
   } catch (const std::exception& e) {
     std::cerr << "hooke: internal error on rank " << comm->getRank() << ": " << e.what() << '\n';
     return kInternalError;

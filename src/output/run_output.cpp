@@ -195,6 +195,7 @@ void RunOutput::summary(const RunSummary& s) const {
     json.field("scene", s.scene);
     json.field("status", s.status);
     if (!s.failure.empty()) json.field("failure", s.failure);
+    if (!s.stopReason.empty()) json.field("stop_reason", s.stopReason);
     json.field("method", s.method);
     json.field("ranks", s.ranks).field("threads", s.threads);
     json.field("execution_space", s.executionSpace);

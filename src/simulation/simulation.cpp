@@ -1,6 +1,7 @@
 #include "hooke/simulation/simulation.hpp"
 
 #include "hooke/core/error.hpp"
+#include "hooke/core/interrupt.hpp"
 #include "hooke/effects/registry.hpp"
 #include "hooke/output/checkpoint.hpp"
 #include "hooke/solvers/linear_solver.hpp"
@@ -288,10 +289,34 @@ void Simulation::restart(const std::string& file) {
   summary_.initial = invariants();
 }
 
+int Simulation::agreedInterrupt() const {
+  int any = 0;
+  Teuchos::reduceAll(*network_->comm(), Teuchos::REDUCE_MAX, interruptSignal(),
+                     Teuchos::outArg(any));
+  return any;
+}
+
+void Simulation::writeOutputs(const std::string& status) {
+  summary_.status = status;
+  summary_.effects = problem_->effectCosts();
+  output_->finalState(state_);
+  output_->summary(summary_);
+}
+
 const RunSummary& Simulation::run() {
   writeFrame();
   Kokkos::Timer clock, sinceCheckpoint;
   while (state_.step < numSteps_) {
+    // Between steps, never inside one: the state is whole, and a checkpoint of it continues
+    // bit-identically.
+    if (const int signal = agreedInterrupt()) {
+      summary_.stopReason = "interrupted by " + signalName(signal) + " after step " +
+                            std::to_string(state_.step) + " of " + std::to_string(numSteps_) +
+                            " (t = " + std::to_string(state_.time) + ")";
+      checkpoint();
+      writeOutputs("interrupted");
+      throw Interrupted(summary_.stopReason, signal, checkpointFile_);
+    }
     Kokkos::Timer timer;
     auto record = step();
     if (record.newton.converged) writeFrame();
@@ -308,13 +333,10 @@ const RunSummary& Simulation::run() {
       }
     }
     if (!record.newton.converged) {
-      summary_.status = "failed";
-      summary_.effects = problem_->effectCosts();
       checkpoint();
       summary_.failure = "step " + std::to_string(record.step) +
                          " (t = " + std::to_string(record.time) + "): " + record.newton.failure;
-      output_->finalState(state_);
-      output_->summary(summary_);
+      writeOutputs("failed");
       throw SolverError(summary_.failure + " (after " + std::to_string(record.rejected) +
                         " rejected solves); the last good state (step " +
                         std::to_string(state_.step) + ", t = " + std::to_string(state_.time) +
@@ -322,10 +344,7 @@ const RunSummary& Simulation::run() {
                         " (continue with --restart)");
     }
   }
-  summary_.status = "completed";
-  summary_.effects = problem_->effectCosts();
-  output_->finalState(state_);
-  output_->summary(summary_);
+  writeOutputs("completed");
   return summary_;
 }
 

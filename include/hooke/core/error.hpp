@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace hooke {
 
@@ -21,6 +22,21 @@ class InputError : public std::runtime_error {
 class SolverError : public std::runtime_error {
  public:
   explicit SolverError(const std::string& message) : std::runtime_error(message) {}
+};
+
+/// A run stopped by SIGINT or SIGTERM (core/interrupt.hpp) after a whole step, once it had
+/// written a checkpoint of that step and its outputs.
+class Interrupted : public std::runtime_error {
+ public:
+  Interrupted(const std::string& message, int signal, std::string checkpoint)
+      : std::runtime_error(message), signal_(signal), checkpoint_(std::move(checkpoint)) {}
+  int signal() const { return signal_; }
+  /// The checkpoint to continue from (hooke scene.xml --restart it).
+  const std::string& checkpoint() const { return checkpoint_; }
+
+ private:
+  int signal_;
+  std::string checkpoint_;
 };
 
 }  // namespace hooke

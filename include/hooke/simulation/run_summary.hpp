@@ -36,8 +36,9 @@ struct StepRecord {
 
 struct RunSummary {
   std::string scene;
-  std::string status = "running";  ///< "completed", or "failed" with `failure`
+  std::string status = "running";  ///< "completed", "failed" with `failure`, or "interrupted"
   std::string failure;
+  std::string stopReason;  ///< why an interrupted run stopped (which signal, after which step)
   std::string method;
   int ranks = 1;
   int threads = 1;

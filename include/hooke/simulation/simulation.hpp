@@ -23,7 +23,9 @@ class Simulation {
   ~Simulation();
 
   /// Runs every step and writes the outputs. Throws SolverError (after writing the last good
-  /// state and a summary saying why) when a step fails.
+  /// state and a summary saying why) when a step fails, and Interrupted (after writing a
+  /// checkpoint and the outputs) when any rank has received SIGINT or SIGTERM
+  /// (installInterruptHandlers) before a step.
   const RunSummary& run();
 
   /// Continues from a checkpoint (Checkpoint sublist, or --restart): the state, the step count,
@@ -50,6 +52,11 @@ class Simulation {
   void writeFrame();
   /// dt from the current state, halving on failure; records every solve.
   bool advance(double dt, int halvings, StepRecord& record);
+  /// The signal any rank has received (0: none), the same on every rank, so that all stop
+  /// after the same step whichever saw it first.
+  int agreedInterrupt() const;
+  /// The final state and the summary of a run that ends here with `status`.
+  void writeOutputs(const std::string& status);
 
   const Scene& scene_;
   std::unique_ptr<DistributedNetwork> network_;
