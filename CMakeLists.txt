@@ -12,6 +12,23 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(HOOKE_ENABLE_TESTS "Build the test suite" ON)
 option(HOOKE_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(HOOKE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HOOKE_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; implies HOOKE_SANITIZE)" OFF)
+
+# docs/reliability.md: a separate build each, never the one that is installed.
+if(HOOKE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HOOKE_FUZZ needs clang's libFuzzer: -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  set(HOOKE_SANITIZE ON)
+endif()
+if(HOOKE_SANITIZE)
+  # Any report stops the program (no recovery), so that a test or a fuzz run fails on it; the
+  # line tables name the source lines of a report at little compile-time cost.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer -g1)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 include(cmake/HookeTrilinos.cmake)
 
@@ -27,4 +44,7 @@ add_subdirectory(src)
 if(HOOKE_ENABLE_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(HOOKE_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

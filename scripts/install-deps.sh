@@ -11,6 +11,7 @@ packages=(
   python3 python3-numpy    # test drivers that compare output files; eigenvalues in hard cases
   python3-vtk9             # the test that reads the ParaView output back with VTK's reader
   python3-matplotlib       # scripts/render_gallery.py and the benchmarks' plots
+  clang libclang-rt-14-dev # scripts/sanitize.sh and scripts/fuzz.sh: ASan, UBSan, libFuzzer
 )
 
 missing=()

@@ -37,6 +37,11 @@ target_link_libraries(hooke
   PRIVATE $<BUILD_INTERFACE:hooke_warnings>)
 target_compile_definitions(hooke PRIVATE HOOKE_VERSION="${PROJECT_VERSION}")
 add_library(Hooke::hooke ALIAS hooke)
+# What the fuzz targets read gets libFuzzer's coverage feedback; the rest need not.
+if(HOOKE_FUZZ)
+  set_source_files_properties(core/error.cpp io/network_files.cpp scene/scene.cpp
+    PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+endif()
 
 add_executable(hooke_app app/hooke.cpp)
 set_target_properties(hooke_app PROPERTIES OUTPUT_NAME hooke RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

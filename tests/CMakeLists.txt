@@ -14,6 +14,16 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(HOOKE_TEST_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
     OMPI_MCA_rmaps_base_oversubscribe=1)
 set(HOOKE_MPIEXEC ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG})
+# Under the sanitizers (HOOKE_SANITIZE) any report ends the program with an error, so it fails
+# the test. Leaks are checked where MPI is not started: Open MPI leaves allocations behind at
+# MPI_Finalize on purpose, in components it has unloaded and libraries without frame pointers,
+# so their stacks can be neither told from Hooke's nor suppressed by name.
+set(HOOKE_UNIT_ENV)
+if(HOOKE_SANITIZE)
+  set(ubsan "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1")
+  set(HOOKE_UNIT_ENV "ASAN_OPTIONS=halt_on_error=1:detect_leaks=1" ${ubsan})
+  list(APPEND HOOKE_TEST_ENV "ASAN_OPTIONS=halt_on_error=1:detect_leaks=0" ${ubsan})
+endif()
 
 add_library(hooke_test_support STATIC support/scene_fixture.cpp)
 target_include_directories(hooke_test_support PUBLIC support)
@@ -39,7 +49,7 @@ add_executable(hooke_unit_tests
   core/test_spring_law.cpp core/test_parameters.cpp)
 target_link_libraries(hooke_unit_tests PRIVATE hooke GTest::gtest_main hooke_warnings)
 add_test(NAME unit COMMAND hooke_unit_tests)
-set_tests_properties(unit PROPERTIES LABELS unit)
+set_tests_properties(unit PROPERTIES LABELS unit ENVIRONMENT "${HOOKE_UNIT_ENV}")
 
 hooke_mpi_test(test_numerics RANKS 1 2 SOURCES
   core/test_jacobian_fd.cpp core/test_two_node_recurrence.cpp core/test_conservation.cpp

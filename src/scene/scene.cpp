@@ -12,9 +12,14 @@
 
 #include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_StandardParameterEntryValidators.hpp>
+#include <Teuchos_StringInputSource.hpp>
 #include <Teuchos_XMLParameterListHelpers.hpp>
+#include <Teuchos_XMLParameterListReader.hpp>
 
+#include <cerrno>
+#include <climits>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -156,6 +161,103 @@ std::string teuchosReason(const std::string& message) {
   line = first == std::string::npos ? std::string() : line.substr(first);
   while (line.find("  ") != std::string::npos) line.replace(line.find("  "), 2, " ");
   return line.empty() ? message : line;
+}
+
+std::string trimmed(const std::string& text) {
+  const auto first = text.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos) return std::string();
+  return text.substr(first, text.find_last_not_of(" \t\r\n") - first + 1);
+}
+
+/// Why `text` is not one number of the Teuchos XML `type`; "" if it is, or if `type` is not a
+/// number type Hooke reads.
+std::string numberProblem(const std::string& type, const std::string& text) {
+  const bool real = type == "double", integer = type == "int" || type == "long long";
+  if (!real && !integer) return "";
+  const std::string number = trimmed(text);
+  char* end = nullptr;
+  errno = 0;
+  if (real) {
+    const double value = std::strtod(number.c_str(), &end);
+    if (number.empty() || end != number.c_str() + number.size()) return "is not a number";
+    if (!std::isfinite(value)) return "must be a finite number";
+    return "";
+  }
+  const long long value = std::strtoll(number.c_str(), &end, 10);
+  if (number.empty() || end != number.c_str() + number.size()) return "is not an integer";
+  const bool overflows = errno == ERANGE || (type == "int" && (value < INT_MIN || value > INT_MAX));
+  return overflows ? "is out of range for " + type : "";
+}
+
+/// Reads every number of an XML parameter list strictly, scalars and arrays, in every sublist
+/// (the Trilinos ones too): Teuchos alone takes "0.01abc" for 0.01, "abc" for 0 and an array's
+/// "1e999" for the largest double, without a word.
+void checkNumbers(const Teuchos::XMLObject& xml, const std::string& path, const XmlLocator& where) {
+  for (int i = 0; i < xml.numChildren(); ++i) {
+    const auto& child = xml.getChild(i);
+    if (!child.hasAttribute("name")) continue;
+    const std::string key = path + child.getAttribute("name");
+    if (child.getTag() == "ParameterList") {
+      checkNumbers(child, key + "/", where);
+      continue;
+    }
+    if (child.getTag() != "Parameter" || !child.hasAttribute("type") ||
+        !child.hasAttribute("value"))
+      continue;
+    const std::string& type = child.getAttribute("type");
+    const std::string& value = child.getAttribute("value");
+    const std::string arrayOf = "Array(";
+    const bool array = type.rfind(arrayOf, 0) == 0 && type.back() == ')';
+    const auto open = value.find('{'), close = value.rfind('}');
+    if (!array) {
+      const std::string why = numberProblem(type, value);
+      if (!why.empty())
+        throw InputError::at(where.file(), where.line(key), "'" + key + "' " + why, value);
+      continue;
+    }
+    // A malformed array Teuchos reports itself.
+    if (open == std::string::npos || close == std::string::npos || close < open ||
+        trimmed(value.substr(open + 1, close - open - 1)).empty())
+      continue;
+    const std::string element = type.substr(arrayOf.size(), type.size() - arrayOf.size() - 1);
+    std::stringstream items(value.substr(open + 1, close - open - 1));
+    int index = 0;
+    for (std::string item; std::getline(items, item, ','); ++index) {
+      const std::string why = numberProblem(element, item);
+      if (!why.empty())
+        throw InputError::at(where.file(), where.line(key),
+                             "'" + key + "': element " + std::to_string(index) + " " + why,
+                             trimmed(item));
+    }
+  }
+}
+
+/// A parameter list from XML text (`file` names it in messages), its numbers read strictly.
+Teuchos::RCP<ParameterList> parseParameterXml(const std::string& text, const std::string& file) {
+  const auto invalid = [&](const std::exception& e) {
+    const std::string reason = teuchosReason(e.what());
+    std::smatch m;
+    static const std::regex atLine(R"(at line (\d+))");
+    const long line = std::regex_search(reason, m, atLine) ? std::stol(m[1].str()) : 0;
+    return InputError::at(file, line, "not a valid Teuchos XML parameter list: " + reason);
+  };
+  Teuchos::XMLObject xml;
+  try {
+    xml = Teuchos::StringInputSource(text).getObject();
+  } catch (const std::exception& e) {
+    throw invalid(e);
+  }
+  checkNumbers(xml, "", XmlLocator(file, text));
+  // As Teuchos::getParametersFromXmlString does it, so that messages name lists the same way.
+  auto params = Teuchos::parameterList();
+  try {
+    Teuchos::XMLParameterListReader reader;
+    reader.setAllowsDuplicateSublists(false);
+    params->setParameters(reader.toParameterList(xml));
+  } catch (const std::exception& e) {
+    throw invalid(e);
+  }
+  return params;
 }
 
 /// A Teuchos validation error as "file:line: 'Sublist/Key': why (with the value)".
@@ -373,6 +475,29 @@ Scene makeScene(Network network, Teuchos::RCP<Teuchos::ParameterList> params) {
   return scene;
 }
 
+Teuchos::RCP<ParameterList> readSceneParameters(const std::string& text, const std::string& path,
+                                                const SceneOptions& options) {
+  const XmlLocator where(path, text);
+  const auto params = parseParameterXml(text, path);
+
+  // Overrides of single solver keys refine Hooke's default list rather than replace it.
+  const bool hasLinearSolver = params->isSublist("Linear Solver");
+  if (!hasLinearSolver) params->set("Linear Solver", *defaultLinearSolverParameters());
+  const auto valid = validSceneParameters();
+  for (const auto& spec : options.overrides) applyOverride(*params, *valid, spec);
+  if (!options.outputDirectory.empty())
+    params->sublist("Output").set("Directory", options.outputDirectory);
+  if (!options.linearSolverFile.empty()) {
+    const auto solver =
+        parseParameterXml(readText(options.linearSolverFile), options.linearSolverFile);
+    params->set("Linear Solver",
+                solver->isSublist("Linear Solver") ? solver->sublist("Linear Solver") : *solver);
+  }
+
+  validate(*params, *valid, path, where);
+  return params;
+}
+
 Scene loadScene(const std::string& path, const SceneOptions& options,
                 const Teuchos::Comm<int>& comm) {
   Scene scene;
@@ -385,40 +510,11 @@ Scene loadScene(const std::string& path, const SceneOptions& options,
   std::vector<char> buffer(text.begin(), text.end());
   broadcastVector(comm, buffer);
   text.assign(buffer.begin(), buffer.end());
-  const XmlLocator where(path, text);
-
-  Teuchos::RCP<ParameterList> params;
-  try {
-    params = Teuchos::getParametersFromXmlString(text);
-  } catch (const std::exception& e) {
-    const std::string reason = teuchosReason(e.what());
-    std::smatch m;
-    static const std::regex atLine(R"(at line (\d+))");
-    const long line = std::regex_search(reason, m, atLine) ? std::stol(m[1].str()) : 0;
-    throw InputError::at(path, line, "not a valid Teuchos XML parameter list: " + reason);
-  }
-
-  // Overrides of single solver keys refine Hooke's default list rather than replace it.
-  const bool hasLinearSolver = params->isSublist("Linear Solver");
-  if (!hasLinearSolver) params->set("Linear Solver", *defaultLinearSolverParameters());
-  const auto valid = validSceneParameters();
-  for (const auto& spec : options.overrides) applyOverride(*params, *valid, spec);
-  if (!options.outputDirectory.empty())
-    params->sublist("Output").set("Directory", options.outputDirectory);
-  if (!options.linearSolverFile.empty()) {
-    Teuchos::RCP<ParameterList> solver;
+  // Every rank reads the solver file; rank 0 says so if it cannot.
+  if (!options.linearSolverFile.empty())
     onRootOrThrow(comm, [&] { readText(options.linearSolverFile); });
-    try {
-      solver = Teuchos::getParametersFromXmlFile(options.linearSolverFile);
-    } catch (const std::exception& e) {
-      throw InputError::at(options.linearSolverFile, 0, e.what());
-    }
-    params->set("Linear Solver",
-                solver->isSublist("Linear Solver") ? solver->sublist("Linear Solver") : *solver);
-  }
-
-  validate(*params, *valid, path, where);
-  scene.params = params;
+  scene.params = readSceneParameters(text, path, options);
+  const auto& params = scene.params;
 
   // Generators are deterministic, so every rank builds its own copy; files are read once.
   const bool hasGenerator = params->sublist("Scene").isSublist("Generator");

@@ -35,6 +35,13 @@ Teuchos::RCP<const Teuchos::ParameterList> validSceneParameters();
 /// their defaults); validated exactly as a file would be. Every rank passes the same network.
 Scene makeScene(Network network, Teuchos::RCP<Teuchos::ParameterList> params);
 
+/// The parameters of a scene's XML text (`path` names it in messages), validated with every
+/// default filled in, without reading its data files or building its network. Throws InputError
+/// naming the file, the line and the value.
+Teuchos::RCP<Teuchos::ParameterList> readSceneParameters(const std::string& text,
+                                                         const std::string& path,
+                                                         const SceneOptions& options);
+
 /// Reads, validates and builds a scene; throws InputError naming the file, line and value.
 Scene loadScene(const std::string& path, const SceneOptions& options,
                 const Teuchos::Comm<int>& comm);

@@ -1,0 +1,7 @@
+<ParameterList name="Hooke">
+  <ParameterList name="Scene">
+    <Parameter name="Vertex File" type="string" value="good.vertex"/>
+    <Parameter name="Spring File" type="string" value="good.spring"/>
+    <Parameter name="Node Mass" type="double" value="0"/>
+  </ParameterList>
+</ParameterList>

@@ -1,0 +1,9 @@
+<ParameterList name="Hooke">
+  <ParameterList name="Scene">
+    <Parameter name="Vertex File" type="string" value="good.vertex"/>
+    <Parameter name="Spring File" type="string" value="good.spring"/>
+  </ParameterList>
+  <ParameterList name="Time Integration">
+    <Parameter name="Number of Steps" type="double" value="3.5"/>
+  </ParameterList>
+</ParameterList>
