@@ -147,7 +147,7 @@ def scaling_section(args, n):
 def solvers_section(args, folder, sizes, dt_factors, repeats):
     by_n, by_dt, reuse = [], [], []
     for n in sizes:
-        scene = lattice_scene(folder, n, 10 * DT_EXPLICIT, 3)
+        scene = lattice_scene(folder, n, 10 * DT_EXPLICIT, 3 if n < 60 else 1)
         for pc in PRECONDITIONERS:
             s = per_step(hooke(args.build, folder, scene, solver_file(folder, pc)))
             by_n.append(dict(s, preconditioner=pc, n=n))
@@ -304,11 +304,10 @@ def markdown(data):
                        f"{'yes' if sp >= 1.8 else 'no'} |")
         else:
             out.append(f"| 1 → 2 cores ≥ 1.8×, {label} | not measured (no --omp-build) | — |")
-    if "largest" in mem:
-        L = mem["largest"]
-        out.append(f"| a 10⁶-node lattice (≥ 10⁷ links) steps | {L['nodes']:.3g} nodes, {L['links']:.3g} links "
-                   f"in {L['step_seconds']:.3g} s a step, {L['max_rss_bytes'] / 2**30:.1f} GiB | "
-                   f"{'yes' if L['nodes'] >= 1e6 and L['links'] >= 1e7 else 'no'} |")
+    L = mem.get("largest", mem["rows"][-1])
+    out.append(f"| a 10⁶-node lattice (≥ 10⁷ links) steps | {L['nodes']:.3g} nodes, {L['links']:.3g} links: "
+               f"{L['step_seconds']:.3g} s a step, peak {L['max_rss_bytes'] / 2**30:.1f} GiB | "
+               f"{'yes' if L['nodes'] >= 1e6 and L['links'] >= 1e7 else 'no'} |")
     mu = [r for r in sol["by_n"] if r["preconditioner"] == "muelu"]
     growth = mu[-1]["cg_per_newton"] / mu[0]["cg_per_newton"]
     out.append(f"| MueLu CG/Newton grows < 2× from {mu[0]['nodes']:.2g} to {mu[-1]['nodes']:.2g} nodes "
@@ -403,6 +402,8 @@ def main():
     p.add_argument("--omp-build", help="Hooke built on scripts/build-trilinos-openmp.sh's Trilinos")
     p.add_argument("--repeats", type=int, default=10)
     p.add_argument("--quick", action="store_true", help="tiny sizes, into a scratch folder")
+    p.add_argument("--largest", action="store_true",
+                   help="also run one step of the largest lattice the memory allows (long)")
     p.add_argument("--out", help="where performance.md and its folder go (default: docs/)")
     args = p.parse_args()
     with tempfile.TemporaryDirectory(prefix="hooke-performance-") as work:
@@ -413,7 +414,7 @@ def main():
             args.repeats = 2
             sizes, scale_n, dts, largest = [6, 8, 10], 8, [1, 10], False
         else:
-            sizes, scale_n, dts, largest = [22, 47, 101], 50, [1, 4, 16, 64, 256], True
+            sizes, scale_n, dts, largest = [22, 47, 105], 50, [1, 4, 16, 64, 256], args.largest
         data = {"kernels": kernels_section(args, sizes),
                 "scaling": scaling_section(args, scale_n)}
         by_n, by_dt, reuse = solvers_section(args, work, sizes, dts, 1 if args.quick else 3)
