@@ -2,6 +2,8 @@
 # From a fresh Debian 12 machine to a result in one command:
 #   bash scripts/setup.sh run [hooke arguments]   installs, builds, runs hooke (default scene)
 #   bash scripts/setup.sh test                    installs, builds, runs the whole test suite
+#   bash scripts/setup.sh bench NAME [arguments]  installs, builds, runs bench/NAME.py (e.g.
+#                                                 accuracy, performance), which rewrites docs/
 # Environment: HOOKE_BUILD_DIR (default ./build), HOOKE_CMAKE_ARGS (extra CMake arguments, e.g.
 # -DTrilinos_DIR=/opt/trilinos-openmp/lib/cmake/Trilinos for another Trilinos).
 set -euo pipefail
@@ -24,5 +26,16 @@ fi
 case "$mode" in
   run) exec "$build/bin/hooke" "$@" ;;
   test) cd "$build" && exec ctest -j "$(nproc)" --output-on-failure "$@" ;;
-  *) echo "usage: $0 run|test [arguments]" >&2; exit 2 ;;
+  bench)
+    name=${1:?usage: $0 bench accuracy|performance|effects|robustness|default_scene}
+    shift
+    # Debian's interpreter, which has the packages install-deps.sh installed.
+    python=/usr/bin/python3
+    [ -x "$python" ] || python=python3
+    case "$name" in
+      performance) exec "$python" "$here/bench/$name.py" --build "$build" "$@" ;;
+      *) exec "$python" "$here/bench/$name.py" --hooke "$build/bin/hooke" "$@" ;;
+    esac
+    ;;
+  *) echo "usage: $0 run|test|bench [arguments]" >&2; exit 2 ;;
 esac
