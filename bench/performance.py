@@ -313,6 +313,27 @@ def markdown(data):
     out.append(f"| MueLu CG/Newton grows < 2× from {mu[0]['nodes']:.2g} to {mu[-1]['nodes']:.2g} nodes "
                f"| {mu[0]['cg_per_newton']:.1f} → {mu[-1]['cg_per_newton']:.1f} ({growth:.2f}×) | "
                f"{'yes' if growth < 2 else 'no'} |")
+    bw = big["stream_triad_bytes_per_second"]
+    cg_rate = big["cg_iteration_bytes"] / big["cg_iteration_seconds"]
+    as_rate = big["assembly_bytes"] / big["assembly_seconds"]
+    out += ["", "Where the numbers come from, and what would move them:", "",
+            f"- The CG iteration moves {big['cg_iteration_bytes'] / 1e6:.0f} MB at "
+            f"{cg_rate / 1e9:.1f} GB/s, {100 * cg_rate / bw:.0f} % of the triad's {bw / 1e9:.1f} GB/s; "
+            f"its own STREAM bound is {big['cg_bound_seconds'] / big['spmv_bound_seconds']:.2f}× the "
+            "SpMV's (the two dots and three updates add 12 vector passes), so the 1/0.7 target "
+            "leaves the vector work almost no room. Fusing the updates into the SpMV (a pipelined "
+            "CG) is what would close it; Belos 13.2's Pseudo Block CG does not fuse them.",
+            f"- The assembly moves at least {big['assembly_bytes'] / 1e6:.0f} MB but reaches only "
+            f"{as_rate / 1e9:.1f} GB/s ({100 * as_rate / bw:.0f} % of the triad): it is bound by arithmetic "
+            "(a square root, a division and some 60 flops per link end, twice per link), not by memory. "
+            "Gathering per node already took it from 41 to 11 ms on a 30³ lattice (3.7×, the "
+            "link loop scattered into rows far apart); vectorising over a node's links (Kokkos "
+            "ThreadVectorRange) and writing the blocks instead of zeroing and adding would be next.",
+            ]
+    tri = {l: r["stream_triad_bytes_per_second"] for l, r in s.items()}
+    if "serial 2 ranks" in tri:
+        out.append(f"- Two cores give the triad {tri['serial 2 ranks'] / tri['serial 1 rank']:.2f}× one core's "
+                   "bandwidth here (two MPI ranks): that bounds every bandwidth-bound kernel's speed-up.")
     out += ["", "## Kernels against the memory bandwidth (1 core)", "",
             "| nodes | links | STREAM GB/s | assembly ms | links/s | assembly GB/s | assembly / SpMV "
             "| SpMV ms | SpMV GB/s | STREAM-bound SpMV ms | CG iteration ms | CG / bound |",
@@ -402,6 +423,7 @@ def main():
     p.add_argument("--omp-build", help="Hooke built on scripts/build-trilinos-openmp.sh's Trilinos")
     p.add_argument("--repeats", type=int, default=10)
     p.add_argument("--quick", action="store_true", help="tiny sizes, into a scratch folder")
+    p.add_argument("--from-json", help="re-render the tables and plots from a performance.json")
     p.add_argument("--largest", action="store_true",
                    help="also run one step of the largest lattice the memory allows (long)")
     p.add_argument("--out", help="where performance.md and its folder go (default: docs/)")
@@ -410,6 +432,12 @@ def main():
         docs = args.out or (os.path.join(work, "docs") if args.quick else os.path.join(ROOT, "docs"))
         folder = os.path.join(docs, "performance")
         os.makedirs(folder, exist_ok=True)
+        if args.from_json:
+            data = json.load(open(args.from_json))
+            plots(data, folder)
+            open(os.path.join(docs, "performance.md"), "w").write(markdown(data))
+            print(f"re-rendered {os.path.join(docs, 'performance.md')} from {args.from_json}")
+            return
         if args.quick:
             args.repeats = 2
             sizes, scale_n, dts, largest = [6, 8, 10], 8, [1, 10], False
