@@ -320,9 +320,11 @@ def markdown(data):
             f"- The CG iteration moves {big['cg_iteration_bytes'] / 1e6:.0f} MB at "
             f"{cg_rate / 1e9:.1f} GB/s, {100 * cg_rate / bw:.0f} % of the triad's {bw / 1e9:.1f} GB/s; "
             f"its own STREAM bound is {big['cg_bound_seconds'] / big['spmv_bound_seconds']:.2f}× the "
-            "SpMV's (the two dots and three updates add 12 vector passes), so the 1/0.7 target "
-            "leaves the vector work almost no room. Fusing the updates into the SpMV (a pipelined "
-            "CG) is what would close it; Belos 13.2's Pseudo Block CG does not fuse them.",
+            "SpMV's (the two dots and three updates add 12 vector passes)" +
+            (", and it still runs within the target: Tpetra's SpMV and vector kernels stream."
+             if cg_ratio <= 1 / 0.7 else
+             ", so the 1/0.7 target leaves the vector work almost no room; fusing the updates "
+             "into the SpMV (a pipelined CG) would close it."),
             f"- The assembly moves at least {big['assembly_bytes'] / 1e6:.0f} MB but reaches only "
             f"{as_rate / 1e9:.1f} GB/s ({100 * as_rate / bw:.0f} % of the triad): it is bound by arithmetic "
             "(a square root, a division and some 60 flops per link end, twice per link), not by memory. "
