@@ -52,11 +52,11 @@ struct DashpotAssembly {
             G[3 * a + b] = Dl * (c * e[a] * e[b] + (rotation + unsymmetric) * inverse);
           }
         for (int a = 0; a < 9; ++a) diagonal[a] += G[a];
-        layout.addBlock(values, k, layout.linkBlock(l, side), -h2, G);
+        layout.addOwnBlock(values, k, layout.linkBlock(l, side), -h2, G);
       }
     }
     for (int a = 0; a < 3; ++a) r(3 * k + a) -= h2 * force[a];
-    if constexpr (kTangent) layout.addBlock(values, k, layout.diagonal(k), h2, diagonal);
+    if constexpr (kTangent) layout.addOwnBlock(values, k, layout.diagonal(k), h2, diagonal);
   }
 };
 

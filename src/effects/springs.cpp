@@ -34,14 +34,14 @@ struct SpringAssembly {
         double B[9];
         SpringLaw::evaluate(d, S(l), R0(l), f, B, projected);
         for (int a = 0; a < 9; ++a) diagonal[a] += B[a];
-        layout.addBlock(values, k, layout.linkBlock(l, side), -h2, B);
+        layout.addOwnBlock(values, k, layout.linkBlock(l, side), -h2, B);
       } else {
         SpringLaw::force(d, S(l), R0(l), f);
       }
       for (int a = 0; a < 3; ++a) force[a] += f[a];
     }
     for (int a = 0; a < 3; ++a) r(3 * k + a) -= h2 * force[a];
-    if constexpr (kTangent) layout.addBlock(values, k, layout.diagonal(k), h2, diagonal);
+    if constexpr (kTangent) layout.addOwnBlock(values, k, layout.diagonal(k), h2, diagonal);
   }
 };
 

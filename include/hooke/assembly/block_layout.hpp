@@ -34,6 +34,16 @@ struct BlockLayout {
       for (int b = 0; b < kDim; ++b) scatterAdd(values(start + a * stride + b), s * B[3 * a + b]);
   }
 
+  /// addBlock for kernels that give each row to one thread (gathers over the incidence):
+  /// plain adds, no atomics even when threads run.
+  KOKKOS_INLINE_FUNCTION void addOwnBlock(const ValuesView& values, LocalOrdinal k,
+                                          LocalOrdinal offset, double s, const double B[9]) const {
+    const size_t start = rowStart(k) + offset;
+    const size_t stride = rowLength(k);
+    for (int a = 0; a < kDim; ++a)
+      for (int b = 0; b < kDim; ++b) values(start + a * stride + b) += s * B[3 * a + b];
+  }
+
   /// Overwrites the block at in-row offset `offset` of node k's rows with B.
   KOKKOS_INLINE_FUNCTION void setBlock(const ValuesView& values, LocalOrdinal k,
                                        LocalOrdinal offset, const double B[9]) const {
