@@ -23,10 +23,7 @@ import statistics
 import subprocess
 import tempfile
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from plotting import plt, save, style
 import numpy as np  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -265,13 +262,8 @@ def plots(rows, decay, folder):
             ax.loglog([p["seconds"] for p in pts], [p["error"] for p in pts], "--" + mk, color=c,
                       mfc="none", label=f"{m}, adaptive")
         ax.set_title(SCENES[name]["title"], fontsize=9)
-        ax.set_xlabel("wall time of the steps [s]")
-        ax.set_ylabel("error / network size")
-        ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(os.path.join(folder, "error-vs-time.png"), dpi=110)
-    plt.close(fig)
+        style(ax, "wall time of the steps [s]", "error / network size", 7)
+    save(fig, folder, "error-vs-time.png")
 
     fig, axes = plt.subplots(1, len(names), figsize=(5 * len(names), 4))
     for ax, name in zip(axes, names):
@@ -286,13 +278,8 @@ def plots(rows, decay, folder):
             ax.loglog(dts, anchor["error"] * (dts / anchor["dt"]) ** order * (0.5 if order == 2 else 2),
                       ls, color="gray", label=f"order {order}")
         ax.set_title(SCENES[name]["title"], fontsize=9)
-        ax.set_xlabel("dt [s]")
-        ax.set_ylabel("error / network size")
-        ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(os.path.join(folder, "error-vs-dt.png"), dpi=110)
-    plt.close(fig)
+        style(ax, "dt [s]", "error / network size", 7)
+    save(fig, folder, "error-vs-dt.png")
 
     fig, ax = plt.subplots(figsize=(5.5, 4))
     wdt = np.logspace(math.log10(min(d["omega_dt"] for d in decay)) - 0.2,
@@ -307,9 +294,7 @@ def plots(rows, decay, folder):
     ax.set_title("two-node mode: numerical damping", fontsize=9)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(os.path.join(folder, "energy-decay.png"), dpi=110)
-    plt.close(fig)
+    save(fig, folder, "energy-decay.png")
 
     fig, axes = plt.subplots(2, len(names), figsize=(5 * len(names), 7))
     for row, (sweep, key, label) in enumerate((("newton", "newton_tol", "Newton relative tolerance"),
@@ -333,9 +318,7 @@ def plots(rows, decay, folder):
             ax.set_ylim(0, max(per) * 1.35)
             ax.set_title(SCENES[name]["title"] + " (BDF2)", fontsize=9)
             ax.legend(fontsize=7, loc="upper right")
-    fig.tight_layout()
-    fig.savefig(os.path.join(folder, "cost-by-tolerance.png"), dpi=110)
-    plt.close(fig)
+    save(fig, folder, "cost-by-tolerance.png")
 
 
 def markdown(rows, decay, repeats, runs):

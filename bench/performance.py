@@ -26,10 +26,7 @@ import re
 import subprocess
 import tempfile
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from plotting import plt, save, style
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
@@ -212,10 +209,7 @@ def plots(data, folder):
     ax.semilogx(nodes, [r["cg_iteration_bytes"] / r["cg_iteration_seconds"] / 1e9 for r in k], "s-",
                 label="CG iteration")
     ax.semilogx(nodes, [gb(r, "assembly") for r in k], "^-", label="assembly (forces + blocks)")
-    ax.set_xlabel("lattice nodes")
-    ax.set_ylabel("effective GB/s (1 core)")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
+    style(ax, "lattice nodes", "effective GB/s (1 core)")
     ax = axes[1]
     ax.semilogx(nodes, [r["cg_iteration_seconds"] / r["spmv_bound_seconds"] for r in k], "s-",
                 label="CG iteration / STREAM-bound SpMV")
@@ -223,13 +217,8 @@ def plots(data, folder):
                 label="assembly / SpMV")
     ax.axhline(1 / 0.7, color="tab:blue", ls=":", label="target CG: 1/0.7")
     ax.axhline(2, color="tab:green", ls=":", label="target assembly: 2")
-    ax.set_xlabel("lattice nodes")
-    ax.set_ylabel("ratio")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(folder, "kernels.png"), dpi=110)
-    plt.close(fig)
+    style(ax, "lattice nodes", "ratio")
+    save(fig, folder, "kernels.png")
 
     fig, axes = plt.subplots(1, 2, figsize=(11, 4))
     for ax, key, label in ((axes[0], "cg_per_newton", "CG iterations per Newton iteration"),
@@ -237,25 +226,15 @@ def plots(data, folder):
         for pc in PRECONDITIONERS:
             pts = [r for r in data["solvers"]["by_n"] if r["preconditioner"] == pc]
             ax.loglog([r["nodes"] for r in pts], [r[key] for r in pts], "o-", label=pc)
-        ax.set_xlabel("lattice nodes (dt = 10 dt_explicit)")
-        ax.set_ylabel(label)
-        ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(folder, "preconditioners-vs-n.png"), dpi=110)
-    plt.close(fig)
+        style(ax, "lattice nodes (dt = 10 dt_explicit)", label)
+    save(fig, folder, "preconditioners-vs-n.png")
 
     fig, ax = plt.subplots(figsize=(5.5, 4))
     for pc in PRECONDITIONERS:
         pts = [r for r in data["solvers"]["by_dt"] if r["preconditioner"] == pc]
         ax.loglog([r["dt_ratio"] for r in pts], [r["cg_per_newton"] for r in pts], "o-", label=pc)
-    ax.set_xlabel("dt / dt_explicit")
-    ax.set_ylabel("CG iterations per Newton iteration")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(folder, "preconditioners-vs-dt.png"), dpi=110)
-    plt.close(fig)
+    style(ax, "dt / dt_explicit", "CG iterations per Newton iteration")
+    save(fig, folder, "preconditioners-vs-dt.png")
 
     s = data["scaling"]
     base = s["serial 1 rank"]
@@ -272,9 +251,7 @@ def plots(data, folder):
                   ["assembly", "SpMV", "CG iteration", "time step"])
     ax.set_ylabel("speed-up over 1 core")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(folder, "scaling.png"), dpi=110)
-    plt.close(fig)
+    save(fig, folder, "scaling.png")
 
 
 def markdown(data):
