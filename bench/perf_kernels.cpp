@@ -1,14 +1,17 @@
 // hooke-perf: how fast Hooke's kernels run against what this machine's memory allows.
 //
 //   mpirun -np R hooke-perf --nodes NX NY NZ [--repeats K] [--steps S] [--stream-mb MB]
+//                           [--dt-factor F] [--linear-solver FILE] [--preconditioners]
 //
 // On a jittered 3-D lattice with face diagonals it measures, as medians of K repeats: a STREAM
 // triad (the bandwidth yardstick, run on every rank at once), one assembly (forces and 3x3
 // blocks refilled into the fixed-graph matrix), one residual, one SpMV with that matrix, one
-// unpreconditioned CG iteration (1 SpMV, 2 dots, 3 updates), the Ifpack2 preconditioners'
-// initialize() (symbolic) and compute() (numeric), and S whole time steps split into assembly,
-// linear solve and the rest. Prints one JSON object (rank 0) with the minimum bytes each kernel
-// must move, so that bench/performance.py can set every time against the STREAM-bound one.
+// unpreconditioned CG iteration (1 SpMV, 2 dots, 3 updates), with --preconditioners the Ifpack2
+// preconditioners' initialize() (symbolic), compute() (numeric) and apply(), and S whole time steps
+// split into assembly, linear solve and the rest (dt = F times the explicit limit, default 10; the
+// linear solver of FILE, default Hooke's CG + SGS). Prints one JSON object (rank 0) with the
+// minimum bytes each kernel must move, so that bench/performance.py can set every time against the
+// STREAM-bound one.
 
 #include "hooke/io/generators.hpp"
 #include "hooke/scene/scene.hpp"
@@ -18,12 +21,15 @@
 #include <Kokkos_Timer.hpp>
 #include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_DefaultComm.hpp>
+#include <Teuchos_XMLParameterListHelpers.hpp>
 #include <Tpetra_Core.hpp>
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_Vector.hpp>
 
 #include <unistd.h>
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -41,7 +47,17 @@ struct Options {
   int repeats = 10;
   int steps = 2;
   double streamMegabytes = 256;  ///< per array and rank: far beyond any cache
+  double dtFactor = 10;          ///< the steps' dt over the explicit limit
+  std::string linearSolver;      ///< a Stratimikos XML file; empty: Hooke's default
+  bool preconditioners = false;  ///< also time the Ifpack2 preconditioners' phases
 };
+
+// The lattice: axis links of stiffness 300, face diagonals of 150, nodes of mass 0.001. An
+// interior node has 6 + 12 links, and Gershgorin bounds the largest eigenvalue of M^-1 K by
+// 2 sum k / m, hence the explicit limit dt_explicit = 2 / omega_max (as bench/performance.py).
+constexpr double kStiffness = 300, kDiagonalStiffness = 150, kNodeMass = 0.001;
+const double kExplicitTimeStep =
+    2 / std::sqrt(2 * (6 * kStiffness + 12 * kDiagonalStiffness) / kNodeMass);
 
 Options parse(int argc, char* argv[]) {
   Options o;
@@ -59,6 +75,12 @@ Options parse(int argc, char* argv[]) {
       o.steps = std::stoi(next());
     } else if (arg == "--stream-mb") {
       o.streamMegabytes = std::stod(next());
+    } else if (arg == "--dt-factor") {
+      o.dtFactor = std::stod(next());
+    } else if (arg == "--linear-solver") {
+      o.linearSolver = next();
+    } else if (arg == "--preconditioners") {
+      o.preconditioners = true;
     } else {
       throw std::runtime_error("unknown argument " + arg);
     }
@@ -104,15 +126,20 @@ Scene lattice(const Options& o, const std::string& directory) {
   auto generator = Teuchos::rcp(new Teuchos::ParameterList("Generator"));
   generator->set("Type", "Lattice");
   generator->set("Nodes X", o.nodes[0]).set("Nodes Y", o.nodes[1]).set("Nodes Z", o.nodes[2]);
-  generator->set("Spacing", 0.02).set("Stiffness", 300.0).set("Diagonal Stiffness", 150.0);
-  generator->set("Position Jitter", 0.05);
+  generator->set("Spacing", 0.02).set("Stiffness", kStiffness);
+  generator->set("Diagonal Stiffness", kDiagonalStiffness).set("Position Jitter", 0.05);
   generator->validateParametersAndSetDefaults(*io::validGeneratorParameters());
+  Network network = io::generateNetwork(*generator);
+  // The generator gives unit masses (a scene's Node Mass replaces them when it is read).
+  network.masses.assign(network.masses.size(), kNodeMass);
   auto params = Teuchos::rcp(new Teuchos::ParameterList("Hooke"));
-  params->sublist("Scene").set("Node Mass", 0.001);
-  params->sublist("Time Integration").set("Time Step", 0.002).set("Number of Steps", o.steps);
+  params->sublist("Time Integration").set("Time Step", o.dtFactor * kExplicitTimeStep);
+  params->sublist("Time Integration").set("Number of Steps", o.steps);
+  if (!o.linearSolver.empty())
+    params->set("Linear Solver", *Teuchos::getParametersFromXmlFile(o.linearSolver));
   params->sublist("Output").set("Directory", directory).set("VTK Every", 0);
   params->sublist("Output").set("Progress Every", -1);
-  return makeScene(io::generateNetwork(*generator), params);
+  return makeScene(std::move(network), params);
 }
 
 }  // namespace
@@ -197,13 +224,20 @@ int main(int argc, char* argv[]) {
   // residual written once more per dof.
   out["assembly_bytes"] = nnz * 8 + links * (2 * 4 + 2 * 24 + 8 + 8 + 4 * 8) + rows * 16;
 
-  for (const std::string type : {"RELAXATION", "CHEBYSHEV", "RILUK"}) {
+  // name, Ifpack2 type, relaxation type (two-stage SGS replaces the sequential triangular
+  // sweeps by Jacobi inner sweeps, so that threads can share it)
+  const std::vector<std::array<std::string, 3>> preconditioners = {
+      {"sgs", "RELAXATION", "Symmetric Gauss-Seidel"},
+      {"two_stage_sgs", "RELAXATION", "Two-stage Symmetric Gauss-Seidel"},
+      {"chebyshev", "CHEBYSHEV", ""},
+      {"riluk", "RILUK", ""}};
+  for (const auto& [name, type, relaxation] :
+       o.preconditioners ? preconditioners : decltype(preconditioners){}) {
     Teuchos::RCP<const Tpetra::RowMatrix<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>> A = J;
     auto prec = Ifpack2::Factory::create(type, A);
     Teuchos::ParameterList list;
-    if (type == "RELAXATION") list.set("relaxation: type", "Symmetric Gauss-Seidel");
+    if (!relaxation.empty()) list.set("relaxation: type", relaxation);
     prec->setParameters(list);
-    std::string name = type == "RELAXATION" ? "sgs" : type == "CHEBYSHEV" ? "chebyshev" : "riluk";
     out[name + "_initialize_seconds"] = median(*comm, o.repeats, [&] { prec->initialize(); });
     out[name + "_compute_seconds"] = median(*comm, o.repeats, [&] { prec->compute(); });
     out[name + "_apply_seconds"] = median(*comm, o.repeats, [&] { prec->apply(r, q); });

@@ -32,6 +32,10 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 PRESETS = os.path.join(ROOT, "xml-params", "linear-solver")
 PRECONDITIONERS = ["jacobi", "chebyshev", "sgs", "riluk", "muelu"]
+# The time step's 1 -> 2 core speed-up with the default (SGS: a sequential sweep, block Jacobi
+# across ranks) and with the two presets whose work threads and spreads over ranks unchanged.
+SCALING_SOLVERS = ["sgs", "two-stage-sgs", "chebyshev"]
+IFPACK2 = ["sgs", "two_stage_sgs", "chebyshev", "riluk"]  # hooke-perf --preconditioners's names
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
            OMP_PROC_BIND="spread", OMP_PLACES="threads")
 # The lattice of bench/perf_kernels.cpp: interior nodes have 6 axis links (300) and 12 face
@@ -51,9 +55,14 @@ def launch(build, ranks, threads, cmd):
     return run
 
 
-def perf(build, ranks, threads, nodes, repeats, steps=2):
+def perf(build, ranks, threads, nodes, repeats, steps=2, solver=None, preconditioners=False):
+    """hooke-perf's JSON; its steps at 10 dt_explicit with the preset cg-<solver>.xml."""
     cmd = [os.path.join(build, "bin", "hooke-perf"), "--nodes", *map(str, nodes),
            "--repeats", str(repeats), "--steps", str(steps)]
+    if solver:
+        cmd += ["--linear-solver", os.path.join(PRESETS, f"cg-{solver}.xml")]
+    if preconditioners:
+        cmd.append("--preconditioners")
     out = launch(build, ranks, threads, cmd).stdout
     return json.loads(out.strip().splitlines()[-1])
 
@@ -116,7 +125,9 @@ def per_step(summary):
 def kernels_section(args, sizes):
     rows = []
     for n in sizes:
-        r = perf(args.build, 1, 1, (n, n, n), args.repeats if n < 60 else max(3, args.repeats // 3))
+        big = n >= 60
+        r = perf(args.build, 1, 1, (n, n, n), max(3, args.repeats // 3) if big else args.repeats,
+                 steps=1 if big else 2, preconditioners=True)
         bw = r["stream_triad_bytes_per_second"]
         r["spmv_bound_seconds"] = r["spmv_bytes"] / bw
         r["cg_bound_seconds"] = r["cg_iteration_bytes"] / bw
@@ -127,17 +138,26 @@ def kernels_section(args, sizes):
 
 
 def scaling_section(args, n):
-    runs = {}
-    runs["serial 1 rank"] = perf(args.build, 1, 1, (n, n, n), args.repeats)
-    runs["serial 2 ranks"] = perf(args.build, 2, 1, (n, n, n), args.repeats)
-    runs["weak 1 rank"] = runs["serial 1 rank"]
-    runs["weak 2 ranks"] = perf(args.build, 2, 1, (n, n, 2 * n), args.repeats)
+    """Kernels and the default solver's steps from one hooke-perf run per configuration; then
+    the steps again with each other scaling solver."""
+    configs = [("serial 1 rank", args.build, 1, 1, n), ("serial 2 ranks", args.build, 2, 1, n),
+               ("weak 2 ranks", args.build, 2, 1, 2 * n)]
     if args.omp_build:
-        runs["OpenMP 1 thread"] = perf(args.omp_build, 1, 1, (n, n, n), args.repeats)
-        runs["OpenMP 2 threads"] = perf(args.omp_build, 1, 2, (n, n, n), args.repeats)
-        runs["OpenMP 2 ranks x 1 thread"] = perf(args.omp_build, 2, 1, (n, n, n), args.repeats)
-        runs["OpenMP weak 2 threads"] = perf(args.omp_build, 1, 2, (n, n, 2 * n), args.repeats)
-    print(f"scaling: {', '.join(runs)}", flush=True)
+        configs += [("OpenMP 1 thread", args.omp_build, 1, 1, n),
+                    ("OpenMP 2 threads", args.omp_build, 1, 2, n),
+                    ("OpenMP 2 ranks x 1 thread", args.omp_build, 2, 1, n),
+                    ("OpenMP weak 2 threads", args.omp_build, 1, 2, 2 * n)]
+    keys = ("step_seconds", "step_assembly_seconds", "step_linear_solve_seconds",
+            "newton_per_step", "cg_per_newton")
+    runs = {}
+    for label, build, ranks, threads, nz in configs:
+        r = perf(build, ranks, threads, (n, n, nz), args.repeats, steps=1)
+        r["steps_by_solver"] = {SCALING_SOLVERS[0]: {k: r[k] for k in keys}}
+        for solver in SCALING_SOLVERS[1:]:
+            q = perf(build, ranks, threads, (n, n, nz), 1, steps=1, solver=solver)
+            r["steps_by_solver"][solver] = {k: q[k] for k in keys}
+        runs[label] = r
+        print(f"scaling: {label} done", flush=True)
     return runs
 
 
@@ -237,21 +257,27 @@ def plots(data, folder):
     save(fig, folder, "preconditioners-vs-dt.png")
 
     s = data["scaling"]
-    base = s["serial 1 rank"]
-    labels = [l for l in s if not l.startswith("weak") and "weak" not in l]
-    kernels = ["assembly_seconds", "spmv_seconds", "cg_iteration_seconds", "step_seconds"]
-    fig, ax = plt.subplots(figsize=(9, 4))
+    labels = [l for l in s if "weak" not in l]
+    kernels = ["assembly_seconds", "spmv_seconds", "cg_iteration_seconds"]
+    names = ["assembly", "SpMV", "CG iteration"] + [f"step, CG + {v}" for v in SCALING_SOLVERS]
+    fig, ax = plt.subplots(figsize=(11, 4))
     width = 0.8 / len(labels)
     for i, l in enumerate(labels):
-        ref = s["OpenMP 1 thread"] if l.startswith("OpenMP") else base
-        ax.bar([j + i * width for j in range(len(kernels))],
-               [ref[kk] / s[l][kk] for kk in kernels], width, label=l)
+        ref = s[reference_run(l)]
+        ratios = [ref[kk] / s[l][kk] for kk in kernels] + [
+            ref["steps_by_solver"][v]["step_seconds"] / s[l]["steps_by_solver"][v]["step_seconds"]
+            for v in SCALING_SOLVERS]
+        ax.bar([j + i * width for j in range(len(names))], ratios, width, label=l)
     ax.axhline(1.8, color="k", ls=":", label="target 1.8")
-    ax.set_xticks([j + 0.4 - width / 2 for j in range(len(kernels))],
-                  ["assembly", "SpMV", "CG iteration", "time step"])
+    ax.set_xticks([j + 0.4 - width / 2 for j in range(len(names))], names, fontsize=8)
     ax.set_ylabel("speed-up over 1 core")
     ax.legend(fontsize=8)
     save(fig, folder, "scaling.png")
+
+
+def reference_run(label):
+    """The 1-core run a scaling run is set against: same build."""
+    return "OpenMP 1 thread" if label.startswith("OpenMP") else "serial 1 rank"
 
 
 def markdown(data):
@@ -275,12 +301,15 @@ def markdown(data):
     links = s["serial 1 rank"]["links"]
     for label, one, two in (("MPI", "serial 1 rank", "serial 2 ranks"),
                             ("OpenMP", "OpenMP 1 thread", "OpenMP 2 threads")):
-        if two in s:
-            sp = s[one]["step_seconds"] / s[two]["step_seconds"]
-            out.append(f"| 1 → 2 cores ≥ 1.8× at {links:.2g} links, {label} (time step) | {sp:.2f}× | "
-                       f"{'yes' if sp >= 1.8 else 'no'} |")
-        else:
+        if two not in s:
             out.append(f"| 1 → 2 cores ≥ 1.8×, {label} | not measured (no --omp-build) | — |")
+            continue
+        speed = {v: s[one]["steps_by_solver"][v]["step_seconds"] / s[two]["steps_by_solver"][v]["step_seconds"]
+                 for v in SCALING_SOLVERS}
+        met = [v for v in SCALING_SOLVERS if speed[v] >= 1.8]
+        out.append(f"| 1 → 2 cores ≥ 1.8× at {links:.2g} links, {label} (time step) | "
+                   + ", ".join(f"{speed[v]:.2f}× (CG + {v})" for v in SCALING_SOLVERS) + " | "
+                   + (f"yes, with {', '.join(met)}" if met else "no") + " |")
     L = mem.get("largest", mem["rows"][-1])
     out.append(f"| a 10⁶-node lattice (≥ 10⁷ links) steps | {L['nodes']:.3g} nodes, {L['links']:.3g} links: "
                f"{L['step_seconds']:.3g} s a step, peak {L['max_rss_bytes'] / 2**30:.1f} GiB | "
@@ -342,7 +371,7 @@ def markdown(data):
             "| nodes | preconditioner | initialize ms | compute ms | apply ms | setup per Newton iteration, now / compute only |",
             "|" + "---|" * 6]
     for r in k:
-        for pc in ("sgs", "chebyshev", "riluk"):
+        for pc in IFPACK2:
             i, c, a = (r[f"{pc}_{w}_seconds"] for w in ("initialize", "compute", "apply"))
             out.append(f"| {r['nodes']:.3g} | {pc} | {i * 1e3:.3g} | {c * 1e3:.3g} | {a * 1e3:.3g} | "
                        f"{(i + c) / c:.2f}× |")
@@ -354,18 +383,27 @@ def markdown(data):
                    f"| {r['cg_per_newton']:.1f} |")
     out += ["", "## 1 → 2 cores", "", "![scaling](performance/scaling.png)", "",
             f"Strong scaling on {s['serial 1 rank']['nodes']:.3g} nodes ({links:.3g} links); weak scaling doubles "
-            "the lattice with the cores. Speed-up = time on 1 core / time on 2.", "",
-            "| run | ranks × threads | assembly ms | SpMV ms | CG iteration ms | step ms | STREAM GB/s | speed-up (step) |",
-            "|" + "---|" * 8]
+            "the lattice with the cores. Speed-up = time on 1 core / time on 2. The time step is "
+            "timed with three solvers (steps at 10 dt_explicit): CG + SGS, the default, sweeps "
+            "the rows in order, so two ranks make it block-Jacobi SGS (more CG iterations) and "
+            "two threads still run it on one; CG + two-stage SGS replaces the triangular sweeps "
+            "by Jacobi inner sweeps that threads share; CG + Chebyshev needs only SpMVs and the "
+            "same iterations on any rank count.", "",
+            "| run | ranks × threads | STREAM GB/s | assembly ms | SpMV ms | CG iteration ms | "
+            + " | ".join(f"step s, CG + {v} (CG/Newton)" for v in SCALING_SOLVERS) + " | speed-up (step) |",
+            "|" + "---|" * (7 + len(SCALING_SOLVERS))]
     for label, r in s.items():
-        ref = s["OpenMP 1 thread"] if label.startswith("OpenMP") else s["serial 1 rank"]
+        ref = s[reference_run(label)]
+        ratio = lambda v: ref["steps_by_solver"][v]["step_seconds"] / r["steps_by_solver"][v]["step_seconds"]
         if "weak" in label:
-            speed = f"weak efficiency {ref['step_seconds'] / r['step_seconds']:.2f}"
+            speed = "weak efficiency " + " / ".join(f"{ratio(v):.2f}" for v in SCALING_SOLVERS)
         else:
-            speed = f"{ref['step_seconds'] / r['step_seconds']:.2f}×"
-        out.append(f"| {label} | {r['ranks']:.0f} × {r['threads']:.0f} | {r['assembly_seconds'] * 1e3:.3g} "
-                   f"| {r['spmv_seconds'] * 1e3:.3g} | {r['cg_iteration_seconds'] * 1e3:.3g} "
-                   f"| {r['step_seconds'] * 1e3:.4g} | {r['stream_triad_bytes_per_second'] / 1e9:.1f} | {speed} |")
+            speed = " / ".join(f"{ratio(v):.2f}×" for v in SCALING_SOLVERS)
+        steps = " | ".join(f"{r['steps_by_solver'][v]['step_seconds']:.3g} ({r['steps_by_solver'][v]['cg_per_newton']:.1f})"
+                           for v in SCALING_SOLVERS)
+        out.append(f"| {label} | {r['ranks']:.0f} × {r['threads']:.0f} | {r['stream_triad_bytes_per_second'] / 1e9:.1f} "
+                   f"| {r['assembly_seconds'] * 1e3:.3g} | {r['spmv_seconds'] * 1e3:.3g} "
+                   f"| {r['cg_iteration_seconds'] * 1e3:.3g} | {steps} | {speed} |")
     out += ["", "The triad's own 1 → 2 core ratio bounds what any bandwidth-bound kernel can gain.", "",
             "## Preconditioners", "", "![against n](performance/preconditioners-vs-n.png)", "",
             "![against dt](performance/preconditioners-vs-dt.png)", "",

@@ -4,12 +4,12 @@
 #include "hooke/solvers/linear_solver.hpp"
 
 #include "hooke/core/error.hpp"
+#include "hooke/solvers/reusing_ifpack2_factory.hpp"
 
 #include <Stratimikos_DefaultLinearSolverBuilder.hpp>
 #include <Stratimikos_MueLuHelpers.hpp>
 #include <Teuchos_AbstractFactoryStd.hpp>
 #include <Teuchos_CommHelpers.hpp>
-#include <Thyra_Ifpack2PreconditionerFactory.hpp>
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_MultiVector.hpp>
 
@@ -19,12 +19,10 @@ namespace hooke {
 
 namespace {
 
-using TpetraCrs = Tpetra::CrsMatrix<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>;
-
 void registerPreconditioners(Stratimikos::DefaultLinearSolverBuilder& builder) {
   builder.setPreconditioningStrategyFactory(
       Teuchos::abstractFactoryStd<Thyra::PreconditionerFactoryBase<double>,
-                                  Thyra::Ifpack2PreconditionerFactory<TpetraCrs>>(),
+                                  ReusingIfpack2Factory>(),
       "Ifpack2");
   Stratimikos::enableMueLu<LocalOrdinal, GlobalOrdinal, NodeType>(builder, "MueLu");
 }

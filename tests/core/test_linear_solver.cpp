@@ -1,0 +1,109 @@
+// The Ifpack2 preconditioner factory Hooke registers keeps the symbolic set-up of a matrix
+// whose graph is fixed: a second Newton iteration on the same matrix with new values must
+// only recompute, and the result must be the preconditioner a fresh build gives for the new
+// values.
+
+#include "hooke/solvers/linear_solver.hpp"
+
+#include <gtest/gtest.h>
+#include <Ifpack2_Preconditioner.hpp>
+#include <Teuchos_DefaultComm.hpp>
+#include <Thyra_BelosLinearOpWithSolve_decl.hpp>
+#include <Thyra_LinearOpWithSolveFactoryHelpers.hpp>
+#include <Thyra_TpetraThyraWrappers.hpp>
+#include <Tpetra_CrsMatrix.hpp>
+
+namespace {
+
+using namespace hooke;
+using Matrix = Tpetra::CrsMatrix<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>;
+using Graph = Tpetra::CrsGraph<LocalOrdinal, GlobalOrdinal, NodeType>;
+using Vector = Tpetra::Vector<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>;
+using Preconditioner = Ifpack2::Preconditioner<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>;
+
+/// A tridiagonal SPD matrix on a fixed graph: diagonal `d`, off-diagonals -1.
+Teuchos::RCP<Matrix> tridiagonal(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, int n) {
+  const auto map = Teuchos::rcp(new Tpetra::Map<LocalOrdinal, GlobalOrdinal, NodeType>(
+      n, 0, comm, Tpetra::GloballyDistributed));
+  auto graph = Teuchos::rcp(new Graph(map, 3));
+  for (size_t k = 0; k < map->getNodeNumElements(); ++k) {
+    const GlobalOrdinal i = map->getGlobalElement(k);
+    std::vector<GlobalOrdinal> cols;
+    for (GlobalOrdinal j = i - 1; j <= i + 1; ++j)
+      if (j >= 0 && j < n) cols.push_back(j);
+    graph->insertGlobalIndices(i, cols.size(), cols.data());
+  }
+  graph->fillComplete();
+  return Teuchos::rcp(new Matrix(graph));
+}
+
+void setValues(Matrix& A, double diagonal) {
+  A.resumeFill();
+  const auto& map = *A.getRowMap();
+  for (size_t k = 0; k < map.getNodeNumElements(); ++k) {
+    const GlobalOrdinal i = map.getGlobalElement(k);
+    for (GlobalOrdinal j = i - 1; j <= i + 1; ++j) {
+      const double v = j == i ? diagonal : -1.0;
+      A.replaceGlobalValues(i, 1, &v, &j);
+    }
+  }
+  A.fillComplete();
+}
+
+Teuchos::ParameterList rilukSolver(bool reuse) {
+  Teuchos::ParameterList params = *defaultLinearSolverParameters();
+  auto& ifpack2 = params.sublist("Preconditioner Types").sublist("Ifpack2");
+  ifpack2.set("Prec Type", "RILUK");
+  ifpack2.remove("Ifpack2 Settings");
+  ifpack2.sublist("Ifpack2 Settings").set("fact: iluk level-of-fill", 1);
+  ifpack2.set("Reuse Symbolic Setup", reuse);
+  return params;
+}
+
+/// The Ifpack2 preconditioner of a Belos solve Stratimikos initialised once for each of
+/// `diagonals` in turn, on the same matrix object (as Newton does).
+Teuchos::RCP<const Preconditioner> builtFor(Matrix& A, bool reuse,
+                                            std::initializer_list<double> diagonals) {
+  const auto comm = A.getMap()->getComm();
+  const auto factory = buildLinearSolverFactory(rilukSolver(reuse), *comm);
+  const auto lows = factory->createOp();
+  const auto thyraA = Thyra::createConstLinearOp(
+      Teuchos::rcp_implicit_cast<
+          const Tpetra::Operator<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>>(
+          Teuchos::rcpFromRef(A)));
+  for (double d : diagonals) {
+    setValues(A, d);
+    Thyra::initializeOp(*factory, thyraA, lows.ptr());
+  }
+  // extract_prec() takes the preconditioner out of the solve: only at the end.
+  auto& belos = dynamic_cast<Thyra::BelosLinearOpWithSolve<double>&>(*lows);
+  const auto op = Teuchos::rcp_dynamic_cast<
+      const Thyra::TpetraLinearOp<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>>(
+      belos.extract_prec()->getUnspecifiedPrecOp(), true);
+  return Teuchos::rcp_dynamic_cast<const Preconditioner>(op->getConstTpetraOperator(), true);
+}
+
+TEST(ReusingIfpack2Factory, NewValuesOnTheSameGraphOnlyRecompute) {
+  const auto comm = Teuchos::DefaultComm<int>::getComm();
+  const auto A = tridiagonal(comm, 200);
+  for (const bool reuse : {true, false}) {
+    const auto kept = builtFor(*A, reuse, {4.0, 2.5});
+    EXPECT_EQ(kept->getNumInitialize(), 1);
+    EXPECT_EQ(kept->getNumCompute(), reuse ? 2 : 1);
+    // What it applies is what a fresh build for the new values applies, and not what one for
+    // the old values does (so that the comparison can tell them apart).
+    const auto fresh = builtFor(*A, false, {2.5});
+    const auto old = builtFor(*A, false, {4.0});
+    Vector x(A->getRowMap()), y(A->getRowMap()), z(A->getRowMap());
+    x.randomize();
+    kept->apply(x, y);
+    fresh->apply(x, z);
+    z.update(-1.0, y, 1.0);
+    EXPECT_LT(z.normInf(), 1e-14 * y.normInf());
+    old->apply(x, z);
+    z.update(-1.0, y, 1.0);
+    EXPECT_GT(z.normInf(), 1e-3 * y.normInf());
+  }
+}
+
+}  // namespace
