@@ -36,8 +36,7 @@ PRECONDITIONERS = ["jacobi", "chebyshev", "sgs", "riluk", "muelu"]
 # across ranks) and with the two presets whose work threads and spreads over ranks unchanged.
 SCALING_SOLVERS = ["sgs", "two-stage-sgs", "chebyshev"]
 IFPACK2 = ["sgs", "two_stage_sgs", "chebyshev", "riluk"]  # hooke-perf --preconditioners's names
-ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-           OMP_PROC_BIND="spread", OMP_PLACES="threads")
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 # The lattice of bench/perf_kernels.cpp: interior nodes have 6 axis links (300) and 12 face
 # diagonals (150) of mass 0.001; Gershgorin bounds K's largest eigenvalue by 2 sum k.
 OMEGA_MAX = math.sqrt(2 * (6 * 300 + 12 * 150) / 0.001)
@@ -45,10 +44,17 @@ DT_EXPLICIT = 2 / OMEGA_MAX
 
 
 def launch(build, ranks, threads, cmd):
-    """mpirun with the binding that lets threads use both cores (Open MPI binds a rank to one
-    core by default, which would put every OpenMP thread on it)."""
+    """mpirun with a binding that gives every rank and thread its own core: one rank spreads
+    its threads over the cores (Open MPI would bind it to one core); several ranks of one
+    thread each are bound to a core each (OMP_PROC_BIND would pin every rank's thread to the
+    first core)."""
     env = dict(ENV, OMP_NUM_THREADS=str(threads))
-    full = ["mpirun", "--oversubscribe", "--bind-to", "none", "-np", str(ranks)] + cmd
+    if ranks == 1:
+        env.update(OMP_PROC_BIND="spread", OMP_PLACES="threads")
+        binding = ["--bind-to", "none"]
+    else:
+        binding = ["--bind-to", "core"]
+    full = ["mpirun", "--oversubscribe", *binding, "-np", str(ranks)] + cmd
     run = subprocess.run(full, capture_output=True, text=True, env=env)
     if run.returncode != 0:
         raise SystemExit(f"{' '.join(full)}: exit {run.returncode}\n{run.stderr[-2000:]}")
@@ -90,11 +96,12 @@ def lattice_scene(folder, n, dt, steps):
     return path
 
 
-def solver_file(folder, preset, extra_muelu=""):
-    path = os.path.join(folder, f"{preset}{'-reuse' if extra_muelu else ''}.xml")
+def solver_file(folder, preset, extra=""):
+    """The preset cg-<preset>.xml, with `extra` parameters at the top of its preconditioner's list."""
+    path = os.path.join(folder, f"{preset}-{abs(hash(extra))}.xml")
     text = open(os.path.join(PRESETS, f"cg-{preset}.xml")).read()
-    if extra_muelu:
-        text = text.replace('<ParameterList name="MueLu">', '<ParameterList name="MueLu">' + extra_muelu)
+    for package in ("MueLu", "Ifpack2"):
+        text = text.replace(f'<ParameterList name="{package}">', f'<ParameterList name="{package}">' + extra)
     open(path, "w").write(text)
     return path
 
@@ -177,12 +184,16 @@ def solvers_section(args, folder, sizes, dt_factors, repeats):
             by_dt.append(dict(s, preconditioner=pc, dt_ratio=f))
     n = sizes[min(1, len(sizes) - 1)]
     scene = lattice_scene(folder, n, 10 * DT_EXPLICIT, 4)
-    for label, extra in (("rebuilt every Newton iteration", ""),
-                         ("aggregates and tentative P reused (reuse: type = tP)",
-                          '<Parameter name="reuse: type" type="string" value="tP"/>'),
-                         ("P and R reused (reuse: type = RP)",
-                          '<Parameter name="reuse: type" type="string" value="RP"/>')):
-        times = [per_step(hooke(args.build, folder, scene, solver_file(folder, "muelu", extra)))
+    for label, preset, extra in (
+            ("RILUK: initialize() and compute() every Newton iteration (Stratimikos's own factory)",
+             "riluk", '<Parameter name="Reuse Symbolic Setup" type="bool" value="false"/>'),
+            ("RILUK: initialize() once, compute() every Newton iteration (Hooke's default)", "riluk", ""),
+            ("MueLu: rebuilt every Newton iteration", "muelu", ""),
+            ("MueLu: aggregates and tentative P reused (reuse: type = tP)", "muelu",
+             '<Parameter name="reuse: type" type="string" value="tP"/>'),
+            ("MueLu: P and R reused (reuse: type = RP)", "muelu",
+             '<Parameter name="reuse: type" type="string" value="RP"/>')):
+        times = [per_step(hooke(args.build, folder, scene, solver_file(folder, preset, extra)))
                  for _ in range(repeats)]
         times.sort(key=lambda t: t["step_seconds"])
         reuse.append(dict(times[len(times) // 2], variant=label, n=n))
@@ -375,9 +386,11 @@ def markdown(data):
             i, c, a = (r[f"{pc}_{w}_seconds"] for w in ("initialize", "compute", "apply"))
             out.append(f"| {r['nodes']:.3g} | {pc} | {i * 1e3:.3g} | {c * 1e3:.3g} | {a * 1e3:.3g} | "
                        f"{(i + c) / c:.2f}× |")
-    out += ["", "MueLu through Stratimikos can keep its aggregation between Newton iterations with its "
-            "own `reuse: type` key (measured through `hooke`, median of repeats):", "",
-            "| MueLu setup | nodes | s per step | Newton/step | CG/Newton |", "|---|---|---|---|---|"]
+    out += ["", "Measured through `hooke` (median of repeats): Hooke's Ifpack2 factory "
+            "(`Reuse Symbolic Setup`, default true) keeps the preconditioner of the fixed-graph "
+            "Jacobian and calls only compute(); MueLu keeps its aggregation with its own "
+            "`reuse: type` key:", "",
+            "| preconditioner set-up | nodes | s per step | Newton/step | CG/Newton |", "|---|---|---|---|---|"]
     for r in sol["reuse"]:
         out.append(f"| {r['variant']} | {r['nodes']:.3g} | {r['step_seconds']:.3g} | {r['newton_per_step']:.1f} "
                    f"| {r['cg_per_newton']:.1f} |")
