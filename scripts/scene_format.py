@@ -27,7 +27,9 @@ the scene file's folder. `Scene/Effects/<name>` sublists exist only when the sce
 
 `Linear Solver` is a Stratimikos list (validated by Stratimikos, Belos and Ifpack2 themselves;
 the presets in `xml-params/linear-solver/` are the place to start) and `Nonlinear Solver/NOX` is
-handed to NOX as it is.
+handed to NOX as it is. Hooke adds one key to Stratimikos's `Preconditioner Types/Ifpack2` list:
+`Reuse Symbolic Setup` (bool, default `true`): when Newton hands over the same matrix with new
+values, the Ifpack2 preconditioner is kept and only its numeric `compute()` is redone.
 
 File formats (IBAMR's): `.vertex` first line N, then `x y z` a line (two values: z = 0);
 `.spring` first line M, then `i j stiffness rest_length` (0-based, further columns ignored);

@@ -53,11 +53,15 @@ JacobianGraph buildJacobianGraph(const DistributedNetwork& network) {
   layout.rowStart = Kokkos::View<size_t*, DeviceType>("hooke::rowStart", numOwned);
   layout.rowLength = OrdinalView("hooke::rowLength", numOwned);
   layout.diagonal = OrdinalView("hooke::diagonal", numOwned);
-  layout.linkBlock = Kokkos::View<LocalOrdinal* [2], DeviceType>("hooke::linkBlock", numLinks);
+  const auto incidenceStart =
+      Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), network.incidence().start);
+  const auto incidenceOther =
+      Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), network.incidence().other);
+  layout.endBlock = OrdinalView("hooke::endBlock", incidenceOther.extent(0));
   auto rowStart = Kokkos::create_mirror_view(layout.rowStart);
   auto rowLength = Kokkos::create_mirror_view(layout.rowLength);
   auto diagonal = Kokkos::create_mirror_view(layout.diagonal);
-  auto linkBlock = Kokkos::create_mirror_view(layout.linkBlock);
+  auto endBlock = Kokkos::create_mirror_view(layout.endBlock);
 
   for (LocalOrdinal k = 0; k < numOwned; ++k) {
     rowStart(k) = rowPtrHost(kDim * k);
@@ -69,17 +73,15 @@ JacobianGraph buildJacobianGraph(const DistributedNetwork& network) {
         for (int b = 0; b < kDim; ++b) columnsHost(e++) = kDim * columnNodes[start[k] + c] + b;
     }
   }
-  for (LocalOrdinal l = 0; l < numLinks; ++l) {
-    const LocalOrdinal k = ends[2 * l], j = ends[2 * l + 1];
-    linkBlock(l, 0) = k < numOwned ? blockOffset(k, j) : -1;
-    linkBlock(l, 1) = j < numOwned ? blockOffset(j, k) : -1;
-  }
+  for (LocalOrdinal k = 0; k < numOwned; ++k)
+    for (LocalOrdinal i = incidenceStart(k); i < incidenceStart(k + 1); ++i)
+      endBlock(i) = blockOffset(k, incidenceOther(i));
   Kokkos::deep_copy(rowPtr, rowPtrHost);
   Kokkos::deep_copy(columns, columnsHost);
   Kokkos::deep_copy(layout.rowStart, rowStart);
   Kokkos::deep_copy(layout.rowLength, rowLength);
   Kokkos::deep_copy(layout.diagonal, diagonal);
-  Kokkos::deep_copy(layout.linkBlock, linkBlock);
+  Kokkos::deep_copy(layout.endBlock, endBlock);
 
   // This constructor views our arrays as they are and returns a fill-complete graph, so the
   // offsets above index the matrix's values directly.

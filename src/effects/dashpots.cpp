@@ -18,17 +18,15 @@ struct DashpotAssembly {
   DofView r;
   ValuesView values;
   BlockLayout layout;
-  LinkNodesView ends;
-  OrdinalView start, incident;
-  ScalarView D;
+  OrdinalView start, other;
+  ScalarView D;  ///< per incidence entry
   double c, h2;
   bool exact, projected;
 
   KOKKOS_INLINE_FUNCTION void operator()(const LocalOrdinal k) const {
     double force[3] = {0, 0, 0}, diagonal[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
     for (LocalOrdinal i = start(k); i < start(k + 1); ++i) {
-      const LocalOrdinal l = incident(i) / 2, side = incident(i) % 2;
-      const LocalOrdinal j = ends(l, 1 - side);
+      const LocalOrdinal j = other(i);
       double d[3], w[3];
       for (int a = 0; a < 3; ++a) {
         d[a] = x(3 * j + a) - x(3 * k + a);
@@ -41,7 +39,7 @@ struct DashpotAssembly {
       for (int a = 0; a < 3; ++a) e[a] = d[a] * inverse;
       const double s = w[0] * e[0] + w[1] * e[1] + w[2] * e[2];
       for (int a = 0; a < 3; ++a) v[a] = w[a] - s * e[a];  // (I - P) w
-      const double Dl = D(l);
+      const double Dl = D(i);
       for (int a = 0; a < 3; ++a) force[a] += Dl * s * e[a];
       if constexpr (kTangent) {
         double G[9];
@@ -52,7 +50,7 @@ struct DashpotAssembly {
             G[3 * a + b] = Dl * (c * e[a] * e[b] + (rotation + unsymmetric) * inverse);
           }
         for (int a = 0; a < 9; ++a) diagonal[a] += G[a];
-        layout.addOwnBlock(values, k, layout.linkBlock(l, side), -h2, G);
+        layout.addOwnBlock(values, k, layout.endBlock(i), -h2, G);
       }
     }
     for (int a = 0; a < 3; ++a) r(3 * k + a) -= h2 * force[a];
@@ -85,8 +83,7 @@ EffectRegistration Dashpots::registration() {
 }
 
 Dashpots::Dashpots(const EffectContext& context)
-    : ends_(context.local.linkNodes()),
-      incidence_(context.local.incidence()),
+    : incidence_(context.local.incidence()),
       numOwned_(context.local.numOwnedNodes()),
       exact_(context.params.get<std::string>("Tangent") == "Exact") {
   const auto file = effectFile(context, "File");
@@ -95,7 +92,7 @@ Dashpots::Dashpots(const EffectContext& context)
                            ? std::vector<double>(numLinks, context.params.get<double>("Damping"))
                            : io::readLinkValueFile(file, numLinks, "damping");
   if (numLinks == 0) throw InputError(context.origin + ": the network has no links to damp");
-  damping_ = context.local.localLinkValues(perLink, "hooke::Dashpots::damping");
+  damping_ = context.local.incidenceValues(perLink, "hooke::Dashpots::damping");
 }
 
 void Dashpots::assemble(const AssemblyTargets& t) const {
@@ -103,14 +100,13 @@ void Dashpots::assemble(const AssemblyTargets& t) const {
   const auto& in = incidence_;
   if (t.wantsTangent()) {
     const DashpotAssembly<true> kernel{
-        t.positions, t.velocityOrigin, t.residual,        t.values, t.layout,
-        ends_,       in.start,         in.entries,        damping_, t.velocityScale,
-        t.h2,        exact_,           t.projectedTangent};
+        t.positions, t.velocityOrigin, t.residual,      t.values, t.layout, in.start,
+        in.other,    damping_,         t.velocityScale, t.h2,     exact_,   t.projectedTangent};
     Kokkos::parallel_for("hooke::Dashpots::assemble", policy, kernel);
   } else {
     const DashpotAssembly<false> kernel{
-        t.positions, t.velocityOrigin, t.residual,      t.values, t.layout, ends_, in.start,
-        in.entries,  damping_,         t.velocityScale, t.h2,     exact_,   false};
+        t.positions, t.velocityOrigin, t.residual,      t.values, t.layout, in.start,
+        in.other,    damping_,         t.velocityScale, t.h2,     exact_,   false};
     Kokkos::parallel_for("hooke::Dashpots::residual", policy, kernel);
   }
 }

@@ -10,62 +10,69 @@ namespace {
 /// once from each end; that costs a second square root and saves what dominates, the memory:
 /// a node's rows are written by one thread (no atomics) and in column order (streaming, where
 /// a loop over links scatters into rows far apart; with one division a link, measured 3.7x
-/// faster on a 30^3 lattice).
+/// faster on a 30^3 lattice). Everything per link end (far node, block offset, stiffness, rest
+/// length) is stored in incidence order and read in sequence, not looked up by link.
 template <bool kTangent>
 struct SpringAssembly {
   ConstDofView x;
   DofView r;
   ValuesView values;
   BlockLayout layout;
-  LinkNodesView ends;
-  OrdinalView start, incident;
-  ScalarView S, R0;
+  OrdinalView start, other;
+  ScalarView S, R0;  ///< per incidence entry
   double h2;
-  bool projected;
+  bool projected, overwrite;
 
   KOKKOS_INLINE_FUNCTION void operator()(const LocalOrdinal k) const {
     double force[3] = {0, 0, 0}, diagonal[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
-    for (LocalOrdinal e = start(k); e < start(k + 1); ++e) {
-      const LocalOrdinal l = incident(e) / 2, side = incident(e) % 2;
-      const LocalOrdinal j = ends(l, 1 - side);
+    for (LocalOrdinal i = start(k); i < start(k + 1); ++i) {
+      const LocalOrdinal j = other(i);
       double d[3], f[3];
       for (int a = 0; a < 3; ++a) d[a] = x(3 * j + a) - x(3 * k + a);
       if constexpr (kTangent) {
         double B[9];
-        SpringLaw::evaluate(d, S(l), R0(l), f, B, projected);
+        SpringLaw::evaluate(d, S(i), R0(i), f, B, projected);
         for (int a = 0; a < 9; ++a) diagonal[a] += B[a];
-        layout.addOwnBlock(values, k, layout.linkBlock(l, side), -h2, B);
+        // Overwriting, the first link to a neighbour writes the block (links to the same
+        // neighbour are adjacent in the incidence) and the others add to it.
+        if (overwrite && (i == start(k) || other(i - 1) != j))
+          layout.setBlock(values, k, layout.endBlock(i), -h2, B);
+        else
+          layout.addOwnBlock(values, k, layout.endBlock(i), -h2, B);
       } else {
-        SpringLaw::force(d, S(l), R0(l), f);
+        SpringLaw::force(d, S(i), R0(i), f);
       }
       for (int a = 0; a < 3; ++a) force[a] += f[a];
     }
     for (int a = 0; a < 3; ++a) r(3 * k + a) -= h2 * force[a];
-    if constexpr (kTangent) layout.addOwnBlock(values, k, layout.diagonal(k), h2, diagonal);
+    if constexpr (kTangent) {
+      if (overwrite)
+        layout.setBlock(values, k, layout.diagonal(k), h2, diagonal);
+      else
+        layout.addOwnBlock(values, k, layout.diagonal(k), h2, diagonal);
+    }
   }
 };
 
 }  // namespace
 
 Springs::Springs(const Network& global, const DistributedNetwork& local)
-    : ends_(local.linkNodes()),
-      incidence_(local.incidence()),
-      stiffness_(local.localLinkValues(global.stiffness, "hooke::stiffness")),
-      restLength_(local.localLinkValues(global.restLength, "hooke::restLength")),
+    : incidence_(local.incidence()),
+      stiffness_(local.incidenceValues(global.stiffness, "hooke::stiffness")),
+      restLength_(local.incidenceValues(global.restLength, "hooke::restLength")),
       numOwned_(local.numOwnedNodes()) {}
 
 void Springs::assemble(const AssemblyTargets& t) const {
   const auto policy = Kokkos::RangePolicy<ExecutionSpace>(0, numOwned_);
   if (t.wantsTangent()) {
     const SpringAssembly<true> kernel{
-        t.positions,       t.residual,         t.values,   t.layout,    ends_,
-        incidence_.start,  incidence_.entries, stiffness_, restLength_, t.h2,
-        t.projectedTangent};
+        t.positions, t.residual,  t.values, t.layout,           incidence_.start, incidence_.other,
+        stiffness_,  restLength_, t.h2,     t.projectedTangent, t.overwrite};
     Kokkos::parallel_for("hooke::Springs::assemble", policy, kernel);
   } else {
     const SpringAssembly<false> kernel{
-        t.positions,        t.residual, t.values,    t.layout, ends_, incidence_.start,
-        incidence_.entries, stiffness_, restLength_, t.h2,     false};
+        t.positions, t.residual, t.values, t.layout, incidence_.start, incidence_.other, stiffness_,
+        restLength_, t.h2,       false,    false};
     Kokkos::parallel_for("hooke::Springs::residual", policy, kernel);
   }
 }
@@ -79,19 +86,21 @@ EffectRegistration Springs::registration() {
 }
 
 double Springs::energy(const ConstDofView& x, double) const {
-  // A cut link lives on two ranks; only the owner of its first endpoint counts it.
-  const auto ends = ends_;
+  // Every link is counted once: by the owner of its first end (the incidence entry of side 0),
+  // so a link cut by the partition is not counted on both ranks.
+  const auto start = incidence_.start, entries = incidence_.entries, other = incidence_.other;
   const auto S = stiffness_, R0 = restLength_;
-  const LocalOrdinal numOwned = numOwned_;
   double total = 0;
   Kokkos::parallel_reduce(
-      "hooke::Springs::energy", Kokkos::RangePolicy<ExecutionSpace>(0, ends.extent(0)),
-      KOKKOS_LAMBDA(const LocalOrdinal l, double& sum) {
-        const LocalOrdinal k = ends(l, 0), j = ends(l, 1);
-        if (k >= numOwned) return;
-        double d[3];
-        for (int a = 0; a < 3; ++a) d[a] = x(3 * j + a) - x(3 * k + a);
-        sum += SpringLaw::energy(d, S(l), R0(l));
+      "hooke::Springs::energy", Kokkos::RangePolicy<ExecutionSpace>(0, numOwned_),
+      KOKKOS_LAMBDA(const LocalOrdinal k, double& sum) {
+        for (LocalOrdinal i = start(k); i < start(k + 1); ++i) {
+          if (entries(i) % 2 != 0) continue;
+          const LocalOrdinal j = other(i);
+          double d[3];
+          for (int a = 0; a < 3; ++a) d[a] = x(3 * j + a) - x(3 * k + a);
+          sum += SpringLaw::energy(d, S(i), R0(i));
+        }
       },
       total);
   return total;

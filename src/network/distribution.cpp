@@ -85,23 +85,27 @@ void DistributedNetwork::buildIncidence() {
   for (LocalOrdinal k = 0; k < numOwned_; ++k)
     std::sort(entries.begin() + start[k], entries.begin() + start[k + 1],
               [&](LocalOrdinal a, LocalOrdinal b) { return key(a) < key(b); });
-  incidence_.start = OrdinalView("hooke::incidenceStart", start.size());
-  incidence_.entries = OrdinalView("hooke::incidence", entries.size());
-  Kokkos::deep_copy(
-      incidence_.start,
-      Kokkos::View<const LocalOrdinal*, Kokkos::HostSpace, Kokkos::MemoryTraits<Kokkos::Unmanaged>>(
-          start.data(), start.size()));
-  Kokkos::deep_copy(
-      incidence_.entries,
-      Kokkos::View<const LocalOrdinal*, Kokkos::HostSpace, Kokkos::MemoryTraits<Kokkos::Unmanaged>>(
-          entries.data(), entries.size()));
+  std::vector<LocalOrdinal> other(entries.size());
+  for (size_t i = 0; i < entries.size(); ++i) other[i] = linkNodesHost_[entries[i] ^ 1];
+  const auto toDevice = [](const std::vector<LocalOrdinal>& host, const char* label) {
+    OrdinalView view(std::string(label), host.size());
+    Kokkos::deep_copy(
+        view, Kokkos::View<const LocalOrdinal*, Kokkos::HostSpace,
+                           Kokkos::MemoryTraits<Kokkos::Unmanaged>>(host.data(), host.size()));
+    return view;
+  };
+  incidence_.start = toDevice(start, "hooke::incidenceStart");
+  incidence_.entries = toDevice(entries, "hooke::incidence");
+  incidence_.other = toDevice(other, "hooke::incidenceOther");
+  incidenceHost_ = std::move(entries);
 }
 
-ScalarView DistributedNetwork::localLinkValues(const std::vector<double>& global,
+ScalarView DistributedNetwork::incidenceValues(const std::vector<double>& global,
                                                const char* label) const {
-  ScalarView values(std::string(label), globalLinks_.size());
+  ScalarView values(std::string(label), incidenceHost_.size());
   auto mirror = Kokkos::create_mirror_view(values);
-  for (size_t a = 0; a < globalLinks_.size(); ++a) mirror(a) = global[globalLinks_[a]];
+  for (size_t i = 0; i < incidenceHost_.size(); ++i)
+    mirror(i) = global[globalLinks_[incidenceHost_[i] / 2]];
   Kokkos::deep_copy(values, mirror);
   return values;
 }

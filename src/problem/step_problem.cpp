@@ -137,7 +137,7 @@ void StepProblem::constrainPinned(const DofView& r, const ValuesView& values) co
   const auto pinned = isPinned_;
   const auto layout = graph_.layout;
   const auto M = masses_;
-  const auto ends = network_.linkNodes();
+  const auto& incidence = network_.incidence();
   const LocalOrdinal numOwned = network_.numOwnedNodes();
   const bool tangent = values.extent(0) > 0;
   Kokkos::parallel_for(
@@ -152,15 +152,14 @@ void StepProblem::constrainPinned(const DofView& r, const ValuesView& values) co
       });
   if (!tangent) return;
   // Columns: a free node's block coupling it to a pinned neighbour.
+  const auto start = incidence.start, other = incidence.other;
   Kokkos::parallel_for(
-      "hooke::StepProblem::pinnedColumns", Kokkos::RangePolicy<ExecutionSpace>(0, ends.extent(0)),
-      KOKKOS_LAMBDA(const LocalOrdinal l) {
-        const LocalOrdinal k = ends(l, 0), j = ends(l, 1);
+      "hooke::StepProblem::pinnedColumns", Kokkos::RangePolicy<ExecutionSpace>(0, numOwned),
+      KOKKOS_LAMBDA(const LocalOrdinal k) {
+        if (pinned(k)) return;
         const double zero[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
-        if (pinned(j) && k < numOwned && !pinned(k))
-          layout.setBlock(values, k, layout.linkBlock(l, 0), zero);
-        if (pinned(k) && j < numOwned && !pinned(j))
-          layout.setBlock(values, j, layout.linkBlock(l, 1), zero);
+        for (LocalOrdinal i = start(k); i < start(k + 1); ++i)
+          if (pinned(other(i))) layout.setBlock(values, k, layout.endBlock(i), 1.0, zero);
       });
 }
 
@@ -194,23 +193,33 @@ void StepProblem::evaluate(const Vector& x, Vector* residual, CrsMatrix* jacobia
     // Effects compute both at once; a Jacobian-only evaluation discards the residual part.
     targets.residual = scratchResidual_;
   }
-  if (jacobian) {
-    jacobian->resumeFill();
-    jacobian->setAllToScalar(0.0);
-    targets.values = jacobian->getLocalMatrixDevice().values;
+  const auto addMassDiagonal = [&] {
     const auto values = targets.values;
     const auto layout = targets.layout;
     Kokkos::parallel_for(
         "hooke::StepProblem::massDiagonal",
         Kokkos::RangePolicy<ExecutionSpace>(0, network_.numOwnedNodes()),
         KOKKOS_LAMBDA(const LocalOrdinal k) { layout.addDiagonal(values, k, M(k)); });
+  };
+  // When the first effect writes every entry of J's owned rows, J is not zeroed first and the
+  // masses are added after it (the same sums, in the same order).
+  const bool firstWrites = jacobian && !effects_.empty() && effects_.front()->writesEveryEntry();
+  if (jacobian) {
+    jacobian->resumeFill();
+    targets.values = jacobian->getLocalMatrixDevice().values;
+    if (!firstWrites) {
+      jacobian->setAllToScalar(0.0);
+      addMassDiagonal();
+    }
   }
   for (size_t e = 0; e < effects_.size(); ++e) {
     Kokkos::Timer effectTimer;
+    targets.overwrite = firstWrites && e == 0;
     effects_[e]->assemble(targets);
     Kokkos::fence();
     effectCosts_[e].seconds += effectTimer.seconds();
     ++effectCosts_[e].evaluations;
+    if (targets.overwrite) addMassDiagonal();
   }
   if (numPinnedGlobal_ > 0) constrainPinned(targets.residual, targets.values);
   if (jacobian) jacobian->fillComplete();

@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <set>
+#include <utility>
 
 namespace {
 
@@ -23,6 +24,39 @@ struct Case {
   const char* name;
   const char* effects;  ///< the Scene/Effects sublist's body
 };
+
+/// Evaluates J at x into `J` (which holds another point's matrix, so that an entry left
+/// unwritten shows) and returns max |J - J_fd| over the free columns, and max |J|.
+std::pair<double, double> mismatch(const StepProblem& problem, const DistributedNetwork& network,
+                                   const Network& global, const Vector& x,
+                                   const std::set<std::int64_t>& pinned, CrsMatrix& J) {
+  problem.evaluate(x, nullptr, &J);
+  const double eps = 1e-6 * global.lengthScale();
+  Vector xp(network.dofMap()), xm(network.dofMap()), rp(network.dofMap()), rm(network.dofMap());
+  Vector unit(network.dofMap()), column(network.dofMap());
+  double worst = 0, largest = 0;
+  const auto n = static_cast<GlobalOrdinal>(network.dofMap()->getGlobalNumElements());
+  for (GlobalOrdinal c = 0; c < n; ++c) {
+    // A pinned dof is not an unknown: its column is zero and its row the identity times M.
+    if (pinned.count(c / 3)) continue;
+    Tpetra::deep_copy(xp, x);
+    Tpetra::deep_copy(xm, x);
+    unit.putScalar(0.0);
+    if (network.dofMap()->isNodeGlobalElement(c)) {
+      xp.sumIntoGlobalValue(c, eps);
+      xm.sumIntoGlobalValue(c, -eps);
+      unit.replaceGlobalValue(c, 1.0);
+    }
+    problem.evaluate(xp, &rp, nullptr);
+    problem.evaluate(xm, &rm, nullptr);
+    rp.update(-1.0 / (2 * eps), rm, 1.0 / (2 * eps));  // finite-difference column
+    J.apply(unit, column);
+    largest = std::max(largest, column.normInf());
+    column.update(-1.0, rp, 1.0);
+    worst = std::max(worst, column.normInf());
+  }
+  return {worst, largest};
+}
 
 class JacobianFiniteDifferences : public ::testing::TestWithParam<Case> {};
 
@@ -83,32 +117,9 @@ TEST_P(JacobianFiniteDifferences, RandomNetworkWithCompressedSprings) {
   }
   problem.setStep(z, y, {0.1 * 0.1, 10.0, 0.1});  // h^2 S / M up to 1e3: forces dominate J
   const auto J = problem.createMatrix();
-  problem.evaluate(x, nullptr, J.get());
+  problem.evaluate(z, nullptr, J.get());
 
-  const double eps = 1e-6 * global.lengthScale();
-  Vector xp(network.dofMap()), xm(network.dofMap()), rp(network.dofMap()), rm(network.dofMap());
-  Vector unit(network.dofMap()), column(network.dofMap());
-  double worst = 0, largest = 0;
-  const auto n = static_cast<GlobalOrdinal>(network.dofMap()->getGlobalNumElements());
-  for (GlobalOrdinal c = 0; c < n; ++c) {
-    // A pinned dof is not an unknown: its column is zero and its row the identity times M.
-    if (pinned.count(c / 3)) continue;
-    Tpetra::deep_copy(xp, x);
-    Tpetra::deep_copy(xm, x);
-    unit.putScalar(0.0);
-    if (network.dofMap()->isNodeGlobalElement(c)) {
-      xp.sumIntoGlobalValue(c, eps);
-      xm.sumIntoGlobalValue(c, -eps);
-      unit.replaceGlobalValue(c, 1.0);
-    }
-    problem.evaluate(xp, &rp, nullptr);
-    problem.evaluate(xm, &rm, nullptr);
-    rp.update(-1.0 / (2 * eps), rm, 1.0 / (2 * eps));  // finite-difference column
-    J->apply(unit, column);
-    largest = std::max(largest, column.normInf());
-    column.update(-1.0, rp, 1.0);
-    worst = std::max(worst, column.normInf());
-  }
+  const auto [worst, largest] = mismatch(problem, network, global, x, pinned, *J);
   EXPECT_LT(worst / largest, 1e-6) << "max |J - J_fd| = " << worst << ", max |J| = " << largest;
   EXPECT_GT(largest, 100 * global.masses[0]);  // K, not M, dominates the entries checked
   if (std::string(GetParam().name) == "pinned") {
@@ -135,5 +146,47 @@ INSTANTIATE_TEST_SUITE_P(
             <Parameter name="Offset" type="double" value="2.5"/>
             <Parameter name="Stiffness" type="double" value="300"/></ParameterList>)xml"}),
     [](const ::testing::TestParamInfo<Case>& p) { return std::string(p.param.name); });
+
+// Links between the same two nodes (IBAMR spring files may repeat a pair): their blocks share
+// one place in J, which the first writes and the others add to.
+TEST(JacobianFiniteDifferences, RepeatedLinks) {
+  const auto comm = Teuchos::DefaultComm<int>::getComm();
+  test::ScratchDir dir("jacobian-fd-repeated", *comm);
+  dir.write("net.vertex", "6\n0 0 0\n1 0.2 0\n1.9 1 0.3\n3 1.1 -0.2\n4.2 0.4 0.5\n5 1.3 0.1\n");
+  dir.write("net.spring",
+            "9\n0 1 10 1.5\n1 0 400 0.7\n1 2 50 1\n2 3 30 2\n3 2 70 0.5\n2 3 5 1.1\n"
+            "3 4 90 1\n4 5 20 1.4\n0 5 8 5.5\n");
+  const auto xml = dir.write("scene.xml", test::sceneXml(R"(
+    <ParameterList name="Scene">
+      <Parameter name="Vertex File" type="string" value="net.vertex"/>
+      <Parameter name="Spring File" type="string" value="net.spring"/>
+      <Parameter name="Node Mass" type="double" value="0.01"/>
+      <ParameterList name="Effects">
+        <ParameterList name="Dashpots"><Parameter name="Damping" type="double" value="2"/>
+          <Parameter name="Tangent" type="string" value="Exact"/></ParameterList>
+      </ParameterList>
+    </ParameterList>)"));
+  const Scene scene = loadScene(xml, SceneOptions(), *comm);
+  const Network& global = scene.network;
+  DistributedNetwork network(global, comm);
+  StepProblem problem(
+      network, global,
+      EffectRegistry::builtIn().build(scene.params->sublist("Scene").sublist("Effects"), global,
+                                      network, dir.path(), xml));
+  Vector x(network.dofMap()), z(network.dofMap()), y(network.dofMap());
+  for (size_t i = 0; i < network.dofMap()->getNodeNumElements(); ++i) {
+    const auto gid = network.dofMap()->getGlobalElement(i);
+    const auto li = static_cast<LocalOrdinal>(i);
+    x.replaceLocalValue(li, global.positions[gid]);
+    z.replaceLocalValue(li, global.positions[gid] + 0.05 * std::sin(gid));
+    y.replaceLocalValue(li, global.positions[gid] - 0.02 * std::cos(0.7 * gid));
+  }
+  problem.setStep(z, y, {0.1 * 0.1, 10.0, 0.1});
+  const auto J = problem.createMatrix();
+  problem.evaluate(z, nullptr, J.get());
+  const auto [worst, largest] = mismatch(problem, network, global, x, {}, *J);
+  EXPECT_LT(worst / largest, 1e-6) << "max |J - J_fd| = " << worst << ", max |J| = " << largest;
+  EXPECT_GT(largest, 100 * global.masses[0]);
+}
 
 }  // namespace

@@ -21,9 +21,10 @@ struct BlockLayout {
   OrdinalView rowLength;
   /// Per owned node: in-row offset of its own (diagonal) block.
   OrdinalView diagonal;
-  /// Per local link: in-row offset of the (k, j) block in k's rows (column 0) and of the (j, k)
-  /// block in j's rows (column 1); -1 where that endpoint is a ghost, whose rows live elsewhere.
-  Kokkos::View<LocalOrdinal* [2], DeviceType> linkBlock;
+  /// Per incidence entry i of owned node k (DistributedNetwork::Incidence): in-row offset, in
+  /// k's rows, of the block of the link's other end. In incidence order, so that gathers read
+  /// it in sequence.
+  OrdinalView endBlock;
 
   /// Adds s * B to the block at in-row offset `offset` of node k's rows (B symmetric, row-major).
   KOKKOS_INLINE_FUNCTION void addBlock(const ValuesView& values, LocalOrdinal k,
@@ -44,13 +45,13 @@ struct BlockLayout {
       for (int b = 0; b < kDim; ++b) values(start + a * stride + b) += s * B[3 * a + b];
   }
 
-  /// Overwrites the block at in-row offset `offset` of node k's rows with B.
+  /// Overwrites the block at in-row offset `offset` of node k's rows with s * B.
   KOKKOS_INLINE_FUNCTION void setBlock(const ValuesView& values, LocalOrdinal k,
-                                       LocalOrdinal offset, const double B[9]) const {
+                                       LocalOrdinal offset, double s, const double B[9]) const {
     const size_t start = rowStart(k) + offset;
     const size_t stride = rowLength(k);
     for (int a = 0; a < kDim; ++a)
-      for (int b = 0; b < kDim; ++b) values(start + a * stride + b) = B[3 * a + b];
+      for (int b = 0; b < kDim; ++b) values(start + a * stride + b) = s * B[3 * a + b];
   }
 
   /// Adds s to the three diagonal entries of node k's own block.

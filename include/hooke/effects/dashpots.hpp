@@ -29,9 +29,8 @@ class Dashpots final : public Effect {
   bool conservative() const override { return false; }
 
  private:
-  LinkNodesView ends_;
   DistributedNetwork::Incidence incidence_;
-  ScalarView damping_;
+  ScalarView damping_;  ///< per incidence entry
   LocalOrdinal numOwned_;
   bool exact_ = false;
 };

@@ -30,6 +30,9 @@ struct AssemblyTargets {
   /// Add the projected tangent: negative geometric (rotational) stiffness clamped at zero, so
   /// J stays symmetric positive definite. The residual is never changed.
   bool projectedTangent = false;
+  /// Write J's owned rows instead of adding to them (asked only of an effect whose
+  /// writesEveryEntry() is true, and only as the first): the step problem then need not zero J.
+  bool overwrite = false;
 
   bool wantsTangent() const { return values.extent(0) > 0; }
 };
@@ -55,6 +58,11 @@ class Effect {
 
   /// False when the tangent it adds is not symmetric (exact dashpots): CG cannot solve with it.
   virtual bool symmetricTangent() const { return true; }
+
+  /// True when, asked to overwrite (AssemblyTargets::overwrite), it writes every entry of the
+  /// owned rows of J. Only an effect over every link of the graph can: Springs. That spares a
+  /// pass that zeroes J and a read of every entry, a third of the assembly's memory traffic.
+  virtual bool writesEveryEntry() const { return false; }
 
   /// False when its force is not minus the gradient of energy() (damping): the step is then not
   /// the minimum of an incremental potential, and the line search judges by the residual.

@@ -13,11 +13,12 @@ class Springs final : public Effect {
   std::string name() const override { return "Springs"; }
   void assemble(const AssemblyTargets& targets) const override;
   double energy(const ConstDofView& positions, double time) const override;
+  /// The graph is the links and the diagonal: every owned row's entries are springs' blocks.
+  bool writesEveryEntry() const override { return true; }
 
  private:
-  LinkNodesView ends_;
   DistributedNetwork::Incidence incidence_;
-  ScalarView stiffness_, restLength_;
+  ScalarView stiffness_, restLength_;  ///< per incidence entry
   LocalOrdinal numOwned_;
 };
 

@@ -67,15 +67,17 @@ class DistributedNetwork {
 
   /// Per owned node k, the link ends at k: entries(start(k)) ... entries(start(k + 1) - 1), each
   /// 2 l + s for local link l whose end s (0 or 1) is k, ordered by the other end's global
-  /// index. Kernels over nodes gather their links' terms in that order: every row is written by
-  /// one thread (no atomics), in column order, and sums the same way on any partition.
+  /// index; other(i) is the far end of entry i (an overlap node index). Kernels over nodes
+  /// gather their links' terms in that order: every row is written by one thread (no atomics),
+  /// in column order, and sums the same way on any partition.
   struct Incidence {
-    OrdinalView start, entries;
+    OrdinalView start, entries, other;
   };
   const Incidence& incidence() const { return incidence_; }
+  /// A per-link property of the global network, one value per incidence entry (each link twice,
+  /// once for each owned end): gathers read it in order instead of jumping to the link.
+  ScalarView incidenceValues(const std::vector<double>& global, const char* label) const;
 
-  /// A per-link property of the global network restricted to the local links, on the device.
-  ScalarView localLinkValues(const std::vector<double>& global, const char* label) const;
   /// A per-node property (one value a node) restricted to the owned nodes, on the device.
   ScalarView ownedNodeValues(const std::vector<double>& global, const char* label) const;
   /// A per-dof property (3 values a node) restricted to the owned nodes, on the device.
@@ -93,6 +95,7 @@ class DistributedNetwork {
   std::vector<LocalOrdinal> linkNodesHost_;
   LinkNodesView linkNodes_;
   Incidence incidence_;
+  std::vector<LocalOrdinal> incidenceHost_;  ///< incidence_.entries on the host
 
   void buildIncidence();
 };
