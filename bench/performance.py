@@ -15,10 +15,12 @@ Sections (every timing a median of repeats, every comparison measured in this on
                MueLu's reuse of its aggregates;
   memory       peak resident memory per link (/usr/bin/time -v), and the largest lattice that
                steps on this machine.
-Writes docs/performance/performance.json, its PNG plots and docs/performance.md. --quick: tiny
-sizes into a scratch folder, so that the script never rots (tests/CMakeLists.txt runs it).
+Writes docs/performance/performance.json, its tables as CSV, its PNG plots and
+docs/performance.md. --quick: tiny sizes into a scratch folder, so that the script never rots
+(tests/CMakeLists.txt runs it). --from-json re-renders; with --largest it runs only that.
 """
 import argparse
+import csv
 import json
 import math
 import os
@@ -214,19 +216,52 @@ def memory_section(args, folder, sizes, largest):
     n_max = int(((0.8 * total - a["max_rss_bytes"]) / per_link / 9 + a["nodes"]) ** (1 / 3))
     result = dict(rows=rows, bytes_per_link=per_link, memory_bytes=total, n_estimate=n_max)
     if largest:
-        for n in (n_max, int(n_max * 0.9)):
-            try:
-                s = hooke(args.build, folder, lattice_scene(folder, n, 10 * DT_EXPLICIT, 1),
-                          solver_file(folder, "sgs"), measure_memory=True)
-            except SystemExit as e:
-                result.setdefault("failed", []).append(dict(n=n, why=str(e)[-300:]))
-                continue
-            result["largest"] = dict(n=n, nodes=s["nodes"], links=s["links"],
-                                     max_rss_bytes=s["max_rss_bytes"],
-                                     step_seconds=s["steps"][0]["wall_seconds"]["total"],
-                                     newton=s["steps"][0]["newton_iterations"])
-            break
+        result.update(largest_section(args, folder, n_max))
     return result
+
+
+def largest_section(args, folder, n_max):
+    """One step of the largest lattice the memory estimate allows (or 0.9 of its side)."""
+    result = {"failed": []}
+    for n in (n_max, int(n_max * 0.9)):
+        print(f"largest: {n}^3 ...", flush=True)
+        try:
+            s = hooke(args.build, folder, lattice_scene(folder, n, 10 * DT_EXPLICIT, 1),
+                      solver_file(folder, "sgs"), measure_memory=True)
+        except SystemExit as e:
+            result["failed"].append(dict(n=n, why=str(e)[-300:]))
+            continue
+        result["largest"] = dict(n=n, nodes=s["nodes"], links=s["links"],
+                                 max_rss_bytes=s["max_rss_bytes"],
+                                 step_seconds=s["steps"][0]["wall_seconds"]["total"],
+                                 newton=s["steps"][0]["newton_iterations"])
+        break
+    return result
+
+
+def write_csv(data, folder):
+    """The tables as CSV files next to the plots."""
+    def table(name, rows):
+        labels = [k for k in ("run", "variant", "preconditioner") if any(k in r for r in rows)]
+        keys = labels + sorted({k for r in rows for k, v in r.items()
+                                if not isinstance(v, (dict, list)) and k not in labels})
+        with open(os.path.join(folder, f"{name}.csv"), "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
+            w.writeheader()
+            w.writerows(rows)
+    table("kernels", data["kernels"])
+    scaling = []
+    for label, r in data["scaling"].items():
+        row = dict(run=label, **{k: v for k, v in r.items() if not isinstance(v, dict)})
+        for solver, step in r["steps_by_solver"].items():
+            row.update({f"{solver} {k}": v for k, v in step.items()})
+        scaling.append(row)
+    table("scaling", scaling)
+    table("preconditioners-vs-n", data["solvers"]["by_n"])
+    table("preconditioners-vs-dt", data["solvers"]["by_dt"])
+    table("setup-reuse", data["solvers"]["reuse"])
+    table("memory", data["memory"]["rows"] + ([dict(data["memory"]["largest"], largest=1)]
+                                                if "largest" in data["memory"] else []))
 
 
 def plots(data, folder):
@@ -344,10 +379,14 @@ def markdown(data):
              "into the SpMV (a pipelined CG) would close it."),
             f"- The assembly moves at least {big['assembly_bytes'] / 1e6:.0f} MB but reaches only "
             f"{as_rate / 1e9:.1f} GB/s ({100 * as_rate / bw:.0f} % of the triad): it is bound by arithmetic "
-            "(a square root, a division and some 60 flops per link end, twice per link), not by memory. "
-            "Gathering per node already took it from 41 to 11 ms on a 30³ lattice (3.7×, the "
-            "link loop scattered into rows far apart); vectorising over a node's links (Kokkos "
-            "ThreadVectorRange) and writing the blocks instead of zeroing and adding would be next.",
+            "(a square root, a division and some 60 flops per link end, twice per link, in scalar "
+            "code: the profile's hot spots are the square root's and the division's latency), not by "
+            "memory. What moved it: gathering per node instead of scattering per link (41 → 11 ms "
+            "on a 30³ lattice); reading everything per link end in incidence order instead of "
+            "looking it up by link, and letting the springs write J's rows instead of zeroing J and "
+            "adding to it (a third of the memory traffic): 54.9 → 29.8 ms on 50³. Next would be "
+            "evaluating each link once into a per-link buffer (half the arithmetic, more traffic) "
+            "or SIMD over a node's links; -march=native alone gained nothing measurable.",
             ]
     tri = {l: r["stream_triad_bytes_per_second"] for l, r in s.items()}
     if "serial 2 ranks" in tri:
@@ -367,19 +406,21 @@ def markdown(data):
             f"| {r['cg_iteration_seconds'] * 1e3:.3g} | {r['cg_iteration_seconds'] / r['spmv_bound_seconds']:.2f} |")
     out += ["", "Below about 10⁵ nodes the matrix lives in the last-level cache and beats STREAM; the "
             "largest size is the honest one.", "", "## One time step, split (1 core, default solver: CG + SGS)", "",
-            "| nodes | step ms | assembly | preconditioner setup | rest of the linear solve | rest | Newton/step | CG/Newton |",
-            "|" + "---|" * 8]
+            "| nodes | step ms | ms per Newton iteration | assembly | preconditioner setup | rest of the linear solve | rest | Newton/step | CG/Newton |",
+            "|" + "---|" * 9]
     for r in k:
-        setup = (r["sgs_initialize_seconds"] + r["sgs_compute_seconds"]) * r["newton_per_step"]
+        setup = r["sgs_compute_seconds"] * r["newton_per_step"]
         solve = r["step_linear_solve_seconds"] - setup
         rest = r["step_seconds"] - r["step_assembly_seconds"] - r["step_linear_solve_seconds"]
         pct = lambda v: f"{100 * v / r['step_seconds']:.0f} %"
-        out.append(f"| {r['nodes']:.3g} | {r['step_seconds'] * 1e3:.4g} | {pct(r['step_assembly_seconds'])} "
+        out.append(f"| {r['nodes']:.3g} | {r['step_seconds'] * 1e3:.4g} "
+                   f"| {r['step_seconds'] * 1e3 / r['newton_per_step']:.4g} | {pct(r['step_assembly_seconds'])} "
                    f"| {pct(setup)} | {pct(solve)} | {pct(rest)} | {r['newton_per_step']:.1f} | {r['cg_per_newton']:.1f} |")
-    out += ["", "Preconditioner setup is Ifpack2's initialize() + compute() for SGS measured on the same "
-            "matrix, times the Newton iterations; Stratimikos does both every Newton iteration.", "",
+    out += ["", "Preconditioner setup is Ifpack2's compute() for SGS measured on the same matrix, "
+            "times the Newton iterations (Hooke's Ifpack2 factory keeps initialize() for the run). "
+            "With SGS, CG's own iterations are the step.", "",
             "## Ifpack2: initialize() once instead of every Newton iteration", "",
-            "| nodes | preconditioner | initialize ms | compute ms | apply ms | setup per Newton iteration, now / compute only |",
+            "| nodes | preconditioner | initialize ms | compute ms | apply ms | set-up per Newton iteration, Stratimikos's factory / Hooke's (compute only) |",
             "|" + "---|" * 6]
     for r in k:
         for pc in IFPACK2:
@@ -455,7 +496,8 @@ def main():
     p.add_argument("--quick", action="store_true", help="tiny sizes, into a scratch folder")
     p.add_argument("--from-json", help="re-render the tables and plots from a performance.json")
     p.add_argument("--largest", action="store_true",
-                   help="also run one step of the largest lattice the memory allows (long)")
+                   help="also run one step of the largest lattice the memory allows (long); with "
+                        "--from-json only that, added to the JSON")
     p.add_argument("--out", help="where performance.md and its folder go (default: docs/)")
     args = p.parse_args()
     with tempfile.TemporaryDirectory(prefix="hooke-performance-") as work:
@@ -464,6 +506,10 @@ def main():
         os.makedirs(folder, exist_ok=True)
         if args.from_json:
             data = json.load(open(args.from_json))
+            if args.largest:
+                data["memory"].update(largest_section(args, work, data["memory"]["n_estimate"]))
+                json.dump(data, open(os.path.join(folder, "performance.json"), "w"), indent=1)
+            write_csv(data, folder)
             plots(data, folder)
             open(os.path.join(docs, "performance.md"), "w").write(markdown(data))
             print(f"re-rendered {os.path.join(docs, 'performance.md')} from {args.from_json}")
@@ -479,6 +525,7 @@ def main():
         data["solvers"] = dict(by_n=by_n, by_dt=by_dt, reuse=reuse)
         data["memory"] = memory_section(args, work, sizes, largest)
         json.dump(data, open(os.path.join(folder, "performance.json"), "w"), indent=1)
+        write_csv(data, folder)
         plots(data, folder)
         text = markdown(data)
         open(os.path.join(docs, "performance.md"), "w").write(text)
