@@ -4,7 +4,9 @@
 // Each step solves r(X) = M (X - Z) - h^2 F(X) = 0 with the Newton matrix J = M + h^2 K,
 // K = -dF/dX (see docs/architecture.md). An effect only *adds* its share: -h^2 F_e to r and
 // +h^2 K_e to J. Zeroing, the mass terms, pinned rows and fill are the step problem's job, so
-// an effect knows nothing of time integration or of the other effects.
+// an effect knows nothing of time integration or of the other effects. (One exception, for
+// speed: the first effect may be asked to write J's rows instead of adding, which saves the
+// zeroing; see writesEveryEntry.)
 
 #include "hooke/assembly/block_layout.hpp"
 #include "hooke/core/types.hpp"
