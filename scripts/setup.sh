@@ -5,7 +5,9 @@
 #   bash scripts/setup.sh bench NAME [arguments]  installs, builds, runs bench/NAME.py (e.g.
 #                                                 accuracy, performance), which rewrites docs/
 # Environment: HOOKE_BUILD_DIR (default ./build), HOOKE_CMAKE_ARGS (extra CMake arguments, e.g.
-# -DTrilinos_DIR=/opt/trilinos-openmp/lib/cmake/Trilinos for another Trilinos).
+# -DTrilinos_DIR=/opt/trilinos-openmp/lib/cmake/Trilinos for another Trilinos),
+# HOOKE_OPENMP_TRILINOS (default /opt/trilinos-openmp: `bench performance` also builds Hooke on
+# it into BUILD-omp, for the OpenMP rows, when it exists).
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -33,7 +35,18 @@ case "$mode" in
     python=/usr/bin/python3
     [ -x "$python" ] || python=python3
     case "$name" in
-      performance) exec "$python" "$here/bench/$name.py" --build "$build" "$@" ;;
+      performance)
+        # The OpenMP rows need Hooke built on an OpenMP Trilinos
+        # (scripts/build-trilinos-openmp.sh); without one the study runs without them.
+        omp_trilinos=${HOOKE_OPENMP_TRILINOS:-/opt/trilinos-openmp}/lib/cmake/Trilinos
+        omp=()
+        if [ -d "$omp_trilinos" ]; then
+          cmake -S "$here" -B "$build-omp" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+            -DTrilinos_DIR="$omp_trilinos"
+          cmake --build "$build-omp" -j "$(nproc)"
+          omp=(--omp-build "$build-omp")
+        fi
+        exec "$python" "$here/bench/$name.py" --build "$build" "${omp[@]}" "$@" ;;
       *) exec "$python" "$here/bench/$name.py" --hooke "$build/bin/hooke" "$@" ;;
     esac
     ;;
