@@ -226,13 +226,13 @@ int main(int argc, char* argv[]) {
 
   // name, Ifpack2 type, relaxation type (two-stage SGS replaces the sequential triangular
   // sweeps by Jacobi inner sweeps, so that threads can share it)
-  const std::vector<std::array<std::string, 3>> preconditioners = {
-      {"sgs", "RELAXATION", "Symmetric Gauss-Seidel"},
-      {"two_stage_sgs", "RELAXATION", "Two-stage Symmetric Gauss-Seidel"},
-      {"chebyshev", "CHEBYSHEV", ""},
-      {"riluk", "RILUK", ""}};
-  for (const auto& [name, type, relaxation] :
-       o.preconditioners ? preconditioners : decltype(preconditioners){}) {
+  std::vector<std::array<std::string, 3>> preconditioners;
+  if (o.preconditioners)
+    preconditioners = {{"sgs", "RELAXATION", "Symmetric Gauss-Seidel"},
+                       {"two_stage_sgs", "RELAXATION", "Two-stage Symmetric Gauss-Seidel"},
+                       {"chebyshev", "CHEBYSHEV", ""},
+                       {"riluk", "RILUK", ""}};
+  for (const auto& [name, type, relaxation] : preconditioners) {
     Teuchos::RCP<const Tpetra::RowMatrix<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>> A = J;
     auto prec = Ifpack2::Factory::create(type, A);
     Teuchos::ParameterList list;

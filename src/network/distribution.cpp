@@ -97,15 +97,14 @@ void DistributedNetwork::buildIncidence() {
   incidence_.start = toDevice(start, "hooke::incidenceStart");
   incidence_.entries = toDevice(entries, "hooke::incidence");
   incidence_.other = toDevice(other, "hooke::incidenceOther");
-  incidenceHost_ = std::move(entries);
 }
 
 ScalarView DistributedNetwork::incidenceValues(const std::vector<double>& global,
                                                const char* label) const {
-  ScalarView values(std::string(label), incidenceHost_.size());
+  const auto entries = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), incidence_.entries);
+  ScalarView values(std::string(label), entries.extent(0));
   auto mirror = Kokkos::create_mirror_view(values);
-  for (size_t i = 0; i < incidenceHost_.size(); ++i)
-    mirror(i) = global[globalLinks_[incidenceHost_[i] / 2]];
+  for (size_t i = 0; i < entries.extent(0); ++i) mirror(i) = global[globalLinks_[entries(i) / 2]];
   Kokkos::deep_copy(values, mirror);
   return values;
 }

@@ -25,12 +25,25 @@ struct Case {
   const char* effects;  ///< the Scene/Effects sublist's body
 };
 
-/// Evaluates J at x into `J` (which holds another point's matrix, so that an entry left
-/// unwritten shows) and returns max |J - J_fd| over the free columns, and max |J|.
-std::pair<double, double> mismatch(const StepProblem& problem, const DistributedNetwork& network,
-                                   const Network& global, const Vector& x,
-                                   const std::set<std::int64_t>& pinned, CrsMatrix& J) {
-  problem.evaluate(x, nullptr, &J);
+/// x: the network's positions; Z (shifted by up to zShift) and the velocity origin Y nearby, so
+/// that inertia, velocity (dashpots, target damping) and forces all contribute. J is assembled
+/// at Z first and then at x into the same matrix, so that an entry left unwritten shows.
+/// Returns max |J - J_fd| over the free columns, and max |J|.
+std::pair<double, double> mismatch(StepProblem& problem, const DistributedNetwork& network,
+                                   const Network& global, const std::set<std::int64_t>& pinned,
+                                   double zShift) {
+  Vector x(network.dofMap()), z(network.dofMap()), y(network.dofMap());
+  for (size_t i = 0; i < network.dofMap()->getNodeNumElements(); ++i) {
+    const auto gid = network.dofMap()->getGlobalElement(i);
+    const auto li = static_cast<LocalOrdinal>(i);
+    x.replaceLocalValue(li, global.positions[gid]);
+    z.replaceLocalValue(li, global.positions[gid] + zShift * std::sin(gid));
+    y.replaceLocalValue(li, global.positions[gid] - 0.02 * std::cos(0.7 * gid));
+  }
+  problem.setStep(z, y, {0.1 * 0.1, 10.0, 0.1});  // h^2 S / M up to 1e3: forces dominate J
+  const auto J = problem.createMatrix();
+  problem.evaluate(z, nullptr, J.get());
+  problem.evaluate(x, nullptr, J.get());
   const double eps = 1e-6 * global.lengthScale();
   Vector xp(network.dofMap()), xm(network.dofMap()), rp(network.dofMap()), rm(network.dofMap());
   Vector unit(network.dofMap()), column(network.dofMap());
@@ -50,7 +63,7 @@ std::pair<double, double> mismatch(const StepProblem& problem, const Distributed
     problem.evaluate(xp, &rp, nullptr);
     problem.evaluate(xm, &rm, nullptr);
     rp.update(-1.0 / (2 * eps), rm, 1.0 / (2 * eps));  // finite-difference column
-    J.apply(unit, column);
+    J->apply(unit, column);
     largest = std::max(largest, column.normInf());
     column.update(-1.0, rp, 1.0);
     worst = std::max(worst, column.normInf());
@@ -105,21 +118,8 @@ TEST_P(JacobianFiniteDifferences, RandomNetworkWithCompressedSprings) {
   for (const auto& effect : problem.effects())
     for (auto node : effect->pinnedNodes()) pinned.insert(node);
 
-  // x: the network's positions; Z and the velocity origin Y nearby, so that inertia, velocity
-  // (dashpots, target damping) and forces all contribute. Half the nodes sit below the ground.
-  Vector x(network.dofMap()), z(network.dofMap()), y(network.dofMap());
-  for (size_t i = 0; i < network.dofMap()->getNodeNumElements(); ++i) {
-    const auto gid = network.dofMap()->getGlobalElement(i);
-    const auto li = static_cast<LocalOrdinal>(i);
-    x.replaceLocalValue(li, global.positions[gid]);
-    z.replaceLocalValue(li, global.positions[gid] + 0.01 * std::sin(gid));
-    y.replaceLocalValue(li, global.positions[gid] - 0.02 * std::cos(0.7 * gid));
-  }
-  problem.setStep(z, y, {0.1 * 0.1, 10.0, 0.1});  // h^2 S / M up to 1e3: forces dominate J
-  const auto J = problem.createMatrix();
-  problem.evaluate(z, nullptr, J.get());
-
-  const auto [worst, largest] = mismatch(problem, network, global, x, pinned, *J);
+  // Half the nodes sit below the ground.
+  const auto [worst, largest] = mismatch(problem, network, global, pinned, 0.01);
   EXPECT_LT(worst / largest, 1e-6) << "max |J - J_fd| = " << worst << ", max |J| = " << largest;
   EXPECT_GT(largest, 100 * global.masses[0]);  // K, not M, dominates the entries checked
   if (std::string(GetParam().name) == "pinned") {
@@ -173,18 +173,7 @@ TEST(JacobianFiniteDifferences, RepeatedLinks) {
       network, global,
       EffectRegistry::builtIn().build(scene.params->sublist("Scene").sublist("Effects"), global,
                                       network, dir.path(), xml));
-  Vector x(network.dofMap()), z(network.dofMap()), y(network.dofMap());
-  for (size_t i = 0; i < network.dofMap()->getNodeNumElements(); ++i) {
-    const auto gid = network.dofMap()->getGlobalElement(i);
-    const auto li = static_cast<LocalOrdinal>(i);
-    x.replaceLocalValue(li, global.positions[gid]);
-    z.replaceLocalValue(li, global.positions[gid] + 0.05 * std::sin(gid));
-    y.replaceLocalValue(li, global.positions[gid] - 0.02 * std::cos(0.7 * gid));
-  }
-  problem.setStep(z, y, {0.1 * 0.1, 10.0, 0.1});
-  const auto J = problem.createMatrix();
-  problem.evaluate(z, nullptr, J.get());
-  const auto [worst, largest] = mismatch(problem, network, global, x, {}, *J);
+  const auto [worst, largest] = mismatch(problem, network, global, {}, 0.05);
   EXPECT_LT(worst / largest, 1e-6) << "max |J - J_fd| = " << worst << ", max |J| = " << largest;
   EXPECT_GT(largest, 100 * global.masses[0]);
 }

@@ -95,7 +95,6 @@ class DistributedNetwork {
   std::vector<LocalOrdinal> linkNodesHost_;
   LinkNodesView linkNodes_;
   Incidence incidence_;
-  std::vector<LocalOrdinal> incidenceHost_;  ///< incidence_.entries on the host
 
   void buildIncidence();
 };

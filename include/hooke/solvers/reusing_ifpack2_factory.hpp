@@ -33,7 +33,6 @@ class ReusingIfpack2Factory
                       const Thyra::ESupportSolveUse use) const override {
     if (auto existing = reusable(*fwdOpSrc, prec)) {
       existing->compute();
-      ++computeOnly_;
       return;
     }
     Base::initializePrec(fwdOpSrc, prec, use);
@@ -52,9 +51,6 @@ class ReusingIfpack2Factory
     }();
     return valid;
   }
-
-  /// How many initializePrec calls only recomputed (for tests and benchmarks).
-  long computeOnlyCount() const { return computeOnly_; }
 
  private:
   /// The preconditioner that `prec` already holds, if it was built on this very matrix and its
@@ -77,8 +73,6 @@ class ReusingIfpack2Factory
       return Teuchos::null;
     return ifpack2;
   }
-
-  mutable long computeOnly_ = 0;
 };
 
 }  // namespace hooke
