@@ -19,6 +19,7 @@ add_library(hooke
   problem/step_problem.cpp
   solvers/linear_solver.cpp
   solvers/newton_solver.cpp
+  solvers/convergence_tests.cpp
   solvers/newton_strategies.cpp
   integrators/integrator.cpp
   integrators/backward_euler.cpp

@@ -185,11 +185,12 @@ foreach(case stiffness_ratio mass_ratio large_dt all_compressed near_coincident 
   endforeach()
 endforeach()
 hooke_mpi_test(test_hard_path RANKS 1 2 SOURCES hard/test_indefinite.cpp LABELS hard)
-# ... and the suite shows the failure it guards against: the exact tangent with CG breaks
+# ... and the suite shows the failure it guards against: the exact tangent with CG alone breaks
 # down on the all-compressed case, and the run stops cleanly with exit code 2 and a message.
 hooke_expect_error(hard.all_compressed.exact-tangent-fails FAILED_RUN EXIT 2 RANKS 1
   ARGS ${CMAKE_CURRENT_SOURCE_DIR}/hard/all_compressed/scene.xml
        --set "Nonlinear Solver/Tangent=Exact" --set "Time Integration/Maximum Step Halvings=0"
+       --set "Nonlinear Solver/Indefinite Solver=None"
   CONTAINS "step 1" "the linear solve broke down" "last good state (step 0" "checkpoint.hkp")
 # Both initial guesses reach the reference root.
 add_test(NAME reference.random_network.inertial-guess
@@ -272,3 +273,48 @@ foreach(case mpiexec-sigterm rank-sigterm sigint)
   set_tests_properties(signal.${case} PROPERTIES LABELS "cli;mpi" PROCESSORS ${ranks}
     ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 600)
 endforeach()
+
+# Converged must mean converged (issue 13; tests/hard/README.md, "Distance to the root"): the
+# checked step of each case is judged by the exact-Newton distance of Hooke's answer to the
+# step's root, rebuilt in numpy (tools/check_root.py; limits in the case's root.json), on 1 rank
+# and on 2 ranks, whose answers must agree; no step may be sub-stepped. The checker itself is
+# checked on reference cases (Hooke's answer there is at round-off) and by --self-test (an answer
+# moved by 1e-6 L must measure 1e-6).
+# HOOKE_OPEN_CASES adds the cases issue 13 has not closed yet (tests/hard/README.md says how
+# each fails today); they stay out of CI until they pass.
+option(HOOKE_OPEN_CASES "Also test the hard cases that do not pass yet" OFF)
+set(root_cases tied_sheet tied_sheet_damped disconnected heavy_particle heavy_particle_alone
+    far_marker huge_dt reference/single_spring reference/cloth reference/random_network)
+if(HOOKE_OPEN_CASES)
+  list(APPEND root_cases ibamr_filament ground_impact)
+endif()
+foreach(case IN LISTS root_cases)
+  if(case MATCHES "^reference/")
+    set(folder ${CMAKE_CURRENT_SOURCE_DIR}/${case})
+  else()
+    set(folder ${CMAKE_CURRENT_SOURCE_DIR}/hard/${case})
+  endif()
+  string(REPLACE "/" "." name ${case})
+  add_test(NAME root.${name}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_root.py
+      --hooke $<TARGET_FILE:hooke_app> --case ${folder} --compare-ranks
+      "--launcher=${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 1"
+      "--rank-launcher=${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2")
+  set_tests_properties(root.${name} PROPERTIES LABELS "hard;mpi" PROCESSORS 2
+    ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 300)
+endforeach()
+add_test(NAME root.self-test
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_root.py
+    --hooke $<TARGET_FILE:hooke_app> --case ${CMAKE_CURRENT_SOURCE_DIR}/reference/cloth --self-test
+    "--launcher=${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 1")
+set_tests_properties(root.self-test PROPERTIES LABELS "hard;mpi" ENVIRONMENT "${HOOKE_TEST_ENV}")
+
+# Nothing silent: a run that completes only by rejecting solves says so on its final line and
+# under "warnings" (CG alone on the all-compressed case's exact tangent breaks down).
+add_test(NAME hard.all_compressed.warnings
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/expect_warnings.py
+    --contains "rejected solve" --contains "sub-steps" --
+    $<TARGET_FILE:hooke_app> ${CMAKE_CURRENT_SOURCE_DIR}/hard/all_compressed/scene.xml
+    --set "Nonlinear Solver/Tangent=Exact" --set "Nonlinear Solver/Indefinite Solver=None")
+set_tests_properties(hard.all_compressed.warnings PROPERTIES LABELS "hard;cli"
+  ENVIRONMENT "${HOOKE_TEST_ENV}")

@@ -142,10 +142,16 @@ int main(int argc, char* argv[]) {
         newton += s.newton.iterations();
         for (int it : s.newton.linearIterations) linear += it;
       }
+      for (const auto& warning : summary.warnings)
+        std::cout << "hooke: warning: " << warning << '\n';
       std::cout << "hooke: " << summary.steps.size() << " steps of " << summary.nodes
                 << " nodes on " << summary.ranks << " rank(s): " << newton << " Newton and "
-                << linear << " linear iterations; outputs in "
-                << scene.params->sublist("Output").get<std::string>("Directory") << '\n';
+                << linear << " linear iterations";
+      if (!summary.warnings.empty())
+        std::cout << "; " << summary.warnings.size() << " warning(s), listed above and in "
+                  << "summary.json";
+      std::cout << "; outputs in " << scene.params->sublist("Output").get<std::string>("Directory")
+                << '\n';
     }
     return 0;
   } catch (const hooke::InputError& e) {

@@ -16,6 +16,7 @@ template <bool kTangent>
 struct DashpotAssembly {
   ConstDofView x, y;
   DofView r;
+  ScalarView magnitude;  ///< empty unless the convergence test asks
   ValuesView values;
   BlockLayout layout;
   OrdinalView start, other;
@@ -24,7 +25,7 @@ struct DashpotAssembly {
   bool exact, projected;
 
   KOKKOS_INLINE_FUNCTION void operator()(const LocalOrdinal k) const {
-    double force[3] = {0, 0, 0}, diagonal[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+    double force[3] = {0, 0, 0}, diagonal[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0}, size = 0;
     for (LocalOrdinal i = start(k); i < start(k + 1); ++i) {
       const LocalOrdinal j = other(i);
       double d[3], w[3];
@@ -41,6 +42,7 @@ struct DashpotAssembly {
       for (int a = 0; a < 3; ++a) v[a] = w[a] - s * e[a];  // (I - P) w
       const double Dl = D(i);
       for (int a = 0; a < 3; ++a) force[a] += Dl * s * e[a];
+      size += Kokkos::Experimental::fabs(Dl * s);
       if constexpr (kTangent) {
         double G[9];
         for (int a = 0; a < 3; ++a)
@@ -54,6 +56,7 @@ struct DashpotAssembly {
       }
     }
     for (int a = 0; a < 3; ++a) r(3 * k + a) -= h2 * force[a];
+    if (magnitude.extent(0) > 0) magnitude(k) += h2 * size;
     if constexpr (kTangent) layout.addOwnBlock(values, k, layout.diagonal(k), h2, diagonal);
   }
 };
@@ -99,14 +102,15 @@ void Dashpots::assemble(const AssemblyTargets& t) const {
   const auto policy = Kokkos::RangePolicy<ExecutionSpace>(0, numOwned_);
   const auto& in = incidence_;
   if (t.wantsTangent()) {
-    const DashpotAssembly<true> kernel{
-        t.positions, t.velocityOrigin, t.residual,      t.values, t.layout, in.start,
-        in.other,    damping_,         t.velocityScale, t.h2,     exact_,   t.projectedTangent};
+    const DashpotAssembly<true> kernel{t.positions,       t.velocityOrigin, t.residual, t.magnitude,
+                                       t.values,          t.layout,         in.start,   in.other,
+                                       damping_,          t.velocityScale,  t.h2,       exact_,
+                                       t.projectedTangent};
     Kokkos::parallel_for("hooke::Dashpots::assemble", policy, kernel);
   } else {
     const DashpotAssembly<false> kernel{
-        t.positions, t.velocityOrigin, t.residual,      t.values, t.layout, in.start,
-        in.other,    damping_,         t.velocityScale, t.h2,     exact_,   false};
+        t.positions, t.velocityOrigin, t.residual,      t.magnitude, t.values, t.layout, in.start,
+        in.other,    damping_,         t.velocityScale, t.h2,        exact_,   false};
     Kokkos::parallel_for("hooke::Dashpots::residual", policy, kernel);
   }
 }

@@ -1,5 +1,7 @@
 #include "hooke/effects/gravity.hpp"
 
+#include <cmath>
+
 #include <Teuchos_StandardParameterEntryValidators.hpp>
 
 namespace hooke {
@@ -27,13 +29,16 @@ Gravity::Gravity(const EffectContext& context)
 void Gravity::assemble(const AssemblyTargets& t) const {
   const auto M = masses_;
   const auto r = t.residual;
+  const auto size = t.magnitude;
   const double h2 = t.h2, gx = g_[0], gy = g_[1], gz = g_[2];
+  const double g = std::sqrt(gx * gx + gy * gy + gz * gz);
   Kokkos::parallel_for(
       "hooke::Gravity::assemble", Kokkos::RangePolicy<ExecutionSpace>(0, M.extent(0)),
       KOKKOS_LAMBDA(const LocalOrdinal k) {
         r(3 * k) -= h2 * M(k) * gx;
         r(3 * k + 1) -= h2 * M(k) * gy;
         r(3 * k + 2) -= h2 * M(k) * gz;
+        if (size.extent(0) > 0) size(k) += h2 * M(k) * g;
       });
 }
 

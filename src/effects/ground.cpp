@@ -39,6 +39,7 @@ Ground::Ground(const EffectContext& context)
 void Ground::assemble(const AssemblyTargets& t) const {
   const auto x = t.positions;
   const auto r = t.residual;
+  const auto size = t.magnitude;
   const auto values = t.values;
   const auto layout = t.layout;
   const double h2 = t.h2, c = offset_, k = stiffness_;
@@ -50,6 +51,7 @@ void Ground::assemble(const AssemblyTargets& t) const {
         const double p = c - (n[0] * x(3 * i) + n[1] * x(3 * i + 1) + n[2] * x(3 * i + 2));
         if (p <= 0) return;
         for (int a = 0; a < 3; ++a) r(3 * i + a) -= h2 * k * p * n[a];
+        if (size.extent(0) > 0) size(i) += h2 * k * p;
         if (tangent) {
           double B[9];
           for (int a = 0; a < 3; ++a)

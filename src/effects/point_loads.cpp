@@ -60,12 +60,18 @@ void PointLoads::assemble(const AssemblyTargets& t) const {
   const auto nodes = nodes_;
   const auto f = forces_;
   const auto r = t.residual;
+  const auto size = t.magnitude;
   const double scale = t.h2 * ramp(t.time);
   // Several loads may share a node, so the scatter is atomic when threads run.
   Kokkos::parallel_for(
       "hooke::PointLoads::assemble", Kokkos::RangePolicy<ExecutionSpace>(0, nodes.extent(0)),
       KOKKOS_LAMBDA(const LocalOrdinal i) {
         for (int a = 0; a < 3; ++a) scatterAdd(r(3 * nodes(i) + a), -scale * f(3 * i + a));
+        if (size.extent(0) > 0)
+          scatterAdd(size(nodes(i)), Kokkos::Experimental::fabs(scale) *
+                                         Kokkos::Experimental::sqrt(f(3 * i) * f(3 * i) +
+                                                                    f(3 * i + 1) * f(3 * i + 1) +
+                                                                    f(3 * i + 2) * f(3 * i + 2)));
       });
 }
 

@@ -12,10 +12,11 @@ namespace {
 /// a loop over links scatters into rows far apart; with one division a link, measured 3.7x
 /// faster on a 30^3 lattice). Everything per link end (far node, block offset, stiffness, rest
 /// length) is stored in incidence order and read in sequence, not looked up by link.
-template <bool kTangent>
+template <bool kTangent, bool kMagnitude = false>
 struct SpringAssembly {
   ConstDofView x;
   DofView r;
+  ScalarView magnitude;
   ValuesView values;
   BlockLayout layout;
   OrdinalView start, other;
@@ -24,7 +25,7 @@ struct SpringAssembly {
   bool projected, overwrite;
 
   KOKKOS_INLINE_FUNCTION void operator()(const LocalOrdinal k) const {
-    double force[3] = {0, 0, 0}, diagonal[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+    double force[3] = {0, 0, 0}, diagonal[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0}, size = 0;
     for (LocalOrdinal i = start(k); i < start(k + 1); ++i) {
       const LocalOrdinal j = other(i);
       double d[3], f[3];
@@ -43,8 +44,11 @@ struct SpringAssembly {
         SpringLaw::force(d, S(i), R0(i), f);
       }
       for (int a = 0; a < 3; ++a) force[a] += f[a];
+      if constexpr (kMagnitude)
+        size += Kokkos::Experimental::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
     }
     for (int a = 0; a < 3; ++a) r(3 * k + a) -= h2 * force[a];
+    if constexpr (kMagnitude) magnitude(k) += h2 * size;
     if constexpr (kTangent) {
       if (overwrite)
         layout.setBlock(values, k, layout.diagonal(k), h2, diagonal);
@@ -66,13 +70,18 @@ void Springs::assemble(const AssemblyTargets& t) const {
   const auto policy = Kokkos::RangePolicy<ExecutionSpace>(0, numOwned_);
   if (t.wantsTangent()) {
     const SpringAssembly<true> kernel{
-        t.positions, t.residual,  t.values, t.layout,           incidence_.start, incidence_.other,
-        stiffness_,  restLength_, t.h2,     t.projectedTangent, t.overwrite};
+        t.positions,      t.residual, t.magnitude, t.values, t.layout,           incidence_.start,
+        incidence_.other, stiffness_, restLength_, t.h2,     t.projectedTangent, t.overwrite};
     Kokkos::parallel_for("hooke::Springs::assemble", policy, kernel);
+  } else if (t.magnitude.extent(0) > 0) {
+    const SpringAssembly<false, true> kernel{
+        t.positions,      t.residual, t.magnitude, t.values, t.layout, incidence_.start,
+        incidence_.other, stiffness_, restLength_, t.h2,     false,    false};
+    Kokkos::parallel_for("hooke::Springs::magnitude", policy, kernel);
   } else {
     const SpringAssembly<false> kernel{
-        t.positions, t.residual, t.values, t.layout, incidence_.start, incidence_.other, stiffness_,
-        restLength_, t.h2,       false,    false};
+        t.positions,      t.residual, t.magnitude, t.values, t.layout, incidence_.start,
+        incidence_.other, stiffness_, restLength_, t.h2,     false,    false};
     Kokkos::parallel_for("hooke::Springs::residual", policy, kernel);
   }
 }

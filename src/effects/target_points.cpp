@@ -30,7 +30,6 @@ TargetPoints::TargetPoints(const EffectContext& context) {
   if (file.empty()) throw InputError(context.origin + "/File: a .target file is required");
   const auto& global = context.global;
   const auto data = io::readTargetFile(file, global.numNodes());
-  for (double eta : data.damping) damped_ = damped_ || eta > 0;
   std::vector<double> where;
   const auto positionsFile = effectFile(context, "Target Positions File");
   if (!positionsFile.empty()) {
@@ -78,6 +77,7 @@ void TargetPoints::assemble(const AssemblyTargets& t) const {
   const auto kappa = stiffness_, eta = damping_;
   const auto x = t.positions, y = t.velocityOrigin;
   const auto r = t.residual;
+  const auto size = t.magnitude;
   const auto values = t.values;
   const auto layout = t.layout;
   const double h2 = t.h2, c = t.velocityScale;
@@ -86,11 +86,16 @@ void TargetPoints::assemble(const AssemblyTargets& t) const {
       "hooke::TargetPoints::assemble", Kokkos::RangePolicy<ExecutionSpace>(0, nodes.extent(0)),
       KOKKOS_LAMBDA(const LocalOrdinal m) {
         const LocalOrdinal k = nodes(m);
+        double spring = 0, damper = 0;  // squared sizes of the two terms
         for (int a = 0; a < 3; ++a) {
           const double u = c * (x(3 * k + a) - y(3 * k + a));
-          const double f = kappa(m) * (target(3 * m + a) - x(3 * k + a)) - eta(m) * u;
-          r(3 * k + a) -= h2 * f;
+          const double pull = kappa(m) * (target(3 * m + a) - x(3 * k + a));
+          r(3 * k + a) -= h2 * (pull - eta(m) * u);
+          spring += pull * pull;
+          damper += eta(m) * u * eta(m) * u;
         }
+        if (size.extent(0) > 0)
+          size(k) += h2 * (Kokkos::Experimental::sqrt(spring) + Kokkos::Experimental::sqrt(damper));
         if (tangent) layout.addDiagonal(values, k, h2 * (kappa(m) + eta(m) * c));
       });
 }
@@ -106,6 +111,24 @@ double TargetPoints::energy(const ConstDofView& x, double) const {
         for (int a = 0; a < 3; ++a) {
           const double d = x(3 * nodes(m) + a) - target(3 * m + a);
           sum += 0.5 * kappa(m) * d * d;
+        }
+      },
+      total);
+  return total;
+}
+
+double TargetPoints::dampingPotential(const ConstDofView& x, const ConstDofView& y,
+                                      double c) const {
+  const auto nodes = nodes_;
+  const auto eta = damping_;
+  double total = 0;
+  Kokkos::parallel_reduce(
+      "hooke::TargetPoints::dampingPotential",
+      Kokkos::RangePolicy<ExecutionSpace>(0, nodes.extent(0)),
+      KOKKOS_LAMBDA(const LocalOrdinal m, double& sum) {
+        for (int a = 0; a < 3; ++a) {
+          const double d = x(3 * nodes(m) + a) - y(3 * nodes(m) + a);
+          sum += 0.5 * c * eta(m) * d * d;
         }
       },
       total);

@@ -12,7 +12,10 @@ StepData BackwardEuler::predict(const State& state, double dt, Vector& predictor
 }
 
 void BackwardEuler::advance(State& state, const Vector& solved, double dt) {
-  state.velocities->update(1.0 / dt, solved, -1.0 / dt, *state.positions, 0.0);
+  // (X - X^n) / dt, not X/dt - X^n/dt: the difference first, exact for nearby coordinates,
+  // then one rounding (the other order loses ~1e-7 relative at coordinates of 1e7).
+  state.velocities->update(1.0, solved, -1.0, *state.positions, 0.0);
+  state.velocities->scale(1.0 / dt);
   Tpetra::deep_copy(*state.positions, solved);
   state.time += dt;
 }

@@ -39,7 +39,9 @@ void Bdf2::advance(State& state, const Vector& solved, double dt) {
   Tpetra::deep_copy(*previousX_, *state.positions);
   Tpetra::deep_copy(*previousU_, *state.velocities);
   previousDt_ = dt;
-  state.velocities->update(velocityScale_, solved, -velocityScale_, *origin_, 0.0);
+  // The difference first, as in BackwardEuler::advance.
+  state.velocities->update(1.0, solved, -1.0, *origin_, 0.0);
+  state.velocities->scale(velocityScale_);
   Tpetra::deep_copy(*state.positions, solved);
   state.time += dt;
 }

@@ -47,6 +47,26 @@ double Network::positionScale() const {
   return std::max(lengthScale(), largest);
 }
 
+double Network::linkLengthScale() const {
+  std::vector<double> lengths;
+  for (std::int64_t l = 0; l < numLinks(); ++l) {
+    double squared = 0;
+    for (int a = 0; a < 3; ++a) {
+      const double d =
+          positions[3 * linkNodes[2 * l + 1] + a] - positions[3 * linkNodes[2 * l] + a];
+      squared += d * d;
+    }
+    if (squared > 0) lengths.push_back(std::sqrt(squared));
+  }
+  if (lengths.empty()) {
+    const double size = lengthScale();
+    return size > 0 ? size : 1.0;
+  }
+  const auto middle = lengths.begin() + lengths.size() / 2;
+  std::nth_element(lengths.begin(), middle, lengths.end());
+  return *middle;
+}
+
 double Network::lengthScale() const {
   const std::size_t n = positions.size() / 3;
   if (n < 2) {

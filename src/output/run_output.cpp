@@ -202,6 +202,7 @@ void RunOutput::summary(const RunSummary& s) const {
     json.field("status", s.status);
     if (!s.failure.empty()) json.field("failure", s.failure);
     if (!s.stopReason.empty()) json.field("stop_reason", s.stopReason);
+    json.array("warnings", s.warnings);
     json.field("method", s.method);
     json.field("ranks", s.ranks).field("threads", s.threads);
     json.field("execution_space", s.executionSpace);
@@ -231,6 +232,10 @@ void RunOutput::summary(const RunSummary& s) const {
       json.array("residual_norms", n.residualNorms);
       json.field("line_search_backtracks", n.backtracks);
       json.field("projected_tangent_retries", n.projectedRetries);
+      json.field("inexact_directions", n.inexactDirections);
+      json.field("indefinite_solves", n.indefiniteSolves);
+      json.field("saddle", n.saddle).field("saddle_escapes", n.saddleEscapes);
+      json.field("convergence_ratio", n.convergenceRatio);
       json.field("rejected_solves", step.rejected).field("substeps", step.substeps);
       json.field("error_estimate", step.errorEstimate);
       json.field("error_rejections", step.errorRejections);

@@ -7,6 +7,8 @@
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_Vector.hpp>
 
+#include <limits>
+
 namespace hooke {
 
 namespace {
@@ -32,6 +34,7 @@ StepProblem::StepProblem(const DistributedNetwork& network, const Network& globa
       overlap_(Teuchos::rcp(new Vector(network.overlapDofMap()))),
       originOverlap_(Teuchos::rcp(new Vector(network.overlapDofMap()))),
       scratchResidual_("hooke::scratchResidual", kDim * network.numOwnedNodes()),
+      magnitude_("hooke::magnitude", network.numOwnedNodes()),
       space_(Thyra::createVectorSpace<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>(
           network.dofMap())) {
   MEB::InArgsSetup<double> inArgs;
@@ -235,6 +238,64 @@ void StepProblem::evaluate(const Vector& x, Vector* residual, CrsMatrix* jacobia
   if (residual) ++stats_.residuals;
 }
 
+double StepProblem::convergenceRatio(const Vector& x, const Vector& r, const CrsMatrix& J,
+                                     double rtol) const {
+  AssemblyTargets targets = targetsAt(x);
+  targets.residual = scratchResidual_;  // the effects' residuals are not needed, only sizes
+  targets.magnitude = magnitude_;
+  const auto size = magnitude_;
+  const auto X = targets.positions;
+  const auto Z = column(*predictor_);
+  const auto M = masses_;
+  Kokkos::parallel_for(
+      "hooke::StepProblem::inertiaSize", Kokkos::RangePolicy<ExecutionSpace>(0, size.extent(0)),
+      KOKKOS_LAMBDA(const LocalOrdinal k) {
+        double squared = 0;
+        for (int a = 0; a < kDim; ++a) {
+          const double d = X(kDim * k + a) - Z(kDim * k + a);
+          squared += d * d;
+        }
+        size(k) = M(k) * Kokkos::Experimental::sqrt(squared);
+      });
+  for (const auto& effect : effects_) effect->assemble(targets);
+
+  // The rows of J hold, by construction, exactly the columns of the overlap positions X.
+  const auto matrix = J.getLocalMatrixDevice();
+  const auto rows = matrix.graph.row_map;
+  const auto columns = matrix.graph.entries;
+  const auto values = matrix.values;
+  const auto residual = column(r);
+  const auto pinned = isPinned_;
+  constexpr double kFloor = 16 * std::numeric_limits<double>::epsilon();
+  double local = 0;
+  Kokkos::parallel_reduce(
+      "hooke::StepProblem::convergenceRatio",
+      Kokkos::RangePolicy<ExecutionSpace>(0, size.extent(0)),
+      KOKKOS_LAMBDA(const LocalOrdinal k, double& largest) {
+        if (pinned(k)) return;
+        double floor = 0, squared = 0;
+        for (int a = 0; a < kDim; ++a) {
+          const LocalOrdinal row = kDim * k + a;
+          for (auto e = rows(row); e < rows(row + 1); ++e)
+            floor +=
+                Kokkos::Experimental::fabs(values(e)) * Kokkos::Experimental::fabs(X(columns(e)));
+          squared += residual(row) * residual(row);
+        }
+        const double norm = Kokkos::Experimental::sqrt(squared);
+        if (norm == 0) return;
+        // A zero bound with a non-zero residual, or NaN, is as far from converged as can be.
+        constexpr double inf = Kokkos::Experimental::infinity<double>::value;
+        const double bound = rtol * size(k) + kFloor * floor;
+        double ratio = bound > 0 ? norm / bound : inf;
+        if (!(ratio <= inf)) ratio = inf;
+        if (ratio > largest) largest = ratio;
+      },
+      Kokkos::Max<double>(local));
+  double global = 0;
+  Teuchos::reduceAll(*network_.comm(), Teuchos::REDUCE_MAX, local, Teuchos::outArg(global));
+  return global;
+}
+
 void StepProblem::force(const Vector& x, Vector& f) const {
   AssemblyTargets targets = targetsAt(x);
   targets.h2 = -1.0;  // effects add -h^2 F: with h^2 = -1 that is F itself
@@ -272,7 +333,10 @@ double StepProblem::incrementalPotential(const Vector& x) const {
       },
       local);
   double potential = 0;
-  for (const auto& effect : effects_) potential += effect->energy(positions, step_.time);
+  const auto origin = column(*originOverlap_);
+  for (const auto& effect : effects_)
+    potential += effect->energy(positions, step_.time) +
+                 effect->dampingPotential(positions, origin, step_.velocityScale);
   local += step_.h2 * potential;
   double global = 0;
   Teuchos::reduceAll(*network_.comm(), Teuchos::REDUCE_SUM, local, Teuchos::outArg(global));

@@ -89,7 +89,7 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm) : scen
   const double size = scene.network.lengthScale();
   errorScale_ = size > 0 ? size : std::max(1.0, scene.network.positionScale());
   newton_ = std::make_unique<NewtonSolver>(problem_, params.sublist("Nonlinear Solver"), linear,
-                                           scene.network.positionScale());
+                                           scene.network.linkLengthScale());
   output_ = std::make_unique<RunOutput>(params.sublist("Output"), scene.network, *network_,
                                         problem_->pinnedFlags());
   if (controller_) {
@@ -152,19 +152,48 @@ Invariants Simulation::invariants() const {
 
 namespace {
 
-/// Appends one solve's report to a step's: the summary keeps every attempt.
-void append(NewtonReport& step, const NewtonReport& solve) {
-  step.converged = solve.converged;
-  step.failure = solve.failure;
-  step.residualNorms.insert(step.residualNorms.end(), solve.residualNorms.begin(),
-                            solve.residualNorms.end());
-  step.linearIterations.insert(step.linearIterations.end(), solve.linearIterations.begin(),
-                               solve.linearIterations.end());
-  step.backtracks += solve.backtracks;
-  step.projectedRetries += solve.projectedRetries;
-  step.assemblySeconds += solve.assemblySeconds;
-  step.linearSolveSeconds += solve.linearSolveSeconds;
-  step.totalSeconds += solve.totalSeconds;
+/// What a run did that its user must hear of, even when every step converged.
+std::vector<std::string> runWarnings(const std::vector<StepRecord>& steps) {
+  long cut = 0, extra = 0, rejected = 0, projected = 0, inexact = 0, saddles = 0, escapes = 0;
+  std::string which, saddleSteps;
+  for (const auto& s : steps) {
+    escapes += s.newton.saddleEscapes;
+    if (s.newton.saddle && ++saddles <= 10)
+      saddleSteps += (saddleSteps.empty() ? "" : ", ") + std::to_string(s.step);
+    rejected += s.rejected;
+    projected += s.newton.projectedRetries;
+    inexact += s.newton.inexactDirections;
+    if (s.substeps <= 1) continue;
+    extra += s.substeps - 1;
+    if (++cut <= 10) which += (which.empty() ? "" : ", ") + std::to_string(s.step);
+  }
+  std::vector<std::string> warnings;
+  if (saddles > 0)
+    warnings.push_back(std::to_string(saddles) + " step(s) ended at a saddle point of the " +
+                       "incremental potential, not a minimum (step(s) " + saddleSteps +
+                       (saddles > 10 ? ", ..." : "") +
+                       "): a root of the step, but one a small disturbance leaves");
+  if (escapes > 0)
+    warnings.push_back(std::to_string(escapes) +
+                       " solve(s) converged to a saddle and were redone without the indefinite "
+                       "solver, to reach a minimum");
+  if (cut > 0)
+    warnings.push_back(std::to_string(cut) + " step(s) cut into shorter sub-steps after failed " +
+                       "solves, " + std::to_string(extra) + " extra solve(s) (step(s) " + which +
+                       (cut > 10 ? ", ..." : "") + "): there the run did not keep its Time Step");
+  if (rejected > 0)
+    warnings.push_back(std::to_string(rejected) +
+                       " rejected solve(s): Newton failed and the solve was redone from the "
+                       "other initial guess or with a halved step");
+  if (projected > 0)
+    warnings.push_back(std::to_string(projected) +
+                       " Newton iteration(s) redone with the projected tangent (the exact one "
+                       "broke the Krylov solve down or gave no descent)");
+  if (inexact > 0)
+    warnings.push_back(std::to_string(inexact) +
+                       " Newton direction(s) taken from a Krylov solve stopped at its iteration "
+                       "cap (Linear Solver: Maximum Iterations)");
+  return warnings;
 }
 
 }  // namespace
@@ -186,7 +215,7 @@ bool Simulation::solveEither(double dt, StepRecord& record) {
   for (const bool inertial : {inertialGuess_, !inertialGuess_}) {
     NewtonReport report;
     const bool solved = solve(dt, inertial, report);
-    append(record.newton, report);
+    record.newton.append(report);
     if (solved) return true;
     ++record.rejected;
     record.newton.failure = report.failure;
@@ -406,6 +435,7 @@ int Simulation::agreedInterrupt() const {
 
 void Simulation::writeOutputs(const std::string& status) {
   summary_.status = status;
+  summary_.warnings = runWarnings(summary_.steps);
   summary_.effects = problem_->effectCosts();
   output_->finalState(state_);
   output_->summary(summary_);

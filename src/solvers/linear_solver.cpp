@@ -121,6 +121,35 @@ Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> buildLinearSolverFacto
   return builder.createLinearSolveStrategy("");
 }
 
+Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> buildIndefiniteSolverFactory(
+    const Teuchos::ParameterList& params, bool direct, double tolerance) {
+  auto list = Teuchos::rcp(new Teuchos::ParameterList("Linear Solver"));
+  if (direct) {
+    list->set("Linear Solver Type", "Amesos2");
+    list->sublist("Linear Solver Types").sublist("Amesos2").set("Solver Type", "KLU2");
+    list->set("Preconditioner Type", "None");
+  } else {
+    list->set("Linear Solver Type", "Belos");
+    auto& belos = list->sublist("Linear Solver Types").sublist("Belos");
+    belos.set("Solver Type", "Pseudo Block GMRES");
+    auto& gmres = belos.sublist("Solver Types").sublist("Pseudo Block GMRES");
+    gmres.set("Convergence Tolerance", tolerance);
+    gmres.set("Maximum Iterations", 1000);
+    gmres.set("Num Blocks", 200);
+    belos.sublist("VerboseObject").set("Verbosity Level", "none");
+    const std::string preconditioner = stringOr(params, "Preconditioner Type", "None");
+    list->set("Preconditioner Type", preconditioner);
+    if (preconditioner != "None" && params.isSublist("Preconditioner Types") &&
+        params.sublist("Preconditioner Types").isSublist(preconditioner))
+      list->sublist("Preconditioner Types")
+          .set(preconditioner, params.sublist("Preconditioner Types").sublist(preconditioner));
+  }
+  Stratimikos::DefaultLinearSolverBuilder builder;
+  registerPreconditioners(builder);
+  builder.setParameterList(list);
+  return builder.createLinearSolveStrategy("");
+}
+
 double requestedLinearTolerance(const Teuchos::ParameterList& params, double fallback) {
   if (solverType(params) != "Belos") return fallback;
   const auto* types = params.getPtr<Teuchos::ParameterList>("Linear Solver Types");

@@ -1,5 +1,7 @@
 #include "hooke/solvers/newton_solver.hpp"
 
+#include "hooke/core/error.hpp"
+#include "hooke/solvers/convergence_tests.hpp"
 #include "hooke/solvers/linear_solver.hpp"
 #include "hooke/solvers/newton_strategies.hpp"
 
@@ -15,6 +17,9 @@
 namespace hooke {
 
 namespace {
+
+/// Up to this many unknowns a direct solve of an indefinite J costs less than GMRES would.
+constexpr Tpetra::global_size_t kDirectIndefiniteDofs = 3 * 20000;
 
 using Extract =
     Thyra::TpetraOperatorVectorExtraction<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>;
@@ -56,10 +61,10 @@ void setIfAbsent(Teuchos::ParameterList& list, const std::string& name, const st
 /// NOX's own defaults suit neither output nor robustness here. Where the user's NOX list is
 /// silent: line-search Newton with Hooke's tangent policy and energy line search, quiet
 /// printing, and a linear tolerance that follows the `Linear Solver` list.
-Teuchos::RCP<Teuchos::ParameterList> noxParameters(const Teuchos::ParameterList& params,
-                                                   double linearTolerance, StepProblem& problem,
-                                                   const Teuchos::RCP<NewtonCounters>& counters,
-                                                   const Teuchos::RCP<CrsMatrix>& jacobian) {
+Teuchos::RCP<Teuchos::ParameterList> noxParameters(
+    const Teuchos::ParameterList& params, double linearTolerance, StepProblem& problem,
+    const Teuchos::RCP<NewtonCounters>& counters, const Teuchos::RCP<CrsMatrix>& jacobian,
+    const Teuchos::RCP<const LinearSolverFactory>& indefinite) {
   auto nox = Teuchos::rcp(new Teuchos::ParameterList(params.sublist("NOX")));
   setIfAbsent(*nox, "Nonlinear Solver", "Line Search Based");
   auto& direction = nox->sublist("Direction");
@@ -71,7 +76,7 @@ Teuchos::RCP<Teuchos::ParameterList> noxParameters(const Teuchos::ParameterList&
     direction.set("Method", "User Defined");
     direction.set<Teuchos::RCP<NOX::Direction::UserDefinedFactory>>(
         "User Defined Direction Factory",
-        Teuchos::rcp(new TangentPolicyFactory(problem, policy, counters, jacobian)));
+        Teuchos::rcp(new TangentPolicyFactory(problem, policy, counters, jacobian, indefinite)));
   }
   auto& newton = direction.sublist("Newton");
   setIfAbsent(newton, "Forcing Term Method", "Constant");
@@ -89,27 +94,46 @@ Teuchos::RCP<Teuchos::ParameterList> noxParameters(const Teuchos::ParameterList&
       lineSearch.set("Method", "Full Step");
     }
   }
+  // Silent: why a solve failed is recorded (NewtonCounters::failure) and reported in the
+  // summary, where NOX would print "unable to calculate direction" on stdout per attempt.
   auto& printing = nox->sublist("Printing");
-  if (!printing.isParameter("Output Information"))
-    printing.set("Output Information", NOX::Utils::Error);
+  if (!printing.isParameter("Output Information")) printing.set("Output Information", 0);
   return nox;
+}
+
+/// The `Indefinite Solver` of the `Nonlinear Solver` list, or null for None.
+Teuchos::RCP<const LinearSolverFactory> indefiniteSolver(const Teuchos::ParameterList& params,
+                                                         const Teuchos::ParameterList& linear,
+                                                         const Map& dofs) {
+  const auto choice = params.get<std::string>("Indefinite Solver");
+  if (choice == "None") return Teuchos::null;
+  const bool oneRank = dofs.getComm()->getSize() == 1;
+  if (choice == "Direct" && !oneRank)
+    throw InputError(
+        "Nonlinear Solver/Indefinite Solver: 'Direct' (Amesos2 KLU2) returns wrong solutions "
+        "on more than one MPI rank in Trilinos 13.2; use 'Automatic' or 'GMRES'");
+  const bool direct = choice == "Direct" || (choice == "Automatic" && oneRank &&
+                                             dofs.getGlobalNumElements() <= kDirectIndefiniteDofs);
+  return buildIndefiniteSolverFactory(linear, direct, requestedLinearTolerance(linear, 1e-10));
 }
 
 }  // namespace
 
 /// The stopping rule, keeping the tests that tell why a solve failed.
 struct NewtonSolver::StatusTests {
-  StatusTests(const Teuchos::ParameterList& params, double positionScale) {
+  StatusTests(const Teuchos::ParameterList& params, const StepProblem& problem,
+              const Teuchos::RCP<NOX::Thyra::Group>& group, const Teuchos::RCP<CrsMatrix>& jacobian,
+              const Teuchos::RCP<const NewtonCounters>& counters, double length) {
     using namespace NOX::StatusTest;
     auto converged = Teuchos::rcp(new Combo(Combo::OR));
-    converged->addStatusTest(
-        Teuchos::rcp(new RelativeNormF(params.get<double>("Relative Tolerance"))));
+    residual = Teuchos::rcp(
+        new NodeResidualTest(problem, group, jacobian, params.get<double>("Relative Tolerance")));
+    converged->addStatusTest(residual);
     const double atol = params.get<double>("Absolute Tolerance");
     if (atol > 0) converged->addStatusTest(Teuchos::rcp(new NormF(atol, NormF::Unscaled)));
     const double utol = params.get<double>("Update Tolerance");
     if (utol > 0)
-      converged->addStatusTest(Teuchos::rcp(new NormUpdate(
-          utol * positionScale, NOX::Abstract::Vector::MaxNorm, NormUpdate::Unscaled)));
+      converged->addStatusTest(Teuchos::rcp(new NodeUpdateTest(counters, utol, length)));
     finite = Teuchos::rcp(new FiniteValue);
     maxIters = Teuchos::rcp(new MaxIters(params.get<int>("Maximum Iterations")));
     all = Teuchos::rcp(new Combo(Combo::OR));
@@ -127,6 +151,7 @@ struct NewtonSolver::StatusTests {
   }
 
   Teuchos::RCP<NOX::StatusTest::Combo> all;
+  Teuchos::RCP<NodeResidualTest> residual;
   Teuchos::RCP<NOX::StatusTest::FiniteValue> finite;
   Teuchos::RCP<NOX::StatusTest::MaxIters> maxIters;
 };
@@ -136,18 +161,20 @@ Teuchos::RCP<const Teuchos::ParameterList> validNonlinearSolverParameters() {
   auto valid = Teuchos::rcp(new Teuchos::ParameterList("Nonlinear Solver"));
   const auto nonNegative = Teuchos::rcp(new EnhancedNumberValidator<double>());
   nonNegative->setMin(0.0);
-  valid->set(
-      "Relative Tolerance", 1e-10,
-      "Newton stops when ||r|| <= this * ||r0||, r0 the residual at the step's initial guess",
-      nonNegative);
+  valid->set("Relative Tolerance", 1e-10,
+             "Newton stops when at every free node k, |r_k| <= this * (M_k |X_k - Z_k| + h^2 "
+             "sum |f|) + 16 eps (|J| |X|)_k: the residual is this small against the terms it is "
+             "the difference of (every force on k counted by its size), or at its round-off "
+             "floor (docs/robustness.md). Node by node, so heavy, stiff or far nodes do not set "
+             "the scale for the others; also tested at the initial guess",
+             nonNegative);
   valid->set("Absolute Tolerance", 0.0,
              "Newton also stops when ||r|| <= this (2-norm over all dofs); 0 turns the test off",
              nonNegative);
   valid->set("Update Tolerance", 1e-13,
-             "Newton also stops when the largest change of a coordinate in one iteration is "
-             "below this times the network's size (the larger of its bounding-box diagonal and "
-             "its largest coordinate): the round-off floor, where the residual cannot fall "
-             "further; 0 turns the test off",
+             "Newton also stops when a full Newton correction from a converged linear solve "
+             "moves no node k by more than this * (|X_k| + the median link length): the root "
+             "is then within round-off of every coordinate; 0 turns the test off",
              nonNegative);
   const auto positive = Teuchos::rcp(new EnhancedNumberValidator<int>());
   positive->setMin(1);
@@ -164,6 +191,14 @@ Teuchos::RCP<const Teuchos::ParameterList> validNonlinearSolverParameters() {
       "Energy: backtracking (Armijo) on the step's incremental potential, on ||r|| where an "
       "effect is not conservative; Full Step: plain Newton",
       Teuchos::tuple<std::string>("Energy", "Full Step"), valid.get());
+  Teuchos::setStringToIntegralParameter<int>(
+      "Indefinite Solver", "Automatic",
+      "When the Krylov solve with the exact tangent fails (CG breaks down where compressed "
+      "springs make J indefinite), J is solved again by this before the projected tangent is "
+      "tried: Direct (Amesos2 KLU2; one MPI rank only), GMRES (Belos, with the Linear Solver's "
+      "preconditioner), Automatic (Direct on one rank up to 20000 nodes, else GMRES), None "
+      "(straight to the projected tangent, as Tangent says)",
+      Teuchos::tuple<std::string>("Automatic", "Direct", "GMRES", "None"), valid.get());
   valid->set("Maximum Backtracks", 20, "Step-length reductions allowed per line search", positive);
   Teuchos::setStringToIntegralParameter<int>(
       "Initial Guess", "Previous Positions",
@@ -182,15 +217,16 @@ Teuchos::RCP<const Teuchos::ParameterList> validNonlinearSolverParameters() {
 }
 
 NewtonSolver::NewtonSolver(Teuchos::RCP<StepProblem> problem, const Teuchos::ParameterList& params,
-                           const Teuchos::ParameterList& linearSolver, double positionScale)
+                           const Teuchos::ParameterList& linearSolver, double linkLength)
     : problem_(std::move(problem)),
       counters_(Teuchos::rcp(new NewtonCounters)),
       W_(problem_->create_W_op()),
-      noxParams_(noxParameters(
-          params, requestedLinearTolerance(linearSolver, 1e-10), *problem_, counters_,
-          Teuchos::rcp_dynamic_cast<CrsMatrix>(Extract::getTpetraOperator(W_), true))),
+      jacobian_(Teuchos::rcp_dynamic_cast<CrsMatrix>(Extract::getTpetraOperator(W_), true)),
+      noxParams_(noxParameters(params, requestedLinearTolerance(linearSolver, 1e-10), *problem_,
+                               counters_, jacobian_,
+                               indefiniteSolver(params, linearSolver, *problem_->dofMap()))),
       guess_(Teuchos::rcp(new Vector(problem_->dofMap()))),
-      tests_(std::make_unique<StatusTests>(params, positionScale)),
+      saddle_(Teuchos::rcp(new Vector(problem_->dofMap()))),
       current_(Teuchos::rcp(new NewtonReport)) {
   noxGuess_ =
       Teuchos::rcp(new NOX::Thyra::Vector(Thyra::createVector(guess_, problem_->get_x_space())));
@@ -199,6 +235,12 @@ NewtonSolver::NewtonSolver(Teuchos::RCP<StepProblem> problem, const Teuchos::Par
   // No separate preconditioner: the Stratimikos factory builds Ifpack2/MueLu from W itself.
   group_ = Teuchos::rcp(new NOX::Thyra::Group(*noxGuess_, problem_, W_, problem_->get_W_factory(),
                                               noPrec, noPrecFactory));
+  const auto tangent = params.get<std::string>("Tangent");
+  tangent_ = tangent == "Exact"       ? TangentPolicy::Exact
+             : tangent == "Projected" ? TangentPolicy::Projected
+                                      : TangentPolicy::OnDemand;
+  tests_ =
+      std::make_unique<StatusTests>(params, *problem_, group_, jacobian_, counters_, linkLength);
   noxParams_->sublist("Solver Options")
       .set<Teuchos::RCP<NOX::Observer>>("Observer",
                                         Teuchos::rcp(new ReportObserver(*problem_, current_)));
@@ -208,11 +250,47 @@ NewtonSolver::NewtonSolver(Teuchos::RCP<StepProblem> problem, const Teuchos::Par
 NewtonSolver::~NewtonSolver() = default;
 
 NewtonReport NewtonSolver::solve(Vector& x) {
+  Tpetra::deep_copy(*guess_, x);
+  NewtonReport report = attempt(true);
+  // Exact Newton on an indefinite J can converge to a saddle of the incremental potential
+  // (measured: from the inertial predictor on random_network). Where an iteration met an
+  // indefinite J, or the tangent never probes it, the answer is probed; at a saddle the solve
+  // is redone without the indefinite solver, whose projected directions lead to minima.
+  const bool suspect = report.indefiniteSolves > 0 || report.projectedRetries > 0 ||
+                       tangent_ != TangentPolicy::OnDemand;
+  if (report.converged && suspect && atSaddle()) {
+    if (report.indefiniteSolves > 0) {
+      Tpetra::deep_copy(*saddle_, *solution());
+      const double first = report.convergenceRatio;
+      report.saddleEscapes = 1;
+      const NewtonReport again = attempt(false);
+      report.append(again);
+      if (!again.converged || atSaddle()) {
+        Tpetra::deep_copy(x, *saddle_);
+        report.converged = true;
+        report.failure.clear();
+        report.saddle = true;
+        report.convergenceRatio = first;
+        return report;
+      }
+    } else {
+      report.saddle = true;
+    }
+  }
+  Tpetra::deep_copy(x, *solution());
+  return report;
+}
+
+Teuchos::RCP<const Vector> NewtonSolver::solution() const {
+  const auto& v = dynamic_cast<const NOX::Thyra::Vector&>(solver_->getSolutionGroup().getX());
+  return Extract::getConstTpetraVector(v.getThyraRCPVector());
+}
+
+NewtonReport NewtonSolver::attempt(bool allowIndefinite) {
   *current_ = NewtonReport();
-  counters_->reset();
+  counters_->reset(allowIndefinite);
   problem_->resetStats();
   Kokkos::Timer timer;
-  Tpetra::deep_copy(*guess_, x);
   try {
     solver_->reset(*noxGuess_);
     // NOX's observer cannot see r0 (it runs before NOX computes F), so compute it here; NOX
@@ -223,19 +301,49 @@ NewtonReport NewtonSolver::solve(Vector& x) {
     current_->converged = status == NOX::StatusTest::Converged;
     if (!current_->converged)
       current_->failure = counters_->failure.empty() ? tests_->failure() : counters_->failure;
-  } catch (const std::exception& e) {
+  } catch (const std::runtime_error& e) {
+    // A linear-solver or NOX failure outside the direction (Thyra, Belos, Ifpack2 and NOX
+    // report them so): the step is retried. A logic error or bad_alloc is a defect: exit 3.
     current_->failure = e.what();
   } catch (const char* e) {
-    current_->failure = e;
+    current_->failure = e;  // NOX's own "NOX Error"
   }
-  const auto& solution =
-      dynamic_cast<const NOX::Thyra::Vector&>(solver_->getSolutionGroup().getX());
-  Tpetra::deep_copy(x, *Extract::getConstTpetraVector(solution.getThyraRCPVector()));
+  current_->convergenceRatio = tests_->residual->ratio();
   current_->backtracks = counters_->backtracks;
   current_->projectedRetries = counters_->projectedRetries;
+  current_->inexactDirections = counters_->inexactDirections;
+  current_->indefiniteSolves = counters_->indefiniteSolves;
   current_->assemblySeconds = problem_->stats().residualSeconds + problem_->stats().jacobianSeconds;
   current_->totalSeconds = timer.seconds();
   return *current_;
+}
+
+bool NewtonSolver::atSaddle() {
+  // A CG breakdown (p^T J p <= 0) is a certificate that J is not positive definite; the
+  // probe's right-hand side is the same on any partition (a function of the global index).
+  const bool wasProjected = problem_->projectedTangent();
+  problem_->setProjectedTangent(false);
+  const auto x = group_->getX().clone();  // setting x again makes the group recompute J
+  group_->setX(*x);
+  auto probe = Teuchos::rcp(new Vector(problem_->dofMap()));
+  {
+    const auto v = probe->getLocalViewHost(Tpetra::Access::OverwriteAll);
+    const auto& map = *problem_->dofMap();
+    for (size_t i = 0; i < v.extent(0); ++i)
+      v(i, 0) = std::sin(1.618 * static_cast<double>(map.getGlobalElement(i)) + 0.5);
+  }
+  NOX::Thyra::Vector in(Thyra::createVector(probe, problem_->get_x_space()));
+  auto out = in.clone(NOX::ShapeCopy);
+  bool saddle = false;
+  try {
+    group_->computeJacobian();
+    group_->applyJacobianInverse(
+        noxParams_->sublist("Direction").sublist("Newton").sublist("Linear Solver"), in, *out);
+  } catch (const std::runtime_error&) {
+    saddle = true;
+  }
+  problem_->setProjectedTangent(wasProjected);
+  return saddle;
 }
 
 }  // namespace hooke

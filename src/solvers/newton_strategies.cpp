@@ -6,7 +6,9 @@
 #include <NOX_Solver_Generic.H>
 #include <NOX_Thyra_Vector.H>
 #include <NOX_SolverStats.hpp>
+#include <Thyra_LinearOpWithSolveFactoryHelpers.hpp>
 #include <Thyra_TpetraThyraWrappers.hpp>
+#include <Thyra_VectorStdOps.hpp>
 #include <Tpetra_Vector.hpp>
 
 #include <algorithm>
@@ -15,6 +17,13 @@
 namespace hooke {
 
 namespace {
+/// Full steps a solve may take on an energy and residual both at round-off.
+constexpr int kWatchdogSteps = 5;
+/// Below this fraction of its first value, a residual's 2-norm may be round-off of stiff nodes.
+constexpr double kFallen = 1e-8;
+/// Iterative refinements of an indefinite solve that missed its tolerance.
+constexpr int kRefinements = 3;
+
 using Extract =
     Thyra::TpetraOperatorVectorExtraction<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>;
 }  // namespace
@@ -22,12 +31,14 @@ using Extract =
 TangentPolicyDirection::TangentPolicyDirection(StepProblem& problem, TangentPolicy policy,
                                                Teuchos::RCP<NewtonCounters> counters,
                                                Teuchos::RCP<CrsMatrix> jacobian,
+                                               Teuchos::RCP<const LinearSolverFactory> indefinite,
                                                const Teuchos::RCP<NOX::GlobalData>& globalData,
                                                Teuchos::ParameterList& params)
     : problem_(problem),
       policy_(policy),
       counters_(std::move(counters)),
       jacobian_(std::move(jacobian)),
+      indefiniteFactory_(std::move(indefinite)),
       scratch_(Teuchos::rcp(new Vector(problem.dofMap()))),
       globalData_(globalData),
       params_(&params) {}
@@ -40,32 +51,103 @@ bool TangentPolicyDirection::reset(const Teuchos::RCP<NOX::GlobalData>& globalDa
 }
 
 std::string TangentPolicyDirection::solve(NOX::Abstract::Vector& dir, NOX::Abstract::Group& grp,
-                                          bool projected) {
+                                          bool projected, bool indefinite) {
   if (projected != problem_.projectedTangent()) {
     problem_.setProjectedTangent(projected);
     // The group caches J; setting x again is the way to make it recompute.
     const auto x = grp.getX().clone();
     grp.setX(*x);
   }
+  counters_->linearSolveConverged = false;
+  bool capped = false;
   try {
     if (grp.computeF() != NOX::Abstract::Group::Ok) return "residual evaluation failed";
     if (grp.computeJacobian() != NOX::Abstract::Group::Ok) return "matrix assembly failed";
-    const auto status = grp.computeNewton(params_->sublist("Newton").sublist("Linear Solver"));
-    dir = grp.getNewton();
-    grp.logLastLinearSolveStats(*globalData_->getNonConstSolverStatistics());
-    if (status != NOX::Abstract::Group::Ok) return "the linear solve did not converge";
-  } catch (const std::exception& e) {
+    const auto status =
+        indefinite ? solveIndefinite(dir, grp)
+                   : grp.computeNewton(params_->sublist("Newton").sublist("Linear Solver"));
+    if (!indefinite) {
+      dir = grp.getNewton();
+      grp.logLastLinearSolveStats(*globalData_->getNonConstSolverStatistics());
+    }
+    if (status == NOX::Abstract::Group::NotConverged)
+      capped = true;
+    else if (status != NOX::Abstract::Group::Ok)
+      return "the linear solve failed";
+  } catch (const std::runtime_error& e) {
+    // Belos's breakdowns reach here as Thyra::CatastrophicSolveFailure, Ifpack2's as
+    // std::runtime_error; a logic error or bad_alloc is a defect and goes on up.
     return std::string("the linear solve broke down: ") + e.what();
-  } catch (const char* e) {
-    return std::string("the linear solve broke down: ") + e;
   }
   correctTranslations(dir, grp);
   const double slope = dir.innerProduct(grp.getF());
   if (!std::isfinite(slope)) return "the Newton direction is not finite";
   // With an incremental potential, a Newton step must go downhill: r . d < 0.
   if (problem_.conservative() && slope > 0)
-    return "the Newton direction does not descend the incremental potential";
+    return std::string(capped ? "the capped Krylov solve's" : "the Newton") +
+           " direction does not descend the incremental potential";
+  if (capped) {
+    // Without a potential, a capped direction must at least reduce the linearised residual.
+    if (!problem_.conservative()) {
+      const auto& stats = globalData_->getSolverStatistics()->linearSolve;
+      if (!(stats.lastLinearSolve_AchievedTolerance < 1))
+        return "the Krylov solve stopped at its cap without reducing the residual";
+    }
+    ++counters_->inexactDirections;
+  }
+  counters_->linearSolveConverged = !capped;
   return "";
+}
+
+NOX::Abstract::Group::ReturnType TangentPolicyDirection::solveIndefinite(
+    NOX::Abstract::Vector& dir, const NOX::Abstract::Group& grp) {
+  if (!indefiniteSolver_) {
+    indefiniteOp_ = Thyra::tpetraLinearOp<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>(
+        problem_.get_x_space(), problem_.get_f_space(), jacobian_);
+    indefiniteSolver_ = indefiniteFactory_->createOp();
+  }
+  // J's values are new at every iteration; the factory refactors (KLU2) or re-preconditions.
+  Thyra::initializeOp<double>(*indefiniteFactory_, indefiniteOp_, indefiniteSolver_.ptr());
+  auto& d = dynamic_cast<NOX::Thyra::Vector&>(dir);
+  const auto& f = dynamic_cast<const NOX::Thyra::Vector&>(grp.getF());
+  Thyra::assign(d.getThyraRCPVector().ptr(), 0.0);
+  Thyra::SolveCriteria<double> criteria(
+      Thyra::SolveMeasureType(Thyra::SOLVE_MEASURE_NORM_RESIDUAL, Thyra::SOLVE_MEASURE_NORM_RHS),
+      params_->sublist("Newton").sublist("Linear Solver").get("Tolerance", 1e-10));
+  auto status = Thyra::solve<double>(*indefiniteSolver_, Thyra::NOTRANS, f.getThyraVector(),
+                                     d.getThyraRCPVector().ptr(), Teuchos::constPtr(criteria));
+  Thyra::Vt_S(d.getThyraRCPVector().ptr(), -1.0);
+  int iterations =
+      status.extraParameters.is_null() ? 1 : status.extraParameters->get("Iteration Count", 1);
+  // Amesos2 KLU2 in 13.2 loses digits on matrices whose entries span many decades (a 1e12
+  // penalty beside unit masses: measured, Newton stalled at 1e-4 on its directions), so the
+  // achieved ||r + J d|| is checked and improved by iterative refinement on the same factors.
+  const auto dt = Extract::getTpetraVector(d.getThyraRCPVector());
+  const auto rt = Extract::getConstTpetraVector(f.getThyraRCPVector());
+  const double tolerance = criteria.requestedTol, rNorm = rt->norm2();
+  auto correction = Thyra::createMember(problem_.get_x_space());
+  const auto ct = Extract::getTpetraVector(correction);
+  double achieved = HUGE_VAL;
+  for (int refinement = 0;; ++refinement) {
+    jacobian_->apply(*dt, *scratch_);
+    scratch_->update(1.0, *rt, 1.0);  // r + J d
+    achieved = scratch_->norm2() / rNorm;
+    if (!(achieved > tolerance) || refinement == kRefinements) break;
+    Thyra::assign(correction.ptr(), 0.0);
+    status = Thyra::solve<double>(
+        *indefiniteSolver_, Thyra::NOTRANS,
+        *Thyra::createConstVector(Teuchos::rcp_implicit_cast<const Vector>(scratch_),
+                                  problem_.get_x_space()),
+        correction.ptr(), Teuchos::constPtr(criteria));
+    iterations +=
+        status.extraParameters.is_null() ? 1 : status.extraParameters->get("Iteration Count", 1);
+    dt->update(-1.0, *ct, 1.0);
+  }
+  const bool converged = achieved <= tolerance;
+  status.achievedTol = achieved;
+  globalData_->getNonConstSolverStatistics()->linearSolve.logLinearSolve(
+      converged, iterations, status.achievedTol, 0.0, 0.0);
+  return converged ? NOX::Abstract::Group::Ok : NOX::Abstract::Group::NotConverged;
 }
 
 void TangentPolicyDirection::correctTranslations(NOX::Abstract::Vector& dir,
@@ -102,10 +184,19 @@ void TangentPolicyDirection::correctTranslations(NOX::Abstract::Vector& dir,
 
 bool TangentPolicyDirection::compute(NOX::Abstract::Vector& dir, NOX::Abstract::Group& grp,
                                      const NOX::Solver::Generic&) {
-  std::string failure = solve(dir, grp, policy_ == TangentPolicy::Projected);
+  const bool projectedFirst = policy_ == TangentPolicy::Projected;
+  std::string failure = solve(dir, grp, projectedFirst, false);
+  // The exact tangent failed its Krylov solve: solve the same J by a method that takes
+  // indefinite matrices, before giving up quadratic convergence for the projected tangent.
+  if (!failure.empty() && !projectedFirst && indefiniteFactory_ && counters_->indefiniteAllowed) {
+    ++counters_->indefiniteSolves;
+    const std::string krylov = failure;
+    failure = solve(dir, grp, false, true);
+    if (!failure.empty()) failure = krylov + "; then, solved as indefinite, " + failure;
+  }
   if (!failure.empty() && policy_ == TangentPolicy::OnDemand) {
     ++counters_->projectedRetries;
-    failure = solve(dir, grp, true);
+    failure = solve(dir, grp, true, false);
     if (!failure.empty()) failure = "with the projected tangent too, " + failure;
   }
   // Back to the exact tangent for the next iteration (the line search's evaluations are
@@ -129,6 +220,7 @@ bool EnergyLineSearch::compute(NOX::Abstract::Group& grp, double& step,
   constexpr double alpha = 1e-4;  // Armijo's sufficient-decrease fraction
   const auto& old = s.getPreviousSolutionGroup();
   const double r0 = old.getNormF();
+  if (counters_->firstResidual == 0) counters_->firstResidual = r0;
   const double slopeE = dir.innerProduct(old.getF());
   const bool useEnergy = problem_.conservative() && slopeE < 0;
   const double phi0 = useEnergy ? energy(old) : 0.5 * r0 * r0;
@@ -143,10 +235,20 @@ bool EnergyLineSearch::compute(NOX::Abstract::Group& grp, double& step,
     if (std::isfinite(r)) {
       const double phi = useEnergy ? energy(grp) : 0.5 * r * r;
       if (phi <= phi0 + alpha * step * slope) return true;
-      // An energy change below round-off says nothing; then the residual decides.
-      if (useEnergy && std::abs(phi - phi0) <= 1e-12 * (std::abs(phi) + std::abs(phi0)) &&
-          r < (1 - alpha * step) * r0)
+      // An energy change below round-off says nothing; then the residual decides. Its 2-norm
+      // can be round-off too, where stiff nodes dominate it (a 1e12 penalty leaves ~1e-8 that
+      // no step removes) while other nodes are still far from converged: a full step that
+      // does not double it is then taken, a few times a solve (a watchdog; the convergence
+      // test, node by node, decides when to stop). Without an energy, a residual that has
+      // fallen by kFallen since the solve began is taken to be there.
+      const bool energyAtRoundoff =
+          useEnergy && std::abs(phi - phi0) <= 1e-12 * (std::abs(phi) + std::abs(phi0));
+      if (energyAtRoundoff && r < (1 - alpha * step) * r0) return true;
+      if ((energyAtRoundoff || (!useEnergy && r0 <= kFallen * counters_->firstResidual)) &&
+          k == 0 && r <= 2 * r0 && counters_->watchdogSteps < kWatchdogSteps) {
+        ++counters_->watchdogSteps;
         return true;
+      }
       if (k == maxBacktracks_) break;
       // Minimiser of the quadratic through phi0, slope and phi, kept within [0.1, 0.5] step.
       const double curvature = phi - phi0 - slope * step;
@@ -166,8 +268,8 @@ bool EnergyLineSearch::compute(NOX::Abstract::Group& grp, double& step,
 
 Teuchos::RCP<NOX::Direction::Generic> TangentPolicyFactory::buildDirection(
     const Teuchos::RCP<NOX::GlobalData>& globalData, Teuchos::ParameterList& params) const {
-  return Teuchos::rcp(
-      new TangentPolicyDirection(problem_, policy_, counters_, jacobian_, globalData, params));
+  return Teuchos::rcp(new TangentPolicyDirection(problem_, policy_, counters_, jacobian_,
+                                                 indefinite_, globalData, params));
 }
 
 Teuchos::RCP<NOX::LineSearch::Generic> EnergyLineSearchFactory::buildLineSearch(

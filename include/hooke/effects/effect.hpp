@@ -35,6 +35,10 @@ struct AssemblyTargets {
   /// Write J's owned rows instead of adding to them (asked only of an effect whose
   /// writesEveryEntry() is true, and only as the first): the step problem then need not zero J.
   bool overwrite = false;
+  /// Per owned node; when not empty, an effect also adds here the size h^2 |f| of every force
+  /// term it adds to the node's residual (each link separately, not their sum): the scale the
+  /// convergence test judges r_k against (docs/robustness.md), blind to cancellation.
+  ScalarView magnitude;
 
   bool wantsTangent() const { return values.extent(0) > 0; }
 };
@@ -66,8 +70,19 @@ class Effect {
   /// pass that zeroes J and a read of every entry, a third of the assembly's memory traffic.
   virtual bool writesEveryEntry() const { return false; }
 
-  /// False when its force is not minus the gradient of energy() (damping): the step is then not
-  /// the minimum of an incremental potential, and the line search judges by the residual.
+  /// This rank's share of the potential of its damping within one step, D(X) with -dD/dX the
+  /// damping force at U = velocityScale (X - velocityOrigin): a damper linear in its own node's
+  /// U, f = -eta U, has D = velocityScale eta |X - velocityOrigin|^2 / 2. Not an energy of the
+  /// state (the summary's energies leave it out), but part of the step's incremental potential.
+  virtual double dampingPotential(const ConstDofView& /*positions*/,
+                                  const ConstDofView& /*velocityOrigin*/,
+                                  double /*velocityScale*/) const {
+    return 0;
+  }
+
+  /// False when its force is not minus the gradient of energy() + dampingPotential() (dashpots
+  /// along links, whose direction turns with X): the step is then not the minimum of an
+  /// incremental potential, and the line search judges by the residual.
   virtual bool conservative() const { return true; }
 };
 

@@ -32,6 +32,10 @@ struct Network {
   /// round-off floor set by its coordinates, not by its size).
   double positionScale() const;
 
+  /// The median initial length of the links (0-length ones left out), else lengthScale(),
+  /// else 1: the local length Newton's update test measures a node near the origin against.
+  double linkLengthScale() const;
+
   /// Throws InputError (naming `origin`) if sizes disagree, a value is not finite, a mass is not
   /// positive, a link index is out of range, a link joins a node to itself, or S or R0 is negative.
   void check(const std::string& origin) const;

@@ -58,6 +58,15 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
   /// r(x) into `residual` and/or J(x) into `jacobian` (either may be null).
   void evaluate(const Vector& x, Vector* residual, CrsMatrix* jacobian) const;
 
+  /// Newton's stopping measure at x, with r = r(x) and J the matrix last assembled at x
+  /// (docs/robustness.md): the largest, over free nodes k and all ranks, of
+  ///   |r_k| / (rtol s_k + 16 eps (|J| |x|)_k),   s_k = M_k |x_k - Z_k| + h^2 sum |f|,
+  /// the sum over every force term on k (each link separately). s_k is the size of the terms
+  /// whose difference r_k is, so heavy, stiff or far nodes set no scale for the others, and the
+  /// second term is the residual's round-off floor: what a rounding of x alone would leave.
+  /// The step has converged where this is at most 1. Independent of the partition.
+  double convergenceRatio(const Vector& x, const Vector& r, const CrsMatrix& J, double rtol) const;
+
   /// The net force F(x) of all effects on every owned node, at the current step's time and
   /// velocities (pinned nodes included: there it is the reaction the pin takes up).
   void force(const Vector& x, Vector& f) const;
@@ -70,9 +79,10 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
   /// The sum over all ranks of the effects' potential energy at x and time.
   double potentialEnergy(const Vector& x, double time) const;
 
-  /// The incremental potential of the step, E(x) = sum M |x - Z|^2 / 2 + h^2 V(x) over free
-  /// nodes, V the effects' potential at the step's end time. Its gradient is r, its Hessian J:
-  /// backward Euler's step is its minimiser when every effect is conservative().
+  /// The incremental potential of the step, E(x) = sum M |x - Z|^2 / 2 + h^2 (V + D)(x) over
+  /// free nodes, V the effects' potential at the step's end time, D their damping potential.
+  /// Its gradient is r, its Hessian J: backward Euler's step is its minimiser when every
+  /// effect is conservative().
   double incrementalPotential(const Vector& x) const;
   /// Whether every effect is conservative, so that incrementalPotential() is the step's merit.
   bool conservative() const { return conservative_; }
@@ -119,6 +129,7 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
   std::vector<std::unique_ptr<Effect>> effects_;
   Teuchos::RCP<Vector> predictor_, overlap_, originOverlap_;
   DofView scratchResidual_;
+  ScalarView magnitude_;  ///< per owned node, for convergenceRatio
   StepData step_;
   // Pinned nodes: overlap index and fixed x y z; owned flags for rows and columns.
   OrdinalView pinnedOverlap_;

@@ -43,6 +43,9 @@ struct RunSummary {
   std::string status = "running";  ///< "completed", "failed" with `failure`, or "interrupted"
   std::string failure;
   std::string stopReason;  ///< why an interrupted run stopped (which signal, after which step)
+  /// What the run did that its user must hear of although it completed: steps cut, solves
+  /// rejected, tangents projected, Krylov solves capped (Simulation fills it at the end)
+  std::vector<std::string> warnings;
   std::string method;
   int ranks = 1;
   int threads = 1;

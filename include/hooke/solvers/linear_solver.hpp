@@ -34,6 +34,13 @@ Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> buildLinearSolverFacto
     const Teuchos::ParameterList& params, const Teuchos::Comm<int>& comm,
     const Teuchos::RCP<MultiVector>& nearNullSpace = Teuchos::null);
 
+/// The solver for a Newton matrix on which the list's Krylov solve failed (CG breaks down where
+/// compressed springs make J indefinite): Amesos2 KLU2 when `direct` (exact; one rank only),
+/// else Belos GMRES to `tolerance` with the list's preconditioner (symmetric indefinite
+/// systems are within GMRES's reach, not CG's).
+Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> buildIndefiniteSolverFactory(
+    const Teuchos::ParameterList& params, bool direct, double tolerance);
+
 /// Whether the list's preconditioner is MueLu.
 bool usesMueLu(const Teuchos::ParameterList& params);
 

@@ -13,11 +13,39 @@ struct NewtonReport {
   std::vector<int> linearIterations;  ///< Krylov iterations of each Newton iteration
   int backtracks = 0;                 ///< line-search step reductions
   int projectedRetries = 0;           ///< iterations redone with the projected tangent
-  double assemblySeconds = 0;         ///< residual and matrix evaluations
-  double linearSolveSeconds = 0;      ///< preconditioner set-up and Krylov solves
+  int inexactDirections = 0;          ///< directions from a Krylov solve stopped at its cap
+  int indefiniteSolves = 0;           ///< iterations solved again by the indefinite solver
+  /// The answer is a saddle of the incremental potential, not a minimum: a CG probe of the
+  /// exact J there broke down (negative curvature), and no other path found a minimum
+  bool saddle = false;
+  int saddleEscapes = 0;  ///< solves redone because they had converged to a saddle
+  /// The last per-node residual measure (StepProblem::convergenceRatio): <= 1 when converged
+  double convergenceRatio = 0;
+  double assemblySeconds = 0;     ///< residual and matrix evaluations
+  double linearSolveSeconds = 0;  ///< preconditioner set-up and Krylov solves
   double totalSeconds = 0;
 
   int iterations() const { return static_cast<int>(linearIterations.size()); }
+
+  /// Adds a later solve of the same step: its outcome replaces this one's, counts add up.
+  void append(const NewtonReport& later) {
+    converged = later.converged;
+    failure = later.failure;
+    saddle = later.saddle;
+    convergenceRatio = later.convergenceRatio;
+    residualNorms.insert(residualNorms.end(), later.residualNorms.begin(),
+                         later.residualNorms.end());
+    linearIterations.insert(linearIterations.end(), later.linearIterations.begin(),
+                            later.linearIterations.end());
+    backtracks += later.backtracks;
+    projectedRetries += later.projectedRetries;
+    inexactDirections += later.inexactDirections;
+    indefiniteSolves += later.indefiniteSolves;
+    saddleEscapes += later.saddleEscapes;
+    assemblySeconds += later.assemblySeconds;
+    linearSolveSeconds += later.linearSolveSeconds;
+    totalSeconds += later.totalSeconds;
+  }
 };
 
 }  // namespace hooke

@@ -24,6 +24,7 @@ class Vector;
 namespace hooke {
 
 struct NewtonCounters;
+enum class TangentPolicy;
 
 /// The `Nonlinear Solver` sublist: every key with its default, validator and documentation.
 Teuchos::RCP<const Teuchos::ParameterList> validNonlinearSolverParameters();
@@ -31,10 +32,10 @@ Teuchos::RCP<const Teuchos::ParameterList> validNonlinearSolverParameters();
 class NewtonSolver {
  public:
   /// `params` is the validated `Nonlinear Solver` sublist, `linearSolver` the `Linear Solver`
-  /// one; `positionScale` (Network::positionScale) turns the relative `Update Tolerance` into
-  /// a distance.
+  /// one; `linkLength` (Network::linkLengthScale) is the length the `Update Tolerance` measures
+  /// a node near the origin against.
   NewtonSolver(Teuchos::RCP<StepProblem> problem, const Teuchos::ParameterList& params,
-               const Teuchos::ParameterList& linearSolver, double positionScale);
+               const Teuchos::ParameterList& linearSolver, double linkLength);
   ~NewtonSolver();
 
   /// Solves from the guess in x; on return x holds the last iterate (the root when converged).
@@ -43,11 +44,20 @@ class NewtonSolver {
  private:
   struct StatusTests;
 
+  /// One NOX solve from guess_, with or without the indefinite solver.
+  NewtonReport attempt(bool allowIndefinite);
+  /// Whether a CG solve with the exact J at the current solution meets negative curvature.
+  bool atSaddle();
+  Teuchos::RCP<const Vector> solution() const;
+
   Teuchos::RCP<StepProblem> problem_;
   Teuchos::RCP<NewtonCounters> counters_;
   Teuchos::RCP<Thyra::LinearOpBase<double>> W_;  ///< the Newton matrix, refilled in place
+  Teuchos::RCP<CrsMatrix> jacobian_;             ///< W_'s matrix
   Teuchos::RCP<Teuchos::ParameterList> noxParams_;
   Teuchos::RCP<Vector> guess_;
+  Teuchos::RCP<Vector> saddle_;  ///< a first answer kept while the solve is redone
+  TangentPolicy tangent_;
   Teuchos::RCP<NOX::Thyra::Vector> noxGuess_;
   Teuchos::RCP<NOX::Thyra::Group> group_;
   std::unique_ptr<StatusTests> tests_;

@@ -4,9 +4,15 @@
 // Direction (`Nonlinear Solver/Tangent`):
 //   Exact      the full tangent; CG breaks down when compressed springs make J indefinite;
 //   Projected  rotational stiffness clamped at zero: J is SPD, CG always applies;
-//   On Demand  (default) exact first; if the Krylov solve breaks down (Belos throws), fails
-//              to converge, or returns a direction that does not descend the incremental
-//              potential, that Newton iteration is redone with the projected tangent.
+//   On Demand  (default) exact first; if the Krylov solve breaks down (Belos throws) or
+//              returns a direction that does not descend the incremental potential, that
+//              Newton iteration is redone with the projected tangent.
+// Before the projected tangent, a failed exact solve is solved again by the indefinite solver
+// (`Nonlinear Solver/Indefinite Solver`: KLU2 or GMRES), which takes indefinite J as it is: the
+// step then keeps Newton's quadratic convergence, and no step is cut where exact Newton works.
+// A Krylov solve stopped at its iteration cap is not a failure: its iterate is used as an
+// inexact Newton direction when it descends (the projected tangent has the same
+// conditioning, so redoing it there would only fail again).
 // The residual is never changed, so every choice converges to the same root of the step.
 // Every direction is then corrected on the rigid translations of the free nodes (a Galerkin
 // correction, d += T c with T^T J T c = -T^T (r + J d)): the Krylov solve's error no longer
@@ -15,12 +21,13 @@
 //
 // Line search (`Nonlinear Solver/Line Search` = Energy): backtracking with the Armijo condition
 // on the step's incremental potential E (gradient r, Hessian J), so Newton moves downhill
-// towards a minimum, not to a saddle; where an effect is not conservative (dashpots, damped
-// targets) there is no such E and the merit is ||r||^2 / 2. When the change of E is below its
+// towards a minimum, not to a saddle; where an effect is not conservative (dashpots along
+// links) there is no such E and the merit is ||r||^2 / 2. When the change of E is below its
 // round-off, the step is judged by the residual instead.
 
 #include "hooke/problem/step_problem.hpp"
 
+#include <NOX_Abstract_Group.H>
 #include <NOX_Direction_Generic.H>
 #include <NOX_Direction_UserDefinedFactory.H>
 #include <NOX_LineSearch_Generic.H>
@@ -32,19 +39,32 @@ namespace hooke {
 
 enum class TangentPolicy { Exact, Projected, OnDemand };
 
+using LinearSolverFactory = Thyra::LinearOpWithSolveFactoryBase<double>;
+
 /// What the strategies did during one nonlinear solve.
 struct NewtonCounters {
-  int backtracks = 0;        ///< step-length reductions in the line search
-  int projectedRetries = 0;  ///< Newton iterations redone with the projected tangent
-  std::string failure;       ///< why the last direction or line search failed, if it did
+  int backtracks = 0;                 ///< step-length reductions in the line search
+  int projectedRetries = 0;           ///< Newton iterations redone with the projected tangent
+  int inexactDirections = 0;          ///< directions from a Krylov solve stopped at its cap
+  int indefiniteSolves = 0;           ///< Newton iterations solved again by the indefinite solver
+  int watchdogSteps = 0;              ///< full steps taken with energy and residual at round-off
+  double firstResidual = 0;           ///< ||r|| where the solve started
+  bool linearSolveConverged = false;  ///< whether the last direction's Krylov solve converged
+  bool indefiniteAllowed = true;      ///< whether the indefinite solver may be used (a control)
+  std::string failure;                ///< why the last direction or line search failed, if it did
 
-  void reset() { *this = NewtonCounters(); }
+  void reset(bool allowIndefinite) {
+    *this = NewtonCounters();
+    indefiniteAllowed = allowIndefinite;
+  }
 };
 
 class TangentPolicyDirection : public NOX::Direction::Generic {
  public:
+  /// `indefinite` (may be null: none) solves J when the Krylov solve on it failed.
   TangentPolicyDirection(StepProblem& problem, TangentPolicy policy,
                          Teuchos::RCP<NewtonCounters> counters, Teuchos::RCP<CrsMatrix> jacobian,
+                         Teuchos::RCP<const LinearSolverFactory> indefinite,
                          const Teuchos::RCP<NOX::GlobalData>& globalData,
                          Teuchos::ParameterList& params);
   bool reset(const Teuchos::RCP<NOX::GlobalData>& gd, Teuchos::ParameterList& params) override;
@@ -52,8 +72,13 @@ class TangentPolicyDirection : public NOX::Direction::Generic {
                const NOX::Solver::Generic& solver) override;
 
  private:
-  /// One Newton direction with the exact or projected tangent; "" on success, else why not.
-  std::string solve(NOX::Abstract::Vector& dir, NOX::Abstract::Group& grp, bool projected);
+  /// One Newton direction with the exact or projected tangent, by the group's Krylov solver or
+  /// by the indefinite solver; "" on success, else why not.
+  std::string solve(NOX::Abstract::Vector& dir, NOX::Abstract::Group& grp, bool projected,
+                    bool indefinite);
+  /// dir = -J^{-1} r by the indefinite solver, J the group's current matrix.
+  NOX::Abstract::Group::ReturnType solveIndefinite(NOX::Abstract::Vector& dir,
+                                                   const NOX::Abstract::Group& grp);
   /// The Galerkin correction of dir on the free nodes' rigid translations.
   void correctTranslations(NOX::Abstract::Vector& dir, const NOX::Abstract::Group& grp) const;
 
@@ -61,6 +86,9 @@ class TangentPolicyDirection : public NOX::Direction::Generic {
   TangentPolicy policy_;
   Teuchos::RCP<NewtonCounters> counters_;
   Teuchos::RCP<CrsMatrix> jacobian_;  ///< the matrix the group solves with
+  Teuchos::RCP<const LinearSolverFactory> indefiniteFactory_;
+  Teuchos::RCP<const Thyra::LinearOpBase<double>> indefiniteOp_;  ///< jacobian_, for Thyra
+  Teuchos::RCP<Thyra::LinearOpWithSolveBase<double>> indefiniteSolver_;
   Teuchos::RCP<Vector> scratch_;
   Teuchos::RCP<NOX::GlobalData> globalData_;  ///< where NOX keeps its solver statistics
   Teuchos::ParameterList* params_;
@@ -85,11 +113,13 @@ class EnergyLineSearch : public NOX::LineSearch::Generic {
 class TangentPolicyFactory : public NOX::Direction::UserDefinedFactory {
  public:
   TangentPolicyFactory(StepProblem& problem, TangentPolicy policy,
-                       Teuchos::RCP<NewtonCounters> counters, Teuchos::RCP<CrsMatrix> jacobian)
+                       Teuchos::RCP<NewtonCounters> counters, Teuchos::RCP<CrsMatrix> jacobian,
+                       Teuchos::RCP<const LinearSolverFactory> indefinite)
       : problem_(problem),
         policy_(policy),
         counters_(std::move(counters)),
-        jacobian_(std::move(jacobian)) {}
+        jacobian_(std::move(jacobian)),
+        indefinite_(std::move(indefinite)) {}
   Teuchos::RCP<NOX::Direction::Generic> buildDirection(
       const Teuchos::RCP<NOX::GlobalData>& gd, Teuchos::ParameterList& params) const override;
 
@@ -98,6 +128,7 @@ class TangentPolicyFactory : public NOX::Direction::UserDefinedFactory {
   TangentPolicy policy_;
   Teuchos::RCP<NewtonCounters> counters_;
   Teuchos::RCP<CrsMatrix> jacobian_;
+  Teuchos::RCP<const LinearSolverFactory> indefinite_;
 };
 
 class EnergyLineSearchFactory : public NOX::LineSearch::UserDefinedFactory {

@@ -1,0 +1,65 @@
+#pragma once
+// Newton's stopping tests, judged node by node (docs/robustness.md, "When a step has
+// converged"). A global norm relative to the first residual lets a few heavy, stiff or far
+// nodes set the scale for all, so that the others stop far from the root and the answer
+// depends on the partition; and each retry of a step would be judged against its own start.
+// These tests depend only on the iterate, never on where Newton started.
+
+#include "hooke/problem/step_problem.hpp"
+
+#include <NOX_StatusTest_Generic.H>
+
+namespace NOX {
+namespace Thyra {
+class Group;
+}
+}  // namespace NOX
+
+namespace hooke {
+
+struct NewtonCounters;
+
+/// Converged when StepProblem::convergenceRatio is at most 1: at every free node, |r_k| within
+/// rtol of the size of the terms it is made of, or at the round-off floor. Also checked at
+/// Newton's starting point, so a step that starts at its root is accepted as it is.
+class NodeResidualTest : public NOX::StatusTest::Generic {
+ public:
+  /// `group` is the solver's group: the test assembles J at the iterate (for the round-off
+  /// floor), which the next Newton direction then reuses.
+  NodeResidualTest(const StepProblem& problem, Teuchos::RCP<NOX::Thyra::Group> group,
+                   Teuchos::RCP<CrsMatrix> jacobian, double rtol);
+  NOX::StatusTest::StatusType checkStatus(const NOX::Solver::Generic& solver,
+                                          NOX::StatusTest::CheckType type) override;
+  NOX::StatusTest::StatusType getStatus() const override { return status_; }
+  std::ostream& print(std::ostream& stream, int indent = 0) const override;
+  /// The last measure: at most 1 when converged.
+  double ratio() const { return ratio_; }
+
+ private:
+  const StepProblem& problem_;
+  Teuchos::RCP<NOX::Thyra::Group> group_;
+  Teuchos::RCP<CrsMatrix> jacobian_;
+  double rtol_;
+  double ratio_ = 0;
+  NOX::StatusTest::StatusType status_ = NOX::StatusTest::Unevaluated;
+};
+
+/// Converged when the last full Newton correction d (before the line search shortened it) moved
+/// no node by more than utol (|x_k| + length): the root is then within round-off of every
+/// coordinate, each node judged by its own position, so one far node stops nobody else. Only
+/// after a linear solve that converged: a capped Krylov solve says nothing about the distance.
+class NodeUpdateTest : public NOX::StatusTest::Generic {
+ public:
+  NodeUpdateTest(Teuchos::RCP<const NewtonCounters> counters, double utol, double length);
+  NOX::StatusTest::StatusType checkStatus(const NOX::Solver::Generic& solver,
+                                          NOX::StatusTest::CheckType type) override;
+  NOX::StatusTest::StatusType getStatus() const override { return status_; }
+  std::ostream& print(std::ostream& stream, int indent = 0) const override;
+
+ private:
+  Teuchos::RCP<const NewtonCounters> counters_;
+  double utol_, length_;
+  NOX::StatusTest::StatusType status_ = NOX::StatusTest::Unevaluated;
+};
+
+}  // namespace hooke

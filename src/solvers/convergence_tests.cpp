@@ -1,0 +1,95 @@
+#include "hooke/solvers/convergence_tests.hpp"
+
+#include "hooke/solvers/newton_strategies.hpp"
+
+#include <NOX_Solver_LineSearchBased.H>
+#include <NOX_Thyra_Group.H>
+#include <NOX_Thyra_Vector.H>
+#include <Teuchos_CommHelpers.hpp>
+#include <Thyra_TpetraThyraWrappers.hpp>
+#include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_Vector.hpp>
+
+namespace hooke {
+
+namespace {
+using Extract =
+    Thyra::TpetraOperatorVectorExtraction<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>;
+
+Teuchos::RCP<const Vector> tpetra(const NOX::Abstract::Vector& v) {
+  return Extract::getConstTpetraVector(
+      dynamic_cast<const NOX::Thyra::Vector&>(v).getThyraRCPVector());
+}
+}  // namespace
+
+NodeResidualTest::NodeResidualTest(const StepProblem& problem,
+                                   Teuchos::RCP<NOX::Thyra::Group> group,
+                                   Teuchos::RCP<CrsMatrix> jacobian, double rtol)
+    : problem_(problem), group_(std::move(group)), jacobian_(std::move(jacobian)), rtol_(rtol) {}
+
+NOX::StatusTest::StatusType NodeResidualTest::checkStatus(const NOX::Solver::Generic& solver,
+                                                          NOX::StatusTest::CheckType type) {
+  if (type == NOX::StatusTest::None) return status_ = NOX::StatusTest::Unevaluated;
+  const auto& group = solver.getSolutionGroup();
+  if (group_->computeJacobian() != NOX::Abstract::Group::Ok) {
+    ratio_ = HUGE_VAL;
+    return status_ = NOX::StatusTest::Unconverged;
+  }
+  ratio_ =
+      problem_.convergenceRatio(*tpetra(group.getX()), *tpetra(group.getF()), *jacobian_, rtol_);
+  return status_ = ratio_ <= 1 ? NOX::StatusTest::Converged : NOX::StatusTest::Unconverged;
+}
+
+std::ostream& NodeResidualTest::print(std::ostream& stream, int indent) const {
+  stream << std::string(indent, ' ') << status_ << "per-node residual " << ratio_
+         << " of its bound (rtol " << rtol_ << ")\n";
+  return stream;
+}
+
+NodeUpdateTest::NodeUpdateTest(Teuchos::RCP<const NewtonCounters> counters, double utol,
+                               double length)
+    : counters_(std::move(counters)), utol_(utol), length_(length) {}
+
+NOX::StatusTest::StatusType NodeUpdateTest::checkStatus(const NOX::Solver::Generic& solver,
+                                                        NOX::StatusTest::CheckType type) {
+  status_ = NOX::StatusTest::Unconverged;
+  if (type == NOX::StatusTest::None) return status_ = NOX::StatusTest::Unevaluated;
+  const auto* lineSearch = dynamic_cast<const NOX::Solver::LineSearchBased*>(&solver);
+  if (solver.getNumIterations() == 0 || !counters_->linearSolveConverged || !lineSearch)
+    return status_;
+  const double step = lineSearch->getStepSize();
+  if (!(step > 0)) return status_;
+  const auto x = tpetra(solver.getSolutionGroup().getX());
+  const auto previous = tpetra(solver.getPreviousSolutionGroup().getX());
+  const auto X = Kokkos::subview(x->getLocalViewDevice(Tpetra::Access::ReadOnly), Kokkos::ALL(), 0);
+  const auto P =
+      Kokkos::subview(previous->getLocalViewDevice(Tpetra::Access::ReadOnly), Kokkos::ALL(), 0);
+  const double utol = utol_, length = length_;
+  int local = 0;
+  // |X - P| = step |d|: compared as such, so that no division by a small step amplifies it.
+  Kokkos::parallel_reduce(
+      "hooke::NodeUpdateTest", Kokkos::RangePolicy<ExecutionSpace>(0, X.extent(0) / kDim),
+      KOKKOS_LAMBDA(const LocalOrdinal k, int& moved) {
+        double change = 0, position = 0;
+        for (int a = 0; a < kDim; ++a) {
+          const double d = X(kDim * k + a) - P(kDim * k + a);
+          change += d * d;
+          position += X(kDim * k + a) * X(kDim * k + a);
+        }
+        const double bound = step * utol * (Kokkos::Experimental::sqrt(position) + length);
+        if (!(Kokkos::Experimental::sqrt(change) <= bound)) moved += 1;
+      },
+      local);
+  int global = 0;
+  Teuchos::reduceAll(*x->getMap()->getComm(), Teuchos::REDUCE_SUM, local, Teuchos::outArg(global));
+  if (global == 0) status_ = NOX::StatusTest::Converged;
+  return status_;
+}
+
+std::ostream& NodeUpdateTest::print(std::ostream& stream, int indent) const {
+  stream << std::string(indent, ' ') << status_ << "per-node Newton correction (utol " << utol_
+         << ", length " << length_ << ")\n";
+  return stream;
+}
+
+}  // namespace hooke
