@@ -1,22 +1,28 @@
 #!/usr/bin/env python3
 """What each robustness mechanism buys on the hard-case suite (tests/hard): every case run with
-the defaults and with one mechanism switched off at a time, on 1 and 2 ranks. Writes the table
-into docs/robustness.md between the 'robustness table' markers and prints it.
+the defaults and with one mechanism switched off at a time, on 1 and 2 ranks. Cases with a
+root.json are run through tests/tools/check_root.py, which also measures the answer's distance
+to the step's root (exact-Newton correction over L). Writes the table into docs/robustness.md
+between the 'robustness table' markers and prints it.
 
     python3 bench/robustness.py [--hooke build/bin/hooke] [--ranks 1 2]
 """
 import argparse
+import glob
 import json
 import os
 import subprocess
+import sys
 import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 CASES = ["stiffness_ratio", "mass_ratio", "large_dt", "all_compressed", "near_coincident",
-         "zero_rest_length", "long_run"]
+         "zero_rest_length", "long_run", "tied_sheet", "tied_sheet_damped", "disconnected",
+         "heavy_particle", "far_marker", "huge_dt", "ibamr_filament", "ground_impact"]
 VARIANTS = {
     "defaults": [],
+    "Indefinite Solver = None": ["--set", "Nonlinear Solver/Indefinite Solver=None"],
     "Tangent = Exact": ["--set", "Nonlinear Solver/Tangent=Exact"],
     "Tangent = Projected": ["--set", "Nonlinear Solver/Tangent=Projected"],
     "Line Search = Full Step": ["--set", "Nonlinear Solver/Line Search=Full Step"],
@@ -26,10 +32,25 @@ VARIANTS = {
 
 def run(hooke, ranks, case, extra, out):
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    cmd = ["mpirun", "--oversubscribe", "-np", str(ranks), hooke,
-           os.path.join(ROOT, "tests", "hard", case, "scene.xml"), "--output-dir", out] + extra
-    code = subprocess.run(cmd, capture_output=True, env=env).returncode
-    summary = json.load(open(os.path.join(out, "summary.json")))
+    folder = os.path.join(ROOT, "tests", "hard", case)
+    launcher = ["mpirun", "--oversubscribe", "-np", str(ranks)]
+    distance = None
+    if os.path.exists(os.path.join(folder, "root.json")):
+        record = os.path.join(out, "record.json")
+        cmd = [sys.executable, os.path.join(ROOT, "tests", "tools", "check_root.py"), "--hooke",
+               hooke, "--case", folder, "--launcher", " ".join(launcher), "--json", record,
+               "--keep", os.path.join(out, "kept")] + [f"--extra={a}" for a in extra]
+        subprocess.run(cmd, capture_output=True, env=env)
+        checked = json.load(open(record))
+        runs = [v for v in checked.values() if isinstance(v, dict) and "exit" in v]
+        code = runs[0]["exit"] if runs else 1
+        distance = runs[0].get("distance") if runs else None
+        summary = json.load(open(glob.glob(os.path.join(out, "kept", "**", "summary.json"),
+                                           recursive=True)[-1]))
+    else:
+        cmd = launcher + [hooke, os.path.join(folder, "scene.xml"), "--output-dir", out] + extra
+        code = subprocess.run(cmd, capture_output=True, env=env).returncode
+        summary = json.load(open(os.path.join(out, "summary.json")))
     steps = summary["steps"]
     done = sum(1 for s in steps if s["converged"])
     newton = [s["newton_iterations"] for s in steps]
@@ -38,8 +59,12 @@ def run(hooke, ranks, case, extra, out):
         "steps": f"{done}/{len(steps) if code == 0 else '…'}",
         "newton": f"{sum(newton) / max(1, len(newton)):.2f} / {max(newton) if newton else 0}",
         "retries": sum(s["projected_tangent_retries"] for s in steps),
+        "indefinite": sum(s.get("indefinite_solves", 0) for s in steps),
         "backtracks": sum(s["line_search_backtracks"] for s in steps),
         "rejected": sum(s["rejected_solves"] for s in steps),
+        "cut": sum(1 for s in steps if s["substeps"] > 1),
+        "saddles": sum(1 for s in steps if s.get("saddle")),
+        "distance": "—" if distance is None else f"{distance:.1e}",
         "wall": summary["totals"]["wall_seconds"]["steps"],
         "failure": summary.get("failure", ""),
     }
@@ -52,8 +77,9 @@ def main():
     p.add_argument("--no-docs", action="store_true")
     args = p.parse_args()
     lines = ["| case | ranks | settings | result | Newton its / step (mean / max) | "
-             "projected retries | backtracks | rejected solves | wall s |",
-             "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+             "projected retries | indefinite solves | backtracks | rejected solves | "
+             "steps cut | saddles | distance to root / L | wall s |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     with tempfile.TemporaryDirectory() as tmp:
         for case in CASES:
             for ranks in args.ranks:
@@ -64,8 +90,9 @@ def main():
                     r = run(args.hooke, ranks, case, extra, out)
                     result = "converged" if r["ok"] else "FAILED: " + r["failure"][:70]
                     lines.append(f"| {case} | {ranks} | {name} | {result} | {r['newton']} | "
-                                 f"{r['retries']} | {r['backtracks']} | {r['rejected']} | "
-                                 f"{r['wall']:.2f} |")
+                                 f"{r['retries']} | {r['indefinite']} | {r['backtracks']} | "
+                                 f"{r['rejected']} | {r['cut']} | {r['saddles']} | "
+                                 f"{r['distance']} | {r['wall']:.2f} |")
                     print(lines[-1], flush=True)
     table = "\n".join(lines)
     if args.no_docs:

@@ -284,7 +284,8 @@ endforeach()
 # each fails today); they stay out of CI until they pass.
 option(HOOKE_OPEN_CASES "Also test the hard cases that do not pass yet" OFF)
 set(root_cases tied_sheet tied_sheet_damped disconnected heavy_particle heavy_particle_alone
-    far_marker huge_dt reference/single_spring reference/cloth reference/random_network)
+    far_marker far_stiff_lattice huge_dt compressed_column reference/single_spring reference/cloth
+    reference/random_network)
 if(HOOKE_OPEN_CASES)
   list(APPEND root_cases ibamr_filament ground_impact)
 endif()
@@ -317,4 +318,13 @@ add_test(NAME hard.all_compressed.warnings
     $<TARGET_FILE:hooke_app> ${CMAKE_CURRENT_SOURCE_DIR}/hard/all_compressed/scene.xml
     --set "Nonlinear Solver/Tangent=Exact" --set "Nonlinear Solver/Indefinite Solver=None")
 set_tests_properties(hard.all_compressed.warnings PROPERTIES LABELS "hard;cli"
+  ENVIRONMENT "${HOOKE_TEST_ENV}")
+# ... and a root that is a saddle is said to be one: the straight compressed column, probed
+# with the exact tangent (Tangent = Exact and Projected probe every answer).
+add_test(NAME hard.compressed_column.saddle
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/expect_warnings.py
+    --contains "saddle point" --
+    $<TARGET_FILE:hooke_app> ${CMAKE_CURRENT_SOURCE_DIR}/hard/compressed_column/scene.xml
+    --set "Nonlinear Solver/Tangent=Exact")
+set_tests_properties(hard.compressed_column.saddle PROPERTIES LABELS "hard;cli"
   ENVIRONMENT "${HOOKE_TEST_ENV}")

@@ -7,8 +7,6 @@
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_Vector.hpp>
 
-#include <limits>
-
 namespace hooke {
 
 namespace {
@@ -238,8 +236,7 @@ void StepProblem::evaluate(const Vector& x, Vector* residual, CrsMatrix* jacobia
   if (residual) ++stats_.residuals;
 }
 
-double StepProblem::convergenceRatio(const Vector& x, const Vector& r, const CrsMatrix& J,
-                                     double rtol) const {
+double StepProblem::convergenceRatio(const Vector& x, const Vector& r, double rtol) const {
   AssemblyTargets targets = targetsAt(x);
   targets.residual = scratchResidual_;  // the effects' residuals are not needed, only sizes
   targets.magnitude = magnitude_;
@@ -259,33 +256,21 @@ double StepProblem::convergenceRatio(const Vector& x, const Vector& r, const Crs
       });
   for (const auto& effect : effects_) effect->assemble(targets);
 
-  // The rows of J hold, by construction, exactly the columns of the overlap positions X.
-  const auto matrix = J.getLocalMatrixDevice();
-  const auto rows = matrix.graph.row_map;
-  const auto columns = matrix.graph.entries;
-  const auto values = matrix.values;
   const auto residual = column(r);
   const auto pinned = isPinned_;
-  constexpr double kFloor = 16 * std::numeric_limits<double>::epsilon();
   double local = 0;
   Kokkos::parallel_reduce(
       "hooke::StepProblem::convergenceRatio",
       Kokkos::RangePolicy<ExecutionSpace>(0, size.extent(0)),
       KOKKOS_LAMBDA(const LocalOrdinal k, double& largest) {
         if (pinned(k)) return;
-        double floor = 0, squared = 0;
-        for (int a = 0; a < kDim; ++a) {
-          const LocalOrdinal row = kDim * k + a;
-          for (auto e = rows(row); e < rows(row + 1); ++e)
-            floor +=
-                Kokkos::Experimental::fabs(values(e)) * Kokkos::Experimental::fabs(X(columns(e)));
-          squared += residual(row) * residual(row);
-        }
+        double squared = 0;
+        for (int a = 0; a < kDim; ++a) squared += residual(kDim * k + a) * residual(kDim * k + a);
         const double norm = Kokkos::Experimental::sqrt(squared);
         if (norm == 0) return;
         // A zero bound with a non-zero residual, or NaN, is as far from converged as can be.
         constexpr double inf = Kokkos::Experimental::infinity<double>::value;
-        const double bound = rtol * size(k) + kFloor * floor;
+        const double bound = rtol * size(k);
         double ratio = bound > 0 ? norm / bound : inf;
         if (!(ratio <= inf)) ratio = inf;
         if (ratio > largest) largest = ratio;

@@ -3,12 +3,12 @@
 #include "hooke/solvers/newton_strategies.hpp"
 
 #include <NOX_Solver_LineSearchBased.H>
-#include <NOX_Thyra_Group.H>
 #include <NOX_Thyra_Vector.H>
 #include <Teuchos_CommHelpers.hpp>
 #include <Thyra_TpetraThyraWrappers.hpp>
-#include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_Vector.hpp>
+
+#include <limits>
 
 namespace hooke {
 
@@ -22,21 +22,14 @@ Teuchos::RCP<const Vector> tpetra(const NOX::Abstract::Vector& v) {
 }
 }  // namespace
 
-NodeResidualTest::NodeResidualTest(const StepProblem& problem,
-                                   Teuchos::RCP<NOX::Thyra::Group> group,
-                                   Teuchos::RCP<CrsMatrix> jacobian, double rtol)
-    : problem_(problem), group_(std::move(group)), jacobian_(std::move(jacobian)), rtol_(rtol) {}
+NodeResidualTest::NodeResidualTest(const StepProblem& problem, double rtol)
+    : problem_(problem), rtol_(rtol) {}
 
 NOX::StatusTest::StatusType NodeResidualTest::checkStatus(const NOX::Solver::Generic& solver,
                                                           NOX::StatusTest::CheckType type) {
   if (type == NOX::StatusTest::None) return status_ = NOX::StatusTest::Unevaluated;
   const auto& group = solver.getSolutionGroup();
-  if (group_->computeJacobian() != NOX::Abstract::Group::Ok) {
-    ratio_ = HUGE_VAL;
-    return status_ = NOX::StatusTest::Unconverged;
-  }
-  ratio_ =
-      problem_.convergenceRatio(*tpetra(group.getX()), *tpetra(group.getF()), *jacobian_, rtol_);
+  ratio_ = problem_.convergenceRatio(*tpetra(group.getX()), *tpetra(group.getF()), rtol_);
   return status_ = ratio_ <= 1 ? NOX::StatusTest::Converged : NOX::StatusTest::Unconverged;
 }
 
@@ -64,7 +57,8 @@ NOX::StatusTest::StatusType NodeUpdateTest::checkStatus(const NOX::Solver::Gener
   const auto X = Kokkos::subview(x->getLocalViewDevice(Tpetra::Access::ReadOnly), Kokkos::ALL(), 0);
   const auto P =
       Kokkos::subview(previous->getLocalViewDevice(Tpetra::Access::ReadOnly), Kokkos::ALL(), 0);
-  const double utol = utol_, length = length_;
+  const double reach = utol_ * length_;
+  constexpr double kRoundoff = 16 * std::numeric_limits<double>::epsilon();
   int local = 0;
   // |X - P| = step |d|: compared as such, so that no division by a small step amplifies it.
   Kokkos::parallel_reduce(
@@ -76,7 +70,7 @@ NOX::StatusTest::StatusType NodeUpdateTest::checkStatus(const NOX::Solver::Gener
           change += d * d;
           position += X(kDim * k + a) * X(kDim * k + a);
         }
-        const double bound = step * utol * (Kokkos::Experimental::sqrt(position) + length);
+        const double bound = step * (reach + kRoundoff * Kokkos::Experimental::sqrt(position));
         if (!(Kokkos::Experimental::sqrt(change) <= bound)) moved += 1;
       },
       local);

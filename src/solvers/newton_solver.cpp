@@ -11,12 +11,17 @@
 #include <NOX_Observer.hpp>
 #include <NOX_SolverStats.hpp>
 #include <Teuchos_StandardParameterEntryValidators.hpp>
+#include <Teuchos_oblackholestream.hpp>
 #include <Thyra_TpetraThyraWrappers.hpp>
 #include <Tpetra_Vector.hpp>
 
 namespace hooke {
 
 namespace {
+
+/// The saddle probe: CG iterations at most, and the relative negative curvature that counts.
+constexpr int kProbeIterations = 200;
+constexpr double kCurvatureTolerance = 1e-8;
 
 /// Up to this many unknowns a direct solve of an indefinite J costs less than GMRES would.
 constexpr Tpetra::global_size_t kDirectIndefiniteDofs = 3 * 20000;
@@ -39,6 +44,8 @@ class ReportObserver : public NOX::Observer {
     report_->linearSolveSeconds += timer_.seconds() - (assemblySeconds() - assemblyAtStart_);
   }
   void runPostIterate(const NOX::Solver::Generic& solver) override {
+    // NOX also calls this when the initial guess passes the tests: no iteration was made.
+    if (solver.getNumIterations() == 0) return;
     report_->residualNorms.push_back(solver.getSolutionGroup().getNormF());
     report_->linearIterations.push_back(
         solver.getSolverStatistics()->linearSolve.lastLinearSolve_NumIterations);
@@ -61,10 +68,11 @@ void setIfAbsent(Teuchos::ParameterList& list, const std::string& name, const st
 /// NOX's own defaults suit neither output nor robustness here. Where the user's NOX list is
 /// silent: line-search Newton with Hooke's tangent policy and energy line search, quiet
 /// printing, and a linear tolerance that follows the `Linear Solver` list.
-Teuchos::RCP<Teuchos::ParameterList> noxParameters(
-    const Teuchos::ParameterList& params, double linearTolerance, StepProblem& problem,
-    const Teuchos::RCP<NewtonCounters>& counters, const Teuchos::RCP<CrsMatrix>& jacobian,
-    const Teuchos::RCP<const LinearSolverFactory>& indefinite) {
+Teuchos::RCP<Teuchos::ParameterList> noxParameters(const Teuchos::ParameterList& params,
+                                                   double linearTolerance, StepProblem& problem,
+                                                   const Teuchos::RCP<NewtonCounters>& counters,
+                                                   const Teuchos::RCP<CrsMatrix>& jacobian,
+                                                   const IndefiniteSolver& indefinite) {
   auto nox = Teuchos::rcp(new Teuchos::ParameterList(params.sublist("NOX")));
   setIfAbsent(*nox, "Nonlinear Solver", "Line Search Based");
   auto& direction = nox->sublist("Direction");
@@ -95,18 +103,21 @@ Teuchos::RCP<Teuchos::ParameterList> noxParameters(
     }
   }
   // Silent: why a solve failed is recorded (NewtonCounters::failure) and reported in the
-  // summary, where NOX would print "unable to calculate direction" on stdout per attempt.
+  // summary, where NOX would print "unable to calculate direction" on stdout per attempt
+  // (whatever its Output Information, so its streams go nowhere unless the list names them).
   auto& printing = nox->sublist("Printing");
   if (!printing.isParameter("Output Information")) printing.set("Output Information", 0);
+  for (const char* stream : {"Output Stream", "Error Stream"})
+    if (!printing.isParameter(stream))
+      printing.set<Teuchos::RCP<std::ostream>>(stream, Teuchos::rcp(new Teuchos::oblackholestream));
   return nox;
 }
 
-/// The `Indefinite Solver` of the `Nonlinear Solver` list, or null for None.
-Teuchos::RCP<const LinearSolverFactory> indefiniteSolver(const Teuchos::ParameterList& params,
-                                                         const Teuchos::ParameterList& linear,
-                                                         const Map& dofs) {
+/// The `Indefinite Solver` of the `Nonlinear Solver` list.
+IndefiniteSolver indefiniteSolver(const Teuchos::ParameterList& params,
+                                  const Teuchos::ParameterList& linear, const Map& dofs) {
   const auto choice = params.get<std::string>("Indefinite Solver");
-  if (choice == "None") return Teuchos::null;
+  if (choice == "None") return {};
   const bool oneRank = dofs.getComm()->getSize() == 1;
   if (choice == "Direct" && !oneRank)
     throw InputError(
@@ -114,7 +125,8 @@ Teuchos::RCP<const LinearSolverFactory> indefiniteSolver(const Teuchos::Paramete
         "on more than one MPI rank in Trilinos 13.2; use 'Automatic' or 'GMRES'");
   const bool direct = choice == "Direct" || (choice == "Automatic" && oneRank &&
                                              dofs.getGlobalNumElements() <= kDirectIndefiniteDofs);
-  return buildIndefiniteSolverFactory(linear, direct, requestedLinearTolerance(linear, 1e-10));
+  return {buildIndefiniteSolverFactory(linear, direct, requestedLinearTolerance(linear, 1e-10)),
+          direct};
 }
 
 }  // namespace
@@ -122,12 +134,11 @@ Teuchos::RCP<const LinearSolverFactory> indefiniteSolver(const Teuchos::Paramete
 /// The stopping rule, keeping the tests that tell why a solve failed.
 struct NewtonSolver::StatusTests {
   StatusTests(const Teuchos::ParameterList& params, const StepProblem& problem,
-              const Teuchos::RCP<NOX::Thyra::Group>& group, const Teuchos::RCP<CrsMatrix>& jacobian,
               const Teuchos::RCP<const NewtonCounters>& counters, double length) {
     using namespace NOX::StatusTest;
     auto converged = Teuchos::rcp(new Combo(Combo::OR));
-    residual = Teuchos::rcp(
-        new NodeResidualTest(problem, group, jacobian, params.get<double>("Relative Tolerance")));
+    residual =
+        Teuchos::rcp(new NodeResidualTest(problem, params.get<double>("Relative Tolerance")));
     converged->addStatusTest(residual);
     const double atol = params.get<double>("Absolute Tolerance");
     if (atol > 0) converged->addStatusTest(Teuchos::rcp(new NormF(atol, NormF::Unscaled)));
@@ -163,18 +174,20 @@ Teuchos::RCP<const Teuchos::ParameterList> validNonlinearSolverParameters() {
   nonNegative->setMin(0.0);
   valid->set("Relative Tolerance", 1e-10,
              "Newton stops when at every free node k, |r_k| <= this * (M_k |X_k - Z_k| + h^2 "
-             "sum |f|) + 16 eps (|J| |X|)_k: the residual is this small against the terms it is "
-             "the difference of (every force on k counted by its size), or at its round-off "
-             "floor (docs/robustness.md). Node by node, so heavy, stiff or far nodes do not set "
-             "the scale for the others; also tested at the initial guess",
+             "sum |f|): the residual is this small against the terms it is the difference of "
+             "(every force on k counted by its size; docs/robustness.md). Node by node, so "
+             "heavy, stiff or far nodes do not set the scale for the others; also tested at "
+             "the initial guess",
              nonNegative);
   valid->set("Absolute Tolerance", 0.0,
              "Newton also stops when ||r|| <= this (2-norm over all dofs); 0 turns the test off",
              nonNegative);
-  valid->set("Update Tolerance", 1e-13,
+  valid->set("Update Tolerance", 1e-12,
              "Newton also stops when a full Newton correction from a converged linear solve "
-             "moves no node k by more than this * (|X_k| + the median link length): the root "
-             "is then within round-off of every coordinate; 0 turns the test off",
+             "moves no node k by more than this * the median link length + 16 eps |X_k| (the "
+             "round-off of its coordinates): where the residual cannot fall further (stiff "
+             "penalties, coordinates far from the origin), the root is then that near; 0 turns "
+             "the test off",
              nonNegative);
   const auto positive = Teuchos::rcp(new EnhancedNumberValidator<int>());
   positive->setMin(1);
@@ -239,8 +252,7 @@ NewtonSolver::NewtonSolver(Teuchos::RCP<StepProblem> problem, const Teuchos::Par
   tangent_ = tangent == "Exact"       ? TangentPolicy::Exact
              : tangent == "Projected" ? TangentPolicy::Projected
                                       : TangentPolicy::OnDemand;
-  tests_ =
-      std::make_unique<StatusTests>(params, *problem_, group_, jacobian_, counters_, linkLength);
+  tests_ = std::make_unique<StatusTests>(params, *problem_, counters_, linkLength);
   noxParams_->sublist("Solver Options")
       .set<Teuchos::RCP<NOX::Observer>>("Observer",
                                         Teuchos::rcp(new ReportObserver(*problem_, current_)));
@@ -319,31 +331,68 @@ NewtonReport NewtonSolver::attempt(bool allowIndefinite) {
 }
 
 bool NewtonSolver::atSaddle() {
-  // A CG breakdown (p^T J p <= 0) is a certificate that J is not positive definite; the
-  // probe's right-hand side is the same on any partition (a function of the global index).
   const bool wasProjected = problem_->projectedTangent();
   problem_->setProjectedTangent(false);
   const auto x = group_->getX().clone();  // setting x again makes the group recompute J
   group_->setX(*x);
-  auto probe = Teuchos::rcp(new Vector(problem_->dofMap()));
-  {
-    const auto v = probe->getLocalViewHost(Tpetra::Access::OverwriteAll);
-    const auto& map = *problem_->dofMap();
-    for (size_t i = 0; i < v.extent(0); ++i)
-      v(i, 0) = std::sin(1.618 * static_cast<double>(map.getGlobalElement(i)) + 0.5);
-  }
-  NOX::Thyra::Vector in(Thyra::createVector(probe, problem_->get_x_space()));
-  auto out = in.clone(NOX::ShapeCopy);
-  bool saddle = false;
-  try {
-    group_->computeJacobian();
-    group_->applyJacobianInverse(
-        noxParams_->sublist("Direction").sublist("Newton").sublist("Linear Solver"), in, *out);
-  } catch (const std::runtime_error&) {
-    saddle = true;
-  }
+  group_->computeJacobian();
   problem_->setProjectedTangent(wasProjected);
-  return saddle;
+  const auto& map = problem_->dofMap();
+  Vector diagonal(map), weight(map), inverse(map), r(map), z(map), p(map), q(map);
+  jacobian_->getLocalDiagCopy(diagonal);
+  {
+    // W = the absolute row sums of J: positive, the scale curvature is measured against.
+    const auto matrix = jacobian_->getLocalMatrixDevice();
+    const auto rows = matrix.graph.row_map;
+    const auto values = matrix.values;
+    const auto w =
+        Kokkos::subview(weight.getLocalViewDevice(Tpetra::Access::OverwriteAll), Kokkos::ALL(), 0);
+    Kokkos::parallel_for(
+        "hooke::NewtonSolver::rowSums", Kokkos::RangePolicy<ExecutionSpace>(0, w.extent(0)),
+        KOKKOS_LAMBDA(const LocalOrdinal i) {
+          double sum = 0;
+          for (auto e = rows(i); e < rows(i + 1); ++e) sum += Kokkos::Experimental::fabs(values(e));
+          w(i) = sum;
+        });
+  }
+  // A negative diagonal entry is negative curvature along its unit vector.
+  z.update(1.0, diagonal, kCurvatureTolerance, weight, 0.0);  // D + tol W
+  if (z.dot(z) > 0) {
+    const auto v = z.getLocalViewHost(Tpetra::Access::ReadOnly);
+    int local = 0, global = 0;
+    for (size_t i = 0; i < v.extent(0); ++i) local += v(i, 0) < 0 ? 1 : 0;
+    Teuchos::reduceAll(*map->getComm(), Teuchos::REDUCE_SUM, local, Teuchos::outArg(global));
+    if (global > 0) return true;
+  }
+  inverse.reciprocal(weight);
+  // CG on J b = probe preconditioned by W^{-1}, watching the curvature of each search direction
+  // relative to W: p^T J p < -tol p^T W p proves J indefinite, with a margin that round-off of
+  // a 1e12 penalty does not cross (Belos's breakdown test, pAp <= 0, does). The probe is the
+  // same on any partition (a function of the global index).
+  {
+    const auto v = r.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (size_t i = 0; i < v.extent(0); ++i)
+      v(i, 0) = std::sin(1.618 * static_cast<double>(map->getGlobalElement(i)) + 0.5);
+  }
+  const double start = r.norm2();
+  z.elementWiseMultiply(1.0, inverse, r, 0.0);
+  Tpetra::deep_copy(p, z);
+  double rz = r.dot(z);
+  for (int k = 0; k < kProbeIterations && r.norm2() > 1e-10 * start; ++k) {
+    jacobian_->apply(p, q);
+    const double curvature = p.dot(q);
+    z.elementWiseMultiply(1.0, weight, p, 0.0);
+    const double scale = p.dot(z);  // p^T W p > 0
+    if (curvature < -kCurvatureTolerance * scale) return true;
+    if (!(curvature > 0)) return false;  // at round-off: no proof either way
+    const double alpha = rz / curvature;
+    r.update(-alpha, q, 1.0);
+    z.elementWiseMultiply(1.0, inverse, r, 0.0);
+    const double next = r.dot(z);
+    p.update(1.0, z, next / rz);
+    rz = next;
+  }
+  return false;
 }
 
 }  // namespace hooke

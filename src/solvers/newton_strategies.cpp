@@ -31,14 +31,15 @@ using Extract =
 TangentPolicyDirection::TangentPolicyDirection(StepProblem& problem, TangentPolicy policy,
                                                Teuchos::RCP<NewtonCounters> counters,
                                                Teuchos::RCP<CrsMatrix> jacobian,
-                                               Teuchos::RCP<const LinearSolverFactory> indefinite,
+                                               IndefiniteSolver indefinite,
                                                const Teuchos::RCP<NOX::GlobalData>& globalData,
                                                Teuchos::ParameterList& params)
     : problem_(problem),
       policy_(policy),
       counters_(std::move(counters)),
       jacobian_(std::move(jacobian)),
-      indefiniteFactory_(std::move(indefinite)),
+      indefiniteFactory_(std::move(indefinite.factory)),
+      indefiniteDirect_(indefinite.direct),
       scratch_(Teuchos::rcp(new Vector(problem.dofMap()))),
       globalData_(globalData),
       params_(&params) {}
@@ -119,9 +120,9 @@ NOX::Abstract::Group::ReturnType TangentPolicyDirection::solveIndefinite(
   Thyra::Vt_S(d.getThyraRCPVector().ptr(), -1.0);
   int iterations =
       status.extraParameters.is_null() ? 1 : status.extraParameters->get("Iteration Count", 1);
-  // Amesos2 KLU2 in 13.2 loses digits on matrices whose entries span many decades (a 1e12
-  // penalty beside unit masses: measured, Newton stalled at 1e-4 on its directions), so the
-  // achieved ||r + J d|| is checked and improved by iterative refinement on the same factors.
+  // A direct solve's achieved ||r + J d|| is checked and improved by iterative refinement on
+  // the same factors: LU without scaling loses digits on matrices whose entries span many
+  // decades (a 1e12 penalty beside unit masses). GMRES has met its tolerance or its cap.
   const auto dt = Extract::getTpetraVector(d.getThyraRCPVector());
   const auto rt = Extract::getConstTpetraVector(f.getThyraRCPVector());
   const double tolerance = criteria.requestedTol, rNorm = rt->norm2();
@@ -132,7 +133,7 @@ NOX::Abstract::Group::ReturnType TangentPolicyDirection::solveIndefinite(
     jacobian_->apply(*dt, *scratch_);
     scratch_->update(1.0, *rt, 1.0);  // r + J d
     achieved = scratch_->norm2() / rNorm;
-    if (!(achieved > tolerance) || refinement == kRefinements) break;
+    if (!(achieved > tolerance) || refinement == kRefinements || !indefiniteDirect_) break;
     Thyra::assign(correction.ptr(), 0.0);
     status = Thyra::solve<double>(
         *indefiniteSolver_, Thyra::NOTRANS,

@@ -58,14 +58,12 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
   /// r(x) into `residual` and/or J(x) into `jacobian` (either may be null).
   void evaluate(const Vector& x, Vector* residual, CrsMatrix* jacobian) const;
 
-  /// Newton's stopping measure at x, with r = r(x) and J the matrix last assembled at x
-  /// (docs/robustness.md): the largest, over free nodes k and all ranks, of
-  ///   |r_k| / (rtol s_k + 16 eps (|J| |x|)_k),   s_k = M_k |x_k - Z_k| + h^2 sum |f|,
-  /// the sum over every force term on k (each link separately). s_k is the size of the terms
-  /// whose difference r_k is, so heavy, stiff or far nodes set no scale for the others, and the
-  /// second term is the residual's round-off floor: what a rounding of x alone would leave.
-  /// The step has converged where this is at most 1. Independent of the partition.
-  double convergenceRatio(const Vector& x, const Vector& r, const CrsMatrix& J, double rtol) const;
+  /// Newton's stopping measure at x, with r = r(x) (docs/robustness.md): the largest, over
+  /// free nodes k and all ranks, of |r_k| / (rtol s_k), s_k = M_k |x_k - Z_k| + h^2 sum |f|,
+  /// the sum over every force term on k (each link separately): the size of the terms whose
+  /// difference r_k is, so that heavy, stiff or far nodes set no scale for the others. The
+  /// step has converged where this is at most 1. Independent of the partition.
+  double convergenceRatio(const Vector& x, const Vector& r, double rtol) const;
 
   /// The net force F(x) of all effects on every owned node, at the current step's time and
   /// velocities (pinned nodes included: there it is the reaction the pin takes up).

@@ -9,25 +9,16 @@
 
 #include <NOX_StatusTest_Generic.H>
 
-namespace NOX {
-namespace Thyra {
-class Group;
-}
-}  // namespace NOX
-
 namespace hooke {
 
 struct NewtonCounters;
 
 /// Converged when StepProblem::convergenceRatio is at most 1: at every free node, |r_k| within
-/// rtol of the size of the terms it is made of, or at the round-off floor. Also checked at
-/// Newton's starting point, so a step that starts at its root is accepted as it is.
+/// rtol of the size of the terms it is made of. Also checked at Newton's starting point, so a
+/// step that starts at its root is accepted as it is.
 class NodeResidualTest : public NOX::StatusTest::Generic {
  public:
-  /// `group` is the solver's group: the test assembles J at the iterate (for the round-off
-  /// floor), which the next Newton direction then reuses.
-  NodeResidualTest(const StepProblem& problem, Teuchos::RCP<NOX::Thyra::Group> group,
-                   Teuchos::RCP<CrsMatrix> jacobian, double rtol);
+  NodeResidualTest(const StepProblem& problem, double rtol);
   NOX::StatusTest::StatusType checkStatus(const NOX::Solver::Generic& solver,
                                           NOX::StatusTest::CheckType type) override;
   NOX::StatusTest::StatusType getStatus() const override { return status_; }
@@ -37,17 +28,18 @@ class NodeResidualTest : public NOX::StatusTest::Generic {
 
  private:
   const StepProblem& problem_;
-  Teuchos::RCP<NOX::Thyra::Group> group_;
-  Teuchos::RCP<CrsMatrix> jacobian_;
   double rtol_;
   double ratio_ = 0;
   NOX::StatusTest::StatusType status_ = NOX::StatusTest::Unevaluated;
 };
 
 /// Converged when the last full Newton correction d (before the line search shortened it) moved
-/// no node by more than utol (|x_k| + length): the root is then within round-off of every
-/// coordinate, each node judged by its own position, so one far node stops nobody else. Only
-/// after a linear solve that converged: a capped Krylov solve says nothing about the distance.
+/// no node k by more than utol * length + 16 eps |x_k|: the root is then within that of every
+/// node, measured against the network's own link length, and against the round-off of the
+/// node's own coordinates (a node at 1e9 cannot be placed closer than 1e-7), so one far node
+/// stops nobody else. Only after a linear solve that converged: a capped Krylov solve says
+/// nothing about the distance. Where the residual test cannot be met because the residual is
+/// at its round-off (stiff penalties, coordinates far from the origin), this test ends Newton.
 class NodeUpdateTest : public NOX::StatusTest::Generic {
  public:
   NodeUpdateTest(Teuchos::RCP<const NewtonCounters> counters, double utol, double length);

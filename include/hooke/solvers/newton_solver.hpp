@@ -46,7 +46,7 @@ class NewtonSolver {
 
   /// One NOX solve from guess_, with or without the indefinite solver.
   NewtonReport attempt(bool allowIndefinite);
-  /// Whether a CG solve with the exact J at the current solution meets negative curvature.
+  /// Whether a CG probe of the exact J at the current solution finds negative curvature.
   bool atSaddle();
   Teuchos::RCP<const Vector> solution() const;
 

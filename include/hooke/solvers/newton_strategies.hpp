@@ -41,6 +41,12 @@ enum class TangentPolicy { Exact, Projected, OnDemand };
 
 using LinearSolverFactory = Thyra::LinearOpWithSolveFactoryBase<double>;
 
+/// `Nonlinear Solver/Indefinite Solver`: none when the factory is null.
+struct IndefiniteSolver {
+  Teuchos::RCP<const LinearSolverFactory> factory;
+  bool direct = false;  ///< a factorisation (refined iteratively), not a Krylov method
+};
+
 /// What the strategies did during one nonlinear solve.
 struct NewtonCounters {
   int backtracks = 0;                 ///< step-length reductions in the line search
@@ -61,10 +67,10 @@ struct NewtonCounters {
 
 class TangentPolicyDirection : public NOX::Direction::Generic {
  public:
-  /// `indefinite` (may be null: none) solves J when the Krylov solve on it failed.
+  /// `indefinite` solves J when the Krylov solve on it failed.
   TangentPolicyDirection(StepProblem& problem, TangentPolicy policy,
                          Teuchos::RCP<NewtonCounters> counters, Teuchos::RCP<CrsMatrix> jacobian,
-                         Teuchos::RCP<const LinearSolverFactory> indefinite,
+                         IndefiniteSolver indefinite,
                          const Teuchos::RCP<NOX::GlobalData>& globalData,
                          Teuchos::ParameterList& params);
   bool reset(const Teuchos::RCP<NOX::GlobalData>& gd, Teuchos::ParameterList& params) override;
@@ -87,6 +93,7 @@ class TangentPolicyDirection : public NOX::Direction::Generic {
   Teuchos::RCP<NewtonCounters> counters_;
   Teuchos::RCP<CrsMatrix> jacobian_;  ///< the matrix the group solves with
   Teuchos::RCP<const LinearSolverFactory> indefiniteFactory_;
+  bool indefiniteDirect_;
   Teuchos::RCP<const Thyra::LinearOpBase<double>> indefiniteOp_;  ///< jacobian_, for Thyra
   Teuchos::RCP<Thyra::LinearOpWithSolveBase<double>> indefiniteSolver_;
   Teuchos::RCP<Vector> scratch_;
@@ -114,7 +121,7 @@ class TangentPolicyFactory : public NOX::Direction::UserDefinedFactory {
  public:
   TangentPolicyFactory(StepProblem& problem, TangentPolicy policy,
                        Teuchos::RCP<NewtonCounters> counters, Teuchos::RCP<CrsMatrix> jacobian,
-                       Teuchos::RCP<const LinearSolverFactory> indefinite)
+                       IndefiniteSolver indefinite)
       : problem_(problem),
         policy_(policy),
         counters_(std::move(counters)),
@@ -128,7 +135,7 @@ class TangentPolicyFactory : public NOX::Direction::UserDefinedFactory {
   TangentPolicy policy_;
   Teuchos::RCP<NewtonCounters> counters_;
   Teuchos::RCP<CrsMatrix> jacobian_;
-  Teuchos::RCP<const LinearSolverFactory> indefinite_;
+  IndefiniteSolver indefinite_;
 };
 
 class EnergyLineSearchFactory : public NOX::LineSearch::UserDefinedFactory {
