@@ -285,9 +285,9 @@ endforeach()
 option(HOOKE_OPEN_CASES "Also test the hard cases that do not pass yet" OFF)
 set(root_cases tied_sheet tied_sheet_damped disconnected heavy_particle heavy_particle_alone
     far_marker far_stiff_lattice huge_dt compressed_column reference/single_spring reference/cloth
-    reference/random_network)
+    ground_impact reference/random_network)
 if(HOOKE_OPEN_CASES)
-  list(APPEND root_cases ibamr_filament ground_impact)
+  list(APPEND root_cases ibamr_filament)
 endif()
 foreach(case IN LISTS root_cases)
   if(case MATCHES "^reference/")

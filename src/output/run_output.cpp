@@ -234,7 +234,7 @@ void RunOutput::summary(const RunSummary& s) const {
       json.field("projected_tangent_retries", n.projectedRetries);
       json.field("inexact_directions", n.inexactDirections);
       json.field("indefinite_solves", n.indefiniteSolves);
-      json.field("saddle", n.saddle).field("saddle_escapes", n.saddleEscapes);
+      json.field("saddle", n.saddle).field("indefinite_retries", n.indefiniteRetries);
       json.field("convergence_ratio", n.convergenceRatio);
       json.field("rejected_solves", step.rejected).field("substeps", step.substeps);
       json.field("error_estimate", step.errorEstimate);

@@ -154,10 +154,10 @@ namespace {
 
 /// What a run did that its user must hear of, even when every step converged.
 std::vector<std::string> runWarnings(const std::vector<StepRecord>& steps) {
-  long cut = 0, extra = 0, rejected = 0, projected = 0, inexact = 0, saddles = 0, escapes = 0;
+  long cut = 0, extra = 0, rejected = 0, projected = 0, inexact = 0, saddles = 0, retries = 0;
   std::string which, saddleSteps;
   for (const auto& s : steps) {
-    escapes += s.newton.saddleEscapes;
+    retries += s.newton.indefiniteRetries;
     if (s.newton.saddle && ++saddles <= 10)
       saddleSteps += (saddleSteps.empty() ? "" : ", ") + std::to_string(s.step);
     rejected += s.rejected;
@@ -173,10 +173,10 @@ std::vector<std::string> runWarnings(const std::vector<StepRecord>& steps) {
                        "incremental potential, not a minimum (step(s) " + saddleSteps +
                        (saddles > 10 ? ", ..." : "") +
                        "): a root of the step, but one a small disturbance leaves");
-  if (escapes > 0)
-    warnings.push_back(std::to_string(escapes) +
-                       " solve(s) converged to a saddle and were redone without the indefinite "
-                       "solver, to reach a minimum");
+  if (retries > 0)
+    warnings.push_back(std::to_string(retries) +
+                       " solve(s) failed with CG and the projected tangent and were redone with "
+                       "the indefinite solver (Nonlinear Solver/Indefinite Solver)");
   if (cut > 0)
     warnings.push_back(std::to_string(cut) + " step(s) cut into shorter sub-steps after failed " +
                        "solves, " + std::to_string(extra) + " extra solve(s) (step(s) " + which +

@@ -239,7 +239,6 @@ NewtonSolver::NewtonSolver(Teuchos::RCP<StepProblem> problem, const Teuchos::Par
                                counters_, jacobian_,
                                indefiniteSolver(params, linearSolver, *problem_->dofMap()))),
       guess_(Teuchos::rcp(new Vector(problem_->dofMap()))),
-      saddle_(Teuchos::rcp(new Vector(problem_->dofMap()))),
       current_(Teuchos::rcp(new NewtonReport)) {
   noxGuess_ =
       Teuchos::rcp(new NOX::Thyra::Vector(Thyra::createVector(guess_, problem_->get_x_space())));
@@ -248,6 +247,7 @@ NewtonSolver::NewtonSolver(Teuchos::RCP<StepProblem> problem, const Teuchos::Par
   // No separate preconditioner: the Stratimikos factory builds Ifpack2/MueLu from W itself.
   group_ = Teuchos::rcp(new NOX::Thyra::Group(*noxGuess_, problem_, W_, problem_->get_W_factory(),
                                               noPrec, noPrecFactory));
+  hasIndefiniteSolver_ = params.get<std::string>("Indefinite Solver") != "None";
   const auto tangent = params.get<std::string>("Tangent");
   tangent_ = tangent == "Exact"       ? TangentPolicy::Exact
              : tangent == "Projected" ? TangentPolicy::Projected
@@ -263,32 +263,23 @@ NewtonSolver::~NewtonSolver() = default;
 
 NewtonReport NewtonSolver::solve(Vector& x) {
   Tpetra::deep_copy(*guess_, x);
-  NewtonReport report = attempt(true);
-  // Exact Newton on an indefinite J can converge to a saddle of the incremental potential
-  // (measured: from the inertial predictor on random_network). Where an iteration met an
-  // indefinite J, or the tangent never probes it, the answer is probed; at a saddle the solve
-  // is redone without the indefinite solver, whose projected directions lead to minima.
+  // The indefinite solver is the last resort of a solve, not the first of an iteration: its
+  // exact directions on an indefinite J led to saddles and to slower solves where the
+  // projected tangent reaches a minimum (measured on the hard cases: tied_sheet 35 -> 13
+  // iterations, ground_impact cut -> solved, random_network from Z at a saddle -> the
+  // reference root); where CG and the projected tangent fail (IBAMR's filament), it solves
+  // the step at its dt.
+  NewtonReport report = attempt(false);
+  if (!report.converged && hasIndefiniteSolver_) {
+    report.indefiniteRetries = 1;
+    report.append(attempt(true));
+  }
+  // Exact Newton on an indefinite J can converge to a saddle of the incremental potential.
+  // Where an iteration met an indefinite J, or the tangent never probes it, the answer is
+  // probed, and a saddle is reported.
   const bool suspect = report.indefiniteSolves > 0 || report.projectedRetries > 0 ||
                        tangent_ != TangentPolicy::OnDemand;
-  if (report.converged && suspect && atSaddle()) {
-    if (report.indefiniteSolves > 0) {
-      Tpetra::deep_copy(*saddle_, *solution());
-      const double first = report.convergenceRatio;
-      report.saddleEscapes = 1;
-      const NewtonReport again = attempt(false);
-      report.append(again);
-      if (!again.converged || atSaddle()) {
-        Tpetra::deep_copy(x, *saddle_);
-        report.converged = true;
-        report.failure.clear();
-        report.saddle = true;
-        report.convergenceRatio = first;
-        return report;
-      }
-    } else {
-      report.saddle = true;
-    }
-  }
+  if (report.converged && suspect) report.saddle = atSaddle();
   Tpetra::deep_copy(x, *solution());
   return report;
 }

@@ -18,7 +18,7 @@ struct NewtonReport {
   /// The answer is a saddle of the incremental potential, not a minimum: a CG probe of the
   /// exact J there broke down (negative curvature), and no other path found a minimum
   bool saddle = false;
-  int saddleEscapes = 0;  ///< solves redone because they had converged to a saddle
+  int indefiniteRetries = 0;  ///< failed solves redone with the indefinite solver
   /// The last per-node residual measure (StepProblem::convergenceRatio): <= 1 when converged
   double convergenceRatio = 0;
   double assemblySeconds = 0;     ///< residual and matrix evaluations
@@ -41,7 +41,7 @@ struct NewtonReport {
     projectedRetries += later.projectedRetries;
     inexactDirections += later.inexactDirections;
     indefiniteSolves += later.indefiniteSolves;
-    saddleEscapes += later.saddleEscapes;
+    indefiniteRetries += later.indefiniteRetries;
     assemblySeconds += later.assemblySeconds;
     linearSolveSeconds += later.linearSolveSeconds;
     totalSeconds += later.totalSeconds;

@@ -56,7 +56,7 @@ class NewtonSolver {
   Teuchos::RCP<CrsMatrix> jacobian_;             ///< W_'s matrix
   Teuchos::RCP<Teuchos::ParameterList> noxParams_;
   Teuchos::RCP<Vector> guess_;
-  Teuchos::RCP<Vector> saddle_;  ///< a first answer kept while the solve is redone
+  bool hasIndefiniteSolver_ = false;
   TangentPolicy tangent_;
   Teuchos::RCP<NOX::Thyra::Vector> noxGuess_;
   Teuchos::RCP<NOX::Thyra::Group> group_;
