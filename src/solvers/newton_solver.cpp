@@ -61,6 +61,13 @@ class ReportObserver : public NOX::Observer {
   double assemblyAtStart_ = 0;
 };
 
+TangentPolicy tangentPolicy(const Teuchos::ParameterList& params) {
+  const auto name = params.get<std::string>("Tangent");
+  return name == "Exact"       ? TangentPolicy::Exact
+         : name == "Projected" ? TangentPolicy::Projected
+                               : TangentPolicy::OnDemand;
+}
+
 void setIfAbsent(Teuchos::ParameterList& list, const std::string& name, const std::string& v) {
   if (!list.isParameter(name)) list.set(name, v);
 }
@@ -77,10 +84,7 @@ Teuchos::RCP<Teuchos::ParameterList> noxParameters(const Teuchos::ParameterList&
   setIfAbsent(*nox, "Nonlinear Solver", "Line Search Based");
   auto& direction = nox->sublist("Direction");
   if (!direction.isParameter("Method")) {
-    const auto name = params.get<std::string>("Tangent");
-    const auto policy = name == "Exact"       ? TangentPolicy::Exact
-                        : name == "Projected" ? TangentPolicy::Projected
-                                              : TangentPolicy::OnDemand;
+    const auto policy = tangentPolicy(params);
     direction.set("Method", "User Defined");
     direction.set<Teuchos::RCP<NOX::Direction::UserDefinedFactory>>(
         "User Defined Direction Factory",
@@ -248,10 +252,7 @@ NewtonSolver::NewtonSolver(Teuchos::RCP<StepProblem> problem, const Teuchos::Par
   group_ = Teuchos::rcp(new NOX::Thyra::Group(*noxGuess_, problem_, W_, problem_->get_W_factory(),
                                               noPrec, noPrecFactory));
   hasIndefiniteSolver_ = params.get<std::string>("Indefinite Solver") != "None";
-  const auto tangent = params.get<std::string>("Tangent");
-  tangent_ = tangent == "Exact"       ? TangentPolicy::Exact
-             : tangent == "Projected" ? TangentPolicy::Projected
-                                      : TangentPolicy::OnDemand;
+  tangent_ = tangentPolicy(params);
   tests_ = std::make_unique<StatusTests>(params, *problem_, counters_, linkLength);
   noxParams_->sublist("Solver Options")
       .set<Teuchos::RCP<NOX::Observer>>("Observer",

@@ -13,10 +13,14 @@ import math
 import os
 import random
 import shutil
+import sys
 
 from make_cases import dist, lattice, random_velocities, write_network, write_scene
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "tools"))
+from check_hard import omega_max_of  # noqa: E402  (tests/tools is not a package)
+
 SHARED_FILAMENT = os.path.normpath(os.path.join(HERE, "../../../shared/cases/ibamr_filament"))
 
 
@@ -44,24 +48,6 @@ def unit_vector(rng):
         n = math.sqrt(sum(c * c for c in v))
         if n > 1e-3:
             return [c / n for c in v]
-
-
-def omega_max(pos, springs, masses):
-    """Largest natural frequency of the network linearised at its initial state."""
-    import numpy as np
-    x = np.array(pos)
-    n = len(x)
-    K = np.zeros((3 * n, 3 * n))
-    for i, j, S, R0 in springs:
-        d = x[j] - x[i]
-        R = np.linalg.norm(d)
-        e = d / R
-        P = np.outer(e, e)
-        B = S * P + S * (R - R0) / R * (np.eye(3) - P)
-        for a, b, s in ((i, i, 1), (j, j, 1), (i, j, -1), (j, i, -1)):
-            K[3 * a:3 * a + 3, 3 * b:3 * b + 3] += s * B
-    m = np.repeat(np.array(masses), 3)
-    return math.sqrt(max(np.linalg.eigvalsh(K / np.sqrt(np.outer(m, m)))))
 
 
 def write_case(name, pos, springs, root, mass=None, masses=None, velocities=None, dt=0.01,
@@ -175,7 +161,7 @@ def main():
     rng = random.Random(1305)
     lat, links = lattice(3, 3, 3, 0.1, 0.1, rng)
     springs = prestressed(lat, links, 500.0, 0.9)
-    w = omega_max(lat, springs, [0.01] * len(lat))
+    w = omega_max_of(lat, springs, [0.01] * len(lat))
     dt = float("%.6g" % (1e4 * 2 / w))
     write_case("huge_dt", lat, springs,
                {"explicit_limit_ratio": round(dt * w / 2, 1),

@@ -18,15 +18,14 @@ def triples(path):
     return rows[1:] if len(rows[0]) == 1 else rows
 
 
-def omega_max(case):
-    """Largest natural frequency of the network linearised at its initial state."""
+def omega_max_of(positions, springs, masses):
+    """Largest natural frequency of a network linearised at `positions`: springs (i, j, S, R0),
+    one mass a node."""
     import numpy as np
-    x = np.array([[float(v) for v in r] for r in triples(os.path.join(case, "net.vertex"))])
+    x = np.array(positions)
     n = len(x)
-    with open(os.path.join(case, "net.spring")) as f:
-        springs = [line.split() for line in f][1:]
     K = np.zeros((3 * n, 3 * n))
-    for i, j, S, R0 in ((int(a), int(b), float(c), float(d)) for a, b, c, d, *_ in springs):
+    for i, j, S, R0 in springs:
         d = x[j] - x[i]
         R = np.linalg.norm(d)
         e = d / R
@@ -34,9 +33,19 @@ def omega_max(case):
         B = S * P + S * (R - R0) / R * (np.eye(3) - P)
         for a, b, s in ((i, i, 1), (j, j, 1), (i, j, -1), (j, i, -1)):
             K[3 * a:3 * a + 3, 3 * b:3 * b + 3] += s * B
+    m = np.repeat(np.array(masses, dtype=float), 3)
+    return math.sqrt(max(np.linalg.eigvalsh(K / np.sqrt(np.outer(m, m)))))
+
+
+def omega_max(case):
+    """omega_max_of the case's initial state (its files and Node Mass)."""
+    x = [[float(v) for v in r] for r in triples(os.path.join(case, "net.vertex"))]
+    with open(os.path.join(case, "net.spring")) as f:
+        springs = [(int(a), int(b), float(c), float(d)) for a, b, c, d, *_ in
+                   (line.split() for line in list(f)[1:])]
     scene = open(os.path.join(case, "scene.xml")).read()
     mass = float(scene.split('name="Node Mass" type="double" value="')[1].split('"')[0])
-    return math.sqrt(max(np.linalg.eigvalsh(K / mass)))
+    return omega_max_of(x, springs, [mass] * len(x))
 
 
 def main():
