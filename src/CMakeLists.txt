@@ -1,9 +1,11 @@
 # The library: one source per piece, grouped by the folders of include/hooke.
 add_library(hooke
   core/error.cpp
+  core/collective.cpp
   core/interrupt.cpp
   network/network.cpp
   network/distribution.cpp
+  io/input_file.cpp
   io/network_files.cpp
   io/generators.cpp
   scene/scene.cpp
@@ -31,6 +33,7 @@ add_library(hooke
   output/vtk_writer.cpp
   output/run_output.cpp
   output/checkpoint.cpp
+  output/output_paths.cpp
 )
 target_include_directories(hooke PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

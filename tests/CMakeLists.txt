@@ -1,6 +1,6 @@
 # Hooke's tests. Labels: unit (no MPI), mpi (run through mpiexec on 1 and 2 ranks), example,
 # regression (reference cases from an independent solver), cli (the hooke executable:
-# presets, bad input, the default scene).
+# presets, bad input, the default scene), failures (faults injected on one rank).
 
 find_package(GTest REQUIRED)
 set(HOOKE_TESTS_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
@@ -206,6 +206,23 @@ add_test(NAME install.library-example
     ${PROJECT_SOURCE_DIR})
 set_tests_properties(install.library-example PROPERTIES LABELS cli ENVIRONMENT "${HOOKE_TEST_ENV}"
   PASS_REGULAR_EXPRESSION "free end at z = -0\\.[0-9]+" TIMEOUT 600)
+
+# Failure injection (tests/failures/README.md): a failure on any rank ends every rank in time,
+# with the right exit code, and what was written stays whole. Exit 77: the machine cannot host
+# the case (no tmpfs mount, no MPI under a memory limit).
+set(inject ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/failures/inject.py
+  --hooke $<TARGET_FILE:hooke_app> --mpiexec ${MPIEXEC_EXECUTABLE})
+foreach(case_ranks frame-unwritable:1 frame-unwritable:2 frame-unwritable:3
+        files-on-rank0-only:2 files-on-rank0-only:3 files-on-rank1-only:2 files-on-rank1-only:3
+        full-disk:1 full-disk:2 full-disk:3 file-size-limit:1 file-size-limit:2
+        file-size-limit:3 rank1-out-of-memory:2 rank1-out-of-memory:3)
+  string(REPLACE ":" ";" parts ${case_ranks})
+  list(GET parts 0 case)
+  list(GET parts 1 np)
+  add_test(NAME failures.${case}.np${np} COMMAND ${inject} --case ${case} --ranks ${np})
+  set_tests_properties(failures.${case}.np${np} PROPERTIES LABELS "failures;mpi"
+    PROCESSORS ${np} ENVIRONMENT "${HOOKE_TEST_ENV}" SKIP_RETURN_CODE 77 TIMEOUT 900)
+endforeach()
 
 # docs/scene-format.md is what --print-valid-parameters says, not a copy that can drift.
 add_test(NAME docs.scene-format

@@ -5,9 +5,11 @@
 //   mpirun -np 2 hooke scene.xml
 //
 // Exit codes: 0 success; 1 bad input (scene, data file, option); 2 a step failed to converge
-// (the last good state and a summary saying why are written); 3 an internal error; 128 + the
+// (the last good state and a summary saying why are written); 3 an internal error; 4 an output
+// could not be written during the run (full disk; earlier outputs stay whole); 128 + the
 // signal (130 SIGINT, 143 SIGTERM) when interrupted (after a checkpoint and the outputs).
 
+#include "hooke/core/collective.hpp"
 #include "hooke/core/error.hpp"
 #include "hooke/core/interrupt.hpp"
 #include "hooke/scene/scene.hpp"
@@ -20,10 +22,11 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <new>
 
 namespace {
 
-constexpr int kInputError = 1, kSolverError = 2, kInternalError = 3;
+constexpr int kInputError = 1, kSolverError = 2, kInternalError = 3, kOutputError = 4;
 // The shell's convention for a process ended by a signal.
 constexpr int kInterruptedBase = 128;
 
@@ -50,7 +53,7 @@ signal ends it at once. Under mpirun, give the step time to finish before mpirun
 OMPI_MCA_odls_base_sigkill_timeout=60 (seconds; Open MPI 4, default 1).
 
 Exit codes: 0 success, 1 bad input, 2 a step did not converge, 3 internal error,
-130 interrupted by SIGINT, 143 interrupted by SIGTERM (128 + the signal; mpirun itself
+4 an output could not be written during the run (a full disk), 130 interrupted by SIGINT, 143 interrupted by SIGTERM (128 + the signal; mpirun itself
 exits with 1 when it is the one signalled).
 )";
 
@@ -88,22 +91,32 @@ std::string resumeCommand(int argc, char* argv[], const std::string& checkpoint,
   return command + " --restart " + shellQuoted(checkpoint);
 }
 
-}  // namespace
+/// A message cut to a length a terminal can show: input can be made to echo megabytes.
+std::string bounded(const std::string& message) {
+  constexpr std::size_t kMax = 2000;
+  if (message.size() <= kMax) return message;
+  return message.substr(0, kMax) + "... (" + std::to_string(message.size() - kMax) +
+         " more characters)";
+}
 
-int main(int argc, char* argv[]) {
-  Tpetra::ScopeGuard tpetra(&argc, &argv);
-  const auto comm = Teuchos::DefaultComm<int>::getComm();
-  const bool root = comm->getRank() == 0;
-  hooke::installInterruptHandlers();
+/// The value of an option that needs one; an empty value (an unset shell variable) is an error.
+std::string optionValue(int argc, char* argv[], int& i) {
+  const std::string option = argv[i];
+  if (i + 1 >= argc) throw hooke::InputError(option + " needs a value");
+  const std::string value = argv[++i];
+  if (value.empty()) throw hooke::InputError(option + " was given an empty value");
+  return value;
+}
+
+/// Runs hooke; returns its exit code, with what it has to say of a failure in `message`.
+int runHooke(int argc, char* argv[], const Teuchos::Comm<int>& comm, std::string& message) {
+  const bool root = comm.getRank() == 0;
   std::string scenePath, restartFile;
+  bool sceneGiven = false;
   hooke::SceneOptions options;
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string arg = argv[i];
-      const auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw hooke::InputError(arg + " needs a value");
-        return argv[++i];
-      };
       if (arg == "--help" || arg == "-h") {
         if (root) std::cout << kUsage;
         return 0;
@@ -115,38 +128,37 @@ int main(int argc, char* argv[]) {
           Teuchos::writeParameterListToXmlOStream(*hooke::validSceneParameters(), std::cout);
         return 0;
       } else if (arg == "--set") {
-        options.overrides.push_back(value());
+        options.overrides.push_back(optionValue(argc, argv, i));
       } else if (arg == "--output-dir") {
-        options.outputDirectory = value();
+        options.outputDirectory = optionValue(argc, argv, i);
       } else if (arg == "--restart") {
-        restartFile = value();
+        restartFile = optionValue(argc, argv, i);
       } else if (arg == "--linear-solver") {
-        options.linearSolverFile = value();
-      } else if (arg.rfind("--", 0) == 0) {
-        throw hooke::InputError("unknown option '" + arg + "' (see hooke --help)");
-      } else if (scenePath.empty()) {
+        options.linearSolverFile = optionValue(argc, argv, i);
+      } else if (arg.size() > 1 && arg[0] == '-') {
+        throw hooke::InputError("unknown option '" + arg +
+                                "' (see hooke --help; a scene whose name starts with '-': ./" +
+                                arg + ")");
+      } else if (!sceneGiven) {
+        if (arg.empty()) throw hooke::InputError("the scene was given as an empty path");
         scenePath = arg;
+        sceneGiven = true;
       } else {
         throw hooke::InputError("more than one scene given: '" + scenePath + "' and '" + arg + "'");
       }
     }
-    if (scenePath.empty()) scenePath = defaultScene(argv[0]);
+    if (!sceneGiven) scenePath = defaultScene(argv[0]);
 
-    const hooke::Scene scene = hooke::loadScene(scenePath, options, *comm);
-    hooke::Simulation simulation(scene, comm);
+    const hooke::Scene scene = hooke::loadScene(scenePath, options, comm);
+    hooke::Simulation simulation(scene, Teuchos::rcpFromRef(comm));
     if (!restartFile.empty()) simulation.restart(restartFile);
     const auto& summary = simulation.run();
     if (root) {
-      long newton = 0, linear = 0;
-      for (const auto& s : summary.steps) {
-        newton += s.newton.iterations();
-        for (int it : s.newton.linearIterations) linear += it;
-      }
       for (const auto& warning : summary.warnings)
         std::cout << "hooke: warning: " << warning << '\n';
-      std::cout << "hooke: " << summary.steps.size() << " steps of " << summary.nodes
-                << " nodes on " << summary.ranks << " rank(s): " << newton << " Newton and "
-                << linear << " linear iterations";
+      std::cout << "hooke: " << summary.totals.steps << " steps of " << summary.nodes
+                << " nodes on " << summary.ranks << " rank(s): " << summary.totals.newton
+                << " Newton and " << summary.totals.linear << " linear iterations";
       if (!summary.warnings.empty())
         std::cout << "; " << summary.warnings.size() << " warning(s), listed above and in "
                   << "summary.json";
@@ -155,19 +167,46 @@ int main(int argc, char* argv[]) {
     }
     return 0;
   } catch (const hooke::InputError& e) {
-    if (root) std::cerr << "hooke: error: " << e.what() << '\n';
+    message = "hooke: error: " + bounded(e.what()) + '\n';
     return kInputError;
   } catch (const hooke::SolverError& e) {
-    if (root) std::cerr << "hooke: step failed: " << e.what() << '\n';
+    message = "hooke: step failed: " + bounded(e.what()) + '\n';
     return kSolverError;
+  } catch (const hooke::OutputError& e) {
+    message = "hooke: output failed: " + bounded(e.what()) + '\n';
+    return kOutputError;
   } catch (const hooke::Interrupted& e) {
-    if (root)
-      std::cerr << "hooke: " << e.what() << "; checkpoint written to " << e.checkpoint()
-                << "\nhooke: resume with: "
-                << resumeCommand(argc, argv, e.checkpoint(), comm->getSize()) << '\n';
+    message = "hooke: " + bounded(e.what()) + "; checkpoint written to " + e.checkpoint() +
+              "\nhooke: resume with: " + resumeCommand(argc, argv, e.checkpoint(), comm.getSize()) +
+              '\n';
     return kInterruptedBase + e.signal();
+  } catch (const hooke::RankError& e) {
+    message = "hooke: internal error on rank " + std::to_string(e.rank()) + ": " +
+              bounded(e.what()) + '\n';
+    return kInternalError;
+  } catch (const std::bad_alloc&) {
+    message = "hooke: out of memory on rank " + std::to_string(comm.getRank()) + '\n';
+    return kInternalError;
   } catch (const std::exception& e) {
-    std::cerr << "hooke: internal error on rank " << comm->getRank() << ": " << e.what() << '\n';
+    message = "hooke: internal error on rank " + std::to_string(comm.getRank()) + ": " +
+              bounded(e.what()) + '\n';
+    return kInternalError;
+  } catch (const char* e) {
+    message = "hooke: internal error on rank " + std::to_string(comm.getRank()) + ": " +
+              bounded(e) + '\n';
     return kInternalError;
   }
+}
+
+}  // namespace
+
+int main(int argc, char* argv[]) {
+  Tpetra::ScopeGuard tpetra(&argc, &argv);
+  // Destroyed before the guard finalizes MPI.
+  hooke::ExitAgreement exitTogether;
+  hooke::installInterruptHandlers();
+  const auto comm = Teuchos::DefaultComm<int>::getComm();
+  std::string message;
+  const int code = runHooke(argc, argv, *comm, message);
+  return exitTogether.finish(code, message);
 }

@@ -91,9 +91,10 @@ Dashpots::Dashpots(const EffectContext& context)
       exact_(context.params.get<std::string>("Tangent") == "Exact") {
   const auto file = effectFile(context, "File");
   const auto numLinks = context.global.numLinks();
-  const auto perLink = file.empty()
-                           ? std::vector<double>(numLinks, context.params.get<double>("Damping"))
-                           : io::readLinkValueFile(file, numLinks, "damping");
+  std::vector<double> perLink(numLinks, context.params.get<double>("Damping"));
+  if (!file.empty())
+    readOnRoot(
+        context, [&] { perLink = io::readLinkValueFile(file, numLinks, "damping"); }, perLink);
   if (numLinks == 0) throw InputError(context.origin + ": the network has no links to damp");
   damping_ = context.local.incidenceValues(perLink, "hooke::Dashpots::damping");
 }

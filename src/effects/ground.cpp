@@ -4,6 +4,7 @@
 
 #include <Teuchos_StandardParameterEntryValidators.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace hooke {
@@ -30,9 +31,12 @@ Ground::Ground(const EffectContext& context)
     : numOwned_(context.local.numOwnedNodes()),
       offset_(context.params.get<double>("Offset")),
       stiffness_(context.params.get<double>("Stiffness")) {
-  const auto n = threeVector(context, "Normal");
+  auto n = threeVector(context, "Normal");
+  // Scaled by its largest component first: the squares of {0, 0, 1e-200} underflow to zero.
+  const double largest = std::max({std::abs(n[0]), std::abs(n[1]), std::abs(n[2])});
+  if (!(largest > 0)) throw InputError(context.origin + "/Normal: must not be zero");
+  for (auto& c : n) c /= largest;
   const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-  if (!(length > 0)) throw InputError(context.origin + "/Normal: must not be zero");
   for (int a = 0; a < 3; ++a) n_[a] = n[a] / length;
 }
 

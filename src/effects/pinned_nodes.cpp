@@ -34,7 +34,9 @@ PinnedNodes::PinnedNodes(const EffectContext& context) {
   }
   const auto file = effectFile(context, "File");
   if (!file.empty()) {
-    const auto fromFile = io::readAnchorFile(file, n);
+    std::vector<std::int64_t> fromFile;
+    readOnRoot(
+        context, [&] { fromFile = io::readAnchorFile(file, n); }, fromFile);
     nodes_.insert(nodes_.end(), fromFile.begin(), fromFile.end());
   }
   if (nodes_.empty())

@@ -32,7 +32,10 @@ PointLoads::PointLoads(const EffectContext& context)
     : rampTime_(context.params.get<double>("Ramp Time")) {
   const auto file = effectFile(context, "File");
   if (file.empty()) throw InputError(context.origin + "/File: a load file is required");
-  const auto loads = io::readPointLoadFile(file, context.global.numNodes());
+  io::PointLoadData loads;
+  readOnRoot(
+      context, [&] { loads = io::readPointLoadFile(file, context.global.numNodes()); }, loads.nodes,
+      loads.forces);
   // Keep the loads on owned nodes: each load acts once, on its owner.
   std::vector<LocalOrdinal> nodes;
   std::vector<double> forces;

@@ -29,11 +29,15 @@ TargetPoints::TargetPoints(const EffectContext& context) {
   const auto file = effectFile(context, "File");
   if (file.empty()) throw InputError(context.origin + "/File: a .target file is required");
   const auto& global = context.global;
-  const auto data = io::readTargetFile(file, global.numNodes());
+  io::TargetData data;
+  readOnRoot(
+      context, [&] { data = io::readTargetFile(file, global.numNodes()); }, data.nodes,
+      data.stiffness, data.damping);
   std::vector<double> where;
   const auto positionsFile = effectFile(context, "Target Positions File");
   if (!positionsFile.empty()) {
-    where = io::readVertexFile(positionsFile);
+    readOnRoot(
+        context, [&] { where = io::readVertexFile(positionsFile); }, where);
     if (where.size() != 3 * data.nodes.size())
       throw InputError(positionsFile + ": " + std::to_string(where.size() / 3) +
                        " target positions for " + std::to_string(data.nodes.size()) + " targets");

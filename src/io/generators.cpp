@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include <unistd.h>
+
 #include "hooke/core/error.hpp"
 
 namespace hooke::io {
@@ -304,6 +306,34 @@ Teuchos::RCP<const Teuchos::ParameterList> validGeneratorParameters() {
   return valid;
 }
 
+/// Refuses, before allocating, a network this machine cannot hold: an allocation failing
+/// midway (or the kernel's out-of-memory killer) would say nothing the user can act on.
+void checkFitsInMemory(double nodes, double links) {
+  // A whole one-rank run's peak, per node and per link (docs/performance/memory.csv).
+  constexpr double kBytesPerNode = 200, kBytesPerLink = 470;
+  const double needed = kBytesPerNode * nodes + kBytesPerLink * links;
+  const double pages = static_cast<double>(::sysconf(_SC_PHYS_PAGES));
+  const double pageSize = static_cast<double>(::sysconf(_SC_PAGE_SIZE));
+  if (pages <= 0 || pageSize <= 0 || needed <= pages * pageSize) return;
+  std::ostringstream message;
+  message.precision(3);
+  message << "the network (" << nodes << " nodes, " << links << " links) needs about "
+          << needed / 1e9 << " GB, more than this machine's " << pages * pageSize / 1e9
+          << " GB of memory";
+  throw InputError::at(kOrigin, 0, message.str());
+}
+
+/// Links of the Lattice with `n` nodes along each axis (Cloth and Chain included).
+double gridLinks(const GridIndex& n, bool diagonals) {
+  const double nodes = static_cast<double>(n[0]) * n[1] * n[2];
+  double links = 0;
+  for (int a = 0; a < 3; ++a) links += nodes / n[a] * (n[a] - 1);
+  if (diagonals)
+    for (const auto& [u, v] : {std::pair{0, 1}, std::pair{0, 2}, std::pair{1, 2}})
+      links += 2.0 * (n[u] - 1) * (n[v] - 1) * (nodes / n[u] / n[v]);
+  return links;
+}
+
 Network generateNetwork(const Teuchos::ParameterList& generator) {
   const auto type = static_cast<GeneratorType>(Teuchos::getIntegralValue<int>(generator, "Type"));
   const std::int64_t nx = generator.get<int>("Nodes X");
@@ -313,6 +343,16 @@ Network generateNetwork(const Teuchos::ParameterList& generator) {
   const double stiffness = generator.get<double>("Stiffness");
   const double diagonalStiffness = generator.get<double>("Diagonal Stiffness");
   UnitRandom random(static_cast<std::uint64_t>(generator.get<int>("Seed")));
+
+  const GridIndex grid = {nx, type == GeneratorType::Chain ? 1 : ny,
+                          type == GeneratorType::Lattice ? nz : 1};
+  if (type == GeneratorType::RandomNetwork) {
+    const double nodes = generator.get<int>("Number of Nodes");
+    checkFitsInMemory(nodes, nodes * generator.get<int>("Neighbours"));
+  } else {
+    checkFitsInMemory(static_cast<double>(grid[0]) * grid[1] * grid[2],
+                      gridLinks(grid, type != GeneratorType::Chain && diagonalStiffness > 0));
+  }
 
   Network network;
   switch (type) {

@@ -1,5 +1,7 @@
 #include "hooke/io/network_files.hpp"
 
+#include "hooke/io/input_file.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -217,13 +219,7 @@ void readRecords(LineTokenizer& lines, std::int64_t count, const Noun& noun, Rec
   }
 }
 
-std::ifstream openForReading(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) {
-    throw InputError::at(path, 0, "cannot open the file for reading");
-  }
-  return in;
-}
+std::ifstream openForReading(const std::string& path) { return openTextFile(path); }
 
 }  // namespace
 

@@ -88,6 +88,8 @@ double Network::lengthScale() const {
 void Network::check(const std::string& origin) const {
   const std::int64_t n = numNodes();
   const std::int64_t m = numLinks();
+  if (n == 0)
+    throw InputError::at(origin, 0, "the network has no nodes: there is nothing to simulate");
   const std::string perNode = "3 per node for " + std::to_string(n) + " nodes";
   checkSize(origin, "position values", positions.size(), 3 * n, perNode);
   checkSize(origin, "velocity values", velocities.size(), 3 * n, perNode);

@@ -1,9 +1,11 @@
 #include "hooke/output/checkpoint.hpp"
 
 #include "hooke/core/error.hpp"
+#include "hooke/io/input_file.hpp"
 #include "hooke/network/network.hpp"
 #include "hooke/output/atomic_file.hpp"
 
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -62,8 +64,7 @@ void writeCheckpoint(const std::string& path, const CheckpointData& data) {
 }
 
 CheckpointData readCheckpoint(const std::string& path, const Network& network) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError::at(path, 0, "cannot open the checkpoint");
+  std::ifstream in = io::openRegularFile(path);
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const auto fail = [&](const std::string& why) { return InputError::at(path, 0, why); };
   size_t at = 0;
@@ -93,6 +94,17 @@ CheckpointData readCheckpoint(const std::string& path, const Network& network) {
   take(&data.controllerDt, sizeof data.controllerDt);
   data.step = static_cast<long>(step);
   if (data.nodes < 0 || count > 16) throw fail("corrupt checkpoint header");
+  // Before allocating: a flipped bit in the node count must not ask for gigabytes.
+  const std::size_t payload = static_cast<std::size_t>(count) * 3 * sizeof(double);
+  if (data.nodes > 0 && (bytes.size() - at) / payload < static_cast<std::size_t>(data.nodes))
+    throw fail("truncated checkpoint (" + std::to_string(bytes.size()) +
+               " bytes), or a corrupt header: it announces " + std::to_string(data.nodes) +
+               " nodes");
+  if (!std::isfinite(data.time) || !std::isfinite(data.historyDt) || data.historyDt < 0 ||
+      !std::isfinite(data.controllerDt) || data.controllerDt < 0 || data.step < 0)
+    throw fail("corrupt checkpoint: step " + std::to_string(data.step) + ", time " +
+               std::to_string(data.time) + ", history dt " + std::to_string(data.historyDt) +
+               ", controller dt " + std::to_string(data.controllerDt));
   data.vectors.assign(count, std::vector<double>(3 * static_cast<size_t>(data.nodes)));
   for (auto& v : data.vectors) take(v.data(), v.size() * sizeof(double));
   const std::uint64_t expected = fnv1a(bytes.data(), at);

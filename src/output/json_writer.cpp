@@ -20,7 +20,8 @@ void writeNumber(std::ostream& out, T v, Format... format) {
 
 }  // namespace
 
-JsonWriter::JsonWriter(std::ostream& out) : out_(out), rootWritten_(false) {}
+JsonWriter::JsonWriter(std::ostream& out, bool compact)
+    : out_(out), rootWritten_(false), compact_(compact) {}
 
 JsonWriter& JsonWriter::beginObject() {
   beforeValue(true);
@@ -121,6 +122,13 @@ JsonWriter& JsonWriter::null() {
   return *this;
 }
 
+JsonWriter& JsonWriter::raw(const std::string& json) {
+  beforeValue(true);
+  out_ << json.substr(0, json.find_last_not_of(" \r\n") + 1);
+  afterValue();
+  return *this;
+}
+
 void JsonWriter::beforeValue(bool isContainer) {
   if (scopes_.empty()) {
     if (rootWritten_) {
@@ -174,6 +182,7 @@ void JsonWriter::end(bool isObject) {
 }
 
 void JsonWriter::newline(std::size_t depth) {
+  if (compact_) return;
   out_ << '\n';
   for (std::size_t i = 0; i < depth; ++i) {
     out_ << "  ";

@@ -1,8 +1,11 @@
 #include "hooke/output/run_output.hpp"
 
+#include "hooke/core/collective.hpp"
 #include "hooke/core/error.hpp"
 #include "hooke/output/atomic_file.hpp"
+#include "hooke/output/checkpoint.hpp"
 #include "hooke/output/json_writer.hpp"
+#include "hooke/output/output_paths.hpp"
 #include "hooke/output/vtk_writer.hpp"
 
 #include <Teuchos_CommHelpers.hpp>
@@ -10,11 +13,18 @@
 #include <Tpetra_Import.hpp>
 #include <Tpetra_Vector.hpp>
 
+#include <fcntl.h>
 #include <unistd.h>
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
 
 namespace hooke {
 
@@ -48,11 +58,24 @@ Teuchos::RCP<const Teuchos::ParameterList> validOutputParameters() {
              "every this many steps; 0: on a terminal one line updated in place every step, "
              "otherwise about ten lines a run; -1: none",
              progress);
-  valid->set("VTK Name", "hooke", "Base name of the .pvd series and its .vtu frames", fileName);
+  valid->set("VTK Name", "hooke",
+             "Base name of the .pvd series and its .vtu frames (NAME_000000.vtu...), in "
+             "Output/Directory; may name a subfolder (frames/run)",
+             fileName);
+  valid->set("Steps File", "steps.jsonl",
+             "Every step's record (the summary's 'steps'), one JSON object a line, appended as "
+             "the run goes; empty: kept in a temporary until the summary is written",
+             fileName);
+  valid->set("Lock Directory", true,
+             "Refuse to start while another hooke run writes into Output/Directory (a lock on "
+             "the folder, released however the run ends); false: runs may share the folder, each "
+             "with output names of its own",
+             Teuchos::rcp(new Teuchos::BoolParameterEntryValidator()));
   return valid;
 }
 
-RunOutput::RunOutput(const Teuchos::ParameterList& params, const Network& global,
+RunOutput::RunOutput(const Teuchos::ParameterList& params, const std::string& checkpointName,
+                     const std::vector<std::string>& inputs, const Network& global,
                      const DistributedNetwork& local, std::vector<double> pinned)
     : directory_(params.get<std::string>("Directory")),
       params_(params),
@@ -60,17 +83,22 @@ RunOutput::RunOutput(const Teuchos::ParameterList& params, const Network& global
       vtkEvery_(params.get<int>("VTK Every")),
       pinned_(std::move(pinned)) {
   const auto& comm = *local.comm();
-  std::string error;
-  if (comm.getRank() == 0) {
-    try {
-      output::ensureDirectory(directory_);
-    } catch (const std::exception& e) {
-      error = std::string("Output/Directory: ") + e.what();
+  // Rank 0 alone writes, so its view of the file system is the one that counts.
+  onRootOrThrow(comm, [&] {
+    const auto outputs = output::checkedOutputPaths(params, checkpointName, inputs);
+    std::set<std::string> folders = {directory_};
+    for (const auto& output : outputs) folders.insert(fs::path(output.second).parent_path());
+    for (const auto& folder : folders) {
+      try {
+        output::ensureDirectory(folder);
+      } catch (const std::runtime_error& e) {
+        throw InputError(std::string("Output/Directory: ") + e.what());
+      }
     }
-  }
-  int failed = error.empty() ? 0 : 1;
-  Teuchos::broadcast(comm, 0, &failed);
-  if (failed) throw InputError(error.empty() ? "Output/Directory: cannot be created" : error);
+    const bool exclusive = params.get<bool>("Lock Directory");
+    if (exclusive) lock_ = std::make_unique<output::DirectoryLock>(directory_);
+    for (const auto& folder : folders) output::removeStaleTemporaries(folder, exclusive);
+  });
 
   const auto dofs = static_cast<Tpetra::global_size_t>(local.dofMap()->getGlobalNumElements());
   const auto rootMap = Teuchos::rcp(
@@ -80,9 +108,17 @@ RunOutput::RunOutput(const Teuchos::ParameterList& params, const Network& global
   if (vtkEvery_ > 0 && comm.getRank() == 0)
     series_ = std::make_unique<output::PvdSeries>(
         (fs::path(directory_) / (params.get<std::string>("VTK Name") + ".pvd")).string());
+  stepsPath_ = path("Steps File");
+  stepsTemporary_ = stepsPath_.empty();
+  if (stepsTemporary_)
+    stepsPath_ =
+        (fs::path(directory_) / (".steps.jsonl.tmp." + std::to_string(::getpid()))).string();
 }
 
-RunOutput::~RunOutput() = default;
+RunOutput::~RunOutput() {
+  if (stepsFd_ >= 0) ::close(stepsFd_);
+  if (stepsTemporary_ && comm().getRank() == 0) ::unlink(stepsPath_.c_str());
+}
 
 std::string RunOutput::path(const std::string& key) const {
   const auto name = params_.get<std::string>(key);
@@ -107,6 +143,20 @@ void RunOutput::scatter(const std::vector<double>& all, Vector& v) const {
 
 namespace {
 
+/// Rank 0 writes; a failure is an OutputError on every rank.
+template <class Write>
+void writeOnRoot(const Teuchos::Comm<int>& comm, Write&& write) {
+  onRootOrThrow(comm, [&] {
+    try {
+      write();
+    } catch (const std::bad_alloc&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw OutputError(e.what());
+    }
+  });
+}
+
 void writeNodeTriples(const std::string& file, const std::vector<double>& values) {
   output::writeFileAtomically(file, [&](std::ostream& out) {
     char line[96];
@@ -127,7 +177,82 @@ void writeInvariants(output::JsonWriter& json, const Invariants& inv) {
   json.endObject();
 }
 
+void writeStep(output::JsonWriter& json, const StepRecord& step) {
+  const auto& n = step.newton;
+  json.beginObject();
+  json.field("step", static_cast<long long>(step.step)).field("time", step.time);
+  json.field("dt", step.dt).field("converged", n.converged);
+  if (!n.failure.empty()) json.field("failure", n.failure);
+  json.field("newton_iterations", n.iterations());
+  json.array("linear_iterations", n.linearIterations);
+  json.array("residual_norms", n.residualNorms);
+  json.field("line_search_backtracks", n.backtracks);
+  json.field("projected_tangent_retries", n.projectedRetries);
+  json.field("inexact_directions", n.inexactDirections);
+  json.field("indefinite_solves", n.indefiniteSolves);
+  json.field("saddle", n.saddle).field("indefinite_retries", n.indefiniteRetries);
+  json.field("convergence_ratio", n.convergenceRatio);
+  json.field("rejected_solves", step.rejected).field("substeps", step.substeps);
+  json.field("error_estimate", step.errorEstimate);
+  json.field("error_rejections", step.errorRejections);
+  json.key("wall_seconds").beginObject();
+  json.field("assembly", n.assemblySeconds).field("linear_solve", n.linearSolveSeconds);
+  json.field("rest", step.seconds - n.assemblySeconds - n.linearSolveSeconds);
+  json.field("total", step.seconds).endObject();
+  json.key("invariants");
+  writeInvariants(json, step.invariants);
+  json.endObject();
+}
+
+/// The step number of a record writeStep wrote compactly; -1 if it is not one.
+long recordStep(const std::string& line) {
+  static const std::string prefix = "{\"step\": ";
+  if (line.rfind(prefix, 0) != 0) return -1;
+  return std::strtol(line.c_str() + prefix.size(), nullptr, 10);
+}
+
 }  // namespace
+
+void RunOutput::step(const StepRecord& record) {
+  writeOnRoot(comm(), [&] {
+    if (stepsFd_ < 0) {
+      // The first record of this process: a fresh run starts the file, a restarted one keeps
+      // the records up to its checkpoint.
+      std::vector<std::string> kept;
+      if (resumedStep_ >= 0) {
+        std::ifstream old(stepsPath_);
+        for (std::string line; std::getline(old, line);) {
+          const long n = recordStep(line);
+          if (n >= 0 && n <= resumedStep_) kept.push_back(line);
+        }
+      }
+      output::writeFileAtomically(stepsPath_, [&](std::ostream& out) {
+        for (const auto& line : kept) out << line << '\n';
+      });
+      stepsFd_ = ::open(stepsPath_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+      if (stepsFd_ < 0)
+        throw OutputError("cannot open '" + stepsPath_ + "': " + std::strerror(errno));
+      stepsBytes_ = ::lseek(stepsFd_, 0, SEEK_END);
+    }
+    std::ostringstream line;
+    output::JsonWriter json(line, true);
+    writeStep(json, record);
+    const std::string text = line.str();
+    for (std::size_t done = 0; done < text.size();) {
+      const auto n = ::write(stepsFd_, text.data() + done, text.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        const int error = errno;
+        // Back to the last whole record: the file stays valid JSON Lines.
+        const bool cut = ::ftruncate(stepsFd_, stepsBytes_) == 0;
+        throw OutputError("cannot write '" + stepsPath_ + "': " + std::strerror(error) +
+                          (cut ? "" : " (and its last record could not be cut off)"));
+      }
+      done += static_cast<std::size_t>(n);
+    }
+    stepsBytes_ += static_cast<off_t>(text.size());
+  });
+}
 
 void RunOutput::progress(const StepRecord& record, long numSteps, double done,
                          double elapsed) const {
@@ -159,7 +284,11 @@ void RunOutput::frame(const State& state, const Vector& force) {
   const auto x = gather(*state.positions);
   const auto u = gather(*state.velocities);
   const auto f = gather(force);
-  if (!series_) return;
+  writeOnRoot(comm(), [&] { writeFrame(state.step, state.time, x, u, f); });
+}
+
+void RunOutput::writeFrame(long step, double time, const std::vector<double>& x,
+                           const std::vector<double>& u, const std::vector<double>& f) {
   const auto& g = global_;
   std::vector<double> tension(g.numLinks()), strain(g.numLinks());
   for (std::int64_t l = 0; l < g.numLinks(); ++l) {
@@ -176,24 +305,44 @@ void RunOutput::frame(const State& state, const Vector& force) {
   vtk.pointData = {
       {"velocity", 3, &u}, {"force", 3, &f}, {"mass", 1, &g.masses}, {"pinned", 1, &pinned_}};
   vtk.cellData = {{"tension", 1, &tension}, {"strain", 1, &strain}};
-  char name[64];
-  std::snprintf(name, sizeof name, "%s_%06ld.vtu", params_.get<std::string>("VTK Name").c_str(),
-                state.step);
-  output::writeVtu((fs::path(directory_) / name).string(), vtk);
-  series_->add(state.time, name);
+  const fs::path base = fs::path(directory_) / params_.get<std::string>("VTK Name");
+  char number[32];
+  std::snprintf(number, sizeof number, "_%06ld.vtu", step);
+  // The .pvd names its frames relative to its own folder.
+  const std::string name = base.filename().string() + number;
+  output::writeVtu((base.parent_path() / name).string(), vtk);
+  series_->add(time, name);
   series_->write();
+}
+
+void RunOutput::resume(const State& state) {
+  resumedStep_ = state.step;
+  writeOnRoot(comm(), [&] {
+    if (series_) series_->resume(state.time);
+  });
 }
 
 void RunOutput::finalState(const State& state) {
   const auto x = gather(*state.positions);
   const auto u = gather(*state.velocities);
-  if (rootVector_->getMap()->getComm()->getRank() != 0) return;
-  if (!path("Positions File").empty()) writeNodeTriples(path("Positions File"), x);
-  if (!path("Velocities File").empty()) writeNodeTriples(path("Velocities File"), u);
+  writeOnRoot(comm(), [&] {
+    if (!path("Positions File").empty()) writeNodeTriples(path("Positions File"), x);
+    if (!path("Velocities File").empty()) writeNodeTriples(path("Velocities File"), u);
+  });
 }
 
+void RunOutput::checkpoint(const std::string& file, const CheckpointData& data) const {
+  writeOnRoot(comm(), [&] { writeCheckpoint(file, data); });
+}
+
+const Teuchos::Comm<int>& RunOutput::comm() const { return *rootVector_->getMap()->getComm(); }
+
 void RunOutput::summary(const RunSummary& s) const {
-  if (rootVector_->getMap()->getComm()->getRank() != 0 || path("Summary File").empty()) return;
+  if (path("Summary File").empty()) return;
+  writeOnRoot(comm(), [&] { writeSummary(s); });
+}
+
+void RunOutput::writeSummary(const RunSummary& s) const {
   output::writeFileAtomically(path("Summary File"), [&](std::ostream& out) {
     output::JsonWriter json(out);
     json.beginObject();
@@ -215,51 +364,27 @@ void RunOutput::summary(const RunSummary& s) const {
     json.endArray();
     json.field("pinned_nodes", s.pinned);
     json.field("setup_seconds", s.setupSeconds);
+    if (s.restartStep >= 0) json.field("restarted_from_step", s.restartStep);
     json.key("initial");
     writeInvariants(json, s.initial);
 
-    long newton = 0, linear = 0;
-    double assembly = 0, solve = 0, total = 0;
     json.key("steps").beginArray();
-    for (const auto& step : s.steps) {
-      const auto& n = step.newton;
-      json.beginObject();
-      json.field("step", static_cast<long long>(step.step)).field("time", step.time);
-      json.field("dt", step.dt).field("converged", n.converged);
-      if (!n.failure.empty()) json.field("failure", n.failure);
-      json.field("newton_iterations", n.iterations());
-      json.array("linear_iterations", n.linearIterations);
-      json.array("residual_norms", n.residualNorms);
-      json.field("line_search_backtracks", n.backtracks);
-      json.field("projected_tangent_retries", n.projectedRetries);
-      json.field("inexact_directions", n.inexactDirections);
-      json.field("indefinite_solves", n.indefiniteSolves);
-      json.field("saddle", n.saddle).field("indefinite_retries", n.indefiniteRetries);
-      json.field("convergence_ratio", n.convergenceRatio);
-      json.field("rejected_solves", step.rejected).field("substeps", step.substeps);
-      json.field("error_estimate", step.errorEstimate);
-      json.field("error_rejections", step.errorRejections);
-      json.key("wall_seconds").beginObject();
-      json.field("assembly", n.assemblySeconds).field("linear_solve", n.linearSolveSeconds);
-      json.field("rest", step.seconds - n.assemblySeconds - n.linearSolveSeconds);
-      json.field("total", step.seconds).endObject();
-      json.key("invariants");
-      writeInvariants(json, step.invariants);
-      json.endObject();
-      newton += n.iterations();
-      for (int it : n.linearIterations) linear += it;
-      assembly += n.assemblySeconds;
-      solve += n.linearSolveSeconds;
-      total += step.seconds;
+    {
+      std::ifstream records(stepsPath_);
+      for (std::string line; std::getline(records, line);)
+        if (!line.empty()) json.raw(line);
     }
     json.endArray();
     json.key("totals").beginObject();
-    json.field("steps", s.steps.size());
-    json.field("newton_iterations", static_cast<long long>(newton));
-    json.field("linear_iterations", static_cast<long long>(linear));
+    const auto& t = s.totals;
+    json.field("steps", t.steps);
+    json.field("newton_iterations", t.newton);
+    json.field("linear_iterations", t.linear);
     json.key("wall_seconds").beginObject();
-    json.field("setup", s.setupSeconds).field("assembly", assembly).field("linear_solve", solve);
-    json.field("rest", total - assembly - solve).field("steps", total).endObject();
+    json.field("setup", s.setupSeconds).field("assembly", t.assemblySeconds);
+    json.field("linear_solve", t.linearSolveSeconds);
+    json.field("rest", t.stepSeconds - t.assemblySeconds - t.linearSolveSeconds);
+    json.field("steps", t.stepSeconds).endObject();
     json.endObject();
     json.endObject();
     out << '\n';

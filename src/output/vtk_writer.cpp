@@ -6,9 +6,13 @@
 #include <charconv>
 #include <cmath>
 #include <cstddef>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <ostream>
+#include <regex>
 #include <stdexcept>
 
 namespace hooke::output {
@@ -235,6 +239,34 @@ void PvdSeries::add(double time, const std::string& vtuFileName) {
                                 "' is not finite");
   }
   frames_.emplace_back(time, vtuFileName);
+}
+
+namespace {
+
+std::string xmlUnescaped(std::string s) {
+  for (const auto& [entity, c] :
+       {std::pair{"&lt;", "<"}, {"&gt;", ">"}, {"&quot;", "\""}, {"&apos;", "'"}, {"&amp;", "&"}})
+    for (std::size_t at = 0; (at = s.find(entity, at)) != std::string::npos; ++at)
+      s.replace(at, std::strlen(entity), c);
+  return s;
+}
+
+}  // namespace
+
+void PvdSeries::resume(double time) {
+  std::ifstream in(pvdPath_);
+  static const std::regex dataSet(R"re(<DataSet timestep="([^"]*)"[^>]*file="([^"]*)")re");
+  const auto folder = std::filesystem::path(pvdPath_).parent_path();
+  frames_.clear();
+  for (std::string line; std::getline(in, line);) {
+    std::smatch m;
+    if (!std::regex_search(line, m, dataSet)) continue;
+    char* end = nullptr;
+    const double t = std::strtod(m[1].str().c_str(), &end);
+    const std::string file = xmlUnescaped(m[2].str());
+    if (std::isfinite(t) && t < time && std::filesystem::exists(folder / file))
+      frames_.emplace_back(t, file);
+  }
 }
 
 void PvdSeries::write() const {

@@ -1,9 +1,11 @@
 #include "hooke/scene/scene.hpp"
 
+#include "hooke/core/collective.hpp"
 #include "hooke/core/error.hpp"
 #include "hooke/effects/registry.hpp"
 #include "hooke/integrators/integrator.hpp"
 #include "hooke/io/generators.hpp"
+#include "hooke/io/input_file.hpp"
 #include "hooke/io/network_files.hpp"
 #include "hooke/output/run_output.hpp"
 #include "hooke/simulation/simulation.hpp"
@@ -16,6 +18,7 @@
 #include <Teuchos_XMLParameterListHelpers.hpp>
 #include <Teuchos_XMLParameterListReader.hpp>
 
+#include <algorithm>
 #include <cerrno>
 #include <climits>
 #include <cmath>
@@ -98,6 +101,13 @@ class XmlLocator {
     }
     return found;
   }
+  /// The first line after line `after` (1-based) naming `name`; 0 if none.
+  long nextLine(long after, const std::string& name) const {
+    const std::string needle = "name=\"" + name + "\"";
+    for (size_t i = static_cast<size_t>(std::max(after, 0L)); i < lines_.size(); ++i)
+      if (lines_[i].find(needle) != std::string::npos) return static_cast<long>(i + 1);
+    return 0;
+  }
   const std::string& file() const { return file_; }
 
  private:
@@ -146,23 +156,6 @@ void checkFinite(const ParameterList& list, const std::string& path, const XmlLo
   }
 }
 
-/// Teuchos's messages open with where in Trilinos they were thrown; the user needs the rest,
-/// on one line.
-std::string teuchosReason(const std::string& message) {
-  std::string reason = message;
-  const auto test = reason.rfind("Throw test that evaluated to true:");
-  if (test != std::string::npos) {
-    const auto end = reason.find('\n', test);
-    reason = end == std::string::npos ? std::string() : reason.substr(end + 1);
-  }
-  std::string line;
-  for (char c : reason) line += (c == '\n' ? ' ' : c);
-  const auto first = line.find_first_not_of(' ');
-  line = first == std::string::npos ? std::string() : line.substr(first);
-  while (line.find("  ") != std::string::npos) line.replace(line.find("  "), 2, " ");
-  return line.empty() ? message : line;
-}
-
 std::string trimmed(const std::string& text) {
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first == std::string::npos) return std::string();
@@ -187,6 +180,46 @@ std::string numberProblem(const std::string& type, const std::string& text) {
   if (number.empty() || end != number.c_str() + number.size()) return "is not an integer";
   const bool overflows = errno == ERANGE || (type == "int" && (value < INT_MIN || value > INT_MAX));
   return overflows ? "is out of range for " + type : "";
+}
+
+/// Sublists nested deeper than any scene needs: the checks below recurse, and thousands of
+/// levels would overflow the stack.
+constexpr int kMaxDepth = 64;
+
+/// Refuses, before anything recurses into it, an XML list nested deeper than kMaxDepth and a
+/// key given twice in one list (Teuchos would keep the last without a word).
+void checkStructure(const Teuchos::XMLObject& xml, const XmlLocator& where) {
+  struct Level {
+    const Teuchos::XMLObject* list;
+    std::string path;
+    int depth;
+  };
+  std::vector<Level> pending = {{&xml, "", 0}};
+  while (!pending.empty()) {
+    const Level level = pending.back();
+    pending.pop_back();
+    if (level.depth > kMaxDepth)
+      throw InputError::at(where.file(), where.line(level.path),
+                           "sublists nested more than " + std::to_string(kMaxDepth) + " deep");
+    std::set<std::string> names;
+    for (int i = 0; i < level.list->numChildren(); ++i) {
+      const auto& child = level.list->getChild(i);
+      if (!child.hasAttribute("name")) continue;
+      const std::string& name = child.getAttribute("name");
+      const std::string key = level.path + name;
+      if (!names.insert(name).second) {
+        const long first = where.line(key);
+        const long second = where.nextLine(first, name);
+        throw InputError::at(
+            where.file(), second,
+            "'" + key + "' is given twice" +
+                (first > 0 ? " (first on line " + std::to_string(first) + ")" : std::string()) +
+                "; give it once");
+      }
+      if (child.getTag() == "ParameterList")
+        pending.push_back({&child, key + "/", level.depth + 1});
+    }
+  }
 }
 
 /// Reads every number of an XML parameter list strictly, scalars and arrays, in every sublist
@@ -235,7 +268,7 @@ void checkNumbers(const Teuchos::XMLObject& xml, const std::string& path, const 
 /// A parameter list from XML text (`file` names it in messages), its numbers read strictly.
 Teuchos::RCP<ParameterList> parseParameterXml(const std::string& text, const std::string& file) {
   const auto invalid = [&](const std::exception& e) {
-    const std::string reason = teuchosReason(e.what());
+    const std::string reason = trilinosReason(e.what());
     std::smatch m;
     static const std::regex atLine(R"(at line (\d+))");
     const long line = std::regex_search(reason, m, atLine) ? std::stol(m[1].str()) : 0;
@@ -247,7 +280,9 @@ Teuchos::RCP<ParameterList> parseParameterXml(const std::string& text, const std
   } catch (const std::exception& e) {
     throw invalid(e);
   }
-  checkNumbers(xml, "", XmlLocator(file, text));
+  const XmlLocator where(file, text);
+  checkStructure(xml, where);
+  checkNumbers(xml, "", where);
   // As Teuchos::getParametersFromXmlString does it, so that messages name lists the same way.
   auto params = Teuchos::parameterList();
   try {
@@ -265,14 +300,15 @@ InputError validationError(const std::string& path, const XmlLocator& where,
                            const std::string& message) {
   std::smatch m;
   static const std::regex named(R"re(The "([^"]+)" parameter in the "([^"]+)" sublist)re");
-  if (!std::regex_search(message, m, named)) return InputError::at(path, 0, teuchosReason(message));
+  if (!std::regex_search(message, m, named))
+    return InputError::at(path, 0, trilinosReason(message));
   std::string list = m[2].str();
   const std::string root = "ANONYMOUS";
   if (list.rfind(root, 0) == 0) list = list.substr(root.size());
   for (size_t at; (at = list.find("->")) != std::string::npos;) list.replace(at, 2, "/");
   if (!list.empty() && list.front() == '/') list.erase(0, 1);
   const std::string key = (list.empty() ? "" : list + "/") + m[1].str();
-  std::string reason = teuchosReason(message);
+  std::string reason = trilinosReason(message);
   const auto error = reason.find("Error:");
   if (error != std::string::npos) reason = reason.substr(error + 7);
   return InputError::at(path, where.line(key), "'" + key + "': " + reason);
@@ -319,49 +355,23 @@ void applyOverride(ParameterList& params, const ParameterList& valid, const std:
   }
 }
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError::at(path, 0, "cannot open the scene file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-/// Rank 0 runs `work`; its error, if any, is raised on every rank.
-template <class Work>
-void onRootOrThrow(const Teuchos::Comm<int>& comm, Work&& work) {
-  std::string error;
-  if (comm.getRank() == 0) {
-    try {
-      work();
-    } catch (const std::exception& e) {
-      error = e.what();
-      if (error.empty()) error = "unknown error";
-    }
-  }
-  int size = static_cast<int>(error.size());
-  Teuchos::broadcast(comm, 0, &size);
-  error.resize(size);
-  if (size > 0) Teuchos::broadcast(comm, 0, size, &error[0]);
-  if (size > 0) throw InputError(error);
-}
-
-template <class T>
-void broadcastVector(const Teuchos::Comm<int>& comm, std::vector<T>& v) {
-  long long size = static_cast<long long>(v.size());
-  Teuchos::broadcast(comm, 0, &size);
-  v.resize(size);
-  // Teuchos counts in int; send large arrays in pieces.
-  constexpr long long kChunk = 1 << 26;
-  for (long long at = 0; at < size; at += kChunk) {
-    const int count = static_cast<int>(std::min(kChunk, size - at));
-    Teuchos::broadcast(comm, 0, count, v.data() + at);
-  }
-}
-
 std::string resolve(const std::string& directory, const std::string& file) {
   return fs::path(file).is_absolute() ? file
                                       : (fs::path(directory) / file).lexically_normal().string();
+}
+
+/// The files `list` names (the keys ending in "File", in every sublist), as the readers find them.
+void collectFiles(const ParameterList& list, const std::string& directory,
+                  std::vector<std::string>& files) {
+  for (auto it = list.begin(); it != list.end(); ++it) {
+    const std::string& name = list.name(it);
+    if (list.isSublist(name)) {
+      collectFiles(list.sublist(name), directory, files);
+    } else if (name.size() >= 4 && name.compare(name.size() - 4, 4, "File") == 0 &&
+               list.isType<std::string>(name) && !list.get<std::string>(name).empty()) {
+      files.push_back(resolve(directory, list.get<std::string>(name)));
+    }
+  }
 }
 
 Network readNetwork(const ParameterList& scene, const std::string& directory,
@@ -383,8 +393,13 @@ Network readNetwork(const ParameterList& scene, const std::string& directory,
     const auto n = static_cast<std::int64_t>(network.positions.size() / 3);
     if (!springFile.empty()) {
       auto springs = io::readSpringFile(resolve(directory, springFile), n);
-      for (const auto& warning : springs.warnings)
-        std::cerr << "hooke: warning: " << warning << '\n';
+      // The first few say where to look; thousands would bury everything else.
+      constexpr std::size_t kShown = 10;
+      for (std::size_t w = 0; w < std::min(kShown, springs.warnings.size()); ++w)
+        std::cerr << "hooke: warning: " << springs.warnings[w] << '\n';
+      if (springs.warnings.size() > kShown)
+        std::cerr << "hooke: warning: ... and " << springs.warnings.size() - kShown
+                  << " more repeated springs in " << springFile << '\n';
       network.linkNodes = std::move(springs.nodes);
       network.stiffness = std::move(springs.stiffness);
       network.restLength = std::move(springs.restLength);
@@ -478,7 +493,8 @@ Scene makeScene(Network network, Teuchos::RCP<Teuchos::ParameterList> params) {
 }
 
 Teuchos::RCP<ParameterList> readSceneParameters(const std::string& text, const std::string& path,
-                                                const SceneOptions& options) {
+                                                const SceneOptions& options,
+                                                const std::string& linearSolverText) {
   const XmlLocator where(path, text);
   const auto params = parseParameterXml(text, path);
 
@@ -490,8 +506,7 @@ Teuchos::RCP<ParameterList> readSceneParameters(const std::string& text, const s
   if (!options.outputDirectory.empty())
     params->sublist("Output").set("Directory", options.outputDirectory);
   if (!options.linearSolverFile.empty()) {
-    const auto solver =
-        parseParameterXml(readText(options.linearSolverFile), options.linearSolverFile);
+    const auto solver = parseParameterXml(linearSolverText, options.linearSolverFile);
     params->set("Linear Solver",
                 solver->isSublist("Linear Solver") ? solver->sublist("Linear Solver") : *solver);
   }
@@ -507,21 +522,32 @@ Scene loadScene(const std::string& path, const SceneOptions& options,
   scene.directory = fs::path(path).parent_path().string();
   if (scene.directory.empty()) scene.directory = ".";
 
-  std::string text;
-  onRootOrThrow(comm, [&] { text = readText(path); });
-  std::vector<char> buffer(text.begin(), text.end());
-  broadcastVector(comm, buffer);
-  text.assign(buffer.begin(), buffer.end());
-  // Every rank reads the solver file; rank 0 says so if it cannot.
-  if (!options.linearSolverFile.empty())
-    onRootOrThrow(comm, [&] { readText(options.linearSolverFile); });
-  scene.params = readSceneParameters(text, path, options);
+  // Rank 0 reads every input: the other ranks may not see the same folders.
+  const auto readOnRoot = [&](const std::string& file) {
+    std::vector<char> buffer;
+    onRootOrThrow(comm, [&] {
+      const std::string text = io::readTextFile(file);
+      buffer.assign(text.begin(), text.end());
+    });
+    broadcastVector(comm, buffer);
+    return std::string(buffer.begin(), buffer.end());
+  };
+  const std::string text = readOnRoot(path);
+  const std::string solverText =
+      options.linearSolverFile.empty() ? std::string() : readOnRoot(options.linearSolverFile);
+  everyRankOrThrow(comm,
+                   [&] { scene.params = readSceneParameters(text, path, options, solverText); });
   const auto& params = scene.params;
+  scene.inputs = {path};
+  if (!options.linearSolverFile.empty()) scene.inputs.push_back(options.linearSolverFile);
+  collectFiles(params->sublist("Scene"), scene.directory, scene.inputs);
 
   // Generators are deterministic, so every rank builds its own copy; files are read once.
   const bool hasGenerator = params->sublist("Scene").isSublist("Generator");
   if (hasGenerator) {
-    scene.network = readNetwork(params->sublist("Scene"), scene.directory, path, true);
+    everyRankOrThrow(comm, [&] {
+      scene.network = readNetwork(params->sublist("Scene"), scene.directory, path, true);
+    });
   } else {
     onRootOrThrow(comm, [&] {
       scene.network = readNetwork(params->sublist("Scene"), scene.directory, path, false);

@@ -1,5 +1,6 @@
 #include "hooke/simulation/simulation.hpp"
 
+#include "hooke/core/collective.hpp"
 #include "hooke/core/error.hpp"
 #include "hooke/core/interrupt.hpp"
 #include "hooke/effects/registry.hpp"
@@ -17,6 +18,26 @@
 #include <filesystem>
 
 namespace hooke {
+
+void RunTotals::add(const StepRecord& step) {
+  constexpr std::size_t kListed = 10;
+  const auto& n = step.newton;
+  ++steps;
+  newton += n.iterations();
+  for (const int it : n.linearIterations) linear += it;
+  assemblySeconds += n.assemblySeconds;
+  linearSolveSeconds += n.linearSolveSeconds;
+  stepSeconds += step.seconds;
+  indefiniteRetries += n.indefiniteRetries;
+  rejectedSolves += step.rejected;
+  projectedRetries += n.projectedRetries;
+  inexactDirections += n.inexactDirections;
+  if (n.saddle && ++saddles <= static_cast<long>(kListed)) saddleStepNumbers.push_back(step.step);
+  if (step.substeps > 1) {
+    extraSolves += step.substeps - 1;
+    if (++cutSteps <= static_cast<long>(kListed)) cutStepNumbers.push_back(step.step);
+  }
+}
 
 namespace {
 
@@ -68,7 +89,7 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm) : scen
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
-    throw InputError::at(scene.path, 0, std::string("Linear Solver: ") + e.what());
+    throw InputError::at(scene.path, 0, "Linear Solver: " + trilinosReason(e.what()));
   }
   const auto& time = params.sublist("Time Integration");
   integrator_ = makeIntegrator(time, network_->dofMap());
@@ -88,10 +109,22 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm) : scen
     controller_ = std::make_unique<StepController>(time.sublist("Adaptive"), dt_);
   const double size = scene.network.lengthScale();
   errorScale_ = size > 0 ? size : std::max(1.0, scene.network.positionScale());
-  newton_ = std::make_unique<NewtonSolver>(problem_, params.sublist("Nonlinear Solver"), linear,
-                                           scene.network.linkLengthScale());
-  output_ = std::make_unique<RunOutput>(params.sublist("Output"), scene.network, *network_,
-                                        problem_->pinnedFlags());
+  try {
+    newton_ = std::make_unique<NewtonSolver>(problem_, params.sublist("Nonlinear Solver"), linear,
+                                             scene.network.linkLengthScale());
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError::at(scene.path, 0, "Nonlinear Solver/NOX: " + trilinosReason(e.what()));
+  } catch (const char* e) {
+    // NOX throws string literals for lists it cannot build from.
+    throw InputError::at(scene.path, 0,
+                         std::string("Nonlinear Solver/NOX: ") + e +
+                             " (NOX could not build its solver; Hooke uses 'Line Search Based')");
+  }
+  output_ =
+      std::make_unique<RunOutput>(params.sublist("Output"), checkpoints.get<std::string>("File"),
+                                  scene.inputs, scene.network, *network_, problem_->pinnedFlags());
   if (controller_) {
     framePeriod_ = params.sublist("Output").get<int>("VTK Every") * dt_;
     output_->setFramePeriod(framePeriod_);
@@ -153,44 +186,37 @@ Invariants Simulation::invariants() const {
 namespace {
 
 /// What a run did that its user must hear of, even when every step converged.
-std::vector<std::string> runWarnings(const std::vector<StepRecord>& steps) {
-  long cut = 0, extra = 0, rejected = 0, projected = 0, inexact = 0, saddles = 0, retries = 0;
-  std::string which, saddleSteps;
-  for (const auto& s : steps) {
-    retries += s.newton.indefiniteRetries;
-    if (s.newton.saddle && ++saddles <= 10)
-      saddleSteps += (saddleSteps.empty() ? "" : ", ") + std::to_string(s.step);
-    rejected += s.rejected;
-    projected += s.newton.projectedRetries;
-    inexact += s.newton.inexactDirections;
-    if (s.substeps <= 1) continue;
-    extra += s.substeps - 1;
-    if (++cut <= 10) which += (which.empty() ? "" : ", ") + std::to_string(s.step);
-  }
+std::vector<std::string> runWarnings(const RunTotals& t) {
+  const auto steps = [](const std::vector<long>& numbers, long count) {
+    std::string list;
+    for (const long n : numbers) list += (list.empty() ? "" : ", ") + std::to_string(n);
+    return list + (count > static_cast<long>(numbers.size()) ? ", ..." : "");
+  };
   std::vector<std::string> warnings;
-  if (saddles > 0)
-    warnings.push_back(std::to_string(saddles) + " step(s) ended at a saddle point of the " +
-                       "incremental potential, not a minimum (step(s) " + saddleSteps +
-                       (saddles > 10 ? ", ..." : "") +
+  if (t.saddles > 0)
+    warnings.push_back(std::to_string(t.saddles) + " step(s) ended at a saddle point of the " +
+                       "incremental potential, not a minimum (step(s) " +
+                       steps(t.saddleStepNumbers, t.saddles) +
                        "): a root of the step, but one a small disturbance leaves");
-  if (retries > 0)
-    warnings.push_back(std::to_string(retries) +
+  if (t.indefiniteRetries > 0)
+    warnings.push_back(std::to_string(t.indefiniteRetries) +
                        " solve(s) failed with CG and the projected tangent and were redone with "
                        "the indefinite solver (Nonlinear Solver/Indefinite Solver)");
-  if (cut > 0)
-    warnings.push_back(std::to_string(cut) + " step(s) cut into shorter sub-steps after failed " +
-                       "solves, " + std::to_string(extra) + " extra solve(s) (step(s) " + which +
-                       (cut > 10 ? ", ..." : "") + "): there the run did not keep its Time Step");
-  if (rejected > 0)
-    warnings.push_back(std::to_string(rejected) +
+  if (t.cutSteps > 0)
+    warnings.push_back(std::to_string(t.cutSteps) + " step(s) cut into shorter sub-steps after " +
+                       "failed solves, " + std::to_string(t.extraSolves) +
+                       " extra solve(s) (step(s) " + steps(t.cutStepNumbers, t.cutSteps) +
+                       "): there the run did not keep its Time Step");
+  if (t.rejectedSolves > 0)
+    warnings.push_back(std::to_string(t.rejectedSolves) +
                        " rejected solve(s): Newton failed and the solve was redone from the "
                        "other initial guess or with a halved step");
-  if (projected > 0)
-    warnings.push_back(std::to_string(projected) +
+  if (t.projectedRetries > 0)
+    warnings.push_back(std::to_string(t.projectedRetries) +
                        " Newton iteration(s) redone with the projected tangent (the exact one "
                        "broke the Krylov solve down or gave no descent)");
-  if (inexact > 0)
-    warnings.push_back(std::to_string(inexact) +
+  if (t.inexactDirections > 0)
+    warnings.push_back(std::to_string(t.inexactDirections) +
                        " Newton direction(s) taken from a Krylov solve stopped at its iteration "
                        "cap (Linear Solver: Maximum Iterations)");
   return warnings;
@@ -382,33 +408,21 @@ void Simulation::checkpoint() {
   data.vectors.push_back(output_->gather(*state_.positions));
   data.vectors.push_back(output_->gather(*state_.velocities));
   for (const auto& v : integrator_->history()) data.vectors.push_back(output_->gather(*v));
-  if (network_->comm()->getRank() == 0) writeCheckpoint(checkpointFile_, data);
+  output_->checkpoint(checkpointFile_, data);
 }
 
 void Simulation::restart(const std::string& file) {
   const auto& comm = *network_->comm();
   CheckpointData data;
-  std::string error;
-  if (comm.getRank() == 0) {
-    try {
-      data = readCheckpoint(file, scene_.network);
-      const size_t expected = 2 + integrator_->history().size();
-      if (data.vectors.size() != expected)
-        throw InputError::at(file, 0,
-                             "the checkpoint was written by another integrator (" +
-                                 std::to_string(data.vectors.size()) + " vectors, " +
-                                 summary_.method + " needs " + std::to_string(expected) + ")");
-    } catch (const std::exception& e) {
-      error = e.what();
-    }
-  }
-  int size = static_cast<int>(error.size());
-  Teuchos::broadcast(comm, 0, &size);
-  if (size > 0) {
-    error.resize(size);
-    Teuchos::broadcast(comm, 0, size, &error[0]);
-    throw InputError(error);
-  }
+  onRootOrThrow(comm, [&] {
+    data = readCheckpoint(file, scene_.network);
+    const size_t expected = 2 + integrator_->history().size();
+    if (data.vectors.size() != expected)
+      throw InputError::at(file, 0,
+                           "the checkpoint was written by another integrator (" +
+                               std::to_string(data.vectors.size()) + " vectors, " +
+                               summary_.method + " needs " + std::to_string(expected) + ")");
+  });
   long long step = data.step;
   Teuchos::broadcast(comm, 0, &step);
   Teuchos::broadcast(comm, 0, &data.time);
@@ -423,6 +437,8 @@ void Simulation::restart(const std::string& file) {
   state_.time = data.time;
   integrator_->setHistoryDt(data.historyDt);
   if (controller_ && data.controllerDt > 0) controller_->setProposed(data.controllerDt);
+  output_->resume(state_);
+  summary_.restartStep = state_.step;
   summary_.initial = invariants();
 }
 
@@ -435,13 +451,28 @@ int Simulation::agreedInterrupt() const {
 
 void Simulation::writeOutputs(const std::string& status) {
   summary_.status = status;
-  summary_.warnings = runWarnings(summary_.steps);
+  summary_.warnings = runWarnings(summary_.totals);
   summary_.effects = problem_->effectCosts();
   output_->finalState(state_);
   output_->summary(summary_);
 }
 
-const RunSummary& Simulation::run() {
+const RunSummary& Simulation::run(const StepObserver& observer) {
+  try {
+    return runSteps(observer);
+  } catch (const OutputError& e) {
+    // Every rank is here (a failed write is raised on all of them): say in the summary why the
+    // run stopped, if the disk still takes that much.
+    summary_.failure = std::string("an output could not be written: ") + e.what();
+    try {
+      writeOutputs("output failed");
+    } catch (const OutputError&) {
+    }
+    throw;
+  }
+}
+
+const RunSummary& Simulation::runSteps(const StepObserver& observer) {
   writeFrame();
   Kokkos::Timer clock, sinceCheckpoint;
   while (!finished()) {
@@ -459,7 +490,9 @@ const RunSummary& Simulation::run() {
     auto record = step();
     if (record.newton.converged) writeFrame();
     record.seconds = timer.seconds();
-    summary_.steps.push_back(record);
+    summary_.totals.add(record);
+    output_->step(record);
+    if (observer) observer(record);
     const double done = controller_ ? state_.time / endTime_
                                     : static_cast<double>(state_.step) / std::max(1L, numSteps_);
     output_->progress(record, numSteps_, done, clock.seconds());

@@ -110,6 +110,14 @@ Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> buildLinearSolverFacto
           "' is a direct solve through Amesos2, which is wrong on more than one MPI rank in "
           "Trilinos 13.2; set 'coarse: type' to RELAXATION or CHEBYSHEV");
   }
+  // Stratimikos offers them, but Hooke's matrices are Tpetra's; they would fail at every solve.
+  for (const auto& [key, epetraOnly] :
+       {std::pair{"Linear Solver Type", "AztecOO"}, std::pair{"Linear Solver Type", "Amesos"},
+        std::pair{"Preconditioner Type", "ML"}, std::pair{"Preconditioner Type", "Ifpack"}})
+    if (stringOr(params, key, "") == epetraOnly)
+      throw InputError(std::string("Linear Solver: '") + key + "' = '" + epetraOnly +
+                       "' works on Epetra matrices only; Hooke's are Tpetra's: use Belos or "
+                       "Amesos2, with Ifpack2, MueLu or None");
   Stratimikos::DefaultLinearSolverBuilder builder;
   registerPreconditioners(builder);
   auto list = Teuchos::rcp(new Teuchos::ParameterList(params));

@@ -10,6 +10,7 @@
 #include <Kokkos_Timer.hpp>
 #include <NOX_Observer.hpp>
 #include <NOX_SolverStats.hpp>
+#include <Teuchos_ParameterListExceptions.hpp>
 #include <Teuchos_StandardParameterEntryValidators.hpp>
 #include <Teuchos_oblackholestream.hpp>
 #include <Thyra_TpetraThyraWrappers.hpp>
@@ -305,6 +306,9 @@ NewtonReport NewtonSolver::attempt(bool allowIndefinite) {
     current_->converged = status == NOX::StatusTest::Converged;
     if (!current_->converged)
       current_->failure = counters_->failure.empty() ? tests_->failure() : counters_->failure;
+  } catch (const Teuchos::Exceptions::InvalidParameter& e) {
+    // Belos and Ifpack2 check their sublists only when the first solve builds them.
+    throw InputError("Linear Solver (checked at the first solve): " + trilinosReason(e.what()));
   } catch (const std::runtime_error& e) {
     // A linear-solver or NOX failure outside the direction (Thyra, Belos, Ifpack2 and NOX
     // report them so): the step is retried. A logic error or bad_alloc is a defect: exit 3.

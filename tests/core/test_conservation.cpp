@@ -53,11 +53,12 @@ TEST(Conservation, LinearMomentumOfAFreeNetwork) {
   test::ScratchDir dir("momentum", *comm);
   const Scene scene = freeNetwork(dir, *comm, 20);
   Simulation simulation(scene, comm);
-  const auto& summary = simulation.run();
+  std::vector<StepRecord> steps;
+  const auto& summary = simulation.run([&](const StepRecord& step) { steps.push_back(step); });
   const auto& p0 = summary.initial.momentum;
   const double scale = std::sqrt(p0[0] * p0[0] + p0[1] * p0[1] + p0[2] * p0[2]);
   ASSERT_GT(scale, 1.0);
-  for (const auto& step : summary.steps)
+  for (const auto& step : steps)
     for (int c = 0; c < 3; ++c)
       EXPECT_NEAR(step.invariants.momentum[c], p0[c], 1e-12 * scale) << "step " << step.step;
 }
@@ -67,9 +68,10 @@ TEST(Conservation, EnergyNeverIncreasesWithoutExternalWork) {
   test::ScratchDir dir("energy", *comm);
   const Scene scene = freeNetwork(dir, *comm, 20);
   Simulation simulation(scene, comm);
-  const auto& summary = simulation.run();
+  std::vector<StepRecord> steps;
+  const auto& summary = simulation.run([&](const StepRecord& step) { steps.push_back(step); });
   double previous = summary.initial.kinetic + summary.initial.potential;
-  for (const auto& step : summary.steps) {
+  for (const auto& step : steps) {
     const double energy = step.invariants.kinetic + step.invariants.potential;
     EXPECT_LE(energy, previous * (1 + 1e-12)) << "step " << step.step;
     previous = energy;

@@ -58,13 +58,14 @@ double exactStretch(double t) {
 
 /// Runs the two-node scene; the error of the stretch at the end, and the run's summary.
 double runError(const std::string& method, double dt, int steps,
-                const std::vector<std::string>& extra, RunSummary* summary = nullptr) {
+                const std::vector<std::string>& extra, std::vector<StepRecord>* records = nullptr) {
   const auto comm = Teuchos::DefaultComm<int>::getComm();
   test::ScratchDir dir("order-" + method.substr(0, 4), *comm);
   const Scene scene = mode(dir, *comm, method, dt, steps, extra);
   Simulation simulation(scene, comm);
-  const auto& run = simulation.run();
-  if (summary) *summary = run;
+  simulation.run([&](const StepRecord& step) {
+    if (records) records->push_back(step);
+  });
   const auto X = test::gatherAll(*simulation.state().positions);
   return std::abs(X[3] - X[0] - kRest - exactStretch(simulation.state().time));
 }
@@ -95,9 +96,10 @@ TEST(IntegratorOrder, BackwardEulerEnergyDecaysByTheAnalyticFactor) {
   const double dt = 0.02, w2 = 2 * kStiffness / kMass;
   const Scene scene = mode(dir, *comm, "Backward Euler", dt, 30);
   Simulation simulation(scene, comm);
-  const auto& summary = simulation.run();
+  std::vector<StepRecord> steps;
+  const auto& summary = simulation.run([&](const StepRecord& step) { steps.push_back(step); });
   double previous = summary.initial.kinetic + summary.initial.potential;
-  for (const auto& step : summary.steps) {
+  for (const auto& step : steps) {
     const double energy = step.invariants.kinetic + step.invariants.potential;
     EXPECT_NEAR(energy / previous, 1 / (1 + w2 * dt * dt), 1e-6) << "step " << step.step;
     previous = energy;
@@ -109,9 +111,9 @@ TEST(LocalErrorEstimate, BackwardEulerMatchesTheTrueErrorOfOneStep) {
   // each node carries half the stretch error.
   const double size = kRest + kStretch;
   for (double dt : {0.004, 0.002, 0.001}) {
-    RunSummary summary;
-    const double error = runError("Backward Euler", dt, 1, {}, &summary);
-    const double estimate = summary.steps.at(0).errorEstimate * size;
+    std::vector<StepRecord> steps;
+    const double error = runError("Backward Euler", dt, 1, {}, &steps);
+    const double estimate = steps.at(0).errorEstimate * size;
     EXPECT_NEAR(estimate / (error / 2), 1.0, 10 * dt) << "dt = " << dt;
   }
 }
@@ -121,9 +123,9 @@ TEST(LocalErrorEstimate, Bdf2EstimateFallsAsDtCubed) {
   // error Milne's device cannot tell from the step's own until BDF2's parasitic root damps it.
   double previous = 0;
   for (double dt : {0.004, 0.002, 0.001}) {
-    RunSummary summary;
-    runError("BDF2", dt, static_cast<int>(std::lround(0.1 / dt)), {}, &summary);
-    const double estimate = summary.steps.back().errorEstimate;
+    std::vector<StepRecord> steps;
+    runError("BDF2", dt, static_cast<int>(std::lround(0.1 / dt)), {}, &steps);
+    const double estimate = steps.back().errorEstimate;
     if (previous > 0) {
       EXPECT_NEAR(std::log2(previous / estimate), 3.0, 0.1) << "dt = " << dt;
     }
@@ -136,13 +138,13 @@ void expectAdaptive(const std::string& method, int order) {
   const double T = 1.0, dt = 0.001;
   double previous = 0;
   for (const char* tolerance : {"1e-4", "1e-5", "1e-6"}) {
-    RunSummary summary;
+    std::vector<StepRecord> steps;
     const double error =
         runError(method, dt, static_cast<int>(std::lround(T / dt)),
-                 {std::string("Time Integration/Adaptive/Tolerance=") + tolerance}, &summary);
+                 {std::string("Time Integration/Adaptive/Tolerance=") + tolerance}, &steps);
     const double tol = std::stod(tolerance);
     double largest = 0, time = 0;
-    for (const auto& step : summary.steps) {
+    for (const auto& step : steps) {
       EXPECT_LE(step.errorEstimate, tol) << method << " step " << step.step;
       EXPECT_TRUE(step.newton.converged);
       largest = std::max(largest, step.dt);
@@ -153,8 +155,8 @@ void expectAdaptive(const std::string& method, int order) {
     // Local error ~ dt^(order + 1) ~ tol, global error ~ dt^order.
     if (previous > 0) {
       EXPECT_NEAR(std::log10(previous / error), order / (order + 1.0), 0.1)
-          << method << " at tolerance " << tol << ": error " << error << " after "
-          << summary.steps.size() << " steps";
+          << method << " at tolerance " << tol << ": error " << error << " after " << steps.size()
+          << " steps";
     }
     previous = error;
   }

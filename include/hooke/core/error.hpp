@@ -18,10 +18,22 @@ class InputError : public std::runtime_error {
                        const std::string& text = std::string());
 };
 
+/// A Trilinos exception's message in a user's words: without the source location, the throw
+/// test and the throw count it opens or ends with, without the dump of every valid parameter,
+/// on one line.
+std::string trilinosReason(const std::string& message);
+
 /// A failure of the numerical solution (Newton did not converge, a linear solve broke down...).
 class SolverError : public std::runtime_error {
  public:
   explicit SolverError(const std::string& message) : std::runtime_error(message) {}
+};
+
+/// An output or checkpoint that could not be written while the run went on (a full disk, a
+/// folder removed under the run). Outputs written before it stay as they were.
+class OutputError : public std::runtime_error {
+ public:
+  explicit OutputError(const std::string& message) : std::runtime_error(message) {}
 };
 
 /// A run stopped by SIGINT or SIGTERM (core/interrupt.hpp) after a whole step, once it had

@@ -4,6 +4,7 @@
 // constructed. Springs are the effect behind the network's links and exist whenever there are
 // links (their sublist, `Effects/Springs`, is optional).
 
+#include "hooke/core/collective.hpp"
 #include "hooke/effects/effect.hpp"
 #include "hooke/network/distribution.hpp"
 
@@ -31,6 +32,15 @@ std::array<double, 3> threeVector(const EffectContext& context, const std::strin
 
 /// The scene-relative path of a file parameter, or "" when it is empty.
 std::string effectFile(const EffectContext& context, const std::string& key);
+
+/// Rank 0 runs `read`, which reads an effect's file into `vectors`; every rank then holds them
+/// (the other ranks may not see the scene's folder), or raises rank 0's error.
+template <class Read, class... Vectors>
+void readOnRoot(const EffectContext& context, Read&& read, Vectors&... vectors) {
+  const auto& comm = *context.local.comm();
+  onRootOrThrow(comm, std::forward<Read>(read));
+  (broadcastVector(comm, vectors), ...);
+}
 
 struct EffectRegistration {
   std::string name;

@@ -16,7 +16,8 @@ namespace hooke::output {
 
 class JsonWriter {
  public:
-  explicit JsonWriter(std::ostream& out);
+  /// `compact`: no line breaks or indentation inside the value, one value a line (JSON Lines).
+  explicit JsonWriter(std::ostream& out, bool compact = false);
 
   JsonWriter& beginObject();
   JsonWriter& endObject();
@@ -39,6 +40,8 @@ class JsonWriter {
   /// Keeps string literals from converting to bool.
   JsonWriter& value(const char* v);
   JsonWriter& null();
+  /// A value already written as JSON (a record of a JSON Lines file), copied as it is.
+  JsonWriter& raw(const std::string& json);
 
   template <class T>
   JsonWriter& field(const std::string& k, const T& v) {
@@ -74,6 +77,7 @@ class JsonWriter {
   std::ostream& out_;
   std::vector<Scope> scopes_;
   bool rootWritten_;
+  bool compact_;
 };
 
 }  // namespace hooke::output

@@ -3,7 +3,8 @@
 // significant digits, global node order), the JSON summary, and a VTK series for ParaView.
 //
 // Node data are gathered to rank 0, which alone writes; every file is written to a temporary
-// name and renamed, so a crash never leaves a truncated file behind.
+// name and renamed, so a crash never leaves a truncated file behind. A write that fails on rank 0
+// is an OutputError on every rank (core/collective.hpp).
 
 #include "hooke/integrators/integrator.hpp"
 #include "hooke/network/distribution.hpp"
@@ -18,16 +19,21 @@ namespace hooke {
 
 namespace output {
 class PvdSeries;
-}
+class DirectoryLock;
+}  // namespace output
+struct CheckpointData;
 
 /// The `Output` sublist: every key with its default, validator and documentation.
 Teuchos::RCP<const Teuchos::ParameterList> validOutputParameters();
 
 class RunOutput {
  public:
-  /// Creates the output folder (or fails naming it) before any work is done.
-  /// `pinned`: 1 for each pinned node (global order), shown as point data.
-  RunOutput(const Teuchos::ParameterList& params, const Network& global,
+  /// Checks every output name (output/output_paths.hpp) against each other, the checkpoint's
+  /// and the run's `inputs`, creates the folders and locks Output/Directory, before any work
+  /// is done; throws InputError naming the key. `pinned`: 1 for each pinned node (global
+  /// order), shown as point data.
+  RunOutput(const Teuchos::ParameterList& params, const std::string& checkpointName,
+            const std::vector<std::string>& inputs, const Network& global,
             const DistributedNetwork& local, std::vector<double> pinned);
   ~RunOutput();
 
@@ -42,9 +48,16 @@ class RunOutput {
   /// A VTK frame: positions, and per node velocity, net force, mass and the pinned flag; per
   /// link tension and strain.
   void frame(const State& state, const Vector& force);
+  /// Continues the output of a run restarted at `state`: the .pvd keeps the frames the run
+  /// wrote before it.
+  void resume(const State& state);
+  /// Appends a step's record to Output/Steps File.
+  void step(const StepRecord& record);
   /// The positions and velocities files.
   void finalState(const State& state);
   void summary(const RunSummary& summary) const;
+  /// A checkpoint (output/checkpoint.hpp) of data gathered to rank 0.
+  void checkpoint(const std::string& file, const CheckpointData& data) const;
 
   /// Full path of a configured file ("" when that output is switched off).
   std::string path(const std::string& key) const;
@@ -55,6 +68,12 @@ class RunOutput {
   void scatter(const std::vector<double>& all, Vector& v) const;
 
  private:
+  const Teuchos::Comm<int>& comm() const;
+  // Rank 0's halves of frame() and summary(), on gathered data.
+  void writeFrame(long step, double time, const std::vector<double>& x,
+                  const std::vector<double>& u, const std::vector<double>& f);
+  void writeSummary(const RunSummary& summary) const;
+
   std::string directory_;
   Teuchos::ParameterList params_;
   const Network& global_;
@@ -64,6 +83,12 @@ class RunOutput {
   double framePeriod_ = 0;  ///< 0: frames every VTK Every steps
   std::vector<double> pinned_;
   std::unique_ptr<output::PvdSeries> series_;
+  std::unique_ptr<output::DirectoryLock> lock_;
+  std::string stepsPath_;  ///< Output/Steps File, or a temporary in Output/Directory
+  bool stepsTemporary_ = false;
+  int stepsFd_ = -1;       ///< open for appending after the first record
+  long stepsBytes_ = 0;    ///< its length after the last whole record
+  long resumedStep_ = -1;  ///< the step a restart continues from; -1: a fresh run
 };
 
 }  // namespace hooke

@@ -48,6 +48,10 @@ class PvdSeries {
   /// Writes every frame added so far, in the order added.
   void write() const;
 
+  /// Takes over the frames of the .pvd already on disk (if any) that are earlier than `time`
+  /// and still exist: a restarted run continues the series its first part wrote.
+  void resume(double time);
+
  private:
   std::string pvdPath_;
   std::vector<std::pair<double, std::string>> frames_;

@@ -19,6 +19,9 @@ struct Scene {
   std::string directory;                        ///< its folder: data files are found relative to it
   Teuchos::RCP<Teuchos::ParameterList> params;  ///< validated, every default filled in
   Network network;
+  /// Every file the run reads (the XML, its data and effect files, the solver file), which no
+  /// output may overwrite.
+  std::vector<std::string> inputs;
 };
 
 /// How a run was asked for, beyond the XML file itself.
@@ -37,10 +40,12 @@ Scene makeScene(Network network, Teuchos::RCP<Teuchos::ParameterList> params);
 
 /// The parameters of a scene's XML text (`path` names it in messages), validated with every
 /// default filled in, without reading its data files or building its network. Throws InputError
-/// naming the file, the line and the value.
+/// naming the file, the line and the value. `linearSolverText` is the text of
+/// options.linearSolverFile (read by the caller, which may be one rank of many).
 Teuchos::RCP<Teuchos::ParameterList> readSceneParameters(const std::string& text,
                                                          const std::string& path,
-                                                         const SceneOptions& options);
+                                                         const SceneOptions& options,
+                                                         const std::string& linearSolverText = "");
 
 /// Reads, validates and builds a scene; throws InputError naming the file, line and value.
 Scene loadScene(const std::string& path, const SceneOptions& options,

@@ -38,9 +38,24 @@ struct StepRecord {
   Invariants invariants;
 };
 
+/// What the steps of a run add up to, kept as they go: the steps themselves are streamed to
+/// Output/Steps File, so that memory does not grow with the run.
+struct RunTotals {
+  long steps = 0;
+  long long newton = 0, linear = 0;
+  double assemblySeconds = 0, linearSolveSeconds = 0, stepSeconds = 0;
+  long cutSteps = 0, extraSolves = 0, rejectedSolves = 0, projectedRetries = 0;
+  long inexactDirections = 0, saddles = 0, indefiniteRetries = 0;
+  /// The first few steps that were cut or ended at a saddle, for the warnings.
+  std::vector<long> cutStepNumbers, saddleStepNumbers;
+
+  void add(const StepRecord& step);
+};
+
 struct RunSummary {
   std::string scene;
-  std::string status = "running";  ///< "completed", "failed" with `failure`, or "interrupted"
+  /// "completed", "failed" with `failure`, "interrupted", or "output failed" with `failure`
+  std::string status = "running";
   std::string failure;
   std::string stopReason;  ///< why an interrupted run stopped (which signal, after which step)
   /// What the run did that its user must hear of although it completed: steps cut, solves
@@ -55,7 +70,10 @@ struct RunSummary {
   long long pinned = 0;
   double setupSeconds = 0;
   Invariants initial;
-  std::vector<StepRecord> steps;
+  /// The step a restart continued from (-1: none); `steps` in the summary then holds the whole
+  /// history, `totals` the steps of this process.
+  long restartStep = -1;
+  RunTotals totals;
 };
 
 }  // namespace hooke

@@ -10,12 +10,17 @@
 #include "hooke/simulation/run_summary.hpp"
 #include "hooke/solvers/newton_solver.hpp"
 
+#include <functional>
 #include <memory>
 
 namespace hooke {
 
 /// The `Checkpoint` sublist: every key with its default, validator and documentation.
 Teuchos::RCP<const Teuchos::ParameterList> validCheckpointParameters();
+
+/// Called after every step with its record (the run keeps only totals; Output/Steps File has
+/// every step).
+using StepObserver = std::function<void(const StepRecord&)>;
 
 class Simulation {
  public:
@@ -26,8 +31,9 @@ class Simulation {
   /// Runs every step and writes the outputs. Throws SolverError (after writing the last good
   /// state and a summary saying why) when a step fails, and Interrupted (after writing a
   /// checkpoint and the outputs) when any rank has received SIGINT or SIGTERM
-  /// (installInterruptHandlers) before a step.
-  const RunSummary& run();
+  /// (installInterruptHandlers) before a step, and OutputError (after trying to write the
+  /// summary with status "output failed") when an output cannot be written.
+  const RunSummary& run(const StepObserver& observer = StepObserver());
 
   /// Continues from a checkpoint (Checkpoint sublist, or --restart): the state, the step count,
   /// the time and the integrator's history. Throws InputError if the file is not valid for
@@ -47,6 +53,7 @@ class Simulation {
   Invariants invariants() const;
 
  private:
+  const RunSummary& runSteps(const StepObserver& observer);
   /// One Newton solve of a step of size dt from the current state, into iterate_.
   bool solve(double dt, bool inertialGuess, NewtonReport& report);
   /// solve() from the configured initial guess, then from the other; records both.

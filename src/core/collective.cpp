@@ -1,0 +1,150 @@
+#include "hooke/core/collective.hpp"
+
+#include "hooke/core/error.hpp"
+
+#include <mpi.h>
+#include <Teuchos_CommHelpers.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+#include <new>
+#include <thread>
+
+namespace hooke {
+
+namespace {
+
+// The kinds an error keeps when it is raised on another rank.
+enum Kind : int { kInput = 1, kSolver, kOutput, kOther };
+
+std::pair<int, std::string> describe(const std::exception_ptr& failure) {
+  try {
+    std::rethrow_exception(failure);
+  } catch (const InputError& e) {
+    return {kInput, e.what()};
+  } catch (const SolverError& e) {
+    return {kSolver, e.what()};
+  } catch (const OutputError& e) {
+    return {kOutput, e.what()};
+  } catch (const std::bad_alloc&) {
+    return {kOther, "out of memory"};
+  } catch (const std::exception& e) {
+    return {kOther, e.what()};
+  } catch (const char* e) {
+    // NOX throws string literals.
+    return {kOther, e};
+  } catch (...) {
+    return {kOther, "unknown exception"};
+  }
+}
+
+}  // namespace
+
+void raiseFirstFailure(const Teuchos::Comm<int>& comm, const std::exception_ptr& failure) {
+  const int size = comm.getSize();
+  if (size == 1) {
+    if (failure) std::rethrow_exception(failure);
+    return;
+  }
+  const int mine = failure ? comm.getRank() : size;
+  int first = size;
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_MIN, mine, Teuchos::outArg(first));
+  if (first == size) return;
+  auto [kind, message] =
+      failure && first == comm.getRank() ? describe(failure) : std::pair<int, std::string>();
+  Teuchos::broadcast(comm, first, &kind);
+  int length = static_cast<int>(message.size());
+  Teuchos::broadcast(comm, first, &length);
+  message.resize(length);
+  if (length > 0) Teuchos::broadcast(comm, first, length, &message[0]);
+  switch (kind) {
+    case kInput:
+      throw InputError(message);
+    case kSolver:
+      throw SolverError(message);
+    case kOutput:
+      throw OutputError(message);
+    default:
+      throw RankError(first, message);
+  }
+}
+
+template <class T>
+void broadcastVector(const Teuchos::Comm<int>& comm, std::vector<T>& values) {
+  long long size = static_cast<long long>(values.size());
+  Teuchos::broadcast(comm, 0, &size);
+  values.resize(size);
+  constexpr long long kChunk = 1 << 26;
+  for (long long at = 0; at < size; at += kChunk) {
+    const int count = static_cast<int>(std::min(kChunk, size - at));
+    Teuchos::broadcast(comm, 0, count, values.data() + at);
+  }
+}
+
+template void broadcastVector(const Teuchos::Comm<int>&, std::vector<char>&);
+template void broadcastVector(const Teuchos::Comm<int>&, std::vector<int>&);
+template void broadcastVector(const Teuchos::Comm<int>&, std::vector<long long>&);
+template void broadcastVector(const Teuchos::Comm<int>&, std::vector<long>&);
+template void broadcastVector(const Teuchos::Comm<int>&, std::vector<double>&);
+
+namespace {
+
+// Long enough for every rank of a failure all agree on to reach the end of main (they come
+// straight from the same collective); short enough that a job stuck waiting for a failed rank
+// ends well inside any batch system's patience.
+constexpr auto kPatience = std::chrono::seconds(10);
+
+}  // namespace
+
+struct ExitAgreement::Impl {
+  MPI_Comm comm = MPI_COMM_NULL;
+};
+
+ExitAgreement::ExitAgreement() : impl_(new Impl) {
+  int initialized = 0;
+  MPI_Initialized(&initialized);
+  if (initialized) MPI_Comm_dup(MPI_COMM_WORLD, &impl_->comm);
+}
+
+ExitAgreement::~ExitAgreement() {
+  int finalized = 0;
+  MPI_Finalized(&finalized);
+  if (impl_->comm != MPI_COMM_NULL && !finalized) MPI_Comm_free(&impl_->comm);
+  delete impl_;
+}
+
+int ExitAgreement::finish(int code, const std::string& message) {
+  int size = 1, rank = 0;
+  if (impl_->comm != MPI_COMM_NULL) {
+    MPI_Comm_size(impl_->comm, &size);
+    MPI_Comm_rank(impl_->comm, &rank);
+  }
+  if (size == 1) {
+    if (code != 0) std::cerr << message;
+    return code;
+  }
+  // The worst code, and (negated, so that MAX finds it) the lowest rank that failed.
+  int mine[2] = {code, code != 0 ? -rank : -size}, all[2] = {0, 0};
+  MPI_Request request;
+  MPI_Iallreduce(mine, all, 2, MPI_INT, MPI_MAX, impl_->comm, &request);
+  if (code == 0) {
+    MPI_Wait(&request, MPI_STATUS_IGNORE);
+  } else {
+    const auto deadline = std::chrono::steady_clock::now() + kPatience;
+    for (int done = 0;;) {
+      MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+      if (done) break;
+      if (std::chrono::steady_clock::now() > deadline) {
+        std::cerr << message << "hooke: rank " << rank
+                  << " failed while other ranks wait in a collective for it; ending the job\n";
+        MPI_Abort(MPI_COMM_WORLD, code);
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  }
+  if (all[0] != 0 && -all[1] == rank) std::cerr << message;
+  return all[0];
+}
+
+}  // namespace hooke
