@@ -24,7 +24,9 @@ import subprocess
 import tempfile
 
 from plotting import plt, save, style
-import numpy as np  # noqa: E402
+from python_needs import need  # noqa: E402  (on the path plotting put it on)
+
+np = need("numpy")
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)

@@ -1,11 +1,15 @@
 """What every benchmark plot does alike: matplotlib without a display, labelled log grids, and
 saving into the docs folder."""
 import os
+import sys
 
-import matplotlib
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
+                                "scripts"))
+from python_needs import need  # noqa: E402
 
+matplotlib = need("matplotlib")
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402,F401  (re-exported for the benchmarks)
+plt = need("matplotlib.pyplot")  # re-exported for the benchmarks
 
 
 def style(ax, xlabel, ylabel, legend_size=8):

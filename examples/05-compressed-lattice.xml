@@ -4,7 +4,9 @@
      iterations with the projected, positive definite tangent, and the energy line search keeps
      Newton going downhill. The summary counts the retries and backtracks.
        hooke examples/05-compressed-lattice.xml
-       hooke examples/05-compressed-lattice.xml [set Tangent=Exact in Nonlinear Solver: CG fails]
+     With Nonlinear Solver/Tangent = Exact and Indefinite Solver = None (two set options on the
+     command line) the exact tangent is all there is: CG breaks down, the first step is cut
+     into four, and the run ends with warnings saying so.
      Effects: Springs only. -->
 <ParameterList name="Hooke">
   <ParameterList name="Scene">

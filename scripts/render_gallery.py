@@ -10,14 +10,18 @@ import subprocess
 import tempfile
 import xml.etree.ElementTree as ET
 
-import matplotlib
+import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from python_needs import need  # noqa: E402
+
+matplotlib = need("matplotlib")
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import vtk  # noqa: E402
-from mpl_toolkits.mplot3d.art3d import Line3DCollection  # noqa: E402
-from vtk.util.numpy_support import vtk_to_numpy  # noqa: E402
+plt = need("matplotlib.pyplot")
+np = need("numpy")
+vtk = need("vtk")
+Line3DCollection = need("mpl_toolkits.mplot3d.art3d").Line3DCollection
+vtk_to_numpy = need("vtk.util.numpy_support").vtk_to_numpy
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 EXAMPLES = {

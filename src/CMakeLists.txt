@@ -35,12 +35,18 @@ add_library(hooke
   output/checkpoint.cpp
   output/output_paths.cpp
 )
+set(git_revision ${CMAKE_CURRENT_BINARY_DIR}/generated/git_revision.cpp)
+add_custom_target(hooke_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${git_revision}
+    -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/GitRevision.cmake
+  BYPRODUCTS ${git_revision} VERBATIM)
+target_sources(hooke PRIVATE ${git_revision})
+add_dependencies(hooke hooke_git_revision)
 target_include_directories(hooke PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(hooke
   PUBLIC $<BUILD_INTERFACE:hooke_trilinos> $<INSTALL_INTERFACE:Hooke::trilinos>
   PRIVATE $<BUILD_INTERFACE:hooke_warnings>)
-target_compile_definitions(hooke PRIVATE HOOKE_VERSION="${PROJECT_VERSION}")
 add_library(Hooke::hooke ALIAS hooke)
 # What the fuzz targets read gets libFuzzer's coverage feedback; the rest need not.
 if(HOOKE_FUZZ)
@@ -51,8 +57,7 @@ endif()
 add_executable(hooke_app app/hooke.cpp)
 set_target_properties(hooke_app PROPERTIES OUTPUT_NAME hooke RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_link_libraries(hooke_app PRIVATE hooke hooke_warnings)
-target_compile_definitions(hooke_app PRIVATE HOOKE_VERSION="${PROJECT_VERSION}"
-  HOOKE_PARAMS_DIR="${HOOKE_PARAMS_DIR}")
+target_compile_definitions(hooke_app PRIVATE HOOKE_PARAMS_DIR="${HOOKE_PARAMS_DIR}")
 
 # cmake --install: the library, its headers, the hooke executable, the parameter files, and a
 # package configuration so that other projects can find_package(Hooke) and link Hooke::hooke.

@@ -207,6 +207,27 @@ add_test(NAME install.library-example
 set_tests_properties(install.library-example PROPERTIES LABELS cli ENVIRONMENT "${HOOKE_TEST_ENV}"
   PASS_REGULAR_EXPRESSION "free end at z = -0\\.[0-9]+" TIMEOUT 600)
 
+# What a new user does first: progress through a pipe, a terminal and mpiexec; a finished run
+# continued; the summary's provenance; arrays by --set (tools/check_user_paths.py).
+foreach(case progress-pipe progress-pty progress-mpiexec continue-finished provenance set-array)
+  add_test(NAME user.${case}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_user_paths.py
+      --hooke $<TARGET_FILE:hooke_app> --mpiexec ${MPIEXEC_EXECUTABLE} --case ${case})
+  set_tests_properties(user.${case} PROPERTIES LABELS cli ENVIRONMENT "${HOOKE_TEST_ENV}"
+    TIMEOUT 600)
+endforeach()
+set_tests_properties(user.progress-mpiexec PROPERTIES PROCESSORS 2)
+
+# Edge cases of the command line, the inputs, the output paths and the checkpoint
+# (tools/check_edges.py; docs/reliability.md), on 1 and 2 ranks.
+foreach(np 1 2)
+  add_test(NAME edges.np${np}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_edges.py
+      --hooke $<TARGET_FILE:hooke_app> --mpiexec ${MPIEXEC_EXECUTABLE} --ranks ${np})
+  set_tests_properties(edges.np${np} PROPERTIES LABELS "cli;mpi" PROCESSORS ${np}
+    ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 600)
+endforeach()
+
 # Failure injection (tests/failures/README.md): a failure on any rank ends every rank in time,
 # with the right exit code, and what was written stays whole. Exit 77: the machine cannot host
 # the case (no tmpfs mount, no MPI under a memory limit).

@@ -12,8 +12,10 @@
 #include "hooke/core/collective.hpp"
 #include "hooke/core/error.hpp"
 #include "hooke/core/interrupt.hpp"
+#include "hooke/core/version.hpp"
 #include "hooke/scene/scene.hpp"
 #include "hooke/simulation/simulation.hpp"
+#include "hooke/solvers/linear_solver.hpp"
 
 #include <Teuchos_DefaultComm.hpp>
 #include <Teuchos_XMLParameterListHelpers.hpp>
@@ -23,6 +25,7 @@
 #include <filesystem>
 #include <iostream>
 #include <new>
+#include <vector>
 
 namespace {
 
@@ -45,7 +48,7 @@ Options:
                              xml-params/linear-solver/cg-riluk.xml
   --print-valid-parameters   print every parameter with its default and documentation
   --version                  print the version
-  --help                     print this message
+  --help                     print this message (Kokkos's options: --kokkos-help)
 
 SIGINT (Ctrl-C) or SIGTERM: the current step finishes, then a checkpoint (Checkpoint/File) and
 the outputs are written, and hooke prints the command that resumes the run (--restart). A second
@@ -109,23 +112,33 @@ std::string optionValue(int argc, char* argv[], int& i) {
 }
 
 /// Runs hooke; returns its exit code, with what it has to say of a failure in `message`.
-int runHooke(int argc, char* argv[], const Teuchos::Comm<int>& comm, std::string& message) {
+int runHooke(int argc, char* argv[], bool help, const Teuchos::Comm<int>& comm,
+             std::string& message) {
   const bool root = comm.getRank() == 0;
   std::string scenePath, restartFile;
   bool sceneGiven = false;
   hooke::SceneOptions options;
+  if (help) {
+    if (root) std::cout << kUsage;
+    return 0;
+  }
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string arg = argv[i];
-      if (arg == "--help" || arg == "-h") {
-        if (root) std::cout << kUsage;
-        return 0;
-      } else if (arg == "--version") {
-        if (root) std::cout << "hooke " << HOOKE_VERSION << '\n';
+      if (arg == "--version") {
+        if (root)
+          std::cout << "hooke " << hooke::version() << " (" << hooke::gitRevision() << ")\n";
         return 0;
       } else if (arg == "--print-valid-parameters") {
-        if (root)
-          Teuchos::writeParameterListToXmlOStream(*hooke::validSceneParameters(), std::cout);
+        if (root) {
+          // Stratimikos's own defaults (Amesos, GMRES) are not what Hooke runs with.
+          Teuchos::ParameterList valid(*hooke::validSceneParameters());
+          const std::string doc = valid.getEntry("Linear Solver").docString();
+          valid.remove("Linear Solver");
+          valid.sublist("Linear Solver", false, doc)
+              .setParameters(*hooke::defaultLinearSolverParameters());
+          Teuchos::writeParameterListToXmlOStream(valid, std::cout);
+        }
         return 0;
       } else if (arg == "--set") {
         options.overrides.push_back(optionValue(argc, argv, i));
@@ -148,6 +161,7 @@ int runHooke(int argc, char* argv[], const Teuchos::Comm<int>& comm, std::string
       }
     }
     if (!sceneGiven) scenePath = defaultScene(argv[0]);
+    for (int i = 0; i < argc; ++i) options.commandLine += (i ? " " : "") + shellQuoted(argv[i]);
 
     const hooke::Scene scene = hooke::loadScene(scenePath, options, comm);
     hooke::Simulation simulation(scene, Teuchos::rcpFromRef(comm));
@@ -201,12 +215,25 @@ int runHooke(int argc, char* argv[], const Teuchos::Comm<int>& comm, std::string
 }  // namespace
 
 int main(int argc, char* argv[]) {
-  Tpetra::ScopeGuard tpetra(&argc, &argv);
+  // Kokkos answers --help with its own options; Hooke's come first (Kokkos's: --kokkos-help).
+  bool help = false, kokkosHelp = false;
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i) {
+    kokkosHelp = kokkosHelp || std::strcmp(argv[i], "--kokkos-help") == 0;
+    const bool isHelp = std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0;
+    help = help || isHelp;
+    if (!isHelp) args.push_back(argv[i]);
+  }
+  int count = static_cast<int>(args.size());
+  args.push_back(nullptr);
+  char** kept = args.data();
+  Tpetra::ScopeGuard tpetra(&count, &kept);
   // Destroyed before the guard finalizes MPI.
   hooke::ExitAgreement exitTogether;
+  if (kokkosHelp) return exitTogether.finish(0, "");
   hooke::installInterruptHandlers();
   const auto comm = Teuchos::DefaultComm<int>::getComm();
   std::string message;
-  const int code = runHooke(argc, argv, *comm, message);
+  const int code = runHooke(count, kept, help, *comm, message);
   return exitTogether.finish(code, message);
 }

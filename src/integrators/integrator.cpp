@@ -27,9 +27,16 @@ Teuchos::RCP<const Teuchos::ParameterList> validTimeIntegrationParameters() {
   const auto count = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<int>());
   count->setMin(0);
   valid->set("Number of Steps", 10,
-             "Steps to take (>= 0); with Adaptive, the run ends at Number of Steps * Time Step "
-             "whatever steps that takes",
+             "Steps to take (>= 0), counted from step 0, also after a restart; with Adaptive, "
+             "the run ends at Number of Steps * Time Step whatever steps that takes",
              count);
+  const auto nonNegative = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<double>());
+  nonNegative->setMin(0.0);
+  valid->set("End Time", 0.0,
+             "Simulated time at which the run ends, instead of Number of Steps (give one of "
+             "the two); with fixed steps a whole number of Time Steps. 0: Number of Steps * "
+             "Time Step. Counted from t = 0, also after a restart",
+             nonNegative);
   valid->set("Maximum Step Halvings", 6,
              "A step whose Newton solve fails (after trying the other Initial Guess) is redone "
              "as two half steps, recursively, at most this many times; then the run stops "

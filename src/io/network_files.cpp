@@ -196,8 +196,12 @@ void requireOnePer(const LineTokenizer& lines, std::int64_t count, std::int64_t 
 std::int64_t nodeIndex(const LineTokenizer& lines, std::size_t i, std::int64_t numNodes) {
   const std::int64_t node = lines.integer(i, "node index");
   if (node < 0 || node >= numNodes) {
+    // One past the last node is what a file numbered from 1 looks like.
     lines.fail("node index " + std::to_string(node) + " is out of range [0, " +
-                   std::to_string(numNodes) + ")",
+                   std::to_string(numNodes) + ")" +
+                   (node == numNodes ? "; indices count from 0, as in IBAMR: is the file "
+                                       "numbered from 1?"
+                                     : ""),
                lines.token(i));
   }
   return node;

@@ -2,6 +2,7 @@
 
 #include "hooke/core/collective.hpp"
 #include "hooke/core/error.hpp"
+#include "hooke/core/version.hpp"
 #include "hooke/output/atomic_file.hpp"
 #include "hooke/output/checkpoint.hpp"
 #include "hooke/output/json_writer.hpp"
@@ -55,8 +56,9 @@ Teuchos::RCP<const Teuchos::ParameterList> validOutputParameters() {
   progress->setMin(-1);
   valid->set("Progress Every", 0,
              "A progress line (step, simulated time, Newton and CG iterations, ETA) from rank 0 "
-             "every this many steps; 0: on a terminal one line updated in place every step, "
-             "otherwise about ten lines a run; -1: none",
+             "every this many steps, a line each; 0: on a terminal one line updated in place "
+             "every step, otherwise (a pipe, a log, any run under mpirun or srun) about ten "
+             "lines a run; -1: none",
              progress);
   valid->set("VTK Name", "hooke",
              "Base name of the .pvd series and its .vtu frames (NAME_000000.vtu...), in "
@@ -204,6 +206,35 @@ void writeStep(output::JsonWriter& json, const StepRecord& step) {
   json.endObject();
 }
 
+/// A parameter list as a JSON object; values JSON cannot hold (streams, vectors handed to
+/// MueLu) by their type's name.
+void writeParameters(output::JsonWriter& json, const Teuchos::ParameterList& list) {
+  json.beginObject();
+  for (auto it = list.begin(); it != list.end(); ++it) {
+    const std::string& name = list.name(it);
+    const auto& entry = list.entry(it);
+    json.key(name);
+    if (entry.isList()) {
+      writeParameters(json, list.sublist(name));
+    } else if (entry.isType<double>()) {
+      json.value(entry.getValue<double>(nullptr));
+    } else if (entry.isType<int>()) {
+      json.value(entry.getValue<int>(nullptr));
+    } else if (entry.isType<bool>()) {
+      json.value(entry.getValue<bool>(nullptr));
+    } else if (entry.isType<std::string>()) {
+      json.value(entry.getValue<std::string>(nullptr));
+    } else if (entry.isArray()) {
+      std::ostringstream text;
+      entry.getAny(false).print(text);
+      json.value(text.str());
+    } else {
+      json.value("(" + entry.getAny(false).typeName() + ")");
+    }
+  }
+  json.endObject();
+}
+
 /// The step number of a record writeStep wrote compactly; -1 if it is not one.
 long recordStep(const std::string& line) {
   static const std::string prefix = "{\"step\": ";
@@ -254,23 +285,51 @@ void RunOutput::step(const StepRecord& record) {
   });
 }
 
-void RunOutput::progress(const StepRecord& record, long numSteps, double done,
-                         double elapsed) const {
-  if (rootVector_->getMap()->getComm()->getRank() != 0) return;
+namespace {
+
+/// Whether an MPI launcher started the process. Read before main: MPI_Init sets the same
+/// variables in a process started alone.
+const bool launchedByMpi = [] {
+  for (const char* launcher : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "SLURM_STEP_ID"})
+    if (std::getenv(launcher)) return true;
+  return false;
+}();
+
+/// A terminal a person watches. Under an MPI launcher stdout is a pseudo-terminal of the
+/// launcher's even when the launcher's own output goes to a log, so a rank cannot tell: it
+/// writes lines.
+bool watchedTerminal() { return ::isatty(STDOUT_FILENO) == 1 && !launchedByMpi; }
+
+}  // namespace
+
+void RunOutput::progress(const StepRecord& record, long numSteps, double done, double elapsed) {
+  if (comm().getRank() != 0) return;
   const int every = params_.get<int>("Progress Every");
   if (every < 0) return;
-  const bool terminal = ::isatty(STDOUT_FILENO) == 1;
+  // One line updated in place only when asked for nothing else, on a terminal; otherwise a
+  // line per report, which logs and pipes keep.
+  const bool inPlace = every == 0 && watchedTerminal();
   const long step = record.step;
   const bool last = done >= 1.0;
-  const long interval = every > 0 ? every : terminal ? 1 : std::max(1L, numSteps / 10);
+  const long interval = every > 0 ? every : inPlace ? 1 : std::max(1L, numSteps / 10);
   if (step % interval != 0 && !last) return;
   long linear = 0;
   for (int it : record.newton.linearIterations) linear += it;
   const double eta = done > 0 ? elapsed / done * (1.0 - done) : 0.0;
+  // "\033[K" clears what a longer previous line left to the right.
   std::printf("%sstep %ld (%.0f%%)  t = %.6g  dt = %.3g  Newton %d  CG %ld  ETA %.1f s%s",
-              terminal ? "\r" : "", step, 100.0 * done, record.time, record.dt,
-              record.newton.iterations(), linear, eta, terminal && !last ? "" : "\n");
+              inPlace ? "\r" : "", step, 100.0 * done, record.time, record.dt,
+              record.newton.iterations(), linear, eta, inPlace ? "\033[K" : "\n");
+  progressLineOpen_ = inPlace;
+  if (inPlace && last) endProgressLine();
   std::fflush(stdout);
+}
+
+void RunOutput::endProgressLine() {
+  if (!progressLineOpen_) return;
+  std::printf("\n");
+  std::fflush(stdout);
+  progressLineOpen_ = false;
 }
 
 bool RunOutput::wantsFrame(const State& state) const {
@@ -305,6 +364,7 @@ void RunOutput::writeFrame(long step, double time, const std::vector<double>& x,
   vtk.pointData = {
       {"velocity", 3, &u}, {"force", 3, &f}, {"mass", 1, &g.masses}, {"pinned", 1, &pinned_}};
   vtk.cellData = {{"tension", 1, &tension}, {"strain", 1, &strain}};
+  vtk.time = time;
   const fs::path base = fs::path(directory_) / params_.get<std::string>("VTK Name");
   char number[32];
   std::snprintf(number, sizeof number, "_%06ld.vtu", step);
@@ -346,8 +406,10 @@ void RunOutput::writeSummary(const RunSummary& s) const {
   output::writeFileAtomically(path("Summary File"), [&](std::ostream& out) {
     output::JsonWriter json(out);
     json.beginObject();
-    json.field("hooke_version", std::string(HOOKE_VERSION));
+    json.field("hooke_version", std::string(version()));
+    json.field("git_revision", std::string(gitRevision()));
     json.field("scene", s.scene);
+    json.field("command_line", s.commandLine);
     json.field("status", s.status);
     if (!s.failure.empty()) json.field("failure", s.failure);
     if (!s.stopReason.empty()) json.field("stop_reason", s.stopReason);
@@ -367,6 +429,10 @@ void RunOutput::writeSummary(const RunSummary& s) const {
     if (s.restartStep >= 0) json.field("restarted_from_step", s.restartStep);
     json.key("initial");
     writeInvariants(json, s.initial);
+    if (s.parameters) {
+      json.key("parameters");
+      writeParameters(json, *s.parameters);
+    }
 
     json.key("steps").beginArray();
     {

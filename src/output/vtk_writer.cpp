@@ -206,9 +206,16 @@ void writeVtu(const std::string& path, const VtkFrame& frame) {
     out << "<?xml version=\"1.0\"?>\n"
            "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
            "header_type=\"UInt64\">\n"
-           "  <UnstructuredGrid>\n"
-           "    <Piece NumberOfPoints=\""
-        << positions.size() / 3 << "\" NumberOfCells=\"" << numLinks << "\">\n";
+           "  <UnstructuredGrid>\n";
+    if (std::isfinite(frame.time))
+      out << "    <FieldData>\n"
+             "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
+             "format=\"ascii\">"
+          << formatDouble(frame.time)
+          << "</DataArray>\n"
+             "    </FieldData>\n";
+    out << "    <Piece NumberOfPoints=\"" << positions.size() / 3 << "\" NumberOfCells=\""
+        << numLinks << "\">\n";
     writeFields(out, "PointData", frame.pointData);
     writeFields(out, "CellData", frame.cellData);
 

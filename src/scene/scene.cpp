@@ -122,6 +122,31 @@ std::string joinNames(const ParameterList& list) {
   return names;
 }
 
+/// How a scene writes a value of `entry`'s type, for messages.
+std::string typeInWords(const Teuchos::ParameterEntry& entry) {
+  if (entry.isType<double>()) return "a number (type=\"double\")";
+  if (entry.isType<int>()) return "an integer (type=\"int\")";
+  if (entry.isType<bool>()) return "true or false (type=\"bool\")";
+  if (entry.isType<std::string>()) return "text (type=\"string\")";
+  if (entry.isType<Teuchos::Array<double>>())
+    return "an array of numbers, {1, 2, 3} (type=\"Array(double)\")";
+  if (entry.isType<Teuchos::Array<int>>())
+    return "an array of integers, {1, 2, 3} (type=\"Array(int)\")";
+  return "a " + entry.getAny(false).typeName();
+}
+
+/// A value of another type than the key's (Teuchos would say only "stod" of a string where a
+/// number belongs).
+void checkType(const Teuchos::ParameterEntry& given, const Teuchos::ParameterEntry& expected,
+               const std::string& key, const XmlLocator& where) {
+  if (given.getAny(false).type() == expected.getAny(false).type()) return;
+  std::ostringstream text;
+  given.getAny(false).print(text);
+  throw InputError::at(
+      where.file(), where.line(key),
+      "'" + key + "' must be " + typeInWords(expected) + ", not " + typeInWords(given), text.str());
+}
+
 void checkKnownKeys(const ParameterList& user, const ParameterList& valid, const std::string& path,
                     const XmlLocator& where) {
   for (auto it = user.begin(); it != user.end(); ++it) {
@@ -137,6 +162,7 @@ void checkKnownKeys(const ParameterList& user, const ParameterList& valid, const
           where.file(), where.line(key),
           "'" + key + "' must be " +
               (valid.isSublist(name) ? "a sublist" : "a parameter, not a sublist"));
+    if (!user.isSublist(name)) checkType(user.getEntry(name), valid.getEntry(name), key, where);
     if (user.isSublist(name) && !kOpaqueLists.count(key + "/"))
       checkKnownKeys(user.sublist(name), valid.sublist(name), key + "/", where);
   }
@@ -296,22 +322,48 @@ Teuchos::RCP<ParameterList> parseParameterXml(const std::string& text, const std
 }
 
 /// A Teuchos validation error as "file:line: 'Sublist/Key': why (with the value)".
-InputError validationError(const std::string& path, const XmlLocator& where,
-                           const std::string& message) {
-  std::smatch m;
-  static const std::regex named(R"re(The "([^"]+)" parameter in the "([^"]+)" sublist)re");
-  if (!std::regex_search(message, m, named))
-    return InputError::at(path, 0, trilinosReason(message));
-  std::string list = m[2].str();
+/// A key of Teuchos's "A->B->C" form as Hooke's "B/C" (the root list is anonymous).
+std::string keyPath(std::string list, const std::string& name) {
   const std::string root = "ANONYMOUS";
   if (list.rfind(root, 0) == 0) list = list.substr(root.size());
   for (size_t at; (at = list.find("->")) != std::string::npos;) list.replace(at, 2, "/");
   if (!list.empty() && list.front() == '/') list.erase(0, 1);
-  const std::string key = (list.empty() ? "" : list + "/") + m[1].str();
-  std::string reason = trilinosReason(message);
-  const auto error = reason.find("Error:");
-  if (error != std::string::npos) reason = reason.substr(error + 7);
-  return InputError::at(path, where.line(key), "'" + key + "': " + reason);
+  return (list.empty() ? "" : list + "/") + name;
+}
+
+/// A Teuchos validation error in Hooke's words: "file:line: 'Sublist/Key' must be ... (found:
+/// 'value')".
+InputError validationError(const std::string& path, const XmlLocator& where,
+                           const std::string& message) {
+  std::smatch m;
+  static const std::regex named(R"re(The "([^"]+)" parameter in the "([^"]+)" sublist)re");
+  static const std::regex unrecognized(
+      R"re(the value "([^"]*)" is not recognized for the parameter "([^"]+)"\s+in the sublist "([^"]+)"\.?\s*Valid values include:\s*\{([^}]*)\})re");
+  static const std::regex range(R"(Min: (\S+) Max: (\S+) Value entered: (\S+))");
+  const std::string reason = trilinosReason(message);
+  if (std::regex_search(reason, m, unrecognized)) {
+    const std::string key = keyPath(m[3].str(), m[2].str());
+    std::string choices = std::regex_replace(trimmed(m[4].str()), std::regex(R"("\s+")"), ", ");
+    choices.erase(std::remove(choices.begin(), choices.end(), '"'), choices.end());
+    return InputError::at(path, where.line(key), "'" + key + "' must be one of: " + choices,
+                          m[1].str());
+  }
+  if (!std::regex_search(message, m, named)) return InputError::at(path, 0, reason);
+  const std::string key = keyPath(m[2].str(), m[1].str());
+  if (std::regex_search(reason, m, range)) {
+    const double min = std::strtod(m[1].str().c_str(), nullptr);
+    const double max = std::strtod(m[2].str().c_str(), nullptr);
+    const bool noMax = max >= std::numeric_limits<double>::max() || max >= INT_MAX;
+    const std::string bound = min > 0 && min <= std::numeric_limits<double>::min() && noMax
+                                  ? "positive"
+                              : noMax ? "at least " + m[1].str()
+                                      : "between " + m[1].str() + " and " + m[2].str();
+    return InputError::at(path, where.line(key), "'" + key + "' must be " + bound, m[3].str());
+  }
+  std::string why = reason;
+  const auto error = why.find("Error:");
+  if (error != std::string::npos) why = why.substr(error + 7);
+  return InputError::at(path, where.line(key), "'" + key + "': " + why);
 }
 
 void applyOverride(ParameterList& params, const ParameterList& valid, const std::string& spec) {
@@ -333,25 +385,49 @@ void applyOverride(ParameterList& params, const ParameterList& valid, const std:
   name = parts.back();
   const Teuchos::ParameterEntry* typed = list->getEntryPtr(name);
   if (!typed && validList) typed = validList->getEntryPtr(name);
-  try {
-    size_t used = 0;
-    if (typed && typed->isType<int>()) {
-      const int v = std::stoi(value, &used);
-      if (used != value.size()) throw std::invalid_argument(value);
-      list->set(name, v);
-    } else if (typed && typed->isType<double>()) {
-      const double v = std::stod(value, &used);
-      if (used != value.size()) throw std::invalid_argument(value);
-      list->set(name, v);
-    } else if (typed && typed->isType<bool>()) {
-      if (value != "true" && value != "false") throw std::invalid_argument(value);
-      list->set(name, value == "true");
-    } else {
-      list->set(name, value);
+  const auto invalid = [&](const std::string& why) {
+    return InputError("--set '" + spec + "': '" + path + "' " + why);
+  };
+  // The elements of "{a, b, c}", each read as strictly as the XML's numbers.
+  const auto elements = [&](const std::string& type) {
+    const auto open = value.find('{'), close = value.rfind('}');
+    if (open != 0 || close != value.size() - 1)
+      throw invalid("must be " + typeInWords(*typed) + ", not '" + value + "'");
+    std::vector<std::string> items;
+    std::stringstream text(value.substr(1, value.size() - 2));
+    for (std::string item; std::getline(text, item, ',');) {
+      const std::string why = numberProblem(type, item);
+      if (!why.empty())
+        throw invalid("element " + std::to_string(items.size()) + " " + why + " ('" +
+                      trimmed(item) + "')");
+      items.push_back(trimmed(item));
     }
-  } catch (const std::logic_error&) {
-    throw InputError("--set '" + spec + "': '" + value + "' is not a valid value for '" + path +
-                     "'");
+    return items;
+  };
+  const std::string scalar = typed && typed->isType<int>()      ? "int"
+                             : typed && typed->isType<double>() ? "double"
+                                                                : "";
+  if (!scalar.empty()) {
+    const std::string why = numberProblem(scalar, value);
+    if (!why.empty()) throw invalid(why + " ('" + value + "')");
+    if (scalar == "int")
+      list->set(name, std::stoi(value));
+    else
+      list->set(name, std::stod(value));
+  } else if (typed && typed->isType<bool>()) {
+    if (value != "true" && value != "false")
+      throw invalid("must be true or false, not '" + value + "'");
+    list->set(name, value == "true");
+  } else if (typed && typed->isType<Teuchos::Array<double>>()) {
+    Teuchos::Array<double> array;
+    for (const auto& item : elements("double")) array.push_back(std::stod(item));
+    list->set(name, array);
+  } else if (typed && typed->isType<Teuchos::Array<int>>()) {
+    Teuchos::Array<int> array;
+    for (const auto& item : elements("int")) array.push_back(std::stoi(item));
+    list->set(name, array);
+  } else {
+    list->set(name, value);
   }
 }
 
@@ -437,6 +513,10 @@ void validate(ParameterList& params, const ParameterList& valid, const std::stri
     for (auto it = effects.begin(); it != effects.end(); ++it)
       namedEffects.insert(effects.name(it));
   }
+  const auto& time = params.sublist("Time Integration");
+  if (time.isParameter("End Time") && time.isParameter("Number of Steps"))
+    throw InputError::at(path, where.line("Time Integration/End Time"),
+                         "Time Integration: give 'End Time' or 'Number of Steps', not both");
   const bool hasGenerator =
       params.isSublist("Scene") && params.sublist("Scene").isSublist("Generator");
   const bool adaptive = params.sublist("Time Integration").isSublist("Adaptive");
@@ -502,7 +582,15 @@ Teuchos::RCP<ParameterList> readSceneParameters(const std::string& text, const s
   const bool hasLinearSolver = params->isSublist("Linear Solver");
   if (!hasLinearSolver) params->set("Linear Solver", *defaultLinearSolverParameters());
   const auto valid = validSceneParameters();
-  for (const auto& spec : options.overrides) applyOverride(*params, *valid, spec);
+  for (const auto& spec : options.overrides) {
+    // The two ways to say how long a run is: an override of one replaces the file's other.
+    auto& time = params->sublist("Time Integration");
+    for (const auto& [given, other] :
+         {std::pair{"End Time", "Number of Steps"}, std::pair{"Number of Steps", "End Time"}})
+      if (spec.rfind(std::string("Time Integration/") + given + "=", 0) == 0)
+        time.remove(other, false);
+    applyOverride(*params, *valid, spec);
+  }
   if (!options.outputDirectory.empty())
     params->sublist("Output").set("Directory", options.outputDirectory);
   if (!options.linearSolverFile.empty()) {
@@ -538,6 +626,7 @@ Scene loadScene(const std::string& path, const SceneOptions& options,
   everyRankOrThrow(comm,
                    [&] { scene.params = readSceneParameters(text, path, options, solverText); });
   const auto& params = scene.params;
+  scene.commandLine = options.commandLine;
   scene.inputs = {path};
   if (!options.linearSolverFile.empty()) scene.inputs.push_back(options.linearSolverFile);
   collectFiles(params->sublist("Scene"), scene.directory, scene.inputs);

@@ -97,6 +97,7 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm) : scen
   const auto& checkpoints = params.sublist("Checkpoint");
   checkpointEvery_ = checkpoints.get<int>("Every");
   checkpointSeconds_ = checkpoints.get<double>("Every Seconds");
+  checkpointAtEnd_ = checkpoints.get<bool>("At End");
   checkpointFile_ = (std::filesystem::path(params.sublist("Output").get<std::string>("Directory")) /
                      checkpoints.get<std::string>("File"))
                         .string();
@@ -105,6 +106,16 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm) : scen
       params.sublist("Nonlinear Solver").get<std::string>("Initial Guess") == "Inertial Predictor";
   numSteps_ = time.get<int>("Number of Steps");
   endTime_ = numSteps_ * dt_;
+  if (const double end = time.get<double>("End Time"); end > 0) {
+    endTime_ = end;
+    numSteps_ = std::lround(end / dt_);
+    if (!time.isSublist("Adaptive") && std::abs(numSteps_ * dt_ - end) > 1e-9 * end)
+      throw InputError::at(scene.path, 0,
+                           "Time Integration/End Time " + std::to_string(end) +
+                               " is not a whole number of Time Steps (" + std::to_string(dt_) +
+                               "); give Adaptive, or an End Time of " +
+                               std::to_string(numSteps_ * dt_));
+  }
   if (time.isSublist("Adaptive"))
     controller_ = std::make_unique<StepController>(time.sublist("Adaptive"), dt_);
   const double size = scene.network.lengthScale();
@@ -148,6 +159,8 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm) : scen
   masses_ = network_->ownedNodeValues(scene.network.masses, "hooke::masses");
 
   summary_.scene = scene.path;
+  summary_.commandLine = scene.commandLine;
+  summary_.parameters = scene.params;
   summary_.method = integrator_->name();
   summary_.ranks = comm->getSize();
   summary_.threads = ExecutionSpace::concurrency();
@@ -389,6 +402,10 @@ Teuchos::RCP<const Teuchos::ParameterList> validCheckpointParameters() {
              "Write a checkpoint when this much wall time has passed since the last; 0: not by "
              "time",
              seconds);
+  valid->set("At End", true,
+             "Write a checkpoint when the run completes, so that it can be continued past its "
+             "end: --restart it with more Number of Steps or a later End Time",
+             Teuchos::rcp(new Teuchos::BoolParameterEntryValidator()));
   valid->set("File", "checkpoint.hkp",
              "The checkpoint, in Output/Directory; each one replaces the last, atomically. "
              "Continue with hooke scene.xml --restart <it>",
@@ -450,6 +467,7 @@ int Simulation::agreedInterrupt() const {
 }
 
 void Simulation::writeOutputs(const std::string& status) {
+  output_->endProgressLine();
   summary_.status = status;
   summary_.warnings = runWarnings(summary_.totals);
   summary_.effects = problem_->effectCosts();
@@ -517,9 +535,8 @@ const RunSummary& Simulation::runSteps(const StepObserver& observer) {
                         " (continue with --restart)");
     }
   }
-  // A run that checkpoints ends with one, so that it can be continued past its end.
-  if ((checkpointEvery_ > 0 || checkpointSeconds_ > 0) && checkpointStep_ != state_.step)
-    checkpoint();
+  // So that the run can be continued past its end (--restart, a later End Time).
+  if (checkpointAtEnd_ && checkpointStep_ != state_.step) checkpoint();
   writeOutputs("completed");
   return summary_;
 }

@@ -32,6 +32,20 @@ std::string stringOr(const Teuchos::ParameterList& params, const std::string& na
   return params.isType<std::string>(name) ? params.get<std::string>(name) : fallback;
 }
 
+/// The sublist at "A/B/C" of `params`, or null when one of them is missing.
+const Teuchos::ParameterList* sublistAt(const Teuchos::ParameterList& params,
+                                        const std::string& path) {
+  const Teuchos::ParameterList* list = &params;
+  std::size_t from = 0;
+  while (list && from <= path.size()) {
+    const auto to = std::min(path.find('/', from), path.size());
+    const std::string name = path.substr(from, to - from);
+    list = list->isSublist(name) ? &list->sublist(name) : nullptr;
+    from = to + 1;
+  }
+  return list;
+}
+
 std::string solverType(const Teuchos::ParameterList& params) {
   return stringOr(params, "Linear Solver Type", "Belos");
 }
@@ -125,6 +139,15 @@ Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> buildLinearSolverFacto
     auto& muelu = list->sublist("Preconditioner Types").sublist("MueLu");
     if (!muelu.isParameter("Nullspace")) muelu.set("Nullspace", nearNullSpace);
   }
+  // Stratimikos hands each Belos solver its sublist only at the first solve, after the run
+  // has begun writing; its keys are checked here instead.
+  const auto belosTypes = "Linear Solver Types/Belos/Solver Types";
+  const auto* given = sublistAt(params, belosTypes);
+  const auto* known = sublistAt(*builder.getValidParameters(), belosTypes);
+  if (given && known)
+    for (auto it = given->begin(); it != given->end(); ++it)
+      if (given->isSublist(given->name(it)) && known->isSublist(given->name(it)))
+        given->sublist(given->name(it)).validateParameters(known->sublist(given->name(it)));
   builder.setParameterList(list);
   return builder.createLinearSolveStrategy("");
 }

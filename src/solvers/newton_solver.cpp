@@ -312,7 +312,7 @@ NewtonReport NewtonSolver::attempt(bool allowIndefinite) {
   } catch (const std::runtime_error& e) {
     // A linear-solver or NOX failure outside the direction (Thyra, Belos, Ifpack2 and NOX
     // report them so): the step is retried. A logic error or bad_alloc is a defect: exit 3.
-    current_->failure = e.what();
+    current_->failure = trilinosReason(e.what());
   } catch (const char* e) {
     current_->failure = e;  // NOX's own "NOX Error"
   }

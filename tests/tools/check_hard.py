@@ -11,6 +11,10 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
+    os.path.abspath(__file__)))), "scripts"))
+from python_needs import need  # noqa: E402
+
 
 def triples(path):
     with open(path) as f:
@@ -21,7 +25,7 @@ def triples(path):
 def omega_max_of(positions, springs, masses):
     """Largest natural frequency of a network linearised at `positions`: springs (i, j, S, R0),
     one mass a node."""
-    import numpy as np
+    np = need("numpy")
     x = np.array(positions)
     n = len(x)
     K = np.zeros((3 * n, 3 * n))

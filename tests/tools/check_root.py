@@ -48,7 +48,11 @@ import tempfile
 import time
 import xml.etree.ElementTree as ET
 
-import numpy as np
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
+    os.path.abspath(__file__)))), "scripts"))
+from python_needs import need  # noqa: E402
+
+np = need("numpy")
 
 KNOWN_EFFECTS = {"Springs", "Gravity", "Pinned Nodes", "Target Points", "Ground", "Point Loads",
                  "Dashpots"}

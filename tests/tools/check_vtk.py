@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Runs a scene with VTK output and reads the files back with VTK's own XML reader (Debian's
-python3-vtk9): the .pvd lists every frame with its time; the last .vtu has one point per node
+python3-vtk9): the .pvd lists every frame with its time, which the frame carries too
+(TimeValue); the last .vtu has one point per node
 at the positions of positions.txt, one line cell per link, and the point and cell arrays
 ParaView shows (velocity, force, mass, pinned; tension, strain) with values that match the
 velocities file and the links' own tension."""
@@ -12,8 +13,12 @@ import sys
 import tempfile
 import xml.etree.ElementTree as ET
 
-import vtk
-from vtk.util.numpy_support import vtk_to_numpy
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
+    os.path.abspath(__file__)))), "scripts"))
+from python_needs import need  # noqa: E402
+
+vtk = need("vtk")
+vtk_to_numpy = need("vtk.util.numpy_support").vtk_to_numpy
 
 
 def main():
@@ -37,6 +42,11 @@ def main():
         reader.SetFileName(os.path.join(out, frames[-1][1]))
         reader.Update()
         grid = reader.GetOutput()
+        stamp = grid.GetFieldData().GetArray("TimeValue")
+        if stamp is None or stamp.GetValue(0) != frames[-1][0]:
+            failures.append(f"the last frame's TimeValue is "
+                            f"{None if stamp is None else stamp.GetValue(0)}, the .pvd says "
+                            f"{frames[-1][0]}")
         x = [[float(v) for v in line.split()] for line in open(os.path.join(out, "positions.txt"))]
         u = [[float(v) for v in line.split()] for line in open(os.path.join(out, "velocities.txt"))]
     points = vtk_to_numpy(grid.GetPoints().GetData())

@@ -39,7 +39,9 @@ class RunOutput {
 
   /// The progress line of `Progress Every` (rank 0 only); `done`: the fraction of the run's
   /// simulated time covered, 1 at the end.
-  void progress(const StepRecord& record, long numSteps, double done, double elapsed) const;
+  void progress(const StepRecord& record, long numSteps, double done, double elapsed);
+  /// Ends a progress line left open on a terminal, so that what follows starts a line.
+  void endProgressLine();
   /// Whether the state's step gets a VTK frame (a multiple of `VTK Every`, step 0 included).
   bool wantsFrame(const State& state) const;
   /// Frames by simulated time instead of step count: at the multiples of `period` (adaptive
@@ -86,9 +88,10 @@ class RunOutput {
   std::unique_ptr<output::DirectoryLock> lock_;
   std::string stepsPath_;  ///< Output/Steps File, or a temporary in Output/Directory
   bool stepsTemporary_ = false;
-  int stepsFd_ = -1;       ///< open for appending after the first record
-  long stepsBytes_ = 0;    ///< its length after the last whole record
-  long resumedStep_ = -1;  ///< the step a restart continues from; -1: a fresh run
+  int stepsFd_ = -1;     ///< open for appending after the first record
+  long stepsBytes_ = 0;  ///< its length after the last whole record
+  long resumedStep_ = -1;
+  bool progressLineOpen_ = false;  ///< the step a restart continues from; -1: a fresh run
 };
 
 }  // namespace hooke

@@ -7,6 +7,7 @@
 // encoded straight from the caller's vectors, so a frame is never copied.
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,6 +29,9 @@ struct VtkFrame {
   const std::vector<std::int64_t>* links;
   std::vector<VtkField> pointData;
   std::vector<VtkField> cellData;
+  /// The simulated time, written as the field data TimeValue (ParaView shows it for a .vtu
+  /// opened alone); NaN: none.
+  double time = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Writes `frame` to `path` atomically. Throws std::invalid_argument, before creating any file,

@@ -22,6 +22,7 @@ struct Scene {
   /// Every file the run reads (the XML, its data and effect files, the solver file), which no
   /// output may overwrite.
   std::vector<std::string> inputs;
+  std::string commandLine;  ///< SceneOptions::commandLine
 };
 
 /// How a run was asked for, beyond the XML file itself.
@@ -29,6 +30,7 @@ struct SceneOptions {
   std::vector<std::string> overrides;  ///< "Sublist/Key=value", applied in order after the file
   std::string outputDirectory;         ///< replaces Output/Directory when not empty
   std::string linearSolverFile;        ///< an XML file whose list replaces `Linear Solver`
+  std::string commandLine;             ///< how hooke was called, for the summary
 };
 
 /// Every key Hooke accepts, with its default, validator and documentation.

@@ -3,6 +3,8 @@
 
 #include "hooke/solvers/newton_report.hpp"
 
+#include <Teuchos_ParameterList.hpp>
+
 #include <array>
 #include <string>
 #include <vector>
@@ -54,6 +56,10 @@ struct RunTotals {
 
 struct RunSummary {
   std::string scene;
+  std::string commandLine;
+  /// The whole parameter list the run used: every default filled in, every override applied,
+  /// the Linear Solver list Hooke built its solver from.
+  Teuchos::RCP<const Teuchos::ParameterList> parameters;
   /// "completed", "failed" with `failure`, "interrupted", or "output failed" with `failure`
   std::string status = "running";
   std::string failure;

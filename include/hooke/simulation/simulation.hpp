@@ -92,6 +92,7 @@ class Simulation {
   double dt_ = 0;
   int checkpointEvery_ = 0;
   double checkpointSeconds_ = 0;
+  bool checkpointAtEnd_ = true;
   std::string checkpointFile_;
   long checkpointStep_ = -1;  ///< the step of the last checkpoint written
   int maxHalvings_ = 0;
