@@ -313,14 +313,16 @@ def plots(rows, decay, folder):
             ax.bar(xs, rest, bottom=[u + v for u, v in zip(a, lin)], color="tab:gray", label="rest")
             for x, s, p in zip(xs, per, pts):
                 ax.text(x, s, f"err {p['error']:.1e}\n{p['newton_per_step']:.1f} N/step",
-                        ha="center", va="bottom", fontsize=6)
+                        ha="center", va="bottom", fontsize=7.5)
             ax.set_xticks(xs, [f"{p[key]:.0e}" for p in pts])
             ax.set_xlabel(label)
             ax.set_ylabel("ms per step")
-            ax.set_ylim(0, max(per) * 1.35)
-            ax.set_title(SCENES[name]["title"] + " (BDF2)", fontsize=9)
-            ax.legend(fontsize=7, loc="upper right")
-    save(fig, folder, "cost-by-tolerance.png")
+            ax.set_ylim(0, max(per) * 1.45)
+            ax.set_title(SCENES[name]["title"] + " (BDF2)", fontsize=10)
+    # One legend for the six panels, above them.
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="upper center", ncol=3, fontsize=9, frameon=False)
+    save(fig, folder, "cost-by-tolerance.png", top=0.94)
 
 
 def markdown(rows, decay, repeats, runs):

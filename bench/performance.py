@@ -305,7 +305,7 @@ def plots(data, folder):
     s = data["scaling"]
     labels = [l for l in s if "weak" not in l]
     kernels = ["assembly_seconds", "spmv_seconds", "cg_iteration_seconds"]
-    names = ["assembly", "SpMV", "CG iteration"] + [f"step, CG + {v}" for v in SCALING_SOLVERS]
+    names = ["assembly", "SpMV", "CG iteration"] + [f"step,\nCG + {v}" for v in SCALING_SOLVERS]
     fig, ax = plt.subplots(figsize=(11, 4))
     width = 0.8 / len(labels)
     for i, l in enumerate(labels):
@@ -317,7 +317,8 @@ def plots(data, folder):
     ax.axhline(1.8, color="k", ls=":", label="target 1.8")
     ax.set_xticks([j + 0.4 - width / 2 for j in range(len(names))], names, fontsize=8)
     ax.set_ylabel("speed-up over 1 core")
-    ax.legend(fontsize=8)
+    # Beside the bars, not over them.
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     save(fig, folder, "scaling.png")
 
 

@@ -19,7 +19,8 @@ def style(ax, xlabel, ylabel, legend_size=8):
     ax.legend(fontsize=legend_size)
 
 
-def save(fig, folder, name):
-    fig.tight_layout()
+def save(fig, folder, name, top=1.0):
+    """`top`: the fraction of the figure's height the panels may fill (a figure legend above)."""
+    fig.tight_layout(rect=(0, 0, 1, top))
     fig.savefig(os.path.join(folder, name), dpi=110)
     plt.close(fig)

@@ -208,8 +208,10 @@ set_tests_properties(install.library-example PROPERTIES LABELS cli ENVIRONMENT "
   PASS_REGULAR_EXPRESSION "free end at z = -0\\.[0-9]+" TIMEOUT 600)
 
 # What a new user does first: progress through a pipe, a terminal and mpiexec; a finished run
-# continued; the summary's provenance; arrays by --set (tools/check_user_paths.py).
-foreach(case progress-pipe progress-pty progress-mpiexec continue-finished provenance set-array)
+# continued; the summary's provenance; arrays by --set; a run's end as the next one's start
+# (tools/check_user_paths.py).
+foreach(case progress-pipe progress-pty progress-mpiexec continue-finished provenance set-array
+        end-is-start)
   add_test(NAME user.${case}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_user_paths.py
       --hooke $<TARGET_FILE:hooke_app> --mpiexec ${MPIEXEC_EXECUTABLE} --case ${case})

@@ -39,6 +39,7 @@ std::vector<std::pair<std::string, std::string>> checkedOutputPaths(
   std::vector<std::pair<std::string, std::string>> names = {
       {"Output/Positions File", output.get<std::string>("Positions File")},
       {"Output/Velocities File", output.get<std::string>("Velocities File")},
+      {"Output/Final Vertex File", output.get<std::string>("Final Vertex File")},
       {"Output/Summary File", output.get<std::string>("Summary File")},
       {"Output/Steps File", output.get<std::string>("Steps File")},
       {"Checkpoint/File", checkpointName}};

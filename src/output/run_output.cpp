@@ -40,6 +40,10 @@ Teuchos::RCP<const Teuchos::ParameterList> validOutputParameters() {
   valid->set("Positions File", "positions.txt",
              "Final positions: one node a line, x y z, 17 significant digits; empty: not written",
              fileName);
+  valid->set("Final Vertex File", "final.vertex",
+             "Final positions as an IBAMR .vertex file (the count, then x y z a line), so that "
+             "a run's end can start another (Scene/Vertex File); empty: not written",
+             fileName);
   valid->set("Velocities File", "velocities.txt",
              "Final velocities, same format; empty: not written", fileName);
   valid->set("Summary File", "summary.json",
@@ -159,8 +163,11 @@ void writeOnRoot(const Teuchos::Comm<int>& comm, Write&& write) {
   });
 }
 
-void writeNodeTriples(const std::string& file, const std::vector<double>& values) {
+/// `counted`: the node count on a line first, as IBAMR's .vertex files have it.
+void writeNodeTriples(const std::string& file, const std::vector<double>& values,
+                      bool counted = false) {
   output::writeFileAtomically(file, [&](std::ostream& out) {
+    if (counted) out << values.size() / 3 << '\n';
     char line[96];
     for (size_t k = 0; k + 2 < values.size(); k += 3) {
       const int n = std::snprintf(line, sizeof line, "%.17g %.17g %.17g\n", values[k],
@@ -388,6 +395,7 @@ void RunOutput::finalState(const State& state) {
   writeOnRoot(comm(), [&] {
     if (!path("Positions File").empty()) writeNodeTriples(path("Positions File"), x);
     if (!path("Velocities File").empty()) writeNodeTriples(path("Velocities File"), u);
+    if (!path("Final Vertex File").empty()) writeNodeTriples(path("Final Vertex File"), x, true);
   });
 }
 

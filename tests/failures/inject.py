@@ -256,9 +256,6 @@ def check_folder(folder, nodes=None):
 def check_file(path, name, nodes):
     if ".tmp" in name:
         return "a temporary file left behind"
-    if name == ".hooke.lock":  # the output folder's lock: a pid, or nothing
-        with open(path) as f:
-            return None if re.fullmatch(r"\d*", f.read().strip()) else "not a pid"
     if name.endswith((".vtu", ".pvd")):
         root = ET.parse(path).getroot()
         if root.tag != "VTKFile":
@@ -289,6 +286,13 @@ def check_file(path, name, nodes):
             return f"{len(rows)} lines, {nodes} nodes"
         if any(len(r) != 3 or not all(math.isfinite(v) for v in r) for r in rows):
             return "a line is not three finite numbers"
+        return None
+    if name.endswith(".vertex"):  # the final positions, after a count line
+        with open(path) as f:
+            lines = f.read().splitlines()
+        count = int(lines[0]) if lines and lines[0].strip().isdigit() else -1
+        if count != len(lines) - 1 or (nodes is not None and count != nodes):
+            return f"count line {lines[:1]}, {len(lines) - 1} lines, {nodes} nodes"
         return None
     if name.endswith(".hkp"):
         read_checkpoint(path)  # raises ValueError if truncated or corrupt

@@ -12,6 +12,8 @@
   provenance         summary.json names the command line, the version and git revision, and
                      holds the whole parameter list, with the linear solver Hooke built
   set-array          --set gives an array parameter ({0, 0, -9.81}); a bad element is named
+  end-is-start       final.vertex, the run's end as an IBAMR .vertex file, starts another run
+                     where the first ended
 """
 import argparse
 import json
@@ -160,6 +162,25 @@ def check_set_array(args, d):
     return None
 
 
+def check_end_is_start(args, d):
+    wheel = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "examples",
+                         "04-ibamr-wheel", "scene.xml")
+    first = run([args.hooke, wheel, "--output-dir", os.path.join(d, "first"),
+                 "--set", "Time Integration/Number of Steps=5"])
+    final = os.path.join(d, "first", "final.vertex")
+    if first.returncode != 0 or not os.path.exists(final):
+        return f"first run: exit {first.returncode}"
+    second = run([args.hooke, wheel, "--output-dir", os.path.join(d, "second"),
+                  "--set", f"Scene/Vertex File={final}",
+                  "--set", "Time Integration/Number of Steps=0"])
+    if second.returncode != 0:
+        return f"the run from final.vertex: exit {second.returncode}: {second.stderr[-200:]}"
+    if triples(os.path.join(d, "second", "positions.txt")) != triples(
+            os.path.join(d, "first", "positions.txt")):
+        return "the run from final.vertex does not start where the first ended"
+    return None
+
+
 CHECKS = {
     "progress-pipe": check_progress_pipe,
     "progress-pty": check_progress_pty,
@@ -167,6 +188,7 @@ CHECKS = {
     "continue-finished": check_continue_finished,
     "provenance": check_provenance,
     "set-array": check_set_array,
+    "end-is-start": check_end_is_start,
 }
 
 
