@@ -422,6 +422,7 @@ void RunOutput::writeSummary(const RunSummary& s) const {
     if (!s.failure.empty()) json.field("failure", s.failure);
     if (!s.stopReason.empty()) json.field("stop_reason", s.stopReason);
     json.array("warnings", s.warnings);
+    json.array("input_warnings", s.inputWarnings);
     json.field("method", s.method);
     json.field("ranks", s.ranks).field("threads", s.threads);
     json.field("execution_space", s.executionSpace);

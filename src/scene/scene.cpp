@@ -450,8 +450,10 @@ void collectFiles(const ParameterList& list, const std::string& directory,
   }
 }
 
+/// `warnings`: what the files hold that is allowed but often a mistake.
 Network readNetwork(const ParameterList& scene, const std::string& directory,
-                    const std::string& scenePath, bool hasGenerator) {
+                    const std::string& scenePath, bool hasGenerator,
+                    std::vector<std::string>& warnings) {
   const auto vertexFile = scene.get<std::string>("Vertex File");
   const auto springFile = scene.get<std::string>("Spring File");
   Network network;
@@ -472,10 +474,10 @@ Network readNetwork(const ParameterList& scene, const std::string& directory,
       // The first few say where to look; thousands would bury everything else.
       constexpr std::size_t kShown = 10;
       for (std::size_t w = 0; w < std::min(kShown, springs.warnings.size()); ++w)
-        std::cerr << "hooke: warning: " << springs.warnings[w] << '\n';
+        warnings.push_back(springs.warnings[w]);
       if (springs.warnings.size() > kShown)
-        std::cerr << "hooke: warning: ... and " << springs.warnings.size() - kShown
-                  << " more repeated springs in " << springFile << '\n';
+        warnings.push_back("... and " + std::to_string(springs.warnings.size() - kShown) +
+                           " more repeated springs in " + springFile);
       network.linkNodes = std::move(springs.nodes);
       network.stiffness = std::move(springs.stiffness);
       network.restLength = std::move(springs.restLength);
@@ -635,11 +637,14 @@ Scene loadScene(const std::string& path, const SceneOptions& options,
   const bool hasGenerator = params->sublist("Scene").isSublist("Generator");
   if (hasGenerator) {
     everyRankOrThrow(comm, [&] {
-      scene.network = readNetwork(params->sublist("Scene"), scene.directory, path, true);
+      scene.network =
+          readNetwork(params->sublist("Scene"), scene.directory, path, true, scene.warnings);
     });
   } else {
     onRootOrThrow(comm, [&] {
-      scene.network = readNetwork(params->sublist("Scene"), scene.directory, path, false);
+      scene.network =
+          readNetwork(params->sublist("Scene"), scene.directory, path, false, scene.warnings);
+      for (const auto& warning : scene.warnings) std::cerr << "hooke: warning: " << warning << '\n';
     });
     auto& net = scene.network;
     broadcastVector(comm, net.positions);

@@ -160,6 +160,7 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm) : scen
 
   summary_.scene = scene.path;
   summary_.commandLine = scene.commandLine;
+  summary_.inputWarnings = scene.warnings;
   summary_.parameters = scene.params;
   summary_.method = integrator_->name();
   summary_.ranks = comm->getSize();

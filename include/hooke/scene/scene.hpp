@@ -23,6 +23,8 @@ struct Scene {
   /// output may overwrite.
   std::vector<std::string> inputs;
   std::string commandLine;  ///< SceneOptions::commandLine
+  /// What the input holds that is allowed but often a mistake (repeated springs), on rank 0.
+  std::vector<std::string> warnings;
 };
 
 /// How a run was asked for, beyond the XML file itself.

@@ -67,6 +67,7 @@ struct RunSummary {
   /// What the run did that its user must hear of although it completed: steps cut, solves
   /// rejected, tangents projected, Krylov solves capped (Simulation fills it at the end)
   std::vector<std::string> warnings;
+  std::vector<std::string> inputWarnings;  ///< Scene::warnings, printed when it was read
   std::string method;
   int ranks = 1;
   int threads = 1;
