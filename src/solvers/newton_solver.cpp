@@ -307,7 +307,8 @@ NewtonReport NewtonSolver::attempt(bool allowIndefinite) {
     if (!current_->converged)
       current_->failure = counters_->failure.empty() ? tests_->failure() : counters_->failure;
   } catch (const Teuchos::Exceptions::InvalidParameter& e) {
-    // Belos and Ifpack2 check their sublists only when the first solve builds them.
+    // What Stratimikos builds only at the first solve (a MueLu hierarchy) checks its list
+    // only then; the rest is checked at set-up (buildLinearSolverFactory).
     throw InputError("Linear Solver (checked at the first solve): " + trilinosReason(e.what()));
   } catch (const std::runtime_error& e) {
     // A linear-solver or NOX failure outside the direction (Thyra, Belos, Ifpack2 and NOX
