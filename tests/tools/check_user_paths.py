@@ -61,14 +61,19 @@ def progress_lines(text):
     return [line for line in text.splitlines() if line.startswith("step ")]
 
 
-def check_progress_pipe(args, d):
-    r = run([args.hooke, "--output-dir", d])
+def logged_lines(cmd):
+    """Why `cmd`'s progress, read through a pipe, is not about ten whole lines; None if it is."""
+    r = run(cmd)
     lines = progress_lines(r.stdout)
     if r.returncode != 0:
         return f"exit {r.returncode}"
     if "\r" in r.stdout or not 5 <= len(lines) <= 12:
         return f"{len(lines)} progress lines, carriage returns: {r.stdout.count(chr(13))}"
     return None
+
+
+def check_progress_pipe(args, d):
+    return logged_lines([args.hooke, "--output-dir", d])
 
 
 def check_progress_pty(args, d):
@@ -85,13 +90,7 @@ def check_progress_pty(args, d):
 
 
 def check_progress_mpiexec(args, d):
-    r = run([args.mpiexec, "--oversubscribe", "-n", "2", args.hooke, "--output-dir", d])
-    lines = progress_lines(r.stdout)
-    if r.returncode != 0:
-        return f"exit {r.returncode}"
-    if "\r" in r.stdout or not 5 <= len(lines) <= 12:
-        return f"{len(lines)} progress lines, carriage returns: {r.stdout.count(chr(13))}"
-    return None
+    return logged_lines([args.mpiexec, "--oversubscribe", "-n", "2", args.hooke, "--output-dir", d])
 
 
 def check_continue_finished(args, d):
