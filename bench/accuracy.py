@@ -76,7 +76,8 @@ DT_FACTORS = [4, 2, 1, 0.5, 0.25, 0.125]
 ADAPTIVE_TOLS = [1e-2, 1e-3, 1e-4, 1e-5]
 NEWTON_TOLS = [1e-4, 1e-6, 1e-8, 1e-10, 1e-12]
 CG_TOLS = [1e-2, 1e-4, 1e-6, 1e-8, 1e-10]
-PRECONDITIONERS = ["jacobi", "chebyshev", "sgs", "riluk", "muelu"]
+PRECONDITIONERS = ["block-sgs", "jacobi", "chebyshev", "sgs", "riluk", "muelu"]
+FORCING = ["Eisenstat-Walker", "Constant"]  # Nonlinear Solver/Forcing Term
 METHODS = {"BE": "Backward Euler", "BDF2": "BDF2"}
 
 
@@ -111,7 +112,7 @@ class Runner:
         return path
 
     def run(self, name, method, dt, steps, newton_tol=1e-10, cg_tol=1e-10,
-            preconditioner="sgs", adaptive=None, repeats=None):
+            preconditioner="block-sgs", adaptive=None, repeats=None, forcing=None):
         """Median stepping seconds over the repeats, with the first repeat's results."""
         out = os.path.join(self.work, "out")
         sets = {"Time Integration/Method": METHODS[method],
@@ -121,6 +122,8 @@ class Runner:
                 "Output/Progress Every": "-1", "Output/VTK Every": "0"}
         if adaptive:
             sets["Time Integration/Adaptive/Tolerance"] = repr(adaptive)
+        if forcing:
+            sets["Nonlinear Solver/Forcing Term"] = forcing
         cmd = [self.hooke, self.scene_file(name), "--output-dir", out,
                "--linear-solver", self.solver_file(preconditioner, cg_tol)]
         for k, v in sets.items():
@@ -185,7 +188,8 @@ def study(runner, quick):
                        adaptive_tol=extra.get("adaptive", ""),
                        newton_tol=extra.get("newton_tol", 1e-10),
                        cg_tol=extra.get("cg_tol", 1e-10),
-                       preconditioner=extra.get("preconditioner", "sgs"),
+                       preconditioner=extra.get("preconditioner", "block-sgs"),
+                       forcing=extra.get("forcing", "Eisenstat-Walker"),
                        steps=len(steps),
                        error=float(np.max(np.linalg.norm(result["x"] - reference, axis=1))) / size,
                        energy_error=abs(e[-1] - e0) / kmax if steps else 0.0,
@@ -221,6 +225,15 @@ def study(runner, quick):
         for pc in PRECONDITIONERS:
             record("preconditioner", "BDF2", dt0,
                    runner.run(name, "BDF2", dt0, steps0, preconditioner=pc), preconditioner=pc)
+        answers = {}
+        for forcing in FORCING:
+            result = runner.run(name, "BDF2", dt0, steps0, forcing=forcing)
+            answers[forcing] = result["x"]
+            row = record("forcing", "BDF2", dt0, result, forcing=forcing)
+            row["vs_constant"] = None
+        for row in select(rows, scene=name, sweep="forcing"):
+            row["vs_constant"] = float(np.max(np.linalg.norm(
+                answers[row["forcing"]] - answers["Constant"], axis=1))) / size
         print(f"{name}: done ({runner.count} runs so far)", flush=True)
     return rows, energy_decay
 
@@ -337,7 +350,8 @@ def markdown(rows, decay, repeats, runs):
            "(BDF2 at the finest swept dt / 16, Newton and CG tolerances 1e-12). Energy error = "
            "|E(T) − E(0)| / max K (the exact motion conserves energy). Defaults unless the sweep "
            "says otherwise: Newton relative tolerance 1e-10, CG (Belos Pseudo Block CG) "
-           "tolerance 1e-10, Ifpack2 symmetric Gauss–Seidel.", "",
+           "tolerance 1e-10 as the floor of Eisenstat–Walker forcing terms, Hooke's block "
+           "Gauss–Seidel.", "",
            "![error against wall time](accuracy/error-vs-time.png)", "",
            "![error against dt](accuracy/error-vs-dt.png)", "",
            "![numerical damping](accuracy/energy-decay.png)", "",
@@ -401,6 +415,17 @@ def markdown(rows, decay, repeats, runs):
             "  Preconditioners (time; CG iterations per Newton iteration): " +
             ", ".join(f"{p['preconditioner']} {p['seconds'] / best['seconds']:.2f}× "
                       f"({p['cg_per_newton']:.1f})" for p in pcs) + f"; {best['preconditioner']} is fastest.")
+        fts = {p["forcing"]: p for p in select(rows, scene=name, sweep="forcing")}
+        if len(fts) == 2:
+            ew, const = fts["Eisenstat-Walker"], fts["Constant"]
+            findings.append(
+                f"  Forcing terms: Eisenstat–Walker (the default) runs "
+                f"{const['seconds'] / ew['seconds']:.2f}× as fast as Constant "
+                f"({ew['newton_per_step'] * ew['cg_per_newton']:.1f} against "
+                f"{const['newton_per_step'] * const['cg_per_newton']:.1f} CG iterations a step, "
+                f"{ew['newton_per_step']:.1f} against {const['newton_per_step']:.1f} Newton); "
+                f"error {ew['error']:.2e} against {const['error']:.2e}, and the two answers "
+                f"differ by {ew['vs_constant']:.1e} of the size: the answer does not change.")
     be = [d for d in decay if d["method"] == "BE"]
     if be:
         worst = max(abs(d["first"] - 1 / (1 + d["omega_dt"] ** 2)) for d in be)
@@ -446,13 +471,15 @@ def markdown(rows, decay, repeats, runs):
                      select(rows, scene=name, sweep="cg"))
         out += table("Preconditioner (BDF2)", ["preconditioner"] + head, ["preconditioner"] + base,
                      select(rows, scene=name, sweep="preconditioner"))
+        out += table("Forcing term (BDF2)", ["forcing term", "answer vs Constant"] + head,
+                     ["forcing", "vs_constant"] + base, select(rows, scene=name, sweep="forcing"))
     return "\n".join(out)
 
 
 def check(rows, decay):
     """What must hold whatever the machine: every sweep ran and converged, and backward Euler
     damps the two-node mode by exactly 1 / (1 + w^2 dt^2) a step."""
-    for sweep in ("dt", "adaptive", "newton", "cg", "preconditioner"):
+    for sweep in ("dt", "adaptive", "newton", "cg", "preconditioner", "forcing"):
         for name in SCENES:
             if not select(rows, scene=name, sweep=sweep):
                 raise SystemExit(f"accuracy: no '{sweep}' runs on {name}")
@@ -462,6 +489,9 @@ def check(rows, decay):
     for r in select(rows, sweep="adaptive"):
         if r["max_error_estimate"] > r["adaptive_tol"]:
             raise SystemExit(f"accuracy: adaptive run above its tolerance: {r}")
+    for r in select(rows, sweep="forcing"):
+        if r["vs_constant"] > 1e-8:
+            raise SystemExit(f"accuracy: forcing term {r['forcing']} changed the answer: {r}")
 
 
 def main():
@@ -478,7 +508,7 @@ def main():
         runner = Runner(args.hooke, work, 1 if args.quick else args.repeats)
         rows, decay = study(runner, args.quick)
         with open(os.path.join(folder, "accuracy.csv"), "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=list(rows[0]))
+            w = csv.DictWriter(f, fieldnames=list(dict.fromkeys(k for r in rows for k in r)))
             w.writeheader()
             w.writerows(rows)
         plots(rows, decay, folder)

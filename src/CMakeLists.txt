@@ -20,6 +20,7 @@ add_library(hooke
   effects/ground.cpp
   problem/step_problem.cpp
   solvers/linear_solver.cpp
+  solvers/block_gauss_seidel.cpp
   solvers/newton_solver.cpp
   solvers/convergence_tests.cpp
   solvers/newton_strategies.cpp

@@ -53,7 +53,8 @@ set_tests_properties(unit PROPERTIES LABELS unit ENVIRONMENT "${HOOKE_UNIT_ENV}"
 
 hooke_mpi_test(test_numerics RANKS 1 2 SOURCES
   core/test_jacobian_fd.cpp core/test_two_node_recurrence.cpp core/test_conservation.cpp
-  core/test_effects.cpp core/test_integrator_order.cpp core/test_linear_solver.cpp)
+  core/test_effects.cpp core/test_integrator_order.cpp core/test_linear_solver.cpp
+  core/test_block_gauss_seidel.cpp)
 hooke_mpi_test(test_rank_agreement RANKS 2 SOURCES core/test_rank_agreement.cpp LABELS regression)
 
 # The reference cases, on 1 and 2 ranks: backward Euler with springs only, then with pins,
@@ -81,7 +82,7 @@ set_tests_properties(reference.dashpot_beam.exact-tangent PROPERTIES LABELS regr
 
 # Every linear-solver preset reaches the reference answer of a compressed case; the direct
 # solve only on one rank, and on two it must refuse with a message.
-foreach(preset cg-jacobi cg-sgs cg-two-stage-sgs cg-chebyshev cg-riluk cg-muelu gmres-sgs
+foreach(preset cg-block-sgs cg-jacobi cg-sgs cg-two-stage-sgs cg-chebyshev cg-riluk cg-muelu gmres-sgs
     direct-klu2)
   set(ranks 1 2)
   if(preset STREQUAL "direct-klu2")

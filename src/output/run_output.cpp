@@ -200,6 +200,7 @@ void writeStep(output::JsonWriter& json, const StepRecord& step) {
   json.field("inexact_directions", n.inexactDirections);
   json.field("indefinite_solves", n.indefiniteSolves);
   json.field("saddle", n.saddle).field("indefinite_retries", n.indefiniteRetries);
+  json.field("tight_retries", n.tightRetries);
   json.field("convergence_ratio", n.convergenceRatio);
   json.field("rejected_solves", step.rejected).field("substeps", step.substeps);
   json.field("error_estimate", step.errorEstimate);

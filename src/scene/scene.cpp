@@ -548,7 +548,8 @@ Teuchos::RCP<const ParameterList> validSceneParameters() {
              "Newton's method per step");
   setSublist(*valid, "Linear Solver", *validLinearSolverParameters(),
              "A Stratimikos list (validated by Stratimikos, Belos and Ifpack2 themselves); "
-             "default: Belos Pseudo Block CG + Ifpack2 symmetric Gauss-Seidel, tolerance 1e-10");
+             "default: Belos Pseudo Block CG + Hooke's Block Gauss-Seidel, tolerance 1e-10 "
+             "(xml-params/linear-solver/cg-block-sgs.xml)");
   setSublist(*valid, "Output", *validOutputParameters(), "What is written, and where");
   setSublist(*valid, "Checkpoint", *validCheckpointParameters(),
              "Checkpoints to continue a run from (hooke scene.xml --restart FILE)");
@@ -580,9 +581,15 @@ Teuchos::RCP<ParameterList> readSceneParameters(const std::string& text, const s
   const XmlLocator where(path, text);
   const auto params = parseParameterXml(text, path);
 
-  // Overrides of single solver keys refine Hooke's default list rather than replace it.
-  const bool hasLinearSolver = params->isSublist("Linear Solver");
-  if (!hasLinearSolver) params->set("Linear Solver", *defaultLinearSolverParameters());
+  // Overrides of single solver keys refine the --linear-solver file's list, or Hooke's default
+  // list, rather than replace it.
+  if (!options.linearSolverFile.empty()) {
+    const auto solver = parseParameterXml(linearSolverText, options.linearSolverFile);
+    params->set("Linear Solver",
+                solver->isSublist("Linear Solver") ? solver->sublist("Linear Solver") : *solver);
+  } else if (!params->isSublist("Linear Solver")) {
+    params->set("Linear Solver", *defaultLinearSolverParameters());
+  }
   const auto valid = validSceneParameters();
   for (const auto& spec : options.overrides) {
     // The two ways to say how long a run is: an override of one replaces the file's other.
@@ -595,11 +602,6 @@ Teuchos::RCP<ParameterList> readSceneParameters(const std::string& text, const s
   }
   if (!options.outputDirectory.empty())
     params->sublist("Output").set("Directory", options.outputDirectory);
-  if (!options.linearSolverFile.empty()) {
-    const auto solver = parseParameterXml(linearSolverText, options.linearSolverFile);
-    params->set("Linear Solver",
-                solver->isSublist("Linear Solver") ? solver->sublist("Linear Solver") : *solver);
-  }
 
   validate(*params, *valid, path, where);
   return params;
@@ -628,6 +630,10 @@ Scene loadScene(const std::string& path, const SceneOptions& options,
   everyRankOrThrow(comm,
                    [&] { scene.params = readSceneParameters(text, path, options, solverText); });
   const auto& params = scene.params;
+  for (const auto& warning : unusedPreconditionerLists(params->sublist("Linear Solver"))) {
+    scene.warnings.push_back(warning);
+    if (comm.getRank() == 0) std::cerr << "hooke: warning: " << warning << '\n';
+  }
   scene.commandLine = options.commandLine;
   scene.inputs = {path};
   if (!options.linearSolverFile.empty()) scene.inputs.push_back(options.linearSolverFile);

@@ -29,6 +29,7 @@ void RunTotals::add(const StepRecord& step) {
   linearSolveSeconds += n.linearSolveSeconds;
   stepSeconds += step.seconds;
   indefiniteRetries += n.indefiniteRetries;
+  tightRetries += n.tightRetries;
   rejectedSolves += step.rejected;
   projectedRetries += n.projectedRetries;
   inexactDirections += n.inexactDirections;
@@ -212,6 +213,10 @@ std::vector<std::string> runWarnings(const RunTotals& t) {
                        "incremental potential, not a minimum (step(s) " +
                        steps(t.saddleStepNumbers, t.saddles) +
                        "): a root of the step, but one a small disturbance leaves");
+  if (t.tightRetries > 0)
+    warnings.push_back(std::to_string(t.tightRetries) +
+                       " solve(s) failed with Eisenstat-Walker forcing terms and were redone with "
+                       "every linear solve tight (Nonlinear Solver/Forcing Term)");
   if (t.indefiniteRetries > 0)
     warnings.push_back(std::to_string(t.indefiniteRetries) +
                        " solve(s) failed with CG and the projected tangent and were redone with "

@@ -50,6 +50,10 @@ NOX::StatusTest::StatusType NodeUpdateTest::checkStatus(const NOX::Solver::Gener
   const auto* lineSearch = dynamic_cast<const NOX::Solver::LineSearchBased*>(&solver);
   if (solver.getNumIterations() == 0 || !counters_->linearSolveConverged || !lineSearch)
     return status_;
+  // A solve whose residual ends above where it began has not reached round-off: it has moved
+  // away (a stiff lattice at 1e12 pushed off its rigid motion by a loose first solve sat 20
+  // ulps from its root, where no correction could move it).
+  if (!(solver.getSolutionGroup().getNormF() < counters_->firstResidual)) return status_;
   const double step = lineSearch->getStepSize();
   if (!(step > 0)) return status_;
   const auto x = tpetra(solver.getSolutionGroup().getX());

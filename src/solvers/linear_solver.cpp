@@ -4,6 +4,7 @@
 #include "hooke/solvers/linear_solver.hpp"
 
 #include "hooke/core/error.hpp"
+#include "hooke/solvers/block_gauss_seidel_factory.hpp"
 #include "hooke/solvers/reusing_ifpack2_factory.hpp"
 
 #include <Stratimikos_DefaultLinearSolverBuilder.hpp>
@@ -25,6 +26,10 @@ void registerPreconditioners(Stratimikos::DefaultLinearSolverBuilder& builder) {
                                   ReusingIfpack2Factory>(),
       "Ifpack2");
   Stratimikos::enableMueLu<LocalOrdinal, GlobalOrdinal, NodeType>(builder, "MueLu");
+  builder.setPreconditioningStrategyFactory(
+      Teuchos::abstractFactoryStd<Thyra::PreconditionerFactoryBase<double>,
+                                  BlockGaussSeidelFactory>(),
+      "Block Gauss-Seidel");
 }
 
 std::string stringOr(const Teuchos::ParameterList& params, const std::string& name,
@@ -61,12 +66,7 @@ Teuchos::RCP<Teuchos::ParameterList> defaultLinearSolverParameters() {
   cg.set("Convergence Tolerance", 1e-10);
   cg.set("Maximum Iterations", 1000);
   belos.sublist("VerboseObject").set("Verbosity Level", "none");
-  params->set("Preconditioner Type", "Ifpack2");
-  auto& ifpack2 = params->sublist("Preconditioner Types").sublist("Ifpack2");
-  ifpack2.set("Prec Type", "RELAXATION");
-  auto& settings = ifpack2.sublist("Ifpack2 Settings");
-  settings.set("relaxation: type", "Symmetric Gauss-Seidel");
-  settings.set("relaxation: sweeps", 1);
+  params->set("Preconditioner Type", "Block Gauss-Seidel");
   return params;
 }
 
@@ -74,6 +74,19 @@ Teuchos::RCP<const Teuchos::ParameterList> validLinearSolverParameters() {
   Stratimikos::DefaultLinearSolverBuilder builder;
   registerPreconditioners(builder);
   return builder.getValidParameters();
+}
+
+std::vector<std::string> unusedPreconditionerLists(const Teuchos::ParameterList& params) {
+  std::vector<std::string> warnings;
+  const auto* types = params.getPtr<Teuchos::ParameterList>("Preconditioner Types");
+  if (!types) return warnings;
+  const std::string chosen = stringOr(params, "Preconditioner Type", "None");
+  for (auto it = types->begin(); it != types->end(); ++it)
+    if (types->isSublist(types->name(it)) && types->name(it) != chosen)
+      warnings.push_back("Linear Solver/Preconditioner Types/" + types->name(it) +
+                         " is given but not used: 'Preconditioner Type' is '" + chosen +
+                         "' (set it to '" + types->name(it) + "' to use that list)");
+  return warnings;
 }
 
 bool usesMueLu(const Teuchos::ParameterList& params) {
@@ -131,7 +144,7 @@ Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> buildLinearSolverFacto
     if (stringOr(params, key, "") == epetraOnly)
       throw InputError(std::string("Linear Solver: '") + key + "' = '" + epetraOnly +
                        "' works on Epetra matrices only; Hooke's are Tpetra's: use Belos or "
-                       "Amesos2, with Ifpack2, MueLu or None");
+                       "Amesos2, with Block Gauss-Seidel, Ifpack2, MueLu or None");
   Stratimikos::DefaultLinearSolverBuilder builder;
   registerPreconditioners(builder);
   auto list = Teuchos::rcp(new Teuchos::ParameterList(params));
@@ -179,6 +192,10 @@ Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> buildIndefiniteSolverF
   registerPreconditioners(builder);
   builder.setParameterList(list);
   return builder.createLinearSolveStrategy("");
+}
+
+bool usesKrylovSolver(const Teuchos::ParameterList& params) {
+  return solverType(params) == "Belos";
 }
 
 double requestedLinearTolerance(const Teuchos::ParameterList& params, double fallback) {

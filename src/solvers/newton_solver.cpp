@@ -80,21 +80,23 @@ Teuchos::RCP<Teuchos::ParameterList> noxParameters(const Teuchos::ParameterList&
                                                    double linearTolerance, StepProblem& problem,
                                                    const Teuchos::RCP<NewtonCounters>& counters,
                                                    const Teuchos::RCP<CrsMatrix>& jacobian,
-                                                   const IndefiniteSolver& indefinite) {
+                                                   const IndefiniteSolver& indefinite,
+                                                   bool krylov) {
   auto nox = Teuchos::rcp(new Teuchos::ParameterList(params.sublist("NOX")));
   setIfAbsent(*nox, "Nonlinear Solver", "Line Search Based");
   auto& direction = nox->sublist("Direction");
+  auto& linear = direction.sublist("Newton").sublist("Linear Solver");
+  if (!linear.isParameter("Tolerance")) linear.set("Tolerance", linearTolerance);
   if (!direction.isParameter("Method")) {
-    const auto policy = tangentPolicy(params);
+    // A direct solve meets any tolerance: forcing terms are for Krylov solves.
+    const ForcingTerm forcing{krylov && params.get<std::string>("Forcing Term") != "Constant",
+                              linear.get<double>("Tolerance")};
     direction.set("Method", "User Defined");
     direction.set<Teuchos::RCP<NOX::Direction::UserDefinedFactory>>(
         "User Defined Direction Factory",
-        Teuchos::rcp(new TangentPolicyFactory(problem, policy, counters, jacobian, indefinite)));
+        Teuchos::rcp(new TangentPolicyFactory(problem, tangentPolicy(params), forcing, counters,
+                                              jacobian, indefinite)));
   }
-  auto& newton = direction.sublist("Newton");
-  setIfAbsent(newton, "Forcing Term Method", "Constant");
-  if (!newton.sublist("Linear Solver").isParameter("Tolerance"))
-    newton.sublist("Linear Solver").set("Tolerance", linearTolerance);
   auto& lineSearch = nox->sublist("Line Search");
   if (!lineSearch.isParameter("Method")) {
     if (params.get<std::string>("Line Search") == "Energy") {
@@ -217,6 +219,15 @@ Teuchos::RCP<const Teuchos::ParameterList> validNonlinearSolverParameters() {
       "preconditioner), Automatic (Direct on one rank up to 20000 nodes, else GMRES), None "
       "(straight to the projected tangent, as Tangent says)",
       Teuchos::tuple<std::string>("Automatic", "Direct", "GMRES", "None"), valid.get());
+  Teuchos::setStringToIntegralParameter<int>(
+      "Forcing Term", "Eisenstat-Walker",
+      "The relative residual each Newton iteration's Krylov solve is asked for: Eisenstat-Walker "
+      "(choice 2: 0.01 first, then (||r_k|| / ||r_k-1||)^1.618, "
+      "safeguarded, at most 0.9, never below the Linear Solver's tolerance; the Linear "
+      "Solver's tolerance once ||r|| stalls, and for the update test) or Constant (the Linear "
+      "Solver's tolerance every iteration). The stopping test, and so the root, is the same; "
+      "direct solves are always Constant",
+      Teuchos::tuple<std::string>("Eisenstat-Walker", "Constant"), valid.get());
   valid->set("Maximum Backtracks", 20, "Step-length reductions allowed per line search", positive);
   Teuchos::setStringToIntegralParameter<int>(
       "Initial Guess", "Previous Positions",
@@ -242,7 +253,8 @@ NewtonSolver::NewtonSolver(Teuchos::RCP<StepProblem> problem, const Teuchos::Par
       jacobian_(Teuchos::rcp_dynamic_cast<CrsMatrix>(Extract::getTpetraOperator(W_), true)),
       noxParams_(noxParameters(params, requestedLinearTolerance(linearSolver, 1e-10), *problem_,
                                counters_, jacobian_,
-                               indefiniteSolver(params, linearSolver, *problem_->dofMap()))),
+                               indefiniteSolver(params, linearSolver, *problem_->dofMap()),
+                               usesKrylovSolver(linearSolver))),
       guess_(Teuchos::rcp(new Vector(problem_->dofMap()))),
       current_(Teuchos::rcp(new NewtonReport)) {
   noxGuess_ =
@@ -253,6 +265,7 @@ NewtonSolver::NewtonSolver(Teuchos::RCP<StepProblem> problem, const Teuchos::Par
   group_ = Teuchos::rcp(new NOX::Thyra::Group(*noxGuess_, problem_, W_, problem_->get_W_factory(),
                                               noPrec, noPrecFactory));
   hasIndefiniteSolver_ = params.get<std::string>("Indefinite Solver") != "None";
+  looseForcing_ = params.get<std::string>("Forcing Term") != "Constant";
   tangent_ = tangentPolicy(params);
   tests_ = std::make_unique<StatusTests>(params, *problem_, counters_, linkLength);
   noxParams_->sublist("Solver Options")
@@ -271,10 +284,17 @@ NewtonReport NewtonSolver::solve(Vector& x) {
   // iterations, ground_impact cut -> solved, random_network from Z at a saddle -> the
   // reference root); where CG and the projected tangent fail (IBAMR's filament), it solves
   // the step at its dt.
-  NewtonReport report = attempt(false);
+  // Loose forcing terms can lead a hard solve astray (a stiff lattice pushed off its rigid
+  // motion, a ground impact that only the tight solves of the same iterations resolve): a
+  // failed attempt with them is redone with tight solves, before the indefinite solver.
+  NewtonReport report = attempt(!looseForcing_, false);
+  if (!report.converged && looseForcing_) {
+    report.tightRetries = 1;
+    report.append(attempt(true, false));
+  }
   if (!report.converged && hasIndefiniteSolver_) {
     report.indefiniteRetries = 1;
-    report.append(attempt(true));
+    report.append(attempt(true, true));
   }
   // Exact Newton on an indefinite J can converge to a saddle of the incremental potential.
   // Where an iteration met an indefinite J, or the tangent never probes it, the answer is
@@ -291,9 +311,9 @@ Teuchos::RCP<const Vector> NewtonSolver::solution() const {
   return Extract::getConstTpetraVector(v.getThyraRCPVector());
 }
 
-NewtonReport NewtonSolver::attempt(bool allowIndefinite) {
+NewtonReport NewtonSolver::attempt(bool tight, bool allowIndefinite) {
   *current_ = NewtonReport();
-  counters_->reset(allowIndefinite);
+  counters_->reset(tight, allowIndefinite);
   problem_->resetStats();
   Kokkos::Timer timer;
   try {

@@ -23,12 +23,34 @@ constexpr int kWatchdogSteps = 5;
 constexpr double kFallen = 1e-8;
 /// Iterative refinements of an indefinite solve that missed its tolerance.
 constexpr int kRefinements = 3;
+/// Eisenstat-Walker choice 2 as PETSc sets it (-snes_ksp_ew) for eta_max, gamma, alpha and the
+/// safeguard's threshold. eta_0 is tighter than PETSc's 0.3: a Newton iteration here costs
+/// about seven CG iterations besides its solve (assembly, translation correction, line search,
+/// stopping test), and 0.01 saved a third of them at equal CG work on the peers' lattice at
+/// 10x the explicit time step (and matched 0.3 at 100x and 1000x).
+constexpr double kEta0 = 0.01, kEtaMax = 0.9, kGamma = 1.0, kThreshold = 0.1;
+const double kAlpha = (1 + std::sqrt(5.0)) / 2;
+/// A residual that falls by less than this in an iteration has stalled.
+constexpr double kStalled = 0.9;
 
 using Extract =
     Thyra::TpetraOperatorVectorExtraction<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>;
 }  // namespace
 
+double ForcingTerm::first() const {
+  return eisenstatWalker ? std::max(kEta0, tolerance) : tolerance;
+}
+
+double ForcingTerm::next(double previous, double before, double now) const {
+  if (!eisenstatWalker || !(before > 0)) return tolerance;
+  double eta = kGamma * std::pow(now / before, kAlpha);
+  const double floor = kGamma * std::pow(previous, kAlpha);
+  if (floor > kThreshold) eta = std::max(eta, floor);
+  return std::clamp(eta, tolerance, std::max(kEtaMax, tolerance));
+}
+
 TangentPolicyDirection::TangentPolicyDirection(StepProblem& problem, TangentPolicy policy,
+                                               ForcingTerm forcing,
                                                Teuchos::RCP<NewtonCounters> counters,
                                                Teuchos::RCP<CrsMatrix> jacobian,
                                                IndefiniteSolver indefinite,
@@ -36,6 +58,7 @@ TangentPolicyDirection::TangentPolicyDirection(StepProblem& problem, TangentPoli
                                                Teuchos::ParameterList& params)
     : problem_(problem),
       policy_(policy),
+      forcing_(forcing),
       counters_(std::move(counters)),
       jacobian_(std::move(jacobian)),
       indefiniteFactory_(std::move(indefinite.factory)),
@@ -96,8 +119,27 @@ std::string TangentPolicyDirection::solve(NOX::Abstract::Vector& dir, NOX::Abstr
     }
     ++counters_->inexactDirections;
   }
-  counters_->linearSolveConverged = !capped;
+  // Only a tight solve with the tangent the policy names gives the Newton correction: a
+  // projected retry's correction of an exact-tangent step is short in the stiff directions it
+  // clamps (a 1e12 lattice on 2 ranks stopped 4.5e-4 L from its root on one).
+  counters_->linearSolveConverged =
+      !capped && eta_ <= forcing_.tolerance && (!projected || policy_ == TangentPolicy::Projected);
   return "";
+}
+
+void TangentPolicyDirection::setForcingTerm(const NOX::Abstract::Group& grp,
+                                            const NOX::Solver::Generic& solver) {
+  if (solver.getNumIterations() == 0) {
+    counters_->firstResidual = grp.getNormF();
+    eta_ = counters_->tight ? forcing_.tolerance : forcing_.first();
+  } else {
+    const double before = solver.getPreviousSolutionGroup().getNormF(), now = grp.getNormF();
+    // Shortened steps count too: at round-off the line search backtracks on noise.
+    if (!(now < kStalled * before)) counters_->stalled = true;
+    eta_ = counters_->stalled || counters_->tight ? forcing_.tolerance
+                                                  : forcing_.next(eta_, before, now);
+  }
+  params_->sublist("Newton").sublist("Linear Solver").set("Tolerance", eta_);
 }
 
 NOX::Abstract::Group::ReturnType TangentPolicyDirection::solveIndefinite(
@@ -184,7 +226,12 @@ void TangentPolicyDirection::correctTranslations(NOX::Abstract::Vector& dir,
 }
 
 bool TangentPolicyDirection::compute(NOX::Abstract::Vector& dir, NOX::Abstract::Group& grp,
-                                     const NOX::Solver::Generic&) {
+                                     const NOX::Solver::Generic& solver) {
+  if (grp.computeF() != NOX::Abstract::Group::Ok) {
+    counters_->failure = "residual evaluation failed";
+    return false;
+  }
+  setForcingTerm(grp, solver);
   const bool projectedFirst = policy_ == TangentPolicy::Projected;
   std::string failure = solve(dir, grp, projectedFirst, false);
   // The exact tangent failed its Krylov solve: solve the same J by a method that takes
@@ -221,7 +268,6 @@ bool EnergyLineSearch::compute(NOX::Abstract::Group& grp, double& step,
   constexpr double alpha = 1e-4;  // Armijo's sufficient-decrease fraction
   const auto& old = s.getPreviousSolutionGroup();
   const double r0 = old.getNormF();
-  if (counters_->firstResidual == 0) counters_->firstResidual = r0;
   const double slopeE = dir.innerProduct(old.getF());
   const bool useEnergy = problem_.conservative() && slopeE < 0;
   const double phi0 = useEnergy ? energy(old) : 0.5 * r0 * r0;
@@ -269,7 +315,7 @@ bool EnergyLineSearch::compute(NOX::Abstract::Group& grp, double& step,
 
 Teuchos::RCP<NOX::Direction::Generic> TangentPolicyFactory::buildDirection(
     const Teuchos::RCP<NOX::GlobalData>& globalData, Teuchos::ParameterList& params) const {
-  return Teuchos::rcp(new TangentPolicyDirection(problem_, policy_, counters_, jacobian_,
+  return Teuchos::rcp(new TangentPolicyDirection(problem_, policy_, forcing_, counters_, jacobian_,
                                                  indefinite_, globalData, params));
 }
 

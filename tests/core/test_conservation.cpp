@@ -102,7 +102,9 @@ TEST(NewtonConvergence, QuadraticOnASmoothCase) {
     </ParameterList>
     <ParameterList name="Nonlinear Solver">
       <Parameter name="Relative Tolerance" type="double" value="1e-15"/>
+      <Parameter name="Forcing Term" type="string" value="Constant"/>
     </ParameterList>)" + test::outputSublist(dir)));
+  // Exact linear solves: Eisenstat-Walker forcing terms converge superlinearly by design.
   SceneOptions options;
   options.overrides = {
       "Linear Solver/Linear Solver Types/Belos/Solver Types/Pseudo Block CG/Convergence "

@@ -52,9 +52,10 @@ void setValues(Matrix& A, double diagonal) {
 
 Teuchos::ParameterList rilukSolver(bool reuse) {
   Teuchos::ParameterList params = *defaultLinearSolverParameters();
+  params.set("Preconditioner Type", "Ifpack2");
   auto& ifpack2 = params.sublist("Preconditioner Types").sublist("Ifpack2");
   ifpack2.set("Prec Type", "RILUK");
-  ifpack2.remove("Ifpack2 Settings");
+  ifpack2.remove("Ifpack2 Settings", false);
   ifpack2.sublist("Ifpack2 Settings").set("fact: iluk level-of-fill", 1);
   ifpack2.set("Reuse Symbolic Setup", reuse);
   return params;

@@ -760,11 +760,17 @@ def case_solver_lists(c):
             ("Linear Solver/Linear Solver Types/Belos/Solver Type=Bogus", "Belos"),
             ("Linear Solver/Linear Solver Types/Belos/Solver Types/Pseudo Block CG/Bogus=1",
              "Pseudo Block CG"),
-            ("Linear Solver/Preconditioner Types/Ifpack2/Ifpack2 Settings/relaxation: bogus=1",
-             "Ifpack2 Settings")]
-    for i, (setting, names) in enumerate(sets):
+            ("Linear Solver/Preconditioner Type=Ifpack2",
+             "Linear Solver/Preconditioner Types/Ifpack2/Ifpack2 Settings/relaxation: bogus=1",
+             "Ifpack2 Settings"),
+            ("Linear Solver/Preconditioner Type=Block Gauss-Seidel",
+             "Linear Solver/Preconditioner Types/Block Gauss-Seidel/Sweeps=2",
+             "Block Gauss-Seidel")]
+    for i, (*settings, names) in enumerate(sets):
+        setting = " ".join(settings)
         out = os.path.join(c.tmp, f"out{i}")
-        r = c.run([DEFAULT_SCENE, "--output-dir", out, "--set", setting] + QUIET, timeout=60)
+        words = [w for s in settings for w in ("--set", s)]
+        r = c.run([DEFAULT_SCENE, "--output-dir", out] + words + QUIET, timeout=60)
         c.expect(setting, r, 1, [names])
         message = own_message(r.output)
         if len(message) >= 600:

@@ -141,7 +141,8 @@ def check_provenance(args, d):
     if p.get("Time Integration", {}).get("Maximum Step Halvings") != 6:
         problems.append("parameters lack the defaults")
     linear = p.get("Linear Solver", {})
-    if linear.get("Linear Solver Type") != "Belos" or linear.get("Preconditioner Type") != "Ifpack2":
+    if (linear.get("Linear Solver Type") != "Belos"
+            or linear.get("Preconditioner Type") != "Block Gauss-Seidel"):
         problems.append(f"Linear Solver {json.dumps(linear)[:200]}")
     return "; ".join(problems) or None
 

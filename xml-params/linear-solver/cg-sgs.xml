@@ -1,4 +1,5 @@
-<!-- CG preconditioned by one symmetric Gauss-Seidel sweep (Ifpack2 RELAXATION; per rank on several ranks): Hooke's default.
+<!-- CG preconditioned by one symmetric Gauss-Seidel sweep (Ifpack2 RELAXATION; per rank on several ranks): the same CG
+     iterations as the default (cg-block-sgs), at about three times its cost a sweep in Trilinos 13.2 (docs/performance.md).
      Use: give xml-params/linear-solver/cg-sgs.xml to the linear-solver option of hooke -->
 <ParameterList name="Linear Solver">
   <Parameter name="Linear Solver Type" type="string" value="Belos"/>

@@ -9,11 +9,14 @@
 
 #include "hooke/core/types.hpp"
 
+#include <string>
+#include <vector>
+
 namespace hooke {
 
 /// Hooke's default: Belos Pseudo Block CG, relative tolerance 1e-10, preconditioned by one
-/// symmetric Gauss-Seidel sweep of Ifpack2 (cheap, symmetric, and strong on the mass-dominated
-/// matrices of implicit mass-spring steps).
+/// symmetric block Gauss-Seidel sweep of Hooke's own (solvers/block_gauss_seidel.hpp: cheap,
+/// symmetric, and strong on the mass-dominated matrices of implicit mass-spring steps).
 Teuchos::RCP<Teuchos::ParameterList> defaultLinearSolverParameters();
 
 /// Everything Stratimikos (with Ifpack2 and MueLu) accepts, with its documentation.
@@ -41,8 +44,15 @@ Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> buildLinearSolverFacto
 Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> buildIndefiniteSolverFactory(
     const Teuchos::ParameterList& params, bool direct, double tolerance);
 
+/// Warnings for `Preconditioner Types` sublists the list gives but does not use (another
+/// `Preconditioner Type` is chosen): their keys would otherwise be ignored without a word.
+std::vector<std::string> unusedPreconditionerLists(const Teuchos::ParameterList& params);
+
 /// Whether the list's preconditioner is MueLu.
 bool usesMueLu(const Teuchos::ParameterList& params);
+
+/// Whether the list's solver is iterative (Belos), so that a tolerance means something.
+bool usesKrylovSolver(const Teuchos::ParameterList& params);
 
 /// The relative tolerance the list asks of its iterative solver, if it names one.
 double requestedLinearTolerance(const Teuchos::ParameterList& params, double fallback);

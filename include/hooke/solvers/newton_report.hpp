@@ -19,6 +19,7 @@ struct NewtonReport {
   /// exact J there broke down (negative curvature), and no other path found a minimum
   bool saddle = false;
   int indefiniteRetries = 0;  ///< failed solves redone with the indefinite solver
+  int tightRetries = 0;       ///< failed solves with forcing terms redone with tight solves
   /// The last per-node residual measure (StepProblem::convergenceRatio): <= 1 when converged
   double convergenceRatio = 0;
   double assemblySeconds = 0;     ///< residual and matrix evaluations
@@ -42,6 +43,7 @@ struct NewtonReport {
     inexactDirections += later.inexactDirections;
     indefiniteSolves += later.indefiniteSolves;
     indefiniteRetries += later.indefiniteRetries;
+    tightRetries += later.tightRetries;
     assemblySeconds += later.assemblySeconds;
     linearSolveSeconds += later.linearSolveSeconds;
     totalSeconds += later.totalSeconds;

@@ -44,8 +44,9 @@ class NewtonSolver {
  private:
   struct StatusTests;
 
-  /// One NOX solve from guess_, with or without the indefinite solver.
-  NewtonReport attempt(bool allowIndefinite);
+  /// One NOX solve from guess_: with forcing terms or every solve tight, with or without the
+  /// indefinite solver.
+  NewtonReport attempt(bool tight, bool allowIndefinite);
   /// Whether a CG probe of the exact J at the current solution finds negative curvature.
   bool atSaddle();
   Teuchos::RCP<const Vector> solution() const;
@@ -57,6 +58,7 @@ class NewtonSolver {
   Teuchos::RCP<Teuchos::ParameterList> noxParams_;
   Teuchos::RCP<Vector> guess_;
   bool hasIndefiniteSolver_ = false;
+  bool looseForcing_ = false;  ///< Eisenstat-Walker forcing terms in first attempts
   TangentPolicy tangent_;
   Teuchos::RCP<NOX::Thyra::Vector> noxGuess_;
   Teuchos::RCP<NOX::Thyra::Group> group_;

@@ -19,6 +19,19 @@
 // carries a net momentum, so a free network conserves momentum to round-off, not to the
 // linear tolerance, and the correction can only reduce the error in J's norm.
 //
+// Forcing term (`Nonlinear Solver/Forcing Term`): each Krylov solve is asked for a relative
+// residual eta_k. Constant: the Linear Solver's own tolerance every time. Eisenstat-Walker
+// (their choice 2, with PETSc's constants but eta_0): eta_0 = 0.01, eta_k = (||r_k|| /
+// ||r_k-1||)^1.618,
+// kept above eta_k-1^1.618 when that exceeds 0.1 (so one lucky iteration does not force a
+// tight solve), at most 0.9, never below the Linear Solver's tolerance. Early iterations, whose
+// directions the next linearisation replaces anyway, are solved loosely; as Newton converges
+// eta_k falls with the residual. The stopping test does not change, so neither does the root.
+// Two things need the tight solve: the update test (a loose CG iterate from zero is shorter
+// than the Newton correction, so it would accept too early), and progress once the residual
+// stalls (round-off of stiff nodes): after an iteration that did not reduce ||r|| below 0.9 of
+// its value, the rest of the solve uses the Linear Solver's tolerance.
+//
 // Line search (`Nonlinear Solver/Line Search` = Energy): backtracking with the Armijo condition
 // on the step's incremental potential E (gradient r, Hessian J), so Newton moves downhill
 // towards a minimum, not to a saddle; where an effect is not conservative (dashpots along
@@ -41,6 +54,17 @@ enum class TangentPolicy { Exact, Projected, OnDemand };
 
 using LinearSolverFactory = Thyra::LinearOpWithSolveFactoryBase<double>;
 
+/// `Nonlinear Solver/Forcing Term`: the relative tolerance of each Newton iteration's solve.
+struct ForcingTerm {
+  bool eisenstatWalker = true;
+  double tolerance = 1e-10;  ///< the Linear Solver's own: Constant's, and EW's floor
+
+  /// eta_k of iteration k >= 1 after eta_k-1 = `previous`, the residual having gone from
+  /// `before` to `now`.
+  double next(double previous, double before, double now) const;
+  double first() const;
+};
+
 /// `Nonlinear Solver/Indefinite Solver`: none when the factory is null.
 struct IndefiniteSolver {
   Teuchos::RCP<const LinearSolverFactory> factory;
@@ -49,18 +73,24 @@ struct IndefiniteSolver {
 
 /// What the strategies did during one nonlinear solve.
 struct NewtonCounters {
-  int backtracks = 0;                 ///< step-length reductions in the line search
-  int projectedRetries = 0;           ///< Newton iterations redone with the projected tangent
-  int inexactDirections = 0;          ///< directions from a Krylov solve stopped at its cap
-  int indefiniteSolves = 0;           ///< Newton iterations solved again by the indefinite solver
-  int watchdogSteps = 0;              ///< full steps taken with energy and residual at round-off
-  double firstResidual = 0;           ///< ||r|| where the solve started
-  bool linearSolveConverged = false;  ///< whether the last direction's Krylov solve converged
-  bool indefiniteAllowed = true;      ///< whether the indefinite solver may be used (a control)
-  std::string failure;                ///< why the last direction or line search failed, if it did
+  int backtracks = 0;         ///< step-length reductions in the line search
+  int projectedRetries = 0;   ///< Newton iterations redone with the projected tangent
+  int inexactDirections = 0;  ///< directions from a Krylov solve stopped at its cap
+  int indefiniteSolves = 0;   ///< Newton iterations solved again by the indefinite solver
+  int watchdogSteps = 0;      ///< full steps taken with energy and residual at round-off
+  double firstResidual = 0;   ///< ||r|| where the solve started
+  /// Whether the last direction's Krylov solve converged to the Linear Solver's own tolerance
+  /// (not only to a looser forcing term), with the tangent the policy names (not a projected
+  /// retry): only then is its length the Newton correction's.
+  bool linearSolveConverged = false;
+  bool stalled = false;            ///< whether ||r|| stalled: forcing terms are tight
+  bool tight = false;              ///< every linear solve to the Linear Solver's tolerance
+  bool indefiniteAllowed = false;  ///< whether the indefinite solver may be used
+  std::string failure;             ///< why the last direction or line search failed, if it did
 
-  void reset(bool allowIndefinite) {
+  void reset(bool tightSolves, bool allowIndefinite) {
     *this = NewtonCounters();
+    tight = tightSolves;
     indefiniteAllowed = allowIndefinite;
   }
 };
@@ -68,7 +98,7 @@ struct NewtonCounters {
 class TangentPolicyDirection : public NOX::Direction::Generic {
  public:
   /// `indefinite` solves J when the Krylov solve on it failed.
-  TangentPolicyDirection(StepProblem& problem, TangentPolicy policy,
+  TangentPolicyDirection(StepProblem& problem, TangentPolicy policy, ForcingTerm forcing,
                          Teuchos::RCP<NewtonCounters> counters, Teuchos::RCP<CrsMatrix> jacobian,
                          IndefiniteSolver indefinite,
                          const Teuchos::RCP<NOX::GlobalData>& globalData,
@@ -87,9 +117,13 @@ class TangentPolicyDirection : public NOX::Direction::Generic {
                                                    const NOX::Abstract::Group& grp);
   /// The Galerkin correction of dir on the free nodes' rigid translations.
   void correctTranslations(NOX::Abstract::Vector& dir, const NOX::Abstract::Group& grp) const;
+  /// Sets this iteration's linear tolerance; `grp` has its residual.
+  void setForcingTerm(const NOX::Abstract::Group& grp, const NOX::Solver::Generic& solver);
 
   StepProblem& problem_;
   TangentPolicy policy_;
+  ForcingTerm forcing_;
+  double eta_ = 0;  ///< this iteration's forcing term
   Teuchos::RCP<NewtonCounters> counters_;
   Teuchos::RCP<CrsMatrix> jacobian_;  ///< the matrix the group solves with
   Teuchos::RCP<const LinearSolverFactory> indefiniteFactory_;
@@ -119,11 +153,12 @@ class EnergyLineSearch : public NOX::LineSearch::Generic {
 /// NOX builds strategies through factories; these hand it ours.
 class TangentPolicyFactory : public NOX::Direction::UserDefinedFactory {
  public:
-  TangentPolicyFactory(StepProblem& problem, TangentPolicy policy,
+  TangentPolicyFactory(StepProblem& problem, TangentPolicy policy, ForcingTerm forcing,
                        Teuchos::RCP<NewtonCounters> counters, Teuchos::RCP<CrsMatrix> jacobian,
                        IndefiniteSolver indefinite)
       : problem_(problem),
         policy_(policy),
+        forcing_(forcing),
         counters_(std::move(counters)),
         jacobian_(std::move(jacobian)),
         indefinite_(std::move(indefinite)) {}
@@ -133,6 +168,7 @@ class TangentPolicyFactory : public NOX::Direction::UserDefinedFactory {
  private:
   StepProblem& problem_;
   TangentPolicy policy_;
+  ForcingTerm forcing_;
   Teuchos::RCP<NewtonCounters> counters_;
   Teuchos::RCP<CrsMatrix> jacobian_;
   IndefiniteSolver indefinite_;

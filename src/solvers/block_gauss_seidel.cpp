@@ -1,0 +1,160 @@
+#include "hooke/solvers/block_gauss_seidel.hpp"
+
+#include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_MultiVector.hpp>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace hooke {
+
+namespace {
+constexpr int kBlock = kDim * kDim;
+}
+
+BlockGaussSeidel::BlockGaussSeidel(Teuchos::RCP<const Matrix> matrix) : matrix_(std::move(matrix)) {
+  const auto fail = [](const std::string& why) {
+    throw std::invalid_argument(
+        "Block Gauss-Seidel needs Hooke's matrix layout (three rows a node, one column pattern "
+        "in 3x3 blocks): " +
+        why);
+  };
+  if (!matrix_->isFillComplete()) fail("the matrix is not fill-complete");
+  const auto local = matrix_->getLocalMatrixHost();
+  const auto rows = local.graph.row_map;
+  const auto columns = local.graph.entries;
+  const LocalOrdinal numRows = local.numRows();
+  if (numRows % kDim != 0) fail(std::to_string(numRows) + " rows on a rank");
+  if (!matrix_->getRowMap()->isSameAs(*matrix_->getDomainMap())) fail("row and domain maps differ");
+  nodes_ = numRows / kDim;
+  diagonal_ = HostOrdinals("hooke::BlockGaussSeidel::diagonal", nodes_);
+  lowerStart_ = HostOrdinals("hooke::BlockGaussSeidel::lowerStart", nodes_ + 1);
+  // The owned dofs come first in the column map, in row order: a column below numRows is the
+  // row of the same local index, and the ghost columns (left out) come after them.
+  for (LocalOrdinal k = 0; k < nodes_; ++k) {
+    const auto start = rows(kDim * k);
+    const auto length = rows(kDim * k + 1) - start;
+    if (length % kDim != 0) fail("row " + std::to_string(kDim * k) + " is not in 3x3 blocks");
+    for (int a = 1; a < kDim; ++a)
+      if (rows(kDim * k + a + 1) - rows(kDim * k + a) != length)
+        fail("node " + std::to_string(k) + "'s rows differ in length");
+    const LocalOrdinal blocks = static_cast<LocalOrdinal>(length / kDim);
+    diagonal_(k) = -1;
+    LocalOrdinal previous = -1;
+    for (LocalOrdinal c = 0; c < blocks; ++c) {
+      const LocalOrdinal first = columns(start + kDim * c);
+      if (first % kDim != 0 || first <= previous)
+        fail("node " + std::to_string(k) + "'s blocks are not aligned and sorted");
+      previous = first;
+      for (int a = 0; a < kDim; ++a)
+        for (int b = 0; b < kDim; ++b)
+          if (columns(rows(kDim * k + a) + kDim * c + b) != first + b)
+            fail("node " + std::to_string(k) + "'s rows have different column patterns");
+      if (first == kDim * k) diagonal_(k) = c;
+    }
+    if (diagonal_(k) < 0) fail("node " + std::to_string(k) + " has no diagonal block");
+    lowerStart_(k + 1) = lowerStart_(k) + diagonal_(k);
+  }
+  lowerColumn_ = HostOrdinals("hooke::BlockGaussSeidel::lowerColumn", lowerStart_(nodes_));
+  for (LocalOrdinal k = 0; k < nodes_; ++k)
+    for (LocalOrdinal c = 0; c < diagonal_(k); ++c)
+      lowerColumn_(lowerStart_(k) + c) = columns(rows(kDim * k) + kDim * c);
+  lower_ = HostValues("hooke::BlockGaussSeidel::lower",
+                      kBlock * static_cast<size_t>(lowerStart_(nodes_)));
+  inverse_ = HostValues("hooke::BlockGaussSeidel::inverse", kBlock * static_cast<size_t>(nodes_));
+  scatter_.resize(static_cast<size_t>(numRows));
+}
+
+void BlockGaussSeidel::compute() {
+  computed_ = false;
+  const auto local = matrix_->getLocalMatrixHost();
+  const auto rows = local.graph.row_map;
+  const auto values = local.values;
+  for (LocalOrdinal k = 0; k < nodes_; ++k) {
+    for (LocalOrdinal c = 0; c < diagonal_(k); ++c)
+      for (int a = 0; a < kDim; ++a)
+        for (int b = 0; b < kDim; ++b)
+          lower_(kBlock * static_cast<size_t>(lowerStart_(k) + c) + kDim * a + b) =
+              values(rows(kDim * k + a) + kDim * c + b);
+    double d[kDim][kDim];
+    for (int a = 0; a < kDim; ++a)
+      for (int b = 0; b < kDim; ++b) d[a][b] = values(rows(kDim * k + a) + kDim * diagonal_(k) + b);
+    const double c00 = d[1][1] * d[2][2] - d[1][2] * d[2][1];
+    const double c01 = d[1][2] * d[2][0] - d[1][0] * d[2][2];
+    const double c02 = d[1][0] * d[2][1] - d[1][1] * d[2][0];
+    const double det = d[0][0] * c00 + d[0][1] * c01 + d[0][2] * c02;
+    if (!(std::abs(det) > 0) || !std::isfinite(det))
+      throw std::runtime_error("Block Gauss-Seidel: the diagonal block of local node " +
+                               std::to_string(k) + " is singular (determinant " +
+                               std::to_string(det) + ")");
+    double* inv = &inverse_(kBlock * static_cast<size_t>(k));
+    inv[0] = c00 / det;
+    inv[1] = (d[0][2] * d[2][1] - d[0][1] * d[2][2]) / det;
+    inv[2] = (d[0][1] * d[1][2] - d[0][2] * d[1][1]) / det;
+    inv[3] = c01 / det;
+    inv[4] = (d[0][0] * d[2][2] - d[0][2] * d[2][0]) / det;
+    inv[5] = (d[0][2] * d[1][0] - d[0][0] * d[1][2]) / det;
+    inv[6] = c02 / det;
+    inv[7] = (d[0][1] * d[2][0] - d[0][0] * d[2][1]) / det;
+    inv[8] = (d[0][0] * d[1][1] - d[0][1] * d[1][0]) / det;
+  }
+  computed_ = true;
+}
+
+void BlockGaussSeidel::sweep(const double* b, double* z) const {
+  const auto solve = [&](LocalOrdinal k, const double s[kDim], double* out) {
+    const double* inv = &inverse_(kBlock * static_cast<size_t>(k));
+    for (int a = 0; a < kDim; ++a)
+      out[a] = inv[kDim * a] * s[0] + inv[kDim * a + 1] * s[1] + inv[kDim * a + 2] * s[2];
+  };
+  const double* blocks = lower_.data();
+  const LocalOrdinal* columns = lowerColumn_.data();
+  // Forward: (D + L) y = b, y kept in z.
+  for (LocalOrdinal k = 0; k < nodes_; ++k) {
+    double s[kDim] = {b[kDim * k], b[kDim * k + 1], b[kDim * k + 2]};
+    for (LocalOrdinal e = lowerStart_(k); e < lowerStart_(k + 1); ++e) {
+      const double* v = blocks + kBlock * static_cast<size_t>(e);
+      const double* y = z + columns[e];
+      for (int a = 0; a < kDim; ++a)
+        s[a] -= v[3 * a] * y[0] + v[3 * a + 1] * y[1] + v[3 * a + 2] * y[2];
+    }
+    solve(k, s, z + kDim * k);
+  }
+  // Backward: (D + U) z = D y, that is z_k = y_k - D_k^-1 (U z)_k, with U = L^T: once z_k is
+  // final, L's blocks of row k, transposed, carry it to the nodes left of k.
+  double* t = scatter_.data();
+  std::fill(scatter_.begin(), scatter_.end(), 0.0);
+  for (LocalOrdinal k = nodes_ - 1; k >= 0; --k) {
+    double correction[kDim];
+    solve(k, t + kDim * k, correction);
+    double* zk = z + kDim * k;
+    for (int a = 0; a < kDim; ++a) zk[a] -= correction[a];
+    for (LocalOrdinal e = lowerStart_(k); e < lowerStart_(k + 1); ++e) {
+      const double* v = blocks + kBlock * static_cast<size_t>(e);
+      double* tj = t + columns[e];
+      for (int c = 0; c < kDim; ++c) tj[c] += v[c] * zk[0] + v[3 + c] * zk[1] + v[6 + c] * zk[2];
+    }
+  }
+}
+
+void BlockGaussSeidel::apply(const MV& X, MV& Y, Teuchos::ETransp, Scalar alpha,
+                             Scalar beta) const {
+  if (!computed_) throw std::logic_error("BlockGaussSeidel::apply before compute()");
+  // The sweep reads b[k] before it writes z[k], so X and Y may be the same vectors.
+  const auto into = [&](MV& z) {
+    const auto x = X.getLocalViewHost(Tpetra::Access::ReadOnly);
+    const auto out = z.getLocalViewHost(Tpetra::Access::ReadWrite);
+    if (nodes_ > 0)
+      for (size_t j = 0; j < X.getNumVectors(); ++j) sweep(&x(0, j), &out(0, j));
+  };
+  if (alpha == 1.0 && beta == 0.0) {
+    into(Y);
+  } else {
+    MV z(Y.getMap(), Y.getNumVectors(), false);
+    into(z);
+    Y.update(alpha, z, beta);
+  }
+}
+
+}  // namespace hooke

@@ -1,0 +1,218 @@
+// Hooke's block Gauss-Seidel preconditioner against its definition: z = M^-1 b with
+// M = (D + L) D^-1 (D + U) over 3x3 node blocks of each rank's own rows. M z is rebuilt here
+// from the matrix rows (D^-1 by Gaussian elimination, not the preconditioner's cofactors), on a
+// Newton matrix of a random network in tension (its 3x3 blocks well conditioned, so round-off
+// stays small), with pins and ghosts (1 and 2 ranks).
+
+#include "hooke/effects/registry.hpp"
+#include "hooke/problem/step_problem.hpp"
+#include "hooke/solvers/block_gauss_seidel.hpp"
+#include "scene_fixture.hpp"
+
+#include <gtest/gtest.h>
+#include <Teuchos_DefaultComm.hpp>
+#include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_Vector.hpp>
+
+#include <array>
+#include <cmath>
+#include <utility>
+
+namespace {
+
+using namespace hooke;
+using Block = std::array<std::array<double, 3>, 3>;
+
+/// x = B^-1 w by elimination with partial pivoting.
+std::array<double, 3> solveBlock(Block B, std::array<double, 3> w) {
+  for (int c = 0; c < 3; ++c) {
+    int pivot = c;
+    for (int r = c + 1; r < 3; ++r)
+      if (std::abs(B[r][c]) > std::abs(B[pivot][c])) pivot = r;
+    std::swap(B[c], B[pivot]);
+    std::swap(w[c], w[pivot]);
+    for (int r = c + 1; r < 3; ++r) {
+      const double f = B[r][c] / B[c][c];
+      for (int k = c; k < 3; ++k) B[r][k] -= f * B[c][k];
+      w[r] -= f * w[c];
+    }
+  }
+  std::array<double, 3> x{};
+  for (int r = 2; r >= 0; --r) {
+    double s = w[r];
+    for (int k = r + 1; k < 3; ++k) s -= B[r][k] * x[k];
+    x[r] = s / B[r][r];
+  }
+  return x;
+}
+
+/// M z on this rank's rows: w = (D + U) z, v = D^-1 w, then (D + L) v.
+std::vector<double> applyM(const CrsMatrix& J, const std::vector<double>& z) {
+  const auto local = J.getLocalMatrixHost();
+  const LocalOrdinal rows = local.numRows(), nodes = rows / 3;
+  const auto part = [&](const std::vector<double>& x, bool upper, bool lower) {
+    std::vector<double> y(rows, 0.0);
+    for (LocalOrdinal i = 0; i < rows; ++i)
+      for (auto e = local.graph.row_map(i); e < local.graph.row_map(i + 1); ++e) {
+        const LocalOrdinal c = local.graph.entries(e);
+        if (c >= rows) continue;  // a ghost column: not in this rank's M
+        const bool inUpper = c / 3 > i / 3, inLower = c / 3 < i / 3;
+        if ((inUpper && upper) || (inLower && lower) || c / 3 == i / 3)
+          y[i] += local.values(e) * x[c];
+      }
+    return y;
+  };
+  const auto diagonal = [&](LocalOrdinal k) {
+    Block D{};
+    for (int a = 0; a < 3; ++a)
+      for (auto e = local.graph.row_map(3 * k + a); e < local.graph.row_map(3 * k + a + 1); ++e)
+        if (local.graph.entries(e) / 3 == k) D[a][local.graph.entries(e) % 3] = local.values(e);
+    return D;
+  };
+  const auto w = part(z, true, false);
+  std::vector<double> v(rows);
+  for (LocalOrdinal k = 0; k < nodes; ++k) {
+    const auto x = solveBlock(diagonal(k), {w[3 * k], w[3 * k + 1], w[3 * k + 2]});
+    for (int a = 0; a < 3; ++a) v[3 * k + a] = x[a];
+  }
+  return part(v, false, true);
+}
+
+std::vector<double> values(const Vector& v) {
+  const auto h = v.getLocalViewHost(Tpetra::Access::ReadOnly);
+  return std::vector<double>(h.data(), h.data() + h.extent(0));
+}
+
+class BlockGaussSeidelTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    comm_ = Teuchos::DefaultComm<int>::getComm();
+    dir_ = std::make_unique<test::ScratchDir>("block-gauss-seidel", *comm_);
+    const auto xml = dir_->write("scene.xml", test::sceneXml(R"xml(
+    <ParameterList name="Scene">
+      <ParameterList name="Generator">
+        <Parameter name="Type" type="string" value="Random Network"/>
+        <Parameter name="Number of Nodes" type="int" value="80"/>
+        <Parameter name="Neighbours" type="int" value="6"/>
+        <Parameter name="Stiffness" type="double" value="10"/>
+        <Parameter name="Maximum Stiffness" type="double" value="1000"/>
+        <Parameter name="Rest Length Factor" type="double" value="0.8"/>
+        <Parameter name="Position Jitter" type="double" value="0.2"/>
+        <Parameter name="Seed" type="int" value="5"/>
+      </ParameterList>
+      <Parameter name="Node Mass" type="double" value="0.01"/>
+      <ParameterList name="Effects">
+        <ParameterList name="Pinned Nodes">
+          <Parameter name="Nodes" type="Array(int)" value="{0, 41, 79}"/>
+        </ParameterList>
+      </ParameterList>
+    </ParameterList>)xml"));
+    scene_ = std::make_unique<Scene>(loadScene(xml, SceneOptions(), *comm_));
+    network_ = std::make_unique<DistributedNetwork>(scene_->network, comm_);
+    problem_ = std::make_unique<StepProblem>(
+        *network_, scene_->network,
+        EffectRegistry::builtIn().build(scene_->params->sublist("Scene").sublist("Effects"),
+                                        scene_->network, *network_, dir_->path(), xml));
+    x_ = Teuchos::rcp(new Vector(network_->dofMap()));
+    const auto& map = *network_->dofMap();
+    for (size_t i = 0; i < map.getNodeNumElements(); ++i)
+      x_->replaceLocalValue(static_cast<LocalOrdinal>(i),
+                            scene_->network.positions[map.getGlobalElement(i)]);
+    problem_->setStep(*x_, *x_, {0.05 * 0.05, 20.0, 0.05});  // h^2 S / M up to 250
+    J_ = problem_->createMatrix();
+    problem_->evaluate(*x_, nullptr, J_.get());
+  }
+
+  /// max |M (M^-1 b) - b| / max |b| for a b that differs between ranks and calls.
+  double identityError(const BlockGaussSeidel& sgs, double seed) const {
+    Vector b(network_->dofMap()), z(network_->dofMap());
+    const auto& map = *network_->dofMap();
+    for (size_t i = 0; i < map.getNodeNumElements(); ++i)
+      b.replaceLocalValue(static_cast<LocalOrdinal>(i),
+                          std::sin(seed * static_cast<double>(map.getGlobalElement(i)) + 1));
+    sgs.apply(b, z);
+    const auto Mz = applyM(*J_, values(z));
+    const auto bv = values(b);
+    double error = 0, size = 0;
+    for (size_t i = 0; i < bv.size(); ++i) {
+      error = std::max(error, std::abs(Mz[i] - bv[i]));
+      size = std::max(size, std::abs(bv[i]));
+    }
+    return error / size;
+  }
+
+  Teuchos::RCP<const Teuchos::Comm<int>> comm_;
+  std::unique_ptr<test::ScratchDir> dir_;
+  std::unique_ptr<Scene> scene_;
+  std::unique_ptr<DistributedNetwork> network_;
+  std::unique_ptr<StepProblem> problem_;
+  Teuchos::RCP<Vector> x_;
+  Teuchos::RCP<CrsMatrix> J_;
+};
+
+TEST_F(BlockGaussSeidelTest, InvertsItsDefinition) {
+  BlockGaussSeidel sgs(J_);
+  sgs.compute();
+  EXPECT_LT(identityError(sgs, 0.37), 1e-12);
+  EXPECT_LT(identityError(sgs, 1.91), 1e-12);
+}
+
+TEST_F(BlockGaussSeidelTest, IsSymmetricPositiveAndScales) {
+  BlockGaussSeidel sgs(J_);
+  sgs.compute();
+  Vector a(network_->dofMap()), b(network_->dofMap()), Ma(network_->dofMap()),
+      Mb(network_->dofMap()), y(network_->dofMap());
+  a.randomize();
+  b.randomize();
+  sgs.apply(a, Ma);
+  sgs.apply(b, Mb);
+  EXPECT_NEAR(a.dot(Mb), b.dot(Ma), 1e-12 * std::abs(a.dot(Mb)));
+  EXPECT_GT(a.dot(Ma), 0);
+  // Y = beta Y + alpha M^-1 X, and X may be Y.
+  Tpetra::deep_copy(y, b);
+  sgs.apply(a, y, Teuchos::NO_TRANS, 2.0, -3.0);
+  y.update(-2.0, Ma, 3.0, b, 1.0);
+  EXPECT_LT(y.normInf(), 1e-12 * Ma.normInf());
+  Tpetra::deep_copy(y, a);
+  sgs.apply(y, y);
+  y.update(-1.0, Ma, 1.0);
+  EXPECT_LT(y.normInf(), 1e-14 * Ma.normInf());
+}
+
+TEST_F(BlockGaussSeidelTest, ComputeFollowsNewValuesOnTheSameGraph) {
+  BlockGaussSeidel sgs(J_);
+  sgs.compute();
+  Vector moved(*x_, Teuchos::Copy);
+  {
+    const auto h = moved.getLocalViewHost(Tpetra::Access::ReadWrite);
+    for (size_t i = 0; i < h.extent(0); ++i) h(i, 0) += 0.02 * std::cos(3.0 * i);
+  }
+  problem_->evaluate(moved, nullptr, J_.get());
+  EXPECT_GT(identityError(sgs, 0.37), 1e-6);  // the old inverses no longer fit
+  sgs.compute();
+  EXPECT_LT(identityError(sgs, 0.37), 1e-12);
+}
+
+TEST_F(BlockGaussSeidelTest, RefusesOtherLayoutsAndSingularBlocks) {
+  // A point matrix whose rows are not in node triplets.
+  const auto map = Teuchos::rcp(new Tpetra::Map<LocalOrdinal, GlobalOrdinal, NodeType>(
+      4 * comm_->getSize(), 0, comm_, Tpetra::GloballyDistributed));
+  auto graph = Teuchos::rcp(new Tpetra::CrsGraph<LocalOrdinal, GlobalOrdinal, NodeType>(map, 1));
+  for (size_t k = 0; k < map->getNodeNumElements(); ++k) {
+    const GlobalOrdinal i = map->getGlobalElement(k);
+    graph->insertGlobalIndices(i, 1, &i);
+  }
+  graph->fillComplete();
+  const auto point = Teuchos::rcp(new CrsMatrix(graph));
+  EXPECT_THROW(BlockGaussSeidel{point}, std::invalid_argument);
+
+  J_->resumeFill();
+  J_->setAllToScalar(0.0);
+  J_->fillComplete();
+  BlockGaussSeidel sgs(J_);
+  EXPECT_THROW(sgs.compute(), std::runtime_error);
+  Vector b(network_->dofMap()), z(network_->dofMap());
+  EXPECT_THROW(sgs.apply(b, z), std::logic_error);
+}
+
+}  // namespace

@@ -1,0 +1,21 @@
+<!-- CG preconditioned by one symmetric block Gauss-Seidel sweep over nodes (Hooke's own: 3x3 node blocks inverted, one pass
+     over the matrix a sweep; per rank on several ranks): Hooke's default, written out.
+     Use: give xml-params/linear-solver/cg-block-sgs.xml to the linear-solver option of hooke -->
+<ParameterList name="Linear Solver">
+  <Parameter name="Linear Solver Type" type="string" value="Belos"/>
+  <ParameterList name="Linear Solver Types">
+    <ParameterList name="Belos">
+      <Parameter name="Solver Type" type="string" value="Pseudo Block CG"/>
+      <ParameterList name="Solver Types">
+        <ParameterList name="Pseudo Block CG">
+          <Parameter name="Convergence Tolerance" type="double" value="1e-10"/>
+          <Parameter name="Maximum Iterations" type="int" value="1000"/>
+        </ParameterList>
+      </ParameterList>
+      <ParameterList name="VerboseObject">
+        <Parameter name="Verbosity Level" type="string" value="none"/>
+      </ParameterList>
+    </ParameterList>
+  </ParameterList>
+  <Parameter name="Preconditioner Type" type="string" value="Block Gauss-Seidel"/>
+</ParameterList>
