@@ -32,6 +32,8 @@ constexpr double kEta0 = 0.01, kEtaMax = 0.9, kGamma = 1.0, kThreshold = 0.1;
 const double kAlpha = (1 + std::sqrt(5.0)) / 2;
 /// A residual that falls by less than this in an iteration has stalled.
 constexpr double kStalled = 0.9;
+/// A forcing term within this factor of the Linear Solver's tolerance becomes that tolerance.
+constexpr double kNearFloor = 1e3;
 
 using Extract =
     Thyra::TpetraOperatorVectorExtraction<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>;
@@ -138,6 +140,13 @@ void TangentPolicyDirection::setForcingTerm(const NOX::Abstract::Group& grp,
     if (!(now < kStalled * before)) counters_->stalled = true;
     eta_ = counters_->stalled || counters_->tight ? forcing_.tolerance
                                                   : forcing_.next(eta_, before, now);
+    // Near the floor, the rest of the solve is tight: its last correction can then end it by
+    // the update test, without a tight iteration more (100x the explicit step on the peers'
+    // lattice: 17 -> 14 Newton and 1552 -> 1280 CG iterations for 3 steps).
+    if (eta_ <= kNearFloor * forcing_.tolerance) {
+      counters_->stalled = true;
+      eta_ = forcing_.tolerance;
+    }
   }
   params_->sublist("Newton").sublist("Linear Solver").set("Tolerance", eta_);
 }

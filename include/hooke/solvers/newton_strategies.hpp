@@ -30,7 +30,8 @@
 // Two things need the tight solve: the update test (a loose CG iterate from zero is shorter
 // than the Newton correction, so it would accept too early), and progress once the residual
 // stalls (round-off of stiff nodes): after an iteration that did not reduce ||r|| below 0.9 of
-// its value, the rest of the solve uses the Linear Solver's tolerance.
+// its value, or once eta_k is within 1000x of the Linear Solver's tolerance, the rest of the
+// solve uses that tolerance.
 //
 // Line search (`Nonlinear Solver/Line Search` = Energy): backtracking with the Armijo condition
 // on the step's incremental potential E (gradient r, Hessian J), so Newton moves downhill
