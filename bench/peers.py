@@ -23,8 +23,6 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(HERE)
-sys.path.insert(0, os.path.join(REPO, "scripts"))
-from python_needs import need  # noqa: E402
 
 PEERS = os.path.join(os.path.dirname(REPO), "shared", "peers")
 DOC = os.path.join(REPO, "docs", "performance.md")
@@ -147,7 +145,7 @@ def detail(res):
 
 
 def plot(results, path):
-    plt = need("matplotlib.pyplot", "matplotlib")
+    from plotting import plt, save
     sizes = sorted({r["size"] for r in results})
     fig, axes = plt.subplots(len(sizes), 2, figsize=(11, 4 * len(sizes)), squeeze=False)
     for i, n in enumerate(sizes):
@@ -160,19 +158,25 @@ def plot(results, path):
                         series.setdefault(row["label"], []).append((res["factor"], row["step_s"]))
             for label, pts in sorted(series.items()):
                 pts.sort()
+                # Line style by program, so that the colours may repeat.
+                dash = {"hooke": "-", "petsc": "--", "eigen": ":"}[label.split("-")[0]]
                 style = dict(lw=3, color="black") if label == DEFAULT.format(ranks) else dict(lw=1)
-                ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=label, **style)
-            ax.set_title("%d³ lattice, %d rank%s" % (n, ranks, "s" if ranks > 1 else ""))
+                ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o" + dash, label=label,
+                          **style)
+            ax.set_title("%d³ lattice, %d rank%s (Hooke's default: black)" % (
+                n, ranks, "s" if ranks > 1 else ""))
             ax.set_xlabel("dt / dt_explicit")
             ax.set_ylabel("seconds per step")
             ax.grid(True, which="both", alpha=0.3)
             ax.legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.0, 1.0))
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    save(fig, os.path.dirname(path), os.path.basename(path))
 
 
-def write_doc(results, json_path):
-    plot(results, os.path.join(os.path.dirname(json_path), "peers.png"))
+def write_doc(results, doc, plots):
+    """The section in `doc` (from docs/performance.md when `doc` does not exist yet), its plot in
+    the folder `plots`."""
+    os.makedirs(plots, exist_ok=True)
+    plot(results, os.path.join(plots, "peers.png"))
     body = [BEGIN, "", "Measured by `python3 bench/peers.py` (data: `docs/performance/peers.json`).",
             "Each row is one `../shared/peers/compare.sh SIZE DT STEPS` run, every program one "
             "after another on the same lattice; the fastest peer is the fastest implicit "
@@ -185,12 +189,15 @@ def write_doc(results, json_path):
                                                                   res["load"]), "",
                  detail(res), "", "</details>", ""]
     body.append(END)
-    text = open(DOC).read()
+    text = open(doc if os.path.exists(doc) else DOC).read()
     if BEGIN in text:
         text = text[:text.index(BEGIN)] + "\n".join(body) + text[text.index(END) + len(END):]
     else:
         text = text.rstrip("\n") + "\n\n## Against PETSc and Eigen\n\n" + "\n".join(body) + "\n"
-    open(DOC, "w").write(text)
+    open(doc, "w").write(text)
+    rows = sum(len(verdicts(r["rows"])) for r in results)
+    if rows == 0 or text.count("| %d³ |" % results[0]["size"]) == 0:
+        raise SystemExit("peers: no verdicts in the data")
 
 
 def main():
@@ -200,6 +207,8 @@ def main():
     parser.add_argument("--runs", default=os.path.join(REPO, "peer-runs", "bench"))
     parser.add_argument("--json", default=os.path.join(REPO, "docs", "performance", "peers.json"))
     parser.add_argument("--from-json", help="re-render the doc from this data, run nothing")
+    parser.add_argument("--out", help="write performance.md and performance/peers.png here "
+                        "instead of into docs/ (the tests)")
     args = parser.parse_args()
     if args.from_json:
         results = json.load(open(args.from_json))
@@ -207,7 +216,8 @@ def main():
         results = run(args.sizes, args.factors, args.runs)
         os.makedirs(os.path.dirname(args.json), exist_ok=True)
         json.dump(results, open(args.json, "w"), indent=1)
-    write_doc(results, args.json)
+    docs = args.out or os.path.join(REPO, "docs")
+    write_doc(results, os.path.join(docs, "performance.md"), os.path.join(docs, "performance"))
     print(table(results))
 
 

@@ -292,6 +292,12 @@ add_test(NAME bench.accuracy
     --hooke $<TARGET_FILE:hooke_app> --out ${CMAKE_CURRENT_BINARY_DIR}/bench-accuracy)
 set_tests_properties(bench.accuracy PROPERTIES LABELS bench ENVIRONMENT "${HOOKE_TEST_ENV}"
   TIMEOUT 600)
+# The peers' programs are not built here (PETSc, Eigen): only the rendering of measured data.
+add_test(NAME bench.peers
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/peers.py
+    --from-json ${PROJECT_SOURCE_DIR}/docs/performance/peers.json
+    --out ${CMAKE_CURRENT_BINARY_DIR}/bench-peers)
+set_tests_properties(bench.peers PROPERTIES LABELS bench TIMEOUT 120)
 if(HOOKE_ENABLE_BENCH)
   add_test(NAME bench.performance
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/performance.py --quick
