@@ -9,8 +9,9 @@
 // one column pattern (assembly/jacobian_graph), so a sweep here reads each 3x3 block once for
 // three rows, and from a zero start the forward sweep needs only the blocks left of the
 // diagonal and the backward sweep only those right of it: one pass over the matrix in all.
-// The iteration counts of CG are those of point SGS (measured on the peers' lattice at 10x,
-// 100x and 1000x the explicit time step).
+// CG takes the iterations of point SGS with it: 38, 111 and 157 against 38, 112 and 157 on a
+// 15^3 copy of the peers' lattice at 10x, 100x and 1000x the explicit time step (a SciPy
+// prototype), and 420 against 421 for three steps of Hooke on the 30^3 lattice at 10x.
 //
 // On several ranks each rank sweeps its own nodes only (ghost columns are left out), so M is
 // block Jacobi over ranks with block SGS inside: symmetric, as CG needs.
