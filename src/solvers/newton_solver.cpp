@@ -321,7 +321,8 @@ NewtonReport NewtonSolver::attempt(bool tight, bool allowIndefinite) {
     // NOX's observer cannot see r0 (it runs before NOX computes F), so compute it here; NOX
     // then reuses it.
     group_->computeF();
-    current_->residualNorms.push_back(group_->getNormF());
+    counters_->firstResidual = group_->getNormF();
+    current_->residualNorms.push_back(counters_->firstResidual);
     const auto status = solver_->solve();
     current_->converged = status == NOX::StatusTest::Converged;
     if (!current_->converged)

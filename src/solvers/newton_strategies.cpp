@@ -132,22 +132,17 @@ std::string TangentPolicyDirection::solve(NOX::Abstract::Vector& dir, NOX::Abstr
 void TangentPolicyDirection::setForcingTerm(const NOX::Abstract::Group& grp,
                                             const NOX::Solver::Generic& solver) {
   if (solver.getNumIterations() == 0) {
-    counters_->firstResidual = grp.getNormF();
     eta_ = counters_->tight ? forcing_.tolerance : forcing_.first();
-  } else {
+  } else if (!counters_->tight) {
     const double before = solver.getPreviousSolutionGroup().getNormF(), now = grp.getNormF();
-    // Shortened steps count too: at round-off the line search backtracks on noise.
-    if (!(now < kStalled * before)) counters_->stalled = true;
-    eta_ = counters_->stalled || counters_->tight ? forcing_.tolerance
-                                                  : forcing_.next(eta_, before, now);
-    // Near the floor, the rest of the solve is tight: its last correction can then end it by
-    // the update test, without a tight iteration more (100x the explicit step on the peers'
-    // lattice: 17 -> 14 Newton and 1552 -> 1280 CG iterations for 3 steps).
-    if (eta_ <= kNearFloor * forcing_.tolerance) {
-      counters_->stalled = true;
-      eta_ = forcing_.tolerance;
-    }
+    eta_ = forcing_.next(eta_, before, now);
+    // The rest of the solve is tight once ||r|| stalls (shortened steps count too: at round-off
+    // the line search backtracks on noise), or near the floor, so that its last correction
+    // can end it by the update test without a tight iteration more (100x the explicit step on
+    // the peers' lattice: 17 -> 14 Newton and 1552 -> 1280 CG iterations for 3 steps).
+    counters_->tight = !(now < kStalled * before) || eta_ <= kNearFloor * forcing_.tolerance;
   }
+  if (counters_->tight) eta_ = forcing_.tolerance;
   params_->sublist("Newton").sublist("Linear Solver").set("Tolerance", eta_);
 }
 

@@ -84,8 +84,9 @@ struct NewtonCounters {
   /// (not only to a looser forcing term), with the tangent the policy names (not a projected
   /// retry): only then is its length the Newton correction's.
   bool linearSolveConverged = false;
-  bool stalled = false;            ///< whether ||r|| stalled: forcing terms are tight
-  bool tight = false;              ///< every linear solve to the Linear Solver's tolerance
+  /// Every linear solve to the Linear Solver's tolerance: from the start of a tight retry, or
+  /// from when the residual stalled or the forcing term neared that tolerance.
+  bool tight = false;
   bool indefiniteAllowed = false;  ///< whether the indefinite solver may be used
   std::string failure;             ///< why the last direction or line search failed, if it did
 
