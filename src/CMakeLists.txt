@@ -18,6 +18,7 @@ add_library(hooke
   effects/dashpots.cpp
   effects/target_points.cpp
   effects/ground.cpp
+  effects/beams.cpp
   problem/step_problem.cpp
   solvers/linear_solver.cpp
   solvers/block_gauss_seidel.cpp

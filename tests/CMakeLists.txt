@@ -145,6 +145,16 @@ add_test(NAME cli.print-valid-parameters COMMAND hooke_app --print-valid-paramet
 set_tests_properties(cli.print-valid-parameters PROPERTIES LABELS cli ENVIRONMENT "${HOOKE_TEST_ENV}"
   PASS_REGULAR_EXPRESSION "name=\"Relative Tolerance\".*name=\"Convergence Tolerance\"")
 
+# IBAMR's reading rules (README, File formats): a structure IBAMR reads runs, each departure from a
+# strict reading named with file and line, and the file Hooke does not read named too.
+add_test(NAME cli.ibamr-rules
+  COMMAND ${HOOKE_MPIEXEC} 2 $<TARGET_FILE:hooke_app>
+    ${CMAKE_CURRENT_SOURCE_DIR}/cli/ibamr-rules/scene.xml
+    --output-dir ${CMAKE_CURRENT_BINARY_DIR}/cli-ibamr-rules)
+set_tests_properties(cli.ibamr-rules PROPERTIES LABELS cli PROCESSORS 2
+  ENVIRONMENT "${HOOKE_TEST_ENV}" PASS_REGULAR_EXPRESSION
+  "chain.vertex:3: 4 values.*chain.vertex:6: 1 data line after the 4 vertices.*chain.spring:3: force-function index '1'.*chain.spring:5: 1 data line after the 3 springs.*chain.rod lies next to the vertex file.*hooke: 2 steps of 4 nodes on 2 rank")
+
 # The NOX sublist is handed to NOX as it is: a backtracking line search reaches the same answer.
 add_test(NAME reference.compressed_mild.backtrack
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_case.py
@@ -155,7 +165,7 @@ set_tests_properties(reference.compressed_mild.backtrack PROPERTIES LABELS "regr
 
 # Every example runs, shortened to 5 steps; the lattice also on 2 ranks (06-two-ranks.sh).
 foreach(example 01-hanging-chain.xml 02-cloth-drape.xml 03-lattice-on-ground.xml
-                04-ibamr-wheel/scene.xml 05-compressed-lattice.xml)
+                04-ibamr-wheel/scene.xml 05-compressed-lattice.xml 07-ibamr-filament/scene.xml)
   string(REGEX REPLACE "[/.]" "-" name ${example})
   add_test(NAME example.${name}
     COMMAND $<TARGET_FILE:hooke_app> ${PROJECT_SOURCE_DIR}/examples/${example}

@@ -7,37 +7,92 @@
 
 namespace hooke {
 
-JacobianGraph buildJacobianGraph(const DistributedNetwork& network) {
+namespace {
+
+/// Column nodes of each owned node, sorted and unique: itself, the far end of each of its links
+/// and every node of each group it belongs to. Also says whether the groups added any.
+struct ColumnNodes {
+  std::vector<size_t> start;
+  std::vector<LocalOrdinal> nodes;
+  bool linkBlocksOnly = true;
+};
+
+ColumnNodes columnNodesOf(const DistributedNetwork& network) {
   const LocalOrdinal numOwned = network.numOwnedNodes();
   const LocalOrdinal numLinks = network.numLocalLinks();
   const auto& ends = network.linkNodesHost();
+  const auto& stencils = network.stencils();
 
-  // Column nodes of each owned node: itself and the far end of each of its links, sorted.
   std::vector<size_t> start(numOwned + 1, 0);
   for (LocalOrdinal k = 0; k < numOwned; ++k) start[k + 1] = 1;
   for (LocalOrdinal l = 0; l < numLinks; ++l)
     for (int side = 0; side < 2; ++side)
       if (ends[2 * l + side] < numOwned) ++start[ends[2 * l + side] + 1];
+  for (const auto& stencil : stencils)
+    for (LocalOrdinal k = 0; k < numOwned; ++k)
+      start[k + 1] += stencil.arity * (stencil.start[k + 1] - stencil.start[k]);
   for (LocalOrdinal k = 0; k < numOwned; ++k) start[k + 1] += start[k];
-  std::vector<LocalOrdinal> columnNodes(start[numOwned]);
+
+  std::vector<LocalOrdinal> all(start[numOwned]);
   std::vector<size_t> fill(start.begin(), start.end() - 1);
-  for (LocalOrdinal k = 0; k < numOwned; ++k) columnNodes[fill[k]++] = k;
+  for (LocalOrdinal k = 0; k < numOwned; ++k) all[fill[k]++] = k;
   for (LocalOrdinal l = 0; l < numLinks; ++l)
     for (int side = 0; side < 2; ++side) {
       const LocalOrdinal k = ends[2 * l + side];
-      if (k < numOwned) columnNodes[fill[k]++] = ends[2 * l + 1 - side];
+      if (k < numOwned) all[fill[k]++] = ends[2 * l + 1 - side];
     }
-  std::vector<LocalOrdinal> count(numOwned);
+  std::vector<size_t> linkEnd(fill);
+  for (const auto& stencil : stencils)
+    for (LocalOrdinal k = 0; k < numOwned; ++k)
+      for (LocalOrdinal m = stencil.start[k]; m < stencil.start[k + 1]; ++m) {
+        const LocalOrdinal group = stencil.entries[m] / stencil.arity;
+        for (int a = 0; a < stencil.arity; ++a)
+          all[fill[k]++] = stencil.nodes[stencil.arity * group + a];
+      }
+
+  ColumnNodes columns;
+  columns.start.assign(numOwned + 1, 0);
+  columns.nodes.reserve(all.size());
   for (LocalOrdinal k = 0; k < numOwned; ++k) {
-    auto first = columnNodes.begin() + start[k], last = columnNodes.begin() + start[k + 1];
-    std::sort(first, last);
-    count[k] = static_cast<LocalOrdinal>(std::unique(first, last) - first);
+    const auto first = all.begin() + start[k];
+    std::sort(first, all.begin() + linkEnd[k]);
+    const auto linkCount = std::unique(first, all.begin() + linkEnd[k]) - first;
+    std::sort(first, all.begin() + start[k + 1]);
+    const auto last = std::unique(first, all.begin() + start[k + 1]);
+    columns.linkBlocksOnly = columns.linkBlocksOnly && last - first == linkCount;
+    columns.nodes.insert(columns.nodes.end(), first, last);
+    columns.start[k + 1] = columns.nodes.size();
   }
-  const auto blockOffset = [&](LocalOrdinal k, LocalOrdinal n) {
-    const auto first = columnNodes.begin() + start[k];
-    return kDim * static_cast<LocalOrdinal>(std::lower_bound(first, first + count[k], n) - first);
+  return columns;
+}
+
+}  // namespace
+
+LocalOrdinal JacobianGraph::blockOffset(LocalOrdinal k, LocalOrdinal n) const {
+  const auto first = columnNodes.begin() + columnStart[k];
+  const auto last = columnNodes.begin() + columnStart[k + 1];
+  const auto it = std::lower_bound(first, last, n);
+  if (it == last || *it != n)
+    throw std::logic_error("hooke: the Jacobian graph has no block for this node pair");
+  return kDim * static_cast<LocalOrdinal>(it - first);
+}
+
+JacobianGraph buildJacobianGraph(const DistributedNetwork& network) {
+  const LocalOrdinal numOwned = network.numOwnedNodes();
+  JacobianGraph result;
+  {
+    ColumnNodes columns = columnNodesOf(network);
+    result.columnStart = std::move(columns.start);
+    result.columnNodes = std::move(columns.nodes);
+    result.linkBlocksOnly = columns.linkBlocksOnly;
+  }
+  const auto& columnStart = result.columnStart;
+  const auto& columnNodes = result.columnNodes;
+  const auto count = [&](LocalOrdinal k) {
+    return static_cast<LocalOrdinal>(columnStart[k + 1] - columnStart[k]);
   };
 
+  // Rows: three per owned node, each with three entries per column node.
   using LocalGraph = CrsGraph::local_graph_device_type;
   const size_t numRows = kDim * static_cast<size_t>(numOwned);
   LocalGraph::row_map_type::non_const_type rowPtr("hooke::rowPtr", numRows + 1);
@@ -45,10 +100,12 @@ JacobianGraph buildJacobianGraph(const DistributedNetwork& network) {
   rowPtrHost(0) = 0;
   for (LocalOrdinal k = 0; k < numOwned; ++k)
     for (int a = 0; a < kDim; ++a)
-      rowPtrHost(kDim * k + a + 1) = rowPtrHost(kDim * k + a) + kDim * count[k];
+      rowPtrHost(kDim * k + a + 1) = rowPtrHost(kDim * k + a) + kDim * count(k);
   LocalGraph::entries_type::non_const_type columns("hooke::columns", rowPtrHost(numRows));
   auto columnsHost = Kokkos::create_mirror_view(columns);
 
+  // The layout's mirrors: where each node's rows start, their length, the diagonal block and
+  // the block of each link end.
   BlockLayout layout;
   layout.rowStart = Kokkos::View<size_t*, DeviceType>("hooke::rowStart", numOwned);
   layout.rowLength = OrdinalView("hooke::rowLength", numOwned);
@@ -65,17 +122,18 @@ JacobianGraph buildJacobianGraph(const DistributedNetwork& network) {
 
   for (LocalOrdinal k = 0; k < numOwned; ++k) {
     rowStart(k) = rowPtrHost(kDim * k);
-    rowLength(k) = kDim * count[k];
-    diagonal(k) = blockOffset(k, k);
+    rowLength(k) = kDim * count(k);
+    diagonal(k) = result.blockOffset(k, k);
     for (int a = 0; a < kDim; ++a) {
       size_t e = rowPtrHost(kDim * k + a);
-      for (LocalOrdinal c = 0; c < count[k]; ++c)
-        for (int b = 0; b < kDim; ++b) columnsHost(e++) = kDim * columnNodes[start[k] + c] + b;
+      for (LocalOrdinal c = 0; c < count(k); ++c)
+        for (int b = 0; b < kDim; ++b)
+          columnsHost(e++) = kDim * columnNodes[columnStart[k] + c] + b;
     }
   }
   for (LocalOrdinal k = 0; k < numOwned; ++k)
     for (LocalOrdinal i = incidenceStart(k); i < incidenceStart(k + 1); ++i)
-      endBlock(i) = blockOffset(k, incidenceOther(i));
+      endBlock(i) = result.blockOffset(k, incidenceOther(i));
   Kokkos::deep_copy(rowPtr, rowPtrHost);
   Kokkos::deep_copy(columns, columnsHost);
   Kokkos::deep_copy(layout.rowStart, rowStart);
@@ -85,7 +143,6 @@ JacobianGraph buildJacobianGraph(const DistributedNetwork& network) {
 
   // This constructor views our arrays as they are and returns a fill-complete graph, so the
   // offsets above index the matrix's values directly.
-  JacobianGraph result;
   result.graph =
       Teuchos::rcp(new CrsGraph(LocalGraph(columns, rowPtr), network.dofMap(),
                                 network.overlapDofMap(), network.dofMap(), network.dofMap()));
@@ -95,6 +152,43 @@ JacobianGraph buildJacobianGraph(const DistributedNetwork& network) {
     throw std::logic_error("hooke: Tpetra repacked the Jacobian graph; block offsets are invalid");
   result.layout = layout;
   return result;
+}
+
+StencilLayout buildStencilLayout(const DistributedNetwork::LocalStencil& stencil,
+                                 const JacobianGraph& graph) {
+  const int arity = stencil.arity;
+  const size_t numOwned = stencil.start.empty() ? 0 : stencil.start.size() - 1;
+  const size_t memberships = stencil.entries.size();
+  const size_t groups = stencil.groups.size();
+  StencilLayout layout;
+  layout.arity = arity;
+  layout.start = OrdinalView("hooke::stencilStart", numOwned + 1);
+  layout.group = OrdinalView("hooke::stencilGroup", memberships);
+  layout.role = OrdinalView("hooke::stencilRole", memberships);
+  layout.nodes = Kokkos::View<LocalOrdinal**, DeviceType>("hooke::stencilNodes", groups, arity);
+  layout.blocks =
+      Kokkos::View<LocalOrdinal**, DeviceType>("hooke::stencilBlocks", memberships, arity);
+  auto start = Kokkos::create_mirror_view(layout.start);
+  auto group = Kokkos::create_mirror_view(layout.group);
+  auto role = Kokkos::create_mirror_view(layout.role);
+  auto nodes = Kokkos::create_mirror_view(layout.nodes);
+  auto blocks = Kokkos::create_mirror_view(layout.blocks);
+  for (size_t g = 0; g < groups; ++g)
+    for (int a = 0; a < arity; ++a) nodes(g, a) = stencil.nodes[arity * g + a];
+  for (size_t k = 0; k <= numOwned; ++k) start(k) = stencil.start[k];
+  for (size_t k = 0; k < numOwned; ++k)
+    for (LocalOrdinal m = stencil.start[k]; m < stencil.start[k + 1]; ++m) {
+      group(m) = stencil.entries[m] / arity;
+      role(m) = stencil.entries[m] % arity;
+      for (int a = 0; a < arity; ++a)
+        blocks(m, a) = graph.blockOffset(static_cast<LocalOrdinal>(k), nodes(group(m), a));
+    }
+  Kokkos::deep_copy(layout.start, start);
+  Kokkos::deep_copy(layout.group, group);
+  Kokkos::deep_copy(layout.role, role);
+  Kokkos::deep_copy(layout.nodes, nodes);
+  Kokkos::deep_copy(layout.blocks, blocks);
+  return layout;
 }
 
 }  // namespace hooke

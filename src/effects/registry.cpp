@@ -1,6 +1,7 @@
 #include "hooke/effects/registry.hpp"
 
 #include "hooke/core/error.hpp"
+#include "hooke/effects/beams.hpp"
 #include "hooke/effects/dashpots.hpp"
 #include "hooke/effects/gravity.hpp"
 #include "hooke/effects/ground.hpp"
@@ -13,7 +14,7 @@
 
 namespace hooke {
 
-std::array<double, 3> threeVector(const EffectContext& context, const std::string& key) {
+std::array<double, 3> threeVector(const EffectInput& context, const std::string& key) {
   const auto& values = context.params.get<Teuchos::Array<double>>(key);
   if (values.size() != 3)
     throw InputError(context.origin + "/" + key + ": expected 3 components, got " +
@@ -21,7 +22,7 @@ std::array<double, 3> threeVector(const EffectContext& context, const std::strin
   return {values[0], values[1], values[2]};
 }
 
-std::string effectFile(const EffectContext& context, const std::string& key) {
+std::string effectFile(const EffectInput& context, const std::string& key) {
   const auto file = context.params.get<std::string>(key);
   if (file.empty() || file.front() == '/') return file;
   return (std::filesystem::path(context.directory) / file).lexically_normal().string();
@@ -37,6 +38,7 @@ const EffectRegistry& EffectRegistry::builtIn() {
     r.add(Dashpots::registration());
     r.add(TargetPoints::registration());
     r.add(Ground::registration());
+    r.add(Beams::registration());
     return r;
   }();
   return registry;
@@ -59,23 +61,46 @@ Teuchos::RCP<const Teuchos::ParameterList> EffectRegistry::validParameters() con
   return valid;
 }
 
-std::vector<std::unique_ptr<Effect>> EffectRegistry::build(const Teuchos::ParameterList& effects,
-                                                           const Network& global,
-                                                           const DistributedNetwork& local,
-                                                           const std::string& directory,
-                                                           const std::string& scenePath) const {
-  std::vector<std::unique_ptr<Effect>> built;
-  const auto make = [&](const std::string& name, const Teuchos::ParameterList& params) {
+std::vector<PlannedEffect> EffectRegistry::plan(const Teuchos::ParameterList& effects,
+                                                const Network& global,
+                                                Teuchos::RCP<const Comm> comm,
+                                                const std::string& directory,
+                                                const std::string& scenePath,
+                                                std::vector<std::string>* warnings) const {
+  std::vector<PlannedEffect> planned;
+  const auto add = [&](const std::string& name, const Teuchos::ParameterList& params) {
     const auto* entry = find(name);
     if (!entry) throw std::logic_error("hooke: effect '" + name + "' is not registered");
-    built.push_back(entry->make(
-        EffectContext{global, local, params, directory, scenePath + ": Scene/Effects/" + name}));
+    PlannedEffect effect{entry, &params, scenePath + ": Scene/Effects/" + name, Stencil()};
+    if (entry->stencil)
+      effect.stencil =
+          entry->stencil(EffectInput{global, params, directory, effect.origin, comm, warnings});
+    planned.push_back(std::move(effect));
   };
   static const Teuchos::ParameterList none;
   if (global.numLinks() > 0)
-    make("Springs", effects.isSublist("Springs") ? effects.sublist("Springs") : none);
+    add("Springs", effects.isSublist("Springs") ? effects.sublist("Springs") : none);
   for (auto it = effects.begin(); it != effects.end(); ++it)
-    if (effects.name(it) != "Springs") make(effects.name(it), effects.sublist(effects.name(it)));
+    if (effects.name(it) != "Springs") add(effects.name(it), effects.sublist(effects.name(it)));
+  return planned;
+}
+
+std::vector<std::unique_ptr<Effect>> EffectRegistry::build(
+    const std::vector<PlannedEffect>& plan, const Network& global, const DistributedNetwork& local,
+    const JacobianGraph& graph, const std::string& directory, std::vector<std::string>* warnings) {
+  std::vector<std::unique_ptr<Effect>> built;
+  static const DistributedNetwork::LocalStencil none;
+  // The network holds one local stencil per effect that declared one, in the plan's order.
+  size_t stencil = 0;
+  for (const auto& effect : plan) {
+    const bool declared = effect.stencil.arity > 0;
+    built.push_back(effect.registration->make(
+        EffectContext{{global, *effect.params, directory, effect.origin, local.comm(), warnings},
+                      local,
+                      graph,
+                      effect.stencil,
+                      declared ? local.stencils().at(stencil++) : none}));
+  }
   return built;
 }
 

@@ -5,6 +5,8 @@
 
 #include <Teuchos_StandardParameterEntryValidators.hpp>
 
+#include <algorithm>
+
 namespace hooke {
 
 EffectRegistration TargetPoints::registration() {
@@ -20,6 +22,15 @@ EffectRegistration TargetPoints::registration() {
                        "Targets in .vertex format, one per line of File in the same order; "
                        "default: each node's initial position",
                        file);
+            const auto number = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<double>());
+            valid->set("Uniform Stiffness", -1.0,
+                       "IBAMR's uniform_target_stiffness: when >= 0, every target's kappa; "
+                       "negative: each target's own",
+                       number);
+            valid->set("Uniform Damping", -1.0,
+                       "IBAMR's uniform_target_damping: when >= 0, every target's eta; "
+                       "negative: each target's own",
+                       number);
             return valid;
           },
           [](const EffectContext& c) { return std::make_unique<TargetPoints>(c); }};
@@ -31,13 +42,17 @@ TargetPoints::TargetPoints(const EffectContext& context) {
   const auto& global = context.global;
   io::TargetData data;
   readOnRoot(
-      context, [&] { data = io::readTargetFile(file, global.numNodes()); }, data.nodes,
-      data.stiffness, data.damping);
+      context, [&] { data = io::readTargetFile(file, global.numNodes(), context.warnings); },
+      data.nodes, data.stiffness, data.damping);
+  if (const double kappa = context.params.get<double>("Uniform Stiffness"); kappa >= 0)
+    std::fill(data.stiffness.begin(), data.stiffness.end(), kappa);
+  if (const double eta = context.params.get<double>("Uniform Damping"); eta >= 0)
+    std::fill(data.damping.begin(), data.damping.end(), eta);
   std::vector<double> where;
   const auto positionsFile = effectFile(context, "Target Positions File");
   if (!positionsFile.empty()) {
     readOnRoot(
-        context, [&] { where = io::readVertexFile(positionsFile); }, where);
+        context, [&] { where = io::readVertexFile(positionsFile, context.warnings); }, where);
     if (where.size() != 3 * data.nodes.size())
       throw InputError(positionsFile + ": " + std::to_string(where.size() / 3) +
                        " target positions for " + std::to_string(data.nodes.size()) + " targets");

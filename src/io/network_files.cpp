@@ -37,6 +37,8 @@ constexpr Noun kVelocity{"velocity", "velocities"};
 constexpr Noun kAnchor{"anchor", "anchors"};
 constexpr Noun kPointLoad{"point load", "point loads"};
 constexpr Noun kTarget{"target", "targets"};
+constexpr Noun kBeam{"beam", "beams"};
+constexpr Noun kMassivePoint{"massive point", "massive points"};
 // What the scene holds, for the files that must list one record per item.
 constexpr Noun kNode{"node", "nodes"};
 constexpr Noun kLink{"link", "links"};
@@ -133,12 +135,34 @@ class LineTokenizer {
     throw InputError::at(name_, lineNumber_, message, std::string(text));
   }
 
+  /// Records a warning about the current line. Of each kind the first few are kept, where a
+  /// file with thousands would bury everything else; finish() counts the rest.
+  void warn(const std::string& kind, const std::string& message) {
+    constexpr int kShown = 3;
+    if (++warned_[kind] <= kShown && sink_)
+      sink_->push_back(name_ + ":" + std::to_string(lineNumber_) + ": " + message);
+  }
+
+  /// Sends the counts of the warnings warn() held back.
+  void finish() {
+    if (!sink_) return;
+    for (const auto& [kind, count] : warned_)
+      if (count > 3)
+        sink_->push_back(name_ + ": ... and " + std::to_string(count - 3) + " more lines with " +
+                         kind);
+  }
+
+  void setSink(Warnings* sink) { sink_ = sink; }
+  Warnings* sink() const { return sink_; }
+  const std::string& name() const { return name_; }
+
  private:
   void split() {
     tokens_.clear();
     // Cutting the comment off, rather than just stopping before it, leaves every token followed
-    // by a blank or the terminating NUL, which is where strtod and strtoll stop.
-    const std::size_t comment = line_.find('#');
+    // by a blank or the terminating NUL, which is where strtod and strtoll stop. IBAMR's three
+    // comment characters (IBStandardInitializer's discard_comments).
+    const std::size_t comment = line_.find_first_of("#!%");
     if (comment != std::string::npos) {
       line_.erase(comment);
     }
@@ -164,9 +188,12 @@ class LineTokenizer {
   std::string line_;
   std::vector<std::string_view> tokens_;
   long lineNumber_ = 0;
+  Warnings* sink_ = nullptr;
+  std::map<std::string, int> warned_;
 };
 
-/// Reads the first data line, which must hold the number of records alone.
+/// Reads the first data line, which starts with the number of records; the rest of the line is
+/// ignored, as IBAMR does (its files write "48 vertices" or "48 # vertices").
 std::int64_t readCount(LineTokenizer& lines, const Noun& noun) {
   if (!lines.next()) {
     lines.fail(
@@ -174,7 +201,6 @@ std::int64_t readCount(LineTokenizer& lines, const Noun& noun) {
         {});
   }
   const std::string what = std::string("the number of ") + noun.plural;
-  lines.requireValues(1, 1, ("the first line must hold only " + what + ", as one value").c_str());
   const std::int64_t count = lines.integer(0, what.c_str());
   if (count < 0) {
     lines.fail(what + " is negative", lines.token(0));
@@ -207,47 +233,79 @@ std::int64_t nodeIndex(const LineTokenizer& lines, std::size_t i, std::int64_t n
   return node;
 }
 
+/// What follows the records the count line announces.
+enum class Trailing {
+  /// IBAMR's files: ignored with a warning, as IBAMR reads exactly the announced records (real
+  /// files rely on it: a spring file announcing 799 springs and holding 800).
+  Ignored,
+  /// Hooke's own one-value-per-item files: a count that disagrees with the data is corruption.
+  Rejected,
+};
+
 /// Hands each of the `count` data lines after the count line to `record`, with its 0-based index,
-/// and rejects data beyond them: a count that disagrees with the data is a corrupt file.
+/// then deals with any data beyond them as `trailing` says.
 template <class Record>
-void readRecords(LineTokenizer& lines, std::int64_t count, const Noun& noun, Record&& record) {
+void readRecords(LineTokenizer& lines, std::int64_t count, const Noun& noun, Trailing trailing,
+                 Record&& record) {
   for (std::int64_t k = 0; k < count; ++k) {
     if (!lines.next()) {
       lines.fail("expected " + countOf(count, noun) + ", file ends after " + std::to_string(k), {});
     }
     record(k);
   }
-  if (lines.next()) {
+  if (!lines.next()) return;
+  if (trailing == Trailing::Rejected)
     lines.fail("extra data after the " + countOf(count, noun) + " the first line announces",
                lines.data());
-  }
+  const long first = lines.lineNumber();
+  long more = 1;
+  while (lines.next()) ++more;
+  if (auto* sink = lines.sink())
+    sink->push_back(lines.name() + ":" + std::to_string(first) + ": " + std::to_string(more) +
+                    " data line" + (more == 1 ? "" : "s") + " after the " + countOf(count, noun) +
+                    " the first line announces, ignored (as IBAMR does)");
+}
+
+/// A line with more values than the record needs: IBAMR ignores the rest, so Hooke does too,
+/// and says so once a file.
+void noteExtraValues(LineTokenizer& lines, std::size_t used, const char* record) {
+  if (lines.size() > used)
+    lines.warn("values beyond " + std::string(record) + ", ignored (as IBAMR does)",
+               std::to_string(lines.size()) + " values; only the first " + std::to_string(used) +
+                   " (" + record + ") are read, as IBAMR does");
 }
 
 std::ifstream openForReading(const std::string& path) { return openTextFile(path); }
 
 }  // namespace
 
-std::vector<double> readVertices(std::istream& in, const std::string& name) {
+std::vector<double> readVertices(std::istream& in, const std::string& name, Warnings* warnings) {
   LineTokenizer lines(in, name);
+  lines.setSink(warnings);
   const std::int64_t count = readCount(lines, kVertex);
   std::vector<double> positions;
   positions.reserve(3 * lines.reservation(count));
-  readRecords(lines, count, kVertex, [&](std::int64_t) {
-    lines.requireValues(2, 3, "a vertex line must hold 2 or 3 values (x y [z])");
+  readRecords(lines, count, kVertex, Trailing::Ignored, [&](std::int64_t) {
+    lines.requireValues(2, std::numeric_limits<std::size_t>::max(),
+                        "a vertex line must hold 2 or 3 values (x y [z])");
+    noteExtraValues(lines, 3, "x y z");
     positions.push_back(lines.real(0, "x coordinate"));
     positions.push_back(lines.real(1, "y coordinate"));
-    positions.push_back(lines.size() == 3 ? lines.real(2, "z coordinate") : 0.0);
+    positions.push_back(lines.size() >= 3 ? lines.real(2, "z coordinate") : 0.0);
   });
+  lines.finish();
   return positions;
 }
 
-std::vector<double> readVertexFile(const std::string& path) {
+std::vector<double> readVertexFile(const std::string& path, Warnings* warnings) {
   std::ifstream in = openForReading(path);
-  return readVertices(in, path);
+  return readVertices(in, path, warnings);
 }
 
-SpringData readSprings(std::istream& in, const std::string& name, std::int64_t numNodes) {
+SpringData readSprings(std::istream& in, const std::string& name, std::int64_t numNodes,
+                       Warnings* warnings) {
   LineTokenizer lines(in, name);
+  lines.setSink(warnings);
   const std::int64_t count = readCount(lines, kSpring);
   SpringData springs;
   std::map<std::pair<std::int64_t, std::int64_t>, long> seen;
@@ -255,16 +313,11 @@ SpringData readSprings(std::istream& in, const std::string& name, std::int64_t n
   springs.nodes.reserve(2 * reservation);
   springs.stiffness.reserve(reservation);
   springs.restLength.reserve(reservation);
-  readRecords(lines, count, kSpring, [&](std::int64_t spring) {
+  readRecords(lines, count, kSpring, Trailing::Ignored, [&](std::int64_t spring) {
     lines.requireValues(4, std::numeric_limits<std::size_t>::max(),
                         "a spring line must hold at least 4 values (i j stiffness rest_length)");
     const std::int64_t i = nodeIndex(lines, 0, numNodes);
     const std::int64_t j = nodeIndex(lines, 1, numNodes);
-    if (i == j) {
-      lines.fail(
-          "spring " + std::to_string(spring) + " joins node " + std::to_string(i) + " to itself",
-          lines.data());
-    }
     const double stiffness = lines.real(2, "stiffness");
     if (stiffness < 0.0) {
       lines.fail("stiffness is negative", lines.token(2));
@@ -273,25 +326,40 @@ SpringData readSprings(std::istream& in, const std::string& name, std::int64_t n
     if (restLength < 0.0) {
       lines.fail("rest length is negative", lines.token(3));
     }
+    // Column 5 is IBAMR's force-function index; 0 is its default, the linear law.
+    if (lines.size() > 4 && lines.token(4) != "0")
+      lines.warn("a force-function index that is not 0",
+                 "force-function index '" + std::string(lines.token(4)) +
+                     "' is not 0; Hooke applies the linear spring law to every spring");
+    // IBAMR accepts a spring from a node to itself and it exerts no force (IBStandardForceGen).
+    if (i == j) {
+      lines.warn("a spring from a node to itself",
+                 "spring " + std::to_string(spring) + " joins node " + std::to_string(i) +
+                     " to itself; it exerts no force and is left out, as in IBAMR");
+      return;
+    }
+    // IBAMR keys springs by their node pair and keeps the first of a repeat.
+    const auto pair = std::make_pair(std::min(i, j), std::max(i, j));
+    const auto [it, fresh] = seen.emplace(pair, lines.lineNumber());
+    if (!fresh) {
+      lines.warn("a repeated spring", "spring " + std::to_string(spring) + " joins nodes " +
+                                          std::to_string(i) + " and " + std::to_string(j) +
+                                          " again (first on line " + std::to_string(it->second) +
+                                          "); skipped, as IBAMR skips it");
+      return;
+    }
     springs.nodes.push_back(i);
     springs.nodes.push_back(j);
     springs.stiffness.push_back(stiffness);
     springs.restLength.push_back(restLength);
-    // IBAMR allows several springs between one pair (they add); often it is a mistake, so say so.
-    const auto pair = std::make_pair(std::min(i, j), std::max(i, j));
-    const auto [it, fresh] = seen.emplace(pair, lines.lineNumber());
-    if (!fresh)
-      springs.warnings.push_back(name + ":" + std::to_string(lines.lineNumber()) + ": spring " +
-                                 std::to_string(spring) + " joins nodes " + std::to_string(i) +
-                                 " and " + std::to_string(j) + " again (first on line " +
-                                 std::to_string(it->second) + "); both act");
   });
+  lines.finish();
   return springs;
 }
 
-SpringData readSpringFile(const std::string& path, std::int64_t numNodes) {
+SpringData readSpringFile(const std::string& path, std::int64_t numNodes, Warnings* warnings) {
   std::ifstream in = openForReading(path);
-  return readSprings(in, path, numNodes);
+  return readSprings(in, path, numNodes, warnings);
 }
 
 std::vector<double> readMasses(std::istream& in, const std::string& name, std::int64_t numNodes) {
@@ -300,7 +368,7 @@ std::vector<double> readMasses(std::istream& in, const std::string& name, std::i
   requireOnePer(lines, count, numNodes, kMass, kNode);
   std::vector<double> masses;
   masses.reserve(lines.reservation(count));
-  readRecords(lines, count, kMass, [&](std::int64_t) {
+  readRecords(lines, count, kMass, Trailing::Rejected, [&](std::int64_t) {
     lines.requireValues(1, 1, "a mass line must hold exactly 1 value");
     const double mass = lines.real(0, "mass");
     if (mass <= 0.0) {
@@ -323,7 +391,7 @@ std::vector<double> readVelocities(std::istream& in, const std::string& name,
   requireOnePer(lines, count, numNodes, kVelocity, kNode);
   std::vector<double> velocities;
   velocities.reserve(3 * lines.reservation(count));
-  readRecords(lines, count, kVelocity, [&](std::int64_t) {
+  readRecords(lines, count, kVelocity, Trailing::Rejected, [&](std::int64_t) {
     lines.requireValues(3, 3, "a velocity line must hold exactly 3 values (vx vy vz)");
     velocities.push_back(lines.real(0, "x velocity"));
     velocities.push_back(lines.real(1, "y velocity"));
@@ -338,21 +406,24 @@ std::vector<double> readVelocityFile(const std::string& path, std::int64_t numNo
 }
 
 std::vector<std::int64_t> readAnchors(std::istream& in, const std::string& name,
-                                      std::int64_t numNodes) {
+                                      std::int64_t numNodes, Warnings* warnings) {
   LineTokenizer lines(in, name);
+  lines.setSink(warnings);
   const std::int64_t count = readCount(lines, kAnchor);
   std::vector<std::int64_t> anchors;
   anchors.reserve(lines.reservation(count));
-  readRecords(lines, count, kAnchor, [&](std::int64_t) {
-    lines.requireValues(1, 1, "an anchor line must hold exactly 1 value (a node index)");
+  readRecords(lines, count, kAnchor, Trailing::Ignored, [&](std::int64_t) {
+    noteExtraValues(lines, 1, "the node index");
     anchors.push_back(nodeIndex(lines, 0, numNodes));
   });
+  lines.finish();
   return anchors;
 }
 
-std::vector<std::int64_t> readAnchorFile(const std::string& path, std::int64_t numNodes) {
+std::vector<std::int64_t> readAnchorFile(const std::string& path, std::int64_t numNodes,
+                                         Warnings* warnings) {
   std::ifstream in = openForReading(path);
-  return readAnchors(in, path, numNodes);
+  return readAnchors(in, path, numNodes, warnings);
 }
 
 PointLoadData readPointLoads(std::istream& in, const std::string& name, std::int64_t numNodes) {
@@ -362,7 +433,7 @@ PointLoadData readPointLoads(std::istream& in, const std::string& name, std::int
   const std::size_t reservation = lines.reservation(count);
   loads.nodes.reserve(reservation);
   loads.forces.reserve(3 * reservation);
-  readRecords(lines, count, kPointLoad, [&](std::int64_t) {
+  readRecords(lines, count, kPointLoad, Trailing::Rejected, [&](std::int64_t) {
     lines.requireValues(4, 4, "a point load line must hold exactly 4 values (i fx fy fz)");
     const std::int64_t node = nodeIndex(lines, 0, numNodes);
     const double fx = lines.real(1, "x force");
@@ -381,8 +452,10 @@ PointLoadData readPointLoadFile(const std::string& path, std::int64_t numNodes) 
   return readPointLoads(in, path, numNodes);
 }
 
-TargetData readTargets(std::istream& in, const std::string& name, std::int64_t numNodes) {
+TargetData readTargets(std::istream& in, const std::string& name, std::int64_t numNodes,
+                       Warnings* warnings) {
   LineTokenizer lines(in, name);
+  lines.setSink(warnings);
   const std::int64_t count = readCount(lines, kTarget);
   TargetData targets;
   const std::size_t reservation = lines.reservation(count);
@@ -392,34 +465,121 @@ TargetData readTargets(std::istream& in, const std::string& name, std::int64_t n
   // The line each node was first listed on, to name both lines of a repeat.
   std::unordered_map<std::int64_t, long> lineOf;
   lineOf.reserve(reservation);
-  readRecords(lines, count, kTarget, [&](std::int64_t) {
-    lines.requireValues(2, 3, "a target line must hold 2 or 3 values (i kappa [eta])");
+  readRecords(lines, count, kTarget, Trailing::Ignored, [&](std::int64_t) {
+    lines.requireValues(2, std::numeric_limits<std::size_t>::max(),
+                        "a target line must hold 2 or 3 values (i kappa [eta])");
+    noteExtraValues(lines, 3, "i kappa eta");
     const std::int64_t node = nodeIndex(lines, 0, numNodes);
-    const auto [first, isNew] = lineOf.emplace(node, lines.lineNumber());
-    if (!isNew) {
-      lines.fail("node " + std::to_string(node) + " has a target on line " +
-                     std::to_string(first->second) + " and again on line " +
-                     std::to_string(lines.lineNumber()),
-                 lines.data());
-    }
     const double stiffness = lines.real(1, "stiffness (kappa)");
     if (stiffness < 0.0) {
       lines.fail("stiffness (kappa) is negative", lines.token(1));
     }
-    const double damping = lines.size() == 3 ? lines.real(2, "damping (eta)") : 0.0;
+    const double damping = lines.size() >= 3 ? lines.real(2, "damping (eta)") : 0.0;
     if (damping < 0.0) {
       lines.fail("damping (eta) is negative", lines.token(2));
+    }
+    // IBAMR keeps a node's first target point and skips a repeat with a warning.
+    const auto [first, isNew] = lineOf.emplace(node, lines.lineNumber());
+    if (!isNew) {
+      lines.warn("a repeated target", "node " + std::to_string(node) + " has a target on line " +
+                                          std::to_string(first->second) +
+                                          " already; this one is skipped, as IBAMR skips it");
+      return;
     }
     targets.nodes.push_back(node);
     targets.stiffness.push_back(stiffness);
     targets.damping.push_back(damping);
   });
+  lines.finish();
   return targets;
 }
 
-TargetData readTargetFile(const std::string& path, std::int64_t numNodes) {
+TargetData readTargetFile(const std::string& path, std::int64_t numNodes, Warnings* warnings) {
   std::ifstream in = openForReading(path);
-  return readTargets(in, path, numNodes);
+  return readTargets(in, path, numNodes, warnings);
+}
+
+BeamData readBeams(std::istream& in, const std::string& name, std::int64_t numNodes,
+                   Warnings* warnings) {
+  LineTokenizer lines(in, name);
+  lines.setSink(warnings);
+  const std::int64_t count = readCount(lines, kBeam);
+  BeamData beams;
+  const std::size_t reservation = lines.reservation(count);
+  beams.nodes.reserve(3 * reservation);
+  beams.rigidity.reserve(reservation);
+  beams.curvature.reserve(3 * reservation);
+  readRecords(lines, count, kBeam, Trailing::Ignored, [&](std::int64_t beam) {
+    lines.requireValues(
+        4, std::numeric_limits<std::size_t>::max(),
+        "a beam line must hold at least 4 values (prev curr next rigidity [curvature])");
+    noteExtraValues(lines, 7, "prev curr next rigidity cx cy cz");
+    std::int64_t nodes[3];
+    for (int a = 0; a < 3; ++a) nodes[a] = nodeIndex(lines, a, numNodes);
+    if (nodes[1] == nodes[0] || nodes[1] == nodes[2])
+      lines.fail("beam " + std::to_string(beam) + " bends at node " + std::to_string(nodes[1]) +
+                     ", which is also one of its ends",
+                 lines.data());
+    const double rigidity = lines.real(3, "rigidity");
+    if (rigidity < 0.0) lines.fail("rigidity is negative", lines.token(3));
+    // IBAMR reads NDIM components or none; a 2-D file's two mean cz = 0.
+    if (lines.size() == 5)
+      lines.fail("incomplete curvature: give 2 or 3 components, or none", lines.data());
+    beams.nodes.insert(beams.nodes.end(), nodes, nodes + 3);
+    beams.rigidity.push_back(rigidity);
+    for (std::size_t a = 0; a < 3; ++a)
+      beams.curvature.push_back(
+          4 + a < std::min<std::size_t>(lines.size(), 7) ? lines.real(4 + a, "curvature") : 0.0);
+  });
+  lines.finish();
+  return beams;
+}
+
+BeamData readBeamFile(const std::string& path, std::int64_t numNodes, Warnings* warnings) {
+  std::ifstream in = openForReading(path);
+  return readBeams(in, path, numNodes, warnings);
+}
+
+MassivePointData readMassivePoints(std::istream& in, const std::string& name, std::int64_t numNodes,
+                                   Warnings* warnings) {
+  LineTokenizer lines(in, name);
+  lines.setSink(warnings);
+  const std::int64_t count = readCount(lines, kMassivePoint);
+  MassivePointData points;
+  std::unordered_map<std::int64_t, std::pair<std::size_t, long>> where;  // node: (record, line)
+  readRecords(lines, count, kMassivePoint, Trailing::Ignored, [&](std::int64_t) {
+    lines.requireValues(3, std::numeric_limits<std::size_t>::max(),
+                        "a massive point line must hold 3 values (i mass kappa)");
+    noteExtraValues(lines, 3, "i mass kappa");
+    const std::int64_t node = nodeIndex(lines, 0, numNodes);
+    const double mass = lines.real(1, "mass");
+    if (mass < 0.0) lines.fail("mass is negative", lines.token(1));
+    const double stiffness = lines.real(2, "stiffness (kappa)");
+    if (stiffness < 0.0) lines.fail("stiffness (kappa) is negative", lines.token(2));
+    // IBAMR stores them by node, so a later line replaces an earlier one.
+    const auto [it, fresh] = where.emplace(node, std::make_pair(points.nodes.size(), 0L));
+    if (!fresh) {
+      lines.warn("a repeated node", "node " + std::to_string(node) + " already has a massive " +
+                                        "point on line " + std::to_string(it->second.second) +
+                                        "; this line replaces it, as in IBAMR");
+      points.mass[it->second.first] = mass;
+      points.stiffness[it->second.first] = stiffness;
+      it->second.second = lines.lineNumber();
+      return;
+    }
+    it->second.second = lines.lineNumber();
+    points.nodes.push_back(node);
+    points.mass.push_back(mass);
+    points.stiffness.push_back(stiffness);
+  });
+  lines.finish();
+  return points;
+}
+
+MassivePointData readMassivePointFile(const std::string& path, std::int64_t numNodes,
+                                      Warnings* warnings) {
+  std::ifstream in = openForReading(path);
+  return readMassivePoints(in, path, numNodes, warnings);
 }
 
 std::vector<double> readLinkValues(std::istream& in, const std::string& name, std::int64_t numLinks,
@@ -435,7 +595,7 @@ std::vector<double> readLinkValues(std::istream& in, const std::string& name, st
   requireOnePer(lines, count, numLinks, noun, kLink);
   std::vector<double> values;
   values.reserve(lines.reservation(count));
-  readRecords(lines, count, noun, [&](std::int64_t) {
+  readRecords(lines, count, noun, Trailing::Rejected, [&](std::int64_t) {
     lines.requireValues(1, 1, rule.c_str());
     const double value = lines.real(0, quantity.c_str());
     if (value < 0.0) {

@@ -7,7 +7,8 @@
 
 namespace hooke {
 
-DistributedNetwork::DistributedNetwork(const Network& global, Teuchos::RCP<const Comm> comm)
+DistributedNetwork::DistributedNetwork(const Network& global, Teuchos::RCP<const Comm> comm,
+                                       const std::vector<const Stencil*>& stencils)
     : comm_(std::move(comm)),
       numGlobalNodes_(global.numNodes()),
       numGlobalLinks_(global.numLinks()) {
@@ -31,6 +32,17 @@ DistributedNetwork::DistributedNetwork(const Network& global, Teuchos::RCP<const
     globalLinks_.push_back(l);
     if (!ownI) ghosts.push_back(i);
     if (!ownJ) ghosts.push_back(j);
+  }
+  for (const Stencil* stencil : stencils) {
+    LocalStencil& local = stencils_.emplace_back();
+    local.arity = stencil->arity;
+    for (std::int64_t g = 0; g < stencil->numGroups(); ++g) {
+      const auto first = stencil->nodes.begin() + stencil->arity * g;
+      if (std::none_of(first, first + stencil->arity, owned)) continue;
+      local.groups.push_back(g);
+      for (auto node = first; node != first + stencil->arity; ++node)
+        if (!owned(*node)) ghosts.push_back(*node);
+    }
   }
   std::sort(ghosts.begin(), ghosts.end());
   ghosts.erase(std::unique(ghosts.begin(), ghosts.end()), ghosts.end());
@@ -58,6 +70,24 @@ DistributedNetwork::DistributedNetwork(const Network& global, Teuchos::RCP<const
   }
   Kokkos::deep_copy(linkNodes_, linkNodesMirror);
   buildIncidence();
+  for (size_t s = 0; s < stencils.size(); ++s) {
+    LocalStencil& local = stencils_[s];
+    const int arity = local.arity;
+    local.nodes.reserve(arity * local.groups.size());
+    for (const std::int64_t g : local.groups)
+      for (int a = 0; a < arity; ++a)
+        local.nodes.push_back(overlapIndex(stencils[s]->nodes[arity * g + a]));
+    // Groups are in global order, so filling each node's list in group order sorts it.
+    local.start.assign(numOwned_ + 1, 0);
+    for (const LocalOrdinal n : local.nodes)
+      if (n < numOwned_) ++local.start[n + 1];
+    for (LocalOrdinal k = 0; k < numOwned_; ++k) local.start[k + 1] += local.start[k];
+    local.entries.resize(local.start[numOwned_]);
+    std::vector<LocalOrdinal> next(local.start.begin(), local.start.end() - 1);
+    for (size_t e = 0; e < local.nodes.size(); ++e)
+      if (local.nodes[e] < numOwned_)
+        local.entries[next[local.nodes[e]]++] = static_cast<LocalOrdinal>(e);
+  }
 
   std::vector<GlobalOrdinal> overlapDofs(kDim * overlapNodes_.size());
   for (size_t n = 0; n < overlapNodes_.size(); ++n)

@@ -1,5 +1,7 @@
 #include "hooke/problem/step_problem.hpp"
 
+#include "hooke/effects/registry.hpp"
+
 #include <Kokkos_Timer.hpp>
 #include <Teuchos_CommHelpers.hpp>
 #include <Thyra_TpetraLinearOp.hpp>
@@ -23,9 +25,10 @@ ConstDofView column(const Vector& v) {
 }  // namespace
 
 StepProblem::StepProblem(const DistributedNetwork& network, const Network& global,
-                         std::vector<std::unique_ptr<Effect>> effects)
+                         JacobianGraph graph, std::vector<std::unique_ptr<Effect>> effects)
     : network_(network),
-      graph_(buildJacobianGraph(network)),
+      graph_(std::move(graph)),
+      columns_(graph_.graph->getLocalGraphDevice().entries),
       masses_(network.ownedNodeValues(global.masses, "hooke::masses")),
       effects_(std::move(effects)),
       predictor_(Teuchos::rcp(new Vector(network.dofMap()))),
@@ -138,7 +141,6 @@ void StepProblem::constrainPinned(const DofView& r, const ValuesView& values) co
   const auto pinned = isPinned_;
   const auto layout = graph_.layout;
   const auto M = masses_;
-  const auto& incidence = network_.incidence();
   const LocalOrdinal numOwned = network_.numOwnedNodes();
   const bool tangent = values.extent(0) > 0;
   Kokkos::parallel_for(
@@ -152,15 +154,17 @@ void StepProblem::constrainPinned(const DofView& r, const ValuesView& values) co
         layout.addDiagonal(values, k, M(k));
       });
   if (!tangent) return;
-  // Columns: a free node's block coupling it to a pinned neighbour.
-  const auto start = incidence.start, other = incidence.other;
+  // Columns: a free node's block coupling it to a pinned node, by a link or a stencil. Every
+  // block of row 3k starts at a column 3n (the dofs of node n) of the overlap map.
+  const auto columns = columns_;
   Kokkos::parallel_for(
       "hooke::StepProblem::pinnedColumns", Kokkos::RangePolicy<ExecutionSpace>(0, numOwned),
       KOKKOS_LAMBDA(const LocalOrdinal k) {
         if (pinned(k)) return;
         const double zero[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
-        for (LocalOrdinal i = start(k); i < start(k + 1); ++i)
-          if (pinned(other(i))) layout.setBlock(values, k, layout.endBlock(i), 1.0, zero);
+        const size_t start = layout.rowStart(k);
+        for (LocalOrdinal offset = 0; offset < layout.rowLength(k); offset += kDim)
+          if (pinned(columns(start + offset) / kDim)) layout.setBlock(values, k, offset, 1.0, zero);
       });
 }
 
@@ -204,7 +208,8 @@ void StepProblem::evaluate(const Vector& x, Vector* residual, CrsMatrix* jacobia
   };
   // When the first effect writes every entry of J's owned rows, J is not zeroed first and the
   // masses are added after it (the same sums, in the same order).
-  const bool firstWrites = jacobian && !effects_.empty() && effects_.front()->writesEveryEntry();
+  const bool firstWrites = jacobian && graph_.linkBlocksOnly && !effects_.empty() &&
+                           effects_.front()->writesLinkBlocks();
   if (jacobian) {
     jacobian->resumeFill();
     targets.values = jacobian->getLocalMatrixDevice().values;
@@ -371,6 +376,30 @@ void StepProblem::evalModelImpl(const MEB::InArgs<double>& inArgs,
           ? Teuchos::rcp_dynamic_cast<CrsMatrix>(Extract::getTpetraOperator(W), true)
           : Teuchos::null;
   evaluate(*x, residual.get(), jacobian.get());
+}
+
+Discretization discretize(const Network& global, const Teuchos::ParameterList& effects,
+                          Teuchos::RCP<const Comm> comm, const std::string& directory,
+                          const std::string& scenePath, const EffectRegistry& registry) {
+  Discretization result;
+  const auto plan = registry.plan(effects, global, comm, directory, scenePath, &result.warnings);
+  std::vector<const Stencil*> stencils;
+  for (const auto& effect : plan)
+    if (effect.stencil.arity > 0) stencils.push_back(&effect.stencil);
+  result.network = std::make_unique<DistributedNetwork>(global, comm, stencils);
+  JacobianGraph graph = buildJacobianGraph(*result.network);
+  auto built =
+      EffectRegistry::build(plan, global, *result.network, graph, directory, &result.warnings);
+  result.problem =
+      Teuchos::rcp(new StepProblem(*result.network, global, std::move(graph), std::move(built)));
+  return result;
+}
+
+Discretization discretize(const Network& global, const Teuchos::ParameterList& effects,
+                          Teuchos::RCP<const Comm> comm, const std::string& directory,
+                          const std::string& scenePath) {
+  return discretize(global, effects, std::move(comm), directory, scenePath,
+                    EffectRegistry::builtIn());
 }
 
 }  // namespace hooke

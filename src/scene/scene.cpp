@@ -58,13 +58,47 @@ Teuchos::RCP<ParameterList> validSceneSublist() {
              "IBAMR .spring file (first line M, then i j stiffness rest_length a line), relative "
              "to the XML file's folder; omit for free particles",
              fileName);
-  valid->set("Mass File", "", "One mass a line after a count line; replaces Node Mass when given",
+  valid->set("Mass File", "",
+             "Hooke's own mass file (first line N, then one mass a line; not IBAMR's .mass, which "
+             "lists i mass kappa); replaces Node Mass when given",
              fileName);
   valid->set("Velocity File", "",
              "Initial velocities (count line, then vx vy vz a line); default: at rest", fileName);
   const auto positive = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<double>());
   positive->setMin(std::numeric_limits<double>::min());
   valid->set("Node Mass", 1.0, "Mass of every node (> 0) when no Mass File is given", positive);
+  // IBAMR's structure keys (IBStandardInitializer's input database), for files written for them.
+  const auto number = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<double>());
+  valid->set("Uniform Spring Stiffness", -1.0,
+             "IBAMR's uniform_spring_stiffness: when >= 0, the stiffness of every spring; "
+             "negative: each spring's own",
+             number);
+  valid->set("Uniform Spring Rest Length", -1.0,
+             "IBAMR's uniform_spring_rest_length: when >= 0, the rest length of every spring (not "
+             "scaled by Length Scale Factor); negative: each spring's own",
+             number);
+  valid->set("Length Scale Factor", 1.0,
+             "IBAMR's length_scale_factor (> 0): vertex positions and spring rest lengths are "
+             "multiplied by it",
+             positive);
+  valid->set("Position Shift", Teuchos::Array<double>(3, 0.0),
+             "IBAMR's posn_shift: added to every vertex position after the scaling, three "
+             "components",
+             Teuchos::rcp(new Teuchos::ArrayNumberValidator<double>(number)));
+  valid->set("Massive Points File", "",
+             "IBAMR .mass file (first line M, then 'i mass kappa' a line): node i carries a "
+             "massive point (IBAMR's PenaltyIBMethod), a node of that mass tied to it by a "
+             "zero-rest-length spring of stiffness kappa; massive points are appended after the "
+             "structure's nodes, their springs after its springs",
+             fileName);
+  valid->set("Uniform Boundary Mass", -1.0,
+             "IBAMR's uniform_bdry_mass: when >= 0, every node's massive point has this mass "
+             "(0: none), Massive Points File or not; negative: the file's",
+             number);
+  valid->set("Uniform Boundary Mass Stiffness", -1.0,
+             "IBAMR's uniform_bdry_mass_stiffness: when >= 0, the stiffness of every massive "
+             "point's spring; negative: the file's",
+             number);
   setSublist(*valid, "Effects", *EffectRegistry::builtIn().validParameters(),
              "The effects the scene simulates, one sublist each; an effect not named here is "
              "never built. Springs exist whenever there are links");
@@ -450,6 +484,124 @@ void collectFiles(const ParameterList& list, const std::string& directory,
   }
 }
 
+/// IBAMR finds a structure's files by its name (name.spring, name.beam, ...); Hooke reads only the
+/// files a scene names. One lying next to the vertex file that the scene neither reads nor
+/// replaces by another file of its kind was likely meant to act, so a warning names it and what
+/// would read it.
+void noteUnreadStructureFiles(const ParameterList& scene, const std::string& vertexFile,
+                              const std::vector<std::string>& inputs,
+                              std::vector<std::string>& warnings) {
+  const fs::path vertex(vertexFile);
+  if (vertex.extension() != ".vertex") return;
+  struct Kind {
+    const char* extension;
+    std::vector<const char*> key;  ///< the scene key that reads a file of this kind, if any
+    const char* what;
+  };
+  static const Kind kKinds[] = {
+      {".spring", {"Spring File"}, "give it as Scene/Spring File"},
+      {".target",
+       {"Effects", "Target Points", "File"},
+       "give it as Scene/Effects/Target Points/File"},
+      {".anchor",
+       {"Effects", "Pinned Nodes", "File"},
+       "give it as Scene/Effects/Pinned Nodes/File"},
+      {".mass", {"Massive Points File"}, "give it as Scene/Massive Points File"},
+      {".beam", {"Effects", "Beams", "File"}, "give it as Scene/Effects/Beams/File"},
+      {".xspring", {}, "Hooke does not read IBAMR's cross-structure springs"},
+      {".rod", {}, "Hooke does not read IBAMR's rods"},
+      {".director", {}, "Hooke does not read IBAMR's directors"},
+      {".inst", {}, "Hooke does not read IBAMR's instrumentation"},
+      {".source", {}, "Hooke does not read IBAMR's sources"}};
+  const auto named = [&](const std::vector<const char*>& key) {
+    const ParameterList* list = &scene;
+    for (std::size_t k = 0; k + 1 < key.size(); ++k) {
+      if (!list->isSublist(key[k])) return false;
+      list = &list->sublist(key[k]);
+    }
+    return list->isType<std::string>(key.back()) && !list->get<std::string>(key.back()).empty();
+  };
+  for (const auto& kind : kKinds) {
+    fs::path sibling = vertex;
+    sibling.replace_extension(kind.extension);
+    std::error_code error;
+    if (!fs::is_regular_file(sibling, error) || (!kind.key.empty() && named(kind.key))) continue;
+    const auto isSibling = [&](const std::string& input) {
+      return fs::equivalent(input, sibling, error);
+    };
+    if (std::none_of(inputs.begin(), inputs.end(), isSibling))
+      warnings.push_back(sibling.string() +
+                         " lies next to the vertex file, as IBAMR files of one structure do, but "
+                         "the scene does not read it: " +
+                         kind.what);
+  }
+}
+
+/// IBAMR's structure keys, in IBAMR's order: positions and rest lengths scaled, positions shifted,
+/// then the uniform values (not scaled) replace the springs' own.
+void applyStructureKeys(const ParameterList& scene, const std::string& springFile, Network& network,
+                        std::vector<std::string>& warnings) {
+  const double scale = scene.get<double>("Length Scale Factor");
+  const auto& shift = scene.get<Teuchos::Array<double>>("Position Shift");
+  if (shift.size() != 3)
+    throw InputError("Scene/Position Shift: expected 3 components, got " +
+                     std::to_string(shift.size()));
+  for (size_t i = 0; i < network.positions.size(); ++i)
+    network.positions[i] = scale * network.positions[i] + shift[i % 3];
+  for (double& restLength : network.restLength) restLength *= scale;
+  if (const double stiffness = scene.get<double>("Uniform Spring Stiffness"); stiffness >= 0)
+    std::fill(network.stiffness.begin(), network.stiffness.end(), stiffness);
+  if (const double restLength = scene.get<double>("Uniform Spring Rest Length"); restLength >= 0)
+    std::fill(network.restLength.begin(), network.restLength.end(), restLength);
+  // IBAMR warns of it, once a file: a spring without stiffness is mostly a forgotten uniform
+  // value (IBAMR's ex3 files hold 0 and its input file gives the stiffness).
+  const auto zero = std::count(network.stiffness.begin(), network.stiffness.end(), 0.0);
+  if (zero > 0 && !springFile.empty())
+    warnings.push_back(springFile + ": " + std::to_string(zero) + " of " +
+                       std::to_string(network.stiffness.size()) +
+                       " springs have zero stiffness and exert no force (IBAMR warns of it "
+                       "too); Scene/Uniform Spring Stiffness gives them one");
+}
+
+/// IBAMR's massive points (PenaltyIBMethod): a node of mass m on a zero-rest-length spring of
+/// stiffness kappa to each structure node that has one, at the node's position and velocity.
+/// They are appended, so the structure keeps its node and spring numbers.
+void addMassivePoints(const ParameterList& scene, const std::string& directory, Network& network,
+                      std::vector<std::string>& warnings) {
+  const auto file = scene.get<std::string>("Massive Points File");
+  const double uniformMass = scene.get<double>("Uniform Boundary Mass");
+  const double uniformStiffness = scene.get<double>("Uniform Boundary Mass Stiffness");
+  const std::int64_t n = network.numNodes();
+  std::vector<double> mass(n, 0.0), stiffness(n, 0.0);
+  if (!file.empty()) {
+    const auto points = io::readMassivePointFile(resolve(directory, file), n, &warnings);
+    for (size_t p = 0; p < points.nodes.size(); ++p) {
+      mass[points.nodes[p]] = points.mass[p];
+      stiffness[points.nodes[p]] = points.stiffness[p];
+    }
+  }
+  if (uniformMass >= 0) std::fill(mass.begin(), mass.end(), uniformMass);
+  if (uniformStiffness >= 0) std::fill(stiffness.begin(), stiffness.end(), uniformStiffness);
+  std::int64_t loose = 0;
+  for (std::int64_t i = 0; i < n; ++i) {
+    if (mass[i] == 0) continue;
+    const std::int64_t point = network.numNodes();
+    for (int a = 0; a < 3; ++a) {
+      network.positions.push_back(network.positions[3 * i + a]);
+      network.velocities.push_back(network.velocities[3 * i + a]);
+    }
+    network.masses.push_back(mass[i]);
+    network.linkNodes.insert(network.linkNodes.end(), {i, point});
+    network.stiffness.push_back(stiffness[i]);
+    network.restLength.push_back(0.0);
+    loose += stiffness[i] == 0;
+  }
+  if (loose > 0)
+    warnings.push_back("Scene: " + std::to_string(loose) +
+                       " massive points have zero stiffness: they move on their own, tied to "
+                       "nothing");
+}
+
 /// `warnings`: what the files hold that is allowed but often a mistake.
 Network readNetwork(const ParameterList& scene, const std::string& directory,
                     const std::string& scenePath, bool hasGenerator,
@@ -467,17 +619,10 @@ Network readNetwork(const ParameterList& scene, const std::string& directory,
       throw InputError::at(scenePath, 0,
                            "Scene: no nodes; give 'Vertex File' (and 'Spring File') or a "
                            "'Generator' sublist");
-    network.positions = io::readVertexFile(resolve(directory, vertexFile));
+    network.positions = io::readVertexFile(resolve(directory, vertexFile), &warnings);
     const auto n = static_cast<std::int64_t>(network.positions.size() / 3);
     if (!springFile.empty()) {
-      auto springs = io::readSpringFile(resolve(directory, springFile), n);
-      // The first few say where to look; thousands would bury everything else.
-      constexpr std::size_t kShown = 10;
-      for (std::size_t w = 0; w < std::min(kShown, springs.warnings.size()); ++w)
-        warnings.push_back(springs.warnings[w]);
-      if (springs.warnings.size() > kShown)
-        warnings.push_back("... and " + std::to_string(springs.warnings.size() - kShown) +
-                           " more repeated springs in " + springFile);
+      auto springs = io::readSpringFile(resolve(directory, springFile), n, &warnings);
       network.linkNodes = std::move(springs.nodes);
       network.stiffness = std::move(springs.stiffness);
       network.restLength = std::move(springs.restLength);
@@ -491,6 +636,8 @@ Network readNetwork(const ParameterList& scene, const std::string& directory,
   network.velocities = velocityFile.empty()
                            ? std::vector<double>(3 * n, 0.0)
                            : io::readVelocityFile(resolve(directory, velocityFile), n);
+  applyStructureKeys(scene, springFile, network, warnings);
+  addMassivePoints(scene, directory, network, warnings);
   network.check(scenePath);
   return network;
 }
@@ -648,9 +795,15 @@ Scene loadScene(const std::string& path, const SceneOptions& options,
     });
   } else {
     onRootOrThrow(comm, [&] {
+      const std::size_t before = scene.warnings.size();
       scene.network =
           readNetwork(params->sublist("Scene"), scene.directory, path, false, scene.warnings);
-      for (const auto& warning : scene.warnings) std::cerr << "hooke: warning: " << warning << '\n';
+      noteUnreadStructureFiles(
+          params->sublist("Scene"),
+          resolve(scene.directory, params->sublist("Scene").get<std::string>("Vertex File")),
+          scene.inputs, scene.warnings);
+      for (std::size_t w = before; w < scene.warnings.size(); ++w)
+        std::cerr << "hooke: warning: " << scene.warnings[w] << '\n';
     });
     auto& net = scene.network;
     broadcastVector(comm, net.positions);

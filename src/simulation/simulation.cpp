@@ -3,7 +3,6 @@
 #include "hooke/core/collective.hpp"
 #include "hooke/core/error.hpp"
 #include "hooke/core/interrupt.hpp"
-#include "hooke/effects/registry.hpp"
 #include "hooke/integrators/step_controller.hpp"
 #include "hooke/output/checkpoint.hpp"
 #include "hooke/solvers/linear_solver.hpp"
@@ -16,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 
 namespace hooke {
 
@@ -67,14 +67,17 @@ void checkSymmetry(const StepProblem& problem, const Teuchos::ParameterList& lin
 Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm) : scene_(scene) {
   Kokkos::Timer timer;
   const auto& params = *scene.params;
-  network_ = std::make_unique<DistributedNetwork>(scene.network, comm);
   const auto& sceneParams = params.sublist("Scene");
-  problem_ = Teuchos::rcp(new StepProblem(
-      *network_, scene.network,
-      EffectRegistry::builtIn().build(sceneParams.isSublist("Effects")
-                                          ? sceneParams.sublist("Effects")
-                                          : Teuchos::ParameterList(),
-                                      scene.network, *network_, scene.directory, scene.path)));
+  Discretization discretization = discretize(
+      scene.network,
+      sceneParams.isSublist("Effects") ? sceneParams.sublist("Effects") : Teuchos::ParameterList(),
+      comm, scene.directory, scene.path);
+  network_ = std::move(discretization.network);
+  problem_ = discretization.problem;
+  const auto& effectWarnings = discretization.warnings;
+  // The effects' files are read on rank 0, so its list is the whole one.
+  if (comm->getRank() == 0)
+    for (const auto& warning : effectWarnings) std::cerr << "hooke: warning: " << warning << '\n';
   const auto& linear = params.sublist("Linear Solver");
   checkSymmetry(*problem_, linear, scene.path);
   try {
@@ -162,6 +165,8 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm) : scen
   summary_.scene = scene.path;
   summary_.commandLine = scene.commandLine;
   summary_.inputWarnings = scene.warnings;
+  summary_.inputWarnings.insert(summary_.inputWarnings.end(), effectWarnings.begin(),
+                                effectWarnings.end());
   summary_.parameters = scene.params;
   summary_.method = integrator_->name();
   summary_.ranks = comm->getSize();

@@ -1,7 +1,9 @@
 # The bad-input suite: each case a scene (and data file) here, run on 2 ranks; each must exit
 # with code 1, name the file and line (or key) and the offending value, and leave no output.
-# Three inputs are accepted on purpose (docs/reliability.md): an empty spring file (free
-# particles), 2-D lines mixed into a vertex file (z = 0), and a repeated spring (a warning).
+# Some inputs are accepted on purpose (docs/reliability.md): an empty spring file (free
+# particles), 2-D lines mixed into a vertex file (z = 0), and, by IBAMR's rules with a warning,
+# a repeated spring (the first kept), a spring from a node to itself (no force) and lines after
+# the announced records (ignored).
 set(d ${CMAKE_CURRENT_SOURCE_DIR})
 macro(bad name)
   hooke_expect_error(bad-input.${name} EXIT 1 RANKS 2 ARGS ${d}/${name}.xml ${ARGN})
@@ -12,13 +14,11 @@ bad(unknown-key CONTAINS "unknown-key.xml:7:" "'Output/VTK Evry'" "'VTK Every'")
 bad(wrong-type CONTAINS "wrong-type.xml:7:" "'Time Integration/Number of Steps' must be an integer" "'3.5'")
 bad(missing-file CONTAINS "nowhere.vertex" "cannot open")
 bad(short-vertex CONTAINS "short.vertex:100:" "expected 100 vertices" "after 99")
-bad(long-vertex CONTAINS "long.vertex:5:" "extra data" "'0 0 1'")
 bad(token-vertex CONTAINS "token.vertex:3:" "not a number" "'abc'")
 bad(nan-vertex CONTAINS "nan.vertex:3:" "not finite" "'nan'")
 bad(inf-vertex CONTAINS "inf.vertex:3:" "not finite" "'inf'")
 bad(range-spring CONTAINS "range.spring:3:" "node index 3 is out of range" "'3'")
 bad(negative-spring CONTAINS "negative.spring:3:" "out of range" "'-1'")
-bad(self-spring CONTAINS "self.spring:3:" "to itself" "'2 2 10 1'")
 bad(stiffness-spring CONTAINS "stiffness.spring:2:" "stiffness is negative" "'-10'")
 bad(rest-spring CONTAINS "rest.spring:3:" "rest length is negative" "'-0.5'")
 bad(zero-mass CONTAINS "zero.mass:3:" "not positive" "'0'")
@@ -40,8 +40,8 @@ hooke_expect_error(bad-input.unwritable-output EXIT 1 RANKS 2 KEEP_OUTPUT_DIR
   ARGS ${d}/good.xml --output-dir ${d}/good.vertex/out
   CONTAINS "Output/Directory" "good.vertex/out")
 
-# Accepted inputs.
-foreach(name empty-spring mixed-vertex duplicate-spring)
+# Accepted inputs: each must run to the end, and say what it made of the input.
+foreach(name empty-spring mixed-vertex duplicate-spring self-spring long-vertex)
   add_test(NAME bad-input.accepted.${name}
     COMMAND ${HOOKE_MPIEXEC} 2 $<TARGET_FILE:hooke_app> ${d}/${name}.xml
       --output-dir ${CMAKE_CURRENT_BINARY_DIR}/${name})
@@ -49,4 +49,8 @@ foreach(name empty-spring mixed-vertex duplicate-spring)
     ENVIRONMENT "${HOOKE_TEST_ENV}" PASS_REGULAR_EXPRESSION "hooke: 10 steps of 3 nodes")
 endforeach()
 set_tests_properties(bad-input.accepted.duplicate-spring PROPERTIES PASS_REGULAR_EXPRESSION
-  "duplicate.spring:4: spring 2 joins nodes 1 and 0 again \\\\(first on line 2\\\\); both act")
+  "duplicate.spring:4: spring 2 joins nodes 1 and 0 again \\\\(first on line 2\\\\); skipped.*hooke: 10 steps of 3 nodes")
+set_tests_properties(bad-input.accepted.self-spring PROPERTIES PASS_REGULAR_EXPRESSION
+  "self.spring:3: spring 1 joins node 2 to itself; it exerts no force.*hooke: 10 steps of 3 nodes")
+set_tests_properties(bad-input.accepted.long-vertex PROPERTIES PASS_REGULAR_EXPRESSION
+  "long.vertex:5: 1 data line after the 3 vertices the first line announces, ignored.*hooke: 10 steps of 3 nodes")

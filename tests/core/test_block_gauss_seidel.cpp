@@ -4,7 +4,6 @@
 // Newton matrix of a random network in tension (its 3x3 blocks well conditioned, so round-off
 // stays small), with pins and ghosts (1 and 2 ranks).
 
-#include "hooke/effects/registry.hpp"
 #include "hooke/problem/step_problem.hpp"
 #include "hooke/solvers/block_gauss_seidel.hpp"
 #include "scene_fixture.hpp"
@@ -108,11 +107,11 @@ class BlockGaussSeidelTest : public ::testing::Test {
       </ParameterList>
     </ParameterList>)xml"));
     scene_ = std::make_unique<Scene>(loadScene(xml, SceneOptions(), *comm_));
-    network_ = std::make_unique<DistributedNetwork>(scene_->network, comm_);
-    problem_ = std::make_unique<StepProblem>(
-        *network_, scene_->network,
-        EffectRegistry::builtIn().build(scene_->params->sublist("Scene").sublist("Effects"),
-                                        scene_->network, *network_, dir_->path(), xml));
+    Discretization discretization =
+        discretize(scene_->network, scene_->params->sublist("Scene").sublist("Effects"), comm_,
+                   dir_->path(), xml);
+    network_ = std::move(discretization.network);
+    problem_ = discretization.problem;
     x_ = Teuchos::rcp(new Vector(network_->dofMap()));
     const auto& map = *network_->dofMap();
     for (size_t i = 0; i < map.getNodeNumElements(); ++i)
@@ -145,7 +144,7 @@ class BlockGaussSeidelTest : public ::testing::Test {
   std::unique_ptr<test::ScratchDir> dir_;
   std::unique_ptr<Scene> scene_;
   std::unique_ptr<DistributedNetwork> network_;
-  std::unique_ptr<StepProblem> problem_;
+  Teuchos::RCP<StepProblem> problem_;
   Teuchos::RCP<Vector> x_;
   Teuchos::RCP<CrsMatrix> J_;
 };

@@ -6,7 +6,10 @@
 //  * a damped two-node oscillator and a damped target-point oscillator: their backward-Euler
 //    recurrences in closed form;
 //  * a mass resting on the ground: penetration m g / k;
-//  * pinned nodes: unchanged to the bit after 100 steps, with zero velocity.
+//  * pinned nodes: unchanged to the bit after 100 steps, with zero velocity;
+//  * IBAMR's massive points: a massive point hangs below its pinned node by m g / kappa;
+//  * beams: a clamped cantilever's tip deflection converges to Euler-Bernoulli's P L^3 / (3 EI)
+//    at second order.
 
 #include "hooke/simulation/simulation.hpp"
 #include "scene_fixture.hpp"
@@ -272,6 +275,101 @@ TEST(PinnedNodes, NeverMoveToTheBit) {
       EXPECT_EQ(U[3 * node + a], 0.0) << node;
     }
   EXPECT_LT(X[3 * 143 + 2], -0.1);  // the free far corner fell
+}
+
+// IBAMR's beams with rigidity c = EI / ds^3 are Euler-Bernoulli's bending, discretised by second
+// differences. A cantilever clamped by pinning its first two nodes is clamped at their midpoint,
+// so its length is L - ds/2, and a load P at the tip bends it by P (L - ds/2)^3 / (3 EI) up to
+// O(ds^2). Axial springs at their rest length carry no load and do not change that to first
+// order; the load is small enough (deflection 1e-6 of L) for second-order effects to vanish.
+TEST(Beams, CantileverTipDeflectionConvergesToEulerBernoulliAtSecondOrder) {
+  const auto comm = Teuchos::DefaultComm<int>::getComm();
+  const double L = 2.0, EI = 3.0, P = 4.5e-6;
+  const auto relativeError = [&](int N) {
+    test::ScratchDir dir("cantilever-" + std::to_string(N), *comm);
+    const double ds = L / (N - 1);
+    std::string vertices = std::to_string(N) + "\n", springs = std::to_string(N - 1) + "\n",
+                beams = std::to_string(N - 2) + "\n";
+    for (int k = 0; k < N; ++k) vertices += fmt(k * ds) + " 0 0\n";
+    for (int k = 0; k + 1 < N; ++k)
+      springs += std::to_string(k) + " " + std::to_string(k + 1) + " 1e4 " + fmt(ds) + "\n";
+    for (int k = 1; k + 1 < N; ++k)
+      beams += std::to_string(k - 1) + " " + std::to_string(k) + " " + std::to_string(k + 1) + " " +
+               fmt(EI / (ds * ds * ds)) + "\n";
+    dir.write("beam.vertex", vertices);
+    dir.write("beam.spring", springs);
+    dir.write("beam.beam", beams);
+    dir.write("tip.loads", "1\n" + std::to_string(N - 1) + " 0 " + fmt(P) + " 0\n");
+    // Steps so long that inertia is 1e-12 of the bending stiffness: each step is the static
+    // problem.
+    const Scene scene = makeScene(dir, *comm, R"xml(
+        <Parameter name="Vertex File" type="string" value="beam.vertex"/>
+        <Parameter name="Spring File" type="string" value="beam.spring"/>
+        <Parameter name="Node Mass" type="double" value="1e-3"/>
+        <ParameterList name="Effects">
+          <ParameterList name="Beams"><Parameter name="File" type="string" value="beam.beam"/>
+          </ParameterList>
+          <ParameterList name="Pinned Nodes">
+            <Parameter name="Nodes" type="Array(int)" value="{0, 1}"/></ParameterList>
+          <ParameterList name="Point Loads">
+            <Parameter name="File" type="string" value="tip.loads"/></ParameterList>
+        </ParameterList>)xml",
+                                  1e4, 2);
+    Simulation simulation(scene, comm);
+    simulation.run();
+    const auto X = test::gatherAll(*simulation.state().positions);
+    const double expected = P * std::pow(L - ds / 2, 3) / (3 * EI);
+    EXPECT_NEAR(X[3 * (N - 1)], L, 1e-9 * L);  // no axial load: the tip stays at x = L
+    EXPECT_NEAR(X[3 * (N - 1) + 2], 0.0, 1e-12 * expected);
+    return (X[3 * (N - 1) + 1] - expected) / expected;
+  };
+  const double coarse = relativeError(21), fine = relativeError(41);
+  EXPECT_LT(std::abs(coarse), 1e-3);
+  EXPECT_LT(std::abs(fine), 2.5e-4);
+  EXPECT_NEAR(std::log2(coarse / fine), 2.0, 0.1) << coarse << " then " << fine;
+}
+
+// IBAMR's massive points (Scene/Massive Points File and the uniform keys) are nodes appended
+// after the structure's, each on a zero-rest-length spring to its node: under gravity, at rest,
+// each hangs m g / kappa below its node. Steps long enough to be static.
+TEST(MassivePoints, HangBelowTheirNodesByTheirWeightOverTheStiffness) {
+  const auto comm = Teuchos::DefaultComm<int>::getComm();
+  test::ScratchDir dir("massive-points", *comm);
+  dir.write("net.vertex", "3\n0 0 0\n1 0 0\n2 0 0\n");
+  dir.write("net.mass", "2\n0 0.5 200\n2 0.125 100\n");
+  const double g = 9.81;
+  const auto hanging = [&](const std::string& keys) {
+    const Scene scene = makeScene(dir, *comm,
+                                  R"xml(
+        <Parameter name="Vertex File" type="string" value="net.vertex"/>
+        <Parameter name="Node Mass" type="double" value="0.01"/>)xml" +
+                                      keys + R"xml(
+        <ParameterList name="Effects"><ParameterList name="Gravity"/>
+          <ParameterList name="Pinned Nodes">
+            <Parameter name="Nodes" type="Array(int)" value="{0, 1, 2}"/></ParameterList>
+        </ParameterList>)xml",
+                                  1e3, 3);
+    Simulation simulation(scene, comm);
+    simulation.run();
+    return std::make_pair(scene.network, test::gatherAll(*simulation.state().positions));
+  };
+  {
+    const auto [network, X] =
+        hanging(R"xml(<Parameter name="Massive Points File" type="string" value="net.mass"/>)xml");
+    ASSERT_EQ(network.numNodes(), 5);  // the structure's 3, then the points of nodes 0 and 2
+    EXPECT_EQ(network.linkNodes, (std::vector<std::int64_t>{0, 3, 2, 4}));
+    EXPECT_NEAR(X[3 * 3 + 2], -0.5 * g / 200, 1e-12);
+    EXPECT_NEAR(X[3 * 4 + 2], -0.125 * g / 100, 1e-12);
+    EXPECT_NEAR(X[3 * 4], 2.0, 1e-12);
+  }
+  {
+    // IBAMR's uniform keys give every node one, file or not (ex3 has no file).
+    const auto [network, X] =
+        hanging(R"xml(<Parameter name="Uniform Boundary Mass" type="double" value="0.2"/>
+            <Parameter name="Uniform Boundary Mass Stiffness" type="double" value="40"/>)xml");
+    ASSERT_EQ(network.numNodes(), 6);
+    for (int p = 3; p < 6; ++p) EXPECT_NEAR(X[3 * p + 2], -0.2 * g / 40, 1e-12) << p;
+  }
 }
 
 }  // namespace

@@ -1,8 +1,10 @@
 // The assembled Newton matrix J = M + h^2 K against central finite differences of the assembled
 // residual, column by column, on a random 3-D network where many springs are compressed (the
-// rotational term T/R is negative there) -- springs alone, then with each other effect.
-// Runs on 1 and 2 ranks: the ghost and cut-link paths of the assembly are checked too.
+// rotational term T/R is negative there) -- springs alone, then with each other effect, and with
+// a test-only effect over node triplets that are not links (a stencil: network/stencil.hpp).
+// Runs on 1 and 2 ranks: the ghost, cut-link and cut-stencil paths of the assembly are checked.
 
+#include "hooke/assembly/jacobian_graph.hpp"
 #include "hooke/effects/registry.hpp"
 #include "hooke/problem/step_problem.hpp"
 #include "scene_fixture.hpp"
@@ -20,9 +22,92 @@ namespace {
 
 using namespace hooke;
 
+/// A test-only three-node effect, nonlinear and coupling two nodes that no link joins: for each
+/// group (i, j, k), E = c/2 g^2 with g = (X_i - X_j) . (X_k - X_j), so that J's blocks (i, k) are
+/// its only coupling of i and k. Written as a new stencil effect would be: a stencil hook and a
+/// gathering kernel over StencilLayout.
+class Perpendicularity final : public Effect {
+ public:
+  static constexpr double kStiffness = 40;
+
+  explicit Perpendicularity(const EffectContext& context)
+      : layout_(buildStencilLayout(context.localStencil, context.graph)),
+        numOwned_(context.local.numOwnedNodes()) {}
+
+  /// Every pair of link neighbours of every third node: (i, j, k) with j in the middle.
+  static EffectRegistration registration() {
+    EffectRegistration r{
+        "Perpendicularity", "test only", [] { return Teuchos::rcp(new Teuchos::ParameterList); },
+        [](const EffectContext& c) { return std::make_unique<Perpendicularity>(c); }};
+    r.stencil = [](const EffectInput& input) {
+      const auto& net = input.global;
+      std::vector<std::vector<std::int64_t>> neighbours(net.numNodes());
+      for (std::int64_t l = 0; l < net.numLinks(); ++l) {
+        neighbours[net.linkNodes[2 * l]].push_back(net.linkNodes[2 * l + 1]);
+        neighbours[net.linkNodes[2 * l + 1]].push_back(net.linkNodes[2 * l]);
+      }
+      Stencil stencil{3, {}, 0, {}};
+      for (std::int64_t j = 0; j < net.numNodes(); j += 3)
+        for (size_t a = 0; a < neighbours[j].size(); ++a)
+          for (size_t b = a + 1; b < neighbours[j].size(); ++b)
+            stencil.nodes.insert(stencil.nodes.end(), {neighbours[j][a], j, neighbours[j][b]});
+      return stencil;
+    };
+    return r;
+  }
+
+  std::string name() const override { return "Perpendicularity"; }
+  double energy(const ConstDofView&, double) const override { return 0; }
+
+  void assemble(const AssemblyTargets& t) const override {
+    const auto x = t.positions;
+    const auto r = t.residual;
+    const auto values = t.values;
+    const auto layout = t.layout;
+    const auto groups = layout_;
+    const double h2c = t.h2 * kStiffness;
+    Kokkos::parallel_for(
+        "Perpendicularity", Kokkos::RangePolicy<ExecutionSpace>(0, numOwned_),
+        KOKKOS_LAMBDA(const LocalOrdinal k) {
+          for (LocalOrdinal m = groups.start(k); m < groups.start(k + 1); ++m) {
+            const LocalOrdinal g = groups.group(m), role = groups.role(m);
+            double X[3][3], grad[3][3], d1[3], d2[3], dot = 0;
+            for (int p = 0; p < 3; ++p)
+              for (int a = 0; a < 3; ++a) X[p][a] = x(3 * groups.nodes(g, p) + a);
+            for (int a = 0; a < 3; ++a) {
+              d1[a] = X[0][a] - X[1][a];
+              d2[a] = X[2][a] - X[1][a];
+              dot += d1[a] * d2[a];
+            }
+            for (int a = 0; a < 3; ++a) {
+              grad[0][a] = d2[a];
+              grad[1][a] = -d1[a] - d2[a];
+              grad[2][a] = d1[a];
+            }
+            for (int a = 0; a < 3; ++a) r(3 * k + a) += h2c * dot * grad[role][a];
+            if (values.extent(0) == 0) continue;
+            // Hessian of g: I for (0, 2), -I for (0, 1) and (1, 2), 2 I for (1, 1).
+            constexpr double second[3][3] = {{0, -1, 1}, {-1, 2, -1}, {1, -1, 0}};
+            for (int p = 0; p < 3; ++p) {
+              double B[9];
+              for (int a = 0; a < 3; ++a)
+                for (int b = 0; b < 3; ++b)
+                  B[3 * a + b] = grad[role][a] * grad[p][b] + (a == b ? dot * second[role][p] : 0);
+              layout.addOwnBlock(values, k, groups.blocks(m, p), h2c, B);
+            }
+          }
+        });
+  }
+
+ private:
+  StencilLayout layout_;
+  LocalOrdinal numOwned_;
+};
+
 struct Case {
   const char* name;
-  const char* effects;  ///< the Scene/Effects sublist's body
+  const char* effects;    ///< the Scene/Effects sublist's body
+  bool triplets = false;  ///< add the test-only Perpendicularity effect
 };
 
 /// x: the network's positions; Z (shifted by up to zShift) and the velocity origin Y nearby, so
@@ -50,8 +135,6 @@ std::pair<double, double> mismatch(StepProblem& problem, const DistributedNetwor
   double worst = 0, largest = 0;
   const auto n = static_cast<GlobalOrdinal>(network.dofMap()->getGlobalNumElements());
   for (GlobalOrdinal c = 0; c < n; ++c) {
-    // A pinned dof is not an unknown: its column is zero and its row the identity times M.
-    if (pinned.count(c / 3)) continue;
     Tpetra::deep_copy(xp, x);
     Tpetra::deep_copy(xm, x);
     unit.putScalar(0.0);
@@ -63,6 +146,10 @@ std::pair<double, double> mismatch(StepProblem& problem, const DistributedNetwor
     problem.evaluate(xp, &rp, nullptr);
     problem.evaluate(xm, &rm, nullptr);
     rp.update(-1.0 / (2 * eps), rm, 1.0 / (2 * eps));  // finite-difference column
+    // A pinned dof is not an unknown: r does not depend on it, so its column is zero, but its
+    // row is M times the identity.
+    if (pinned.count(c / 3) && network.dofMap()->isNodeGlobalElement(c))
+      rp.sumIntoGlobalValue(c, global.masses[c / 3]);
     J->apply(unit, column);
     largest = std::max(largest, column.normInf());
     column.update(-1.0, rp, 1.0);
@@ -78,6 +165,12 @@ TEST_P(JacobianFiniteDifferences, RandomNetworkWithCompressedSprings) {
   test::ScratchDir dir(std::string("jacobian-fd-") + GetParam().name, *comm);
   dir.write("loads.txt", "3\n4 1 -2 0.5\n9 0 0 3\n4 -1 0 0\n");
   dir.write("net.target", "3\n2 40\n7 15 0.3\n30 80 1.5\n");
+  // Beams over nodes far apart in index, so that on 2 ranks many are cut by the partition.
+  std::string beams = "15\n";
+  for (int b = 0; b < 15; ++b)
+    beams += std::to_string(b) + " " + std::to_string(b + 17) + " " + std::to_string(b + 34) + " " +
+             std::to_string(30 + b) + " 0.1 -0.2 " + std::to_string(0.05 * b) + "\n";
+  dir.write("net.beam", beams);
   const auto xml = dir.write("scene.xml", test::sceneXml(std::string(R"(
     <ParameterList name="Scene">
       <ParameterList name="Generator">
@@ -109,11 +202,14 @@ TEST_P(JacobianFiniteDifferences, RandomNetworkWithCompressedSprings) {
   }
   ASSERT_GT(compressed, global.numLinks() / 4);
 
-  DistributedNetwork network(global, comm);
-  StepProblem problem(
-      network, global,
-      EffectRegistry::builtIn().build(scene.params->sublist("Scene").sublist("Effects"), global,
-                                      network, dir.path(), xml));
+  EffectRegistry registry = EffectRegistry::builtIn();
+  registry.add(Perpendicularity::registration());
+  Teuchos::ParameterList effects = scene.params->sublist("Scene").sublist("Effects");
+  if (GetParam().triplets) effects.sublist("Perpendicularity");
+  const Discretization discretization =
+      discretize(global, effects, comm, dir.path(), xml, registry);
+  const DistributedNetwork& network = *discretization.network;
+  StepProblem& problem = *discretization.problem;
   std::set<std::int64_t> pinned;
   for (const auto& effect : problem.effects())
     for (auto node : effect->pinnedNodes()) pinned.insert(node);
@@ -144,36 +240,46 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"ground", R"xml(<ParameterList name="Ground">
             <Parameter name="Normal" type="Array(double)" value="{0.2, 0.1, 1}"/>
             <Parameter name="Offset" type="double" value="2.5"/>
-            <Parameter name="Stiffness" type="double" value="300"/></ParameterList>)xml"}),
+            <Parameter name="Stiffness" type="double" value="300"/></ParameterList>)xml"},
+                      Case{"beams", R"xml(<ParameterList name="Beams">
+            <Parameter name="File" type="string" value="net.beam"/></ParameterList>)xml"},
+                      Case{"triplets", "", true},
+                      // Pinned columns are found through stencil blocks too, and Springs may
+                      // not overwrite J's rows when a stencil adds blocks to them.
+                      Case{"triplets_pinned", R"xml(<ParameterList name="Pinned Nodes">
+            <Parameter name="Nodes" type="Array(int)" value="{0, 5, 17}"/></ParameterList>)xml",
+                           true}),
     [](const ::testing::TestParamInfo<Case>& p) { return std::string(p.param.name); });
 
-// Links between the same two nodes (IBAMR spring files may repeat a pair): their blocks share
-// one place in J, which the first writes and the others add to.
+// Links between the same two nodes (a network built in code may repeat a pair; the readers
+// drop repeats, as IBAMR does): their blocks share one place in J, which the first writes and
+// the others add to.
 TEST(JacobianFiniteDifferences, RepeatedLinks) {
   const auto comm = Teuchos::DefaultComm<int>::getComm();
   test::ScratchDir dir("jacobian-fd-repeated", *comm);
-  dir.write("net.vertex", "6\n0 0 0\n1 0.2 0\n1.9 1 0.3\n3 1.1 -0.2\n4.2 0.4 0.5\n5 1.3 0.1\n");
-  dir.write("net.spring",
-            "9\n0 1 10 1.5\n1 0 400 0.7\n1 2 50 1\n2 3 30 2\n3 2 70 0.5\n2 3 5 1.1\n"
-            "3 4 90 1\n4 5 20 1.4\n0 5 8 5.5\n");
+  Network global;
+  global.positions = {0, 0, 0, 1, 0.2, 0, 1.9, 1, 0.3, 3, 1.1, -0.2, 4.2, 0.4, 0.5, 5, 1.3, 0.1};
+  global.velocities.assign(global.positions.size(), 0.0);
+  global.masses.assign(6, 0.01);
+  global.linkNodes = {0, 1, 1, 0, 1, 2, 2, 3, 3, 2, 2, 3, 3, 4, 4, 5, 0, 5};
+  global.stiffness = {10, 400, 50, 30, 70, 5, 90, 20, 8};
+  global.restLength = {1.5, 0.7, 1, 2, 0.5, 1.1, 1, 1.4, 5.5};
+  global.check("RepeatedLinks");
   const auto xml = dir.write("scene.xml", test::sceneXml(R"(
     <ParameterList name="Scene">
-      <Parameter name="Vertex File" type="string" value="net.vertex"/>
-      <Parameter name="Spring File" type="string" value="net.spring"/>
       <Parameter name="Node Mass" type="double" value="0.01"/>
+      <ParameterList name="Generator"><Parameter name="Type" type="string" value="Chain"/>
+      </ParameterList>
       <ParameterList name="Effects">
         <ParameterList name="Dashpots"><Parameter name="Damping" type="double" value="2"/>
           <Parameter name="Tangent" type="string" value="Exact"/></ParameterList>
       </ParameterList>
     </ParameterList>)"));
   const Scene scene = loadScene(xml, SceneOptions(), *comm);
-  const Network& global = scene.network;
-  DistributedNetwork network(global, comm);
-  StepProblem problem(
-      network, global,
-      EffectRegistry::builtIn().build(scene.params->sublist("Scene").sublist("Effects"), global,
-                                      network, dir.path(), xml));
-  const auto [worst, largest] = mismatch(problem, network, global, {}, 0.05);
+  const Discretization discretization =
+      discretize(global, scene.params->sublist("Scene").sublist("Effects"), comm, dir.path(), xml);
+  const auto [worst, largest] =
+      mismatch(*discretization.problem, *discretization.network, global, {}, 0.05);
   EXPECT_LT(worst / largest, 1e-6) << "max |J - J_fd| = " << worst << ", max |J| = " << largest;
   EXPECT_GT(largest, 100 * global.masses[0]);
 }

@@ -2,7 +2,7 @@
 # scene validation. scripts/fuzz.sh builds and runs them on their seed corpora in corpus/<name>/.
 
 set(HOOKE_FUZZ_TARGETS)
-foreach(reader vertex spring mass velocity target anchor)
+foreach(reader vertex spring mass velocity target anchor beam)
   add_executable(fuzz_${reader} readers.cpp)
   target_compile_definitions(fuzz_${reader} PRIVATE HOOKE_FUZZ_READER="${reader}")
   list(APPEND HOOKE_FUZZ_TARGETS fuzz_${reader})

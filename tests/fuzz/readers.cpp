@@ -7,6 +7,7 @@
 #include "hooke/core/error.hpp"
 #include "hooke/io/network_files.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -55,7 +56,11 @@ void spring(std::istream& in) {
   const auto s = readSprings(in, kName, kNodes);
   const std::size_t n = s.stiffness.size();
   require(s.nodes.size() == 2 * n && s.restLength.size() == n && nodesInRange(s.nodes));
-  for (std::size_t k = 0; k < n; ++k) require(s.nodes[2 * k] != s.nodes[2 * k + 1]);
+  std::set<std::pair<std::int64_t, std::int64_t>> pairs;
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto i = s.nodes[2 * k], j = s.nodes[2 * k + 1];
+    require(i != j && pairs.emplace(std::min(i, j), std::max(i, j)).second);
+  }
   require(nonNegative(s.stiffness) && nonNegative(s.restLength));
 }
 
@@ -79,13 +84,22 @@ void target(std::istream& in) {
 
 void anchor(std::istream& in) { require(nodesInRange(readAnchors(in, kName, kNodes))); }
 
+void beam(std::istream& in) {
+  const auto b = readBeams(in, kName, kNodes);
+  const std::size_t n = b.rigidity.size();
+  require(b.nodes.size() == 3 * n && b.curvature.size() == 3 * n && nodesInRange(b.nodes));
+  for (std::size_t k = 0; k < n; ++k)
+    require(b.nodes[3 * k + 1] != b.nodes[3 * k] && b.nodes[3 * k + 1] != b.nodes[3 * k + 2]);
+  require(nonNegative(b.rigidity) && finite(b.curvature));
+}
+
 using Reader = void (*)(std::istream&);
 
 Reader chosen() {
   const std::string name = HOOKE_FUZZ_READER;
-  const std::pair<const char*, Reader> readers[] = {{"vertex", vertex}, {"spring", spring},
-                                                    {"mass", mass},     {"velocity", velocity},
-                                                    {"target", target}, {"anchor", anchor}};
+  const std::pair<const char*, Reader> readers[] = {
+      {"vertex", vertex}, {"spring", spring}, {"mass", mass}, {"velocity", velocity},
+      {"target", target}, {"anchor", anchor}, {"beam", beam}};
   for (const auto& [known, reader] : readers)
     if (name == known) return reader;
   std::abort();

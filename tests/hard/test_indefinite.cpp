@@ -4,7 +4,6 @@
 // definite. tests/CMakeLists.txt then runs the case with Tangent = Exact (which must fail,
 // cleanly) and with the default On Demand (which must pass).
 
-#include "hooke/effects/registry.hpp"
 #include "hooke/problem/step_problem.hpp"
 #include "scene_fixture.hpp"
 
@@ -51,10 +50,10 @@ TEST(HardPath, CompressedCaseHasAnIndefiniteExactTangentAndASafeProjectedOne) {
   const Scene scene =
       loadScene(HOOKE_TESTS_DIR "/hard/all_compressed/scene.xml", SceneOptions(), *comm);
   const Network& global = scene.network;
-  DistributedNetwork network(global, comm);
-  StepProblem problem(network, global,
-                      EffectRegistry::builtIn().build(Teuchos::ParameterList(), global, network,
-                                                      scene.directory, scene.path));
+  const Discretization discretization =
+      discretize(global, Teuchos::ParameterList(), comm, scene.directory, scene.path);
+  const DistributedNetwork& network = *discretization.network;
+  StepProblem& problem = *discretization.problem;
   Vector x(network.dofMap());
   for (size_t i = 0; i < network.dofMap()->getNodeNumElements(); ++i)
     x.replaceLocalValue(static_cast<LocalOrdinal>(i),

@@ -13,7 +13,7 @@ Cases (--case, repeatable; default all):
   duplicate-key       a Parameter given twice in a sublist -> exit 1 naming both lines
   deep-nesting        10 000 nested ParameterLists -> exit 1 "nested more than 64 deep"
   long-message        an unknown key of 1 000 000 characters -> exit 1, stderr < 5 000 chars
-  repeated-warnings   one spring given 1000 times -> exit 0, ten warnings and "... and N more"
+  repeated-warnings   one spring given 1000 times -> exit 0, three warnings and "... and N more"
   output-paths        '..', absolute, the checkpoint's name, an input's name, a frame's name
                       -> exit 1 naming the key, nothing written
   vtk-names           a 100-character VTK Name; VTK Name sub/run -> a series whose files exist

@@ -139,23 +139,36 @@ TEST(ReadVertices, RejectsAMissingOrBadCount) {
   EXPECT_TRUE(mentions(vertexError("abc\n"), {"net.vertex:1: ", "not an integer", "'abc'"}));
   EXPECT_TRUE(mentions(vertexError("\n2.5\n"), {"net.vertex:2: ", "not an integer", "'2.5'"}));
   EXPECT_TRUE(mentions(vertexError("-3\n"), {"net.vertex:1: ", "negative", "'-3'"}));
-  EXPECT_TRUE(mentions(vertexError("2 3\n"), {"net.vertex:1: ", "only the number", "'2 3'"}));
   EXPECT_TRUE(mentions(vertexError("99999999999999999999\n"),
                        {"net.vertex:1: ", "out of range", "'99999999999999999999'"}));
 }
 
-TEST(ReadVertices, RejectsTooFewOrTooManyLines) {
+TEST(ReadVertices, RejectsTooFewLines) {
   EXPECT_TRUE(mentions(vertexError("3\n1 2 3\n# c\n4 5 6\n\n"),
                        {"net.vertex:5: ", "expected 3 vertices, file ends after 2"}));
-  EXPECT_TRUE(mentions(
-      vertexError("1\n1 2 3\n\n4 5 6\n"),
-      {"net.vertex:4: ", "extra data after the 1 vertex the first line announces", "'4 5 6'"}));
 }
 
-TEST(ReadVertices, RejectsLinesWithTheWrongNumberOfValues) {
+// IBAMR's reading rules (IBStandardInitializer): '!' and '%' comment like '#', text after the
+// count is ignored, and so are values and lines beyond the records, each with a warning.
+TEST(ReadVertices, FollowsIbamrsRulesWithWarnings) {
+  std::istringstream in(
+      "2 vertices ! IBAMR writes this\n"
+      "1 2 3 4 % a fourth value\n"
+      "5 6 7\n"
+      "8 9 10\n"
+      "# and one more\n"
+      "11 12 13\n");
+  hooke::io::Warnings warnings;
+  EXPECT_EQ(hooke::io::readVertices(in, "net.vertex", &warnings),
+            (std::vector<double>{1, 2, 3, 5, 6, 7}));
+  ASSERT_EQ(warnings.size(), 2u);
+  EXPECT_TRUE(mentions(warnings[0], {"net.vertex:2: ", "4 values", "x y z"}));
+  EXPECT_TRUE(mentions(warnings[1], {"net.vertex:4: ", "2 data lines after the 2 vertices",
+                                     "ignored (as IBAMR does)"}));
+}
+
+TEST(ReadVertices, RejectsLinesWithTooFewValues) {
   EXPECT_TRUE(mentions(vertexError("2\n1 2 3\n7\n"), {"net.vertex:3: ", "2 or 3", "'7'"}));
-  EXPECT_TRUE(
-      mentions(vertexError("1\n1 2 3 4 # four\n"), {"net.vertex:2: ", "2 or 3", "'1 2 3 4'"}));
 }
 
 TEST(ReadVertices, RejectsNonNumericAndNonFiniteValues) {
@@ -188,8 +201,40 @@ TEST(ReadSprings, RejectsBadIndices) {
       mentions(springError("1\n0 1.0 1 1\n", 3), {"net.spring:2: ", "not an integer", "'1.0'"}));
   EXPECT_TRUE(
       mentions(springError("1\n0 3.5 1 1\n", 9), {"net.spring:2: ", "not an integer", "'3.5'"}));
-  EXPECT_TRUE(mentions(springError("2\n0 1 1 1\n2 2 1 1\n", 3),
-                       {"net.spring:3: ", "spring 1 joins node 2 to itself", "'2 2 1 1'"}));
+}
+
+// As IBAMR: a spring from a node to itself exerts no force, a repeated pair keeps its first
+// spring, a force-function index other than 0 is worth a word.
+TEST(ReadSprings, SkipsSelfAndRepeatedSpringsAndWarnsAsIbamrDoes) {
+  std::istringstream in(
+      "5\n"
+      "0 1 10 1\n"
+      "2 2 10 1\n"
+      "1 0 99 2\n"
+      "1 2 5 1 3 0.5\n"
+      "0 2 0 1\n");
+  hooke::io::Warnings warnings;
+  const SpringData springs = hooke::io::readSprings(in, "net.spring", 3, &warnings);
+  EXPECT_EQ(springs.nodes, (std::vector<std::int64_t>{0, 1, 1, 2, 0, 2}));
+  EXPECT_EQ(springs.stiffness, (std::vector<double>{10, 5, 0}));
+  EXPECT_EQ(springs.restLength, (std::vector<double>{1, 1, 1}));
+  ASSERT_EQ(warnings.size(), 3u);
+  EXPECT_TRUE(mentions(warnings[0], {"net.spring:3: ", "joins node 2 to itself", "no force"}));
+  EXPECT_TRUE(mentions(
+      warnings[1], {"net.spring:4: ", "joins nodes 1 and 0 again", "first on line 2", "skipped"}));
+  EXPECT_TRUE(mentions(warnings[2], {"net.spring:5: ", "force-function index '3'", "linear"}));
+}
+
+TEST(ReadSprings, ShowsTheFirstFewWarningsOfAKindAndCountsTheRest) {
+  std::string text = "6\n";
+  for (int k = 0; k < 6; ++k) text += std::to_string(k) + " " + std::to_string(k) + " 1 1\n";
+  std::istringstream in(text);
+  hooke::io::Warnings warnings;
+  EXPECT_TRUE(hooke::io::readSprings(in, "net.spring", 6, &warnings).nodes.empty());
+  ASSERT_EQ(warnings.size(), 4u);
+  EXPECT_TRUE(mentions(warnings[2], {"net.spring:4: ", "joins node 2 to itself"}));
+  EXPECT_TRUE(mentions(warnings[3],
+                       {"net.spring: ... and 3 more lines with a spring from a node to itself"}));
 }
 
 TEST(ReadSprings, RejectsBadStiffnessAndRestLength) {
@@ -206,11 +251,15 @@ TEST(ReadSprings, RequiresTheRestLength) {
       mentions(springError("1\n0 1 10\n", 2), {"net.spring:2: ", "at least 4", "'0 1 10'"}));
 }
 
-TEST(ReadSprings, RejectsTooFewOrTooManyLines) {
+TEST(ReadSprings, RejectsTooFewLinesAndIgnoresExtraOnes) {
   EXPECT_TRUE(mentions(springError("2\n0 1 1 1\n", 2),
                        {"net.spring:2: ", "expected 2 springs, file ends after 1"}));
-  EXPECT_TRUE(mentions(springError("0\n0 1 1 1\n", 2),
-                       {"net.spring:2: ", "extra data after the 0 springs", "'0 1 1 1'"}));
+  // A 2007 IBAMR file announces 799 springs and holds 800; IBAMR reads 799.
+  std::istringstream in("1\n0 1 1 1\n1 0 1 1\n");
+  hooke::io::Warnings warnings;
+  EXPECT_EQ(hooke::io::readSprings(in, "net.spring", 2, &warnings).stiffness.size(), 1u);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_TRUE(mentions(warnings[0], {"net.spring:3: ", "1 data line after the 1 spring"}));
 }
 
 TEST(ReadMasses, ParsesOneMassPerLine) {
@@ -259,8 +308,10 @@ TEST(NetworkFiles, PathOverloadsReadFilesAndNameThePath) {
   EXPECT_EQ(hooke::io::readVertexFile(vertexPath), (std::vector<double>{0, 0, 0, 1, 0, 0}));
   EXPECT_EQ(hooke::io::readMassFile(massPath, 2), (std::vector<double>{1, 2}));
   EXPECT_EQ(hooke::io::readVelocityFile(velocityPath, 2), (std::vector<double>{0, 0, 0, 0, 0, 1}));
-  EXPECT_TRUE(mentions(inputErrorOf([&] { hooke::io::readSpringFile(springPath, 2); }),
-                       {springPath + ":3: ", "extra data"}));
+  hooke::io::Warnings warnings;
+  EXPECT_EQ(hooke::io::readSpringFile(springPath, 2, &warnings).stiffness.size(), 1u);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_TRUE(mentions(warnings[0], {springPath + ":3: ", "after the 1 spring"}));
 
   const std::string missing = dir + "hooke_test_no_such_file.vertex";
   EXPECT_TRUE(mentions(inputErrorOf([&] { hooke::io::readVertexFile(missing); }),
@@ -298,21 +349,24 @@ TEST(ReadAnchors, RejectsABadCount) {
                        {"net.anchor:2: ", "number of anchors is not an integer", "'two'"}));
   EXPECT_TRUE(mentions(anchorError("-1\n", 3),
                        {"net.anchor:1: ", "number of anchors is negative", "'-1'"}));
-  EXPECT_TRUE(
-      mentions(anchorError("2 0 1\n", 3), {"net.anchor:1: ", "only the number", "'2 0 1'"}));
 }
 
-TEST(ReadAnchors, RejectsTooFewOrTooManyLines) {
+TEST(ReadAnchors, RejectsTooFewLines) {
   EXPECT_TRUE(mentions(anchorError("3\n0\n\n1\n# end\n", 3),
                        {"net.anchor:5: ", "expected 3 anchors, file ends after 2"}));
-  EXPECT_TRUE(mentions(
-      anchorError("1\n0\n# more\n2\n", 3),
-      {"net.anchor:4: ", "extra data after the 1 anchor the first line announces", "'2'"}));
 }
 
-TEST(ReadAnchors, RejectsFurtherColumnsAndBadIndices) {
-  EXPECT_TRUE(mentions(anchorError("1\n0 1 # two\n", 3),
-                       {"net.anchor:2: ", "exactly 1 value", "not 2", "'0 1'"}));
+TEST(ReadAnchors, IgnoresFurtherColumnsAndLinesAsIbamrDoes) {
+  std::istringstream in("2 0 1\n0 1 # two\n2\n# more\n1\n");
+  hooke::io::Warnings warnings;
+  EXPECT_EQ(hooke::io::readAnchors(in, "net.anchor", 3, &warnings),
+            (std::vector<std::int64_t>{0, 2}));
+  ASSERT_EQ(warnings.size(), 2u);
+  EXPECT_TRUE(mentions(warnings[0], {"net.anchor:2: ", "2 values", "the node index"}));
+  EXPECT_TRUE(mentions(warnings[1], {"net.anchor:5: ", "1 data line after the 2 anchors"}));
+}
+
+TEST(ReadAnchors, RejectsBadIndices) {
   EXPECT_TRUE(mentions(anchorError("1\n1.5\n", 3), {"net.anchor:2: ", "not an integer", "'1.5'"}));
   EXPECT_TRUE(mentions(anchorError("1\nfirst\n", 3), {"net.anchor:2: ", "'first'"}));
   EXPECT_TRUE(mentions(anchorError("2\n0\n3\n", 3),
@@ -375,18 +429,13 @@ TEST(ReadTargets, ParsesTwoAndThreeValueLines) {
 
 TEST(ReadTargets, RejectsABadCountOrLineCount) {
   EXPECT_TRUE(mentions(targetError("# nothing\n", 3), {"net.target:1: ", "no data"}));
-  EXPECT_TRUE(mentions(targetError("1 2\n", 3), {"net.target:1: ", "only the number", "'1 2'"}));
   EXPECT_TRUE(mentions(targetError("2\n0 1\n", 3),
                        {"net.target:2: ", "expected 2 targets, file ends after 1"}));
-  EXPECT_TRUE(mentions(targetError("1\n0 1\n\n1 1\n", 3),
-                       {"net.target:4: ", "extra data after the 1 target", "'1 1'"}));
 }
 
 TEST(ReadTargets, RejectsBadLines) {
   EXPECT_TRUE(
       mentions(targetError("1\n0\n", 3), {"net.target:2: ", "2 or 3 values", "not 1", "'0'"}));
-  EXPECT_TRUE(mentions(targetError("1\n0 1 2 3\n", 3),
-                       {"net.target:2: ", "2 or 3 values", "not 4", "'0 1 2 3'"}));
   EXPECT_TRUE(mentions(targetError("1\n0 stiff\n", 3),
                        {"net.target:2: ", "stiffness (kappa) is not a number", "'stiff'"}));
   EXPECT_TRUE(mentions(targetError("1\n0 1 NaN\n", 3),
@@ -403,10 +452,79 @@ TEST(ReadTargets, RejectsBadLines) {
                        {"net.target:2: ", "node index is not an integer", "'x'"}));
 }
 
-TEST(ReadTargets, RejectsANodeListedTwiceNamingBothLines) {
+TEST(ReadTargets, KeepsANodesFirstTargetAndIgnoresExtrasAsIbamrDoes) {
+  std::istringstream in("3 targets\n1 10\n# c\n2 10 0 7 % IBAMR ignores the 7\n\n1 20 1\n0 5\n");
+  hooke::io::Warnings warnings;
+  const TargetData targets = hooke::io::readTargets(in, "net.target", 3, &warnings);
+  EXPECT_EQ(targets.nodes, (std::vector<std::int64_t>{1, 2}));
+  EXPECT_EQ(targets.stiffness, (std::vector<double>{10, 10}));
+  ASSERT_EQ(warnings.size(), 3u);
+  EXPECT_TRUE(mentions(warnings[0], {"net.target:4: ", "4 values"}));
+  EXPECT_TRUE(
+      mentions(warnings[1], {"net.target:6: ", "node 1 has a target on line 2", "skipped"}));
+  EXPECT_TRUE(mentions(warnings[2], {"net.target:7: ", "1 data line after the 3 targets"}));
+}
+
+TEST(ReadBeams, ParsesIbamrsBeamLinesWithAndWithoutCurvature) {
+  std::istringstream in(
+      "3 # number of beams in file\n"
+      "0 1 2 1.5 # idx1, idx2, idx3, bend rigidity\n"
+      "1 2 3 2 0.1 -0.2 ! a 2-D curvature: cz = 0\n"
+      "4 3 2 0 0.5 0.25 -1\n");
+  hooke::io::Warnings warnings;
+  const auto beams = hooke::io::readBeams(in, "net.beam", 5, &warnings);
+  EXPECT_EQ(beams.nodes, (std::vector<std::int64_t>{0, 1, 2, 1, 2, 3, 4, 3, 2}));
+  EXPECT_EQ(beams.rigidity, (std::vector<double>{1.5, 2, 0}));
+  EXPECT_EQ(beams.curvature, (std::vector<double>{0, 0, 0, 0.1, -0.2, 0, 0.5, 0.25, -1}));
+  EXPECT_TRUE(warnings.empty());
+}
+
+TEST(ReadBeams, RejectsBadLines) {
+  const auto beamError = [](const std::string& text) {
+    return inputErrorOf([&] {
+      std::istringstream in(text);
+      hooke::io::readBeams(in, "net.beam", 4);
+    });
+  };
+  EXPECT_TRUE(mentions(beamError("1\n0 1 2\n"), {"net.beam:2: ", "at least 4", "'0 1 2'"}));
+  EXPECT_TRUE(mentions(beamError("1\n0 1 4 1\n"), {"net.beam:2: ", "out of range [0, 4)", "'4'"}));
+  EXPECT_TRUE(mentions(beamError("1\n0 1 2 -1\n"), {"net.beam:2: ", "rigidity is negative"}));
+  EXPECT_TRUE(mentions(beamError("1\n0 1 2 1 0.5\n"),
+                       {"net.beam:2: ", "incomplete curvature", "'0 1 2 1 0.5'"}));
+  EXPECT_TRUE(mentions(beamError("1\n1 1 2 1\n"),
+                       {"net.beam:2: ", "bends at node 1, which is also one of its ends"}));
+  EXPECT_TRUE(mentions(beamError("1\n0 1 2 1 0 0 nan\n"), {"net.beam:2: ", "not finite"}));
+  EXPECT_TRUE(mentions(beamError("2\n0 1 2 1\n"), {"expected 2 beams, file ends after 1"}));
+}
+
+TEST(ReadMassivePoints, ParsesIbamrsMassFileALaterLineReplacingAnEarlierOne) {
+  std::istringstream in(
+      "3 % massive points\n"
+      "2 0.5 100\n"
+      "0 1e-3 1e4 7 # a fourth value: ignored\n"
+      "2 0.25 50\n");
+  hooke::io::Warnings warnings;
+  const auto points = hooke::io::readMassivePoints(in, "net.mass", 3, &warnings);
+  EXPECT_EQ(points.nodes, (std::vector<std::int64_t>{2, 0}));
+  EXPECT_EQ(points.mass, (std::vector<double>{0.25, 1e-3}));
+  EXPECT_EQ(points.stiffness, (std::vector<double>{50, 1e4}));
+  ASSERT_EQ(warnings.size(), 2u);
+  EXPECT_TRUE(mentions(warnings[0], {"net.mass:3: ", "4 values"}));
   EXPECT_TRUE(mentions(
-      targetError("3\n1 10\n# c\n2 10\n\n1 20 1\n", 3),
-      {"net.target:6: ", "node 1 has a target on line 2 and again on line 6", "'1 20 1'"}));
+      warnings[1], {"net.mass:4: ", "node 2 already has a massive point on line 2", "replaces"}));
+}
+
+TEST(ReadMassivePoints, RejectsBadLines) {
+  const auto error = [](const std::string& text) {
+    return inputErrorOf([&] {
+      std::istringstream in(text);
+      hooke::io::readMassivePoints(in, "net.mass", 2);
+    });
+  };
+  EXPECT_TRUE(mentions(error("1\n0 1\n"), {"net.mass:2: ", "3 values (i mass kappa)"}));
+  EXPECT_TRUE(mentions(error("1\n2 1 1\n"), {"net.mass:2: ", "out of range [0, 2)"}));
+  EXPECT_TRUE(mentions(error("1\n0 -1 1\n"), {"net.mass:2: ", "mass is negative"}));
+  EXPECT_TRUE(mentions(error("1\n0 1 -1\n"), {"net.mass:2: ", "stiffness (kappa) is negative"}));
 }
 
 TEST(ReadLinkValues, ParsesOneValuePerLink) {
@@ -461,8 +579,10 @@ TEST(NetworkFiles, PathOverloadsOfTheNodeAndLinkFilesReadFilesAndNameThePath) {
   EXPECT_EQ(loads.nodes, (std::vector<std::int64_t>{1}));
   EXPECT_EQ(loads.forces, (std::vector<double>{0, 0, -1}));
   EXPECT_EQ(hooke::io::readLinkValueFile(dampingPath, 1, "damping"), (std::vector<double>{0.25}));
-  EXPECT_TRUE(mentions(inputErrorOf([&] { hooke::io::readTargetFile(targetPath, 2); }),
-                       {targetPath + ":3: ", "node 0 has a target on line 2 and again on line 3"}));
+  hooke::io::Warnings warnings;
+  EXPECT_EQ(hooke::io::readTargetFile(targetPath, 2, &warnings).nodes.size(), 1u);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_TRUE(mentions(warnings[0], {targetPath + ":3: ", "node 0 has a target on line 2"}));
   EXPECT_TRUE(mentions(inputErrorOf([&] { hooke::io::readAnchorFile(anchorPath, 1); }),
                        {anchorPath + ":3: ", "out of range [0, 1)", "'1'"}));
 

@@ -6,7 +6,7 @@
 // +h^2 K_e to J. Zeroing, the mass terms, pinned rows and fill are the step problem's job, so
 // an effect knows nothing of time integration or of the other effects. (One exception, for
 // speed: the first effect may be asked to write J's rows instead of adding, which saves the
-// zeroing; see writesEveryEntry.)
+// zeroing; see writesLinkBlocks.)
 
 #include "hooke/assembly/block_layout.hpp"
 #include "hooke/core/types.hpp"
@@ -33,7 +33,8 @@ struct AssemblyTargets {
   /// J stays symmetric positive definite. The residual is never changed.
   bool projectedTangent = false;
   /// Write J's owned rows instead of adding to them (asked only of an effect whose
-  /// writesEveryEntry() is true, and only as the first): the step problem then need not zero J.
+  /// writesLinkBlocks() is true, only as the first, and only when those blocks are the whole
+  /// graph): the step problem then need not zero J.
   bool overwrite = false;
   /// Per owned node; when not empty, an effect also adds here the size h^2 |f| of every force
   /// term it adds to the node's residual (each link separately, not their sum): the scale the
@@ -65,10 +66,11 @@ class Effect {
   /// False when the tangent it adds is not symmetric (exact dashpots): CG cannot solve with it.
   virtual bool symmetricTangent() const { return true; }
 
-  /// True when, asked to overwrite (AssemblyTargets::overwrite), it writes every entry of the
-  /// owned rows of J. Only an effect over every link of the graph can: Springs. That spares a
-  /// pass that zeroes J and a read of every entry, a third of the assembly's memory traffic.
-  virtual bool writesEveryEntry() const { return false; }
+  /// True when, asked to overwrite (AssemblyTargets::overwrite), it writes every diagonal and
+  /// link block of the owned rows of J: Springs. When no stencil adds other blocks
+  /// (JacobianGraph::linkBlocksOnly) that is all of J's rows, which spares a pass that zeroes J
+  /// and a read of every entry, a third of the assembly's memory traffic.
+  virtual bool writesLinkBlocks() const { return false; }
 
   /// This rank's share of the potential of its damping within one step, D(X) with -dD/dX the
   /// damping force at U = velocityScale (X - velocityOrigin): a damper linear in its own node's

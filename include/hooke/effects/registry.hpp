@@ -3,6 +3,12 @@
 // holds names a registered effect and gives its parameters; an effect it does not name is never
 // constructed. Springs are the effect behind the network's links and exist whenever there are
 // links (their sublist, `Effects/Springs`, is optional).
+//
+// Building takes two phases, because what an effect couples decides how the network is
+// distributed: plan() asks each named effect for its stencil (the groups of nodes its terms join,
+// beyond the links: network/stencil.hpp), every rank alike; build() then makes the effects on the
+// distributed network and the Jacobian graph those stencils shaped. A new stencil is a new effect
+// file with a stencil hook and a registration line, as a new link effect is.
 
 #include "hooke/core/collective.hpp"
 #include "hooke/effects/effect.hpp"
@@ -18,26 +24,39 @@
 
 namespace hooke {
 
-/// What an effect's factory may use.
-struct EffectContext {
+struct JacobianGraph;
+
+/// What an effect's stencil hook may use: the scene's data, before the network is distributed.
+struct EffectInput {
   const Network& global;
-  const DistributedNetwork& local;
   const Teuchos::ParameterList& params;  ///< its validated sublist of Scene/Effects
   std::string directory;                 ///< the scene's folder: effect files are relative to it
   std::string origin;                    ///< "scene.xml: Scene/Effects/<name>", for messages
+  Teuchos::RCP<const Comm> comm;
+  /// Where its files' readers put their warnings (on the rank that reads); may be null.
+  std::vector<std::string>* warnings = nullptr;
+};
+
+/// What an effect's factory may use: also the distributed network, the graph, and the stencil
+/// its hook declared with this rank's part of it (both empty without a hook).
+struct EffectContext : EffectInput {
+  const DistributedNetwork& local;
+  const JacobianGraph& graph;
+  const Stencil& stencil;
+  const DistributedNetwork::LocalStencil& localStencil;
 };
 
 /// A 3-component Array(double) parameter; throws InputError naming the key otherwise.
-std::array<double, 3> threeVector(const EffectContext& context, const std::string& key);
+std::array<double, 3> threeVector(const EffectInput& context, const std::string& key);
 
 /// The scene-relative path of a file parameter, or "" when it is empty.
-std::string effectFile(const EffectContext& context, const std::string& key);
+std::string effectFile(const EffectInput& context, const std::string& key);
 
 /// Rank 0 runs `read`, which reads an effect's file into `vectors`; every rank then holds them
 /// (the other ranks may not see the scene's folder), or raises rank 0's error.
 template <class Read, class... Vectors>
-void readOnRoot(const EffectContext& context, Read&& read, Vectors&... vectors) {
-  const auto& comm = *context.local.comm();
+void readOnRoot(const EffectInput& context, Read&& read, Vectors&... vectors) {
+  const auto& comm = *context.comm;
   onRootOrThrow(comm, std::forward<Read>(read));
   (broadcastVector(comm, vectors), ...);
 }
@@ -47,6 +66,17 @@ struct EffectRegistration {
   std::string doc;
   std::function<Teuchos::RCP<const Teuchos::ParameterList>()> validParameters;
   std::function<std::unique_ptr<Effect>(const EffectContext&)> make;
+  /// The groups of nodes it couples beyond the links; none when empty (effects over links or
+  /// single nodes). Runs on every rank; rank 0 reads any file (readOnRoot).
+  std::function<Stencil(const EffectInput&)> stencil = {};
+};
+
+/// One effect a scene names, with the stencil its hook declared.
+struct PlannedEffect {
+  const EffectRegistration* registration;
+  const Teuchos::ParameterList* params;
+  std::string origin;
+  Stencil stencil;
 };
 
 class EffectRegistry {
@@ -60,11 +90,21 @@ class EffectRegistry {
   /// The `Scene/Effects` sublist: one documented, validated sublist per effect.
   Teuchos::RCP<const Teuchos::ParameterList> validParameters() const;
 
-  /// Springs when the network has links, then each effect `effects` names, in its order.
-  std::vector<std::unique_ptr<Effect>> build(const Teuchos::ParameterList& effects,
-                                             const Network& global, const DistributedNetwork& local,
-                                             const std::string& directory,
-                                             const std::string& scenePath) const;
+  /// Springs when the network has links, then each effect `effects` names, in its order, each
+  /// with its stencil. The effects' files' warnings go to `warnings` (rank 0's list holds them
+  /// all); `effects` must outlive the plan.
+  std::vector<PlannedEffect> plan(const Teuchos::ParameterList& effects, const Network& global,
+                                  Teuchos::RCP<const Comm> comm, const std::string& directory,
+                                  const std::string& scenePath,
+                                  std::vector<std::string>* warnings) const;
+
+  /// The planned effects, on the network distributed with their stencils and its graph.
+  static std::vector<std::unique_ptr<Effect>> build(const std::vector<PlannedEffect>& plan,
+                                                    const Network& global,
+                                                    const DistributedNetwork& local,
+                                                    const JacobianGraph& graph,
+                                                    const std::string& directory,
+                                                    std::vector<std::string>* warnings);
 
  private:
   std::vector<EffectRegistration> entries_;

@@ -13,8 +13,8 @@ class Springs final : public Effect {
   std::string name() const override { return "Springs"; }
   void assemble(const AssemblyTargets& targets) const override;
   double energy(const ConstDofView& positions, double time) const override;
-  /// The graph is the links and the diagonal: every owned row's entries are springs' blocks.
-  bool writesEveryEntry() const override { return true; }
+  /// Every link of the network is a spring, so it writes every link and diagonal block.
+  bool writesLinkBlocks() const override { return true; }
 
  private:
   DistributedNetwork::Incidence incidence_;

@@ -1,19 +1,34 @@
 #pragma once
 // Readers for IBAMR's plain-text network files, so networks built for IBAMR run in Hooke unchanged.
 //
-// Formats (N nodes, L links, M records; node indices are 0-based):
+// IBAMR's formats, read by IBAMR's rules (IBStandardInitializer; N nodes, M records, node indices
+// 0-based):
 //   .vertex      first line N, then N lines "x y z"; a line "x y" means z = 0.
-//   .spring      first line M, then M lines "i j stiffness rest_length"; further columns (IBAMR's
-//                force-function index and parameters) are ignored.
-//   masses       first line N, then one mass per line.
+//   .spring      first line M, then M lines "i j stiffness rest_length [fcn [params]]"; the
+//                linear law is used whatever the force-function index fcn (a warning when not
+//                0). A spring from a node to itself exerts no force and a repeated node pair
+//                keeps its first spring: both are left out, with a warning.
+//   .anchor      first line M, then M lines each starting with one node index.
+//   .target      first line M, then M lines "i kappa [eta]"; eta defaults to 0. A node's second
+//                target is skipped with a warning.
+//   .beam        first line M, then M lines "prev curr next rigidity [cx cy [cz]]": the bending
+//                energy rigidity/2 |X_prev - 2 X_curr + X_next - c|^2, c = 0 when absent (a 2-D
+//                file's two components: cz = 0).
+//   .mass        first line M, then M lines "i mass kappa": node i's massive point (IBAMR's
+//                PenaltyIBMethod), a mass tied to it by a spring of stiffness kappa. A node listed
+//                again takes the later line, as in IBAMR, with a warning.
+// In these, values beyond those listed and lines beyond the M records are ignored, as IBAMR
+// ignores them, with a warning.
+//
+// Hooke's own formats (L links), where every line must be as described and the count exact:
+//   masses       first line N, then one mass per line (not IBAMR's .mass, "i mass kappa").
 //   velocities   first line N, then N lines "vx vy vz".
-//   .anchor      first line M, then M lines each holding one node index alone.
 //   point loads  first line M, then M lines "i fx fy fz".
-//   .target      first line M, then M lines "i kappa [eta]"; eta defaults to 0.
 //   link values  first line L, then one value per line (e.g. each link's dashpot damping).
-// In every file '#' starts a comment that runs to the end of the line, blank and comment-only
-// lines are skipped, and tokens are separated by blanks or tabs. The first data line must hold the
-// count alone, and exactly that many data lines must follow.
+//
+// In every file '#', '!' and '%' start a comment that runs to the end of the line, blank and
+// comment-only lines are skipped, and tokens are separated by blanks or tabs. The first data
+// line starts with the count; what follows it there is ignored (IBAMR's "48 vertices").
 //
 // Every problem throws hooke::InputError naming the file, the 1-based physical line and the
 // offending text. The stream overloads take the name to report; the path overloads report the path.
@@ -25,22 +40,28 @@
 
 namespace hooke::io {
 
+/// Where readers put what a file holds that is legal but often a mistake, or that Hooke reads
+/// differently from IBAMR: one message a line, "file:line: what". Null: not wanted.
+using Warnings = std::vector<std::string>;
+
 /// x y z of vertex k at 3k, 3k+1, 3k+2.
-std::vector<double> readVertices(std::istream& in, const std::string& name);
-std::vector<double> readVertexFile(const std::string& path);
+std::vector<double> readVertices(std::istream& in, const std::string& name,
+                                 Warnings* warnings = nullptr);
+std::vector<double> readVertexFile(const std::string& path, Warnings* warnings = nullptr);
 
 struct SpringData {
   /// Spring s joins nodes[2s] and nodes[2s+1].
   std::vector<std::int64_t> nodes;
   std::vector<double> stiffness;
   std::vector<double> restLength;
-  /// Springs that repeat a node pair (allowed, as in IBAMR: both act), one message each.
-  std::vector<std::string> warnings;
 };
 
-/// Indices must lie in [0, numNodes) and differ; stiffness and rest length must be >= 0.
-SpringData readSprings(std::istream& in, const std::string& name, std::int64_t numNodes);
-SpringData readSpringFile(const std::string& path, std::int64_t numNodes);
+/// Indices must lie in [0, numNodes); stiffness and rest length must be >= 0. The springs kept
+/// join distinct nodes, each pair once.
+SpringData readSprings(std::istream& in, const std::string& name, std::int64_t numNodes,
+                       Warnings* warnings = nullptr);
+SpringData readSpringFile(const std::string& path, std::int64_t numNodes,
+                          Warnings* warnings = nullptr);
 
 /// One mass per node, each > 0; the count must equal numNodes.
 std::vector<double> readMasses(std::istream& in, const std::string& name, std::int64_t numNodes);
@@ -54,8 +75,9 @@ std::vector<double> readVelocityFile(const std::string& path, std::int64_t numNo
 /// Pinned nodes, in file order. Indices must lie in [0, numNodes); a node listed twice is allowed
 /// (pinning is idempotent) and stays listed twice.
 std::vector<std::int64_t> readAnchors(std::istream& in, const std::string& name,
-                                      std::int64_t numNodes);
-std::vector<std::int64_t> readAnchorFile(const std::string& path, std::int64_t numNodes);
+                                      std::int64_t numNodes, Warnings* warnings = nullptr);
+std::vector<std::int64_t> readAnchorFile(const std::string& path, std::int64_t numNodes,
+                                         Warnings* warnings = nullptr);
 
 struct PointLoadData {
   /// Load l acts on node nodes[l] ...
@@ -76,13 +98,43 @@ struct TargetData {
   std::vector<double> damping;
 };
 
-/// Indices must lie in [0, numNodes), each node at most once (a repeat names both lines);
-/// stiffness (kappa) and damping (eta, 0 when absent) must be >= 0.
-TargetData readTargets(std::istream& in, const std::string& name, std::int64_t numNodes);
-TargetData readTargetFile(const std::string& path, std::int64_t numNodes);
+/// Indices must lie in [0, numNodes); a node's first target is kept (a repeat is a warning that
+/// names both lines); stiffness (kappa) and damping (eta, 0 when absent) must be >= 0.
+TargetData readTargets(std::istream& in, const std::string& name, std::int64_t numNodes,
+                       Warnings* warnings = nullptr);
+TargetData readTargetFile(const std::string& path, std::int64_t numNodes,
+                          Warnings* warnings = nullptr);
 
 /// One value per link, each >= 0; the count must equal numLinks. `what` names the quantity in
 /// messages (e.g. "damping" gives "damping is negative", "the number of damping values").
+struct BeamData {
+  /// Beam b bends at nodes[3b + 1] between nodes[3b] and nodes[3b + 2].
+  std::vector<std::int64_t> nodes;
+  std::vector<double> rigidity;
+  /// Its curvature (the rest value of X_prev - 2 X_curr + X_next) at 3b, 3b+1, 3b+2.
+  std::vector<double> curvature;
+};
+
+/// Indices must lie in [0, numNodes), the middle one differ from the ends (IBAMR asserts it);
+/// rigidity must be >= 0; a curvature has 0, 2 or 3 components.
+BeamData readBeams(std::istream& in, const std::string& name, std::int64_t numNodes,
+                   Warnings* warnings = nullptr);
+BeamData readBeamFile(const std::string& path, std::int64_t numNodes, Warnings* warnings = nullptr);
+
+struct MassivePointData {
+  /// Node nodes[p] carries a massive point of mass mass[p] on a spring of stiffness[p].
+  std::vector<std::int64_t> nodes;
+  std::vector<double> mass;
+  std::vector<double> stiffness;
+};
+
+/// Indices must lie in [0, numNodes), each node once (a repeat replaces the earlier line);
+/// mass and stiffness must be >= 0.
+MassivePointData readMassivePoints(std::istream& in, const std::string& name, std::int64_t numNodes,
+                                   Warnings* warnings = nullptr);
+MassivePointData readMassivePointFile(const std::string& path, std::int64_t numNodes,
+                                      Warnings* warnings = nullptr);
+
 std::vector<double> readLinkValues(std::istream& in, const std::string& name, std::int64_t numLinks,
                                    const char* what);
 std::vector<double> readLinkValueFile(const std::string& path, std::int64_t numLinks,

@@ -11,9 +11,13 @@
 // evaluation). Local links keep their global order and each node sums its link contributions
 // in the order of the incidence (by the other end's global index), the same whatever the rank
 // count, so the residual and matrix are bitwise independent of the partition.
+//
+// Stencils (network/stencil.hpp) follow the same rule: a rank evaluates every group that touches a
+// node it owns, and ghosts the group's other nodes, so one ghost layer is always deep enough.
 
 #include "hooke/core/types.hpp"
 #include "hooke/network/network.hpp"
+#include "hooke/network/stencil.hpp"
 
 #include <Teuchos_Comm.hpp>
 #include <Teuchos_RCP.hpp>
@@ -31,8 +35,10 @@ using Comm = Teuchos::Comm<int>;
 
 class DistributedNetwork {
  public:
-  /// Every rank passes the same global network; each keeps only what it needs from it.
-  DistributedNetwork(const Network& global, Teuchos::RCP<const Comm> comm);
+  /// Every rank passes the same global network and stencils (the effects' groups beyond the
+  /// links); each keeps only what it needs from them.
+  DistributedNetwork(const Network& global, Teuchos::RCP<const Comm> comm,
+                     const std::vector<const Stencil*>& stencils = {});
 
   Teuchos::RCP<const Comm> comm() const { return comm_; }
 
@@ -78,6 +84,21 @@ class DistributedNetwork {
   /// once for each owned end): gathers read it in order instead of jumping to the link.
   ScalarView incidenceValues(const std::vector<double>& global, const char* label) const;
 
+  /// A stencil's groups as this rank evaluates them: every group that touches an owned node.
+  struct LocalStencil {
+    int arity = 0;
+    /// Global index of each local group, increasing.
+    std::vector<std::int64_t> groups;
+    /// The group's nodes as overlap node indices, arity per local group.
+    std::vector<LocalOrdinal> nodes;
+    /// Per owned node k, its memberships entries[start[k]] ... entries[start[k + 1] - 1], each
+    /// arity * (local group) + (k's place in it), ordered by global group: a kernel over nodes
+    /// gathers its groups' terms in that order, the same on any partition.
+    std::vector<LocalOrdinal> start, entries;
+  };
+  /// One per stencil passed to the constructor, in its order.
+  const std::vector<LocalStencil>& stencils() const { return stencils_; }
+
   /// A per-node property (one value a node) restricted to the owned nodes, on the device.
   ScalarView ownedNodeValues(const std::vector<double>& global, const char* label) const;
   /// A per-dof property (3 values a node) restricted to the owned nodes, on the device.
@@ -95,6 +116,7 @@ class DistributedNetwork {
   std::vector<LocalOrdinal> linkNodesHost_;
   LinkNodesView linkNodes_;
   Incidence incidence_;
+  std::vector<LocalStencil> stencils_;
 
   void buildIncidence();
 };

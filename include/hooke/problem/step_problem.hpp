@@ -37,10 +37,13 @@ struct StepData {
   double time = 0;  ///< at the end of the step
 };
 
+class EffectRegistry;
+
 class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
  public:
-  /// Pinned nodes (from the effects that pin) are held at their positions in `global`.
-  StepProblem(const DistributedNetwork& network, const Network& global,
+  /// Pinned nodes (from the effects that pin) are held at their positions in `global`. The
+  /// graph is built from `network` (buildJacobianGraph), which the effects were built on.
+  StepProblem(const DistributedNetwork& network, const Network& global, JacobianGraph graph,
               std::vector<std::unique_ptr<Effect>> effects);
 
   /// The step's predictor Z, velocity origin Y and coefficients.
@@ -123,6 +126,8 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
 
   const DistributedNetwork& network_;
   JacobianGraph graph_;
+  /// Local column index of every entry of J (the graph's), for the pinned-column pass.
+  Kokkos::View<const LocalOrdinal*, DeviceType> columns_;
   ScalarView masses_;
   std::vector<std::unique_ptr<Effect>> effects_;
   Teuchos::RCP<Vector> predictor_, overlap_, originOverlap_;
@@ -144,5 +149,24 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
   Thyra::ModelEvaluatorBase::InArgs<double> nominal_;
   mutable AssemblyStats stats_;
 };
+
+/// A network made ready to step. The effects a scene names declare their stencils; the network is
+/// distributed as the links and those stencils ask, the Jacobian graph built from both, the
+/// effects made on them, and the step problem over it all: the one recipe every caller uses.
+struct Discretization {
+  std::unique_ptr<DistributedNetwork> network;  ///< first: the problem refers to it
+  Teuchos::RCP<StepProblem> problem;
+  /// What the effects' files hold that is allowed but often a mistake (complete on rank 0).
+  std::vector<std::string> warnings;
+};
+
+/// `effects`: the scene's validated Scene/Effects sublist; `directory` and `scenePath` locate the
+/// effects' files and name them in messages.
+Discretization discretize(const Network& global, const Teuchos::ParameterList& effects,
+                          Teuchos::RCP<const Comm> comm, const std::string& directory,
+                          const std::string& scenePath, const EffectRegistry& registry);
+Discretization discretize(const Network& global, const Teuchos::ParameterList& effects,
+                          Teuchos::RCP<const Comm> comm, const std::string& directory,
+                          const std::string& scenePath);
 
 }  // namespace hooke

@@ -1,0 +1,148 @@
+#include "hooke/effects/beams.hpp"
+
+#include "hooke/core/error.hpp"
+#include "hooke/io/network_files.hpp"
+
+#include <Teuchos_StandardParameterEntryValidators.hpp>
+
+#include <algorithm>
+
+namespace hooke {
+
+namespace {
+
+/// d = X_prev - 2 X_curr + X_next - curvature of local beam g.
+KOKKOS_INLINE_FUNCTION void bending(const ConstDofView& x, const StencilLayout& layout,
+                                    const Kokkos::View<double* [3], DeviceType>& curvature,
+                                    LocalOrdinal g, double d[3]) {
+  const LocalOrdinal p = layout.nodes(g, 0), c = layout.nodes(g, 1), n = layout.nodes(g, 2);
+  for (int a = 0; a < 3; ++a)
+    d[a] = x(3 * p + a) - 2 * x(3 * c + a) + x(3 * n + a) - curvature(g, a);
+}
+
+/// One owned node: its share of every beam it belongs to, gathered (Springs' pattern): the
+/// beam's terms are evaluated by the owner of each of its nodes, which writes its own rows only.
+struct BeamAssembly {
+  ConstDofView x;
+  DofView r;
+  ScalarView magnitude;
+  ValuesView values;
+  BlockLayout layout;
+  StencilLayout beams;
+  ScalarView rigidity;
+  Kokkos::View<double* [3], DeviceType> curvature;
+  double h2;
+
+  KOKKOS_INLINE_FUNCTION void operator()(const LocalOrdinal k) const {
+    constexpr double w[3] = {1, -2, 1};
+    const double identity[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    for (LocalOrdinal m = beams.start(k); m < beams.start(k + 1); ++m) {
+      const LocalOrdinal g = beams.group(m);
+      double d[3];
+      bending(x, beams, curvature, g, d);
+      // -h^2 F_k = h^2 dE/dX_k = h^2 c w_k d.
+      const double s = h2 * rigidity(g) * w[beams.role(m)];
+      for (int a = 0; a < 3; ++a) r(3 * k + a) += s * d[a];
+      if (magnitude.extent(0) > 0)
+        magnitude(k) += Kokkos::Experimental::fabs(s) *
+                        Kokkos::Experimental::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+      if (values.extent(0) > 0)
+        for (int b = 0; b < 3; ++b)
+          layout.addOwnBlock(values, k, beams.blocks(m, b), s * w[b], identity);
+    }
+  }
+};
+
+}  // namespace
+
+EffectRegistration Beams::registration() {
+  EffectRegistration registration{
+      "Beams",
+      "IBAMR's three-point bending: energy c/2 |X_prev - 2 X_curr + X_next - curvature|^2 for "
+      "each beam of an IBAMR .beam file",
+      [] {
+        auto valid = Teuchos::rcp(new Teuchos::ParameterList("Beams"));
+        valid->set("File", "",
+                   "IBAMR .beam file (first line M, then 'prev curr next rigidity [cx cy [cz]]' "
+                   "a line), relative to the scene's folder (required)",
+                   Teuchos::rcp(new Teuchos::FileNameValidator(false)));
+        valid->set("Uniform Rigidity", -1.0,
+                   "IBAMR's uniform_beam_bend_rigidity: when >= 0, the rigidity of every beam "
+                   "(mesh-dependent: EI / ds^3); negative: each beam's own",
+                   Teuchos::rcp(new Teuchos::EnhancedNumberValidator<double>()));
+        return valid;
+      },
+      [](const EffectContext& c) { return std::make_unique<Beams>(c); }};
+  // The beams are read before the network is distributed: their ends are coupled.
+  registration.stencil = [](const EffectInput& input) {
+    const auto file = effectFile(input, "File");
+    if (file.empty()) throw InputError(input.origin + "/File: a .beam file is required");
+    io::BeamData beams;
+    readOnRoot(
+        input, [&] { beams = io::readBeamFile(file, input.global.numNodes(), input.warnings); },
+        beams.nodes, beams.rigidity, beams.curvature);
+    if (const double c = input.params.get<double>("Uniform Rigidity"); c >= 0)
+      std::fill(beams.rigidity.begin(), beams.rigidity.end(), c);
+    // IBAMR warns of it, once a file: mostly a forgotten uniform value (ex3's file holds 0).
+    const auto zero = std::count(beams.rigidity.begin(), beams.rigidity.end(), 0.0);
+    if (zero > 0 && input.warnings)
+      input.warnings->push_back(file + ": " + std::to_string(zero) + " of " +
+                                std::to_string(beams.rigidity.size()) +
+                                " beams have zero rigidity and exert no force (IBAMR warns of it "
+                                "too); Uniform Rigidity gives them one");
+    Stencil stencil{3, std::move(beams.nodes), 4, {}};
+    stencil.values.reserve(4 * beams.rigidity.size());
+    for (size_t b = 0; b < beams.rigidity.size(); ++b) {
+      stencil.values.push_back(beams.rigidity[b]);
+      for (int a = 0; a < 3; ++a) stencil.values.push_back(beams.curvature[3 * b + a]);
+    }
+    return stencil;
+  };
+  return registration;
+}
+
+Beams::Beams(const EffectContext& context)
+    : layout_(buildStencilLayout(context.localStencil, context.graph)),
+      rigidity_("hooke::Beams::rigidity", context.localStencil.groups.size()),
+      curvature_("hooke::Beams::curvature", context.localStencil.groups.size()),
+      numOwned_(context.local.numOwnedNodes()) {
+  auto c = Kokkos::create_mirror_view(rigidity_);
+  auto kappa = Kokkos::create_mirror_view(curvature_);
+  const auto& groups = context.localStencil.groups;
+  const auto& values = context.stencil.values;
+  for (size_t g = 0; g < groups.size(); ++g) {
+    c(g) = values[4 * groups[g]];
+    for (int a = 0; a < 3; ++a) kappa(g, a) = values[4 * groups[g] + 1 + a];
+  }
+  Kokkos::deep_copy(rigidity_, c);
+  Kokkos::deep_copy(curvature_, kappa);
+}
+
+void Beams::assemble(const AssemblyTargets& t) const {
+  const BeamAssembly kernel{t.positions, t.residual, t.magnitude, t.values, t.layout,
+                            layout_,     rigidity_,  curvature_,  t.h2};
+  Kokkos::parallel_for("hooke::Beams::assemble", Kokkos::RangePolicy<ExecutionSpace>(0, numOwned_),
+                       kernel);
+}
+
+double Beams::energy(const ConstDofView& x, double) const {
+  // Each beam is counted once: by the owner of its first node (its membership of place 0).
+  const auto beams = layout_;
+  const auto c = rigidity_;
+  const auto curvature = curvature_;
+  double total = 0;
+  Kokkos::parallel_reduce(
+      "hooke::Beams::energy", Kokkos::RangePolicy<ExecutionSpace>(0, numOwned_),
+      KOKKOS_LAMBDA(const LocalOrdinal k, double& sum) {
+        for (LocalOrdinal m = beams.start(k); m < beams.start(k + 1); ++m) {
+          if (beams.role(m) != 0) continue;
+          double d[3];
+          bending(x, beams, curvature, beams.group(m), d);
+          sum += 0.5 * c(beams.group(m)) * (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        }
+      },
+      total);
+  return total;
+}
+
+}  // namespace hooke
