@@ -13,6 +13,8 @@
      Effects: Springs, Beams, Target Points, Gravity. -->
 <ParameterList name="Hooke">
   <ParameterList name="Scene">
+    <!-- ex3 is a 2-D run: the filament moves in its plane. -->
+    <Parameter name="Dimension" type="int" value="2"/>
     <Parameter name="Vertex File" type="string" value="fila_256.vertex"/>
     <Parameter name="Spring File" type="string" value="fila_256.spring"/>
     <Parameter name="Uniform Spring Stiffness" type="double" value="2.4e6"/>

@@ -79,17 +79,20 @@ EffectRegistration Beams::registration() {
     if (file.empty()) throw InputError(input.origin + "/File: a .beam file is required");
     io::BeamData beams;
     readOnRoot(
-        input, [&] { beams = io::readBeamFile(file, input.global.numNodes(), input.warnings); },
+        input,
+        [&] { beams = io::readBeamFile(file, input.global.numStructureNodes(), input.warnings); },
         beams.nodes, beams.rigidity, beams.curvature);
     if (const double c = input.params.get<double>("Uniform Rigidity"); c >= 0)
       std::fill(beams.rigidity.begin(), beams.rigidity.end(), c);
     // IBAMR warns of it, once a file: mostly a forgotten uniform value (ex3's file holds 0).
     const auto zero = std::count(beams.rigidity.begin(), beams.rigidity.end(), 0.0);
     if (zero > 0 && input.warnings)
-      input.warnings->push_back(file + ": " + std::to_string(zero) + " of " +
-                                std::to_string(beams.rigidity.size()) +
-                                " beams have zero rigidity and exert no force (IBAMR warns of it "
-                                "too); Uniform Rigidity gives them one");
+      input.warnings->push_back(
+          file + ": " + std::to_string(zero) + " of " + std::to_string(beams.rigidity.size()) +
+          " beams " +
+          (zero == 1 ? "has zero rigidity and exerts" : "have zero rigidity and exert") +
+          " no force (IBAMR warns of it too); "
+          "Uniform Rigidity gives them one");
     Stencil stencil{3, std::move(beams.nodes), 4, {}};
     stencil.values.reserve(4 * beams.rigidity.size());
     for (size_t b = 0; b < beams.rigidity.size(); ++b) {

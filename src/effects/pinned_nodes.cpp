@@ -36,7 +36,11 @@ PinnedNodes::PinnedNodes(const EffectContext& context) {
   if (!file.empty()) {
     std::vector<std::int64_t> fromFile;
     readOnRoot(
-        context, [&] { fromFile = io::readAnchorFile(file, n, context.warnings); }, fromFile);
+        context,
+        [&] {
+          fromFile = io::readAnchorFile(file, context.global.numStructureNodes(), context.warnings);
+        },
+        fromFile);
     nodes_.insert(nodes_.end(), fromFile.begin(), fromFile.end());
   }
   if (nodes_.empty())

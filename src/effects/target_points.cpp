@@ -16,7 +16,8 @@ EffectRegistration TargetPoints::registration() {
             const auto file = Teuchos::rcp(new Teuchos::FileNameValidator(false));
             valid->set("File", "",
                        "IBAMR .target file (first line M, then 'i kappa [eta]' a line), "
-                       "relative to the scene's folder (required)",
+                       "relative to the scene's folder (required unless Uniform Stiffness or "
+                       "Uniform Damping is given)",
                        file);
             valid->set("Target Positions File", "",
                        "Targets in .vertex format, one per line of File in the same order; "
@@ -24,32 +25,67 @@ EffectRegistration TargetPoints::registration() {
                        file);
             const auto number = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<double>());
             valid->set("Uniform Stiffness", -1.0,
-                       "IBAMR's uniform_target_stiffness: when >= 0, every target's kappa; "
-                       "negative: each target's own",
+                       "IBAMR's uniform_target_stiffness: when >= 0, every node of the structure "
+                       "is a target point at its initial position with this kappa (File then "
+                       "optional, giving eta); negative: the File's targets",
                        number);
             valid->set("Uniform Damping", -1.0,
-                       "IBAMR's uniform_target_damping: when >= 0, every target's eta; "
-                       "negative: each target's own",
+                       "IBAMR's uniform_target_damping: when >= 0, every node of the structure "
+                       "is a target point with this eta (File then optional, giving kappa); "
+                       "negative: the File's",
                        number);
             return valid;
           },
           [](const EffectContext& c) { return std::make_unique<TargetPoints>(c); }};
 }
 
+namespace {
+
+/// IBAMR's uniform target keys give every node of the structure a target point (readTargetPoint-
+/// Files sets them for every vertex), with the file's values where the uniform ones are not given.
+void applyUniformValues(const EffectContext& context, io::TargetData& data) {
+  const double kappa = context.params.get<double>("Uniform Stiffness");
+  const double eta = context.params.get<double>("Uniform Damping");
+  if (kappa < 0 && eta < 0) return;
+  const std::int64_t n = context.global.numStructureNodes();
+  std::vector<double> stiffness(n, 0.0), damping(n, 0.0);
+  for (size_t t = 0; t < data.nodes.size(); ++t) {
+    stiffness[data.nodes[t]] = data.stiffness[t];
+    damping[data.nodes[t]] = data.damping[t];
+  }
+  if (kappa >= 0) std::fill(stiffness.begin(), stiffness.end(), kappa);
+  if (eta >= 0) std::fill(damping.begin(), damping.end(), eta);
+  data.nodes.resize(n);
+  for (std::int64_t k = 0; k < n; ++k) data.nodes[k] = k;
+  data.stiffness = std::move(stiffness);
+  data.damping = std::move(damping);
+}
+
+}  // namespace
+
 TargetPoints::TargetPoints(const EffectContext& context) {
   const auto file = effectFile(context, "File");
-  if (file.empty()) throw InputError(context.origin + "/File: a .target file is required");
+  const bool uniform = context.params.get<double>("Uniform Stiffness") >= 0 ||
+                       context.params.get<double>("Uniform Damping") >= 0;
+  if (file.empty() && !uniform)
+    throw InputError(context.origin +
+                     "/File: a .target file is required (or Uniform Stiffness or Uniform Damping, "
+                     "which make every node a target)");
   const auto& global = context.global;
   io::TargetData data;
-  readOnRoot(
-      context, [&] { data = io::readTargetFile(file, global.numNodes(), context.warnings); },
-      data.nodes, data.stiffness, data.damping);
-  if (const double kappa = context.params.get<double>("Uniform Stiffness"); kappa >= 0)
-    std::fill(data.stiffness.begin(), data.stiffness.end(), kappa);
-  if (const double eta = context.params.get<double>("Uniform Damping"); eta >= 0)
-    std::fill(data.damping.begin(), data.damping.end(), eta);
+  if (!file.empty())
+    readOnRoot(
+        context,
+        [&] { data = io::readTargetFile(file, global.numStructureNodes(), context.warnings); },
+        data.nodes, data.stiffness, data.damping);
+  applyUniformValues(context, data);
   std::vector<double> where;
   const auto positionsFile = effectFile(context, "Target Positions File");
+  if (uniform && !positionsFile.empty())
+    throw InputError(context.origin +
+                     ": Target Positions File lists one position a line of File, but Uniform "
+                     "Stiffness or Uniform Damping makes every node a target, at its initial "
+                     "position (as IBAMR does); give one or the other");
   if (!positionsFile.empty()) {
     readOnRoot(
         context, [&] { where = io::readVertexFile(positionsFile, context.warnings); }, where);

@@ -148,8 +148,8 @@ class LineTokenizer {
     if (!sink_) return;
     for (const auto& [kind, count] : warned_)
       if (count > 3)
-        sink_->push_back(name_ + ": ... and " + std::to_string(count - 3) + " more lines with " +
-                         kind);
+        sink_->push_back(name_ + ": ... and " + std::to_string(count - 3) + " more line" +
+                         (count - 3 == 1 ? "" : "s") + " with " + kind);
   }
 
   void setSink(Warnings* sink) { sink_ = sink; }
@@ -210,11 +210,11 @@ std::int64_t readCount(LineTokenizer& lines, const Noun& noun) {
 
 /// The count line just read must announce one record per item (node, link) of the scene.
 void requireOnePer(const LineTokenizer& lines, std::int64_t count, std::int64_t numItems,
-                   const Noun& noun, const Noun& item) {
+                   const Noun& noun, const Noun& item, const char* hint = "") {
   if (count != numItems) {
-    lines.fail(
-        "the file lists " + countOf(count, noun) + " but the scene has " + countOf(numItems, item),
-        lines.token(0));
+    lines.fail("the file lists " + countOf(count, noun) + " but the scene has " +
+                   countOf(numItems, item) + hint,
+               lines.token(0));
   }
 }
 
@@ -365,10 +365,16 @@ SpringData readSpringFile(const std::string& path, std::int64_t numNodes, Warnin
 std::vector<double> readMasses(std::istream& in, const std::string& name, std::int64_t numNodes) {
   LineTokenizer lines(in, name);
   const std::int64_t count = readCount(lines, kMass);
-  requireOnePer(lines, count, numNodes, kMass, kNode);
+  requireOnePer(lines, count, numNodes, kMass, kNode,
+                " (one mass a node; IBAMR's .mass, 'i mass kappa', is Scene/Massive Points File)");
   std::vector<double> masses;
   masses.reserve(lines.reservation(count));
   readRecords(lines, count, kMass, Trailing::Rejected, [&](std::int64_t) {
+    if (lines.size() == 3)
+      lines.fail(
+          "a mass line must hold exactly 1 value, not 3: is this IBAMR's .mass ('i mass "
+          "kappa')? Give it as Scene/Massive Points File",
+          lines.data());
     lines.requireValues(1, 1, "a mass line must hold exactly 1 value");
     const double mass = lines.real(0, "mass");
     if (mass <= 0.0) {
@@ -592,7 +598,9 @@ std::vector<double> readLinkValues(std::istream& in, const std::string& name, st
 
   LineTokenizer lines(in, name);
   const std::int64_t count = readCount(lines, noun);
-  requireOnePer(lines, count, numLinks, noun, kLink);
+  requireOnePer(lines, count, numLinks, noun, kLink,
+                " (one a spring the Spring File kept, in its order, then one a massive point; "
+                "the Spring File's warnings name the springs left out)");
   std::vector<double> values;
   values.reserve(lines.reservation(count));
   readRecords(lines, count, noun, Trailing::Rejected, [&](std::int64_t) {

@@ -41,8 +41,9 @@ Teuchos::RCP<const Teuchos::ParameterList> validOutputParameters() {
              "Final positions: one node a line, x y z, 17 significant digits; empty: not written",
              fileName);
   valid->set("Final Vertex File", "final.vertex",
-             "Final positions as an IBAMR .vertex file (the count, then x y z a line), so that "
-             "a run's end can start another (Scene/Vertex File); empty: not written",
+             "Final positions of the structure's nodes (massive points left out: the scene "
+             "makes them again) as an IBAMR .vertex file (the count, then x y z a line), so "
+             "that a run's end can start another (Scene/Vertex File); empty: not written",
              fileName);
   valid->set("Velocities File", "velocities.txt",
              "Final velocities, same format; empty: not written", fileName);
@@ -396,7 +397,12 @@ void RunOutput::finalState(const State& state) {
   writeOnRoot(comm(), [&] {
     if (!path("Positions File").empty()) writeNodeTriples(path("Positions File"), x);
     if (!path("Velocities File").empty()) writeNodeTriples(path("Velocities File"), u);
-    if (!path("Final Vertex File").empty()) writeNodeTriples(path("Final Vertex File"), x, true);
+    // Massive points are made again from the structure by the next run's scene, so writing
+    // them too would double them.
+    if (!path("Final Vertex File").empty())
+      writeNodeTriples(path("Final Vertex File"),
+                       std::vector<double>(x.begin(), x.begin() + 3 * global_.numStructureNodes()),
+                       true);
   });
 }
 

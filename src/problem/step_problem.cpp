@@ -38,6 +38,7 @@ StepProblem::StepProblem(const DistributedNetwork& network, const Network& globa
       magnitude_("hooke::magnitude", network.numOwnedNodes()),
       space_(Thyra::createVectorSpace<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>(
           network.dofMap())) {
+  planar_ = global.dimension == 2;
   MEB::InArgsSetup<double> inArgs;
   inArgs.setModelEvalDescription(description());
   inArgs.setSupports(MEB::IN_ARG_x);
@@ -80,7 +81,8 @@ StepProblem::StepProblem(const DistributedNetwork& network, const Network& globa
     translations_[a] = Teuchos::rcp(new Vector(network.dofMap()));
     auto t = translations_[a]->getLocalViewHost(Tpetra::Access::OverwriteAll);
     for (LocalOrdinal k = 0; k < network.numOwnedNodes(); ++k)
-      for (int b = 0; b < kDim; ++b) t(kDim * k + b, 0) = (b == a && !flag(k)) ? 1.0 : 0.0;
+      for (int b = 0; b < kDim; ++b)
+        t(kDim * k + b, 0) = (b == a && !flag(k) && !(planar_ && a == 2)) ? 1.0 : 0.0;
   }
 }
 
@@ -102,6 +104,10 @@ void StepProblem::enforcePins(Vector& x) const {
         if (index(p) >= numOwned) return;
         for (int a = 0; a < kDim; ++a) v(kDim * index(p) + a) = where(kDim * p + a);
       });
+  if (planar_)
+    Kokkos::parallel_for(
+        "hooke::StepProblem::holdPlane", Kokkos::RangePolicy<ExecutionSpace>(0, numOwned),
+        KOKKOS_LAMBDA(const LocalOrdinal k) { v(kDim * k + 2) = 0.0; });
 }
 
 void StepProblem::zeroPinned(Vector& x) const {
@@ -114,6 +120,10 @@ void StepProblem::zeroPinned(Vector& x) const {
         if (index(p) >= numOwned) return;
         for (int a = 0; a < kDim; ++a) v(kDim * index(p) + a) = 0.0;
       });
+  if (planar_)
+    Kokkos::parallel_for(
+        "hooke::StepProblem::zeroPlane", Kokkos::RangePolicy<ExecutionSpace>(0, numOwned),
+        KOKKOS_LAMBDA(const LocalOrdinal k) { v(kDim * k + 2) = 0.0; });
 }
 
 void StepProblem::setLinearSolverFactory(
@@ -165,6 +175,26 @@ void StepProblem::constrainPinned(const DofView& r, const ValuesView& values) co
         const size_t start = layout.rowStart(k);
         for (LocalOrdinal offset = 0; offset < layout.rowLength(k); offset += kDim)
           if (pinned(columns(start + offset) / kDim)) layout.setBlock(values, k, offset, 1.0, zero);
+      });
+}
+
+void StepProblem::constrainPlane(const DofView& r, const ValuesView& values) const {
+  const auto pinned = isPinned_;
+  const auto layout = graph_.layout;
+  const auto M = masses_;
+  const bool tangent = values.extent(0) > 0;
+  Kokkos::parallel_for(
+      "hooke::StepProblem::plane", Kokkos::RangePolicy<ExecutionSpace>(0, network_.numOwnedNodes()),
+      KOKKOS_LAMBDA(const LocalOrdinal k) {
+        if (pinned(k)) return;
+        r(kDim * k + 2) = 0.0;
+        if (!tangent) return;
+        // Row z: only M on the diagonal. Rows x, y: no z column in any block.
+        const size_t start = layout.rowStart(k), length = layout.rowLength(k);
+        for (size_t e = start + 2 * length; e < start + 3 * length; ++e) values(e) = 0.0;
+        for (LocalOrdinal offset = 0; offset < layout.rowLength(k); offset += kDim)
+          for (int a = 0; a < 2; ++a) values(start + a * length + offset + 2) = 0.0;
+        values(start + 2 * length + layout.diagonal(k) + 2) = M(k);
       });
 }
 
@@ -228,6 +258,7 @@ void StepProblem::evaluate(const Vector& x, Vector* residual, CrsMatrix* jacobia
     if (targets.overwrite) addMassDiagonal();
   }
   if (numPinnedGlobal_ > 0) constrainPinned(targets.residual, targets.values);
+  if (planar_) constrainPlane(targets.residual, targets.values);
   if (jacobian) jacobian->fillComplete();
   Kokkos::fence();
 

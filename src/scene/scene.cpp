@@ -67,6 +67,11 @@ Teuchos::RCP<ParameterList> validSceneSublist() {
   const auto positive = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<double>());
   positive->setMin(std::numeric_limits<double>::min());
   valid->set("Node Mass", 1.0, "Mass of every node (> 0) when no Mass File is given", positive);
+  const auto dimension = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<int>(2, 3, 1));
+  valid->set("Dimension", 3,
+             "3, or 2 for a planar run, as IBAMR's 2-D runs: a third vertex column is ignored "
+             "(z = 0) and every node's z is held at 0",
+             dimension);
   // IBAMR's structure keys (IBStandardInitializer's input database), for files written for them.
   const auto number = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<double>());
   valid->set("Uniform Spring Stiffness", -1.0,
@@ -82,8 +87,8 @@ Teuchos::RCP<ParameterList> validSceneSublist() {
              "multiplied by it",
              positive);
   valid->set("Position Shift", Teuchos::Array<double>(3, 0.0),
-             "IBAMR's posn_shift: added to every vertex position after the scaling, three "
-             "components",
+             "IBAMR's posn_shift: added to every vertex position before the scaling (IBAMR: "
+             "X = Length Scale Factor (X + Position Shift)), three components",
              Teuchos::rcp(new Teuchos::ArrayNumberValidator<double>(number)));
   valid->set("Massive Points File", "",
              "IBAMR .mass file (first line M, then 'i mass kappa' a line): node i carries a "
@@ -537,17 +542,15 @@ void noteUnreadStructureFiles(const ParameterList& scene, const std::string& ver
   }
 }
 
-/// IBAMR's structure keys, in IBAMR's order: positions and rest lengths scaled, positions shifted,
-/// then the uniform values (not scaled) replace the springs' own.
+/// IBAMR's structure keys, in IBAMR's order (IBStandardInitializer: X = scale (X + shift)):
+/// positions shifted, then positions and rest lengths scaled, then the uniform values (not
+/// scaled) replace the springs' own.
 void applyStructureKeys(const ParameterList& scene, const std::string& springFile, Network& network,
                         std::vector<std::string>& warnings) {
   const double scale = scene.get<double>("Length Scale Factor");
   const auto& shift = scene.get<Teuchos::Array<double>>("Position Shift");
-  if (shift.size() != 3)
-    throw InputError("Scene/Position Shift: expected 3 components, got " +
-                     std::to_string(shift.size()));
   for (size_t i = 0; i < network.positions.size(); ++i)
-    network.positions[i] = scale * network.positions[i] + shift[i % 3];
+    network.positions[i] = scale * (network.positions[i] + shift[i % 3]);
   for (double& restLength : network.restLength) restLength *= scale;
   if (const double stiffness = scene.get<double>("Uniform Spring Stiffness"); stiffness >= 0)
     std::fill(network.stiffness.begin(), network.stiffness.end(), stiffness);
@@ -557,10 +560,12 @@ void applyStructureKeys(const ParameterList& scene, const std::string& springFil
   // value (IBAMR's ex3 files hold 0 and its input file gives the stiffness).
   const auto zero = std::count(network.stiffness.begin(), network.stiffness.end(), 0.0);
   if (zero > 0 && !springFile.empty())
-    warnings.push_back(springFile + ": " + std::to_string(zero) + " of " +
-                       std::to_string(network.stiffness.size()) +
-                       " springs have zero stiffness and exert no force (IBAMR warns of it "
-                       "too); Scene/Uniform Spring Stiffness gives them one");
+    warnings.push_back(
+        springFile + ": " + std::to_string(zero) + " of " +
+        std::to_string(network.stiffness.size()) + " springs " +
+        (zero == 1 ? "has zero stiffness and exerts" : "have zero stiffness and exert") +
+        " no force (IBAMR warns of it too); Scene/Uniform Spring Stiffness gives "
+        "them one");
 }
 
 /// IBAMR's massive points (PenaltyIBMethod): a node of mass m on a zero-rest-length spring of
@@ -594,12 +599,30 @@ void addMassivePoints(const ParameterList& scene, const std::string& directory, 
     network.linkNodes.insert(network.linkNodes.end(), {i, point});
     network.stiffness.push_back(stiffness[i]);
     network.restLength.push_back(0.0);
+    ++network.numMassivePoints;
     loose += stiffness[i] == 0;
   }
   if (loose > 0)
-    warnings.push_back("Scene: " + std::to_string(loose) +
-                       " massive points have zero stiffness: they move on their own, tied to "
-                       "nothing");
+    warnings.push_back("Scene: " + std::to_string(loose) + " massive point" +
+                       (loose == 1 ? " has" : "s have") +
+                       " zero stiffness: tied to nothing, they move on their own");
+}
+
+/// A planar run (Dimension 2) reads x and y only, as IBAMR's 2-D reader does; what a third
+/// column held is dropped, with a word when it was not 0.
+void flatten(const std::string& scenePath, Network& network, std::vector<std::string>& warnings) {
+  network.dimension = 2;
+  std::int64_t lifted = 0, moving = 0;
+  for (std::int64_t k = 0; k < network.numNodes(); ++k) {
+    lifted += network.positions[3 * k + 2] != 0;
+    moving += network.velocities[3 * k + 2] != 0;
+    network.positions[3 * k + 2] = 0;
+    network.velocities[3 * k + 2] = 0;
+  }
+  if (lifted + moving > 0)
+    warnings.push_back(scenePath + ": Scene/Dimension is 2: the z of " + std::to_string(lifted) +
+                       " nodes and the z velocity of " + std::to_string(moving) +
+                       " were not 0 and are ignored (z = 0, as IBAMR's 2-D runs read them)");
 }
 
 /// `warnings`: what the files hold that is allowed but often a mistake.
@@ -637,6 +660,7 @@ Network readNetwork(const ParameterList& scene, const std::string& directory,
                            ? std::vector<double>(3 * n, 0.0)
                            : io::readVelocityFile(resolve(directory, velocityFile), n);
   applyStructureKeys(scene, springFile, network, warnings);
+  if (scene.get<int>("Dimension") == 2) flatten(scenePath, network, warnings);
   addMassivePoints(scene, directory, network, warnings);
   network.check(scenePath);
   return network;
@@ -677,6 +701,11 @@ void validate(ParameterList& params, const ParameterList& valid, const std::stri
   }
   if (!hasGenerator) params.sublist("Scene").remove("Generator", false);
   if (!adaptive) params.sublist("Time Integration").remove("Adaptive", false);
+  if (const auto& shift = params.sublist("Scene").get<Teuchos::Array<double>>("Position Shift");
+      shift.size() != 3)
+    throw InputError::at(
+        path, where.line("Scene/Position Shift"),
+        "'Scene/Position Shift' must have 3 components, not " + std::to_string(shift.size()));
   auto& effects = params.sublist("Scene").sublist("Effects");
   std::vector<std::string> unnamed;
   for (auto it = effects.begin(); it != effects.end(); ++it)
@@ -789,10 +818,14 @@ Scene loadScene(const std::string& path, const SceneOptions& options,
   // Generators are deterministic, so every rank builds its own copy; files are read once.
   const bool hasGenerator = params->sublist("Scene").isSublist("Generator");
   if (hasGenerator) {
+    const std::size_t before = scene.warnings.size();
     everyRankOrThrow(comm, [&] {
       scene.network =
           readNetwork(params->sublist("Scene"), scene.directory, path, true, scene.warnings);
     });
+    if (comm.getRank() == 0)
+      for (std::size_t w = before; w < scene.warnings.size(); ++w)
+        std::cerr << "hooke: warning: " << scene.warnings[w] << '\n';
   } else {
     onRootOrThrow(comm, [&] {
       const std::size_t before = scene.warnings.size();
@@ -812,6 +845,10 @@ Scene loadScene(const std::string& path, const SceneOptions& options,
     broadcastVector(comm, net.linkNodes);
     broadcastVector(comm, net.stiffness);
     broadcastVector(comm, net.restLength);
+    net.dimension = params->sublist("Scene").get<int>("Dimension");
+    std::vector<std::int64_t> massivePoints{net.numMassivePoints};
+    broadcastVector(comm, massivePoints);
+    net.numMassivePoints = massivePoints.at(0);
   }
   return scene;
 }

@@ -212,6 +212,9 @@ void TangentPolicyDirection::correctTranslations(NOX::Abstract::Vector& dir,
     jacobian_->apply(*T[b], *scratch_);
     for (int a = 0; a < 3; ++a) A[a][b] = T[a]->dot(*scratch_);
   }
+  // An axis no free node moves along (a planar run's z) has nothing to correct.
+  for (int a = 0; a < 3; ++a)
+    if (A[a][a] == 0) A[a][a] = 1;
   // Cramer's rule; a zero determinant means no free node (nothing to correct).
   const double det = A[0][0] * (A[1][1] * A[2][2] - A[1][2] * A[2][1]) -
                      A[0][1] * (A[1][0] * A[2][2] - A[1][2] * A[2][0]) +

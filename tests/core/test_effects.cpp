@@ -7,10 +7,13 @@
 //    recurrences in closed form;
 //  * a mass resting on the ground: penetration m g / k;
 //  * pinned nodes: unchanged to the bit after 100 steps, with zero velocity;
+//  * a planar run (Dimension 2) ignores z in its files and its forces and moves as the same
+//    network does in the plane in 3-D;
 //  * IBAMR's massive points: a massive point hangs below its pinned node by m g / kappa;
 //  * beams: a clamped cantilever's tip deflection converges to Euler-Bernoulli's P L^3 / (3 EI)
-//    at second order.
+//    at second order, and a ring's second bending mode has the frequency of IBAMR's model.
 
+#include "hooke/core/error.hpp"
 #include "hooke/simulation/simulation.hpp"
 #include "scene_fixture.hpp"
 
@@ -369,6 +372,194 @@ TEST(MassivePoints, HangBelowTheirNodesByTheirWeightOverTheStiffness) {
             <Parameter name="Uniform Boundary Mass Stiffness" type="double" value="40"/>)xml");
     ASSERT_EQ(network.numNodes(), 6);
     for (int p = 3; p < 6; ++p) EXPECT_NEAR(X[3 * p + 2], -0.2 * g / 40, 1e-12) << p;
+  }
+}
+
+// Scene/Dimension 2, as IBAMR's 2-D runs: a third vertex column is ignored and z is held, even
+// against a force with a z component; the motion is the 3-D motion of the same planar network
+// under the in-plane force.
+TEST(Dimension, APlanarRunIgnoresZAndMovesAsThePlanarNetworkDoesIn3D) {
+  const auto comm = Teuchos::DefaultComm<int>::getComm();
+  test::ScratchDir dir("planar", *comm);
+  dir.write("lifted.vertex", "4\n0 0 0.5\n1 0 -2\n1 1 3\n0 1 0\n");
+  dir.write("flat.vertex", "4\n0 0\n1 0\n1 1\n0 1\n");
+  dir.write("net.spring", "5\n0 1 50 1\n1 2 50 1\n2 3 50 1\n3 0 50 1\n0 2 20 1.3\n");
+  const auto run = [&](const std::string& vertex, int dimension, const std::string& g) {
+    const Scene scene = makeScene(dir, *comm,
+                                  R"xml(
+        <Parameter name="Vertex File" type="string" value=")xml" +
+                                      vertex + R"xml("/>
+        <Parameter name="Spring File" type="string" value="net.spring"/>
+        <Parameter name="Dimension" type="int" value=")xml" +
+                                      std::to_string(dimension) +
+                                      R"xml("/>
+        <ParameterList name="Effects">
+          <ParameterList name="Gravity">
+            <Parameter name="Acceleration" type="Array(double)" value=")xml" +
+                                      g + R"xml("/>
+          </ParameterList>
+          <ParameterList name="Pinned Nodes">
+            <Parameter name="Nodes" type="Array(int)" value="{0}"/></ParameterList>
+        </ParameterList>)xml",
+                                  0.02, 30);
+    if (dimension == 2) {
+      EXPECT_EQ(scene.network.dimension, 2);
+      for (std::int64_t k = 0; k < 4; ++k) EXPECT_EQ(scene.network.positions[3 * k + 2], 0.0);
+    }
+    Simulation simulation(scene, comm);
+    simulation.run();
+    return test::gatherAll(*simulation.state().positions);
+  };
+  const auto planar = run("lifted.vertex", 2, "{1.5, -9.81, 4}");
+  const auto flat = run("flat.vertex", 3, "{1.5, -9.81, 0}");
+  for (size_t i = 0; i < planar.size(); ++i) {
+    if (i % 3 == 2) {
+      EXPECT_EQ(planar[i], 0.0) << "dof " << i;
+    }
+    EXPECT_NEAR(planar[i], flat[i], 1e-12) << "dof " << i;
+  }
+  EXPECT_GT(std::abs(flat[3 * 2 + 1] - 1.0), 0.05);  // the free corner has fallen
+}
+
+// A ring of beams (radius R, EI, mass per length rhoA) held round by stiff springs, set
+// vibrating in its second inextensible bending mode, u_r = e cos 2t, u_t = -(e/2) sin 2t. IBAMR's
+// curvature is a fixed vector, so its bending energy is EI/2 |u''|^2 of the displacement rather
+// than of the change of curvature: for mode n that gives w = (n^2 - 1) sqrt(EI / (rhoA R^4)),
+// not the classical (n^2 - 1) n / sqrt(n^2 + 1) times it (3 against 2.68 for n = 2; the discrete
+// ring of 64 nodes is 0.3 % below 3). Measured over two periods of a 2-D run, backward Euler at
+// 400 steps a period (phase error 1e-4).
+TEST(Beams, ARingsSecondBendingModeHasTheFrequencyOfIbamrsModel) {
+  const auto comm = Teuchos::DefaultComm<int>::getComm();
+  test::ScratchDir dir("ring", *comm);
+  const int N = 64;
+  const double R = 1.0, EI = 1.0, rhoA = 1.0, e = 1e-4 * R, pi = std::acos(-1.0);
+  const double ds = 2 * R * std::sin(pi / N), c = EI / (ds * ds * ds);
+  std::vector<double> rest(2 * N);
+  for (int k = 0; k < N; ++k) {
+    rest[2 * k] = R * std::cos(2 * pi * k / N);
+    rest[2 * k + 1] = R * std::sin(2 * pi * k / N);
+  }
+  std::string vertices = std::to_string(N) + "\n", springs = std::to_string(N) + "\n",
+              beams = std::to_string(N) + "\n";
+  std::vector<double> mode(2 * N);
+  for (int k = 0; k < N; ++k) {
+    const double t = 2 * pi * k / N, ur = std::cos(2 * t), ut = -0.5 * std::sin(2 * t);
+    mode[2 * k] = ur * std::cos(t) - ut * std::sin(t);
+    mode[2 * k + 1] = ur * std::sin(t) + ut * std::cos(t);
+    vertices += fmt(rest[2 * k] + e * mode[2 * k]) + " " +
+                fmt(rest[2 * k + 1] + e * mode[2 * k + 1]) + "\n";
+    const int p = (k + N - 1) % N, n = (k + 1) % N;
+    springs +=
+        std::to_string(k) + " " + std::to_string(n) + " " + fmt(1e4 * c) + " " + fmt(ds) + "\n";
+    beams += std::to_string(p) + " " + std::to_string(k) + " " + std::to_string(n) + " " + fmt(c);
+    for (int a = 0; a < 2; ++a)
+      beams += " " + fmt(rest[2 * p + a] - 2 * rest[2 * k + a] + rest[2 * n + a]);
+    beams += "\n";
+  }
+  dir.write("ring.vertex", vertices);
+  dir.write("ring.spring", springs);
+  dir.write("ring.beam", beams);
+  const double omega = 3 * std::sqrt(EI / (rhoA * std::pow(R, 4))), period = 2 * pi / omega;
+  const double dt = period / 400;
+  const Scene scene = makeScene(dir, *comm,
+                                R"xml(
+      <Parameter name="Dimension" type="int" value="2"/>
+      <Parameter name="Vertex File" type="string" value="ring.vertex"/>
+      <Parameter name="Spring File" type="string" value="ring.spring"/>
+      <Parameter name="Node Mass" type="double" value=")xml" +
+                                    fmt(rhoA * ds) + R"xml("/>
+      <ParameterList name="Effects">
+        <ParameterList name="Beams"><Parameter name="File" type="string" value="ring.beam"/>
+        </ParameterList>
+      </ParameterList>)xml",
+                                dt, 1000);
+  Simulation simulation(scene, comm);
+  // The mode's amplitude each step, and the times it changes sign.
+  double modeNorm = 0;
+  for (double v : mode) modeNorm += v * v;
+  std::vector<double> crossings;
+  double previous = e;
+  for (int step = 1; step <= 1000 && crossings.size() < 4; ++step) {
+    ASSERT_TRUE(simulation.step().newton.converged) << "step " << step;
+    const auto X = test::gatherAll(*simulation.state().positions);
+    double amplitude = 0;
+    for (int k = 0; k < N; ++k)
+      for (int a = 0; a < 2; ++a) amplitude += (X[3 * k + a] - rest[2 * k + a]) * mode[2 * k + a];
+    amplitude /= modeNorm;
+    if ((amplitude < 0) != (previous < 0))
+      crossings.push_back(dt * (step - 1 + previous / (previous - amplitude)));
+    previous = amplitude;
+  }
+  ASSERT_EQ(crossings.size(), 4u);
+  // Crossings 0 and 2 (1 and 3) are one period apart; the discrete ring is 0.32 % below 3.
+  const double measured =
+      2 * pi / (0.5 * (crossings[2] - crossings[0] + crossings[3] - crossings[1]));
+  EXPECT_NEAR(measured / omega, 0.9968, 0.001) << "w = " << measured << ", IBAMR's model " << omega;
+}
+
+// IBAMR's structure keys as IBAMR applies them (IBStandardInitializer): X = scale (X + shift),
+// rest lengths scaled, then uniform values (not scaled); uniform target values make every node of
+// the structure a target; and the structure's files number the structure's nodes only, not the
+// massive points appended after them.
+TEST(StructureKeys, AreAppliedAsIbamrAppliesThem) {
+  const auto comm = Teuchos::DefaultComm<int>::getComm();
+  test::ScratchDir dir("structure-keys", *comm);
+  dir.write("s.vertex", "3\n1 0 0\n2 0 0\n2 1 0\n");
+  dir.write("s.spring", "2\n0 1 10 1\n1 2 10 0.5\n");
+  dir.write("s.target", "1\n0 5\n");
+  dir.write("far.target", "1\n3 5\n");
+  dir.write("s.mass", "1\n2 0.5 100\n");
+  const auto scene = [&](const std::string& body) { return makeScene(dir, *comm, body, 1e3, 2); };
+  const std::string files = R"xml(<Parameter name="Vertex File" type="string" value="s.vertex"/>
+      <Parameter name="Spring File" type="string" value="s.spring"/>)xml";
+  {
+    const Scene s = scene(files + R"xml(
+        <Parameter name="Length Scale Factor" type="double" value="2"/>
+        <Parameter name="Position Shift" type="Array(double)" value="{1, 0, 0.5}"/>
+        <Parameter name="Uniform Spring Stiffness" type="double" value="40"/>)xml");
+    EXPECT_EQ(s.network.positions, (std::vector<double>{4, 0, 1, 6, 0, 1, 6, 2, 1}));
+    EXPECT_EQ(s.network.restLength, (std::vector<double>{2, 1}));
+    EXPECT_EQ(s.network.stiffness, (std::vector<double>{40, 40}));
+  }
+  {
+    const Scene s = scene(files + R"xml(
+        <Parameter name="Length Scale Factor" type="double" value="2"/>
+        <Parameter name="Uniform Spring Rest Length" type="double" value="0.75"/>)xml");
+    EXPECT_EQ(s.network.restLength, (std::vector<double>{0.75, 0.75}));
+  }
+  {
+    // Every node a target with kappa 100 (the file's 5 replaced): all hang m g / kappa low.
+    const Scene s = makeScene(dir, *comm, R"xml(
+        <Parameter name="Vertex File" type="string" value="s.vertex"/>
+        <Parameter name="Node Mass" type="double" value="0.2"/>
+        <ParameterList name="Effects"><ParameterList name="Gravity"/>
+          <ParameterList name="Target Points">
+            <Parameter name="File" type="string" value="s.target"/>
+            <Parameter name="Uniform Stiffness" type="double" value="100"/></ParameterList>
+        </ParameterList>)xml",
+                              1e5, 3);
+    Simulation simulation(s, comm);
+    simulation.run();
+    const auto X = test::gatherAll(*simulation.state().positions);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(X[3 * k + 2], -0.2 * 9.81 / 100, 1e-12) << k;
+  }
+  {
+    // Node 3 is node 2's massive point: an IBAMR target file cannot name it.
+    const Scene s = scene(files + R"xml(
+        <Parameter name="Massive Points File" type="string" value="s.mass"/>
+        <ParameterList name="Effects"><ParameterList name="Target Points">
+          <Parameter name="File" type="string" value="far.target"/></ParameterList>
+        </ParameterList>)xml");
+    ASSERT_EQ(s.network.numNodes(), 4);
+    ASSERT_EQ(s.network.numStructureNodes(), 3);
+    try {
+      Simulation simulation(s, comm);
+      ADD_FAILURE() << "a target on a massive point was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("far.target:2: node index 3 is out of range [0, 3)"),
+                std::string::npos)
+          << e.what();
+    }
   }
 }
 

@@ -20,8 +20,15 @@ struct Network {
   /// Hookean stiffness S and rest length R0 of each link.
   std::vector<double> stiffness;
   std::vector<double> restLength;
+  /// 3, or 2 for a planar run (IBAMR's 2-D): every z is 0 and held there.
+  int dimension = 3;
+  /// IBAMR's massive points, appended after the structure's nodes (and their springs after its
+  /// springs): the last numMassivePoints nodes and links.
+  std::int64_t numMassivePoints = 0;
 
   std::int64_t numNodes() const { return static_cast<std::int64_t>(masses.size()); }
+  /// The nodes the structure's files number: all but the massive points.
+  std::int64_t numStructureNodes() const { return numNodes() - numMassivePoints; }
   std::int64_t numLinks() const { return static_cast<std::int64_t>(stiffness.size()); }
 
   /// Diagonal of the bounding box of the positions: the length scale of the network.

@@ -49,9 +49,10 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
   /// The step's predictor Z, velocity origin Y and coefficients.
   void setStep(const Vector& predictor, const Vector& velocityOrigin, const StepData& data);
 
-  /// Puts the pinned dofs of x at their fixed positions, exactly.
+  /// Puts the pinned dofs of x at their fixed positions, exactly (and, in a planar run, every z
+  /// at 0).
   void enforcePins(Vector& x) const;
-  /// Sets the pinned dofs of v to zero (their velocities).
+  /// Sets the pinned dofs of v to zero (their velocities; in a planar run every z too).
   void zeroPinned(Vector& v) const;
 
   /// The linear solver NOX's Thyra group uses on J.
@@ -123,6 +124,9 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
   ConstDofView overlapPositions(const Vector& x) const;
   /// Pinned rows: zero residual, mass on the diagonal, no coupling in rows or columns.
   void constrainPinned(const DofView& residual, const ValuesView& values) const;
+  /// A planar run's z dofs, held like pinned ones: zero residual, mass on the diagonal, no
+  /// coupling to x or y.
+  void constrainPlane(const DofView& residual, const ValuesView& values) const;
 
   const DistributedNetwork& network_;
   JacobianGraph graph_;
@@ -141,6 +145,7 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
   long long numPinnedGlobal_ = 0;
   std::vector<double> pinnedFlags_;
   bool conservative_ = true;
+  bool planar_ = false;  ///< Network::dimension == 2
   std::array<Teuchos::RCP<Vector>, 3> translations_;
   bool projected_ = false;
   mutable std::vector<EffectCost> effectCosts_;
