@@ -32,6 +32,7 @@ EXAMPLES = {
     "03-lattice-on-ground": "examples/03-lattice-on-ground.xml",
     "04-ibamr-wheel": "examples/04-ibamr-wheel/scene.xml",
     "05-compressed-lattice": "examples/05-compressed-lattice.xml",
+    "07-ibamr-filament": "examples/07-ibamr-filament/scene.xml",
 }
 
 

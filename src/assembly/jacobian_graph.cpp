@@ -156,8 +156,10 @@ JacobianGraph buildJacobianGraph(const DistributedNetwork& network) {
 
 StencilLayout buildStencilLayout(const DistributedNetwork::LocalStencil& stencil,
                                  const JacobianGraph& graph) {
+  if (stencil.arity <= 0 || stencil.start.empty())
+    throw std::logic_error("hooke: a stencil layout for an effect that declared no stencil");
   const int arity = stencil.arity;
-  const size_t numOwned = stencil.start.empty() ? 0 : stencil.start.size() - 1;
+  const size_t numOwned = stencil.start.size() - 1;
   const size_t memberships = stencil.entries.size();
   const size_t groups = stencil.groups.size();
   StencilLayout layout;
