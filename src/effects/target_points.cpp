@@ -19,10 +19,12 @@ EffectRegistration TargetPoints::registration() {
                        "relative to the scene's folder (required unless Uniform Stiffness or "
                        "Uniform Damping is given)",
                        file);
-            valid->set("Target Positions File", "",
-                       "Targets in .vertex format, one per line of File in the same order; "
-                       "default: each node's initial position",
-                       file);
+            valid->set(
+                "Target Positions File", "",
+                "Targets in .vertex format, one per line of File in the same order, taken as "
+                "written (not scaled or shifted by Length Scale Factor and Position Shift); "
+                "default: each node's initial position",
+                file);
             const auto number = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<double>());
             valid->set("Uniform Stiffness", -1.0,
                        "IBAMR's uniform_target_stiffness: when >= 0, every node of the structure "

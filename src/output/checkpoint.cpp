@@ -43,6 +43,10 @@ std::uint64_t networkFingerprint(const Network& n) {
   hash = hashOf(n.stiffness, hash);
   hash = hashOf(n.restLength, hash);
   hash = hashOf(n.masses, hash);
+  // A planar run holds z at 0: its state is not a 3-D run's. Only then mixed in, so the
+  // checkpoints of 3-D runs keep their fingerprints.
+  if (n.dimension != 3)
+    hash = fnv1a(reinterpret_cast<const char*>(&n.dimension), sizeof(int), hash);
   return hash;
 }
 
@@ -114,7 +118,8 @@ CheckpointData readCheckpoint(const std::string& path, const Network& network) {
   if (at != bytes.size()) throw fail("trailing data after the checkpoint");
   if (data.nodes != network.numNodes() || data.fingerprint != networkFingerprint(network))
     throw fail("the checkpoint belongs to another network (" + std::to_string(data.nodes) +
-               " nodes; this scene has " + std::to_string(network.numNodes()) + ")");
+               " nodes; this scene has " + std::to_string(network.numNodes()) +
+               "; or its links, stiffnesses, rest lengths, masses or Scene/Dimension differ)");
   return data;
 }
 

@@ -443,6 +443,8 @@ void applyOverride(ParameterList& params, const ParameterList& valid, const std:
     }
     return items;
   };
+  // The text is checked already; strtod also takes what std::stod refuses (subnormals).
+  const auto real = [](const std::string& text) { return std::strtod(text.c_str(), nullptr); };
   const std::string scalar = typed && typed->isType<int>()      ? "int"
                              : typed && typed->isType<double>() ? "double"
                                                                 : "";
@@ -452,14 +454,14 @@ void applyOverride(ParameterList& params, const ParameterList& valid, const std:
     if (scalar == "int")
       list->set(name, std::stoi(value));
     else
-      list->set(name, std::stod(value));
+      list->set(name, real(value));
   } else if (typed && typed->isType<bool>()) {
     if (value != "true" && value != "false")
       throw invalid("must be true or false, not '" + value + "'");
     list->set(name, value == "true");
   } else if (typed && typed->isType<Teuchos::Array<double>>()) {
     Teuchos::Array<double> array;
-    for (const auto& item : elements("double")) array.push_back(std::stod(item));
+    for (const auto& item : elements("double")) array.push_back(real(item));
     list->set(name, array);
   } else if (typed && typed->isType<Teuchos::Array<int>>()) {
     Teuchos::Array<int> array;
@@ -568,6 +570,37 @@ void applyStructureKeys(const ParameterList& scene, const std::string& springFil
         "them one");
 }
 
+std::string shortNumber(double value) {
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+
+/// A planar run holds z: what an effect is given along z alone does nothing, which is worth a
+/// word (the default gravity points along z).
+std::vector<std::string> planarWarnings(const ParameterList& params) {
+  std::vector<std::string> warnings;
+  const auto& scene = params.sublist("Scene");
+  if (scene.get<int>("Dimension") != 2 || !scene.isSublist("Effects")) return warnings;
+  const auto& effects = scene.sublist("Effects");
+  if (effects.isSublist("Gravity")) {
+    const auto& g = effects.sublist("Gravity").get<Teuchos::Array<double>>("Acceleration");
+    if (g.size() == 3 && g[2] != 0)
+      warnings.push_back(
+          "Scene/Dimension is 2, so z is held: the z component of "
+          "Scene/Effects/Gravity/Acceleration (" +
+          shortNumber(g[2]) + ") moves nothing; give gravity in the plane, e.g. {0, -9.81, 0}");
+  }
+  if (effects.isSublist("Ground")) {
+    const auto& n = effects.sublist("Ground").get<Teuchos::Array<double>>("Normal");
+    if (n.size() == 3 && n[0] == 0 && n[1] == 0)
+      warnings.push_back(
+          "Scene/Dimension is 2, so z is held: Scene/Effects/Ground/Normal points "
+          "along z and the ground stops nothing; give a normal in the plane");
+  }
+  return warnings;
+}
+
 /// IBAMR's massive points (PenaltyIBMethod): a node of mass m on a zero-rest-length spring of
 /// stiffness kappa to each structure node that has one, at the node's position and velocity.
 /// They are appended, so the structure keeps its node and spring numbers.
@@ -610,7 +643,8 @@ void addMassivePoints(const ParameterList& scene, const std::string& directory, 
 
 /// A planar run (Dimension 2) reads x and y only, as IBAMR's 2-D reader does; what a third
 /// column held is dropped, with a word when it was not 0.
-void flatten(const std::string& scenePath, Network& network, std::vector<std::string>& warnings) {
+void flatten(const std::string& scenePath, bool generated, Network& network,
+             std::vector<std::string>& warnings) {
   network.dimension = 2;
   std::int64_t lifted = 0, moving = 0;
   for (std::int64_t k = 0; k < network.numNodes(); ++k) {
@@ -619,6 +653,14 @@ void flatten(const std::string& scenePath, Network& network, std::vector<std::st
     network.positions[3 * k + 2] = 0;
     network.velocities[3 * k + 2] = 0;
   }
+  // A file's third column is IBAMR's to ignore; a generator's z is the network's own shape.
+  if (generated && lifted > 0)
+    throw InputError::at(scenePath, 0,
+                         "Scene/Generator builds " + std::to_string(lifted) + " of " +
+                             std::to_string(network.numNodes()) +
+                             " nodes off the plane z = 0, which a planar run (Scene/Dimension 2) "
+                             "would pile onto it; give a network in the plane (a Chain or a "
+                             "Cloth, or a Lattice with Nodes Z = 1)");
   if (lifted + moving > 0)
     warnings.push_back(scenePath + ": Scene/Dimension is 2: the z of " + std::to_string(lifted) +
                        " nodes and the z velocity of " + std::to_string(moving) +
@@ -660,7 +702,7 @@ Network readNetwork(const ParameterList& scene, const std::string& directory,
                            ? std::vector<double>(3 * n, 0.0)
                            : io::readVelocityFile(resolve(directory, velocityFile), n);
   applyStructureKeys(scene, springFile, network, warnings);
-  if (scene.get<int>("Dimension") == 2) flatten(scenePath, network, warnings);
+  if (scene.get<int>("Dimension") == 2) flatten(scenePath, hasGenerator, network, warnings);
   addMassivePoints(scene, directory, network, warnings);
   network.check(scenePath);
   return network;
@@ -806,6 +848,10 @@ Scene loadScene(const std::string& path, const SceneOptions& options,
   everyRankOrThrow(comm,
                    [&] { scene.params = readSceneParameters(text, path, options, solverText); });
   const auto& params = scene.params;
+  for (const auto& warning : planarWarnings(*params)) {
+    scene.warnings.push_back(warning);
+    if (comm.getRank() == 0) std::cerr << "hooke: warning: " << warning << '\n';
+  }
   for (const auto& warning : unusedPreconditionerLists(params->sublist("Linear Solver"))) {
     scene.warnings.push_back(warning);
     if (comm.getRank() == 0) std::cerr << "hooke: warning: " << warning << '\n';

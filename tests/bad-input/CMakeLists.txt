@@ -35,6 +35,10 @@ bad(array-overflow CONTAINS "array-overflow.xml:7:" "element 2 must be a finite 
 bad(steps-negative CONTAINS "steps-negative.xml:7:" "'Time Integration/Number of Steps' must be at least 0" "'-4'")
 bad(pin-range CONTAINS "pin-range.xml" "Pinned Nodes/Nodes" "node 5 is out of range")
 bad(load-missing-node CONTAINS "loads.txt:2:" "node index 7 is out of range" "'7'")
+bad(planar-lattice CONTAINS "planar-lattice.xml" "Scene/Generator builds 4 of 8 nodes off the plane")
+# std::stod refuses a subnormal; the validator then says what is wrong with it.
+bad(set-subnormal --set "Time Integration/Time Step=1e-310"
+  CONTAINS "'Time Integration/Time Step' must be positive")
 bad(springs-without-nodes CONTAINS "good.spring:2:" "node index 0 is out of range" "0)")
 hooke_expect_error(bad-input.unwritable-output EXIT 1 RANKS 2 KEEP_OUTPUT_DIR
   ARGS ${d}/good.xml --output-dir ${d}/good.vertex/out

@@ -14,6 +14,7 @@
 //    at second order, and a ring's second bending mode has the frequency of IBAMR's model.
 
 #include "hooke/core/error.hpp"
+#include "hooke/output/checkpoint.hpp"
 #include "hooke/simulation/simulation.hpp"
 #include "scene_fixture.hpp"
 
@@ -561,6 +562,21 @@ TEST(StructureKeys, AreAppliedAsIbamrAppliesThem) {
           << e.what();
     }
   }
+}
+
+// A planar run's state is not a 3-D run's (z held at 0): a checkpoint of one does not restart the
+// other.
+TEST(Dimension, IsPartOfTheCheckpointsNetworkFingerprint) {
+  Network network;
+  network.positions = {0, 0, 0, 1, 0, 0};
+  network.velocities.assign(6, 0.0);
+  network.masses = {1, 1};
+  network.linkNodes = {0, 1};
+  network.stiffness = {10};
+  network.restLength = {1};
+  const auto spatial = networkFingerprint(network);
+  network.dimension = 2;
+  EXPECT_NE(networkFingerprint(network), spatial);
 }
 
 }  // namespace

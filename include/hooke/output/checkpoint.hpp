@@ -17,7 +17,8 @@ namespace hooke {
 struct Network;
 
 struct CheckpointData {
-  std::uint64_t fingerprint = 0;  ///< of the network: nodes, links, stiffness, rest lengths, masses
+  /// of the network: nodes, links, stiffness, rest lengths, masses, and a planar dimension
+  std::uint64_t fingerprint = 0;
   long step = 0;
   double time = 0;
   std::int64_t nodes = 0;
