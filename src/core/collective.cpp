@@ -147,4 +147,11 @@ int ExitAgreement::finish(int code, const std::string& message) {
   return all[0];
 }
 
+void printWarnings(const Teuchos::Comm<int>& comm, const std::vector<std::string>& warnings,
+                   std::size_t from) {
+  if (comm.getRank() != 0) return;
+  for (std::size_t w = from; w < warnings.size(); ++w)
+    std::cerr << "hooke: warning: " << warnings[w] << '\n';
+}
+
 }  // namespace hooke

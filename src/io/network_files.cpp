@@ -534,8 +534,7 @@ BeamData readBeams(std::istream& in, const std::string& name, std::int64_t numNo
     beams.nodes.insert(beams.nodes.end(), nodes, nodes + 3);
     beams.rigidity.push_back(rigidity);
     for (std::size_t a = 0; a < 3; ++a)
-      beams.curvature.push_back(
-          4 + a < std::min<std::size_t>(lines.size(), 7) ? lines.real(4 + a, "curvature") : 0.0);
+      beams.curvature.push_back(4 + a < lines.size() ? lines.real(4 + a, "curvature") : 0.0);
   });
   lines.finish();
   return beams;

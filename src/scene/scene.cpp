@@ -25,7 +25,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -848,14 +847,10 @@ Scene loadScene(const std::string& path, const SceneOptions& options,
   everyRankOrThrow(comm,
                    [&] { scene.params = readSceneParameters(text, path, options, solverText); });
   const auto& params = scene.params;
-  for (const auto& warning : planarWarnings(*params)) {
-    scene.warnings.push_back(warning);
-    if (comm.getRank() == 0) std::cerr << "hooke: warning: " << warning << '\n';
-  }
-  for (const auto& warning : unusedPreconditionerLists(params->sublist("Linear Solver"))) {
-    scene.warnings.push_back(warning);
-    if (comm.getRank() == 0) std::cerr << "hooke: warning: " << warning << '\n';
-  }
+  scene.warnings = planarWarnings(*params);
+  for (auto& warning : unusedPreconditionerLists(params->sublist("Linear Solver")))
+    scene.warnings.push_back(std::move(warning));
+  printWarnings(comm, scene.warnings);
   scene.commandLine = options.commandLine;
   scene.inputs = {path};
   if (!options.linearSolverFile.empty()) scene.inputs.push_back(options.linearSolverFile);
@@ -863,27 +858,23 @@ Scene loadScene(const std::string& path, const SceneOptions& options,
 
   // Generators are deterministic, so every rank builds its own copy; files are read once.
   const bool hasGenerator = params->sublist("Scene").isSublist("Generator");
+  const std::size_t before = scene.warnings.size();
   if (hasGenerator) {
-    const std::size_t before = scene.warnings.size();
     everyRankOrThrow(comm, [&] {
       scene.network =
           readNetwork(params->sublist("Scene"), scene.directory, path, true, scene.warnings);
     });
-    if (comm.getRank() == 0)
-      for (std::size_t w = before; w < scene.warnings.size(); ++w)
-        std::cerr << "hooke: warning: " << scene.warnings[w] << '\n';
+    printWarnings(comm, scene.warnings, before);
   } else {
     onRootOrThrow(comm, [&] {
-      const std::size_t before = scene.warnings.size();
       scene.network =
           readNetwork(params->sublist("Scene"), scene.directory, path, false, scene.warnings);
       noteUnreadStructureFiles(
           params->sublist("Scene"),
           resolve(scene.directory, params->sublist("Scene").get<std::string>("Vertex File")),
           scene.inputs, scene.warnings);
-      for (std::size_t w = before; w < scene.warnings.size(); ++w)
-        std::cerr << "hooke: warning: " << scene.warnings[w] << '\n';
     });
+    printWarnings(comm, scene.warnings, before);
     auto& net = scene.network;
     broadcastVector(comm, net.positions);
     broadcastVector(comm, net.velocities);

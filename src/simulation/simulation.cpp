@@ -15,7 +15,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <iostream>
 
 namespace hooke {
 
@@ -75,9 +74,7 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm) : scen
   network_ = std::move(discretization.network);
   problem_ = discretization.problem;
   const auto& effectWarnings = discretization.warnings;
-  // The effects' files are read on rank 0, so its list is the whole one.
-  if (comm->getRank() == 0)
-    for (const auto& warning : effectWarnings) std::cerr << "hooke: warning: " << warning << '\n';
+  printWarnings(*comm, effectWarnings);
   const auto& linear = params.sublist("Linear Solver");
   checkSymmetry(*problem_, linear, scene.path);
   try {

@@ -89,4 +89,9 @@ class ExitAgreement {
   Impl* impl_;
 };
 
+/// Prints warnings[from], warnings[from + 1], ... as "hooke: warning: ..." on rank 0 only: rank 0
+/// reads every input, so its list is the whole one, and each warning is printed once.
+void printWarnings(const Teuchos::Comm<int>& comm, const std::vector<std::string>& warnings,
+                   std::size_t from = 0);
+
 }  // namespace hooke
