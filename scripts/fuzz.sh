@@ -5,13 +5,13 @@
 # broken promise (abort), sanitizer report, leak, timeout or out-of-memory, and keeps the input
 # that caused it in <build>/fuzz-artifacts/.
 # Environment: HOOKE_FUZZ_BUILD_DIR (default ./build-fuzz), FUZZ_SECONDS, FUZZ_TARGETS (default:
-# vertex spring mass velocity target anchor beam scene).
+# vertex spring mass velocity target anchor beam scene scene_yaml).
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${HOOKE_FUZZ_BUILD_DIR:-$here/build-fuzz}
 seconds=${FUZZ_SECONDS:-60}
-targets=${FUZZ_TARGETS:-vertex spring mass velocity target anchor beam scene}
+targets=${FUZZ_TARGETS:-vertex spring mass velocity target anchor beam scene scene_yaml}
 
 "$here/scripts/install-deps.sh"
 # -O1 and no NDEBUG, as in scripts/sanitize.sh (the two may share a build folder).

@@ -18,7 +18,8 @@ OPAQUE = {"Linear Solver", "Nonlinear Solver/NOX"}
 
 HEADER = """# Scene format
 
-A scene is a Teuchos XML parameter list. This page is generated from
+A scene is a Teuchos parameter list, in XML (`scene.xml`) or in YAML (`scene.yaml`, `.yml`),
+with the same keys, defaults, validation and messages. This page is generated from
 `hooke --print-valid-parameters` by `python3 scripts/scene_format.py` (a test fails when it
 drifts). Every key has a default, a validator and a doc string; an unknown or mistyped key is an
 error naming the file and line and listing the valid keys. Paths of data files are relative to
@@ -44,6 +45,23 @@ A chain of three nodes, two springs of stiffness 100 and rest length 1:
 0 0 0                 0 1 100 1.0
 1 0 0                 1 2 100 1.0
 2 0 0
+```
+
+In YAML (Teuchos's reader; `hooke --print-valid-parameters --yaml` prints every key with its
+documentation as comments), one top-level key of any name holds the lists, indented with spaces;
+`5` is an integer, `5.0` or `1e-3` a number (an integer is taken where a number belongs), `'5'`
+text, `[0, 0, -9.81]` an array, `{}` an empty sublist; a key holding `: ` is quoted. A
+mis-indented key, a tab or a key given twice is an error with its line.
+
+```yaml
+Hooke:
+  Scene:
+    Generator: {Type: Lattice}
+    Effects:
+      Gravity: {}
+      "Pinned Nodes": {Nodes: [0, 1]}
+  Time Integration:
+    Time Step: 1e-3
 ```
 
 Outputs open in ParaView: `Output/Directory/hooke.pvd` lists the `.vtu` frames with their

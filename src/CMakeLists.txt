@@ -8,6 +8,7 @@ add_library(hooke
   io/input_file.cpp
   io/network_files.cpp
   io/generators.cpp
+  io/parameter_text.cpp
   scene/scene.cpp
   scene/structures.cpp
   assembly/jacobian_graph.cpp
@@ -53,8 +54,8 @@ target_link_libraries(hooke
 add_library(Hooke::hooke ALIAS hooke)
 # What the fuzz targets read gets libFuzzer's coverage feedback; the rest need not.
 if(HOOKE_FUZZ)
-  set_source_files_properties(core/error.cpp io/network_files.cpp scene/scene.cpp
-    scene/structures.cpp
+  set_source_files_properties(core/error.cpp io/network_files.cpp io/parameter_text.cpp
+    scene/scene.cpp scene/structures.cpp
     PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 endif()
 

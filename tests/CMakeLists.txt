@@ -176,7 +176,7 @@ hooke_case_test(reference.compressed_mild.backtrack CASE compressed_mild LABELS 
 # Every example runs, shortened to 5 steps; the lattice also on 2 ranks (06-two-ranks.sh).
 foreach(example 01-hanging-chain.xml 02-cloth-drape.xml 03-lattice-on-ground.xml
                 04-ibamr-wheel/scene.xml 05-compressed-lattice.xml 07-ibamr-filament/scene.xml
-                08-cross-linked-filaments/scene.xml)
+                08-cross-linked-filaments/scene.xml 09-cloth-drape.yaml)
   string(REGEX REPLACE "[/.]" "-" name ${example})
   add_test(NAME example.${name}
     COMMAND $<TARGET_FILE:hooke_app> ${PROJECT_SOURCE_DIR}/examples/${example}
@@ -291,6 +291,30 @@ add_test(NAME docs.scene-format
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/scene_format.py
     --hooke $<TARGET_FILE:hooke_app> --check)
 set_tests_properties(docs.scene-format PROPERTIES LABELS cli ENVIRONMENT "${HOOKE_TEST_ENV}")
+
+# A scene in YAML is the same scene as in XML: the same resolved list, bit-identical results,
+# on 1 and 2 ranks.
+foreach(np 1 2)
+  add_test(NAME yaml.same-as-xml.np${np}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_yaml.py
+      --hooke $<TARGET_FILE:hooke_app>
+      "--launcher=${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${np}"
+      --xml ${PROJECT_SOURCE_DIR}/examples/02-cloth-drape.xml
+      --yaml ${PROJECT_SOURCE_DIR}/examples/09-cloth-drape.yaml
+      -- --set "Time Integration/Number of Steps=5")
+  set_tests_properties(yaml.same-as-xml.np${np} PROPERTIES LABELS cli PROCESSORS ${np}
+    ENVIRONMENT "${HOOKE_TEST_ENV}")
+endforeach()
+# A --linear-solver file in YAML is the same solver as its XML preset.
+add_test(NAME yaml.linear-solver-file
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_yaml.py
+    --hooke $<TARGET_FILE:hooke_app>
+    --xml ${PROJECT_SOURCE_DIR}/examples/02-cloth-drape.xml
+    --xml-solver ${PROJECT_SOURCE_DIR}/xml-params/linear-solver/cg-chebyshev.xml
+    --yaml ${PROJECT_SOURCE_DIR}/examples/09-cloth-drape.yaml
+    --yaml-solver ${CMAKE_CURRENT_SOURCE_DIR}/scenes/cg-chebyshev.yaml
+    -- --set "Time Integration/Number of Steps=3")
+set_tests_properties(yaml.linear-solver-file PROPERTIES LABELS cli ENVIRONMENT "${HOOKE_TEST_ENV}")
 
 # The ParaView output, read back by VTK's own reader, on 1 and 2 ranks (gathered on rank 0).
 foreach(np 1 2)

@@ -1,7 +1,7 @@
 // hooke: run a scene.
 //
 //   hooke [scene.xml] [--set 'Sublist/Key=value']... [--output-dir DIR] [--restart FILE]
-//         [--linear-solver FILE] [--print-valid-parameters] [--help] [--version]
+//         [--linear-solver FILE] [--print-valid-parameters [--yaml]] [--help] [--version]
 //   mpirun -np 2 hooke scene.xml
 //
 // Exit codes: 0 success; 1 bad input (scene, data file, option); 2 a step failed to converge
@@ -13,9 +13,9 @@
 #include "hooke/core/error.hpp"
 #include "hooke/core/interrupt.hpp"
 #include "hooke/core/version.hpp"
+#include "hooke/io/parameter_text.hpp"
 #include "hooke/scene/scene.hpp"
 #include "hooke/simulation/simulation.hpp"
-#include "hooke/solvers/linear_solver.hpp"
 
 #include <Teuchos_DefaultComm.hpp>
 #include <Teuchos_XMLParameterListHelpers.hpp>
@@ -39,6 +39,8 @@ Simulates a network of point masses joined by springs, implicitly in time (backw
 Newton's method, Belos CG + Ifpack2 on Tpetra). Without a scene, runs the default scene
 xml-params/default-scene.xml. Outputs go to Output/Directory (default ./hooke-output).
 
+A scene is a Teuchos parameter list in XML (scene.xml) or in YAML (scene.yaml, scene.yml).
+
 Options:
   --set 'Sublist/Key=value'  override one parameter (repeatable), e.g.
                              --set 'Time Integration/Time Step=1e-3'
@@ -47,6 +49,8 @@ Options:
   --linear-solver FILE       replace the Linear Solver list by the one in FILE, e.g.
                              xml-params/linear-solver/cg-riluk.xml
   --print-valid-parameters   print every parameter with its default and documentation
+                             (XML; with --yaml, as a YAML scene with the documentation as
+                             comments)
   --version                  print the version
   --help                     print this message (Kokkos's options: --kokkos-help)
 
@@ -116,7 +120,7 @@ int runHooke(int argc, char* argv[], bool help, const Teuchos::Comm<int>& comm,
              std::string& message) {
   const bool root = comm.getRank() == 0;
   std::string scenePath, restartFile;
-  bool sceneGiven = false;
+  bool sceneGiven = false, printValid = false, yaml = false;
   hooke::SceneOptions options;
   if (help) {
     if (root) std::cout << kUsage;
@@ -130,16 +134,9 @@ int runHooke(int argc, char* argv[], bool help, const Teuchos::Comm<int>& comm,
           std::cout << "hooke " << hooke::version() << " (" << hooke::gitRevision() << ")\n";
         return 0;
       } else if (arg == "--print-valid-parameters") {
-        if (root) {
-          // Stratimikos's own defaults (Amesos, GMRES) are not what Hooke runs with.
-          Teuchos::ParameterList valid(*hooke::validSceneParameters());
-          const std::string doc = valid.getEntry("Linear Solver").docString();
-          valid.remove("Linear Solver");
-          valid.sublist("Linear Solver", false, doc)
-              .setParameters(*hooke::defaultLinearSolverParameters());
-          Teuchos::writeParameterListToXmlOStream(valid, std::cout);
-        }
-        return 0;
+        printValid = true;
+      } else if (arg == "--yaml") {
+        yaml = true;
       } else if (arg == "--set") {
         options.overrides.push_back(optionValue(argc, argv, i));
       } else if (arg == "--output-dir") {
@@ -159,6 +156,17 @@ int runHooke(int argc, char* argv[], bool help, const Teuchos::Comm<int>& comm,
       } else {
         throw hooke::InputError("more than one scene given: '" + scenePath + "' and '" + arg + "'");
       }
+    }
+    if (yaml && !printValid) throw hooke::InputError("--yaml goes with --print-valid-parameters");
+    if (printValid) {
+      if (root) {
+        const auto valid = hooke::documentedSceneParameters();
+        if (yaml)
+          hooke::io::writeYaml(*valid, std::cout);
+        else
+          Teuchos::writeParameterListToXmlOStream(*valid, std::cout);
+      }
+      return 0;
     }
     if (!sceneGiven) scenePath = defaultScene(argv[0]);
     for (int i = 0; i < argc; ++i) options.commandLine += (i ? " " : "") + shellQuoted(argv[i]);

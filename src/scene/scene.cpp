@@ -7,6 +7,7 @@
 #include "hooke/io/generators.hpp"
 #include "hooke/io/input_file.hpp"
 #include "hooke/io/network_files.hpp"
+#include "hooke/io/parameter_text.hpp"
 #include "hooke/output/checkpoint.hpp"
 #include "hooke/output/run_output.hpp"
 #include "hooke/scene/structures.hpp"
@@ -15,12 +16,8 @@
 
 #include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_StandardParameterEntryValidators.hpp>
-#include <Teuchos_StringInputSource.hpp>
-#include <Teuchos_XMLParameterListHelpers.hpp>
-#include <Teuchos_XMLParameterListReader.hpp>
 
 #include <algorithm>
-#include <cerrno>
 #include <climits>
 #include <cmath>
 #include <cstdlib>
@@ -37,6 +34,9 @@ namespace hooke {
 namespace {
 
 namespace fs = std::filesystem;
+using io::KeyLocator;
+using io::numberProblem;
+using io::trimmed;
 using Teuchos::ParameterList;
 
 /// Sublists handed to Trilinos as they are; Trilinos validates them itself.
@@ -98,71 +98,6 @@ Teuchos::RCP<ParameterList> validSceneSublist() {
   return valid;
 }
 
-/// Finds the line of a key in the XML text, so errors can point at it.
-class XmlLocator {
- public:
-  XmlLocator(std::string file, const std::string& text) : file_(std::move(file)) {
-    std::istringstream in(text);
-    for (std::string line; std::getline(in, line);) lines_.push_back(line);
-  }
-  /// The line of the first mention of `key` after its parent sublist's (0 if not found); a
-  /// scene may write several parameters on one line.
-  long line(const std::string& path) const {
-    std::vector<std::string> parts;
-    std::stringstream ss(path);
-    for (std::string part; std::getline(ss, part, '/');)
-      if (!part.empty()) parts.push_back(part);
-    size_t from = 0, column = 0;
-    long found = 0;
-    for (const auto& part : parts) {
-      const std::string needle = "name=\"" + part + "\"";
-      found = 0;
-      for (size_t i = from; i < lines_.size(); ++i, column = 0) {
-        const auto at = lines_[i].find(needle, column);
-        if (at == std::string::npos) continue;
-        found = static_cast<long>(i + 1);
-        from = i;
-        column = at + needle.size();
-        break;
-      }
-      if (!found) return 0;
-    }
-    return found;
-  }
-  /// The first line after line `after` (1-based) naming `name`; 0 if none.
-  long nextLine(long after, const std::string& name) const {
-    const std::string needle = "name=\"" + name + "\"";
-    for (size_t i = static_cast<size_t>(std::max(after, 0L)); i < lines_.size(); ++i)
-      if (lines_[i].find(needle) != std::string::npos) return static_cast<long>(i + 1);
-    return 0;
-  }
-  const std::string& file() const { return file_; }
-
-  /// `key`'s value comes from the command line's --set `spec`, not from the file.
-  void overridden(const std::string& key, const std::string& spec) { overrides_[key] = spec; }
-
-  /// An error in `key`'s value, where it was given: "file:line: message (found: 'text')", or
-  /// "file: --set 'spec': ..." for a value the command line gave.
-  InputError error(const std::string& key, const std::string& message,
-                   const std::string& text = std::string()) const {
-    // The key itself, or a sublist the command line made.
-    for (const auto& [given, spec] : overrides_)
-      if (given == key || given.rfind(key + "/", 0) == 0)
-        return InputError::at(file_ + ": --set '" + spec + "'", 0, message, text);
-    // A key the scene does not give (a required one) is pointed at by its sublist.
-    long at = line(key);
-    for (auto parent = key.rfind('/'); at == 0 && parent != std::string::npos && parent > 0;
-         parent = key.rfind('/', parent - 1))
-      at = line(key.substr(0, parent));
-    return InputError::at(file_, at, message, text);
-  }
-
- private:
-  std::string file_;
-  std::vector<std::string> lines_;
-  std::map<std::string, std::string> overrides_;
-};
-
 std::string joinNames(const ParameterList& list) {
   std::string names;
   for (auto it = list.begin(); it != list.end(); ++it)
@@ -170,33 +105,65 @@ std::string joinNames(const ParameterList& list) {
   return names;
 }
 
-/// How a scene writes a value of `entry`'s type, for messages.
-std::string typeInWords(const Teuchos::ParameterEntry& entry) {
-  if (entry.isType<double>()) return "a number (type=\"double\")";
-  if (entry.isType<int>()) return "an integer (type=\"int\")";
-  if (entry.isType<bool>()) return "true or false (type=\"bool\")";
-  if (entry.isType<std::string>()) return "text (type=\"string\")";
+/// How a scene writes a value of `entry`'s type, for messages: in XML the type is named, in
+/// YAML (`yaml`) it is read off the value.
+std::string typeInWords(const Teuchos::ParameterEntry& entry, bool yaml = false) {
+  const auto written = [yaml](const std::string& words, const std::string& xmlType) {
+    return yaml ? words : words + " (type=\"" + xmlType + "\")";
+  };
+  const std::string list = yaml ? "[1, 2, 3]" : "{1, 2, 3}";
+  if (entry.isType<double>()) return written("a number", "double");
+  if (entry.isType<int>()) return written("an integer", "int");
+  if (entry.isType<bool>()) return written("true or false", "bool");
+  if (entry.isType<std::string>()) return written("text", "string");
   if (entry.isType<Teuchos::Array<double>>())
-    return "an array of numbers, {1, 2, 3} (type=\"Array(double)\")";
+    return written("an array of numbers, " + list, "Array(double)");
   if (entry.isType<Teuchos::Array<int>>())
-    return "an array of integers, {1, 2, 3} (type=\"Array(int)\")";
+    return written("an array of integers, " + list, "Array(int)");
+  if (entry.isType<Teuchos::Array<std::string>>())
+    return written("an array of text", "Array(string)");
   return "a " + entry.getAny(false).typeName();
 }
 
 /// A value of another type than the key's (Teuchos would say only "stod" of a string where a
-/// number belongs).
-void checkType(const Teuchos::ParameterEntry& given, const Teuchos::ParameterEntry& expected,
-               const std::string& key, const XmlLocator& where) {
+/// number belongs). YAML, which reads `1` as an integer, may give an integer for a number.
+void checkType(ParameterList& user, const std::string& name,
+               const Teuchos::ParameterEntry& expected, const std::string& key,
+               const KeyLocator& where) {
+  const auto& given = user.getEntry(name);
   if (given.getAny(false).type() == expected.getAny(false).type()) return;
+  if (where.infersTypes() && expected.isType<double>() && given.isType<int>()) {
+    user.set(name, static_cast<double>(user.get<int>(name)));
+    return;
+  }
+  if (where.infersTypes() && expected.isType<Teuchos::Array<double>>() &&
+      given.isType<Teuchos::Array<int>>()) {
+    const auto& integers = user.get<Teuchos::Array<int>>(name);
+    user.set(name, Teuchos::Array<double>(integers.begin(), integers.end()));
+    return;
+  }
+  // YAML reads an array with one element that is not a number as an array of text.
+  if (given.isType<Teuchos::Array<std::string>>() &&
+      (expected.isType<Teuchos::Array<double>>() || expected.isType<Teuchos::Array<int>>())) {
+    const auto& items = user.get<Teuchos::Array<std::string>>(name);
+    const std::string element = expected.isType<Teuchos::Array<int>>() ? "int" : "double";
+    for (Teuchos_Ordinal i = 0; i < items.size(); ++i) {
+      const std::string why = numberProblem(element, items[i]);
+      if (!why.empty())
+        throw where.error(key, "'" + key + "': element " + std::to_string(i) + " " + why, items[i]);
+    }
+  }
   std::ostringstream text;
   given.getAny(false).print(text);
+  const bool yaml = where.infersTypes();
   throw where.error(
-      key, "'" + key + "' must be " + typeInWords(expected) + ", not " + typeInWords(given),
+      key,
+      "'" + key + "' must be " + typeInWords(expected, yaml) + ", not " + typeInWords(given, yaml),
       text.str());
 }
 
-void checkKnownKeys(const ParameterList& user, const ParameterList& valid, const std::string& path,
-                    const XmlLocator& where) {
+void checkKnownKeys(ParameterList& user, const ParameterList& valid, const std::string& path,
+                    const KeyLocator& where) {
   for (auto it = user.begin(); it != user.end(); ++it) {
     const std::string& name = user.name(it);
     const std::string key = path + name;
@@ -208,13 +175,13 @@ void checkKnownKeys(const ParameterList& user, const ParameterList& valid, const
       throw where.error(key,
                         "'" + key + "' must be " +
                             (valid.isSublist(name) ? "a sublist" : "a parameter, not a sublist"));
-    if (!user.isSublist(name)) checkType(user.getEntry(name), valid.getEntry(name), key, where);
+    if (!user.isSublist(name)) checkType(user, name, valid.getEntry(name), key, where);
     if (user.isSublist(name) && !kOpaqueLists.count(key + "/"))
       checkKnownKeys(user.sublist(name), valid.sublist(name), key + "/", where);
   }
 }
 
-void checkFinite(const ParameterList& list, const std::string& path, const XmlLocator& where) {
+void checkFinite(const ParameterList& list, const std::string& path, const KeyLocator& where) {
   for (auto it = list.begin(); it != list.end(); ++it) {
     const std::string key = path + list.name(it);
     if (list.isSublist(list.name(it))) {
@@ -223,145 +190,15 @@ void checkFinite(const ParameterList& list, const std::string& path, const XmlLo
       const double v = list.get<double>(list.name(it));
       if (!std::isfinite(v))
         throw where.error(key, "'" + key + "' must be a finite number", std::to_string(v));
+    } else if (list.isType<Teuchos::Array<double>>(list.name(it))) {
+      const auto& array = list.get<Teuchos::Array<double>>(list.name(it));
+      for (Teuchos_Ordinal i = 0; i < array.size(); ++i)
+        if (!std::isfinite(array[i]))
+          throw where.error(
+              key, "'" + key + "': element " + std::to_string(i) + " must be a finite number",
+              std::to_string(array[i]));
     }
   }
-}
-
-std::string trimmed(const std::string& text) {
-  const auto first = text.find_first_not_of(" \t\r\n");
-  if (first == std::string::npos) return std::string();
-  return text.substr(first, text.find_last_not_of(" \t\r\n") - first + 1);
-}
-
-/// Why `text` is not one number of the Teuchos XML `type`; "" if it is, or if `type` is not a
-/// number type Hooke reads.
-std::string numberProblem(const std::string& type, const std::string& text) {
-  const bool real = type == "double", integer = type == "int" || type == "long long";
-  if (!real && !integer) return "";
-  const std::string number = trimmed(text);
-  char* end = nullptr;
-  errno = 0;
-  if (real) {
-    const double value = std::strtod(number.c_str(), &end);
-    if (number.empty() || end != number.c_str() + number.size()) return "is not a number";
-    if (!std::isfinite(value)) return "must be a finite number";
-    return "";
-  }
-  const long long value = std::strtoll(number.c_str(), &end, 10);
-  if (number.empty() || end != number.c_str() + number.size()) return "is not an integer";
-  const bool overflows = errno == ERANGE || (type == "int" && (value < INT_MIN || value > INT_MAX));
-  return overflows ? "is out of range for " + type : "";
-}
-
-/// Sublists nested deeper than any scene needs: the checks below recurse, and thousands of
-/// levels would overflow the stack.
-constexpr int kMaxDepth = 64;
-
-/// Refuses, before anything recurses into it, an XML list nested deeper than kMaxDepth and a
-/// key given twice in one list (Teuchos would keep the last without a word).
-void checkStructure(const Teuchos::XMLObject& xml, const XmlLocator& where) {
-  struct Level {
-    const Teuchos::XMLObject* list;
-    std::string path;
-    int depth;
-  };
-  std::vector<Level> pending = {{&xml, "", 0}};
-  while (!pending.empty()) {
-    const Level level = pending.back();
-    pending.pop_back();
-    if (level.depth > kMaxDepth)
-      throw where.error(level.path,
-                        "sublists nested more than " + std::to_string(kMaxDepth) + " deep");
-    std::set<std::string> names;
-    for (int i = 0; i < level.list->numChildren(); ++i) {
-      const auto& child = level.list->getChild(i);
-      if (!child.hasAttribute("name")) continue;
-      const std::string& name = child.getAttribute("name");
-      const std::string key = level.path + name;
-      if (!names.insert(name).second) {
-        const long first = where.line(key);
-        const long second = where.nextLine(first, name);
-        throw InputError::at(
-            where.file(), second,
-            "'" + key + "' is given twice" +
-                (first > 0 ? " (first on line " + std::to_string(first) + ")" : std::string()) +
-                "; give it once");
-      }
-      if (child.getTag() == "ParameterList")
-        pending.push_back({&child, key + "/", level.depth + 1});
-    }
-  }
-}
-
-/// Reads every number of an XML parameter list strictly, scalars and arrays, in every sublist
-/// (the Trilinos ones too): Teuchos alone takes "0.01abc" for 0.01, "abc" for 0 and an array's
-/// "1e999" for the largest double, without a word.
-void checkNumbers(const Teuchos::XMLObject& xml, const std::string& path, const XmlLocator& where) {
-  for (int i = 0; i < xml.numChildren(); ++i) {
-    const auto& child = xml.getChild(i);
-    if (!child.hasAttribute("name")) continue;
-    const std::string key = path + child.getAttribute("name");
-    if (child.getTag() == "ParameterList") {
-      checkNumbers(child, key + "/", where);
-      continue;
-    }
-    if (child.getTag() != "Parameter" || !child.hasAttribute("type") ||
-        !child.hasAttribute("value"))
-      continue;
-    const std::string& type = child.getAttribute("type");
-    const std::string& value = child.getAttribute("value");
-    const std::string arrayOf = "Array(";
-    const bool array = type.rfind(arrayOf, 0) == 0 && type.back() == ')';
-    const auto open = value.find('{'), close = value.rfind('}');
-    if (!array) {
-      const std::string why = numberProblem(type, value);
-      if (!why.empty()) throw where.error(key, "'" + key + "' " + why, value);
-      continue;
-    }
-    // A malformed array Teuchos reports itself.
-    if (open == std::string::npos || close == std::string::npos || close < open ||
-        trimmed(value.substr(open + 1, close - open - 1)).empty())
-      continue;
-    const std::string element = type.substr(arrayOf.size(), type.size() - arrayOf.size() - 1);
-    std::stringstream items(value.substr(open + 1, close - open - 1));
-    int index = 0;
-    for (std::string item; std::getline(items, item, ','); ++index) {
-      const std::string why = numberProblem(element, item);
-      if (!why.empty())
-        throw where.error(key, "'" + key + "': element " + std::to_string(index) + " " + why,
-                          trimmed(item));
-    }
-  }
-}
-
-/// A parameter list from XML text (`file` names it in messages), its numbers read strictly.
-Teuchos::RCP<ParameterList> parseParameterXml(const std::string& text, const std::string& file) {
-  const auto invalid = [&](const std::exception& e) {
-    const std::string reason = trilinosReason(e.what());
-    std::smatch m;
-    static const std::regex atLine(R"(at line (\d+))");
-    const long line = std::regex_search(reason, m, atLine) ? std::stol(m[1].str()) : 0;
-    return InputError::at(file, line, "not a valid Teuchos XML parameter list: " + reason);
-  };
-  Teuchos::XMLObject xml;
-  try {
-    xml = Teuchos::StringInputSource(text).getObject();
-  } catch (const std::exception& e) {
-    throw invalid(e);
-  }
-  const XmlLocator where(file, text);
-  checkStructure(xml, where);
-  checkNumbers(xml, "", where);
-  // As Teuchos::getParametersFromXmlString does it, so that messages name lists the same way.
-  auto params = Teuchos::parameterList();
-  try {
-    Teuchos::XMLParameterListReader reader;
-    reader.setAllowsDuplicateSublists(false);
-    params->setParameters(reader.toParameterList(xml));
-  } catch (const std::exception& e) {
-    throw invalid(e);
-  }
-  return params;
 }
 
 /// A Teuchos validation error as "file:line: 'Sublist/Key': why (with the value)".
@@ -376,7 +213,7 @@ std::string keyPath(std::string list, const std::string& name) {
 
 /// A Teuchos validation error in Hooke's words: "file:line: 'Sublist/Key' must be ... (found:
 /// 'value')".
-InputError validationError(const std::string& path, const XmlLocator& where,
+InputError validationError(const std::string& path, const KeyLocator& where,
                            const std::string& message) {
   std::smatch m;
   static const std::regex named(R"re(The "([^"]+)" parameter in the "([^"]+)" sublist)re");
@@ -527,7 +364,7 @@ std::vector<std::string> planarWarnings(const ParameterList& params) {
 /// structure's keys: the scene names the structures, so Teuchos cannot check the list whole.
 /// Empty when the scene lists none.
 std::optional<ParameterList> takeStructures(ParameterList& params, const ParameterList& valid,
-                                            const std::string& path, const XmlLocator& where) {
+                                            const std::string& path, const KeyLocator& where) {
   if (!params.isSublist("Scene") || !params.sublist("Scene").isSublist("Structures"))
     return std::nullopt;
   auto& scene = params.sublist("Scene");
@@ -570,7 +407,7 @@ std::optional<ParameterList> takeStructures(ParameterList& params, const Paramet
 
 /// Each structure's effect file is read by an effect, which acts only if the scene names it.
 void checkStructureEffects(const ParameterList& structures,
-                           const std::set<std::string>& namedEffects, const XmlLocator& where) {
+                           const std::set<std::string>& namedEffects, const KeyLocator& where) {
   for (auto it = structures.begin(); it != structures.end(); ++it)
     for (const auto& effectFile : kStructureEffectFiles) {
       const std::string key = "Scene/Structures/" + structures.name(it) + "/" + effectFile.key;
@@ -585,7 +422,7 @@ void checkStructureEffects(const ParameterList& structures,
 /// Checks the keys, fills in every default and checks the values: the one path every scene,
 /// from a file or from code, goes through.
 void validate(ParameterList& params, const ParameterList& valid, const std::string& path,
-              const XmlLocator& where) {
+              const KeyLocator& where) {
   const auto structures = takeStructures(params, valid, path, where);
   checkKnownKeys(params, valid, "", where);
   // Teuchos fills defaults only into sublists that exist.
@@ -659,13 +496,21 @@ Teuchos::RCP<const ParameterList> validSceneParameters() {
   return valid;
 }
 
+Teuchos::RCP<const ParameterList> documentedSceneParameters() {
+  auto valid = Teuchos::rcp(new ParameterList(*validSceneParameters()));
+  const std::string doc = valid->getEntry("Linear Solver").docString();
+  valid->remove("Linear Solver");
+  valid->sublist("Linear Solver", false, doc).setParameters(*defaultLinearSolverParameters());
+  return valid;
+}
+
 Scene makeScene(Network network, Teuchos::RCP<Teuchos::ParameterList> params) {
   Scene scene;
   scene.path = "(scene built in code)";
   scene.directory = ".";
   if (!params->isSublist("Linear Solver"))
     params->set("Linear Solver", *defaultLinearSolverParameters());
-  validate(*params, *validSceneParameters(), scene.path, XmlLocator(scene.path, ""));
+  validate(*params, *validSceneParameters(), scene.path, io::KeyLocator(scene.path));
   network.check(scene.path);
   scene.params = params;
   scene.network = std::move(network);
@@ -675,19 +520,25 @@ Scene makeScene(Network network, Teuchos::RCP<Teuchos::ParameterList> params) {
 Teuchos::RCP<ParameterList> readSceneParameters(const std::string& text, const std::string& path,
                                                 const SceneOptions& options,
                                                 const std::string& linearSolverText) {
-  XmlLocator where(path, text);
-  const auto params = parseParameterXml(text, path);
+  auto [params, where, rootName] = io::parseParameterText(text, path);
+  const auto valid = validSceneParameters();
+  // Teuchos reads the one top-level key as the list's name, and its sublists as the scene's.
+  if (valid->isSublist(rootName))
+    throw InputError::at(path, 1,
+                         "the top-level key '" + rootName +
+                             "' is taken as the name of the whole list; put the scene's lists "
+                             "under one key, as 'Hooke:' with '" +
+                             rootName + ":' indented below");
 
   // Overrides of single solver keys refine the --linear-solver file's list, or Hooke's default
   // list, rather than replace it.
   if (!options.linearSolverFile.empty()) {
-    const auto solver = parseParameterXml(linearSolverText, options.linearSolverFile);
+    const auto solver = io::parseParameterText(linearSolverText, options.linearSolverFile).params;
     params->set("Linear Solver",
                 solver->isSublist("Linear Solver") ? solver->sublist("Linear Solver") : *solver);
   } else if (!params->isSublist("Linear Solver")) {
     params->set("Linear Solver", *defaultLinearSolverParameters());
   }
-  const auto valid = validSceneParameters();
   for (const auto& spec : options.overrides) {
     // The two ways to say how long a run is: an override of one replaces the file's other.
     auto& time = params->sublist("Time Integration");

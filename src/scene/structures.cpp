@@ -207,14 +207,15 @@ void setStructureKeys(ParameterList& valid, bool several) {
   // Checks the type only: a missing file is reported by its reader, with its path.
   const auto fileName = Teuchos::rcp(new Teuchos::FileNameValidator(false));
   const auto number = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<double>());
-  valid.set("Vertex File", "",
-            std::string("IBAMR .vertex file (first line N, then x y z a line), relative to the XML "
-                        "file's folder") +
-                (several ? " (required)" : "; give this, a Generator sublist or Structures"),
-            fileName);
+  valid.set(
+      "Vertex File", "",
+      std::string("IBAMR .vertex file (first line N, then x y z a line), relative to the scene "
+                  "file's folder") +
+          (several ? " (required)" : "; give this, a Generator sublist or Structures"),
+      fileName);
   valid.set("Spring File", "",
             "IBAMR .spring file (first line M, then i j stiffness rest_length a line), relative "
-            "to the XML file's folder; omit for free particles",
+            "to the scene file's folder; omit for free particles",
             fileName);
   valid.set("Cross Spring File", "",
             "IBAMR .xspring file, as a .spring file but numbering the nodes of all structures "

@@ -45,6 +45,22 @@ bad(structures-unknown-key CONTAINS "structures-unknown-key.xml:6:" "'Scene/Stru
 bad(structures-unnamed-effect CONTAINS "structures-unnamed-effect.xml:10:" "'Scene/Structures/b/Beam File' is read by Scene/Effects/Beams")
 bad(structures-empty CONTAINS "none.vertex:1:" "structure 'b' lists no nodes")
 bad(xspring-range CONTAINS "range.xspring:3:" "node index 6 is out of range" "0, 6)" "'6'")
+# The same checks on YAML scenes, and what YAML adds: tabs, indentation, one top-level key.
+macro(bad_yaml name)
+  hooke_expect_error(bad-input.${name} EXIT 1 RANKS 2 ARGS ${d}/${name}.yaml ${ARGN})
+endmacro()
+bad_yaml(yaml-indent CONTAINS "yaml-indent.yaml:6:" "'Dimension' is indented by 3 spaces" "'Scene' (line 4) by 4")
+bad_yaml(yaml-tab CONTAINS "yaml-tab.yaml:3:" "a tab in the indentation")
+bad_yaml(yaml-twice CONTAINS "yaml-twice.yaml:4:" "'Scene/Node Mass' is given twice (first on line 3)")
+bad_yaml(yaml-unknown-key CONTAINS "yaml-unknown-key.yaml:3:" "unknown key 'Output/VTK Evry'" "'VTK Every'")
+bad_yaml(yaml-number-suffix CONTAINS "yaml-number-suffix.yaml:3:" "'Time Integration/Time Step' must be a number, not text" "'0.005abc'")
+bad_yaml(yaml-wrong-type CONTAINS "yaml-wrong-type.yaml:3:" "'Time Integration/Number of Steps' must be an integer" "'3.5'")
+bad_yaml(yaml-mass-zero CONTAINS "yaml-mass-zero.yaml:3:" "'Scene/Node Mass' must be positive" "'0'")
+bad_yaml(yaml-array-overflow CONTAINS "yaml-array-overflow.yaml:5:" "'Scene/Effects/Gravity/Acceleration': element 2 must be a finite number" "'-1e999'")
+bad_yaml(yaml-malformed CONTAINS "yaml-malformed.yaml:5:" "not a valid Teuchos YAML parameter list")
+bad_yaml(yaml-no-root CONTAINS "yaml-no-root.yaml:1:" "the top-level key 'Scene' is taken as the name of the whole list")
+bad_yaml(yaml-two-roots CONTAINS "yaml-two-roots.yaml:4:" "a second top-level key 'Time Integration'")
+bad_yaml(yaml-nan CONTAINS "yaml-nan.yaml:3:" "'Time Integration/Time Step' must be a number" "'.nan'")
 # A value the command line gave is named as given there, not at the file's line for the key.
 hooke_expect_error(bad-input.set-range EXIT 1 RANKS 2
   ARGS ${d}/good.xml --set "Time Integration/Time Step=-1"

@@ -1,11 +1,14 @@
 // The parameter contract: every key Hooke defines has a default, a doc string and a validator,
-// and the keys outside checks rely on exist under their exact names.
+// and the keys outside checks rely on exist under their exact names; YAML writes and reads the
+// same lists as XML.
 
+#include "hooke/io/parameter_text.hpp"
 #include "hooke/scene/scene.hpp"
 
 #include <gtest/gtest.h>
 
 #include <set>
+#include <sstream>
 
 namespace {
 
@@ -47,6 +50,98 @@ TEST(Parameters, ContractKeysExist) {
   for (const char* key : {"Positions File", "Velocities File", "Summary File", "VTK Every"})
     EXPECT_TRUE(valid->sublist("Output").isParameter(key)) << key;
   EXPECT_TRUE(valid->isSublist("Linear Solver"));
+}
+
+/// Every parameter of `expected` is in `actual` with the same type and value, and `actual`
+/// has nothing else, but for the empty arrays `missing` lists.
+void expectSameList(const Teuchos::ParameterList& expected, const Teuchos::ParameterList& actual,
+                    const std::string& path, std::set<std::string>& missing) {
+  for (auto it = expected.begin(); it != expected.end(); ++it) {
+    const std::string& name = expected.name(it);
+    const std::string key = path + name;
+    if (!actual.isParameter(name)) {
+      EXPECT_TRUE(missing.erase(key)) << key << " is missing";
+      continue;
+    }
+    const auto& entry = expected.entry(it);
+    ASSERT_EQ(entry.isList(), actual.isSublist(name)) << key;
+    if (entry.isList()) {
+      expectSameList(expected.sublist(name), actual.sublist(name), key + "/", missing);
+      continue;
+    }
+    const auto& got = actual.getEntry(name);
+    EXPECT_EQ(entry.getAny(false).typeName(), got.getAny(false).typeName()) << key;
+    EXPECT_TRUE(entry.getAny(false) == got.getAny(false))
+        << key << ": " << entry.getAny(false) << " read back as " << got.getAny(false);
+  }
+  for (auto it = actual.begin(); it != actual.end(); ++it)
+    EXPECT_TRUE(expected.isParameter(actual.name(it))) << path + actual.name(it) << " is extra";
+}
+
+TEST(Parameters, EveryDefaultReadsBackFromYaml) {
+  const auto valid = hooke::documentedSceneParameters();
+  std::ostringstream yaml;
+  hooke::io::writeYaml(*valid, yaml);
+  const auto parsed = hooke::io::parseParameterText(yaml.str(), "valid.yaml");
+  EXPECT_EQ(parsed.rootName, "Hooke");
+  // Teuchos's YAML cannot write an empty array (it reads an array's type off its elements).
+  std::set<std::string> missing;
+  std::istringstream lines(yaml.str());
+  for (std::string line; std::getline(lines, line);)
+    if (line.find(": []  (empty; leave the key out)") != std::string::npos) missing.insert(line);
+  EXPECT_FALSE(missing.empty());
+  std::set<std::string> emptyArrays = {"Scene/Effects/Pinned Nodes/Nodes"};
+  expectSameList(*valid, *parsed.params, "", emptyArrays);
+  EXPECT_TRUE(emptyArrays.empty());
+  EXPECT_EQ(missing.size(), 1u);
+}
+
+TEST(Parameters, AYamlSceneReadsAsItsXml) {
+  const std::string xml = R"xml(<ParameterList name="Hooke">
+  <ParameterList name="Scene">
+    <ParameterList name="Generator">
+      <Parameter name="Type" type="string" value="Cloth"/>
+      <Parameter name="Nodes X" type="int" value="4"/>
+      <Parameter name="Stiffness" type="double" value="2000"/>
+    </ParameterList>
+    <Parameter name="Node Mass" type="double" value="1"/>
+    <ParameterList name="Effects">
+      <ParameterList name="Gravity">
+        <Parameter name="Acceleration" type="Array(double)" value="{0, -9.81, 0}"/>
+      </ParameterList>
+      <ParameterList name="Pinned Nodes">
+        <Parameter name="Nodes" type="Array(int)" value="{0, 3}"/>
+      </ParameterList>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Output">
+    <Parameter name="VTK Name" type="string" value="cloth: 'a' run"/>
+  </ParameterList>
+</ParameterList>
+)xml";
+  // Integers where numbers belong (2000, 1, [0, ...]), a quoted string, comments.
+  const std::string yaml = R"(%YAML 1.1
+---
+Hooke:  # any name
+  Scene:
+    Generator:
+      Type: Cloth
+      Nodes X: 4
+      Stiffness: 2000
+    Node Mass: 1
+    Effects:
+      Gravity:
+        Acceleration: [0, -9.81, 0]
+      Pinned Nodes:
+        Nodes: [0, 3]
+  Output:
+    VTK Name: "cloth: 'a' run"
+...
+)";
+  const auto fromXml = hooke::readSceneParameters(xml, "scene.xml", hooke::SceneOptions());
+  const auto fromYaml = hooke::readSceneParameters(yaml, "scene.yaml", hooke::SceneOptions());
+  std::set<std::string> none;
+  expectSameList(*fromXml, *fromYaml, "", none);
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // libFuzzer target for scene validation (scene/scene.hpp): the input is the text of a scene's
-// XML file. readSceneParameters may refuse it only with InputError; a list it accepts must be
-// valid against validSceneParameters as it stands, and hold only finite numbers outside the
-// lists handed to Trilinos as they are, or the target aborts and libFuzzer reports the input.
+// file, XML (fuzz_scene) or YAML (fuzz_scene_yaml, HOOKE_FUZZ_SCENE_FILE="fuzz.yaml").
+// readSceneParameters may refuse it only with InputError; a list it accepts must be valid against
+// validSceneParameters as it stands, and hold only finite numbers outside the lists handed to
+// Trilinos as they are, or the target aborts and libFuzzer reports the input.
 
 #include "hooke/scene/scene.hpp"
 #include "hooke/core/error.hpp"
@@ -41,7 +42,8 @@ void requireFinite(const Teuchos::ParameterList& list, const std::string& path) 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    const auto params = hooke::readSceneParameters(text, "fuzz.xml", hooke::SceneOptions());
+    const auto params =
+        hooke::readSceneParameters(text, HOOKE_FUZZ_SCENE_FILE, hooke::SceneOptions());
     requireFinite(*params, "");
     const auto& time = params->sublist("Time Integration");
     require(time.get<double>("Time Step") > 0 && time.get<int>("Number of Steps") >= 0);

@@ -1,7 +1,7 @@
 #pragma once
-// Reading a scene: the XML file validated, its network read or generated.
+// Reading a scene: its file (XML or YAML) validated, its network read or generated.
 //
-// The XML is read on rank 0 and broadcast; so is the network, so every error is found (and
+// The file is read on rank 0 and broadcast; so is the network, so every error is found (and
 // reported) once, with the file, the line and the offending value.
 
 #include "hooke/simulation/scene.hpp"
@@ -14,25 +14,30 @@
 
 namespace hooke {
 
-/// How a run was asked for, beyond the XML file itself.
+/// How a run was asked for, beyond the scene file itself.
 struct SceneOptions {
   std::vector<std::string> overrides;  ///< "Sublist/Key=value", applied in order after the file
   std::string outputDirectory;         ///< replaces Output/Directory when not empty
-  std::string linearSolverFile;        ///< an XML file whose list replaces `Linear Solver`
+  std::string linearSolverFile;        ///< an XML or YAML file whose list replaces `Linear Solver`
   std::string commandLine;             ///< how hooke was called, for the summary
 };
 
 /// Every key Hooke accepts, with its default, validator and documentation.
 Teuchos::RCP<const Teuchos::ParameterList> validSceneParameters();
 
+/// The valid list as `hooke --print-valid-parameters` shows it: Hooke's own Linear Solver list
+/// (CG + Block Gauss-Seidel) in place of Stratimikos's defaults (Amesos, GMRES), which are not
+/// what Hooke runs with.
+Teuchos::RCP<const Teuchos::ParameterList> documentedSceneParameters();
+
 /// A scene from a network built in code and parameters (any subset of the keys; the rest take
 /// their defaults); validated exactly as a file would be. Every rank passes the same network.
 Scene makeScene(Network network, Teuchos::RCP<Teuchos::ParameterList> params);
 
-/// The parameters of a scene's XML text (`path` names it in messages), validated with every
-/// default filled in, without reading its data files or building its network. Throws InputError
-/// naming the file, the line and the value. `linearSolverText` is the text of
-/// options.linearSolverFile (read by the caller, which may be one rank of many).
+/// The parameters of a scene's text, XML or YAML by `path`'s extension (`path` names it in
+/// messages), validated with every default filled in, without reading its data files or building
+/// its network. Throws InputError naming the file, the line and the value. `linearSolverText` is
+/// the text of options.linearSolverFile (read by the caller, which may be one rank of many).
 Teuchos::RCP<Teuchos::ParameterList> readSceneParameters(const std::string& text,
                                                          const std::string& path,
                                                          const SceneOptions& options,

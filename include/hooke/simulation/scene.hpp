@@ -12,7 +12,7 @@
 namespace hooke {
 
 struct Scene {
-  std::string path;                             ///< the XML file
+  std::string path;                             ///< the scene file (XML or YAML)
   std::string directory;                        ///< its folder: data files are found relative to it
   Teuchos::RCP<Teuchos::ParameterList> params;  ///< validated, every default filled in
   Network network;

@@ -1,0 +1,3 @@
+Hooke:
+  Scene:
+    Node Mass: 0

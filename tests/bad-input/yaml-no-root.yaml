@@ -1,0 +1,2 @@
+Scene:
+  Node Mass: 1.0

@@ -1,0 +1,3 @@
+Hooke:
+  Time Integration:
+    Time Step: 0.005abc

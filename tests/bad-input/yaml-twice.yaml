@@ -1,0 +1,4 @@
+Hooke:
+  Scene:
+    Node Mass: 1.0
+    Node Mass: 2.0

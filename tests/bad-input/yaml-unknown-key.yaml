@@ -1,0 +1,3 @@
+Hooke:
+  Output:
+    VTK Evry: 3

@@ -1,0 +1,3 @@
+Hooke:
+  Time Integration:
+    Number of Steps: 3.5
