@@ -34,6 +34,8 @@ EXAMPLES = {
     "05-compressed-lattice": "examples/05-compressed-lattice.xml",
     "07-ibamr-filament": "examples/07-ibamr-filament/scene.xml",
     "08-cross-linked-filaments": "examples/08-cross-linked-filaments/scene.xml",
+    "10-mesh-ball": "examples/10-mesh-ball/scene.xml",
+    "11-mesh-cloth": "examples/11-mesh-cloth/scene.xml",
 }
 
 

@@ -8,6 +8,7 @@ add_library(hooke
   io/input_file.cpp
   io/network_files.cpp
   io/generators.cpp
+  io/mesh_files.cpp
   io/parameter_text.cpp
   scene/scene.cpp
   scene/structures.cpp

@@ -47,6 +47,7 @@ endfunction()
 
 add_executable(hooke_unit_tests
   unit/test_network_files.cpp unit/test_generators.cpp unit/test_output_writers.cpp
+  unit/test_mesh_files.cpp
   core/test_spring_law.cpp core/test_parameters.cpp)
 target_link_libraries(hooke_unit_tests PRIVATE hooke GTest::gtest_main hooke_warnings)
 add_test(NAME unit COMMAND hooke_unit_tests)
@@ -176,7 +177,8 @@ hooke_case_test(reference.compressed_mild.backtrack CASE compressed_mild LABELS 
 # Every example runs, shortened to 5 steps; the lattice also on 2 ranks (06-two-ranks.sh).
 foreach(example 01-hanging-chain.xml 02-cloth-drape.xml 03-lattice-on-ground.xml
                 04-ibamr-wheel/scene.xml 05-compressed-lattice.xml 07-ibamr-filament/scene.xml
-                08-cross-linked-filaments/scene.xml 09-cloth-drape.yaml)
+                08-cross-linked-filaments/scene.xml 09-cloth-drape.yaml 10-mesh-ball/scene.xml
+                11-mesh-cloth/scene.xml)
   string(REGEX REPLACE "[/.]" "-" name ${example})
   add_test(NAME example.${name}
     COMMAND $<TARGET_FILE:hooke_app> ${PROJECT_SOURCE_DIR}/examples/${example}
@@ -305,6 +307,25 @@ foreach(np 1 2)
   set_tests_properties(yaml.same-as-xml.np${np} PROPERTIES LABELS cli PROCESSORS ${np}
     ENVIRONMENT "${HOOKE_TEST_ENV}")
 endforeach()
+# Meshes as networks, checked against the mesh files read independently: the edges, the lumped
+# masses, a Box of pinned nodes, the momentum in free fall; on 1 and 2 ranks.
+foreach(np 1 2)
+  set(launcher "--launcher=${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${np}")
+  add_test(NAME mesh.tetrahedra-fall.np${np}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_mesh.py
+      --hooke $<TARGET_FILE:hooke_app> ${launcher}
+      --scene ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mesh-ball-fall.yaml
+      --mesh ${PROJECT_SOURCE_DIR}/examples/10-mesh-ball/ball.vtk --density 1000 --fall)
+  add_test(NAME mesh.triangles-box.np${np}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_mesh.py
+      --hooke $<TARGET_FILE:hooke_app> ${launcher}
+      --scene ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mesh-cloth-box.yaml
+      --mesh ${PROJECT_SOURCE_DIR}/examples/11-mesh-cloth/cloth.obj --density 0.2
+      --box -1 -0.001 -1 1 0.001 1)
+  set_tests_properties(mesh.tetrahedra-fall.np${np} mesh.triangles-box.np${np} PROPERTIES
+    LABELS cli PROCESSORS ${np} ENVIRONMENT "${HOOKE_TEST_ENV}")
+endforeach()
+
 # A --linear-solver file in YAML is the same solver as its XML preset.
 add_test(NAME yaml.linear-solver-file
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_yaml.py
@@ -335,7 +356,7 @@ function(hooke_label_tests)
   get_property(names DIRECTORY PROPERTY TESTS)
   foreach(name IN LISTS names)
     set(labels)
-    if(name MATCHES "^(test_numerics|test_rank_agreement|test_hard_path|reference|root|hard|edges)[.]")
+    if(name MATCHES "^(test_numerics|test_rank_agreement|test_hard_path|reference|root|hard|edges|mesh)[.]")
       list(APPEND labels numerics)
     endif()
     if(name MATCHES "^(bad-input|docs)[.]" OR name MATCHES

@@ -15,6 +15,12 @@ EffectRegistration PinnedNodes::registration() {
             index->setMin(0);
             valid->set("Nodes", Teuchos::Array<int>(), "0-based indices of the pinned nodes",
                        Teuchos::rcp(new Teuchos::ArrayNumberValidator<int>(index)));
+            valid->set("Box", Teuchos::Array<double>(),
+                       "{xmin, ymin, zmin, xmax, ymax, zmax}: pins every node whose initial "
+                       "position lies in this box (its faces included), as a mesh's boundary "
+                       "is picked; adds to Nodes and File",
+                       Teuchos::rcp(new Teuchos::ArrayNumberValidator<double>(
+                           Teuchos::rcp(new Teuchos::EnhancedNumberValidator<double>()))));
             valid->set("File", "",
                        "IBAMR .anchor file (first line M, then one node index a line), relative "
                        "to the scene's folder, numbering the nodes of all structures; adds to "
@@ -44,8 +50,27 @@ PinnedNodes::PinnedNodes(const EffectContext& context) {
       },
       fromFiles);
   nodes_.insert(nodes_.end(), fromFiles.begin(), fromFiles.end());
+  if (const auto& box = context.params.get<Teuchos::Array<double>>("Box"); !box.empty()) {
+    if (box.size() != 6 || box[0] > box[3] || box[1] > box[4] || box[2] > box[5])
+      throw InputError(context.origin +
+                       "/Box: give {xmin, ymin, zmin, xmax, ymax, zmax}, each min <= its max");
+    const auto& x = context.global.positions;
+    std::int64_t inside = 0;
+    for (std::int64_t node = 0; node < n; ++node) {
+      bool in = true;
+      for (int a = 0; a < 3; ++a)
+        in = in && x[3 * node + a] >= box[a] && x[3 * node + a] <= box[a + 3];
+      if (in) {
+        nodes_.push_back(node);
+        ++inside;
+      }
+    }
+    if (inside == 0) throw InputError(context.origin + "/Box: no node lies in the box");
+  }
   if (nodes_.empty())
-    throw InputError(context.origin + ": no nodes pinned; give 'Nodes' or 'File'");
+    throw InputError(
+        context.origin +
+        ": no nodes pinned; give 'Nodes', 'Box' or 'File' (or a structure's Anchor File)");
 }
 
 }  // namespace hooke

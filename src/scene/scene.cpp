@@ -360,6 +360,20 @@ std::vector<std::string> planarWarnings(const ParameterList& params) {
   return warnings;
 }
 
+/// A Mesh File's structure gives neither vertex nor spring files, and the stiffness its springs
+/// take (`prefix` names its keys: "Scene/" or "Scene/Structures/<name>/").
+void checkMeshKeys(const ParameterList& keys, const std::string& prefix, const KeyLocator& where) {
+  if (keys.get<std::string>("Mesh File").empty()) return;
+  for (const char* other : {"Vertex File", "Spring File"})
+    if (!keys.get<std::string>(other).empty())
+      throw where.error(prefix + other, "'" + prefix + other + "' and '" + prefix +
+                                            "Mesh File' both give the nodes; give one of them");
+  if (keys.get<double>("Uniform Spring Stiffness") < 0)
+    throw where.error(prefix + "Mesh File",
+                      "'" + prefix + "Mesh File': a mesh's springs take their stiffness from '" +
+                          prefix + "Uniform Spring Stiffness'; give it (>= 0)");
+}
+
 /// Scene/Structures, taken out of `params`, each structure checked and filled in against one
 /// structure's keys: the scene names the structures, so Teuchos cannot check the list whole.
 /// Empty when the scene lists none.
@@ -398,9 +412,12 @@ std::optional<ParameterList> takeStructures(ParameterList& params, const Paramet
     } catch (const std::exception& e) {
       throw validationError(path, where, e.what());
     }
-    if (structure.get<std::string>("Vertex File").empty())
-      throw where.error(key + "/Vertex File",
-                        "'" + key + "' gives no Vertex File; every structure needs one");
+    checkMeshKeys(structure, key + "/", where);
+    if (structure.get<std::string>("Vertex File").empty() &&
+        structure.get<std::string>("Mesh File").empty())
+      throw where.error(key + "/Vertex File", "'" + key +
+                                                  "' gives no Vertex File (nor Mesh File); every "
+                                                  "structure needs one");
   }
   return structures;
 }
@@ -453,6 +470,19 @@ void validate(ParameterList& params, const ParameterList& valid, const std::stri
     throw validationError(path, where, e.what());
   }
   if (!hasGenerator) params.sublist("Scene").remove("Generator", false);
+  auto& scene = params.sublist("Scene");
+  if (hasGenerator && !scene.get<std::string>("Mesh File").empty())
+    throw where.error("Scene/Mesh File",
+                      "Scene: give either a Generator sublist or a Mesh File, not both");
+  checkMeshKeys(scene, "Scene/", where);
+  const auto lumps = [](const ParameterList& keys) { return keys.get<double>("Mesh Density") > 0; };
+  bool lumped = lumps(scene);
+  if (structures)
+    for (auto it = structures->begin(); it != structures->end(); ++it)
+      lumped = lumped || lumps(structures->sublist(structures->name(it)));
+  if (lumped && !scene.get<std::string>("Mass File").empty())
+    throw where.error("Scene/Mass File",
+                      "'Scene/Mass File' and a Mesh Density both give masses; give one of them");
   params.sublist("Scene").remove("Structures", false);
   if (structures) {
     checkStructureEffects(*structures, namedEffects, where);

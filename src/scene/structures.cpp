@@ -3,12 +3,15 @@
 #include "hooke/core/error.hpp"
 #include "hooke/io/generators.hpp"
 #include "hooke/io/input_file.hpp"
+#include "hooke/io/mesh_files.hpp"
 #include "hooke/io/network_files.hpp"
 
 #include <Teuchos_StandardParameterEntryValidators.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <limits>
 
 namespace hooke {
 
@@ -79,7 +82,31 @@ Network readStructure(const ParameterList& scene, const Source& source,
   const auto& keys = *source.keys;
   const auto vertexFile = file(keys, "Vertex File", directory);
   const auto springFile = file(keys, "Spring File", directory);
+  const auto meshFile = file(keys, "Mesh File", directory);
   Network part;
+  if (!meshFile.empty()) {
+    // The scene's validation checked the keys that go with a mesh.
+    const double stiffness = keys.get<double>("Uniform Spring Stiffness");
+    const auto mesh = io::readMeshFile(meshFile);
+    part.positions = mesh.positions;
+    part.linkNodes = mesh.edges;
+    part.stiffness.assign(mesh.edges.size() / 2, stiffness);
+    for (std::size_t e = 0; e < mesh.edges.size(); e += 2) {
+      double length = 0;
+      for (int a = 0; a < 3; ++a) {
+        const double d =
+            mesh.positions[3 * mesh.edges[e] + a] - mesh.positions[3 * mesh.edges[e + 1] + a];
+        length += d * d;
+      }
+      part.restLength.push_back(std::sqrt(length));
+    }
+    applyStructureKeys(scene, source, part);
+    if (const double density = keys.get<double>("Mesh Density"); density > 0) {
+      part.masses = io::lumpedMeasure(mesh, part.positions, meshFile);
+      for (double& mass : part.masses) mass *= density;
+    }
+    return part;
+  }
   if (scene.isSublist("Generator")) {
     if (!vertexFile.empty() || !springFile.empty())
       throw InputError::at(
@@ -90,7 +117,7 @@ Network readStructure(const ParameterList& scene, const Source& source,
       throw InputError::at(scenePath, 0,
                            source.name.empty()
                                ? "Scene: no nodes; give 'Vertex File' (and 'Spring File'), a "
-                                 "'Generator' sublist or 'Structures'"
+                                 "'Mesh File', a 'Generator' sublist or 'Structures'"
                                : source.prefix + "Vertex File: every structure needs one");
     part.positions = io::readVertexFile(vertexFile, &warnings);
     if (part.positions.empty())
@@ -221,6 +248,19 @@ void setStructureKeys(ParameterList& valid, bool several) {
             "IBAMR .xspring file, as a .spring file but numbering the nodes of all structures "
             "(each structure's after the previous one's), as IBAMR's cross springs do",
             fileName);
+  valid.set("Mesh File", "",
+            "A mesh (legacy VTK .vtk, ASCII, or Wavefront .obj), relative to the scene file's "
+            "folder, in place of Vertex and Spring Files: its points are the nodes and each "
+            "edge of its cells one spring, of rest length the edge's length and stiffness "
+            "Uniform Spring Stiffness (required)",
+            fileName);
+  valid.set("Mesh Density", 0.0,
+            "When > 0, the mesh's nodes get lumped masses: Mesh Density times each node's "
+            "share of the length, area or volume of the mesh's lines, polygons or tetrahedra "
+            "(those of the highest dimension; the mesh after Length Scale Factor); 0: Node "
+            "Mass",
+            Teuchos::rcp(new Teuchos::EnhancedNumberValidator<double>(
+                0.0, std::numeric_limits<double>::max())));
   valid.set("Massive Points File", "",
             "IBAMR .mass file (first line M, then 'i mass kappa' a line): node i carries a "
             "massive point (IBAMR's PenaltyIBMethod), a node of that mass tied to it by a "
@@ -236,7 +276,7 @@ void setStructureKeys(ParameterList& valid, bool several) {
                 fileName);
   valid.set("Uniform Spring Stiffness", -1.0,
             "IBAMR's uniform_spring_stiffness: when >= 0, the stiffness of every spring of the "
-            "Spring File; negative: each spring's own",
+            "Spring File (and of the Mesh File, which needs it); negative: each spring's own",
             number);
   valid.set("Uniform Spring Rest Length", -1.0,
             "IBAMR's uniform_spring_rest_length: when >= 0, the rest length of every spring of "
@@ -271,9 +311,12 @@ Network readNetwork(const ParameterList& scene, const std::string& directory,
   const auto list = sources(scene);
   Network network;
   network.structures = listStructures(scene, directory);
+  // Each structure's lumped masses (Mesh Density), by its first node.
+  std::vector<std::pair<std::int64_t, std::vector<double>>> lumped;
   for (std::size_t s = 0; s < list.size(); ++s) {
-    const Network part = readStructure(scene, list[s], directory, scenePath, warnings);
+    Network part = readStructure(scene, list[s], directory, scenePath, warnings);
     const std::int64_t first = static_cast<std::int64_t>(network.positions.size() / 3);
+    if (!part.masses.empty()) lumped.emplace_back(first, std::move(part.masses));
     if (!network.structures.empty()) {
       network.structures[s].firstNode = first;
       network.structures[s].numNodes = static_cast<std::int64_t>(part.positions.size() / 3);
@@ -289,6 +332,9 @@ Network readNetwork(const ParameterList& scene, const std::string& directory,
   const auto massFile = file(scene, "Mass File", directory);
   network.masses = massFile.empty() ? std::vector<double>(n, scene.get<double>("Node Mass"))
                                     : io::readMassFile(massFile, n);
+  for (const auto& [first, masses] : lumped) {
+    std::copy(masses.begin(), masses.end(), network.masses.begin() + first);
+  }
   const auto velocityFile = file(scene, "Velocity File", directory);
   network.velocities = velocityFile.empty() ? std::vector<double>(3 * n, 0.0)
                                             : io::readVelocityFile(velocityFile, n);

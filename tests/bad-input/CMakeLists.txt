@@ -61,6 +61,13 @@ bad_yaml(yaml-malformed CONTAINS "yaml-malformed.yaml:5:" "not a valid Teuchos Y
 bad_yaml(yaml-no-root CONTAINS "yaml-no-root.yaml:1:" "the top-level key 'Scene' is taken as the name of the whole list")
 bad_yaml(yaml-two-roots CONTAINS "yaml-two-roots.yaml:4:" "a second top-level key 'Time Integration'")
 bad_yaml(yaml-nan CONTAINS "yaml-nan.yaml:3:" "'Time Integration/Time Step' must be a number" "'.nan'")
+# Meshes (Mesh File): the mesh's own lines, and the keys that go with a mesh.
+bad(mesh-range CONTAINS "range.vtk:13:" "point index 5 is out of range" "0, 5)" "'5'")
+bad(mesh-stiffness CONTAINS "mesh-stiffness.xml:3:" "take their stiffness from 'Scene/Uniform Spring Stiffness'")
+bad(mesh-and-vertex CONTAINS "mesh-and-vertex.xml:4:" "'Scene/Vertex File' and 'Scene/Mesh File' both give the nodes")
+bad(mesh-mass-file CONTAINS "mesh-mass-file.xml:6:" "'Scene/Mass File' and a Mesh Density both give masses")
+bad(pin-box CONTAINS "pin-box.xml" "Pinned Nodes/Box: give {xmin, ymin, zmin, xmax, ymax, zmax}")
+bad(pin-box-empty CONTAINS "pin-box-empty.xml" "Pinned Nodes/Box: no node lies in the box")
 # A value the command line gave is named as given there, not at the file's line for the key.
 hooke_expect_error(bad-input.set-range EXIT 1 RANKS 2
   ARGS ${d}/good.xml --set "Time Integration/Time Step=-1"

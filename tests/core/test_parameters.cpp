@@ -78,6 +78,21 @@ void expectSameList(const Teuchos::ParameterList& expected, const Teuchos::Param
     EXPECT_TRUE(expected.isParameter(actual.name(it))) << path + actual.name(it) << " is extra";
 }
 
+/// The keys of `list` whose default is an empty array.
+void collectEmptyArrays(const Teuchos::ParameterList& list, const std::string& path,
+                        std::set<std::string>& keys) {
+  for (auto it = list.begin(); it != list.end(); ++it) {
+    const std::string key = path + list.name(it);
+    if (list.entry(it).isList())
+      collectEmptyArrays(list.sublist(list.name(it)), key + "/", keys);
+    else if ((list.isType<Teuchos::Array<int>>(list.name(it)) &&
+              list.get<Teuchos::Array<int>>(list.name(it)).empty()) ||
+             (list.isType<Teuchos::Array<double>>(list.name(it)) &&
+              list.get<Teuchos::Array<double>>(list.name(it)).empty()))
+      keys.insert(key);
+  }
+}
+
 TEST(Parameters, EveryDefaultReadsBackFromYaml) {
   const auto valid = hooke::documentedSceneParameters();
   std::ostringstream yaml;
@@ -90,10 +105,11 @@ TEST(Parameters, EveryDefaultReadsBackFromYaml) {
   for (std::string line; std::getline(lines, line);)
     if (line.find(": []  (empty; leave the key out)") != std::string::npos) missing.insert(line);
   EXPECT_FALSE(missing.empty());
-  std::set<std::string> emptyArrays = {"Scene/Effects/Pinned Nodes/Nodes"};
+  std::set<std::string> emptyArrays;
+  collectEmptyArrays(*valid, "", emptyArrays);
+  EXPECT_EQ(missing.size(), emptyArrays.size());
   expectSameList(*valid, *parsed.params, "", emptyArrays);
   EXPECT_TRUE(emptyArrays.empty());
-  EXPECT_EQ(missing.size(), 1u);
 }
 
 TEST(Parameters, AYamlSceneReadsAsItsXml) {

@@ -12,13 +12,21 @@ Hooke:
     # IBAMR .xspring file, as a .spring file but numbering the nodes of all structures (each
     # structure's after the previous one's), as IBAMR's cross springs do
     Cross Spring File: ''
+    # A mesh (legacy VTK .vtk, ASCII, or Wavefront .obj), relative to the scene file's folder, in
+    # place of Vertex and Spring Files: its points are the nodes and each edge of its cells one
+    # spring, of rest length the edge's length and stiffness Uniform Spring Stiffness (required)
+    Mesh File: ''
+    # When > 0, the mesh's nodes get lumped masses: Mesh Density times each node's share of the
+    # length, area or volume of the mesh's lines, polygons or tetrahedra (those of the highest
+    # dimension; the mesh after Length Scale Factor); 0: Node Mass
+    Mesh Density: 0.0
     # IBAMR .mass file (first line M, then 'i mass kappa' a line): node i carries a massive point
     # (IBAMR's PenaltyIBMethod), a node of that mass tied to it by a zero-rest-length spring of
     # stiffness kappa; massive points are appended after all structures' nodes, their springs after
     # all other springs
     Massive Points File: ''
-    # IBAMR's uniform_spring_stiffness: when >= 0, the stiffness of every spring of the Spring File;
-    # negative: each spring's own
+    # IBAMR's uniform_spring_stiffness: when >= 0, the stiffness of every spring of the Spring File
+    # (and of the Mesh File, which needs it); negative: each spring's own
     Uniform Spring Stiffness: -1.0
     # IBAMR's uniform_spring_rest_length: when >= 0, the rest length of every spring of the Spring
     # File (not scaled by Length Scale Factor); negative: each spring's own
@@ -61,6 +69,15 @@ Hooke:
         # IBAMR .xspring file, as a .spring file but numbering the nodes of all structures (each
         # structure's after the previous one's), as IBAMR's cross springs do
         Cross Spring File: ''
+        # A mesh (legacy VTK .vtk, ASCII, or Wavefront .obj), relative to the scene file's folder,
+        # in place of Vertex and Spring Files: its points are the nodes and each edge of its cells
+        # one spring, of rest length the edge's length and stiffness Uniform Spring Stiffness
+        # (required)
+        Mesh File: ''
+        # When > 0, the mesh's nodes get lumped masses: Mesh Density times each node's share of the
+        # length, area or volume of the mesh's lines, polygons or tetrahedra (those of the highest
+        # dimension; the mesh after Length Scale Factor); 0: Node Mass
+        Mesh Density: 0.0
         # IBAMR .mass file (first line M, then 'i mass kappa' a line): node i carries a massive
         # point (IBAMR's PenaltyIBMethod), a node of that mass tied to it by a zero-rest-length
         # spring of stiffness kappa; massive points are appended after all structures' nodes, their
@@ -76,7 +93,7 @@ Hooke:
         # Nodes, which the scene must name
         Anchor File: ''
         # IBAMR's uniform_spring_stiffness: when >= 0, the stiffness of every spring of the Spring
-        # File; negative: each spring's own
+        # File (and of the Mesh File, which needs it); negative: each spring's own
         Uniform Spring Stiffness: -1.0
         # IBAMR's uniform_spring_rest_length: when >= 0, the rest length of every spring of the
         # Spring File (not scaled by Length Scale Factor); negative: each spring's own
@@ -101,6 +118,9 @@ Hooke:
       Pinned Nodes:
         # 0-based indices of the pinned nodes
         # Nodes: []  (empty; leave the key out)
+        # {xmin, ymin, zmin, xmax, ymax, zmax}: pins every node whose initial position lies in this
+        # box (its faces included), as a mesh's boundary is picked; adds to Nodes and File
+        # Box: []  (empty; leave the key out)
         # IBAMR .anchor file (first line M, then one node index a line), relative to the scene's
         # folder, numbering the nodes of all structures; adds to Nodes and to the structures' Anchor
         # Files
