@@ -15,6 +15,7 @@ option(HOOKE_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(HOOKE_ENABLE_BENCH "Build the benchmark kernels (bench/)" ON)
 option(HOOKE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HOOKE_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; implies HOOKE_SANITIZE)" OFF)
+option(HOOKE_PYTHON "Build the Python module (import hooke; needs pybind11-dev)" ON)
 
 # docs/reliability.md: a separate build each, never the one that is installed.
 if(HOOKE_FUZZ)
@@ -40,7 +41,20 @@ target_compile_options(hooke_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshado
 
 set(HOOKE_PARAMS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/xml-params")
 
+if(HOOKE_PYTHON)
+  # Debian's interpreter, the one whose packages scripts/install-deps.sh installs.
+  if(EXISTS /usr/bin/python3 AND NOT Python3_EXECUTABLE)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG REQUIRED)
+  # The static library goes into the module, a shared object.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 add_subdirectory(src)
+if(HOOKE_PYTHON)
+  add_subdirectory(python)
+endif()
 if(HOOKE_ENABLE_BENCH)
   add_subdirectory(bench)
 endif()

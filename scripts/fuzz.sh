@@ -16,7 +16,7 @@ targets=${FUZZ_TARGETS:-vertex spring mass velocity target anchor beam scene sce
 "$here/scripts/install-deps.sh"
 # -O1 and no NDEBUG, as in scripts/sanitize.sh (the two may share a build folder).
 cmake -S "$here" -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DHOOKE_FUZZ=ON \
-  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1
+  -DHOOKE_PYTHON=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1
 cmake --build "$build" -j "$(nproc)" --target fuzz_targets
 
 scratch=$(mktemp -d)

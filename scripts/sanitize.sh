@@ -10,7 +10,7 @@ build=${HOOKE_SANITIZE_BUILD_DIR:-$here/build-sanitize}
 "$here/scripts/install-deps.sh"
 # -O1 and no NDEBUG: asserts stay on and the instrumented build compiles faster than -O3.
 cmake -S "$here" -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DHOOKE_SANITIZE=ON \
-  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1
+  -DHOOKE_PYTHON=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1
 # Only what the sanitized tests run.
 cmake --build "$build" -j "$(nproc)" --target hooke_unit_tests test_numerics
 

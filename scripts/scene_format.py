@@ -57,7 +57,12 @@ In YAML (Teuchos's reader; `hooke --print-valid-parameters --yaml` prints every 
 documentation as comments), one top-level key of any name holds the lists, indented with spaces;
 `5` is an integer, `5.0` or `1e-3` a number (an integer is taken where a number belongs), `'5'`
 text, `[0, 0, -9.81]` an array, `{}` an empty sublist; a key holding `: ` is quoted. A
-mis-indented key, a tab or a key given twice is an error with its line.
+mis-indented key, a tab or a key given twice is an error with its line. So is what Teuchos's
+reader would silently misread: a `#` inside a plain value (quote it), an escape in double quotes
+(write the character, or use single quotes), a folded text (`>`; `|` works), an empty array
+(leave the key out), a `- item` list (write `[a, b]`), a tag or an anchor. In the Trilinos lists
+an integer is taken for a number where Stratimikos, Belos or Ifpack2 know the key; elsewhere
+write `1.0`.
 
 ```yaml
 Hooke:

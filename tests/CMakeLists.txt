@@ -326,6 +326,27 @@ foreach(np 1 2)
     LABELS cli PROCESSORS ${np} ENVIRONMENT "${HOOKE_TEST_ENV}")
 endforeach()
 
+# The Python module: against the command line, on 1 rank; 2 ranks against 1.
+if(HOOKE_PYTHON)
+  set(python_env "${HOOKE_TEST_ENV};PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+  set(python_reference ${CMAKE_CURRENT_BINARY_DIR}/python-positions.txt)
+  add_test(NAME python.module
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_module.py
+      --hooke $<TARGET_FILE:hooke_app> --save ${python_reference})
+  add_test(NAME python.module.np2
+    COMMAND ${HOOKE_MPIEXEC} 2 ${Python3_EXECUTABLE}
+      ${CMAKE_CURRENT_SOURCE_DIR}/python/test_module.py --hooke $<TARGET_FILE:hooke_app>
+      --reference ${python_reference})
+  set_tests_properties(python.module PROPERTIES LABELS cli ENVIRONMENT "${python_env}"
+    FIXTURES_SETUP python-reference)
+  set_tests_properties(python.module.np2 PROPERTIES LABELS "cli;mpi" PROCESSORS 2
+    ENVIRONMENT "${python_env}" FIXTURES_REQUIRED python-reference)
+  add_test(NAME example.12-python
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/12-python/network_study.py)
+  set_tests_properties(example.12-python PROPERTIES LABELS example ENVIRONMENT "${python_env}"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PASS_REGULAR_EXPRESSION "k =   1000: after 30 steps")
+endif()
+
 # A --linear-solver file in YAML is the same solver as its XML preset.
 add_test(NAME yaml.linear-solver-file
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_yaml.py

@@ -154,6 +154,8 @@ ParameterText parseXml(const std::string& text, const std::string& file) {
 /// lines; what Teuchos's parser would silently make of a bad indentation is refused here.
 struct YamlKeys {
   std::map<std::string, long> lines;
+  /// Each key's value as written on its line (comments cut off), where it has one.
+  std::map<std::string, std::string> values;
   std::string rootName;
 };
 
@@ -211,6 +213,11 @@ void checkFlowDepth(const std::string& text, const std::string& file) {
 }
 
 YamlKeys scanYaml(const std::string& text, const std::string& file) {
+  if (const auto first = text.find_first_not_of(" \t\r\n");
+      first != std::string::npos && text[first] == '<')
+    throw InputError::at(file, 1,
+                         "this looks like XML, but the file's name says YAML (.yaml, .yml); "
+                         "name an XML scene .xml");
   checkFlowDepth(text, file);
   struct Level {
     long indent;
@@ -220,7 +227,9 @@ YamlKeys scanYaml(const std::string& text, const std::string& file) {
   };
   YamlKeys keys;
   std::vector<Level> open = {{-1, "", -1, 0}};
-  long blockIndent = -1;  // inside a block scalar (key: |) more indented than this
+  // Inside a block text (key: |): its key's indentation, the text's (its first line's), and
+  // the key's line.
+  long blockKey = -1, blockText = -1, blockLine = 0;
   std::istringstream in(text);
   long number = 0;
   for (std::string line; std::getline(in, line);) {
@@ -229,9 +238,18 @@ YamlKeys scanYaml(const std::string& text, const std::string& file) {
     const auto first = line.find_first_not_of(" \t");
     if (first == std::string::npos) continue;
     const long indent = static_cast<long>(line.find_first_not_of(' '));
-    if (blockIndent >= 0) {
-      if (indent > blockIndent) continue;
-      blockIndent = -1;
+    if (blockKey >= 0) {
+      if (blockText < 0 && indent > blockKey) blockText = indent;
+      if (blockText > blockKey && indent >= blockText) continue;
+      // YAML ends the text at a line indented less than its first, which must then be a key
+      // of a list the text's key is in: Teuchos would read it into the text.
+      if (indent > blockKey)
+        throw InputError::at(file, number,
+                             "indented less than the text above it (from line " +
+                                 std::to_string(blockLine + 1) +
+                                 ") and more than its key: a key here must line up with the "
+                                 "keys of a list");
+      blockKey = blockText = -1;
     }
     if (line.find('\t') < first)
       throw InputError::at(file, number, "a tab in the indentation: YAML indents with spaces");
@@ -239,11 +257,34 @@ YamlKeys scanYaml(const std::string& text, const std::string& file) {
     if (c == '#') continue;
     if (first == 0 && (c == '%' || line.rfind("---", 0) == 0 || line.rfind("...", 0) == 0))
       continue;
-    if (c == '-' && (first + 1 == line.size() || line[first + 1] == ' ')) continue;
+    if (c == '-' && (first + 1 == line.size() || line[first + 1] == ' '))
+      throw InputError::at(file, number,
+                           "a '- item' list: write an array on its key's line, as [1, 2, 3]");
     const auto [key, valueAt] = yamlKey(line, first);
-    if (key.empty() && valueAt == 0) continue;
+    if (c == '"' && key.find('\\') != std::string::npos)
+      throw InputError::at(file, number,
+                           "the key holds an escape, which Teuchos's YAML reader does not decode "
+                           "in double quotes; write the characters themselves",
+                           key);
+    if (key.empty() && valueAt == 0)
+      throw InputError::at(file, number,
+                           "expected 'key: value' or 'key:' (after a space, '#' starts a "
+                           "comment; quote a key or value that holds one)",
+                           trimmed(line));
     const std::string value = trimmed(withoutComment(line, valueAt));
-    if (!value.empty() && (value[0] == '|' || value[0] == '>')) blockIndent = indent;
+    if (!value.empty() && value[0] == '>')
+      throw InputError::at(file, number,
+                           "a folded text ('>'): Teuchos's YAML reader joins its lines without "
+                           "the space YAML puts between them; use '|' or a quoted text");
+    if (!value.empty() && value[0] == '|') {
+      blockKey = indent;
+      blockLine = number;
+    }
+    if (value.find('[') != std::string::npos && value.find_first_not_of(" []") == std::string::npos)
+      throw InputError::at(file, number,
+                           "an empty array: Teuchos's YAML reader takes an array's type from its "
+                           "elements; leave the key out (its default is empty)",
+                           value);
 
     while (open.back().indent >= indent) open.pop_back();
     Level& parent = open.back();
@@ -268,6 +309,11 @@ YamlKeys scanYaml(const std::string& text, const std::string& file) {
                              "a second top-level key '" + key + "' after '" + keys.rootName +
                                  "': a YAML parameter file holds its lists under one top-level "
                                  "key (Hooke:)");
+      if (!value.empty() && value != "{}")
+        throw InputError::at(
+            file, number,
+            "the top-level key '" + key + "' holds the lists, indented below it, not a value",
+            value);
       keys.rootName = key;
       open.push_back({indent, "", -1, number});
       continue;
@@ -278,9 +324,98 @@ YamlKeys scanYaml(const std::string& text, const std::string& file) {
       throw InputError::at(file, number,
                            "'" + path + "' is given twice (first on line " +
                                std::to_string(given->second) + "); give it once");
+    if (!value.empty()) keys.values[path] = value;
     open.push_back({indent, path, -1, number});
   }
   return keys;
+}
+
+/// A plain or quoted YAML scalar as YAML reads it; `why` says why Teuchos's reader would not
+/// read it so ("" when it does).
+std::string yamlText(const std::string& written, std::string& why) {
+  why.clear();
+  if (written.size() >= 2 && written.front() == '\'' && written.back() == '\'') {
+    std::string text;
+    for (std::size_t i = 1; i + 1 < written.size(); ++i) {
+      text += written[i];
+      if (written[i] == '\'' && written[i + 1] == '\'') ++i;
+    }
+    return text;
+  }
+  if (written.size() >= 2 && written.front() == '"' && written.back() == '"') {
+    if (written.find('\\') != std::string::npos)
+      why =
+          "holds an escape (\\t, \\n, \\x41, ...), which Teuchos's YAML reader does not "
+          "decode in double quotes; write the characters themselves, or use single quotes";
+    return written.substr(1, written.size() - 2);
+  }
+  if (written.front() == '!')
+    why = "has a YAML tag (!!str, ...), which Teuchos's YAML reader ignores; quote a text";
+  if (written.front() == '&' || written.front() == '*')
+    why = "is an anchor or an alias, which Teuchos's YAML reader does not read";
+  return written;
+}
+
+/// Each value Teuchos read, checked against the text of its line: Teuchos's reader cuts a
+/// plain value at '#' ("run#1.txt" is "run", "0.05#x" is 0.05) and reads true in an array of
+/// numbers as 0.
+void checkYamlValues(const ParameterList& params, const YamlKeys& keys, const KeyLocator& where) {
+  for (const auto& [path, written] : keys.values) {
+    const ParameterList* list = &params;
+    std::stringstream parts(path);
+    std::vector<std::string> names;
+    for (std::string part; std::getline(parts, part, '/');) names.push_back(part);
+    for (std::size_t i = 0; list && i + 1 < names.size(); ++i)
+      list = list->isSublist(names[i]) ? &list->sublist(names[i]) : nullptr;
+    // Block texts (|) Teuchos reads as YAML does.
+    if (!list || !list->isParameter(names.back()) || list->isSublist(names.back()) ||
+        written.front() == '|')
+      continue;
+    const auto& entry = list->getEntry(names.back());
+    const auto refuse = [&](const std::string& why) {
+      return where.error(path, "'" + path + "' " + why, written);
+    };
+    std::string why;
+    if (entry.isType<double>() || entry.isType<int>() || entry.isType<long long>()) {
+      const std::string type = entry.isType<double>() ? "double"
+                               : entry.isType<int>()  ? "int"
+                                                      : "long long";
+      const std::string text = yamlText(written, why);
+      if (why.empty()) why = numberProblem(type, text);
+      if (!why.empty()) throw refuse(why);
+    } else if (entry.isType<std::string>()) {
+      const std::string text = yamlText(written, why);
+      if (!why.empty()) throw refuse(why);
+      const auto& read = Teuchos::getValue<std::string>(entry);
+      if (text != read)
+        throw refuse("would be read as '" + read +
+                     "' by Teuchos's YAML reader (it takes '#' for a comment); quote it");
+    } else if (entry.isType<Teuchos::Array<int>>() || entry.isType<Teuchos::Array<double>>()) {
+      const std::string type = entry.isType<Teuchos::Array<int>>() ? "int" : "double";
+      if (written.front() != '[' || written.back() != ']' ||
+          written.find_first_of("[]{}", 1) < written.size() - 1)
+        throw refuse("must be one array of numbers, as [1, 2, 3]");
+      std::stringstream items(written.substr(1, written.size() - 2));
+      int index = 0;
+      for (std::string item; std::getline(items, item, ','); ++index) {
+        // Not a number at all, or (Teuchos having read all integers) not an integer.
+        why = numberProblem("double", item);
+        if (why.empty()) why = numberProblem(type, item);
+        if (!why.empty())
+          throw where.error(path, "'" + path + "': element " + std::to_string(index) + " " + why,
+                            trimmed(item));
+      }
+    }
+  }
+}
+
+/// Teuchos's XML reader names a sublist by its path from the root ("ANONYMOUS->Scene"), which
+/// validation messages quote; its YAML reader by its own name only.
+void nameByPath(ParameterList& list, const std::string& name) {
+  list.setName(name);
+  for (auto it = list.begin(); it != list.end(); ++it)
+    if (list.isSublist(list.name(it)))
+      nameByPath(list.sublist(list.name(it)), name + "->" + list.name(it));
 }
 
 ParameterText parseYaml(const std::string& text, const std::string& file) {
@@ -289,9 +424,13 @@ ParameterText parseYaml(const std::string& text, const std::string& file) {
     throw InputError::at(file, 1,
                          "no key: a YAML parameter file holds its lists under one top-level key "
                          "(Hooke:)");
-  ParameterText parsed{Teuchos::null, KeyLocator::yaml(file, std::move(keys.lines)), keys.rootName};
+  ParameterText parsed{Teuchos::null, KeyLocator::yaml(file, keys.lines, keys.values),
+                       keys.rootName};
+  // Teuchos's reader keeps a CR of a CRLF line inside block texts.
+  std::string lf = text;
+  for (std::size_t at; (at = lf.find("\r\n")) != std::string::npos;) lf.erase(at, 1);
   try {
-    parsed.params = Teuchos::YAMLParameterList::parseYamlText(text, file);
+    parsed.params = Teuchos::YAMLParameterList::parseYamlText(lf, file);
   } catch (const std::exception& e) {
     // "error: Parser failure at line L column C of FILE", the line quoted with a caret under
     // the column (when it is not blank), the reason, then the parser's state.
@@ -302,6 +441,12 @@ ParameterText parseYaml(const std::string& text, const std::string& file) {
       throw InputError::at(file, 0,
                            "not a valid Teuchos YAML parameter list: " + trilinosReason(what));
     long line = std::stol(m[1].str());
+    // A key given twice in one {...}: Teuchos says so from inside its reader.
+    static const std::regex twice(R"re(Parameter "([^"]*)" already exists)re");
+    std::smatch again;
+    if (std::regex_search(what, again, twice))
+      throw InputError::at(file, std::stol(m[1].str()),
+                           "'" + again[1].str() + "' is given twice in one list; give it once");
     std::vector<std::string> parts;
     std::istringstream lines(what);
     for (std::string part; std::getline(lines, part);) parts.push_back(part);
@@ -323,6 +468,8 @@ ParameterText parseYaml(const std::string& text, const std::string& file) {
     throw InputError::at(file, line,
                          "not a valid Teuchos YAML parameter list: " + where + ": " + reason);
   }
+  checkYamlValues(*parsed.params, keys, parsed.where);
+  nameByPath(*parsed.params, "ANONYMOUS");
   return parsed;
 }
 
@@ -421,10 +568,12 @@ KeyLocator KeyLocator::xml(std::string file, const std::string& text) {
   return where;
 }
 
-KeyLocator KeyLocator::yaml(std::string file, std::map<std::string, long> lines) {
+KeyLocator KeyLocator::yaml(std::string file, std::map<std::string, long> lines,
+                            std::map<std::string, std::string> values) {
   KeyLocator where(std::move(file));
   where.yaml_ = true;
   where.yamlLines_ = std::move(lines);
+  where.yamlValues_ = std::move(values);
   return where;
 }
 
@@ -463,11 +612,18 @@ InputError KeyLocator::error(const std::string& key, const std::string& message,
   for (const auto& [given, spec] : overrides_)
     if (given == key || given.rfind(key + "/", 0) == 0)
       return InputError::at(file_ + ": --set '" + spec + "'", 0, message, text);
+  // Teuchos's rendering of a YAML value (1 for true, {1.00000000000000000e+00} for [1]) is
+  // replaced by what the file says, unless the text is a part of it (an array's element).
+  const auto written = yamlValues_.find(key);
+  const std::string& found = written == yamlValues_.end() || text.empty() ||
+                                     written->second.find(text) != std::string::npos
+                                 ? text
+                                 : written->second;
   long at = line(key);
   for (auto parent = key.rfind('/'); at == 0 && parent != std::string::npos && parent > 0;
        parent = key.rfind('/', parent - 1))
     at = line(key.substr(0, parent));
-  return InputError::at(file_, at, message, text);
+  return InputError::at(file_, at, message, found);
 }
 
 bool isYamlPath(const std::string& path) {

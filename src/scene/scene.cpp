@@ -125,23 +125,39 @@ std::string typeInWords(const Teuchos::ParameterEntry& entry, bool yaml = false)
   return "a " + entry.getAny(false).typeName();
 }
 
+/// YAML reads `1` as an integer, where the key may want a number: every integer (and array of
+/// integers) whose key, in `valid`, is a number becomes one. The Trilinos lists too, as far as
+/// their valid lists (Stratimikos's, Belos's, Ifpack2's) know their keys.
+void integersAsNumbers(ParameterList& user, const ParameterList& valid) {
+  for (auto it = user.begin(); it != user.end(); ++it) {
+    const std::string& name = user.name(it);
+    // Each of the scene's structures has the keys of the valid list's one.
+    const std::string validName =
+        !valid.isParameter(name) && valid.isSublist(kStructureName) ? kStructureName : name;
+    if (!valid.isParameter(validName)) continue;
+    const auto& expected = valid.getEntry(validName);
+    if (user.isSublist(name) && expected.isList()) {
+      integersAsNumbers(user.sublist(name), valid.sublist(validName));
+    } else if (user.isType<int>(name) && expected.isType<double>()) {
+      user.set(name, static_cast<double>(user.get<int>(name)));
+    } else if (user.isType<Teuchos::Array<int>>(name) &&
+               expected.isType<Teuchos::Array<double>>()) {
+      const auto& integers = user.get<Teuchos::Array<int>>(name);
+      user.set(name, Teuchos::Array<double>(integers.begin(), integers.end()));
+    }
+  }
+}
+
 /// A value of another type than the key's (Teuchos would say only "stod" of a string where a
-/// number belongs). YAML, which reads `1` as an integer, may give an integer for a number.
+/// number belongs).
 void checkType(ParameterList& user, const std::string& name,
                const Teuchos::ParameterEntry& expected, const std::string& key,
                const KeyLocator& where) {
   const auto& given = user.getEntry(name);
   if (given.getAny(false).type() == expected.getAny(false).type()) return;
-  if (where.infersTypes() && expected.isType<double>() && given.isType<int>()) {
-    user.set(name, static_cast<double>(user.get<int>(name)));
-    return;
-  }
-  if (where.infersTypes() && expected.isType<Teuchos::Array<double>>() &&
-      given.isType<Teuchos::Array<int>>()) {
-    const auto& integers = user.get<Teuchos::Array<int>>(name);
-    user.set(name, Teuchos::Array<double>(integers.begin(), integers.end()));
-    return;
-  }
+  if (given.isType<long long>() && expected.isType<int>())
+    throw where.error(key, "'" + key + "' is out of range for int",
+                      std::to_string(user.get<long long>(name)));
   // YAML reads an array with one element that is not a number as an array of text.
   if (given.isType<Teuchos::Array<std::string>>() &&
       (expected.isType<Teuchos::Array<double>>() || expected.isType<Teuchos::Array<int>>())) {
@@ -181,11 +197,24 @@ void checkKnownKeys(ParameterList& user, const ParameterList& valid, const std::
   }
 }
 
-void checkFinite(const ParameterList& list, const std::string& path, const KeyLocator& where) {
+/// Longer than any value a scene needs (a path is at most 4096 bytes on Linux); messages quote
+/// values, and Teuchos's and std::regex's handling of them is not made for megabytes.
+constexpr std::size_t kMaxValueLength = 4096;
+
+/// Every number finite and every text of a sane length, in every sublist.
+void checkValues(const ParameterList& list, const std::string& path, const KeyLocator& where) {
   for (auto it = list.begin(); it != list.end(); ++it) {
     const std::string key = path + list.name(it);
     if (list.isSublist(list.name(it))) {
-      checkFinite(list.sublist(list.name(it)), key + "/", where);
+      checkValues(list.sublist(list.name(it)), key + "/", where);
+    } else if (list.isType<std::string>(list.name(it)) &&
+               list.get<std::string>(list.name(it)).size() > kMaxValueLength) {
+      throw where.error(key,
+                        "'" + key + "' is " +
+                            std::to_string(list.get<std::string>(list.name(it)).size()) +
+                            " characters long, more than the " + std::to_string(kMaxValueLength) +
+                            " any value needs",
+                        list.get<std::string>(list.name(it)));
     } else if (list.isType<double>(list.name(it))) {
       const double v = list.get<double>(list.name(it));
       if (!std::isfinite(v))
@@ -406,7 +435,7 @@ std::optional<ParameterList> takeStructures(ParameterList& params, const Paramet
       throw where.error(key, "a structure needs a name that is not blank, as its outputs name it");
     auto& structure = structures.sublist(structures.name(it));
     checkKnownKeys(structure, one, key + "/", where);
-    checkFinite(structure, key + "/", where);
+    checkValues(structure, key + "/", where);
     try {
       structure.validateParametersAndSetDefaults(one);
     } catch (const std::exception& e) {
@@ -440,6 +469,7 @@ void checkStructureEffects(const ParameterList& structures,
 /// from a file or from code, goes through.
 void validate(ParameterList& params, const ParameterList& valid, const std::string& path,
               const KeyLocator& where) {
+  if (where.infersTypes()) integersAsNumbers(params, valid);
   const auto structures = takeStructures(params, valid, path, where);
   checkKnownKeys(params, valid, "", where);
   // Teuchos fills defaults only into sublists that exist.
@@ -463,7 +493,7 @@ void validate(ParameterList& params, const ParameterList& valid, const std::stri
   const bool hasGenerator =
       params.isSublist("Scene") && params.sublist("Scene").isSublist("Generator");
   const bool adaptive = params.sublist("Time Integration").isSublist("Adaptive");
-  checkFinite(params, "", where);
+  checkValues(params, "", where);
   try {
     params.validateParametersAndSetDefaults(valid);
   } catch (const std::exception& e) {
@@ -534,13 +564,15 @@ Teuchos::RCP<const ParameterList> documentedSceneParameters() {
   return valid;
 }
 
-Scene makeScene(Network network, Teuchos::RCP<Teuchos::ParameterList> params) {
+Scene makeScene(Network network, Teuchos::RCP<Teuchos::ParameterList> params,
+                bool integersAsNumbers) {
   Scene scene;
   scene.path = "(scene built in code)";
   scene.directory = ".";
   if (!params->isSublist("Linear Solver"))
     params->set("Linear Solver", *defaultLinearSolverParameters());
-  validate(*params, *validSceneParameters(), scene.path, io::KeyLocator(scene.path));
+  validate(*params, *validSceneParameters(), scene.path,
+           io::KeyLocator(scene.path, integersAsNumbers));
   network.check(scene.path);
   scene.params = params;
   scene.network = std::move(network);
@@ -614,6 +646,7 @@ Scene loadScene(const std::string& path, const SceneOptions& options,
     scene.warnings.push_back(std::move(warning));
   printWarnings(comm, scene.warnings);
   scene.commandLine = options.commandLine;
+  scene.linearSolverPath = options.linearSolverFile.empty() ? path : options.linearSolverFile;
   scene.inputs = {path};
   if (!options.linearSolverFile.empty()) scene.inputs.push_back(options.linearSolverFile);
   collectFiles(params->sublist("Scene"), scene.directory, scene.inputs);

@@ -316,7 +316,9 @@ Network readNetwork(const ParameterList& scene, const std::string& directory,
   for (std::size_t s = 0; s < list.size(); ++s) {
     Network part = readStructure(scene, list[s], directory, scenePath, warnings);
     const std::int64_t first = static_cast<std::int64_t>(network.positions.size() / 3);
-    if (!part.masses.empty()) lumped.emplace_back(first, std::move(part.masses));
+    // A generator's network comes with masses of 1, which the scene's Node Mass replaces.
+    if (list[s].keys->get<double>("Mesh Density") > 0)
+      lumped.emplace_back(first, std::move(part.masses));
     if (!network.structures.empty()) {
       network.structures[s].firstNode = first;
       network.structures[s].numNodes = static_cast<std::int64_t>(part.positions.size() / 3);

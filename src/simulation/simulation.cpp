@@ -76,6 +76,8 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm) : scen
   printWarnings(*comm, effectWarnings);
   const auto& linear = params.sublist("Linear Solver");
   checkSymmetry(*problem_, linear, scene.path);
+  const std::string& solverFile =
+      scene.linearSolverPath.empty() ? scene.path : scene.linearSolverPath;
   try {
     Teuchos::RCP<MultiVector> modes;
     if (usesMueLu(linear)) {
@@ -86,10 +88,10 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm) : scen
       modes = rigidBodyModes(x0);
     }
     problem_->setLinearSolverFactory(buildLinearSolverFactory(linear, *comm, modes));
-  } catch (const InputError&) {
-    throw;
+  } catch (const InputError& e) {
+    throw InputError::at(solverFile, 0, e.what());
   } catch (const std::exception& e) {
-    throw InputError::at(scene.path, 0, "Linear Solver: " + trilinosReason(e.what()));
+    throw InputError::at(solverFile, 0, "Linear Solver: " + trilinosReason(e.what()));
   }
   const auto& time = params.sublist("Time Integration");
   integrator_ = makeIntegrator(time, network_->dofMap());

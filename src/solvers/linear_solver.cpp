@@ -7,6 +7,7 @@
 #include "hooke/solvers/block_gauss_seidel_factory.hpp"
 #include "hooke/solvers/reusing_ifpack2_factory.hpp"
 
+#include <Ifpack2_Factory.hpp>
 #include <Stratimikos_DefaultLinearSolverBuilder.hpp>
 #include <Stratimikos_MueLuHelpers.hpp>
 #include <Teuchos_AbstractFactoryStd.hpp>
@@ -145,6 +146,17 @@ Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> buildLinearSolverFacto
       throw InputError(std::string("Linear Solver: '") + key + "' = '" + epetraOnly +
                        "' works on Epetra matrices only; Hooke's are Tpetra's: use Belos or "
                        "Amesos2, with Block Gauss-Seidel, Ifpack2, MueLu or None");
+  // Ifpack2 refuses an unknown type only at the first solve, and with a logic_error.
+  if (stringOr(params, "Preconditioner Type", "None") == "Ifpack2") {
+    const auto* types = params.getPtr<Teuchos::ParameterList>("Preconditioner Types");
+    const std::string type = types && types->isSublist("Ifpack2")
+                                 ? stringOr(types->sublist("Ifpack2"), "Prec Type", "ILUT")
+                                 : "ILUT";
+    if (!Ifpack2::Factory::isSupported<CrsMatrix>(type))
+      throw InputError("Linear Solver/Preconditioner Types/Ifpack2/Prec Type: '" + type +
+                       "' is not an Ifpack2 preconditioner (RELAXATION, CHEBYSHEV, RILUK, ILUT, "
+                       "SCHWARZ, ... as Ifpack2's documentation lists them)");
+  }
   Stratimikos::DefaultLinearSolverBuilder builder;
   registerPreconditioners(builder);
   auto list = Teuchos::rcp(new Teuchos::ParameterList(params));

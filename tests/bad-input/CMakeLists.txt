@@ -68,6 +68,20 @@ bad(mesh-and-vertex CONTAINS "mesh-and-vertex.xml:4:" "'Scene/Vertex File' and '
 bad(mesh-mass-file CONTAINS "mesh-mass-file.xml:6:" "'Scene/Mass File' and a Mesh Density both give masses")
 bad(pin-box CONTAINS "pin-box.xml" "Pinned Nodes/Box: give {xmin, ymin, zmin, xmax, ymax, zmax}")
 bad(pin-box-empty CONTAINS "pin-box-empty.xml" "Pinned Nodes/Box: no node lies in the box")
+# What Teuchos's YAML reader would misread without a word, refused with its line.
+bad_yaml(yaml-array-bool CONTAINS "yaml-array-bool.yaml:5:" "element 2 is not a number" "'true'")
+bad_yaml(yaml-hash-value CONTAINS "yaml-hash-value.yaml:3:" "would be read as 'run'" "'run#1.txt'")
+bad_yaml(yaml-escape CONTAINS "yaml-escape.yaml:3:" "'Output/Positions File' holds an escape")
+bad_yaml(yaml-block-indent CONTAINS "yaml-block-indent.yaml:5:" "indented less than the text above it (from line 4)")
+bad_yaml(yaml-folded CONTAINS "yaml-folded.yaml:3:" "a folded text")
+bad_yaml(yaml-dash-list CONTAINS "yaml-dash-list.yaml:6:" "write an array on its key's line")
+bad_yaml(yaml-empty-array CONTAINS "yaml-empty-array.yaml:5:" "an empty array" "leave the key out")
+bad_yaml(yaml-root-value CONTAINS "yaml-root-value.yaml:1:" "the top-level key 'Hooke' holds the lists" "'5'")
+bad_yaml(yaml-hash-key CONTAINS "yaml-hash-key.yaml:4:" "expected 'key: value'" "'Pinned Nodes #x:'")
+bad(long-value CONTAINS "long-value.xml:3:" "'Output/VTK Name' is 30000 characters long")
+# A --linear-solver file's errors name it.
+hooke_expect_error(bad-input.prec-type EXIT 1 RANKS 2 ARGS ${d}/good.xml --linear-solver ${d}/prec-type.yaml
+  CONTAINS "prec-type.yaml: Linear Solver/Preconditioner Types/Ifpack2/Prec Type: 'RELAXATIONX' is not an Ifpack2 preconditioner")
 # A value the command line gave is named as given there, not at the file's line for the key.
 hooke_expect_error(bad-input.set-range EXIT 1 RANKS 2
   ARGS ${d}/good.xml --set "Time Integration/Time Step=-1"

@@ -133,9 +133,20 @@ TEST(Parameters, AYamlSceneReadsAsItsXml) {
   <ParameterList name="Output">
     <Parameter name="VTK Name" type="string" value="cloth: 'a' run"/>
   </ParameterList>
+  <ParameterList name="Linear Solver">
+    <Parameter name="Preconditioner Type" type="string" value="Ifpack2"/>
+    <ParameterList name="Preconditioner Types">
+      <ParameterList name="Ifpack2">
+        <ParameterList name="Ifpack2 Settings">
+          <Parameter name="relaxation: damping factor" type="double" value="1"/>
+        </ParameterList>
+      </ParameterList>
+    </ParameterList>
+  </ParameterList>
 </ParameterList>
 )xml";
-  // Integers where numbers belong (2000, 1, [0, ...]), a quoted string, comments.
+  // Integers where numbers belong (2000, 1, [0, ...], in Ifpack2's list too), a quoted string,
+  // comments.
   const std::string yaml = R"(%YAML 1.1
 ---
 Hooke:  # any name
@@ -152,6 +163,12 @@ Hooke:  # any name
         Nodes: [0, 3]
   Output:
     VTK Name: "cloth: 'a' run"
+  Linear Solver:
+    Preconditioner Type: Ifpack2
+    Preconditioner Types:
+      Ifpack2:
+        Ifpack2 Settings:
+          "relaxation: damping factor": 1
 ...
 )";
   const auto fromXml = hooke::readSceneParameters(xml, "scene.xml", hooke::SceneOptions());

@@ -11,6 +11,7 @@
 #include <map>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace hooke::io {
@@ -19,12 +20,15 @@ namespace hooke::io {
 /// the command line's --set replaced.
 class KeyLocator {
  public:
-  /// No file: errors name only the key (a scene built in code).
-  explicit KeyLocator(std::string file) : file_(std::move(file)) {}
+  /// No file: errors name only the key (a scene built in code; from Python, whose integers
+  /// `infersTypes` as YAML's).
+  explicit KeyLocator(std::string file, bool infersTypes = false)
+      : file_(std::move(file)), yaml_(infersTypes) {}
   /// An XML file: a key's line is found in `text` by its name, after its parent sublist's.
   static KeyLocator xml(std::string file, const std::string& text);
-  /// A YAML file, whose keys' lines the reader recorded.
-  static KeyLocator yaml(std::string file, std::map<std::string, long> lines);
+  /// A YAML file, whose keys' lines and values (as written) the reader recorded.
+  static KeyLocator yaml(std::string file, std::map<std::string, long> lines,
+                         std::map<std::string, std::string> values);
 
   /// The line of `path`; 0 when the file does not give it.
   long line(const std::string& path) const;
@@ -37,7 +41,8 @@ class KeyLocator {
 
   /// An error in `key`'s value, where it was given: "file:line: message (found: 'text')", or
   /// "file: --set 'spec': ..." for a value the command line gave. A key the file does not give
-  /// (a required one) is pointed at by its nearest enclosing sublist.
+  /// (a required one) is pointed at by its nearest enclosing sublist. A YAML value is quoted as
+  /// written, not as Teuchos read it.
   InputError error(const std::string& key, const std::string& message,
                    const std::string& text = std::string()) const;
 
@@ -46,6 +51,7 @@ class KeyLocator {
   bool yaml_ = false;
   std::vector<std::string> xmlLines_;
   std::map<std::string, long> yamlLines_;
+  std::map<std::string, std::string> yamlValues_;
   std::map<std::string, std::string> overrides_;
 };
 

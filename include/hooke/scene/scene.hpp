@@ -32,7 +32,9 @@ Teuchos::RCP<const Teuchos::ParameterList> documentedSceneParameters();
 
 /// A scene from a network built in code and parameters (any subset of the keys; the rest take
 /// their defaults); validated exactly as a file would be. Every rank passes the same network.
-Scene makeScene(Network network, Teuchos::RCP<Teuchos::ParameterList> params);
+/// `integersAsNumbers`: an int where a key wants a double is taken for one (as from Python).
+Scene makeScene(Network network, Teuchos::RCP<Teuchos::ParameterList> params,
+                bool integersAsNumbers = false);
 
 /// The parameters of a scene's text, XML or YAML by `path`'s extension (`path` names it in
 /// messages), validated with every default filled in, without reading its data files or building

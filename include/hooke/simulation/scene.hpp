@@ -15,6 +15,8 @@ struct Scene {
   std::string path;                             ///< the scene file (XML or YAML)
   std::string directory;                        ///< its folder: data files are found relative to it
   Teuchos::RCP<Teuchos::ParameterList> params;  ///< validated, every default filled in
+  /// Where `Linear Solver` was written, for its messages: a --linear-solver file, or `path`.
+  std::string linearSolverPath;
   Network network;
   /// Every file the run reads (the XML, its data and effect files, the solver file), which no
   /// output may overwrite.

@@ -1,0 +1,5 @@
+Hooke:
+  Scene:
+    Effects:
+      Gravity:
+        Acceleration: [0, 0, true]

@@ -1,0 +1,7 @@
+Hooke:
+  Scene:
+    Effects:
+      Pinned Nodes:
+        Nodes:
+          - 0
+          - 1

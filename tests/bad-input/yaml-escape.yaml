@@ -1,0 +1,3 @@
+Hooke:
+  Output:
+    Positions File: "p\tq.txt"

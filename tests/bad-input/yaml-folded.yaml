@@ -1,0 +1,5 @@
+Hooke:
+  Output:
+    VTK Name: >
+      fold
+      ed

@@ -1,0 +1,5 @@
+Hooke:
+  Scene:
+    Effects:
+      Pinned Nodes #x:
+        Nodes: [0]

@@ -1,0 +1,3 @@
+Hooke:
+  Output:
+    Positions File: run#1.txt
