@@ -6,10 +6,12 @@
 // finalised at exit, after every simulation has been closed (__init__.py keeps them in a weak
 // set for that).
 
+#include "hooke/core/collective.hpp"
 #include "hooke/core/error.hpp"
 #include "hooke/scene/scene.hpp"
 #include "hooke/simulation/simulation.hpp"
 
+#include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_DefaultComm.hpp>
 #include <Tpetra_Core.hpp>
 #include <Tpetra_Import.hpp>
@@ -31,51 +33,76 @@ namespace {
 
 using Teuchos::ParameterList;
 
-/// A Python value as a parameter: bool, int, float, str, a sequence of numbers (integers only:
-/// an Array(int), else an Array(double)) or a dict (a sublist).
+/// numbers.Integral and numbers.Real: Python's and numpy's integers and floats alike.
+bool isIntegral(const py::handle& value) {
+  static const py::object integral = py::module_::import("numbers").attr("Integral");
+  return !py::isinstance<py::bool_>(value) && py::isinstance(value, integral);
+}
+bool isReal(const py::handle& value) {
+  static const py::object real = py::module_::import("numbers").attr("Real");
+  return !py::isinstance<py::bool_>(value) && py::isinstance(value, real);
+}
+
+/// `value` as a C++ T, or an InputError naming the parameter (an int beyond int's range).
+template <class T>
+T castParameter(const py::handle& value, const std::string& key) {
+  try {
+    return value.cast<T>();
+  } catch (const py::cast_error&) {
+    throw hooke::InputError("parameters: '" + key +
+                            "' is out of range: " + std::string(py::str(value)).substr(0, 80));
+  }
+}
+
+/// A Python value as a parameter: bool, an integer, a real number, str, a sequence of numbers
+/// (integers only: an Array(int), else an Array(double)) or a dict (a sublist).
 void setParameter(ParameterList& list, const std::string& name, const py::handle& value,
                   const std::string& path) {
+  const std::string key = path + name;
   if (py::isinstance<py::dict>(value)) {
     auto& sublist = list.sublist(name);
-    for (const auto& [key, item] : value.cast<py::dict>())
-      setParameter(sublist, py::str(key), item, path + name + "/");
-  } else if (py::isinstance<py::bool_>(value)) {
+    for (const auto& [child, item] : value.cast<py::dict>())
+      setParameter(sublist, py::str(child), item, key + "/");
+  } else if (py::isinstance<py::bool_>(value) ||
+             py::isinstance(value, py::module_::import("numpy").attr("bool_"))) {
     list.set(name, value.cast<bool>());
-  } else if (py::isinstance<py::int_>(value)) {
-    list.set(name, value.cast<int>());
-  } else if (py::isinstance<py::float_>(value)) {
-    list.set(name, value.cast<double>());
+  } else if (isIntegral(value)) {
+    list.set(name, castParameter<int>(value, key));
+  } else if (isReal(value)) {
+    list.set(name, castParameter<double>(value, key));
   } else if (py::isinstance<py::str>(value)) {
-    list.set(name, value.cast<std::string>());
+    list.set(name, castParameter<std::string>(value, key));
   } else if (py::isinstance<py::sequence>(value) || py::isinstance<py::array>(value)) {
     const py::list items(py::reinterpret_borrow<py::object>(value));
     bool integers = true;
-    for (const auto& item : items)
-      integers = integers && py::isinstance<py::int_>(item) && !py::isinstance<py::bool_>(item);
+    for (const auto& item : items) {
+      if (!isReal(item))
+        throw hooke::InputError("parameters: '" + key + "' must be a list of numbers, not of " +
+                                std::string(py::str(item.get_type().attr("__name__"))));
+      integers = integers && isIntegral(item);
+    }
     if (integers) {
       Teuchos::Array<int> array;
-      for (const auto& item : items) array.push_back(item.cast<int>());
+      for (const auto& item : items) array.push_back(castParameter<int>(item, key));
       list.set(name, array);
     } else {
       Teuchos::Array<double> array;
-      for (const auto& item : items) {
-        if (!py::isinstance<py::float_>(item) && !py::isinstance<py::int_>(item))
-          throw hooke::InputError("parameters: '" + path + name +
-                                  "' must be a list of numbers, not of " +
-                                  std::string(py::str(item.get_type().attr("__name__"))));
-        array.push_back(item.cast<double>());
-      }
+      for (const auto& item : items) array.push_back(castParameter<double>(item, key));
       list.set(name, array);
     }
   } else {
-    throw hooke::InputError("parameters: '" + path + name + "' has a type Hooke cannot read: " +
+    throw hooke::InputError("parameters: '" + key + "' has a type Hooke cannot read: " +
                             std::string(py::str(value.get_type().attr("__name__"))));
   }
 }
 
-Teuchos::RCP<ParameterList> parameterList(const py::dict& parameters) {
+Teuchos::RCP<ParameterList> parameterList(const py::handle& parameters) {
+  if (!py::isinstance<py::dict>(parameters))
+    throw hooke::InputError("parameters: expected a dict of the scene's lists, not a " +
+                            std::string(py::str(parameters.get_type().attr("__name__"))));
   auto list = Teuchos::rcp(new ParameterList);
-  for (const auto& [key, value] : parameters) setParameter(*list, py::str(key), value, "");
+  for (const auto& [key, value] : parameters.cast<py::dict>())
+    setParameter(*list, py::str(key), value, "");
   return list;
 }
 
@@ -104,11 +131,24 @@ py::dict asDict(const ParameterList& list) {
   return dict;
 }
 
+/// `array` as a numpy array of numbers: integers (`integers`), or integers or reals, and never
+/// booleans, complex numbers, text or objects, which numpy would cast without a word.
+py::array numbers(const py::handle& array, bool integers, const char* what) {
+  const auto a = py::array::ensure(array);
+  const char kind = a ? a.dtype().kind() : '?';
+  const std::string allowed = integers ? "iu" : "iuf";
+  if (!a || allowed.find(kind) == std::string::npos)
+    throw hooke::InputError(std::string(what) + ": expected an array of " +
+                            (integers ? "integers" : "numbers") +
+                            (a ? ", not of dtype " + std::string(py::str(a.dtype())) : ""));
+  return a;
+}
+
 /// `array` as a C-contiguous float64 array of `rows` x `columns` (columns 0: one dimension).
 std::vector<double> doubles(const py::handle& array, py::ssize_t rows, py::ssize_t columns,
                             const char* what) {
-  const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(array);
-  if (!a) throw hooke::InputError(std::string(what) + ": expected an array of numbers");
+  const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(
+      numbers(array, false, what));
   const bool matrix = columns > 0;
   if (a.ndim() != (matrix ? 2 : 1) || a.shape(0) != rows || (matrix && a.shape(1) != columns))
     throw hooke::InputError(std::string(what) + ": expected shape (" + std::to_string(rows) +
@@ -145,6 +185,11 @@ class PySimulation {
 
   py::dict step() {
     const hooke::StepRecord record = live().step();
+    // A run stops at a step that failed; so does a loop over step().
+    if (!record.newton.converged)
+      throw hooke::SolverError("step " + std::to_string(record.step) +
+                               " (t = " + std::to_string(record.time) + ") did not converge" +
+                               (record.newton.failure.empty() ? "" : ": " + record.newton.failure));
     py::dict result;
     result["step"] = record.step;
     result["time"] = record.time;
@@ -221,28 +266,55 @@ PySimulation fromFile(const std::string& path, const std::vector<std::string>& o
   return PySimulation(hooke::loadScene(path, options, *Teuchos::DefaultComm<int>::getComm()));
 }
 
+/// A 64-bit FNV-1a hash of `values`' bytes, to compare what the ranks were given.
+template <class T>
+std::uint64_t hashOf(const std::vector<T>& values, std::uint64_t hash) {
+  const auto* bytes = reinterpret_cast<const unsigned char*>(values.data());
+  for (std::size_t i = 0; i < values.size() * sizeof(T); ++i)
+    hash = (hash ^ bytes[i]) * 1099511628211ull;
+  return hash;
+}
+
 PySimulation fromArrays(const py::handle& positions, const py::handle& links,
                         const py::handle& stiffness, const py::handle& restLengths,
                         const py::handle& masses, const py::handle& velocities,
-                        const py::dict& parameters) {
-  const auto x = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(positions);
-  if (!x || x.ndim() != 2 || x.shape(1) != 3)
-    throw hooke::InputError("positions: expected an array of shape (nodes, 3)");
-  const auto n = x.shape(0);
-  const auto l =
-      py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(links);
-  if (!l || l.ndim() != 2 || l.shape(1) != 2)
-    throw hooke::InputError("links: expected an array of node indices of shape (links, 2)");
-  const auto m = l.shape(0);
-  hooke::Network network;
-  network.positions = doubles(positions, n, 3, "positions");
-  network.linkNodes.assign(l.data(), l.data() + l.size());
-  network.stiffness = doubles(stiffness, m, 0, "stiffness");
-  network.restLength = doubles(restLengths, m, 0, "rest_lengths");
-  network.masses = doubles(masses, n, 0, "masses");
-  network.velocities = velocities.is_none() ? std::vector<double>(3 * n, 0.0)
-                                            : doubles(velocities, n, 3, "velocities");
-  return PySimulation(hooke::makeScene(std::move(network), parameterList(parameters), true));
+                        const py::handle& parameters) {
+  const auto comm = Teuchos::DefaultComm<int>::getComm();
+  hooke::Scene scene;
+  // A rank alone refusing its input would leave the others waiting in the solver's set-up.
+  hooke::everyRankOrThrow(*comm, [&] {
+    const auto x = numbers(positions, false, "positions");
+    if (x.ndim() != 2 || x.shape(1) != 3)
+      throw hooke::InputError("positions: expected an array of shape (nodes, 3)");
+    const auto n = x.shape(0);
+    const auto l = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(
+        numbers(links, true, "links"));
+    if (l.ndim() != 2 || l.shape(1) != 2)
+      throw hooke::InputError("links: expected an array of node indices of shape (links, 2)");
+    const auto m = l.shape(0);
+    hooke::Network network;
+    network.positions = doubles(positions, n, 3, "positions");
+    network.linkNodes.assign(l.data(), l.data() + l.size());
+    network.stiffness = doubles(stiffness, m, 0, "stiffness");
+    network.restLength = doubles(restLengths, m, 0, "rest_lengths");
+    network.masses = doubles(masses, n, 0, "masses");
+    network.velocities = velocities.is_none() ? std::vector<double>(3 * n, 0.0)
+                                              : doubles(velocities, n, 3, "velocities");
+    scene = hooke::makeScene(std::move(network), parameterList(parameters), true);
+  });
+  // Every rank must pass the same network.
+  const auto& net = scene.network;
+  std::uint64_t hash = 14695981039346656037ull;
+  hash = hashOf(net.positions, hashOf(net.velocities, hashOf(net.masses, hash)));
+  hash = hashOf(net.linkNodes, hashOf(net.stiffness, hashOf(net.restLength, hash)));
+  const auto local = static_cast<long long>(hash >> 1);
+  long long lowest = 0, highest = 0;
+  Teuchos::reduceAll(*comm, Teuchos::REDUCE_MIN, local, Teuchos::outArg(lowest));
+  Teuchos::reduceAll(*comm, Teuchos::REDUCE_MAX, local, Teuchos::outArg(highest));
+  if (lowest != highest)
+    throw hooke::InputError(
+        "from_arrays: the ranks passed different networks; every rank must pass the same arrays");
+  return PySimulation(std::move(scene));
 }
 
 }  // namespace

@@ -38,11 +38,12 @@ mass file: N, then one mass a line; velocity file: N, then `vx vy vz`; `.anchor`
 node index a line; point loads: M, then `i fx fy fz`; `.target`: M, then `i kappa [eta]`;
 per-link values: M (the number of links), then one value a line. `#` starts a comment.
 A mesh (`Mesh File`, in place of vertex and spring files): a legacy VTK file (`.vtk`, ASCII,
-`UNSTRUCTURED_GRID` or `POLYDATA`, as VTK, ParaView and meshio write it) or a Wavefront OBJ
-file (`.obj`); its points are the nodes, each distinct edge of its cells (lines, polygons,
+`UNSTRUCTURED_GRID` or `POLYDATA`, as VTK, ParaView and meshio write it), a Gmsh file (`.msh`,
+ASCII, formats 2.2 and 4.1, first-order elements) or a Wavefront OBJ file (`.obj`); its points are the nodes, each distinct edge of its cells (lines, polygons,
 tetrahedra, hexahedra, wedges, pyramids) one spring of the edge's length, stiffness `Uniform
 Spring Stiffness`; with `Mesh Density` the nodes' masses are lumped from the lines', polygons' or
-tetrahedra's length, area or volume. `Pinned Nodes/Box` picks a mesh's boundary by position.
+tetrahedra's length, area or volume. `Pinned Nodes/Box` picks a mesh's boundary by position,
+`Pinned Nodes/Mesh Groups` by name (Gmsh's physical groups, OBJ's `g` groups).
 A chain of three nodes, two springs of stiffness 100 and rest length 1:
 
 ```

@@ -322,7 +322,14 @@ foreach(np 1 2)
       --scene ${CMAKE_CURRENT_SOURCE_DIR}/scenes/mesh-cloth-box.yaml
       --mesh ${PROJECT_SOURCE_DIR}/examples/11-mesh-cloth/cloth.obj --density 0.2
       --box -1 -0.001 -1 1 0.001 1)
-  set_tests_properties(mesh.tetrahedra-fall.np${np} mesh.triangles-box.np${np} PROPERTIES
+  add_test(NAME mesh.triangles-group.np${np}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_mesh.py
+      --hooke $<TARGET_FILE:hooke_app> ${launcher}
+      --scene ${PROJECT_SOURCE_DIR}/examples/11-mesh-cloth/scene.xml
+      --mesh ${PROJECT_SOURCE_DIR}/examples/11-mesh-cloth/cloth.obj --density 0.2
+      --group clamped)
+  set_tests_properties(mesh.tetrahedra-fall.np${np} mesh.triangles-box.np${np}
+    mesh.triangles-group.np${np} PROPERTIES
     LABELS cli PROCESSORS ${np} ENVIRONMENT "${HOOKE_TEST_ENV}")
 endforeach()
 

@@ -1,5 +1,5 @@
 <!-- A cloth cut from a triangle mesh (cloth.obj, Wavefront OBJ as Blender or any modeller
-     writes it), held along one edge picked by a box, falling under gravity: the triangles'
+     writes it), held along one edge (a group of the mesh), falling under gravity: the triangles'
      sides are its springs, its nodes' masses their share of the triangles' area times the
      areal density.
        hooke examples/11-mesh-cloth/scene.xml
@@ -13,8 +13,9 @@
     <ParameterList name="Effects">
       <ParameterList name="Gravity"/>
       <ParameterList name="Pinned Nodes">
-        <!-- the edge y = 0: every node within 1 mm of it -->
-        <Parameter name="Box" type="Array(double)" value="{-1, -0.001, -1, 1, 0.001, 1}"/>
+        <!-- the edge y = 0, a group of the OBJ file (g clamped); a Box of positions,
+             {-1, -0.001, -1, 1, 0.001, 1}, would pick the same nodes -->
+        <Parameter name="Mesh Groups" type="Array(string)" value="{clamped}"/>
       </ParameterList>
       <ParameterList name="Dashpots">
         <Parameter name="Damping" type="double" value="0.01"/>

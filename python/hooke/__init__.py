@@ -43,7 +43,8 @@ class Simulation:
 
     def step(self):
         """Advances one step (retried and halved as a run would) without writing outputs;
-        returns its record: time, dt, converged, Newton and linear iterations, invariants."""
+        returns its record: time, dt, Newton and linear iterations, invariants. Raises
+        SolverError when the step cannot be solved (the state stays the step's start)."""
         return self._core.step()
 
     def positions(self):
@@ -91,6 +92,9 @@ def _overrides(overrides):
 
 
 def _text(value):
+    """A value as --set writes it: numpy arrays and scalars as their Python values."""
+    if hasattr(value, "tolist"):
+        value = value.tolist()
     if isinstance(value, bool):
         return "true" if value else "false"
     if isinstance(value, (list, tuple)):

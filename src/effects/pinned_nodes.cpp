@@ -21,6 +21,12 @@ EffectRegistration PinnedNodes::registration() {
                        "is picked; adds to Nodes and File",
                        Teuchos::rcp(new Teuchos::ArrayNumberValidator<double>(
                            Teuchos::rcp(new Teuchos::EnhancedNumberValidator<double>()))));
+            valid->set("Mesh Groups", Teuchos::Array<std::string>(),
+                       "Names of parts of the scene's mesh (Mesh File: Gmsh's physical groups, "
+                       "OBJ's g groups; with Structures '<structure>/<group>'): pins every "
+                       "node of each; adds to Nodes and File",
+                       Teuchos::rcp(new Teuchos::ArrayStringValidator(
+                           Teuchos::rcp(new Teuchos::StringValidator()))));
             valid->set("File", "",
                        "IBAMR .anchor file (first line M, then one node index a line), relative "
                        "to the scene's folder, numbering the nodes of all structures; adds to "
@@ -67,10 +73,22 @@ PinnedNodes::PinnedNodes(const EffectContext& context) {
     }
     if (inside == 0) throw InputError(context.origin + "/Box: no node lies in the box");
   }
+  const auto& groups = context.global.nodeGroups;
+  for (const auto& name : context.params.get<Teuchos::Array<std::string>>("Mesh Groups")) {
+    const auto group = groups.find(name);
+    if (group == groups.end()) {
+      std::string known;
+      for (const auto& [other, nodes] : groups)
+        known += (known.empty() ? "'" : ", '") + other + "'";
+      throw InputError(context.origin + "/Mesh Groups: the mesh has no group '" + name + "'" +
+                       (known.empty() ? std::string(" (it has none)") : "; it has " + known));
+    }
+    nodes_.insert(nodes_.end(), group->second.begin(), group->second.end());
+  }
   if (nodes_.empty())
-    throw InputError(
-        context.origin +
-        ": no nodes pinned; give 'Nodes', 'Box' or 'File' (or a structure's Anchor File)");
+    throw InputError(context.origin +
+                     ": no nodes pinned; give 'Nodes', 'Box', 'Mesh Groups' or 'File' (or a "
+                     "structure's Anchor File)");
 }
 
 }  // namespace hooke

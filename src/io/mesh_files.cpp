@@ -6,10 +6,13 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <sstream>
+#include <unordered_map>
 #include <utility>
 
 namespace hooke::io {
@@ -22,7 +25,10 @@ class Words {
  public:
   explicit Words(const std::string& path) : path_(path) {
     auto in = openTextFile(path);
-    for (std::string line; std::getline(in, line);) lines_.push_back(line);
+    for (std::string line; std::getline(in, line);) {
+      bytes_ += line.size() + 1;
+      lines_.push_back(line);
+    }
   }
   /// The next line's text, whole (for VTK's header lines); false at the end.
   bool nextLine(std::string& text) {
@@ -52,13 +58,25 @@ class Words {
     if (!std::isfinite(value)) throw error("a coordinate is not finite", word);
     return value;
   }
-  std::int64_t integer(const char* what) {
+  std::int64_t integer(const char* what, bool negative = false) {
     const std::string word = next();
     char* end = nullptr;
+    errno = 0;
     const long long value = std::strtoll(word.c_str(), &end, 10);
-    if (word.empty() || *end != '\0' || value < 0)
-      throw error(std::string("expected ") + what + " (an integer >= 0)", word);
+    if (word.empty() || *end != '\0' || errno == ERANGE || (value < 0 && !negative))
+      throw error(
+          std::string("expected ") + what + (negative ? " (an integer)" : " (an integer >= 0)"),
+          word);
     return value;
+  }
+  /// The line of the last word read.
+  long line() const { return wordLine_; }
+  /// Refuses a count of `count` items of at least `wordsPerItem` words each that the file
+  /// cannot hold (each word takes two bytes or more), before anything is allocated for them.
+  void plausible(std::int64_t count, int wordsPerItem, const char* what) const {
+    if (static_cast<double>(count) * wordsPerItem * 2 > static_cast<double>(bytes_) + 2)
+      throw error("the file says " + std::to_string(count) + " " + what + ", more than its " +
+                  std::to_string(bytes_) + " bytes can hold");
   }
   InputError error(const std::string& message, const std::string& text = std::string()) const {
     return InputError::at(path_, wordLine_ ? wordLine_ : static_cast<long>(line_), message, text);
@@ -67,10 +85,15 @@ class Words {
  private:
   std::string path_;
   std::vector<std::string> lines_;
-  std::size_t line_ = 0;
+  std::size_t line_ = 0, bytes_ = 0;
   std::vector<std::string> words_;
   long wordLine_ = 0;
 };
+
+std::string trimmedLine(const std::string& line) {
+  const auto first = line.find_first_not_of(" \t\r");
+  return first == std::string::npos ? std::string() : line.substr(first);
+}
 
 std::string upper(std::string text) {
   std::transform(text.begin(), text.end(), text.begin(),
@@ -169,21 +192,55 @@ void addVtkCell(Cells& cells, int type, const std::vector<std::int64_t>& cell, c
   }
 }
 
+/// A point index of a cell, checked.
+std::int64_t cellPoint(Words& words, std::int64_t numPoints) {
+  const auto index = words.integer("a point index");
+  if (index >= numPoints)
+    throw words.error("point index " + std::to_string(index) + " is out of range [0, " +
+                          std::to_string(numPoints) + ")",
+                      std::to_string(index));
+  return index;
+}
+
+/// VTK 5.1's cells: "OFFSETS type", `offsets` offsets, "CONNECTIVITY type", `size` indices.
+std::vector<std::vector<std::int64_t>> readVtkOffsets(Words& words, std::int64_t offsets,
+                                                      std::int64_t size, std::int64_t numPoints) {
+  words.plausible(offsets + size, 1, "offsets and indices");
+  if (upper(words.next()) != "OFFSETS") throw words.error("expected OFFSETS (VTK 5.1's cells)");
+  words.next();  // the integer type
+  std::vector<std::int64_t> offset(static_cast<std::size_t>(offsets));
+  for (std::size_t k = 0; k < offset.size(); ++k) {
+    offset[k] = words.integer("an offset");
+    if ((k == 0 && offset[k] != 0) || (k > 0 && offset[k] < offset[k - 1]))
+      throw words.error("offsets must start at 0 and not decrease", std::to_string(offset[k]));
+  }
+  if (offset.empty() || offset.back() != size)
+    throw words.error("the last offset must be the connectivity's size, " + std::to_string(size));
+  if (upper(words.next()) != "CONNECTIVITY")
+    throw words.error("expected CONNECTIVITY after the OFFSETS");
+  words.next();  // the integer type
+  std::vector<std::vector<std::int64_t>> cells(offset.size() - 1);
+  for (std::size_t c = 0; c < cells.size(); ++c)
+    for (auto k = offset[c]; k < offset[c + 1]; ++k)
+      cells[c].push_back(cellPoint(words, numPoints));
+  return cells;
+}
+
 /// Reads `count` cells of a connectivity block ("n i j k ..." each), checking every index.
 std::vector<std::vector<std::int64_t>> readVtkConnectivity(Words& words, std::int64_t count,
+                                                           std::int64_t size,
                                                            std::int64_t numPoints) {
+  words.plausible(count, 2, "cells");
   std::vector<std::vector<std::int64_t>> cells(static_cast<std::size_t>(count));
+  std::int64_t read = 0;
   for (auto& cell : cells) {
     const auto n = words.integer("the number of points of a cell");
-    for (std::int64_t k = 0; k < n; ++k) {
-      const auto index = words.integer("a point index");
-      if (index >= numPoints)
-        throw words.error("point index " + std::to_string(index) + " is out of range [0, " +
-                              std::to_string(numPoints) + ")",
-                          std::to_string(index));
-      cell.push_back(index);
-    }
+    for (std::int64_t k = 0; k < n; ++k) cell.push_back(cellPoint(words, numPoints));
+    read += 1 + static_cast<std::int64_t>(cell.size());
   }
+  if (read != size)
+    throw words.error("the cells hold " + std::to_string(read) + " numbers, the list's size says " +
+                      std::to_string(size));
   return cells;
 }
 
@@ -192,12 +249,15 @@ void readVtk(const std::string& path, Mesh& mesh, Cells& cells) {
   std::string line;
   if (!words.nextLine(line) || line.rfind("# vtk DataFile", 0) != 0)
     throw InputError::at(path, 1, "not a legacy VTK file: it must start '# vtk DataFile'", line);
+  // Version 5.1 (VTK 9's writers) lists cells as OFFSETS and CONNECTIVITY arrays.
+  const bool newLayout = line.find("Version 5") != std::string::npos;
   words.nextLine(line);  // the title
   if (!words.nextLine(line) || upper(line).find("ASCII") == std::string::npos)
     throw InputError::at(path, 3, "Hooke reads ASCII legacy VTK files, not BINARY ones", line);
   std::string dataset;
   std::int64_t numPoints = -1;
   std::vector<std::vector<std::int64_t>> unstructured;
+  long cellsLine = 0;
   for (std::string word = words.next(); !word.empty(); word = words.next()) {
     const std::string key = upper(word);
     if (key == "DATASET") {
@@ -206,16 +266,19 @@ void readVtk(const std::string& path, Mesh& mesh, Cells& cells) {
         throw words.error("Hooke reads VTK's UNSTRUCTURED_GRID and POLYDATA datasets", dataset);
     } else if (key == "POINTS") {
       numPoints = words.integer("the number of points");
+      words.plausible(numPoints, 3, "points");
       words.next();  // the type: float or double, read as double either way
       mesh.positions.resize(static_cast<std::size_t>(3 * numPoints));
       for (double& x : mesh.positions) x = words.real();
     } else if (key == "CELLS" || key == "POLYGONS" || key == "LINES" || key == "VERTICES") {
       if (numPoints < 0) throw words.error(key + " before POINTS");
       const auto count = words.integer("the number of cells");
-      words.integer("the size of the cell list");
-      auto block = readVtkConnectivity(words, count, numPoints);
+      const auto size = words.integer("the size of the cell list");
+      auto block = newLayout ? readVtkOffsets(words, count, size, numPoints)
+                             : readVtkConnectivity(words, count, size, numPoints);
       if (key == "CELLS") {
         unstructured = std::move(block);
+        cellsLine = words.line();
       } else {
         for (const auto& cell : block)
           addVtkCell(cells, key == "POLYGONS" ? 7 : key == "LINES" ? 4 : 2, cell, words);
@@ -227,17 +290,209 @@ void readVtk(const std::string& path, Mesh& mesh, Cells& cells) {
                           std::to_string(unstructured.size()) + " CELLS");
       for (const auto& cell : unstructured)
         addVtkCell(cells, static_cast<int>(words.integer("a cell type")), cell, words);
-    } else if (key == "POINT_DATA" || key == "CELL_DATA" || key == "FIELD") {
+      unstructured.clear();
+    } else if (key == "POINT_DATA" || key == "CELL_DATA") {
       break;  // data arrays come after the geometry; Hooke reads none of them
-    } else if (key == "TRIANGLE_STRIPS" || key == "METADATA") {
-      throw words.error("VTK " + key +
-                        " are not read; write the mesh's cells as CELLS or "
-                        "POLYGONS");
+    } else if (key == "FIELD") {
+      // Data of the dataset: "FIELD name arrays", each "name components tuples type" and values.
+      words.next();
+      for (auto arrays = words.integer("the number of arrays"); arrays > 0; --arrays) {
+        words.next();
+        const auto values = words.integer("components") * words.integer("tuples");
+        words.plausible(values, 1, "values");
+        words.next();
+        for (std::int64_t v = 0; v < values; ++v) words.next();
+      }
+    } else if (key == "METADATA") {
+      // Up to the blank line that ends it.
+      while (words.nextLine(line) && !trimmedLine(line).empty()) {
+      }
+    } else if (key == "TRIANGLE_STRIPS") {
+      throw words.error(
+          "VTK triangle strips are not read; write the mesh's cells as CELLS or "
+          "POLYGONS");
     } else {
       throw words.error("unexpected word in a legacy VTK file", word);
     }
   }
   if (numPoints < 0) throw InputError::at(path, 0, "no POINTS in the VTK file");
+  if (!unstructured.empty())
+    throw InputError::at(path, cellsLine, "CELLS without CELL_TYPES: the cells' types are missing");
+}
+
+/// Gmsh's first-order element types as VTK's cell types (the same order of their points).
+int vtkTypeOfGmsh(std::int64_t type, const Words& words) {
+  switch (type) {
+    case 15:
+      return 1;  // point
+    case 1:
+      return 3;  // line
+    case 2:
+      return 5;  // triangle
+    case 3:
+      return 9;  // quadrangle
+    case 4:
+      return 10;  // tetrahedron
+    case 5:
+      return 12;  // hexahedron
+    case 6:
+      return 13;  // prism
+    case 7:
+      return 14;  // pyramid
+    default:
+      throw words.error("Gmsh element type " + std::to_string(type) +
+                        " is not one Hooke reads (first order: 1 lines, 2 triangles, 3 "
+                        "quadrangles, 4 tetrahedra, 5 hexahedra, 6 prisms, 7 pyramids, 15 "
+                        "points); export a first-order mesh");
+  }
+}
+
+/// Points of an element of VTK type `type` (one of vtkTypeOfGmsh's).
+std::size_t pointsOf(int type) {
+  switch (type) {
+    case 1:
+      return 1;
+    case 3:
+      return 2;
+    case 5:
+      return 3;
+    case 9:
+    case 10:
+      return 4;
+    case 14:
+      return 5;
+    case 13:
+      return 6;
+    default:
+      return 8;
+  }
+}
+
+/// Gmsh's ASCII format, 2.2 or 4.1: the nodes (by tag, numbered in the order they come) and
+/// the elements; other sections (physical names, entities, data) are skipped.
+void readGmsh(const std::string& path, Mesh& mesh, Cells& cells) {
+  Words words(path);
+  std::map<std::int64_t, std::string> names;  // physical tag -> name
+  std::map<std::pair<std::int64_t, std::int64_t>, std::vector<std::int64_t>> physical;  // 4.1
+  std::map<std::int64_t, std::vector<std::int64_t>> members;  // physical tag -> points
+  std::unordered_map<std::int64_t, std::int64_t> index;       // node tag -> point
+  const auto point = [&](std::int64_t tag) {
+    const auto found = index.find(tag);
+    if (found == index.end())
+      throw words.error("node " + std::to_string(tag) + " is not among the mesh's $Nodes",
+                        std::to_string(tag));
+    return found->second;
+  };
+  const auto addNode = [&](std::int64_t tag) {
+    if (!index.emplace(tag, static_cast<std::int64_t>(index.size())).second)
+      throw words.error("node " + std::to_string(tag) + " is given twice", std::to_string(tag));
+    for (int a = 0; a < 3; ++a) mesh.positions.push_back(words.real());
+  };
+  const auto addElement = [&](std::int64_t gmshType, const std::vector<std::int64_t>& groups) {
+    const int type = vtkTypeOfGmsh(gmshType, words);
+    std::vector<std::int64_t> cell(pointsOf(type));
+    for (auto& p : cell) p = point(words.integer("a node tag"));
+    addVtkCell(cells, type, cell, words);
+    for (const auto group : groups)
+      members[group].insert(members[group].end(), cell.begin(), cell.end());
+  };
+  std::string version;
+  for (std::string section = words.next(); !section.empty(); section = words.next()) {
+    if (section == "$MeshFormat") {
+      version = words.next();
+      if (version != "2.2" && version.rfind("4.", 0) != 0)
+        throw words.error("Hooke reads Gmsh's formats 2.2 and 4.1", version);
+      if (words.next() != "0")
+        throw words.error(
+            "Hooke reads Gmsh's ASCII files, not binary ones (gmsh -format msh41 "
+            "-bin 0, or Mesh.Binary = 0)");
+      words.next();  // the size of a double
+    } else if (section == "$PhysicalNames") {
+      for (auto n = words.integer("the number of physical names"); n > 0; --n) {
+        words.integer("a dimension");
+        const auto tag = words.integer("a physical tag");
+        std::string name = words.next();
+        // A quoted name may hold spaces.
+        while (name.size() < 2 || name.back() != '"') name += " " + words.next();
+        names[tag] = name.substr(1, name.size() - 2);
+      }
+    } else if (section == "$Entities") {
+      std::int64_t counts[4];
+      for (auto& count : counts) count = words.integer("the number of entities");
+      for (int dimension = 0; dimension < 4; ++dimension)
+        for (std::int64_t e = 0; e < counts[dimension]; ++e) {
+          const auto tag = words.integer("an entity tag");
+          for (int k = 0; k < (dimension == 0 ? 3 : 6); ++k) words.real();  // its box
+          auto& tags = physical[{dimension, tag}];
+          for (auto n = words.integer("the number of physical tags"); n > 0; --n)
+            tags.push_back(std::abs(words.integer("a physical tag", true)));  // sign: orientation
+          if (dimension > 0)
+            for (auto n = words.integer("the number of bounding entities"); n > 0; --n)
+              words.next();
+        }
+    } else if (section == "$Nodes" && version == "2.2") {
+      auto n = words.integer("the number of nodes");
+      words.plausible(n, 4, "nodes");
+      for (; n > 0; --n) addNode(words.integer("a node tag"));
+    } else if (section == "$Nodes") {
+      const auto blocks = words.integer("the number of node blocks");
+      for (int k = 0; k < 3; ++k) words.integer("the node counts");
+      for (std::int64_t b = 0; b < blocks; ++b) {
+        words.next();  // the entity's dimension
+        words.next();  // its tag
+        const bool parametric = words.integer("0 or 1 (parametric)") != 0;
+        const auto n = words.integer("the number of nodes in the block");
+        words.plausible(n, 4, "nodes");
+        if (parametric) throw words.error("parametric nodes are not read; export without them");
+        std::vector<std::int64_t> tags(static_cast<std::size_t>(n));
+        for (auto& tag : tags) tag = words.integer("a node tag");
+        for (const auto tag : tags) addNode(tag);
+      }
+    } else if (section == "$Elements" && version == "2.2") {
+      auto elements = words.integer("the number of elements");
+      words.plausible(elements, 4, "elements");
+      for (; elements > 0; --elements) {
+        words.integer("an element tag");
+        const auto type = words.integer("an element type");
+        // The first tag is the element's physical group (0: none).
+        std::vector<std::int64_t> group;
+        for (auto tags = words.integer("the number of tags"), k = tags; k > 0; --k) {
+          const auto tag = words.integer("a tag");
+          if (k == tags && tag > 0) group.push_back(tag);
+        }
+        addElement(type, group);
+      }
+    } else if (section == "$Elements") {
+      const auto blocks = words.integer("the number of element blocks");
+      for (int k = 0; k < 3; ++k) words.integer("the element counts");
+      for (std::int64_t b = 0; b < blocks; ++b) {
+        const auto dimension = words.integer("the entity's dimension");
+        const auto entity = words.integer("the entity's tag");
+        const auto type = words.integer("an element type");
+        const auto found = physical.find({dimension, entity});
+        const std::vector<std::int64_t> none;
+        for (auto n = words.integer("the number of elements in the block"); n > 0; --n) {
+          words.integer("an element tag");
+          addElement(type, found == physical.end() ? none : found->second);
+        }
+      }
+    } else if (section.size() > 1 && section[0] == '$' && section.rfind("$End", 0) != 0) {
+      // A section Hooke does not read: up to its end.
+      const std::string end = "$End" + section.substr(1);
+      std::string word;
+      do {
+        word = words.next();
+      } while (!word.empty() && word != end);
+      continue;
+    } else if (section.rfind("$End", 0) != 0) {
+      throw words.error("unexpected word in a Gmsh file", section);
+    }
+  }
+  if (version.empty()) throw InputError::at(path, 1, "not a Gmsh file: no $MeshFormat");
+  for (auto& [tag, points] : members) {
+    const auto name = names.find(tag);
+    mesh.groups[name == names.end() ? std::to_string(tag) : name->second] = std::move(points);
+  }
 }
 
 /// An OBJ index ("7", "7/2", "7//3", "-1") as a 0-based point index.
@@ -261,6 +516,7 @@ std::int64_t objIndex(const std::string& word, std::int64_t numPoints, const std
 void readObj(const std::string& path, Mesh& mesh, Cells& cells) {
   auto in = openTextFile(path);
   std::string text;
+  std::vector<std::string> groups;  // the faces' and lines' groups (g), from here on
   for (long line = 1; std::getline(in, text); ++line) {
     std::istringstream words(text.substr(0, text.find('#')));
     std::string kind;
@@ -286,6 +542,11 @@ void readObj(const std::string& path, Mesh& mesh, Cells& cells) {
             path, line,
             face ? "a face needs 3 vertices or more" : "a line needs 2 vertices or more");
       cells.add(face ? 2 : 1, cell, face ? cycle(cell.size()) : chain(cell.size()), false);
+      for (const auto& group : groups)
+        mesh.groups[group].insert(mesh.groups[group].end(), cell.begin(), cell.end());
+    } else if (kind == "g") {
+      groups.clear();
+      for (std::string name; words >> name;) groups.push_back(name);
     }
     // Texture coordinates, normals, groups, materials and smoothing carry no mechanics.
   }
@@ -320,11 +581,18 @@ Mesh readMeshFile(const std::string& path) {
     readVtk(path, mesh, cells);
   else if (extension == ".obj")
     readObj(path, mesh, cells);
+  else if (extension == ".msh")
+    readGmsh(path, mesh, cells);
   else
     throw InputError::at(path, 0,
-                         "a mesh file is a legacy VTK file (.vtk) or a Wavefront OBJ file (.obj)",
+                         "a mesh file is a legacy VTK file (.vtk), a Gmsh file (.msh) or a "
+                         "Wavefront OBJ file (.obj)",
                          extension);
   if (mesh.positions.empty()) throw InputError::at(path, 0, "the mesh has no points");
+  for (auto& [name, points] : mesh.groups) {
+    std::sort(points.begin(), points.end());
+    points.erase(std::unique(points.begin(), points.end()), points.end());
+  }
   std::sort(cells.edges.begin(), cells.edges.end());
   cells.edges.erase(std::unique(cells.edges.begin(), cells.edges.end()), cells.edges.end());
   for (const auto& [i, j] : cells.edges) {
@@ -355,40 +623,44 @@ std::vector<double> lumpedMeasure(const Mesh& mesh, const std::vector<double>& p
   for (std::size_t c = 0; c + 1 < mesh.cellOffsets.size(); ++c) {
     const auto begin = static_cast<std::size_t>(mesh.cellOffsets[c]);
     const auto n = static_cast<std::size_t>(mesh.cellOffsets[c + 1]) - begin;
+    // Each simplex's measure shared equally by its points: a polyline by its segments, a
+    // polygon by its fan of triangles, a tetrahedron whole.
     double measure = 0;
+    const auto lump = [&](double part, std::initializer_list<std::int64_t> points) {
+      measure += part;
+      for (const auto point : points) share[point] += part / static_cast<double>(points.size());
+    };
     if (mesh.cellDimension == 1) {
       for (std::size_t k = 0; k + 1 < n; ++k)
-        measure += distance(positions, p[begin + k], p[begin + k + 1]);
+        lump(distance(positions, p[begin + k], p[begin + k + 1]), {p[begin + k], p[begin + k + 1]});
     } else if (mesh.cellDimension == 2) {
-      // A polygon's area as its fan's vector area: exact for a planar polygon.
-      std::array<double, 3> area{};
       for (std::size_t k = 1; k + 1 < n; ++k) {
         const auto t = cross(positions, p[begin], p[begin + k], p[begin + k + 1]);
-        for (int a = 0; a < 3; ++a) area[a] += t[a];
+        lump(0.5 * std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]),
+             {p[begin], p[begin + k], p[begin + k + 1]});
       }
-      measure = 0.5 * std::sqrt(area[0] * area[0] + area[1] * area[1] + area[2] * area[2]);
     } else {
       const auto t = cross(positions, p[begin], p[begin + 1], p[begin + 2]);
       double volume = 0;
       for (int a = 0; a < 3; ++a)
         volume += t[a] * (positions[3 * p[begin + 3] + a] - positions[3 * p[begin] + a]);
-      measure = std::abs(volume) / 6;
+      lump(std::abs(volume) / 6, {p[begin], p[begin + 1], p[begin + 2], p[begin + 3]});
     }
     if (!(measure > 0))
       throw InputError::at(path, 0,
-                           "cell " + std::to_string(c) + " has zero " +
+                           "cell " + std::to_string(c) + " (counting from 0) has zero " +
                                (mesh.cellDimension == 1   ? "length"
                                 : mesh.cellDimension == 2 ? "area"
                                                           : "volume") +
                                ": its points' lumped masses would be wrong");
-    for (std::size_t k = 0; k < n; ++k) share[p[begin + k]] += measure / static_cast<double>(n);
   }
   for (std::size_t i = 0; i < share.size(); ++i)
     if (share[i] == 0)
-      throw InputError::at(path, 0,
-                           "point " + std::to_string(i) +
-                               " belongs to no cell, so it has no lumped mass; give the mesh's "
-                               "nodes a Node Mass instead");
+      throw InputError::at(
+          path, 0,
+          "point " + std::to_string(i) +
+              " (counting from 0) belongs to no cell, so it has no lumped mass; give the mesh's "
+              "nodes a Node Mass instead");
   return share;
 }
 

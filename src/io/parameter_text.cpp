@@ -192,22 +192,50 @@ std::pair<std::string, std::size_t> yamlKey(const std::string& line, std::size_t
   return {"", 0};
 }
 
+/// YAML's words for true and false, as Teuchos's reader takes them.
+bool yamlBoolean(const std::string& word) {
+  static const std::set<std::string> words = {"true", "false", "True", "False", "TRUE", "FALSE",
+                                              "yes",  "no",    "Yes",  "No",    "YES",  "NO"};
+  return words.count(word) > 0;
+}
+
 /// Refuses flow collections ({...}, [...]) nested deeper than kMaxDepth, which need no
-/// indentation to nest.
-void checkFlowDepth(const std::string& text, const std::string& file) {
+/// indentation to nest, and an array that mixes numbers with true or false, which Teuchos's
+/// reader makes an array of numbers (true is 0) wherever it is written, in a {...} too.
+void checkFlowCollections(const std::string& text, const std::string& file) {
   int depth = 0;
   long line = 1;
   char quote = 0;
-  for (const char c : text) {
+  std::size_t arrayStart = std::string::npos;  // the innermost '[' holding no other
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
     if (c == '\n') ++line;
     if (quote) {
       if (c == quote || c == '\n') quote = 0;
+    } else if (c == '#' && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '\n')) {
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
     } else if (c == '"' || c == '\'') {
       quote = c;
     } else if (c == '{' || c == '[') {
       if (++depth > kMaxDepth) throw tooDeep(file, line);
+      arrayStart = c == '[' ? i : std::string::npos;
     } else if ((c == '}' || c == ']') && depth > 0) {
       --depth;
+      if (c == ']' && arrayStart != std::string::npos) {
+        const std::string array = text.substr(arrayStart, i - arrayStart + 1);
+        std::stringstream items(array.substr(1, array.size() - 2));
+        bool numbers = false, booleans = false;
+        for (std::string item; std::getline(items, item, ',');) {
+          numbers = numbers || numberProblem("double", item).empty();
+          booleans = booleans || yamlBoolean(trimmed(item));
+        }
+        if (numbers && booleans)
+          throw InputError::at(file, line,
+                               "an array of numbers and true or false: Teuchos's YAML reader "
+                               "would read true as 0",
+                               array);
+      }
+      arrayStart = std::string::npos;
     }
   }
 }
@@ -218,7 +246,7 @@ YamlKeys scanYaml(const std::string& text, const std::string& file) {
     throw InputError::at(file, 1,
                          "this looks like XML, but the file's name says YAML (.yaml, .yml); "
                          "name an XML scene .xml");
-  checkFlowDepth(text, file);
+  checkFlowCollections(text, file);
   struct Level {
     long indent;
     std::string path;  // "" for the root and the one top-level key
@@ -360,7 +388,10 @@ std::string yamlText(const std::string& written, std::string& why) {
 /// plain value at '#' ("run#1.txt" is "run", "0.05#x" is 0.05) and reads true in an array of
 /// numbers as 0.
 void checkYamlValues(const ParameterList& params, const YamlKeys& keys, const KeyLocator& where) {
-  for (const auto& [path, written] : keys.values) {
+  for (const auto& value : keys.values) {
+    // Named, not bound: a lambda below captures them, which C++17 allows of variables only.
+    const std::string& path = value.first;
+    const std::string& written = value.second;
     const ParameterList* list = &params;
     std::stringstream parts(path);
     std::vector<std::string> names;

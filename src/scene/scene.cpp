@@ -531,6 +531,31 @@ void validate(ParameterList& params, const ParameterList& valid, const std::stri
   for (const auto& name : unnamed) effects.remove(name);
 }
 
+/// Rank 0's node groups on every rank: their names (each ended by a NUL), sizes and nodes.
+void broadcastNodeGroups(const Teuchos::Comm<int>& comm,
+                         std::map<std::string, std::vector<std::int64_t>>& groups) {
+  std::vector<char> names;
+  std::vector<std::int64_t> sizes, nodes;
+  for (const auto& [name, members] : groups) {
+    names.insert(names.end(), name.begin(), name.end());
+    names.push_back('\0');
+    sizes.push_back(static_cast<std::int64_t>(members.size()));
+    nodes.insert(nodes.end(), members.begin(), members.end());
+  }
+  broadcastVector(comm, names);
+  broadcastVector(comm, sizes);
+  broadcastVector(comm, nodes);
+  groups.clear();
+  std::size_t name = 0, node = 0;
+  for (const auto size : sizes) {
+    const std::string key(names.data() + name);
+    name += key.size() + 1;
+    groups[key].assign(nodes.begin() + static_cast<std::ptrdiff_t>(node),
+                       nodes.begin() + static_cast<std::ptrdiff_t>(node + size));
+    node += static_cast<std::size_t>(size);
+  }
+}
+
 }  // namespace
 
 Teuchos::RCP<const ParameterList> validSceneParameters() {
@@ -569,6 +594,16 @@ Scene makeScene(Network network, Teuchos::RCP<Teuchos::ParameterList> params,
   Scene scene;
   scene.path = "(scene built in code)";
   scene.directory = ".";
+  // The network is given whole: the keys that read, build or change one would be ignored.
+  if (params->isSublist("Scene")) {
+    const auto& sceneList = params->sublist("Scene");
+    for (auto it = sceneList.begin(); it != sceneList.end(); ++it)
+      if (sceneList.name(it) != "Effects")
+        throw InputError::at(scene.path, 0,
+                             "'Scene/" + sceneList.name(it) +
+                                 "' describes the network, which is given here (in code, or as "
+                                 "arrays): only 'Scene/Effects' applies; leave it out");
+  }
   if (!params->isSublist("Linear Solver"))
     params->set("Linear Solver", *defaultLinearSolverParameters());
   validate(*params, *validSceneParameters(), scene.path,
@@ -679,6 +714,7 @@ Scene loadScene(const std::string& path, const SceneOptions& options,
     for (const auto& structure : net.structures) counts.push_back(structure.numNodes);
     broadcastVector(comm, counts);
     net.numMassivePoints = counts.at(0);
+    broadcastNodeGroups(comm, net.nodeGroups);
     if (comm.getRank() != 0) {
       net.structures = listStructures(sceneList, scene.directory);
       std::int64_t first = 0;

@@ -90,6 +90,7 @@ Network readStructure(const ParameterList& scene, const Source& source,
     const auto mesh = io::readMeshFile(meshFile);
     part.positions = mesh.positions;
     part.linkNodes = mesh.edges;
+    part.nodeGroups = mesh.groups;
     part.stiffness.assign(mesh.edges.size() / 2, stiffness);
     for (std::size_t e = 0; e < mesh.edges.size(); e += 2) {
       double length = 0;
@@ -248,12 +249,13 @@ void setStructureKeys(ParameterList& valid, bool several) {
             "IBAMR .xspring file, as a .spring file but numbering the nodes of all structures "
             "(each structure's after the previous one's), as IBAMR's cross springs do",
             fileName);
-  valid.set("Mesh File", "",
-            "A mesh (legacy VTK .vtk, ASCII, or Wavefront .obj), relative to the scene file's "
-            "folder, in place of Vertex and Spring Files: its points are the nodes and each "
-            "edge of its cells one spring, of rest length the edge's length and stiffness "
-            "Uniform Spring Stiffness (required)",
-            fileName);
+  valid.set(
+      "Mesh File", "",
+      "A mesh (legacy VTK .vtk or Gmsh .msh, ASCII, or Wavefront .obj), relative to the "
+      "scene file's folder, in place of Vertex and Spring Files: its points are the nodes and each "
+      "edge of its cells one spring, of rest length the edge's length and stiffness "
+      "Uniform Spring Stiffness (required)",
+      fileName);
   valid.set("Mesh Density", 0.0,
             "When > 0, the mesh's nodes get lumped masses: Mesh Density times each node's "
             "share of the length, area or volume of the mesh's lines, polygons or tetrahedra "
@@ -325,6 +327,10 @@ Network readNetwork(const ParameterList& scene, const std::string& directory,
     }
     network.positions.insert(network.positions.end(), part.positions.begin(), part.positions.end());
     for (const auto node : part.linkNodes) network.linkNodes.push_back(first + node);
+    for (const auto& [name, nodes] : part.nodeGroups) {
+      auto& group = network.nodeGroups[list[s].name.empty() ? name : list[s].name + "/" + name];
+      for (const auto node : nodes) group.push_back(first + node);
+    }
     network.stiffness.insert(network.stiffness.end(), part.stiffness.begin(), part.stiffness.end());
     network.restLength.insert(network.restLength.end(), part.restLength.begin(),
                               part.restLength.end());

@@ -68,8 +68,10 @@ bad(mesh-and-vertex CONTAINS "mesh-and-vertex.xml:4:" "'Scene/Vertex File' and '
 bad(mesh-mass-file CONTAINS "mesh-mass-file.xml:6:" "'Scene/Mass File' and a Mesh Density both give masses")
 bad(pin-box CONTAINS "pin-box.xml" "Pinned Nodes/Box: give {xmin, ymin, zmin, xmax, ymax, zmax}")
 bad(pin-box-empty CONTAINS "pin-box-empty.xml" "Pinned Nodes/Box: no node lies in the box")
+bad(mesh-group CONTAINS "mesh-group.xml" "Pinned Nodes/Mesh Groups: the mesh has no group 'edge'; it has 'sheet'")
 # What Teuchos's YAML reader would misread without a word, refused with its line.
-bad_yaml(yaml-array-bool CONTAINS "yaml-array-bool.yaml:5:" "element 2 is not a number" "'true'")
+bad_yaml(yaml-array-bool CONTAINS "yaml-array-bool.yaml:5:" "an array of numbers and true or false" "'[0, 0, true]'")
+bad_yaml(yaml-flow-bool CONTAINS "yaml-flow-bool.yaml:4:" "would read true as 0" "'[5, true]'")
 bad_yaml(yaml-hash-value CONTAINS "yaml-hash-value.yaml:3:" "would be read as 'run'" "'run#1.txt'")
 bad_yaml(yaml-escape CONTAINS "yaml-escape.yaml:3:" "'Output/Positions File' holds an escape")
 bad_yaml(yaml-block-indent CONTAINS "yaml-block-indent.yaml:5:" "indented less than the text above it (from line 4)")

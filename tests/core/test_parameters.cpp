@@ -88,7 +88,9 @@ void collectEmptyArrays(const Teuchos::ParameterList& list, const std::string& p
     else if ((list.isType<Teuchos::Array<int>>(list.name(it)) &&
               list.get<Teuchos::Array<int>>(list.name(it)).empty()) ||
              (list.isType<Teuchos::Array<double>>(list.name(it)) &&
-              list.get<Teuchos::Array<double>>(list.name(it)).empty()))
+              list.get<Teuchos::Array<double>>(list.name(it)).empty()) ||
+             (list.isType<Teuchos::Array<std::string>>(list.name(it)) &&
+              list.get<Teuchos::Array<std::string>>(list.name(it)).empty()))
       keys.insert(key);
   }
 }

@@ -127,7 +127,22 @@ def main():
             summary = sim.run()
             check(summary["steps"] == 2 and summary["nodes"] == 900, "load() with set=")
 
-    # Bad input: the command line's messages, as InputError (a ValueError).
+    # numpy's scalars and arrays as parameters; a step that cannot be solved raises.
+    with hooke.from_arrays(x, links, 1e9 * stiffness, rest, masses, parameters={
+            "Scene": {"Effects": {"Gravity": {}, "Pinned Nodes": {"Nodes": np.array([0])}}},
+            "Time Integration": {"Time Step": np.float32(1e3), "Number of Steps": np.int64(3),
+                                 "Maximum Step Halvings": 0},
+            "Nonlinear Solver": {"Maximum Iterations": 1},
+            "Output": {"Progress Every": -1}}) as sim:
+        try:
+            sim.step()
+            check(False, "a step that cannot be solved raises SolverError")
+        except hooke.SolverError as e:
+            check(sim.steps == 0, f"a step that cannot be solved raises SolverError: {e}")
+
+    # Bad input: the command line's messages, as InputError (a ValueError); on every rank when
+    # one rank's input is bad.
+    bad_rank = hooke.ranks() - 1
     for what, make, message in [
             ("an unknown key", lambda: hooke.from_arrays(
                 x, links, stiffness, rest, masses, parameters={"Output": {"VTK Evry": 3}}),
@@ -140,7 +155,28 @@ def main():
                 x[:, :2], links, stiffness, rest, masses), "positions: expected"),
             ("a NaN", lambda: hooke.from_arrays(
                 np.where(x == x.max(), np.nan, x), links, stiffness, rest, masses), "finite"),
-            ("a missing file", lambda: hooke.load("no-such-scene.xml"), "no-such-scene.xml")]:
+            ("a missing file", lambda: hooke.load("no-such-scene.xml"), "no-such-scene.xml"),
+            ("links given as reals", lambda: hooke.from_arrays(
+                x, links + 0.5, stiffness, rest, masses), "links: expected an array of integers"),
+            ("booleans as masses", lambda: hooke.from_arrays(
+                x, links, stiffness, rest, masses > 0), "masses: expected an array of numbers"),
+            ("true in a list of numbers", lambda: hooke.from_arrays(
+                x, links, stiffness, rest, masses, parameters={"Scene": {"Effects": {
+                    "Gravity": {"Acceleration": [0.0, True, 0.0]}}}}), "must be a list of numbers"),
+            ("an int beyond int's range", lambda: hooke.from_arrays(
+                x, links, stiffness, rest, masses,
+                parameters={"Time Integration": {"Number of Steps": 2**31}}), "out of range"),
+            ("a key that describes the network", lambda: hooke.from_arrays(
+                x, links, stiffness, rest, masses, parameters={"Scene": {"Dimension": 2}}),
+             "'Scene/Dimension' describes the network"),
+            ("parameters that are not a dict", lambda: hooke.from_arrays(
+                x, links, stiffness, rest, masses, parameters=[1, 2]), "expected a dict"),
+            ("one rank's bad input, on every rank", lambda: hooke.from_arrays(
+                x, links, stiffness, rest, -masses if hooke.rank() == bad_rank else masses),
+             "mass")] + ([
+            ("ranks passing different arrays", lambda: hooke.from_arrays(
+                x, links, stiffness, rest, masses * (1 + hooke.rank())),
+             "the ranks passed different networks")] if hooke.ranks() > 1 else []):
         try:
             make()
             check(False, f"{what} is refused")

@@ -2,7 +2,7 @@
 """Meshes as networks, checked against the mesh file itself (read here independently, with
 numpy): a run's first VTK frame has one point per mesh point, one link per distinct edge of the
 cells, each node's mass its share of the cells' volume (tetrahedra, .vtk) or area (triangles,
-.obj) times the density, and the pinned nodes those in the Box; in free fall (--fall) the
+.obj) times the density, and the pinned nodes those in the Box or the mesh group; in free fall (--fall) the
 momentum is the lumped mass times g t at every step, exactly as backward Euler has it."""
 import argparse
 import json
@@ -24,14 +24,21 @@ vtk_to_numpy = need("vtk.util.numpy_support").vtk_to_numpy
 
 def read_mesh(path):
     """Points, cells (the highest dimension's) and distinct edges of a .vtk or .obj mesh."""
-    points, cells = [], []
+    points, cells, groups = [], [], {}
     if path.endswith(".obj"):
+        group = []
         for line in open(path):
             w = line.split("#")[0].split()
             if w and w[0] == "v":
                 points.append([float(v) for v in w[1:4]])
-            elif w and w[0] == "f":
-                cells.append([int(v.split("/")[0]) - 1 for v in w[1:]])
+            elif w and w[0] in "fl":
+                nodes = [int(v.split("/")[0]) - 1 for v in w[1:]]
+                if w[0] == "f":
+                    cells.append(nodes)
+                for name in group:
+                    groups.setdefault(name, set()).update(nodes)
+            elif w and w[0] == "g":
+                group = w[1:]
     else:
         words = open(path).read().split()
         at = words.index("POINTS")
@@ -49,7 +56,12 @@ def read_mesh(path):
         pairs = ([(a, b) for a in range(4) for b in range(a + 1, 4)] if len(c) == 4 and
                  not path.endswith(".obj") else [(a, (a + 1) % len(c)) for a in range(len(c))])
         edges |= {tuple(sorted((c[a], c[b]))) for a, b in pairs}
-    return np.array(points), cells, edges
+    for line in open(path) if path.endswith(".obj") else []:
+        w = line.split("#")[0].split()
+        if w and w[0] == "l":
+            nodes = [int(v) - 1 for v in w[1:]]
+            edges |= {tuple(sorted(p)) for p in zip(nodes, nodes[1:])}
+    return np.array(points), cells, edges, groups
 
 
 def lumped(points, cells, obj):
@@ -84,10 +96,11 @@ def main():
     p.add_argument("--mesh", required=True)
     p.add_argument("--density", type=float, required=True)
     p.add_argument("--box", type=float, nargs=6, help="the Pinned Nodes Box")
+    p.add_argument("--group", help="the mesh group (OBJ g) Pinned Nodes/Mesh Groups names")
     p.add_argument("--fall", action="store_true", help="free fall: check the momentum")
     args = p.parse_args()
     failures = []
-    points, cells, edges = read_mesh(args.mesh)
+    points, cells, edges, groups = read_mesh(args.mesh)
     masses = args.density * lumped(points, cells, args.mesh.endswith(".obj"))
     with tempfile.TemporaryDirectory(prefix="hooke-mesh-") as out:
         cmd = shlex.split(args.launcher) + [args.hooke, args.scene, "--output-dir", out]
@@ -110,6 +123,12 @@ def main():
             inside = np.all((points >= lo) & (points <= hi), axis=1)
             if not np.array_equal(pinned.astype(bool), inside) or not inside.any():
                 failures.append(f"pinned {int(pinned.sum())} nodes, the box holds "
+                                f"{int(inside.sum())}")
+        if args.group:
+            inside = np.zeros(len(points), bool)
+            inside[sorted(groups.get(args.group, ()))] = True
+            if not np.array_equal(pinned.astype(bool), inside) or not inside.any():
+                failures.append(f"pinned {int(pinned.sum())} nodes, the group holds "
                                 f"{int(inside.sum())}")
         if args.fall:
             summary = json.load(open(os.path.join(out, "summary.json")))

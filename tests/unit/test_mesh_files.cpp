@@ -49,7 +49,7 @@ const char* kVtkHeader = "# vtk DataFile Version 3.0\nmesh\nASCII\nDATASET UNSTR
 std::string cubeVtk() {
   return std::string(kVtkHeader) +
          "POINTS 8 float\n0 0 0  1 0 0  1 1 0  0 1 0\n0 0 1  1 0 1  1 1 1  0 1 1\n"
-         "CELLS 7 31\n4 0 1 3 4\n4 1 2 3 6\n4 1 4 5 6\n4 3 4 6 7\n4 1 3 4 6\n"
+         "CELLS 7 33\n4 0 1 3 4\n4 1 2 3 6\n4 1 4 5 6\n4 3 4 6 7\n4 1 3 4 6\n"
          "3 0 1 2\n3 0 2 3\nCELL_TYPES 7\n10\n10\n10\n10\n10\n5\n5\n";
 }
 
@@ -77,6 +77,76 @@ TEST(MeshFiles, ATetrahedralCubeHasItsEdgesOnceAndItsVolumeLumped) {
   EXPECT_NEAR(std::accumulate(big.begin(), big.end(), 0.0), 8.0, 1e-14);
 }
 
+// The same cube in Gmsh's two ASCII formats, its nodes tagged 10, 20, ... 80 and the sections
+// Hooke skips (physical names, entities) present.
+std::string cubeMsh22() {
+  return "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$PhysicalNames\n1\n3 1 \"cube\"\n"
+         "$EndPhysicalNames\n$Nodes\n8\n10 0 0 0\n20 1 0 0\n30 1 1 0\n40 0 1 0\n"
+         "50 0 0 1\n60 1 0 1\n70 1 1 1\n80 0 1 1\n$EndNodes\n$Elements\n7\n"
+         "1 4 2 1 1 10 20 40 50\n2 4 2 1 1 20 30 40 70\n3 4 2 1 1 20 50 60 70\n"
+         "4 4 2 1 1 40 50 70 80\n5 4 2 1 1 20 40 50 70\n6 2 2 2 2 10 20 30\n"
+         "7 2 2 2 2 10 30 40\n$EndElements\n";
+}
+
+std::string cubeMsh41() {
+  return "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$PhysicalNames\n1\n3 1 \"the cube\"\n"
+         "$EndPhysicalNames\n$Entities\n0 0 1 1\n1 0 0 0 1 1 0 0 0\n"
+         "1 0 0 0 1 1 1 1 1 0\n$EndEntities\n$Nodes\n2 8 10 80\n3 1 0 5\n10\n20\n30\n40\n50\n"
+         "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n3 1 0 3\n60\n70\n80\n1 0 1\n1 1 1\n0 1 1\n"
+         "$EndNodes\n$Elements\n2 7 1 7\n3 1 4 5\n1 10 20 40 50\n2 20 30 40 70\n"
+         "3 20 50 60 70\n4 40 50 70 80\n5 20 40 50 70\n2 1 2 2\n6 10 20 30\n7 10 30 40\n"
+         "$EndElements\n";
+}
+
+TEST(MeshFiles, GmshFilesInBothFormatsReadAsTheVtkCube) {
+  const auto vtk = readMeshFile(meshFile("cube.vtk", cubeVtk()));
+  for (const auto& [name, text] :
+       {std::pair{"cube22.msh", cubeMsh22()}, std::pair{"cube41.msh", cubeMsh41()}}) {
+    const auto mesh = readMeshFile(meshFile(name, text));
+    EXPECT_EQ(mesh.positions, vtk.positions) << name;
+    EXPECT_EQ(mesh.edges, vtk.edges) << name;
+    EXPECT_EQ(mesh.cellDimension, 3) << name;
+    // The physical groups: the tetrahedra's (named), and in 2.2 the triangles' (by tag).
+    const std::vector<std::int64_t> all = {0, 1, 2, 3, 4, 5, 6, 7}, bottom = {0, 1, 2, 3};
+    const std::string cube = std::string(name) == "cube22.msh" ? "cube" : "the cube";
+    EXPECT_EQ(mesh.groups.at(cube), all) << name;
+    if (std::string(name) == "cube22.msh") {
+      EXPECT_EQ(mesh.groups.at("2"), bottom);
+    }
+    EXPECT_EQ(lumpedMeasure(mesh, mesh.positions, name), lumpedMeasure(vtk, vtk.positions, name))
+        << name;
+  }
+  const auto with = [](std::string text, const std::string& from, const std::string& to) {
+    return text.replace(text.find(from), from.size(), to);
+  };
+  EXPECT_TRUE(
+      mentions(errorOf(meshFile("tag.msh", with(cubeMsh22(), "1 40 50 70 80", "1 40 50 70 90"))),
+               "tag.msh:24: node 90 is not among the mesh's $Nodes"));
+  EXPECT_TRUE(mentions(
+      errorOf(meshFile("order.msh", with(cubeMsh22(), "6 2 2 2 2 10 20 30", "6 9 2 2 2 10 20 30"))),
+      "Gmsh element type 9 is not one Hooke reads"));
+  EXPECT_TRUE(mentions(errorOf(meshFile("binary.msh", with(cubeMsh41(), "4.1 0 8", "4.1 1 8"))),
+                       "binary.msh:2: Hooke reads Gmsh's ASCII files"));
+  EXPECT_TRUE(mentions(errorOf(meshFile("old.msh", with(cubeMsh22(), "2.2 0 8", "1.0 0 8"))),
+                       "formats 2.2 and 4.1"));
+  EXPECT_TRUE(mentions(errorOf(meshFile("twice.msh", with(cubeMsh41(), "60\n70", "60\n10"))),
+                       "node 10 is given twice"));
+}
+
+TEST(MeshFiles, VtkFiveOneOffsetsReadAsTheOlderLayout) {
+  const auto vtk = readMeshFile(meshFile("cube.vtk", cubeVtk()));
+  const auto mesh = readMeshFile(
+      meshFile("cube51.vtk",
+               "# vtk DataFile Version 5.1\nmesh\nASCII\nDATASET UNSTRUCTURED_GRID\n"
+               "POINTS 8 float\n0 0 0  1 0 0  1 1 0  0 1 0\n0 0 1  1 0 1  1 1 1  0 1 1\n"
+               "METADATA\nINFORMATION 0\n\nCELLS 8 26\nOFFSETS vtktypeint64\n"
+               "0 4 8 12 16 20 23 26\nCONNECTIVITY vtktypeint64\n0 1 3 4 1 2 3 6 1 4 5 6 "
+               "3 4 6 7 1 3 4 6 0 1 2 0 2 3\nCELL_TYPES 7\n10\n10\n10\n10\n10\n5\n5\n"));
+  EXPECT_EQ(mesh.edges, vtk.edges);
+  EXPECT_EQ(lumpedMeasure(mesh, mesh.positions, "cube51.vtk"),
+            lumpedMeasure(vtk, vtk.positions, "cube.vtk"));
+}
+
 TEST(MeshFiles, AnObjSquareOfTrianglesWithIndicesOfEveryForm) {
   const auto path = meshFile("square.obj",
                              "# a unit square\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\n"
@@ -96,7 +166,8 @@ TEST(MeshFiles, PolyDataLinesLumpTheirLength) {
   const auto mesh = readMeshFile(path);
   EXPECT_EQ(mesh.edges, (std::vector<std::int64_t>{0, 1, 1, 2}));
   const auto share = lumpedMeasure(mesh, mesh.positions, path);
-  EXPECT_EQ(share, (std::vector<double>{5.0 / 3, 5.0 / 3, 5.0 / 3}));
+  // Each segment's length shared by its two ends.
+  EXPECT_EQ(share, (std::vector<double>{1.0, 2.5, 1.5}));
 }
 
 TEST(MeshFiles, MalformedMeshesAreRefusedWithTheirLine) {
@@ -115,8 +186,10 @@ TEST(MeshFiles, MalformedMeshesAreRefusedWithTheirLine) {
   EXPECT_TRUE(mentions(errorOf(meshFile("binary.vtk", with("ASCII", "BINARY"))), "binary.vtk:3:"));
   EXPECT_TRUE(mentions(errorOf(meshFile("count.vtk", with("CELL_TYPES 7", "CELL_TYPES 6"))),
                        "CELL_TYPES lists 6 types for 7 CELLS"));
-  EXPECT_TRUE(mentions(errorOf(meshFile("short.vtk", with("4 1 3 4 6\n", "3 1 3 4\n"))),
-                       "a tetrahedron has 4 points, not 3"));
+  EXPECT_TRUE(mentions(
+      errorOf(meshFile("short.vtk", with("4 1 3 4 6\n3 0 1 2", "3 1 3 4\n3 0 1 2")
+                                        .replace(cube.find("CELLS 7 33"), 10, "CELLS 7 32"))),
+      "a tetrahedron has 4 points, not 3"));
   EXPECT_TRUE(
       mentions(errorOf(meshFile("flat.vtk", with("4 1 3 4 6", "4 0 1 2 3"))), "has zero volume"));
   EXPECT_TRUE(mentions(
@@ -127,12 +200,19 @@ TEST(MeshFiles, MalformedMeshesAreRefusedWithTheirLine) {
       "other than tetrahedra"));
   EXPECT_TRUE(
       mentions(errorOf(meshFile("lonely.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 5 5 5\nf 1 2 3\n")),
-               "point 3 belongs to no cell"));
+               "point 3 (counting from 0) belongs to no cell"));
   EXPECT_TRUE(mentions(errorOf(meshFile("zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n")),
                        "zero.obj:4: expected a vertex index"));
   EXPECT_TRUE(mentions(errorOf(meshFile("ahead.obj", "v 0 0 0\nv 1 0 0\nf 1 2 3\nv 0 1 0\n")),
                        "ahead.obj:3: vertex index 3 is out of range: 2 vertices so far"));
-  EXPECT_TRUE(mentions(errorOf(meshFile("mesh.stl", "solid x\n")), "legacy VTK file (.vtk) or a"));
+  EXPECT_TRUE(mentions(errorOf(meshFile("size.vtk", with("CELLS 7 33", "CELLS 7 32"))),
+                       "the cells hold 33 numbers, the list's size says 32"));
+  EXPECT_TRUE(mentions(errorOf(meshFile("untyped.vtk", cube.substr(0, cube.find("CELL_TYPES")))),
+                       "untyped.vtk:15: CELLS without CELL_TYPES"));
+  EXPECT_TRUE(mentions(errorOf(meshFile("huge.vtk", with("POINTS 8", "POINTS 4000000000000"))),
+                       "huge.vtk:5: the file says 4000000000000 points, more than its"));
+  EXPECT_TRUE(mentions(errorOf(meshFile("mesh.stl", "solid x\n")),
+                       "legacy VTK file (.vtk), a Gmsh file (.msh) or a"));
 }
 
 }  // namespace

@@ -40,6 +40,10 @@ struct Network {
   std::int64_t numMassivePoints = 0;
   /// The structures in order, tiling the structure nodes; empty for a scene of one structure.
   std::vector<Structure> structures;
+  /// The named parts of the mesh files (io/mesh_files.hpp: Gmsh's physical groups, OBJ's
+  /// groups), their nodes by global index; with several structures named
+  /// "<structure>/<group>".
+  std::map<std::string, std::vector<std::int64_t>> nodeGroups;
 
   std::int64_t numNodes() const { return static_cast<std::int64_t>(masses.size()); }
   /// The nodes the structure's files number: all but the massive points.

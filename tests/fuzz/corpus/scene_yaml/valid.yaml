@@ -12,9 +12,10 @@ Hooke:
     # IBAMR .xspring file, as a .spring file but numbering the nodes of all structures (each
     # structure's after the previous one's), as IBAMR's cross springs do
     Cross Spring File: ''
-    # A mesh (legacy VTK .vtk, ASCII, or Wavefront .obj), relative to the scene file's folder, in
-    # place of Vertex and Spring Files: its points are the nodes and each edge of its cells one
-    # spring, of rest length the edge's length and stiffness Uniform Spring Stiffness (required)
+    # A mesh (legacy VTK .vtk or Gmsh .msh, ASCII, or Wavefront .obj), relative to the scene file's
+    # folder, in place of Vertex and Spring Files: its points are the nodes and each edge of its
+    # cells one spring, of rest length the edge's length and stiffness Uniform Spring Stiffness
+    # (required)
     Mesh File: ''
     # When > 0, the mesh's nodes get lumped masses: Mesh Density times each node's share of the
     # length, area or volume of the mesh's lines, polygons or tetrahedra (those of the highest
@@ -69,10 +70,10 @@ Hooke:
         # IBAMR .xspring file, as a .spring file but numbering the nodes of all structures (each
         # structure's after the previous one's), as IBAMR's cross springs do
         Cross Spring File: ''
-        # A mesh (legacy VTK .vtk, ASCII, or Wavefront .obj), relative to the scene file's folder,
-        # in place of Vertex and Spring Files: its points are the nodes and each edge of its cells
-        # one spring, of rest length the edge's length and stiffness Uniform Spring Stiffness
-        # (required)
+        # A mesh (legacy VTK .vtk or Gmsh .msh, ASCII, or Wavefront .obj), relative to the scene
+        # file's folder, in place of Vertex and Spring Files: its points are the nodes and each edge
+        # of its cells one spring, of rest length the edge's length and stiffness Uniform Spring
+        # Stiffness (required)
         Mesh File: ''
         # When > 0, the mesh's nodes get lumped masses: Mesh Density times each node's share of the
         # length, area or volume of the mesh's lines, polygons or tetrahedra (those of the highest
@@ -121,6 +122,9 @@ Hooke:
         # {xmin, ymin, zmin, xmax, ymax, zmax}: pins every node whose initial position lies in this
         # box (its faces included), as a mesh's boundary is picked; adds to Nodes and File
         # Box: []  (empty; leave the key out)
+        # Names of parts of the scene's mesh (Mesh File: Gmsh's physical groups, OBJ's g groups;
+        # with Structures '<structure>/<group>'): pins every node of each; adds to Nodes and File
+        # Mesh Groups: []  (empty; leave the key out)
         # IBAMR .anchor file (first line M, then one node index a line), relative to the scene's
         # folder, numbering the nodes of all structures; adds to Nodes and to the structures' Anchor
         # Files

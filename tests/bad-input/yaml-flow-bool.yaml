@@ -1,0 +1,4 @@
+Hooke:
+  Scene:
+    Effects:
+      Pinned Nodes: {Nodes: [5, true]}
