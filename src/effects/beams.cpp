@@ -53,15 +53,11 @@ struct BeamAssembly {
   }
 };
 
-/// IBAMR warns of it, once a file: mostly a forgotten uniform value (ex3's file holds 0).
 void warnOfZeroRigidity(const std::string& file, const std::vector<double>& rigidity,
                         std::vector<std::string>* warnings) {
-  const auto zero = std::count(rigidity.begin(), rigidity.end(), 0.0);
-  if (zero > 0 && warnings)
-    warnings->push_back(
-        file + ": " + std::to_string(zero) + " of " + std::to_string(rigidity.size()) + " beams " +
-        (zero == 1 ? "has zero rigidity and exerts" : "have zero rigidity and exert") +
-        " no force (IBAMR warns of it too); Uniform Rigidity gives them one");
+  auto warning = io::zeroValuesWarning(file, rigidity, "beams", "rigidity",
+                                       "; Uniform Rigidity gives them one");
+  if (!warning.empty() && warnings) warnings->push_back(std::move(warning));
 }
 
 }  // namespace

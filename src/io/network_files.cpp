@@ -619,4 +619,15 @@ std::vector<double> readLinkValueFile(const std::string& path, std::int64_t numL
   return readLinkValues(in, path, numLinks, what);
 }
 
+std::string zeroValuesWarning(const std::string& file, const std::vector<double>& values,
+                              const std::string& records, const std::string& what,
+                              const std::string& remedy) {
+  const auto zero = std::count(values.begin(), values.end(), 0.0);
+  if (zero == 0) return "";
+  return file + ": " + std::to_string(zero) + " of " + std::to_string(values.size()) + " " +
+         records +
+         (zero == 1 ? " has zero " + what + " and exerts" : " have zero " + what + " and exert") +
+         " no force (IBAMR warns of it too)" + remedy;
+}
+
 }  // namespace hooke::io

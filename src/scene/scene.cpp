@@ -433,6 +433,10 @@ std::optional<ParameterList> takeStructures(ParameterList& params, const Paramet
       throw where.error(key, "'" + key + "' must be a sublist: one for each structure");
     if (trimmed(structures.name(it)).empty())
       throw where.error(key, "a structure needs a name that is not blank, as its outputs name it");
+    if (structures.name(it).find('/') != std::string::npos)
+      throw where.error(key,
+                        "a structure's name may not hold '/', which --set and messages put "
+                        "between a key's sublists");
     auto& structure = structures.sublist(structures.name(it));
     checkKnownKeys(structure, one, key + "/", where);
     checkValues(structure, key + "/", where);

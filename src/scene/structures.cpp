@@ -44,18 +44,11 @@ std::string file(const ParameterList& keys, const std::string& key, const std::s
   return name.empty() ? name : io::inputPath(directory, name);
 }
 
-/// Springs read from a file, the count of zero stiffness warned of (IBAMR warns too, once a
-/// file: it is mostly a forgotten uniform value, and IBAMR's ex3 files hold 0 and its input
-/// file gives the stiffness).
+/// Springs read from a file, the count of zero stiffness warned of.
 void noteZeroStiffness(const std::string& path, const std::vector<double>& stiffness,
                        const std::string& remedy, std::vector<std::string>& warnings) {
-  const auto zero = std::count(stiffness.begin(), stiffness.end(), 0.0);
-  if (zero > 0)
-    warnings.push_back(
-        path + ": " + std::to_string(zero) + " of " + std::to_string(stiffness.size()) +
-        " springs " +
-        (zero == 1 ? "has zero stiffness and exerts" : "have zero stiffness and exert") +
-        " no force (IBAMR warns of it too)" + remedy);
+  auto warning = io::zeroValuesWarning(path, stiffness, "springs", "stiffness", remedy);
+  if (!warning.empty()) warnings.push_back(std::move(warning));
 }
 
 /// IBAMR's order (IBStandardInitializer): positions shifted then scaled, X = scale (X + shift);
@@ -373,7 +366,7 @@ void noteUnreadStructureFiles(const ParameterList& scene, const std::string& dir
                                 {".inst", nullptr, nullptr},
                                 {".source", nullptr, nullptr}};
   const bool several = scene.isSublist("Structures");
-  const auto effects = scene.isSublist("Effects") ? scene.sublist("Effects") : ParameterList();
+  const ParameterList* effects = scene.isSublist("Effects") ? &scene.sublist("Effects") : nullptr;
   for (const auto& source : sources(scene)) {
     const fs::path vertex(file(*source.keys, "Vertex File", directory));
     if (vertex.extension() != ".vertex") continue;
@@ -385,8 +378,8 @@ void noteUnreadStructureFiles(const ParameterList& scene, const std::string& dir
       // Another file of the kind replaces it.
       const bool ownKey = kind.key && (several || !kind.effectKey);
       if (ownKey && !source.keys->get<std::string>(kind.key).empty()) continue;
-      if (!several && kind.effectKey && effects.isSublist(kind.effectKey) &&
-          !effects.sublist(kind.effectKey).get<std::string>("File").empty())
+      if (!several && kind.effectKey && effects && effects->isSublist(kind.effectKey) &&
+          !effects->sublist(kind.effectKey).get<std::string>("File").empty())
         continue;
       const auto isSibling = [&](const std::string& input) {
         return fs::equivalent(input, sibling, error);

@@ -43,6 +43,7 @@ bad(set-subnormal --set "Time Integration/Time Step=1e-310"
 bad(structures-scene-key CONTAINS "structures-scene-key.xml:4:" "'Scene/Spring File' is a structure's key")
 bad(structures-unknown-key CONTAINS "structures-unknown-key.xml:6:" "'Scene/Structures/a/Sprig File'" "'Spring File'")
 bad(structures-unnamed-effect CONTAINS "structures-unnamed-effect.xml:10:" "'Scene/Structures/b/Beam File' is read by Scene/Effects/Beams")
+bad(structures-slash CONTAINS "structures-slash.xml:3:" "a structure's name may not hold '/'")
 bad(structures-empty CONTAINS "none.vertex:1:" "structure 'b' lists no nodes")
 bad(xspring-range CONTAINS "range.xspring:3:" "node index 6 is out of range" "0, 6)" "'6'")
 # The same checks on YAML scenes, and what YAML adds: tabs, indentation, one top-level key.
@@ -96,7 +97,8 @@ hooke_expect_error(bad-input.unwritable-output EXIT 1 RANKS 2 KEEP_OUTPUT_DIR
   CONTAINS "Output/Directory" "good.vertex/out")
 
 # Accepted inputs: each must run to the end, and say what it made of the input.
-foreach(name empty-spring mixed-vertex duplicate-spring self-spring long-vertex)
+foreach(name empty-spring mixed-vertex duplicate-spring self-spring long-vertex zero-spring
+             zero-beam)
   add_test(NAME bad-input.accepted.${name}
     COMMAND ${HOOKE_MPIEXEC} 2 $<TARGET_FILE:hooke_app> ${d}/${name}.xml
       --output-dir ${CMAKE_CURRENT_BINARY_DIR}/${name})
@@ -107,6 +109,10 @@ set_tests_properties(bad-input.accepted.duplicate-spring PROPERTIES PASS_REGULAR
   "duplicate.spring:4: spring 2 joins nodes 1 and 0 again \\\\(first on line 2\\\\); skipped.*hooke: 10 steps of 3 nodes")
 set_tests_properties(bad-input.accepted.self-spring PROPERTIES PASS_REGULAR_EXPRESSION
   "self.spring:3: spring 1 joins node 2 to itself; it exerts no force.*hooke: 10 steps of 3 nodes")
+set_tests_properties(bad-input.accepted.zero-spring PROPERTIES PASS_REGULAR_EXPRESSION
+  "zero.spring: 1 of 2 springs has zero stiffness and exerts no force \\(IBAMR warns of it too\\); Scene/Uniform Spring Stiffness gives them one.*hooke: 10 steps of 3 nodes")
+set_tests_properties(bad-input.accepted.zero-beam PROPERTIES PASS_REGULAR_EXPRESSION
+  "zero.beam: 1 of 1 beams has zero rigidity and exerts no force \\(IBAMR warns of it too\\); Uniform Rigidity gives them one.*hooke: 10 steps of 3 nodes")
 set_tests_properties(bad-input.accepted.long-vertex PROPERTIES PASS_REGULAR_EXPRESSION
   "long.vertex:5: 1 data line after the 3 vertices the first line announces, ignored.*hooke: 10 steps of 3 nodes")
 hooke_label_tests()

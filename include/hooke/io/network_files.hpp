@@ -140,4 +140,12 @@ std::vector<double> readLinkValues(std::istream& in, const std::string& name, st
 std::vector<double> readLinkValueFile(const std::string& path, std::int64_t numLinks,
                                       const char* what);
 
+/// "file: Z of N springs have zero stiffness and exert no force (IBAMR warns of it too)" and
+/// `remedy` (`records` "springs", `what` "stiffness"), or "" when no value is 0. IBAMR warns
+/// too, once a file: it is mostly a forgotten uniform value (IBAMR's ex3 files hold 0s and its
+/// input file gives the value).
+std::string zeroValuesWarning(const std::string& file, const std::vector<double>& values,
+                              const std::string& records, const std::string& what,
+                              const std::string& remedy);
+
 }  // namespace hooke::io
