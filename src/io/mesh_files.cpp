@@ -598,6 +598,7 @@ Mesh readMeshFile(const std::string& path) {
   for (const auto& [i, j] : cells.edges) {
     mesh.edges.push_back(i);
     mesh.edges.push_back(j);
+    mesh.edgeLengths.push_back(distance(mesh.positions, i, j));
   }
   for (int d = 3; d >= 1; --d)
     if (cells.offsets[d].size() > 1) {

@@ -9,7 +9,6 @@
 #include <Teuchos_StandardParameterEntryValidators.hpp>
 
 #include <algorithm>
-#include <cmath>
 #include <filesystem>
 #include <limits>
 
@@ -85,15 +84,7 @@ Network readStructure(const ParameterList& scene, const Source& source,
     part.linkNodes = mesh.edges;
     part.nodeGroups = mesh.groups;
     part.stiffness.assign(mesh.edges.size() / 2, stiffness);
-    for (std::size_t e = 0; e < mesh.edges.size(); e += 2) {
-      double length = 0;
-      for (int a = 0; a < 3; ++a) {
-        const double d =
-            mesh.positions[3 * mesh.edges[e] + a] - mesh.positions[3 * mesh.edges[e + 1] + a];
-        length += d * d;
-      }
-      part.restLength.push_back(std::sqrt(length));
-    }
+    part.restLength = mesh.edgeLengths;
     applyStructureKeys(scene, source, part);
     if (const double density = keys.get<double>("Mesh Density"); density > 0) {
       part.masses = io::lumpedMeasure(mesh, part.positions, meshFile);

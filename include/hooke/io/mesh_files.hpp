@@ -18,6 +18,7 @@ namespace hooke::io {
 struct Mesh {
   std::vector<double> positions;    ///< 3 per point
   std::vector<std::int64_t> edges;  ///< 2 per edge, i < j, sorted by (i, j), each once
+  std::vector<double> edgeLengths;  ///< each edge's length, in the mesh's coordinates
   /// The cells of the highest dimension present, for lumped masses: their points, and where
   /// each cell begins in `cellPoints` (one more offset than cells).
   std::vector<std::int64_t> cellPoints, cellOffsets;
