@@ -19,14 +19,17 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 CASES = ["stiffness_ratio", "mass_ratio", "large_dt", "all_compressed", "near_coincident",
          "zero_rest_length", "long_run", "tied_sheet", "tied_sheet_damped", "disconnected",
-         "heavy_particle", "far_marker", "huge_dt", "ibamr_filament", "ground_impact"]
+         "heavy_particle", "far_marker", "huge_dt", "compressed_column", "ibamr_filament",
+         "ground_impact", "singular_block", "stiff_whip"]
 VARIANTS = {
     "defaults": [],
     "Indefinite Solver = None": ["--set", "Nonlinear Solver/Indefinite Solver=None"],
     "Tangent = Exact": ["--set", "Nonlinear Solver/Tangent=Exact"],
     "Tangent = Projected": ["--set", "Nonlinear Solver/Tangent=Projected"],
+    "Line Search = Energy": ["--set", "Nonlinear Solver/Line Search=Energy"],
     "Line Search = Full Step": ["--set", "Nonlinear Solver/Line Search=Full Step"],
     "no step control": ["--set", "Time Integration/Maximum Step Halvings=0"],
+    "no trust region": ["--set", "Nonlinear Solver/Trust-Region Iterations=0"],
 }
 
 
@@ -60,6 +63,7 @@ def run(hooke, ranks, case, extra, out):
         "newton": f"{sum(newton) / max(1, len(newton)):.2f} / {max(newton) if newton else 0}",
         "retries": sum(s["projected_tangent_retries"] for s in steps),
         "indefinite": sum(s.get("indefinite_solves", 0) for s in steps),
+        "trust": sum(s.get("trust_region_retries", 0) for s in steps),
         "backtracks": sum(s["line_search_backtracks"] for s in steps),
         "rejected": sum(s["rejected_solves"] for s in steps),
         "cut": sum(1 for s in steps if s["substeps"] > 1),
@@ -77,9 +81,9 @@ def main():
     p.add_argument("--no-docs", action="store_true")
     args = p.parse_args()
     lines = ["| case | ranks | settings | result | Newton its / step (mean / max) | "
-             "projected retries | indefinite solves | backtracks | rejected solves | "
-             "steps cut | saddles | distance to root / L | wall s |",
-             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+             "projected retries | indefinite solves | trust-region solves | backtracks | "
+             "rejected solves | steps cut | saddles | distance to root / L | wall s |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     with tempfile.TemporaryDirectory() as tmp:
         for case in CASES:
             for ranks in args.ranks:
@@ -90,7 +94,8 @@ def main():
                     r = run(args.hooke, ranks, case, extra, out)
                     result = "converged" if r["ok"] else "FAILED: " + r["failure"][:70]
                     lines.append(f"| {case} | {ranks} | {name} | {result} | {r['newton']} | "
-                                 f"{r['retries']} | {r['indefinite']} | {r['backtracks']} | "
+                                 f"{r['retries']} | {r['indefinite']} | {r['trust']} | "
+                                 f"{r['backtracks']} | "
                                  f"{r['rejected']} | {r['cut']} | {r['saddles']} | "
                                  f"{r['distance']} | {r['wall']:.2f} |")
                     print(lines[-1], flush=True)

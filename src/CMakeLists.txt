@@ -28,6 +28,8 @@ add_library(hooke
   solvers/newton_solver.cpp
   solvers/convergence_tests.cpp
   solvers/newton_strategies.cpp
+  solvers/root_direct_solver.cpp
+  solvers/trust_region.cpp
   integrators/integrator.cpp
   integrators/backward_euler.cpp
   integrators/bdf2.cpp

@@ -206,7 +206,7 @@ set_tests_properties(example.06-two-ranks PROPERTIES LABELS "example;mpi" PROCES
 # The hard-case suite (tests/hard/README.md): each case converges every step on 1 and 2 ranks
 # with the default settings, and meets its checks.json.
 foreach(case stiffness_ratio mass_ratio large_dt all_compressed near_coincident zero_rest_length
-             long_run)
+             long_run whipping_chain)
   foreach(np 1 2)
     add_test(NAME hard.${case}.np${np}
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_hard.py
@@ -223,6 +223,7 @@ hooke_expect_error(hard.all_compressed.exact-tangent-fails FAILED_RUN EXIT 2 RAN
   ARGS ${CMAKE_CURRENT_SOURCE_DIR}/hard/all_compressed/scene.xml
        --set "Nonlinear Solver/Tangent=Exact" --set "Time Integration/Maximum Step Halvings=0"
        --set "Nonlinear Solver/Indefinite Solver=None"
+       --set "Nonlinear Solver/Trust-Region Iterations=0"
   CONTAINS "step 1" "the linear solve broke down" "last good state (step 0" "checkpoint.hkp")
 # Both initial guesses reach the reference root.
 hooke_case_test(reference.random_network.inertial-guess CASE random_network
@@ -470,15 +471,10 @@ endforeach()
 # and on 2 ranks, whose answers must agree; no step may be sub-stepped. The checker itself is
 # checked on reference cases (Hooke's answer there is at round-off) and by --self-test (an answer
 # moved by 1e-6 L must measure 1e-6).
-# HOOKE_OPEN_CASES adds the cases issue 13 has not closed yet (tests/hard/README.md says how
-# each fails today); they stay out of CI until they pass.
-option(HOOKE_OPEN_CASES "Also test the hard cases that do not pass yet" OFF)
 set(root_cases tied_sheet tied_sheet_damped disconnected heavy_particle heavy_particle_alone
-    far_marker far_stiff_lattice huge_dt compressed_column reference/single_spring reference/cloth
-    ground_impact reference/random_network)
-if(HOOKE_OPEN_CASES)
-  list(APPEND root_cases ibamr_filament)
-endif()
+    far_marker far_stiff_lattice huge_dt compressed_column ibamr_filament near_coincident
+    singular_block stiff_whip reference/single_spring reference/cloth ground_impact
+    reference/random_network)
 foreach(case IN LISTS root_cases)
   if(case MATCHES "^reference/")
     set(folder ${CMAKE_CURRENT_SOURCE_DIR}/${case})
@@ -494,6 +490,28 @@ foreach(case IN LISTS root_cases)
   set_tests_properties(root.${name} PROPERTIES LABELS "hard;mpi" PROCESSORS 2
     ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 300)
 endforeach()
+# Step 3 of the ground impact, whose contact the watchdog's unchecked full steps got wrong on 2
+# ranks (the watchdog is off where an effect's tangent jumps).
+add_test(NAME root.ground_impact.step-3
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_root.py
+    --hooke $<TARGET_FILE:hooke_app> --case ${CMAKE_CURRENT_SOURCE_DIR}/hard/ground_impact
+    --steps 3 --compare-ranks
+    "--launcher=${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 1"
+    "--rank-launcher=${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2")
+set_tests_properties(root.ground_impact.step-3 PROPERTIES LABELS "hard;mpi" PROCESSORS 2
+  ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 300)
+# The trust region alone (Newton given 2 iterations fails from both guesses) reaches the root
+# where the residual ends at its round-off (a 10^12 penalty) and at 10^4 x the explicit step.
+foreach(case tied_sheet huge_dt)
+  add_test(NAME root.${case}.trust-region
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_root.py
+      --hooke $<TARGET_FILE:hooke_app> --case ${CMAKE_CURRENT_SOURCE_DIR}/hard/${case}
+      --compare-ranks --extra=--set "--extra=Nonlinear Solver/Maximum Iterations=2"
+      "--launcher=${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 1"
+      "--rank-launcher=${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2")
+  set_tests_properties(root.${case}.trust-region PROPERTIES LABELS "hard;mpi" PROCESSORS 2
+    ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 300)
+endforeach()
 add_test(NAME root.self-test
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_root.py
     --hooke $<TARGET_FILE:hooke_app> --case ${CMAKE_CURRENT_SOURCE_DIR}/reference/cloth --self-test
@@ -506,7 +524,8 @@ add_test(NAME hard.all_compressed.warnings
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/expect_warnings.py
     --contains "rejected solve" --contains "sub-steps" --
     $<TARGET_FILE:hooke_app> ${CMAKE_CURRENT_SOURCE_DIR}/hard/all_compressed/scene.xml
-    --set "Nonlinear Solver/Tangent=Exact" --set "Nonlinear Solver/Indefinite Solver=None")
+    --set "Nonlinear Solver/Tangent=Exact" --set "Nonlinear Solver/Indefinite Solver=None"
+    --set "Nonlinear Solver/Trust-Region Iterations=0")
 set_tests_properties(hard.all_compressed.warnings PROPERTIES LABELS "hard;cli"
   ENVIRONMENT "${HOOKE_TEST_ENV}")
 # ... and a root that is a saddle is said to be one: the straight compressed column, probed
@@ -518,5 +537,20 @@ add_test(NAME hard.compressed_column.saddle
     --set "Nonlinear Solver/Tangent=Exact")
 set_tests_properties(hard.compressed_column.saddle PROPERTIES LABELS "hard;cli"
   ENVIRONMENT "${HOOKE_TEST_ENV}")
+# Where every Newton path fails (near-coincident nodes), the trust region solves the step at its
+# dt (root.near_coincident judges the answer) and says so; without it the step is cut.
+foreach(twin "trust-region;200;trust-region method" "no-trust-region;0;sub-steps")
+  list(GET twin 0 name)
+  list(GET twin 1 iterations)
+  list(GET twin 2 text)
+  add_test(NAME hard.near_coincident.${name}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/expect_warnings.py
+      --contains "${text}" --
+      $<TARGET_FILE:hooke_app> ${CMAKE_CURRENT_SOURCE_DIR}/hard/near_coincident/scene.xml
+      --set "Time Integration/Number of Steps=1"
+      --set "Nonlinear Solver/Trust-Region Iterations=${iterations}")
+  set_tests_properties(hard.near_coincident.${name} PROPERTIES LABELS "hard;cli"
+    ENVIRONMENT "${HOOKE_TEST_ENV}")
+endforeach()
 
 hooke_label_tests()

@@ -208,6 +208,7 @@ void writeStep(output::JsonWriter& json, const StepRecord& step) {
   json.field("indefinite_solves", n.indefiniteSolves);
   json.field("saddle", n.saddle).field("indefinite_retries", n.indefiniteRetries);
   json.field("tight_retries", n.tightRetries);
+  json.field("trust_region_retries", n.trustRegionRetries);
   json.field("convergence_ratio", n.convergenceRatio);
   json.field("rejected_solves", step.rejected).field("substeps", step.substeps);
   json.field("error_estimate", step.errorEstimate);

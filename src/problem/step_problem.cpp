@@ -50,11 +50,12 @@ StepProblem::StepProblem(const DistributedNetwork& network, const Network& globa
   for (const auto& effect : effects_) {
     effectCosts_.push_back({effect->name(), 0, 0.0});
     conservative_ = conservative_ && effect->conservative();
+    smooth_ = smooth_ && effect->smooth();
   }
-  int localConservative = conservative_ ? 1 : 0, globalConservative = 0;
-  Teuchos::reduceAll(*network.comm(), Teuchos::REDUCE_MIN, localConservative,
-                     Teuchos::outArg(globalConservative));
-  conservative_ = globalConservative == 1;
+  int properties[2] = {conservative_ ? 1 : 0, smooth_ ? 1 : 0}, agreed[2] = {0, 0};
+  Teuchos::reduceAll(*network.comm(), Teuchos::REDUCE_MIN, 2, properties, agreed);
+  conservative_ = agreed[0] == 1;
+  smooth_ = agreed[1] == 1;
 
   std::vector<char> pinned(global.numNodes(), 0);
   for (const auto& effect : effects_)

@@ -28,9 +28,11 @@ void RunTotals::add(const StepRecord& step) {
   stepSeconds += step.seconds;
   indefiniteRetries += n.indefiniteRetries;
   tightRetries += n.tightRetries;
+  trustRegionRetries += n.trustRegionRetries;
   rejectedSolves += step.rejected;
   projectedRetries += n.projectedRetries;
   inexactDirections += n.inexactDirections;
+  indefiniteSolves += n.indefiniteSolves;
   if (n.saddle && ++saddles <= static_cast<long>(kListed)) saddleStepNumbers.push_back(step.step);
   if (step.substeps > 1) {
     extraSolves += step.substeps - 1;
@@ -224,6 +226,10 @@ std::vector<std::string> runWarnings(const RunTotals& t) {
     warnings.push_back(std::to_string(t.indefiniteRetries) +
                        " solve(s) failed with CG and the projected tangent and were redone with "
                        "the indefinite solver (Nonlinear Solver/Indefinite Solver)");
+  if (t.trustRegionRetries > 0)
+    warnings.push_back(std::to_string(t.trustRegionRetries) +
+                       " solve(s) failed on every Newton path and were redone by the trust-region "
+                       "method (Nonlinear Solver/Trust-Region Iterations)");
   if (t.cutSteps > 0)
     warnings.push_back(std::to_string(t.cutSteps) + " step(s) cut into shorter sub-steps after " +
                        "failed solves, " + std::to_string(t.extraSolves) +
@@ -237,6 +243,11 @@ std::vector<std::string> runWarnings(const RunTotals& t) {
     warnings.push_back(std::to_string(t.projectedRetries) +
                        " Newton iteration(s) redone with the projected tangent (the exact one "
                        "broke the Krylov solve down or gave no descent)");
+  if (t.indefiniteSolves > 0)
+    warnings.push_back(std::to_string(t.indefiniteSolves) +
+                       " Newton iteration(s) solved again by the indefinite solver after their "
+                       "Krylov solve broke down or stopped at its cap (Nonlinear "
+                       "Solver/Indefinite Solver)");
   if (t.inexactDirections > 0)
     warnings.push_back(std::to_string(t.inexactDirections) +
                        " Newton direction(s) taken from a Krylov solve stopped at its iteration "
@@ -246,23 +257,28 @@ std::vector<std::string> runWarnings(const RunTotals& t) {
 
 }  // namespace
 
-bool Simulation::solve(double dt, bool inertialGuess, NewtonReport& report) {
+bool Simulation::solve(double dt, bool inertialGuess, bool trustRegion, NewtonReport& report) {
   problem_->setStep(*predictor_, *origin_, integrator_->predict(state_, dt, *predictor_, *origin_));
   // X^n is the reference solver's choice and, on stiff networks, much nearer the root than the
   // inertial predictor Z (4 against 12-17 iterations measured on random_network); Z can win
   // when the motion is fast and smooth.
   Tpetra::deep_copy(*iterate_, inertialGuess ? *predictor_ : *state_.positions);
   problem_->enforcePins(*iterate_);
-  report = newton_->solve(*iterate_);
+  report = trustRegion ? newton_->solveByTrustRegion(*iterate_) : newton_->solve(*iterate_);
   // Pinned dofs are not unknowns; whatever the Krylov solver left there, they stay put.
   if (report.converged) problem_->enforcePins(*iterate_);
   return report.converged;
 }
 
 bool Simulation::solveEither(double dt, StepRecord& record) {
-  for (const bool inertial : {inertialGuess_, !inertialGuess_}) {
+  // Newton from either initial guess, then, where every effect is conservative, the trust
+  // region from the first: it still goes downhill where no Newton direction descends.
+  const std::pair<bool, bool> attempts[] = {
+      {inertialGuess_, false}, {!inertialGuess_, false}, {inertialGuess_, true}};
+  for (const auto& [inertial, trustRegion] : attempts) {
+    if (trustRegion && !newton_->hasTrustRegion()) break;
     NewtonReport report;
-    const bool solved = solve(dt, inertial, report);
+    const bool solved = solve(dt, inertial, trustRegion, report);
     record.newton.append(report);
     if (solved) return true;
     ++record.rejected;

@@ -1,9 +1,12 @@
 #include "hooke/solvers/block_gauss_seidel.hpp"
 
+#include <Teuchos_CommHelpers.hpp>
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_MultiVector.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -68,6 +71,7 @@ BlockGaussSeidel::BlockGaussSeidel(Teuchos::RCP<const Matrix> matrix) : matrix_(
 
 void BlockGaussSeidel::compute() {
   computed_ = false;
+  GlobalOrdinal singular = std::numeric_limits<GlobalOrdinal>::max();
   const auto local = matrix_->getLocalMatrixHost();
   const auto rows = local.graph.row_map;
   const auto values = local.values;
@@ -84,10 +88,11 @@ void BlockGaussSeidel::compute() {
     const double c01 = d[1][2] * d[2][0] - d[1][0] * d[2][2];
     const double c02 = d[1][0] * d[2][1] - d[1][1] * d[2][0];
     const double det = d[0][0] * c00 + d[0][1] * c01 + d[0][2] * c02;
-    if (!(std::abs(det) > 0) || !std::isfinite(det))
-      throw std::runtime_error("Block Gauss-Seidel: the diagonal block of local node " +
-                               std::to_string(k) + " is singular (determinant " +
-                               std::to_string(det) + ")");
+    if (!(std::abs(det) > 0) || !std::isfinite(det)) {
+      const GlobalOrdinal node = matrix_->getRowMap()->getGlobalElement(kDim * k) / kDim;
+      singular = std::min(singular, node);
+      continue;
+    }
     double* inv = &inverse_(kBlock * static_cast<size_t>(k));
     inv[0] = c00 / det;
     inv[1] = (d[0][2] * d[2][1] - d[0][1] * d[2][2]) / det;
@@ -99,6 +104,13 @@ void BlockGaussSeidel::compute() {
     inv[7] = (d[0][1] * d[2][0] - d[0][0] * d[2][1]) / det;
     inv[8] = (d[0][0] * d[1][1] - d[0][1] * d[1][0]) / det;
   }
+  // Every rank learns of a singular block, so that all of them fail the solve (one rank alone
+  // throwing left the others waiting in the next collective).
+  GlobalOrdinal first = singular;
+  Teuchos::reduceAll(*matrix_->getComm(), Teuchos::REDUCE_MIN, singular, Teuchos::outArg(first));
+  if (first != std::numeric_limits<GlobalOrdinal>::max())
+    throw std::runtime_error("Block Gauss-Seidel: the diagonal block of node " +
+                             std::to_string(first) + " is singular");
   computed_ = true;
 }
 

@@ -4,6 +4,7 @@
 #include "hooke/solvers/convergence_tests.hpp"
 #include "hooke/solvers/linear_solver.hpp"
 #include "hooke/solvers/newton_strategies.hpp"
+#include "hooke/solvers/trust_region.hpp"
 
 #include <NOX.H>
 #include <NOX_Thyra.H>
@@ -99,12 +100,14 @@ Teuchos::RCP<Teuchos::ParameterList> noxParameters(const Teuchos::ParameterList&
   }
   auto& lineSearch = nox->sublist("Line Search");
   if (!lineSearch.isParameter("Method")) {
-    if (params.get<std::string>("Line Search") == "Energy") {
+    const auto method = params.get<std::string>("Line Search");
+    if (method != "Full Step") {
       lineSearch.set("Method", "User Defined");
       lineSearch.set<Teuchos::RCP<NOX::LineSearch::UserDefinedFactory>>(
           "User Defined Line Search Factory",
           Teuchos::rcp(new EnergyLineSearchFactory(problem, params.get<int>("Maximum Backtracks"),
-                                                   counters)));
+                                                   counters,
+                                                   method == "Watchdog" && problem.smooth())));
     } else {
       lineSearch.set("Method", "Full Step");
     }
@@ -125,12 +128,9 @@ IndefiniteSolver indefiniteSolver(const Teuchos::ParameterList& params,
                                   const Teuchos::ParameterList& linear, const Map& dofs) {
   const auto choice = params.get<std::string>("Indefinite Solver");
   if (choice == "None") return {};
-  const bool oneRank = dofs.getComm()->getSize() == 1;
-  if (choice == "Direct" && !oneRank)
-    throw InputError(
-        "Nonlinear Solver/Indefinite Solver: 'Direct' (Amesos2 KLU2) returns wrong solutions "
-        "on more than one MPI rank in Trilinos 13.2; use 'Automatic' or 'GMRES'");
-  const bool direct = choice == "Direct" || (choice == "Automatic" && oneRank &&
+  // Direct solves are gathered to rank 0 (RootDirectSolver), so the choice is the same on
+  // any number of ranks.
+  const bool direct = choice == "Direct" || (choice == "Automatic" &&
                                              dofs.getGlobalNumElements() <= kDirectIndefiniteDofs);
   return {buildIndefiniteSolverFactory(linear, direct, requestedLinearTolerance(linear, 1e-10)),
           direct};
@@ -199,6 +199,14 @@ Teuchos::RCP<const Teuchos::ParameterList> validNonlinearSolverParameters() {
   const auto positive = Teuchos::rcp(new EnhancedNumberValidator<int>());
   positive->setMin(1);
   valid->set("Maximum Iterations", 25, "Newton iterations allowed per step", positive);
+  const auto nonNegativeInt = Teuchos::rcp(new EnhancedNumberValidator<int>());
+  nonNegativeInt->setMin(0);
+  valid->set("Trust-Region Iterations", 200,
+             "Iterations allowed the trust-region method (Steihaug-Toint CG on the incremental "
+             "potential), the last resort of a step whose Newton solves failed from both "
+             "initial guesses, before a halved step (docs/robustness.md); 0 turns it off. "
+             "Only where every effect is conservative",
+             nonNegativeInt);
   Teuchos::setStringToIntegralParameter<int>(
       "Tangent", "On Demand",
       "The Newton matrix: Exact (the full tangent; CG breaks down where compressed springs make "
@@ -207,16 +215,19 @@ Teuchos::RCP<const Teuchos::ParameterList> validNonlinearSolverParameters() {
       "does not descend is redone with the projected tangent). The root is the same",
       Teuchos::tuple<std::string>("On Demand", "Exact", "Projected"), valid.get());
   Teuchos::setStringToIntegralParameter<int>(
-      "Line Search", "Energy",
+      "Line Search", "Watchdog",
       "Energy: backtracking (Armijo) on the step's incremental potential, on ||r|| where an "
-      "effect is not conservative; Full Step: plain Newton",
-      Teuchos::tuple<std::string>("Energy", "Full Step"), valid.get());
+      "effect is not conservative; Watchdog: the same, but a full step that fails the test is "
+      "taken anyway for up to 8 iterations, until the potential falls below where that began, "
+      "else back there and backtrack (for very large dt, where backtracking crawls; as Energy "
+      "where an effect's tangent jumps, as the Ground's); Full Step: plain Newton",
+      Teuchos::tuple<std::string>("Energy", "Watchdog", "Full Step"), valid.get());
   Teuchos::setStringToIntegralParameter<int>(
       "Indefinite Solver", "Automatic",
       "When the Krylov solve with the exact tangent fails (CG breaks down where compressed "
       "springs make J indefinite), J is solved again by this before the projected tangent is "
-      "tried: Direct (Amesos2 KLU2; one MPI rank only), GMRES (Belos, with the Linear Solver's "
-      "preconditioner), Automatic (Direct on one rank up to 20000 nodes, else GMRES), None "
+      "tried: Direct (Amesos2 KLU2, the matrix gathered on rank 0), GMRES (Belos, with the Linear "
+      "Solver's preconditioner), Automatic (Direct up to 20000 nodes, else GMRES), None "
       "(straight to the projected tangent, as Tangent says)",
       Teuchos::tuple<std::string>("Automatic", "Direct", "GMRES", "None"), valid.get());
   Teuchos::setStringToIntegralParameter<int>(
@@ -268,6 +279,12 @@ NewtonSolver::NewtonSolver(Teuchos::RCP<StepProblem> problem, const Teuchos::Par
   looseForcing_ = params.get<std::string>("Forcing Term") != "Constant";
   tangent_ = tangentPolicy(params);
   tests_ = std::make_unique<StatusTests>(params, *problem_, counters_, linkLength);
+  if (const int iterations = params.get<int>("Trust-Region Iterations");
+      iterations > 0 && problem_->conservative()) {
+    trustRegion_ = std::make_unique<TrustRegionSolver>(
+        *problem_, jacobian_, params.get<double>("Relative Tolerance"),
+        params.get<double>("Update Tolerance"), linkLength, iterations);
+  }
   noxParams_->sublist("Solver Options")
       .set<Teuchos::RCP<NOX::Observer>>("Observer",
                                         Teuchos::rcp(new ReportObserver(*problem_, current_)));
@@ -301,8 +318,18 @@ NewtonReport NewtonSolver::solve(Vector& x) {
   // probed, and a saddle is reported.
   const bool suspect = report.indefiniteSolves > 0 || report.projectedRetries > 0 ||
                        tangent_ != TangentPolicy::OnDemand;
-  if (report.converged && suspect) report.saddle = atSaddle();
   Tpetra::deep_copy(x, *solution());
+  if (report.converged && suspect) report.saddle = atSaddle(x);
+  return report;
+}
+
+NewtonReport NewtonSolver::solveByTrustRegion(Vector& x) {
+  const bool wasProjected = problem_->projectedTangent();
+  problem_->setProjectedTangent(false);
+  NewtonReport report = trustRegion_->solve(x);
+  problem_->setProjectedTangent(wasProjected);
+  report.trustRegionRetries = 1;
+  if (report.converged) report.saddle = atSaddle(x);
   return report;
 }
 
@@ -348,31 +375,15 @@ NewtonReport NewtonSolver::attempt(bool tight, bool allowIndefinite) {
   return *current_;
 }
 
-bool NewtonSolver::atSaddle() {
+bool NewtonSolver::atSaddle(const Vector& x) {
   const bool wasProjected = problem_->projectedTangent();
   problem_->setProjectedTangent(false);
-  const auto x = group_->getX().clone();  // setting x again makes the group recompute J
-  group_->setX(*x);
-  group_->computeJacobian();
+  problem_->evaluate(x, nullptr, jacobian_.get());
   problem_->setProjectedTangent(wasProjected);
   const auto& map = problem_->dofMap();
   Vector diagonal(map), weight(map), inverse(map), r(map), z(map), p(map), q(map);
   jacobian_->getLocalDiagCopy(diagonal);
-  {
-    // W = the absolute row sums of J: positive, the scale curvature is measured against.
-    const auto matrix = jacobian_->getLocalMatrixDevice();
-    const auto rows = matrix.graph.row_map;
-    const auto values = matrix.values;
-    const auto w =
-        Kokkos::subview(weight.getLocalViewDevice(Tpetra::Access::OverwriteAll), Kokkos::ALL(), 0);
-    Kokkos::parallel_for(
-        "hooke::NewtonSolver::rowSums", Kokkos::RangePolicy<ExecutionSpace>(0, w.extent(0)),
-        KOKKOS_LAMBDA(const LocalOrdinal i) {
-          double sum = 0;
-          for (auto e = rows(i); e < rows(i + 1); ++e) sum += Kokkos::Experimental::fabs(values(e));
-          w(i) = sum;
-        });
-  }
+  absoluteRowSums(*jacobian_, weight);
   // A negative diagonal entry is negative curvature along its unit vector.
   z.update(1.0, diagonal, kCurvatureTolerance, weight, 0.0);  // D + tol W
   if (z.dot(z) > 0) {

@@ -1,5 +1,7 @@
 #include "hooke/solvers/newton_strategies.hpp"
 
+#include "hooke/core/collective.hpp"
+
 #include <NOX_Abstract_Group.H>
 #include <NOX_Abstract_Vector.H>
 #include <NOX_GlobalData.H>
@@ -19,6 +21,9 @@ namespace hooke {
 namespace {
 /// Full steps a solve may take on an energy and residual both at round-off.
 constexpr int kWatchdogSteps = 5;
+constexpr double kArmijo = 1e-4;  // the sufficient-decrease fraction of the line search
+// Full steps a watchdog phase may take before E must have fallen below where it began.
+constexpr int kRelaxedSteps = 8;
 /// Below this fraction of its first value, a residual's 2-norm may be round-off of stiff nodes.
 constexpr double kFallen = 1e-8;
 /// Iterative refinements of an indefinite solve that missed its tolerance.
@@ -66,6 +71,7 @@ TangentPolicyDirection::TangentPolicyDirection(StepProblem& problem, TangentPoli
       indefiniteFactory_(std::move(indefinite.factory)),
       indefiniteDirect_(indefinite.direct),
       scratch_(Teuchos::rcp(new Vector(problem.dofMap()))),
+      correction_(Teuchos::rcp(new Vector(problem.dofMap()))),
       globalData_(globalData),
       params_(&params) {}
 
@@ -85,6 +91,7 @@ std::string TangentPolicyDirection::solve(NOX::Abstract::Vector& dir, NOX::Abstr
     grp.setX(*x);
   }
   counters_->linearSolveConverged = false;
+  capped_ = false;
   bool capped = false;
   try {
     if (grp.computeF() != NOX::Abstract::Group::Ok) return "residual evaluation failed";
@@ -100,6 +107,8 @@ std::string TangentPolicyDirection::solve(NOX::Abstract::Vector& dir, NOX::Abstr
       capped = true;
     else if (status != NOX::Abstract::Group::Ok)
       return "the linear solve failed";
+  } catch (const RankError&) {
+    throw;  // a defect on another rank (a direct solve runs on rank 0): not a breakdown
   } catch (const std::runtime_error& e) {
     // Belos's breakdowns reach here as Thyra::CatastrophicSolveFailure, Ifpack2's as
     // std::runtime_error; a logic error or bad_alloc is a defect and goes on up.
@@ -119,13 +128,15 @@ std::string TangentPolicyDirection::solve(NOX::Abstract::Vector& dir, NOX::Abstr
       if (!(stats.lastLinearSolve_AchievedTolerance < 1))
         return "the Krylov solve stopped at its cap without reducing the residual";
     }
-    ++counters_->inexactDirections;
+    capped_ = true;
   }
   // Only a tight solve with the tangent the policy names gives the Newton correction: a
   // projected retry's correction of an exact-tangent step is short in the stiff directions it
   // clamps (a 1e12 lattice on 2 ranks stopped 4.5e-4 L from its root on one).
+  // A direct solve is always tight.
   counters_->linearSolveConverged =
-      !capped && eta_ <= forcing_.tolerance && (!projected || policy_ == TangentPolicy::Projected);
+      !capped && (eta_ <= forcing_.tolerance || (indefinite && indefiniteDirect_)) &&
+      (!projected || policy_ == TangentPolicy::Projected);
   return "";
 }
 
@@ -148,52 +159,61 @@ void TangentPolicyDirection::setForcingTerm(const NOX::Abstract::Group& grp,
 
 NOX::Abstract::Group::ReturnType TangentPolicyDirection::solveIndefinite(
     NOX::Abstract::Vector& dir, const NOX::Abstract::Group& grp) {
-  if (!indefiniteSolver_) {
-    indefiniteOp_ = Thyra::tpetraLinearOp<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>(
-        problem_.get_x_space(), problem_.get_f_space(), jacobian_);
-    indefiniteSolver_ = indefiniteFactory_->createOp();
-  }
-  // J's values are new at every iteration; the factory refactors (KLU2) or re-preconditions.
-  Thyra::initializeOp<double>(*indefiniteFactory_, indefiniteOp_, indefiniteSolver_.ptr());
   auto& d = dynamic_cast<NOX::Thyra::Vector&>(dir);
   const auto& f = dynamic_cast<const NOX::Thyra::Vector&>(grp.getF());
-  Thyra::assign(d.getThyraRCPVector().ptr(), 0.0);
-  Thyra::SolveCriteria<double> criteria(
-      Thyra::SolveMeasureType(Thyra::SOLVE_MEASURE_NORM_RESIDUAL, Thyra::SOLVE_MEASURE_NORM_RHS),
-      params_->sublist("Newton").sublist("Linear Solver").get("Tolerance", 1e-10));
-  auto status = Thyra::solve<double>(*indefiniteSolver_, Thyra::NOTRANS, f.getThyraVector(),
-                                     d.getThyraRCPVector().ptr(), Teuchos::constPtr(criteria));
-  Thyra::Vt_S(d.getThyraRCPVector().ptr(), -1.0);
-  int iterations =
-      status.extraParameters.is_null() ? 1 : status.extraParameters->get("Iteration Count", 1);
-  // A direct solve's achieved ||r + J d|| is checked and improved by iterative refinement on
-  // the same factors: LU without scaling loses digits on matrices whose entries span many
-  // decades (a 1e12 penalty beside unit masses). GMRES has met its tolerance or its cap.
   const auto dt = Extract::getTpetraVector(d.getThyraRCPVector());
   const auto rt = Extract::getConstTpetraVector(f.getThyraRCPVector());
-  const double tolerance = criteria.requestedTol, rNorm = rt->norm2();
-  auto correction = Thyra::createMember(problem_.get_x_space());
-  const auto ct = Extract::getTpetraVector(correction);
+  const double tolerance =
+      indefiniteDirect_
+          ? forcing_.tolerance
+          : params_->sublist("Newton").sublist("Linear Solver").get("Tolerance", 1e-10);
+  const double rNorm = rt->norm2();
+  int iterations = 1;
   double achieved = HUGE_VAL;
-  for (int refinement = 0;; ++refinement) {
-    jacobian_->apply(*dt, *scratch_);
-    scratch_->update(1.0, *rt, 1.0);  // r + J d
-    achieved = scratch_->norm2() / rNorm;
-    if (!(achieved > tolerance) || refinement == kRefinements || !indefiniteDirect_) break;
-    Thyra::assign(correction.ptr(), 0.0);
-    status = Thyra::solve<double>(
-        *indefiniteSolver_, Thyra::NOTRANS,
-        *Thyra::createConstVector(Teuchos::rcp_implicit_cast<const Vector>(scratch_),
-                                  problem_.get_x_space()),
-        correction.ptr(), Teuchos::constPtr(criteria));
-    iterations +=
+  if (indefiniteDirect_) {
+    // J's values are new at every iteration: gathered and factored again. The achieved
+    // ||r + J d|| is checked and improved by iterative refinement on the same factors: LU
+    // without scaling loses digits on matrices whose entries span many decades (a 1e12
+    // penalty beside unit masses).
+    if (!direct_) direct_ = std::make_unique<RootDirectSolver>(jacobian_, indefiniteFactory_);
+    direct_->factor();
+    direct_->solve(*rt, *dt);
+    dt->scale(-1.0);
+    for (int refinement = 0;; ++refinement) {
+      jacobian_->apply(*dt, *scratch_);
+      scratch_->update(1.0, *rt, 1.0);  // r + J d
+      achieved = scratch_->norm2() / rNorm;
+      if (!(achieved > tolerance) || refinement == kRefinements) break;
+      direct_->solve(*scratch_, *correction_);
+      dt->update(-1.0, *correction_, 1.0);
+      ++iterations;
+    }
+  } else {
+    if (!indefiniteSolver_) {
+      indefiniteOp_ = Thyra::tpetraLinearOp<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>(
+          problem_.get_x_space(), problem_.get_f_space(), jacobian_);
+      indefiniteSolver_ = indefiniteFactory_->createOp();
+    }
+    // J's values are new at every iteration: the solver is preconditioned again.
+    Thyra::initializeOp<double>(*indefiniteFactory_, indefiniteOp_, indefiniteSolver_.ptr());
+    Thyra::assign(d.getThyraRCPVector().ptr(), 0.0);
+    Thyra::SolveCriteria<double> criteria(
+        Thyra::SolveMeasureType(Thyra::SOLVE_MEASURE_NORM_RESIDUAL, Thyra::SOLVE_MEASURE_NORM_RHS),
+        tolerance);
+    const auto status =
+        Thyra::solve<double>(*indefiniteSolver_, Thyra::NOTRANS, f.getThyraVector(),
+                             d.getThyraRCPVector().ptr(), Teuchos::constPtr(criteria));
+    Thyra::Vt_S(d.getThyraRCPVector().ptr(), -1.0);
+    iterations =
         status.extraParameters.is_null() ? 1 : status.extraParameters->get("Iteration Count", 1);
-    dt->update(-1.0, *ct, 1.0);
+    // GMRES has met its tolerance or its cap.
+    jacobian_->apply(*dt, *scratch_);
+    scratch_->update(1.0, *rt, 1.0);
+    achieved = scratch_->norm2() / rNorm;
   }
   const bool converged = achieved <= tolerance;
-  status.achievedTol = achieved;
-  globalData_->getNonConstSolverStatistics()->linearSolve.logLinearSolve(
-      converged, iterations, status.achievedTol, 0.0, 0.0);
+  globalData_->getNonConstSolverStatistics()->linearSolve.logLinearSolve(converged, iterations,
+                                                                         achieved, 0.0, 0.0);
   return converged ? NOX::Abstract::Group::Ok : NOX::Abstract::Group::NotConverged;
 }
 
@@ -240,7 +260,29 @@ bool TangentPolicyDirection::compute(NOX::Abstract::Vector& dir, NOX::Abstract::
   }
   setForcingTerm(grp, solver);
   const bool projectedFirst = policy_ == TangentPolicy::Projected;
-  std::string failure = solve(dir, grp, projectedFirst, false);
+  // A Krylov solve stopped at its cap gives an inexact direction, with which the update test
+  // cannot end Newton once the residual is at its round-off (a long chain whipping at a large
+  // dt: docs/robustness.md, "Capped Krylov solves"). Where the indefinite solver is direct
+  // (small networks), the same J is solved by it instead, and, once that happened, first for
+  // the rest of the solve, since the Krylov solves of the next iterations cap too.
+  std::string failure;
+  if (counters_->directFirst) {
+    ++counters_->indefiniteSolves;
+    failure = solve(dir, grp, projectedFirst, true);
+  }
+  if (!counters_->directFirst || !failure.empty()) {
+    failure = solve(dir, grp, projectedFirst, false);
+    if (failure.empty() && capped_ && indefiniteDirect_) {
+      const auto inexact = dir.clone();
+      ++counters_->indefiniteSolves;
+      if (solve(dir, grp, projectedFirst, true).empty()) {
+        counters_->directFirst = true;
+      } else {
+        dir = *inexact;
+        capped_ = true;
+      }
+    }
+  }
   // The exact tangent failed its Krylov solve: solve the same J by a method that takes
   // indefinite matrices, before giving up quadratic convergence for the projected tangent.
   if (!failure.empty() && !projectedFirst && indefiniteFactory_ && counters_->indefiniteAllowed) {
@@ -257,13 +299,17 @@ bool TangentPolicyDirection::compute(NOX::Abstract::Vector& dir, NOX::Abstract::
   // Back to the exact tangent for the next iteration (the line search's evaluations are
   // residuals only, which the tangent does not affect).
   if (policy_ == TangentPolicy::OnDemand) problem_.setProjectedTangent(false);
+  if (failure.empty() && capped_) ++counters_->inexactDirections;
   counters_->failure = failure;
   return failure.empty();
 }
 
 EnergyLineSearch::EnergyLineSearch(const StepProblem& problem, int maxBacktracks,
-                                   Teuchos::RCP<NewtonCounters> counters)
-    : problem_(problem), maxBacktracks_(maxBacktracks), counters_(std::move(counters)) {}
+                                   Teuchos::RCP<NewtonCounters> counters, bool watchdog)
+    : problem_(problem),
+      maxBacktracks_(maxBacktracks),
+      counters_(std::move(counters)),
+      watchdog_(watchdog) {}
 
 double EnergyLineSearch::energy(const NOX::Abstract::Group& grp) const {
   const auto& x = dynamic_cast<const NOX::Thyra::Vector&>(grp.getX());
@@ -272,8 +318,43 @@ double EnergyLineSearch::energy(const NOX::Abstract::Group& grp) const {
 
 bool EnergyLineSearch::compute(NOX::Abstract::Group& grp, double& step,
                                const NOX::Abstract::Vector& dir, const NOX::Solver::Generic& s) {
-  constexpr double alpha = 1e-4;  // Armijo's sufficient-decrease fraction
+  if (counters_->freshSolve) {
+    counters_->freshSolve = false;
+    relaxed_ = -1;
+    reverted_ = false;
+  }
   const auto& old = s.getPreviousSolutionGroup();
+  if (relaxed_ >= 0) return relaxedStep(grp, step, old, dir);
+  return search(grp, step, old, dir, watchdog_ && !reverted_);
+}
+
+bool EnergyLineSearch::relaxedStep(NOX::Abstract::Group& grp, double& step,
+                                   const NOX::Abstract::Group& old,
+                                   const NOX::Abstract::Vector& dir) {
+  step = 1.0;
+  grp.computeX(old, dir, step);
+  if (grp.computeF() == NOX::Abstract::Group::Ok && std::isfinite(grp.getNormF())) {
+    if (energy(grp) <= watchEnergy_ + kArmijo * watchSlope_) {
+      relaxed_ = -1;
+      return true;
+    }
+    if (relaxed_ > 0) {
+      --relaxed_;
+      return true;
+    }
+  }
+  // E did not fall below where the phase began: back there, backtracking along the direction
+  // it had. That step is not old + step dir: no update test.
+  relaxed_ = -1;
+  reverted_ = true;
+  counters_->linearSolveConverged = false;
+  return search(grp, step, *watch_, *watchDirection_, false);
+}
+
+bool EnergyLineSearch::search(NOX::Abstract::Group& grp, double& step,
+                              const NOX::Abstract::Group& old, const NOX::Abstract::Vector& dir,
+                              bool mayRelax) {
+  constexpr double alpha = kArmijo;
   const double r0 = old.getNormF();
   const double slopeE = dir.innerProduct(old.getF());
   const bool useEnergy = problem_.conservative() && slopeE < 0;
@@ -303,6 +384,14 @@ bool EnergyLineSearch::compute(NOX::Abstract::Group& grp, double& step,
         ++counters_->watchdogSteps;
         return true;
       }
+      if (mayRelax && useEnergy && k == 0) {
+        watch_ = old.clone(NOX::DeepCopy);
+        watchDirection_ = dir.clone(NOX::DeepCopy);
+        watchEnergy_ = phi0;
+        watchSlope_ = slope;
+        relaxed_ = kRelaxedSteps;
+        return true;
+      }
       if (k == maxBacktracks_) break;
       // Minimiser of the quadratic through phi0, slope and phi, kept within [0.1, 0.5] step.
       const double curvature = phi - phi0 - slope * step;
@@ -328,7 +417,7 @@ Teuchos::RCP<NOX::Direction::Generic> TangentPolicyFactory::buildDirection(
 
 Teuchos::RCP<NOX::LineSearch::Generic> EnergyLineSearchFactory::buildLineSearch(
     const Teuchos::RCP<NOX::GlobalData>&, Teuchos::ParameterList&) const {
-  return Teuchos::rcp(new EnergyLineSearch(problem_, maxBacktracks_, counters_));
+  return Teuchos::rcp(new EnergyLineSearch(problem_, maxBacktracks_, counters_, watchdog_));
 }
 
 }  // namespace hooke

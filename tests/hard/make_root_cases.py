@@ -208,6 +208,21 @@ def main():
                {"note": "a straight column compressed by 20 %, pinned at both ends: a saddle"},
                mass=1e-3, dt=0.01, effects=pins)
 
+    # A chain of 1500 nodes (spacing 1e-3, S = 1e9, node mass 0.02) falling from a pinned end
+    # under gravity at dt = 0.03, 6700x the explicit limit: full Newton steps first raise E by
+    # far, then converge; backtracking on E alone needed more iterations than Newton's cap.
+    n = 1500
+    chain = [[1e-3 * k, 0.0, 0.0] for k in range(n)]
+    whip = """
+      <ParameterList name="Gravity"/>
+      <ParameterList name="Pinned Nodes">
+        <Parameter name="Nodes" type="Array(int)" value="{0}"/>
+      </ParameterList>"""
+    write_case("stiff_whip", chain, [(k, k + 1, 1e9, 1e-3) for k in range(n - 1)],
+               {"note": "a stiff chain of 1500 nodes whipping from a pinned end at 6700x the "
+                        "explicit limit"},
+               mass=0.02, dt=0.03, effects=whip)
+
     # IBAMR's ex3 filament (../shared/cases/ibamr_filament/README.md), byte for byte.
     d = os.path.join(HERE, "ibamr_filament")
     if os.path.isdir(SHARED_FILAMENT):

@@ -2,17 +2,22 @@
 // iterate is indefinite (a negative Rayleigh quotient, found here from its smallest eigenpair),
 // so CG with the exact tangent must fail there, while the projected tangent is positive
 // definite. tests/CMakeLists.txt then runs the case with Tangent = Exact (which must fail,
-// cleanly) and with the default On Demand (which must pass).
+// cleanly) and with the default On Demand (which must pass). The direct solve that takes such
+// a J, gathered on rank 0, is exact on any number of ranks.
 
 #include "hooke/problem/step_problem.hpp"
+#include "hooke/solvers/linear_solver.hpp"
+#include "hooke/solvers/root_direct_solver.hpp"
 #include "scene_fixture.hpp"
 
 #include <gtest/gtest.h>
 #include <Teuchos_DefaultComm.hpp>
 #include <Teuchos_LAPACK.hpp>
+#include <Thyra_LinearOpWithSolveFactoryBase.hpp>
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_Vector.hpp>
 
+#include <cmath>
 #include <vector>
 
 namespace {
@@ -45,21 +50,32 @@ std::pair<double, double> smallestEigenpair(CrsMatrix& J) {
   return {eigenvalues[0], v.dot(Jv) / v.dot(v)};
 }
 
+/// The all-compressed case's problem at its first Newton iterate, and that iterate.
+struct FirstIterate {
+  FirstIterate()
+      : comm(Teuchos::DefaultComm<int>::getComm()),
+        scene(loadScene(HOOKE_TESTS_DIR "/hard/all_compressed/scene.xml", SceneOptions(), *comm)),
+        discretization(
+            discretize(scene.network, Teuchos::ParameterList(), comm, scene.directory, scene.path)),
+        x(discretization.network->dofMap()) {
+    const auto& map = *discretization.network->dofMap();
+    for (size_t i = 0; i < map.getNodeNumElements(); ++i)
+      x.replaceLocalValue(static_cast<LocalOrdinal>(i),
+                          scene.network.positions[map.getGlobalElement(i)]);
+    const double dt = scene.params->sublist("Time Integration").get<double>("Time Step");
+    // at rest: Z = Y = X^n, Newton's first iterate
+    discretization.problem->setStep(x, x, {dt * dt, 1 / dt, dt});
+  }
+  Teuchos::RCP<const Teuchos::Comm<int>> comm;
+  Scene scene;
+  Discretization discretization;
+  Vector x;
+};
+
 TEST(HardPath, CompressedCaseHasAnIndefiniteExactTangentAndASafeProjectedOne) {
-  const auto comm = Teuchos::DefaultComm<int>::getComm();
-  const Scene scene =
-      loadScene(HOOKE_TESTS_DIR "/hard/all_compressed/scene.xml", SceneOptions(), *comm);
-  const Network& global = scene.network;
-  const Discretization discretization =
-      discretize(global, Teuchos::ParameterList(), comm, scene.directory, scene.path);
-  const DistributedNetwork& network = *discretization.network;
-  StepProblem& problem = *discretization.problem;
-  Vector x(network.dofMap());
-  for (size_t i = 0; i < network.dofMap()->getNodeNumElements(); ++i)
-    x.replaceLocalValue(static_cast<LocalOrdinal>(i),
-                        global.positions[network.dofMap()->getGlobalElement(i)]);
-  const double dt = scene.params->sublist("Time Integration").get<double>("Time Step");
-  problem.setStep(x, x, {dt * dt, 1 / dt, dt});  // at rest: Z = Y = X^n, Newton's first iterate
+  FirstIterate first;
+  StepProblem& problem = *first.discretization.problem;
+  const Vector& x = first.x;
   const auto J = problem.createMatrix();
 
   problem.evaluate(x, nullptr, J.get());
@@ -71,6 +87,34 @@ TEST(HardPath, CompressedCaseHasAnIndefiniteExactTangentAndASafeProjectedOne) {
   problem.setProjectedTangent(true);
   problem.evaluate(x, nullptr, J.get());
   EXPECT_GT(smallestEigenpair(*J).first, 0.0) << "the projected tangent is positive definite";
+}
+
+// Amesos2 13.2's KLU2 is 0.69 off on a 1-D Laplacian distributed over 2 ranks; gathered on
+// rank 0 it solves the indefinite J to round-off on 1 and 2 ranks alike.
+TEST(HardPath, GatheredDirectSolveIsExactOnAnyNumberOfRanks) {
+  FirstIterate first;
+  StepProblem& problem = *first.discretization.problem;
+  const auto J = problem.createMatrix();
+  problem.evaluate(first.x, nullptr, J.get());
+  const auto& map = J->getRangeMap();
+  Vector exact(map), b(map), x(map);
+  for (size_t i = 0; i < map->getNodeNumElements(); ++i)
+    exact.replaceLocalValue(static_cast<LocalOrdinal>(i),
+                            std::sin(0.7 * static_cast<double>(map->getGlobalElement(i)) + 0.3));
+  J->apply(exact, b);
+  RootDirectSolver direct(J, buildIndefiniteSolverFactory(Teuchos::ParameterList(), true, 1e-10));
+  direct.factor();
+  direct.solve(b, x);
+  x.update(-1.0, exact, 1.0);
+  EXPECT_LT(x.normInf(), 1e-10 * exact.normInf());
+  // New values on the same graph (the projected tangent) are factored again.
+  problem.setProjectedTangent(true);
+  problem.evaluate(first.x, nullptr, J.get());
+  J->apply(exact, b);
+  direct.factor();
+  direct.solve(b, x);
+  x.update(-1.0, exact, 1.0);
+  EXPECT_LT(x.normInf(), 1e-10 * exact.normInf());
 }
 
 }  // namespace

@@ -76,6 +76,10 @@ def main():
         failures.append(f"{summary['status']} after {len(steps)} of {checks['steps']} steps")
     if not all(s["converged"] for s in steps):
         failures.append("a step did not converge")
+    if checks.get("no_substeps"):
+        cut = [s["step"] for s in steps if s["substeps"] > 1]
+        if cut:
+            failures.append(f"step(s) {cut} cut into sub-steps, not solved at the dt asked for")
     initial = summary["initial"]
     energies = [initial["total_energy"]] + [s["invariants"]["total_energy"] for s in steps]
     scale = initial["kinetic_energy"] + abs(initial["potential_energy"])

@@ -86,6 +86,11 @@ class Effect {
   /// along links, whose direction turns with X): the step is then not the minimum of an
   /// incremental potential, and the line search judges by the residual.
   virtual bool conservative() const { return true; }
+
+  /// False when its tangent jumps with X (a contact penalty that switches on at a plane):
+  /// Newton's model is then wrong beyond the jump, and unchecked full steps (the watchdog line
+  /// search) are not taken.
+  virtual bool smooth() const { return true; }
 };
 
 }  // namespace hooke

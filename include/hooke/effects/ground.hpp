@@ -16,6 +16,7 @@ class Ground final : public Effect {
   std::string name() const override { return "Ground"; }
   void assemble(const AssemblyTargets& targets) const override;
   double energy(const ConstDofView& positions, double time) const override;
+  bool smooth() const override { return false; }
 
  private:
   LocalOrdinal numOwned_;

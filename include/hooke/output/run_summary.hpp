@@ -42,6 +42,7 @@ struct RunTotals {
   double assemblySeconds = 0, linearSolveSeconds = 0, stepSeconds = 0;
   long cutSteps = 0, extraSolves = 0, rejectedSolves = 0, projectedRetries = 0;
   long inexactDirections = 0, saddles = 0, indefiniteRetries = 0, tightRetries = 0;
+  long trustRegionRetries = 0, indefiniteSolves = 0;
   /// The first few steps that were cut or ended at a saddle, for the warnings.
   std::vector<long> cutStepNumbers, saddleStepNumbers;
 

@@ -86,6 +86,8 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
   double incrementalPotential(const Vector& x) const;
   /// Whether every effect is conservative, so that incrementalPotential() is the step's merit.
   bool conservative() const { return conservative_; }
+  /// Whether every effect's tangent is continuous in x (Effect::smooth).
+  bool smooth() const { return smooth_; }
 
   /// The rigid translations of the free nodes, one vector per axis (1 on free dofs of that
   /// axis, 0 elsewhere): the near-null space of K that Newton directions are corrected on.
@@ -147,6 +149,7 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
   long long numPinnedGlobal_ = 0;
   std::vector<double> pinnedFlags_;
   bool conservative_ = true;
+  bool smooth_ = true;
   bool planar_ = false;  ///< Network::dimension == 2
   std::array<Teuchos::RCP<Vector>, 3> translations_;
   bool projected_ = false;

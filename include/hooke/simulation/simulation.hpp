@@ -53,9 +53,11 @@ class Simulation {
 
  private:
   const RunSummary& runSteps(const StepObserver& observer);
-  /// One Newton solve of a step of size dt from the current state, into iterate_.
-  bool solve(double dt, bool inertialGuess, NewtonReport& report);
-  /// solve() from the configured initial guess, then from the other; records both.
+  /// One Newton (or trust-region) solve of a step of size dt from the current state, into
+  /// iterate_.
+  bool solve(double dt, bool inertialGuess, bool trustRegion, NewtonReport& report);
+  /// solve() from the configured initial guess, then from the other, then by the trust region;
+  /// records each.
   bool solveEither(double dt, StepRecord& record);
   /// The solved step's estimated local error, relative to the network's size; its order.
   double localError(double dt, int& order);

@@ -36,7 +36,8 @@ Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> buildLinearSolverFacto
     const Teuchos::RCP<MultiVector>& nearNullSpace = Teuchos::null);
 
 /// The solver for a Newton matrix on which the list's Krylov solve failed (CG breaks down where
-/// compressed springs make J indefinite): Amesos2 KLU2 when `direct` (exact; one rank only),
+/// compressed springs make J indefinite): Amesos2 KLU2 when `direct` (exact; for one rank:
+/// RootDirectSolver gathers a distributed matrix there),
 /// else Belos GMRES to `tolerance` with the list's preconditioner (symmetric indefinite
 /// systems are within GMRES's reach, not CG's).
 Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> buildIndefiniteSolverFactory(

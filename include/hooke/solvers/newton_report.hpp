@@ -18,8 +18,9 @@ struct NewtonReport {
   /// The answer is a saddle of the incremental potential, not a minimum: a CG probe of the
   /// exact J there broke down (negative curvature), and no other path found a minimum
   bool saddle = false;
-  int indefiniteRetries = 0;  ///< failed solves redone with the indefinite solver
-  int tightRetries = 0;       ///< failed solves with forcing terms redone with tight solves
+  int indefiniteRetries = 0;   ///< failed solves redone with the indefinite solver
+  int tightRetries = 0;        ///< failed solves with forcing terms redone with tight solves
+  int trustRegionRetries = 0;  ///< failed solves redone by the trust-region method
   /// The last per-node residual measure (StepProblem::convergenceRatio): <= 1 when converged
   double convergenceRatio = 0;
   double assemblySeconds = 0;     ///< residual and matrix evaluations
@@ -44,6 +45,7 @@ struct NewtonReport {
     indefiniteSolves += later.indefiniteSolves;
     indefiniteRetries += later.indefiniteRetries;
     tightRetries += later.tightRetries;
+    trustRegionRetries += later.trustRegionRetries;
     assemblySeconds += later.assemblySeconds;
     linearSolveSeconds += later.linearSolveSeconds;
     totalSeconds += later.totalSeconds;

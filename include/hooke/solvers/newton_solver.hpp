@@ -24,6 +24,7 @@ class Vector;
 namespace hooke {
 
 struct NewtonCounters;
+class TrustRegionSolver;
 enum class TangentPolicy;
 
 /// The `Nonlinear Solver` sublist: every key with its default, validator and documentation.
@@ -40,6 +41,12 @@ class NewtonSolver {
 
   /// Solves from the guess in x; on return x holds the last iterate (the root when converged).
   NewtonReport solve(Vector& x);
+  /// Whether solveByTrustRegion() may be used (Trust-Region Iterations > 0, and every effect
+  /// conservative).
+  bool hasTrustRegion() const { return trustRegion_ != nullptr; }
+  /// The same by the trust-region method (TrustRegionSolver): the last resort of a step
+  /// whose Newton solves failed from both initial guesses.
+  NewtonReport solveByTrustRegion(Vector& x);
 
  private:
   struct StatusTests;
@@ -47,8 +54,8 @@ class NewtonSolver {
   /// One NOX solve from guess_: with forcing terms or every solve tight, with or without the
   /// indefinite solver.
   NewtonReport attempt(bool tight, bool allowIndefinite);
-  /// Whether a CG probe of the exact J at the current solution finds negative curvature.
-  bool atSaddle();
+  /// Whether a CG probe of the exact J at x finds negative curvature.
+  bool atSaddle(const Vector& x);
   Teuchos::RCP<const Vector> solution() const;
 
   Teuchos::RCP<StepProblem> problem_;
@@ -57,6 +64,7 @@ class NewtonSolver {
   Teuchos::RCP<CrsMatrix> jacobian_;             ///< W_'s matrix
   Teuchos::RCP<Teuchos::ParameterList> noxParams_;
   Teuchos::RCP<Vector> guess_;
+  std::unique_ptr<TrustRegionSolver> trustRegion_;  ///< null when turned off
   bool hasIndefiniteSolver_ = false;
   bool looseForcing_ = false;  ///< Eisenstat-Walker forcing terms in first attempts
   TangentPolicy tangent_;

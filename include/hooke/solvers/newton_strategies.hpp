@@ -40,6 +40,7 @@
 // round-off, the step is judged by the residual instead.
 
 #include "hooke/problem/step_problem.hpp"
+#include "hooke/solvers/root_direct_solver.hpp"
 
 #include <NOX_Abstract_Group.H>
 #include <NOX_Direction_Generic.H>
@@ -47,6 +48,7 @@
 #include <NOX_LineSearch_Generic.H>
 #include <NOX_LineSearch_UserDefinedFactory.H>
 
+#include <memory>
 #include <string>
 
 namespace hooke {
@@ -88,6 +90,8 @@ struct NewtonCounters {
   /// from when the residual stalled or the forcing term neared that tolerance.
   bool tight = false;
   bool indefiniteAllowed = false;  ///< whether the indefinite solver may be used
+  bool directFirst = false;        ///< a capped Krylov solve was redone directly: go direct first
+  bool freshSolve = true;          ///< no line search has run in this solve yet
   std::string failure;             ///< why the last direction or line search failed, if it did
 
   void reset(bool tightSolves, bool allowIndefinite) {
@@ -125,31 +129,48 @@ class TangentPolicyDirection : public NOX::Direction::Generic {
   StepProblem& problem_;
   TangentPolicy policy_;
   ForcingTerm forcing_;
-  double eta_ = 0;  ///< this iteration's forcing term
+  double eta_ = 0;       ///< this iteration's forcing term
+  bool capped_ = false;  ///< the last solve's Krylov method stopped at its cap
   Teuchos::RCP<NewtonCounters> counters_;
   Teuchos::RCP<CrsMatrix> jacobian_;  ///< the matrix the group solves with
   Teuchos::RCP<const LinearSolverFactory> indefiniteFactory_;
   bool indefiniteDirect_;
-  Teuchos::RCP<const Thyra::LinearOpBase<double>> indefiniteOp_;  ///< jacobian_, for Thyra
-  Teuchos::RCP<Thyra::LinearOpWithSolveBase<double>> indefiniteSolver_;
-  Teuchos::RCP<Vector> scratch_;
+  Teuchos::RCP<const Thyra::LinearOpBase<double>> indefiniteOp_;         ///< jacobian_, for Thyra
+  Teuchos::RCP<Thyra::LinearOpWithSolveBase<double>> indefiniteSolver_;  ///< GMRES
+  std::unique_ptr<RootDirectSolver> direct_;  ///< KLU2, when indefiniteDirect_
+  Teuchos::RCP<Vector> scratch_, correction_;
   Teuchos::RCP<NOX::GlobalData> globalData_;  ///< where NOX keeps its solver statistics
   Teuchos::ParameterList* params_;
 };
 
 class EnergyLineSearch : public NOX::LineSearch::Generic {
  public:
+  /// With `watchdog`, a full step that fails the test is taken anyway for a few iterations
+  /// (Chamberlain, Powell, Lemarechal and Pedersen's watchdog), until E falls below its value
+  /// where that began; if it does not, the search goes back there and backtracks.
   EnergyLineSearch(const StepProblem& problem, int maxBacktracks,
-                   Teuchos::RCP<NewtonCounters> counters);
+                   Teuchos::RCP<NewtonCounters> counters, bool watchdog);
   bool compute(NOX::Abstract::Group& grp, double& step, const NOX::Abstract::Vector& dir,
                const NOX::Solver::Generic& solver) override;
 
  private:
   double energy(const NOX::Abstract::Group& grp) const;
+  /// Backtracking from `base` along `dir`; may begin a watchdog phase when `mayRelax`.
+  bool search(NOX::Abstract::Group& grp, double& step, const NOX::Abstract::Group& base,
+              const NOX::Abstract::Vector& dir, bool mayRelax);
+  /// A full step of the watchdog phase, or the return to where it began.
+  bool relaxedStep(NOX::Abstract::Group& grp, double& step, const NOX::Abstract::Group& old,
+                   const NOX::Abstract::Vector& dir);
 
   const StepProblem& problem_;
   int maxBacktracks_;
   Teuchos::RCP<NewtonCounters> counters_;
+  bool watchdog_;
+  int relaxed_ = -1;       ///< full steps left in the watchdog phase; -1 outside one
+  bool reverted_ = false;  ///< this solve went back to a watch point once
+  Teuchos::RCP<NOX::Abstract::Group> watch_;  ///< where the phase began
+  Teuchos::RCP<NOX::Abstract::Vector> watchDirection_;
+  double watchEnergy_ = 0, watchSlope_ = 0;
 };
 
 /// NOX builds strategies through factories; these hand it ours.
@@ -179,8 +200,11 @@ class TangentPolicyFactory : public NOX::Direction::UserDefinedFactory {
 class EnergyLineSearchFactory : public NOX::LineSearch::UserDefinedFactory {
  public:
   EnergyLineSearchFactory(const StepProblem& problem, int maxBacktracks,
-                          Teuchos::RCP<NewtonCounters> counters)
-      : problem_(problem), maxBacktracks_(maxBacktracks), counters_(std::move(counters)) {}
+                          Teuchos::RCP<NewtonCounters> counters, bool watchdog)
+      : problem_(problem),
+        maxBacktracks_(maxBacktracks),
+        counters_(std::move(counters)),
+        watchdog_(watchdog) {}
   Teuchos::RCP<NOX::LineSearch::Generic> buildLineSearch(
       const Teuchos::RCP<NOX::GlobalData>& gd, Teuchos::ParameterList& params) const override;
 
@@ -188,6 +212,7 @@ class EnergyLineSearchFactory : public NOX::LineSearch::UserDefinedFactory {
   const StepProblem& problem_;
   int maxBacktracks_;
   Teuchos::RCP<NewtonCounters> counters_;
+  bool watchdog_;
 };
 
 }  // namespace hooke

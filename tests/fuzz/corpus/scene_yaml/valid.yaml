@@ -268,19 +268,26 @@ Hooke:
     Update Tolerance: 1e-12
     # Newton iterations allowed per step
     Maximum Iterations: 25
+    # Iterations allowed the trust-region method (Steihaug-Toint CG on the incremental potential),
+    # the last resort of a step whose Newton solves failed from both initial guesses, before a
+    # halved step (docs/robustness.md); 0 turns it off. Only where every effect is conservative
+    Trust-Region Iterations: 200
     # The Newton matrix: Exact (the full tangent; CG breaks down where compressed springs make it
     # indefinite), Projected (negative rotational stiffness clamped at zero: always SPD), On Demand
     # (exact, and an iteration whose Krylov solve breaks down or whose direction does not descend is
     # redone with the projected tangent). The root is the same
     Tangent: On Demand
     # Energy: backtracking (Armijo) on the step's incremental potential, on ||r|| where an effect is
-    # not conservative; Full Step: plain Newton
-    Line Search: Energy
+    # not conservative; Watchdog: the same, but a full step that fails the test is taken anyway for
+    # up to 8 iterations, until the potential falls below where that began, else back there and
+    # backtrack (for very large dt, where backtracking crawls; as Energy where an effect's tangent
+    # jumps, as the Ground's); Full Step: plain Newton
+    Line Search: Watchdog
     # When the Krylov solve with the exact tangent fails (CG breaks down where compressed springs
     # make J indefinite), J is solved again by this before the projected tangent is tried: Direct
-    # (Amesos2 KLU2; one MPI rank only), GMRES (Belos, with the Linear Solver's preconditioner),
-    # Automatic (Direct on one rank up to 20000 nodes, else GMRES), None (straight to the projected
-    # tangent, as Tangent says)
+    # (Amesos2 KLU2, the matrix gathered on rank 0), GMRES (Belos, with the Linear Solver's
+    # preconditioner), Automatic (Direct up to 20000 nodes, else GMRES), None (straight to the
+    # projected tangent, as Tangent says)
     Indefinite Solver: Automatic
     # The relative residual each Newton iteration's Krylov solve is asked for: Eisenstat-Walker
     # (choice 2: 0.01 first, then (||r_k|| / ||r_k-1||)^1.618, safeguarded, at most 0.9, never below
