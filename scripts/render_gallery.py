@@ -1,29 +1,31 @@
 #!/usr/bin/env python3
-"""Runs every example and renders its final state to docs/gallery/<example>.png: the links as
-lines coloured by tension (matplotlib 3-D, read back from the last ParaView frame with VTK; a
-solid block by its surface links), axes in metres, the ground where the scene has one.
+"""Runs every example and renders its final state to docs/gallery/<example>.png with VTK, as
+ParaView would draw the last frame of hooke.pvd: the links as tubes coloured by tension (a solid
+block by its surface links), a colour bar in newtons, axes in metres, the ground plane where the
+scene has one.
 
     python3 scripts/render_gallery.py [--hooke build/bin/hooke] [example ...]
+
+VTK renders through an X display: without one the script runs itself again under xvfb-run
+(Debian's xvfb package).
 """
 import argparse
 import json
 import os
+import shutil
 import subprocess
+import sys
 import tempfile
 import xml.etree.ElementTree as ET
-
-import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from python_needs import need  # noqa: E402
 
-matplotlib = need("matplotlib")
-matplotlib.use("Agg")
-plt = need("matplotlib.pyplot")
 np = need("numpy")
 vtk = need("vtk")
-Line3DCollection = need("mpl_toolkits.mplot3d.art3d").Line3DCollection
-vtk_to_numpy = need("vtk.util.numpy_support").vtk_to_numpy
+numpy_support = need("vtk.util.numpy_support")
+colormaps = need("matplotlib").colormaps
+vtk_to_numpy = numpy_support.vtk_to_numpy
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 EXAMPLES = {
@@ -61,20 +63,60 @@ def tension_scale(tension, strain):
     return float(np.median(np.abs(tension[moving] / strain[moving]))) if moving.any() else 1.0
 
 
-def draw_ground(ax, ground, lo, hi):
-    """The plane n . x = c of the Ground effect, under the network's bounding box."""
+def lines_of(points, ids, tension):
+    grid = vtk.vtkPolyData()
+    pts = vtk.vtkPoints()
+    pts.SetData(numpy_support.numpy_to_vtk(np.ascontiguousarray(points, dtype=float), deep=True))
+    grid.SetPoints(pts)
+    cells = vtk.vtkCellArray()
+    offsets = numpy_support.numpy_to_vtkIdTypeArray(np.arange(0, 2 * len(ids) + 1, 2), deep=True)
+    conn = numpy_support.numpy_to_vtkIdTypeArray(np.ascontiguousarray(ids.ravel()), deep=True)
+    cells.SetData(offsets, conn)
+    grid.SetLines(cells)
+    values = numpy_support.numpy_to_vtk(np.ascontiguousarray(tension, dtype=float), deep=True)
+    values.SetName("tension")
+    grid.GetCellData().SetScalars(values)
+    return grid
+
+
+def lookup_table(limit):
+    """RdYlBu reversed: compressed blue, zero yellow (which shows on white), stretched red."""
+    table = vtk.vtkLookupTable()
+    table.SetNumberOfTableValues(256)
+    cmap = colormaps["RdYlBu_r"]
+    for i in range(256):
+        table.SetTableValue(i, *cmap(i / 255.0))
+    table.SetRange(-limit, limit)
+    table.SetBelowRangeColor(*cmap(0.0))
+    table.SetAboveRangeColor(*cmap(1.0))
+    table.UseBelowRangeColorOn()
+    table.UseAboveRangeColorOn()
+    table.Build()
+    return table
+
+
+def ground_actor(ground, lo, hi):
+    """The plane n . x = c of the Ground effect, a square under the network's bounding box."""
     n = np.array([float(v) for v in ground["Normal"].strip("{}").split(",")])
     n /= np.linalg.norm(n)
     c = float(ground["Offset"])
-    axis = int(np.argmax(np.abs(n)))  # the plane as a graph over the other two axes
-    u, v = [a for a in range(3) if a != axis]
-    pad = 0.15 * (hi - lo).max()
-    U, V = np.meshgrid(np.linspace(lo[u] - pad, hi[u] + pad, 2),
-                       np.linspace(lo[v] - pad, hi[v] + pad, 2))
-    W = (c - n[u] * U - n[v] * V) / n[axis]
-    xyz = [None] * 3
-    xyz[u], xyz[v], xyz[axis] = U, V, W
-    ax.plot_surface(*xyz, color="tan", alpha=0.35, linewidth=0, shade=False)
+    centre = (lo + hi) / 2
+    centre = centre - (centre @ n - c) * n  # projected onto the plane
+    half = 0.45 * np.linalg.norm(hi - lo) or 1.0
+    u = np.cross(n, [1, 0, 0] if abs(n[0]) < 0.9 else [0, 1, 0])
+    u /= np.linalg.norm(u)
+    v = np.cross(n, u)
+    plane = vtk.vtkPlaneSource()
+    plane.SetOrigin(*(centre - half * u - half * v))
+    plane.SetPoint1(*(centre + half * u - half * v))
+    plane.SetPoint2(*(centre - half * u + half * v))
+    mapper = vtk.vtkPolyDataMapper()
+    mapper.SetInputConnection(plane.GetOutputPort())
+    actor = vtk.vtkActor()
+    actor.SetMapper(mapper)
+    actor.GetProperty().SetColor(0.82, 0.71, 0.55)
+    actor.GetProperty().SetOpacity(0.55)
+    return actor
 
 
 def render(name, scene, hooke, target):
@@ -85,11 +127,9 @@ def render(name, scene, hooke, target):
         start = frame(out, last=False)[1]
         with open(os.path.join(out, "summary.json")) as f:
             effects = json.load(f)["parameters"]["Scene"]["Effects"]
-    fig = plt.figure(figsize=(5.5, 4.5), dpi=110)
-    ax = fig.add_subplot(projection="3d")
     # The colour range covers 95 % of the links (the few beyond it, near pins, saturate; the
-    # bar's arrows say so), and never shrinks below 1e-6 k R0: tensions at round-off are zero,
-    # not data, and a network at rest is drawn in the colour of zero.
+    # bar's end colours say so), and never shrinks below 1e-6 k R0: tensions at round-off are
+    # zero, not data, and a network at rest is drawn in the colour of zero.
     scale = tension_scale(tension, strain)
     limit = max(np.percentile(np.abs(tension), 95), 1e-6 * scale)
     # A solid block of links is a cube of lines: show its surface, the links whose two ends
@@ -100,32 +140,115 @@ def render(name, scene, hooke, target):
         face = ((start - lo0 < 0.3 * spacing) | (hi0 - start < 0.3 * spacing)).any(axis=1)
         keep = face[ids[:, 0]] & face[ids[:, 1]]
         ids, tension = ids[keep], tension[keep]
-    width = float(np.clip(3000.0 / len(ids), 0.4, 1.5))
-    # Zero is yellow, which shows on the grey panes and on white.
-    lines = Line3DCollection(points[ids], cmap="RdYlBu_r", linewidths=width,
-                             alpha=1.0 if len(ids) < 4000 else 0.6)
-    lines.set_array(tension)
-    lines.set_clim(-limit, limit)
-    ax.add_collection(lines)
     lo, hi = points.min(axis=0), points.max(axis=0)
+    size = float(np.linalg.norm(hi - lo)) or 1.0
+    length = np.median(np.linalg.norm(points[ids[:, 1]] - points[ids[:, 0]], axis=1))
+    tubes = vtk.vtkTubeFilter()
+    tubes.SetInputData(lines_of(points, ids, tension))
+    thinnest = 0.0008 if len(ids) > 2000 else 0.003  # a filament stays visible
+    tubes.SetRadius(float(np.clip(0.06 * length, thinnest * size, 0.006 * size)))
+    tubes.SetNumberOfSides(8)
+    tubes.CappingOn()
+    mapper = vtk.vtkPolyDataMapper()
+    mapper.SetInputConnection(tubes.GetOutputPort())
+    table = lookup_table(limit)
+    mapper.SetLookupTable(table)
+    mapper.SetScalarModeToUseCellData()
+    mapper.UseLookupTableScalarRangeOn()
+    actor = vtk.vtkActor()
+    actor.SetMapper(mapper)
+
+    renderer = vtk.vtkRenderer()
+    renderer.SetBackground(1, 1, 1)
+    renderer.AddActor(actor)
     if "Ground" in effects:
-        draw_ground(ax, effects["Ground"], lo, hi)
-    centre, half = (lo + hi) / 2, (hi - lo).max() / 2 or 1.0
-    for set_limit, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), centre):
-        set_limit(c - half, c + half)
-    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
-        axis.set_pane_color((0.88, 0.88, 0.9, 1.0))
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("y [m]")
-    ax.set_zlabel("z [m]")
-    ax.tick_params(labelsize=7)
-    ax.set_title(f"{name}, t = {time:.3g} s", fontsize=10)
-    bar = fig.colorbar(lines, ax=ax, shrink=0.6, pad=0.12, extend="both")
-    bar.set_label("link tension [N] (blue: compressed)", fontsize=8)
-    bar.ax.tick_params(labelsize=7)
-    fig.tight_layout()
-    fig.savefig(target)
-    plt.close(fig)
+        renderer.AddActor(ground_actor(effects["Ground"], lo, hi))
+    bar = vtk.vtkScalarBarActor()
+    bar.SetLookupTable(table)
+    bar.SetTitle("tension [N]\n(blue: compressed)")
+    bar.SetNumberOfLabels(5)
+    bar.SetLabelFormat("%-#8.3g")
+    bar.SetPosition(0.05, 0.12)
+    bar.SetWidth(0.8)
+    bar.SetHeight(0.72)
+    for text in (bar.GetTitleTextProperty(), bar.GetLabelTextProperty()):
+        text.SetColor(0.1, 0.1, 0.1)
+        text.ItalicOff()
+        text.ShadowOff()
+        text.SetFontSize(13)
+    bar.UnconstrainedFontSizeOn()
+    # The bar has a viewport of its own, so that the network never runs under it.
+    legend = vtk.vtkRenderer()
+    legend.SetBackground(1, 1, 1)
+    legend.SetViewport(0.84, 0, 1, 1)
+    legend.AddActor2D(bar)
+    title = vtk.vtkTextActor()
+    title.SetInput(f"{name}, t = {time:.3g} s")
+    title.GetTextProperty().SetColor(0.1, 0.1, 0.1)
+    title.GetTextProperty().SetFontSize(18)
+    title.SetPosition(12, 12)
+    renderer.AddActor2D(title)
+
+    window = vtk.vtkRenderWindow()
+    window.SetOffScreenRendering(1)
+    window.SetSize(880, 700)
+    window.SetMultiSamples(8)
+    window.AddRenderer(renderer)
+    window.AddRenderer(legend)
+    renderer.SetViewport(0, 0, 0.84, 1)
+    camera = renderer.GetActiveCamera()
+    centre = (lo + hi) / 2
+    camera.SetFocalPoint(*centre)
+    # From the side of a flat network (a filament, a sheet), obliquely at a solid one.
+    flat = [a for a in range(3) if hi[a] - lo[a] < 0.02 * size]
+    view = np.array([1.3, -1.9, 1.1])
+    if flat:
+        view = 0.35 * view / np.linalg.norm(view)
+        view[flat[0]] = 1.0
+    up = [0, 0, 1] if abs(view[2]) < 0.9 * np.linalg.norm(view) else [0, 1, 0]
+    camera.SetPosition(*(centre + size * view))
+    camera.SetViewUp(*up)
+    renderer.ResetCamera()
+    camera.Zoom(0.8 if flat else 1.05)  # room for the axes' labels
+    axes = vtk.vtkCubeAxesActor()
+    bounds = [v for pair in zip(lo, hi) for v in pair]
+    for a in range(3):  # a flat network still gets a readable axis
+        if bounds[2 * a + 1] - bounds[2 * a] < 1e-3 * size:
+            bounds[2 * a] -= 0.15 * size
+            bounds[2 * a + 1] += 0.15 * size
+    axes.SetBounds(bounds)
+    axes.SetCamera(camera)
+    axes.SetXTitle("x [m]")
+    axes.SetYTitle("y [m]")
+    axes.SetZTitle("z [m]")
+    axes.SetFlyModeToOuterEdges()
+    axes.SetScreenSize(7.0)
+    axes.SetLabelOffset(12)
+    axes.SetTitleOffset(18)
+    for a, fmt in enumerate(("%-#.2g", "%-#.2g", "%-#.2g")):
+        getattr(axes, "Set" + "XYZ"[a] + "LabelFormat")(fmt)
+    axes.SetGridLineLocation(axes.VTK_GRID_LINES_FURTHEST)
+    axes.DrawXGridlinesOn()
+    axes.DrawYGridlinesOn()
+    axes.DrawZGridlinesOn()
+    for a in range(3):
+        axes.GetTitleTextProperty(a).SetColor(0.15, 0.15, 0.15)
+        axes.GetLabelTextProperty(a).SetColor(0.15, 0.15, 0.15)
+    for prop in (axes.GetXAxesLinesProperty(), axes.GetYAxesLinesProperty(),
+                 axes.GetZAxesLinesProperty()):
+        prop.SetColor(0.3, 0.3, 0.3)
+    for prop in (axes.GetXAxesGridlinesProperty(), axes.GetYAxesGridlinesProperty(),
+                 axes.GetZAxesGridlinesProperty()):
+        prop.SetColor(0.85, 0.85, 0.85)
+    renderer.AddActor(axes)
+    window.Render()
+    image = vtk.vtkWindowToImageFilter()
+    image.SetInput(window)
+    image.Update()
+    writer = vtk.vtkPNGWriter()
+    writer.SetFileName(target)
+    writer.SetInputConnection(image.GetOutputPort())
+    writer.Write()
 
 
 def main():
@@ -134,6 +257,13 @@ def main():
     p.add_argument("examples", nargs="*", help="the examples to render (default: all): " +
                    ", ".join(EXAMPLES))
     args = p.parse_args()
+    if not os.environ.get("DISPLAY") and not os.environ.get("HOOKE_GALLERY_UNDER_XVFB"):
+        if not shutil.which("xvfb-run"):
+            sys.exit("render_gallery.py: VTK needs an X display to render; none is set and "
+                     "xvfb-run is missing (apt-get install xvfb)")
+        env = dict(os.environ, HOOKE_GALLERY_UNDER_XVFB="1")
+        sys.exit(subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24",
+                                 sys.executable] + sys.argv, env=env).returncode)
     for name in set(args.examples) - set(EXAMPLES):
         p.error(f"no example {name!r}; the examples are: {', '.join(EXAMPLES)}")
     gallery = os.path.join(ROOT, "docs", "gallery")
