@@ -327,6 +327,16 @@ def reference_run(label):
     return "OpenMP 1 thread" if label.startswith("OpenMP") else "serial 1 rank"
 
 
+# What follows this line in performance.md is written by other benchmarks (bench/peers.py,
+# bench/partition.py), each between its own markers: kept as it is when this one rewrites the page.
+OTHERS = "<!-- below: sections written by bench/peers.py and bench/partition.py -->"
+
+
+def with_others(text, path):
+    old = open(path).read() if os.path.exists(path) else ""
+    return text.rstrip("\n") + "\n\n" + OTHERS + (old.split(OTHERS, 1)[1] if OTHERS in old else "\n")
+
+
 def markdown(data):
     k, s, sol, mem = data["kernels"], data["scaling"], data["solvers"], data["memory"]
     big = k[-1]
@@ -512,7 +522,9 @@ def main():
                 json.dump(data, open(os.path.join(folder, "performance.json"), "w"), indent=1)
             write_csv(data, folder)
             plots(data, folder)
-            open(os.path.join(docs, "performance.md"), "w").write(markdown(data))
+            page = os.path.join(docs, "performance.md")
+            text = with_others(markdown(data), page)
+            open(page, "w").write(text)
             print(f"re-rendered {os.path.join(docs, 'performance.md')} from {args.from_json}")
             return
         if args.quick:
@@ -528,8 +540,9 @@ def main():
         json.dump(data, open(os.path.join(folder, "performance.json"), "w"), indent=1)
         write_csv(data, folder)
         plots(data, folder)
-        text = markdown(data)
-        open(os.path.join(docs, "performance.md"), "w").write(text)
+        page = os.path.join(docs, "performance.md")
+        text = with_others(markdown(data), page)
+        open(page, "w").write(text)
         print(text.split("## Kernels")[0])
         print(f"wrote {os.path.join(docs, 'performance.md')} and {folder}/")
 

@@ -5,12 +5,13 @@
 # Two things in Trilinos 13.2's exported configuration need mending (measured on Debian 12):
 #  * its imported targets carry no include directories, no MPI and no OpenMP flags, so we add them;
 #  * Debian's Tacho target names scotch .so symlinks (and a scotch include folder) that
-#    trilinos-all-dev does not install, which breaks the link. Nothing of ours needs scotch, so
-#    absolute paths that do not exist are dropped.
+#    trilinos-all-dev does not install, which breaks the link. scripts/install-deps.sh installs
+#    them (libptscotch-dev, for Zoltan2's Scotch header); for a Trilinos without them, absolute
+#    paths that do not exist are dropped.
 
 find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(Trilinos 13.2 REQUIRED
-  COMPONENTS Teuchos Kokkos KokkosKernels TpetraCore Belos Ifpack2 Amesos2 NOX Thyra
+  COMPONENTS Teuchos Kokkos KokkosKernels TpetraCore Belos Ifpack2 Amesos2 NOX Thyra Zoltan2Core
              ThyraTpetraAdapters Stratimikos MueLu)
 
 function(_hooke_drop_missing_paths out_var)

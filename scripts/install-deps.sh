@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   trilinos-all-dev         # Trilinos 13.2: Teuchos, Kokkos, KokkosKernels, Tpetra, Belos, Ifpack2, Amesos2, NOX, Thyra, Stratimikos, MueLu
+  libptscotch-dev          # Zoltan2's Scotch header (Distribution/Partition = Graph); also the scotch .so links Tacho names
   libopenmpi-dev openmpi-bin
   libgtest-dev             # unit tests
   python3 python3-numpy    # test drivers that compare output files; eigenvalues in hard cases

@@ -427,6 +427,15 @@ add_test(NAME restart.bdf2_cloth_adaptive
     --scene ${CMAKE_CURRENT_SOURCE_DIR}/reference/bdf2_cloth/scene.xml
     --other-scene ${CMAKE_CURRENT_SOURCE_DIR}/reference/cloth/scene.xml --steps 40
     --set "Time Integration/Adaptive/Tolerance=1e-5" --set "Output/VTK Every=20")
+# Partitions by the network's shape (Distribution; tools/check_partition.py): a lattice in its
+# own order and shuffled, every effect on, 1 to 4 ranks end at the same root in the input's
+# numbering; a shuffled network is cut by its coordinates no worse than the ordered one's blocks;
+# an ordered one keeps its blocks bit for bit; a shuffled one is renumbered, an ordered one not.
+add_test(NAME partition.shuffled
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_partition.py
+    --hooke $<TARGET_FILE:hooke_app> --mpiexec ${MPIEXEC_EXECUTABLE})
+set_tests_properties(partition.shuffled PROPERTIES LABELS "numerics;mpi" PROCESSORS 2
+  ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 600)
 set_tests_properties(restart.bdf2_cloth_adaptive PROPERTIES LABELS "cli;mpi" PROCESSORS 2
   ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 600)
 
@@ -436,6 +445,11 @@ add_test(NAME bench.accuracy
     --hooke $<TARGET_FILE:hooke_app> --out ${CMAKE_CURRENT_BINARY_DIR}/bench-accuracy)
 set_tests_properties(bench.accuracy PROPERTIES LABELS bench ENVIRONMENT "${HOOKE_TEST_ENV}"
   TIMEOUT 600)
+add_test(NAME bench.partition
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/partition.py --quick
+    --hooke $<TARGET_FILE:hooke_app>)
+set_tests_properties(bench.partition PROPERTIES LABELS bench PROCESSORS 2
+  ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 600)
 # The peers' programs are not built here (PETSc, Eigen): only the rendering of measured data.
 add_test(NAME bench.peers
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/peers.py

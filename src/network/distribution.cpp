@@ -9,19 +9,28 @@ namespace hooke {
 
 DistributedNetwork::DistributedNetwork(const Network& global, Teuchos::RCP<const Comm> comm,
                                        const std::vector<const Stencil*>& stencils)
+    : DistributedNetwork(global, comm, stencils, blockPartition(global.numNodes(), *comm)) {}
+
+DistributedNetwork::DistributedNetwork(const Network& global, Teuchos::RCP<const Comm> comm,
+                                       const std::vector<const Stencil*>& stencils,
+                                       NodePartition partition)
     : comm_(std::move(comm)),
       numGlobalNodes_(global.numNodes()),
-      numGlobalLinks_(global.numLinks()) {
+      numGlobalLinks_(global.numLinks()),
+      partition_(std::move(partition)) {
   using Teuchos::rcp;
   const GlobalOrdinal indexBase = 0;
-  nodeMap_ = rcp(new Map(static_cast<Tpetra::global_size_t>(numGlobalNodes_), indexBase, comm_));
-  numOwned_ = static_cast<LocalOrdinal>(nodeMap_->getNodeNumElements());
-  const GlobalOrdinal firstOwned = numOwned_ > 0 ? nodeMap_->getMinGlobalIndex() : 0;
-  const auto owned = [&](GlobalOrdinal g) { return g >= firstOwned && g < firstOwned + numOwned_; };
-
-  // The dof blocks line up with the node blocks, so the contiguous dof map has gid 3*node+c.
-  dofMap_ = rcp(new Map(static_cast<Tpetra::global_size_t>(kDim * numGlobalNodes_),
-                        static_cast<size_t>(kDim * numOwned_), indexBase, comm_));
+  const auto& ownedNodes = partition_.owned;
+  numOwned_ = static_cast<LocalOrdinal>(ownedNodes.size());
+  localOwned_.assign(numGlobalNodes_, -1);
+  for (LocalOrdinal k = 0; k < numOwned_; ++k) localOwned_[ownedNodes[k]] = k;
+  const auto owned = [&](GlobalOrdinal g) { return localOwned_[g] >= 0; };
+  const auto invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
+  std::vector<GlobalOrdinal> ownedDofs(kDim * ownedNodes.size());
+  for (size_t k = 0; k < ownedNodes.size(); ++k)
+    for (int c = 0; c < kDim; ++c) ownedDofs[kDim * k + c] = kDim * ownedNodes[k] + c;
+  dofMap_ =
+      rcp(new Map(invalid, Teuchos::ArrayView<const GlobalOrdinal>(ownedDofs), indexBase, comm_));
 
   std::vector<GlobalOrdinal> ghosts;
   const auto& ends = global.linkNodes;
@@ -30,6 +39,7 @@ DistributedNetwork::DistributedNetwork(const Network& global, Teuchos::RCP<const
     const bool ownI = owned(i), ownJ = owned(j);
     if (!ownI && !ownJ) continue;
     globalLinks_.push_back(l);
+    numCutLinks_ += ownI != ownJ;
     if (!ownI) ghosts.push_back(i);
     if (!ownJ) ghosts.push_back(j);
   }
@@ -48,11 +58,11 @@ DistributedNetwork::DistributedNetwork(const Network& global, Teuchos::RCP<const
   ghosts.erase(std::unique(ghosts.begin(), ghosts.end()), ghosts.end());
 
   overlapNodes_.resize(static_cast<size_t>(numOwned_) + ghosts.size());
-  for (LocalOrdinal k = 0; k < numOwned_; ++k) overlapNodes_[k] = firstOwned + k;
+  std::copy(ownedNodes.begin(), ownedNodes.end(), overlapNodes_.begin());
   std::copy(ghosts.begin(), ghosts.end(), overlapNodes_.begin() + numOwned_);
 
   const auto overlapIndex = [&](GlobalOrdinal g) -> LocalOrdinal {
-    if (owned(g)) return static_cast<LocalOrdinal>(g - firstOwned);
+    if (owned(g)) return localOwned_[g];
     const auto it = std::lower_bound(ghosts.begin(), ghosts.end(), g);
     return numOwned_ + static_cast<LocalOrdinal>(it - ghosts.begin());
   };
@@ -86,8 +96,7 @@ DistributedNetwork::DistributedNetwork(const Network& global, Teuchos::RCP<const
   for (size_t n = 0; n < overlapNodes_.size(); ++n)
     for (int c = 0; c < kDim; ++c) overlapDofs[kDim * n + c] = kDim * overlapNodes_[n] + c;
   overlapDofMap_ =
-      rcp(new Map(Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid(),
-                  Teuchos::ArrayView<const GlobalOrdinal>(overlapDofs), indexBase, comm_));
+      rcp(new Map(invalid, Teuchos::ArrayView<const GlobalOrdinal>(overlapDofs), indexBase, comm_));
   overlapImport_ = rcp(new Import(dofMap_, overlapDofMap_));
 }
 

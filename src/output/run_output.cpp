@@ -452,6 +452,17 @@ void RunOutput::writeSummary(const RunSummary& s) const {
             .endObject();
       json.endArray();
     }
+    json.key("partition").beginObject();
+    json.field("method", s.partition.method).field("renumbered", s.partition.renumbered);
+    json.field("cut_links", s.partition.cutLinks);
+    json.key("ranks").beginArray();
+    for (const auto& [nodes, ghosts, cut] : s.partition.ranks)
+      json.beginObject()
+          .field("nodes", nodes)
+          .field("ghosts", ghosts)
+          .field("cut_links", cut)
+          .endObject();
+    json.endArray().endObject();
     json.key("effects").beginArray();
     for (const auto& effect : s.effects) {
       json.beginObject().field("name", effect.name).field("evaluations", effect.evaluations);

@@ -394,13 +394,15 @@ void StepProblem::evalModelImpl(const MEB::InArgs<double>& inArgs,
 
 Discretization discretize(const Network& global, const Teuchos::ParameterList& effects,
                           Teuchos::RCP<const Comm> comm, const std::string& directory,
-                          const std::string& scenePath, const EffectRegistry& registry) {
+                          const std::string& scenePath, const EffectRegistry& registry,
+                          const Teuchos::ParameterList& distribution) {
   Discretization result;
   const auto plan = registry.plan(effects, global, comm, directory, scenePath, &result.warnings);
   std::vector<const Stencil*> stencils;
   for (const auto& effect : plan)
     if (effect.stencil.arity > 0) stencils.push_back(&effect.stencil);
-  result.network = std::make_unique<DistributedNetwork>(global, comm, stencils);
+  result.network = std::make_unique<DistributedNetwork>(
+      global, comm, stencils, partitionNetwork(global, distribution, comm));
   JacobianGraph graph = buildJacobianGraph(*result.network);
   auto built =
       EffectRegistry::build(plan, global, *result.network, graph, directory, &result.warnings);
@@ -411,9 +413,10 @@ Discretization discretize(const Network& global, const Teuchos::ParameterList& e
 
 Discretization discretize(const Network& global, const Teuchos::ParameterList& effects,
                           Teuchos::RCP<const Comm> comm, const std::string& directory,
-                          const std::string& scenePath) {
+                          const std::string& scenePath,
+                          const Teuchos::ParameterList& distribution) {
   return discretize(global, effects, std::move(comm), directory, scenePath,
-                    EffectRegistry::builtIn());
+                    EffectRegistry::builtIn(), distribution);
 }
 
 }  // namespace hooke

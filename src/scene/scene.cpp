@@ -8,6 +8,7 @@
 #include "hooke/io/input_file.hpp"
 #include "hooke/io/network_files.hpp"
 #include "hooke/io/parameter_text.hpp"
+#include "hooke/network/partition.hpp"
 #include "hooke/output/checkpoint.hpp"
 #include "hooke/output/run_output.hpp"
 #include "hooke/scene/structures.hpp"
@@ -573,6 +574,8 @@ Teuchos::RCP<const ParameterList> validSceneParameters() {
              "A Stratimikos list (validated by Stratimikos, Belos and Ifpack2 themselves); "
              "default: Belos Pseudo Block CG + Hooke's Block Gauss-Seidel, tolerance 1e-10 "
              "(xml-params/linear-solver/cg-block-sgs.xml)");
+  setSublist(*valid, "Distribution", *validDistributionParameters(),
+             "Which rank owns which node, and in which order each keeps its own");
   setSublist(*valid, "Output", *validOutputParameters(), "What is written, and where");
   setSublist(*valid, "Checkpoint", *validCheckpointParameters(),
              "Checkpoints to continue a run from (hooke scene.xml --restart FILE)");

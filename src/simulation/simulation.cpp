@@ -62,6 +62,21 @@ void checkSymmetry(const StepProblem& problem, const Teuchos::ParameterList& lin
   }
 }
 
+PartitionReport partitionReport(const DistributedNetwork& network) {
+  const auto& comm = *network.comm();
+  PartitionReport report;
+  report.method = network.partition().method;
+  report.renumbered = network.partition().renumbered;
+  report.cutLinks = network.partition().cutLinks;
+  const std::array<long long, 3> mine{network.numOwnedNodes(), network.numGhostNodes(),
+                                      network.numCutLinks()};
+  std::vector<long long> all(3 * comm.getSize());
+  Teuchos::gatherAll(comm, 3, mine.data(), static_cast<int>(all.size()), all.data());
+  for (int p = 0; p < comm.getSize(); ++p)
+    report.ranks.push_back({all[3 * p], all[3 * p + 1], all[3 * p + 2]});
+  return report;
+}
+
 }  // namespace
 
 Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm) : scene_(scene) {
@@ -71,7 +86,8 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm) : scen
   Discretization discretization = discretize(
       scene.network,
       sceneParams.isSublist("Effects") ? sceneParams.sublist("Effects") : Teuchos::ParameterList(),
-      comm, scene.directory, scene.path);
+      comm, scene.directory, scene.path,
+      params.isSublist("Distribution") ? params.sublist("Distribution") : Teuchos::ParameterList());
   network_ = std::move(discretization.network);
   problem_ = discretization.problem;
   const auto& effectWarnings = discretization.warnings;
@@ -174,6 +190,7 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm) : scen
   summary_.executionSpace = ExecutionSpace::name();
   summary_.nodes = scene.network.numNodes();
   summary_.links = scene.network.numLinks();
+  summary_.partition = partitionReport(*network_);
   summary_.pinned = problem_->numPinned();
   summary_.initial = invariants();
   summary_.setupSeconds = timer.seconds();

@@ -2,8 +2,10 @@
 // The network as one MPI rank sees it: the nodes it owns, the ghost nodes its links reach, and the
 // links it evaluates, with the Tpetra maps that tie them to the global problem.
 //
-// Partition: nodes are split into contiguous blocks of global index (Tpetra's uniform map), so
-// the global node order of the input is kept and outputs can be gathered in that order.
+// Partition: each rank owns the nodes a NodePartition (network/partition.hpp) gives it, in the
+// order it gives them (contiguous blocks of global index unless the scene's Distribution says
+// otherwise). Global indices are the input's node numbers whatever the partition, so outputs are
+// gathered in the input's order.
 //
 // Links: a rank evaluates every link that touches a node it owns ("owner computes"). A link cut
 // by the partition is therefore evaluated on both ranks, each writing only its own rows; no
@@ -17,6 +19,7 @@
 
 #include "hooke/core/tpetra.hpp"
 #include "hooke/network/network.hpp"
+#include "hooke/network/partition.hpp"
 #include "hooke/network/stencil.hpp"
 
 #include <Teuchos_Comm.hpp>
@@ -34,6 +37,9 @@ class DistributedNetwork {
   /// Every rank passes the same global network and stencils (the effects' groups beyond the
   /// links); each keeps only what it needs from them.
   DistributedNetwork(const Network& global, Teuchos::RCP<const Comm> comm,
+                     const std::vector<const Stencil*>& stencils, NodePartition partition);
+  /// Contiguous blocks of global index.
+  DistributedNetwork(const Network& global, Teuchos::RCP<const Comm> comm,
                      const std::vector<const Stencil*>& stencils = {});
 
   Teuchos::RCP<const Comm> comm() const { return comm_; }
@@ -48,12 +54,16 @@ class DistributedNetwork {
   LocalOrdinal numOwnedNodes() const { return numOwned_; }
 
   /// The local index of a global node if this rank owns it, else -1.
-  LocalOrdinal ownedIndex(std::int64_t node) const {
-    const GlobalOrdinal first = numOwned_ > 0 ? overlapNodes_[0] : 0;
-    return node >= first && node < first + numOwned_ ? static_cast<LocalOrdinal>(node - first) : -1;
-  }
+  LocalOrdinal ownedIndex(std::int64_t node) const { return localOwned_[node]; }
 
-  /// Global index of overlap node n (owned nodes first, in global order).
+  /// How the nodes were shared out, with this rank's cut links (those with a ghost end).
+  const NodePartition& partition() const { return partition_; }
+  long long numGhostNodes() const {
+    return static_cast<long long>(overlapNodes_.size()) - numOwned_;
+  }
+  long long numCutLinks() const { return numCutLinks_; }
+
+  /// Global index of overlap node n (owned nodes first, in the partition's order).
   const std::vector<GlobalOrdinal>& overlapNodes() const { return overlapNodes_; }
   /// Endpoints of each local link as overlap node indices.
   const std::vector<LocalOrdinal>& linkNodesHost() const { return linkNodesHost_; }
@@ -94,11 +104,15 @@ class DistributedNetwork {
 
  private:
   Teuchos::RCP<const Comm> comm_;
-  Teuchos::RCP<const Map> nodeMap_, dofMap_, overlapDofMap_;
+  Teuchos::RCP<const Map> dofMap_, overlapDofMap_;
   Teuchos::RCP<const Import> overlapImport_;
   GlobalOrdinal numGlobalNodes_ = 0;
   std::int64_t numGlobalLinks_ = 0;
   LocalOrdinal numOwned_ = 0;
+  NodePartition partition_;
+  long long numCutLinks_ = 0;
+  /// Per global node, its local index here, or -1.
+  std::vector<LocalOrdinal> localOwned_;
   std::vector<GlobalOrdinal> overlapNodes_;
   std::vector<std::int64_t> globalLinks_;
   std::vector<LocalOrdinal> linkNodesHost_;

@@ -49,6 +49,15 @@ struct RunTotals {
   void add(const StepRecord& step);
 };
 
+/// How the nodes were shared out among the ranks (Distribution).
+struct PartitionReport {
+  std::string method;  ///< "Blocks", "Coordinates" or "Graph"
+  bool renumbered = false;
+  long long cutLinks = 0;  ///< links whose ends have different owners
+  /// Per rank: owned nodes, ghost nodes, links with a ghost end.
+  std::vector<std::array<long long, 3>> ranks;
+};
+
 struct RunSummary {
   std::string scene;
   std::string commandLine;
@@ -68,6 +77,7 @@ struct RunSummary {
   int threads = 1;
   std::string executionSpace;
   long long nodes = 0, links = 0;
+  PartitionReport partition;
   std::vector<EffectCost> effects;  ///< the active effects, with their evaluation cost
   long long pinned = 0;
   double setupSeconds = 0;

@@ -171,12 +171,15 @@ struct Discretization {
 };
 
 /// `effects`: the scene's validated Scene/Effects sublist; `directory` and `scenePath` locate the
-/// effects' files and name them in messages.
+/// effects' files and name them in messages; `distribution`: the scene's Distribution list
+/// (empty: its defaults).
 Discretization discretize(const Network& global, const Teuchos::ParameterList& effects,
                           Teuchos::RCP<const Comm> comm, const std::string& directory,
-                          const std::string& scenePath, const EffectRegistry& registry);
+                          const std::string& scenePath, const EffectRegistry& registry,
+                          const Teuchos::ParameterList& distribution = Teuchos::ParameterList());
 Discretization discretize(const Network& global, const Teuchos::ParameterList& effects,
                           Teuchos::RCP<const Comm> comm, const std::string& directory,
-                          const std::string& scenePath);
+                          const std::string& scenePath,
+                          const Teuchos::ParameterList& distribution = Teuchos::ParameterList());
 
 }  // namespace hooke

@@ -305,6 +305,21 @@ Hooke:
     # Search/Method', Hooke's Tangent and Line Search apply; the linear tolerance is the Belos
     # 'Convergence Tolerance' unless 'Direction/Newton/Linear Solver/Tolerance' is given
     NOX: {}
+  # Which rank owns which node, and in which order each keeps its own
+  Distribution:
+    # Which rank owns which node: Blocks (contiguous blocks of node index, the input's order),
+    # Coordinates (Zoltan2's multi-jagged cuts of the node positions), Graph (Zoltan2 with Scotch on
+    # the link graph), Automatic (Coordinates when its cut is under 0.8 of the blocks', else Blocks;
+    # one rank: Blocks)
+    Partition: Automatic
+    # The order in which each rank keeps its own nodes (the outputs keep the input's): None
+    # (increasing node index), RCM (reverse Cuthill-McKee on the links: level by level, the order
+    # Gauss-Seidel converges best in), Hilbert (along a Hilbert curve through the positions),
+    # Automatic (RCM when the links join nodes over 4 times farther apart in the input's order than
+    # in RCM's, in geometric mean; docs/performance.md)
+    Renumber: Automatic
+    # Zoltan2's largest part over the average part (Coordinates and Graph)
+    Imbalance Tolerance: 1.05
   # What is written, and where
   Output:
     # Folder for every output file, relative to the working directory; created if needed

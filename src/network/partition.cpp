@@ -1,0 +1,324 @@
+#include "hooke/network/partition.hpp"
+
+#include <Teuchos_CommHelpers.hpp>
+#include <Teuchos_StandardParameterEntryValidators.hpp>
+#include <Tpetra_CrsGraph.hpp>
+#include <Tpetra_Map.hpp>
+#include <Zoltan2_BasicVectorAdapter.hpp>
+#include <Zoltan2_PartitioningProblem.hpp>
+#include <Zoltan2_XpetraCrsGraphAdapter.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+
+namespace hooke {
+namespace {
+
+/// Automatic takes the coordinates' partition only when it cuts clearly fewer links than the
+/// blocks: a network numbered along its geometry keeps its blocks (and its results, bit for bit).
+constexpr double kClearlyFewerCuts = 0.8;
+/// Automatic renumbers when the links among a rank's nodes join nodes that lie, in geometric
+/// mean, more than this many times farther apart in the input's order than in RCM's: a lattice
+/// in its natural order is nearer than RCM's levels (it keeps its order, and its results); a
+/// shuffled lattice is 9 (12³) to 52 (40³) times farther.
+constexpr double kClearlyFarther = 4;
+constexpr int kHilbertBits = 21;  // three coordinates in one 63-bit key
+
+std::vector<GlobalOrdinal> blockStarts(GlobalOrdinal n, int ranks) {
+  std::vector<GlobalOrdinal> starts(ranks + 1, 0);
+  for (int p = 0; p < ranks; ++p) starts[p + 1] = starts[p] + n / ranks + (p < n % ranks ? 1 : 0);
+  return starts;
+}
+
+long long cutLinks(const Network& global, const std::vector<int>& owner) {
+  long long cut = 0;
+  for (std::int64_t l = 0; l < global.numLinks(); ++l)
+    cut += owner[global.linkNodes[2 * l]] != owner[global.linkNodes[2 * l + 1]];
+  return cut;
+}
+
+std::vector<int> blockOwners(GlobalOrdinal n, int ranks) {
+  const auto starts = blockStarts(n, ranks);
+  std::vector<int> owner(n);
+  for (int p = 0; p < ranks; ++p)
+    std::fill(owner.begin() + starts[p], owner.begin() + starts[p + 1], p);
+  return owner;
+}
+
+/// Zoltan2 is given the uniform blocks (each rank its block's coordinates or rows of the link
+/// graph); the parts come back per block and are summed into one owner array on every rank.
+std::vector<int> zoltanOwners(const Network& global, const Teuchos::RCP<const Comm>& comm,
+                              bool graph, double imbalance) {
+  const int ranks = comm->getSize();
+  const GlobalOrdinal n = global.numNodes();
+  const auto starts = blockStarts(n, ranks);
+  const GlobalOrdinal first = starts[comm->getRank()];
+  const auto count = static_cast<LocalOrdinal>(starts[comm->getRank() + 1] - first);
+  std::vector<GlobalOrdinal> ids(count);
+  std::iota(ids.begin(), ids.end(), first);
+
+  Teuchos::ParameterList params("Zoltan2");
+  params.set("num_global_parts", ranks);
+  params.set("imbalance_tolerance", imbalance);
+  std::vector<int> mine(n, 0);
+  const auto collect = [&](const int* parts) {
+    for (LocalOrdinal k = 0; k < count; ++k) mine[first + k] = parts[k];
+  };
+  if (graph) {
+    const auto map = Teuchos::rcp(new Map(n, count, 0, comm));
+    std::vector<std::vector<GlobalOrdinal>> rows(count);
+    for (std::int64_t l = 0; l < global.numLinks(); ++l) {
+      const GlobalOrdinal i = global.linkNodes[2 * l], j = global.linkNodes[2 * l + 1];
+      if (i >= first && i < first + count) rows[i - first].push_back(j);
+      if (j >= first && j < first + count) rows[j - first].push_back(i);
+    }
+    std::vector<size_t> lengths(count);
+    for (LocalOrdinal k = 0; k < count; ++k) {
+      auto& row = rows[k];
+      std::sort(row.begin(), row.end());
+      row.erase(std::unique(row.begin(), row.end()), row.end());
+      lengths[k] = row.size();
+    }
+    const auto adjacency =
+        Teuchos::rcp(new CrsGraph(map, Teuchos::ArrayView<const size_t>(lengths)));
+    for (LocalOrdinal k = 0; k < count; ++k)
+      adjacency->insertGlobalIndices(first + k, Teuchos::ArrayView<const GlobalOrdinal>(rows[k]));
+    adjacency->fillComplete();
+    using Adapter = Zoltan2::XpetraCrsGraphAdapter<CrsGraph>;
+    Adapter adapter(Teuchos::rcp_implicit_cast<const CrsGraph>(adjacency));
+    params.set("algorithm", "scotch");
+    Zoltan2::PartitioningProblem<Adapter> problem(&adapter, &params, comm);
+    // Scotch seeds its generator from the clock unless told otherwise: the same run would cut
+    // differently each time.
+    Zoltan2::SCOTCH_randomSeed(1);
+    Zoltan2::SCOTCH_randomReset();
+    problem.solve();
+    collect(problem.getSolution().getPartListView());
+  } else {
+    using Adapter =
+        Zoltan2::BasicVectorAdapter<Zoltan2::BasicUserTypes<double, LocalOrdinal, GlobalOrdinal>>;
+    const double* x = global.positions.data() + 3 * first;
+    Adapter adapter(count, ids.data(), x, x + 1, global.dimension == 3 ? x + 2 : nullptr, 3, 3, 3);
+    params.set("algorithm", "multijagged");
+    Zoltan2::PartitioningProblem<Adapter> problem(&adapter, &params, comm);
+    problem.solve();
+    collect(problem.getSolution().getPartListView());
+  }
+  std::vector<int> owner(n, 0);
+  Teuchos::reduceAll(*comm, Teuchos::REDUCE_SUM, static_cast<int>(n), mine.data(), owner.data());
+  return owner;
+}
+
+/// Skilling's transposed Hilbert index ("Programming the Hilbert curve", AIP Conf. Proc. 707,
+/// 2004), its bits interleaved into one key: nodes sorted by it are near in memory where they are
+/// near in space.
+std::uint64_t hilbertKey(std::array<std::uint32_t, 3> x) {
+  const std::uint32_t top = 1u << (kHilbertBits - 1);
+  for (std::uint32_t q = top; q > 1; q >>= 1) {
+    const std::uint32_t p = q - 1;
+    for (int i = 0; i < 3; ++i) {
+      if (x[i] & q) {
+        x[0] ^= p;
+      } else {
+        const std::uint32_t t = (x[0] ^ x[i]) & p;
+        x[0] ^= t;
+        x[i] ^= t;
+      }
+    }
+  }
+  for (int i = 1; i < 3; ++i) x[i] ^= x[i - 1];
+  std::uint32_t t = 0;
+  for (std::uint32_t q = top; q > 1; q >>= 1)
+    if (x[2] & q) t ^= q - 1;
+  for (auto& c : x) c ^= t;
+  std::uint64_t key = 0;
+  for (int b = kHilbertBits - 1; b >= 0; --b)
+    for (const auto c : x) key = (key << 1) | ((c >> b) & 1u);
+  return key;
+}
+
+std::vector<GlobalOrdinal> alongHilbertCurve(const Network& global,
+                                             std::vector<GlobalOrdinal> nodes) {
+  std::array<double, 3> lo, span;
+  for (int c = 0; c < 3; ++c) {
+    double low = INFINITY, high = -INFINITY;
+    for (GlobalOrdinal k = 0; k < global.numNodes(); ++k) {
+      low = std::min(low, global.positions[3 * k + c]);
+      high = std::max(high, global.positions[3 * k + c]);
+    }
+    lo[c] = low;
+    span[c] = high > low ? high - low : 1;
+  }
+  const double cells = static_cast<double>((1u << kHilbertBits) - 1);
+  std::vector<std::pair<std::uint64_t, GlobalOrdinal>> keyed(nodes.size());
+  for (size_t a = 0; a < nodes.size(); ++a) {
+    std::array<std::uint32_t, 3> cell;
+    for (int c = 0; c < 3; ++c)
+      cell[c] = static_cast<std::uint32_t>(
+          std::clamp((global.positions[3 * nodes[a] + c] - lo[c]) / span[c], 0.0, 1.0) * cells);
+    keyed[a] = {hilbertKey(cell), nodes[a]};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  for (size_t a = 0; a < nodes.size(); ++a) nodes[a] = keyed[a].second;
+  return nodes;
+}
+
+/// Reverse Cuthill-McKee on the links among `nodes` (this rank's): breadth first from a
+/// pseudo-peripheral node of each component, neighbours by increasing degree, then reversed.
+/// Level by level, as a lattice's natural order goes plane by plane, which is what a
+/// Gauss-Seidel sweep converges best in.
+std::vector<GlobalOrdinal> reverseCuthillMcKee(const Network& global, const std::vector<int>& owner,
+                                               int rank, const std::vector<GlobalOrdinal>& nodes) {
+  const auto count = static_cast<std::int64_t>(nodes.size());
+  std::vector<std::int64_t> place(global.numNodes(), -1);
+  for (std::int64_t a = 0; a < count; ++a) place[nodes[a]] = a;
+  std::vector<std::int64_t> start(count + 1, 0), adjacent;
+  const auto local = [&](std::int64_t l, int end) { return place[global.linkNodes[2 * l + end]]; };
+  for (std::int64_t l = 0; l < global.numLinks(); ++l)
+    if (owner[global.linkNodes[2 * l]] == rank && owner[global.linkNodes[2 * l + 1]] == rank) {
+      ++start[local(l, 0) + 1];
+      ++start[local(l, 1) + 1];
+    }
+  for (std::int64_t a = 0; a < count; ++a) start[a + 1] += start[a];
+  adjacent.resize(start[count]);
+  std::vector<std::int64_t> next(start.begin(), start.end() - 1);
+  for (std::int64_t l = 0; l < global.numLinks(); ++l)
+    if (owner[global.linkNodes[2 * l]] == rank && owner[global.linkNodes[2 * l + 1]] == rank) {
+      adjacent[next[local(l, 0)]++] = local(l, 1);
+      adjacent[next[local(l, 1)]++] = local(l, 0);
+    }
+  const auto degree = [&](std::int64_t a) { return start[a + 1] - start[a]; };
+  std::vector<std::int64_t> order, level(count, -1);
+  order.reserve(count);
+  // Breadth first from `root` over the unvisited nodes, appending to order; returns where this
+  // search began in it. With `probe`, the levels are reset afterwards.
+  const auto search = [&](std::int64_t root, bool probe) {
+    const size_t begin = order.size();
+    order.push_back(root);
+    level[root] = 0;
+    for (size_t q = begin; q < order.size(); ++q) {
+      const std::int64_t a = order[q];
+      const size_t first = order.size();
+      for (std::int64_t e = start[a]; e < start[a + 1]; ++e)
+        if (level[adjacent[e]] < 0) {
+          level[adjacent[e]] = level[a] + 1;
+          order.push_back(adjacent[e]);
+        }
+      std::stable_sort(order.begin() + first, order.end(),
+                       [&](std::int64_t u, std::int64_t v) { return degree(u) < degree(v); });
+    }
+    if (probe) {
+      // The last level's node of least degree: farther from everything than root was.
+      std::int64_t far = order.back();
+      for (size_t q = begin; q < order.size(); ++q)
+        if (level[order[q]] == level[order.back()] && degree(order[q]) < degree(far))
+          far = order[q];
+      for (size_t q = begin; q < order.size(); ++q) level[order[q]] = -1;
+      order.resize(begin);
+      return far;
+    }
+    return root;
+  };
+  for (std::int64_t a = 0; a < count; ++a) {
+    if (level[a] >= 0) continue;
+    std::int64_t root = a;
+    for (int probe = 0; probe < 2; ++probe) root = search(root, true);
+    search(root, false);
+  }
+  std::vector<GlobalOrdinal> result(count);
+  for (std::int64_t q = 0; q < count; ++q) result[count - 1 - q] = nodes[order[q]];
+  return result;
+}
+
+/// Over the links between this rank's own nodes: the sum of log2(1 + the distance of their ends
+/// in `order`), and their number.
+std::array<double, 2> logDistances(const Network& global, const std::vector<int>& owner, int rank,
+                                   const std::vector<GlobalOrdinal>& order) {
+  std::vector<std::int64_t> place(global.numNodes(), -1);
+  for (size_t a = 0; a < order.size(); ++a) place[order[a]] = static_cast<std::int64_t>(a);
+  std::array<double, 2> sum{0, 0};
+  for (std::int64_t l = 0; l < global.numLinks(); ++l) {
+    const auto i = global.linkNodes[2 * l], j = global.linkNodes[2 * l + 1];
+    if (owner[i] != rank || owner[j] != rank) continue;
+    sum[0] += std::log2(1.0 + static_cast<double>(std::abs(place[i] - place[j])));
+    sum[1] += 1;
+  }
+  return sum;
+}
+
+}  // namespace
+
+Teuchos::RCP<const Teuchos::ParameterList> validDistributionParameters() {
+  auto valid = Teuchos::rcp(new Teuchos::ParameterList("Distribution"));
+  Teuchos::setStringToIntegralParameter<int>(
+      "Partition", "Automatic",
+      "Which rank owns which node: Blocks (contiguous blocks of node index, the input's order), "
+      "Coordinates (Zoltan2's multi-jagged cuts of the node positions), Graph (Zoltan2 with "
+      "Scotch on the link graph), Automatic (Coordinates when its cut is under 0.8 of the "
+      "blocks', else Blocks; one rank: Blocks)",
+      Teuchos::tuple<std::string>("Automatic", "Blocks", "Coordinates", "Graph"), valid.get());
+  Teuchos::setStringToIntegralParameter<int>(
+      "Renumber", "Automatic",
+      "The order in which each rank keeps its own nodes (the outputs keep the input's): None "
+      "(increasing node index), RCM (reverse Cuthill-McKee on the links: level by level, the "
+      "order Gauss-Seidel converges best in), Hilbert (along a Hilbert curve through the "
+      "positions), Automatic (RCM when the links join nodes over 4 times farther apart in the "
+      "input's order than in RCM's, in geometric mean; docs/performance.md)",
+      Teuchos::tuple<std::string>("Automatic", "None", "RCM", "Hilbert"), valid.get());
+  valid->set("Imbalance Tolerance", 1.05,
+             "Zoltan2's largest part over the average part (Coordinates and Graph)",
+             Teuchos::rcp(new Teuchos::EnhancedNumberValidator<double>(1.0, 10.0, 0.01)));
+  return valid;
+}
+
+NodePartition blockPartition(GlobalOrdinal numNodes, const Comm& comm) {
+  const auto starts = blockStarts(numNodes, comm.getSize());
+  NodePartition result;
+  result.owned.resize(starts[comm.getRank() + 1] - starts[comm.getRank()]);
+  std::iota(result.owned.begin(), result.owned.end(), starts[comm.getRank()]);
+  return result;
+}
+
+NodePartition partitionNetwork(const Network& global, const Teuchos::ParameterList& distribution,
+                               const Teuchos::RCP<const Comm>& comm) {
+  Teuchos::ParameterList list(distribution);
+  list.validateParametersAndSetDefaults(*validDistributionParameters());
+  const auto partition = list.get<std::string>("Partition");
+  const auto renumber = list.get<std::string>("Renumber");
+  const double imbalance = list.get<double>("Imbalance Tolerance");
+  const int ranks = comm->getSize(), rank = comm->getRank();
+
+  NodePartition result;
+  std::vector<int> owner = blockOwners(global.numNodes(), ranks);
+  result.cutLinks = cutLinks(global, owner);
+  if (ranks > 1 && partition != "Blocks") {
+    auto shaped = zoltanOwners(global, comm, partition == "Graph", imbalance);
+    const long long cut = cutLinks(global, shaped);
+    if (partition != "Automatic" || cut < kClearlyFewerCuts * result.cutLinks) {
+      owner = std::move(shaped);
+      result.cutLinks = cut;
+      result.method = partition == "Graph" ? "Graph" : "Coordinates";
+    }
+  }
+  for (GlobalOrdinal k = 0; k < global.numNodes(); ++k)
+    if (owner[k] == rank) result.owned.push_back(k);
+  if (renumber == "None") return result;
+  auto renumbered = renumber == "Hilbert" ? alongHilbertCurve(global, result.owned)
+                                          : reverseCuthillMcKee(global, owner, rank, result.owned);
+  if (renumber == "Automatic") {
+    const auto input = logDistances(global, owner, rank, result.owned);
+    const auto rcm = logDistances(global, owner, rank, renumbered);
+    const std::array<double, 3> mine{input[0], rcm[0], input[1]};
+    std::array<double, 3> sums{};
+    Teuchos::reduceAll(*comm, Teuchos::REDUCE_SUM, 3, mine.data(), sums.data());
+    if (sums[2] == 0 || sums[0] - sums[1] <= std::log2(kClearlyFarther) * sums[2]) return result;
+  }
+  result.owned = std::move(renumbered);
+  result.renumbered = true;
+  return result;
+}
+
+}  // namespace hooke
