@@ -56,17 +56,21 @@ NOX::StatusTest::StatusType NodeUpdateTest::checkStatus(const NOX::Solver::Gener
   if (!(solver.getSolutionGroup().getNormF() < counters_->firstResidual)) return status_;
   const double step = lineSearch->getStepSize();
   if (!(step > 0)) return status_;
-  const auto x = tpetra(solver.getSolutionGroup().getX());
-  const auto previous = tpetra(solver.getPreviousSolutionGroup().getX());
-  const auto X = Kokkos::subview(x->getLocalViewDevice(Tpetra::Access::ReadOnly), Kokkos::ALL(), 0);
+  if (movedWithin(*tpetra(solver.getSolutionGroup().getX()),
+                  *tpetra(solver.getPreviousSolutionGroup().getX()), step, utol_ * length_))
+    status_ = NOX::StatusTest::Converged;
+  return status_;
+}
+
+bool movedWithin(const Vector& x, const Vector& previous, double step, double reach) {
+  const auto X = Kokkos::subview(x.getLocalViewDevice(Tpetra::Access::ReadOnly), Kokkos::ALL(), 0);
   const auto P =
-      Kokkos::subview(previous->getLocalViewDevice(Tpetra::Access::ReadOnly), Kokkos::ALL(), 0);
-  const double reach = utol_ * length_;
+      Kokkos::subview(previous.getLocalViewDevice(Tpetra::Access::ReadOnly), Kokkos::ALL(), 0);
   constexpr double kRoundoff = 16 * std::numeric_limits<double>::epsilon();
   int local = 0;
   // |X - P| = step |d|: compared as such, so that no division by a small step amplifies it.
   Kokkos::parallel_reduce(
-      "hooke::NodeUpdateTest", Kokkos::RangePolicy<ExecutionSpace>(0, X.extent(0) / kDim),
+      "hooke::movedWithin", Kokkos::RangePolicy<ExecutionSpace>(0, X.extent(0) / kDim),
       KOKKOS_LAMBDA(const LocalOrdinal k, int& moved) {
         double change = 0, position = 0;
         for (int a = 0; a < kDim; ++a) {
@@ -79,9 +83,8 @@ NOX::StatusTest::StatusType NodeUpdateTest::checkStatus(const NOX::Solver::Gener
       },
       local);
   int global = 0;
-  Teuchos::reduceAll(*x->getMap()->getComm(), Teuchos::REDUCE_SUM, local, Teuchos::outArg(global));
-  if (global == 0) status_ = NOX::StatusTest::Converged;
-  return status_;
+  Teuchos::reduceAll(*x.getMap()->getComm(), Teuchos::REDUCE_SUM, local, Teuchos::outArg(global));
+  return global == 0;
 }
 
 std::ostream& NodeUpdateTest::print(std::ostream& stream, int indent) const {

@@ -1,6 +1,7 @@
 #include "hooke/solvers/newton_strategies.hpp"
 
 #include "hooke/core/collective.hpp"
+#include "hooke/solvers/convergence_tests.hpp"
 
 #include <NOX_Abstract_Group.H>
 #include <NOX_Abstract_Vector.H>
@@ -19,8 +20,6 @@
 namespace hooke {
 
 namespace {
-/// Full steps a solve may take on an energy and residual both at round-off.
-constexpr int kWatchdogSteps = 5;
 constexpr double kArmijo = 1e-4;  // the sufficient-decrease fraction of the line search
 // Full steps a watchdog phase may take before E must have fallen below where it began.
 constexpr int kRelaxedSteps = 8;
@@ -265,17 +264,17 @@ bool TangentPolicyDirection::compute(NOX::Abstract::Vector& dir, NOX::Abstract::
   // dt: docs/robustness.md, "Capped Krylov solves"). Where the indefinite solver is direct
   // (small networks), the same J is solved by it instead, and, once that happened, first for
   // the rest of the solve, since the Krylov solves of the next iterations cap too.
-  std::string failure;
-  if (counters_->directFirst) {
+  const auto indefinite = [&](bool projected) {
     ++counters_->indefiniteSolves;
-    failure = solve(dir, grp, projectedFirst, true);
-  }
+    return solve(dir, grp, projected, true);
+  };
+  std::string failure;
+  if (counters_->directFirst) failure = indefinite(projectedFirst);
   if (!counters_->directFirst || !failure.empty()) {
     failure = solve(dir, grp, projectedFirst, false);
     if (failure.empty() && capped_ && indefiniteDirect_) {
       const auto inexact = dir.clone();
-      ++counters_->indefiniteSolves;
-      if (solve(dir, grp, projectedFirst, true).empty()) {
+      if (indefinite(projectedFirst).empty()) {
         counters_->directFirst = true;
       } else {
         dir = *inexact;
@@ -286,9 +285,8 @@ bool TangentPolicyDirection::compute(NOX::Abstract::Vector& dir, NOX::Abstract::
   // The exact tangent failed its Krylov solve: solve the same J by a method that takes
   // indefinite matrices, before giving up quadratic convergence for the projected tangent.
   if (!failure.empty() && !projectedFirst && indefiniteFactory_ && counters_->indefiniteAllowed) {
-    ++counters_->indefiniteSolves;
     const std::string krylov = failure;
-    failure = solve(dir, grp, false, true);
+    failure = indefinite(false);
     if (!failure.empty()) failure = krylov + "; then, solved as indefinite, " + failure;
   }
   if (!failure.empty() && policy_ == TangentPolicy::OnDemand) {
@@ -370,20 +368,16 @@ bool EnergyLineSearch::search(NOX::Abstract::Group& grp, double& step,
     if (std::isfinite(r)) {
       const double phi = useEnergy ? energy(grp) : 0.5 * r * r;
       if (phi <= phi0 + alpha * step * slope) return true;
-      // An energy change below round-off says nothing; then the residual decides. Its 2-norm
-      // can be round-off too, where stiff nodes dominate it (a 1e12 penalty leaves ~1e-8 that
-      // no step removes) while other nodes are still far from converged: a full step that
-      // does not double it is then taken, a few times a solve (a watchdog; the convergence
-      // test, node by node, decides when to stop). Without an energy, a residual that has
-      // fallen by kFallen since the solve began is taken to be there.
+      // An energy change below round-off says nothing; then the residual decides, and where
+      // it is at round-off too, roundoffWatchdog (the convergence test, node by node, decides
+      // when to stop). Without an energy, a residual that has fallen by kFallen since the
+      // solve began is taken to be there.
       const bool energyAtRoundoff =
           useEnergy && std::abs(phi - phi0) <= 1e-12 * (std::abs(phi) + std::abs(phi0));
       if (energyAtRoundoff && r < (1 - alpha * step) * r0) return true;
       if ((energyAtRoundoff || (!useEnergy && r0 <= kFallen * counters_->firstResidual)) &&
-          k == 0 && r <= 2 * r0 && counters_->watchdogSteps < kWatchdogSteps) {
-        ++counters_->watchdogSteps;
+          k == 0 && roundoffWatchdog(r, r0, counters_->watchdogSteps))
         return true;
-      }
       if (mayRelax && useEnergy && k == 0) {
         watch_ = old.clone(NOX::DeepCopy);
         watchDirection_ = dir.clone(NOX::DeepCopy);

@@ -1,9 +1,9 @@
 #include "hooke/solvers/trust_region.hpp"
 
 #include "hooke/problem/step_problem.hpp"
+#include "hooke/solvers/convergence_tests.hpp"
 
 #include <Kokkos_Timer.hpp>
-#include <Teuchos_CommHelpers.hpp>
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_Vector.hpp>
 
@@ -17,7 +17,6 @@ namespace {
 constexpr int kMaxKrylov = 1000;        // CG iterations per trust-region iteration
 constexpr double kLinearFloor = 1e-10;  // the tightest relative CG residual asked for
 constexpr double kAccept = 1e-4;        // the smallest actual / predicted decrease taken
-constexpr int kWatchdogSteps = 5;       // steps taken at round-off without a decrease
 }  // namespace
 
 void absoluteRowSums(const CrsMatrix& jacobian, Vector& w) {
@@ -43,24 +42,6 @@ TrustRegionSolver::TrustRegionSolver(const StepProblem& problem, Teuchos::RCP<Cr
       utol_(utol),
       length_(length),
       maxIterations_(maxIterations) {}
-
-bool TrustRegionSolver::small(const Vector& x, const Vector& s) const {
-  const auto X = x.getLocalViewHost(Tpetra::Access::ReadOnly);
-  const auto S = s.getLocalViewHost(Tpetra::Access::ReadOnly);
-  constexpr double kRoundoff = 16 * std::numeric_limits<double>::epsilon();
-  int moved = 0;
-  for (size_t k = 0; k < X.extent(0) / kDim; ++k) {
-    double change = 0, position = 0;
-    for (int a = 0; a < kDim; ++a) {
-      change += S(kDim * k + a, 0) * S(kDim * k + a, 0);
-      position += X(kDim * k + a, 0) * X(kDim * k + a, 0);
-    }
-    if (!(std::sqrt(change) <= utol_ * length_ + kRoundoff * std::sqrt(position))) ++moved;
-  }
-  int global = 0;
-  Teuchos::reduceAll(*x.getMap()->getComm(), Teuchos::REDUCE_SUM, moved, Teuchos::outArg(global));
-  return global == 0;
-}
 
 NewtonReport TrustRegionSolver::solve(Vector& x) const {
   NewtonReport report;
@@ -146,9 +127,8 @@ NewtonReport TrustRegionSolver::solve(Vector& x) const {
     // nodes hold ||r|| at their round-off while others are still far from the root).
     const bool roundoff =
         std::abs(actual) <= 1e-12 * (std::abs(energy) + std::abs(trialEnergy)) || !(predicted > 0);
-    const bool watched = roundoff && !(trialNorm < rNorm) && trialNorm <= 2 * rNorm &&
-                         watchdogSteps < kWatchdogSteps;
-    if (watched) ++watchdogSteps;
+    const bool watched =
+        roundoff && !(trialNorm < rNorm) && roundoffWatchdog(trialNorm, rNorm, watchdogSteps);
     const double rho = roundoff ? (trialNorm < rNorm || watched ? 1.0 : 0.0) : actual / predicted;
     const bool finite = std::isfinite(trialEnergy) && std::isfinite(trialNorm);
     if (!finite || (!roundoff && rho < 0.25))
@@ -161,7 +141,8 @@ NewtonReport TrustRegionSolver::solve(Vector& x) const {
     // tightly solved Newton correction inside the region that moves no node by more than the
     // tolerance ends the solve (at coordinates of 100, near_coincident's trust region reached
     // |r| 7e-16 and shrank to round-off without passing the residual test).
-    if (utol_ > 0 && finite && solved && eta <= kLinearFloor && trialNorm < r0 && small(trial, s)) {
+    if (utol_ > 0 && finite && solved && eta <= kLinearFloor && trialNorm < r0 &&
+        movedWithin(trial, x, 1.0, utol_ * length_)) {
       Tpetra::deep_copy(x, trial);
       Tpetra::deep_copy(r, rTrial);
       report.residualNorms.push_back(trialNorm);

@@ -13,6 +13,23 @@ namespace hooke {
 
 struct NewtonCounters;
 
+/// Whether the move from `previous` to `x` is, at every node k, at most
+/// step * (reach + 16 eps |x_k|): the update test's bound (reach = Update Tolerance x the
+/// network's link length), shared by Newton and the trust region. Collective.
+bool movedWithin(const Vector& x, const Vector& previous, double step, double reach);
+
+/// Full steps a solve may take while both the energy and the residual are at round-off.
+constexpr int kRoundoffWatchdogSteps = 5;
+/// Where a step's energy change is at round-off, the residual norm is what judges it; but stiff
+/// nodes hold ||r|| at their own round-off while others are still far from the root (a 1e12
+/// penalty leaves ~1e-8 that no step removes). So a step from `current` to `trial` that does
+/// not double it is taken anyway, a few times a solve: true if so, and counted in `taken`.
+inline bool roundoffWatchdog(double trial, double current, int& taken) {
+  if (!(trial <= 2 * current) || taken >= kRoundoffWatchdogSteps) return false;
+  ++taken;
+  return true;
+}
+
 /// Converged when StepProblem::convergenceRatio is at most 1: at every free node, |r_k| within
 /// rtol of the size of the terms it is made of. Also checked at Newton's starting point, so a
 /// step that starts at its root is accepted as it is.

@@ -35,9 +35,6 @@ class TrustRegionSolver {
  private:
   const StepProblem& problem_;
   Teuchos::RCP<CrsMatrix> jacobian_;
-  /// Whether the correction s moves no node k by more than utol length + 16 eps |x_k|.
-  bool small(const Vector& x, const Vector& s) const;
-
   double rtol_, utol_, length_;
   int maxIterations_;
 };
