@@ -29,8 +29,12 @@ DistributedNetwork::DistributedNetwork(const Network& global, Teuchos::RCP<const
   std::vector<GlobalOrdinal> ownedDofs(kDim * ownedNodes.size());
   for (size_t k = 0; k < ownedNodes.size(); ++k)
     for (int c = 0; c < kDim; ++c) ownedDofs[kDim * k + c] = kDim * ownedNodes[k] + c;
-  dofMap_ =
-      rcp(new Map(invalid, Teuchos::ArrayView<const GlobalOrdinal>(ownedDofs), indexBase, comm_));
+  // Blocks of index in their order keep the contiguous map (and Tpetra's fast paths for it).
+  const bool blocks = partition_.method == "Blocks" && !partition_.renumbered;
+  dofMap_ = blocks ? rcp(new Map(static_cast<Tpetra::global_size_t>(kDim * numGlobalNodes_),
+                                 ownedDofs.size(), indexBase, comm_))
+                   : rcp(new Map(invalid, Teuchos::ArrayView<const GlobalOrdinal>(ownedDofs),
+                                 indexBase, comm_));
 
   std::vector<GlobalOrdinal> ghosts;
   const auto& ends = global.linkNodes;
