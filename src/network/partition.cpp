@@ -1,6 +1,10 @@
 #include "hooke/network/partition.hpp"
 
+#include "hooke/core/collective.hpp"
+
+#include <mpi.h>
 #include <Teuchos_CommHelpers.hpp>
+#include <Teuchos_DefaultMpiComm.hpp>
 #include <Teuchos_StandardParameterEntryValidators.hpp>
 #include <Tpetra_CrsGraph.hpp>
 #include <Tpetra_Map.hpp>
@@ -48,10 +52,10 @@ std::vector<int> blockOwners(GlobalOrdinal n, int ranks) {
   return owner;
 }
 
-/// Zoltan2 is given the uniform blocks (each rank its block's coordinates or rows of the link
-/// graph); the parts come back per block and are summed into one owner array on every rank.
-std::vector<int> zoltanOwners(const Network& global, const Teuchos::RCP<const Comm>& comm,
-                              bool graph, double imbalance) {
+/// Zoltan2's multi-jagged cuts, given the uniform blocks (each rank its block's coordinates);
+/// the parts come back per block and are summed into one owner array on every rank.
+std::vector<int> coordinateOwners(const Network& global, const Teuchos::RCP<const Comm>& comm,
+                                  double imbalance) {
   const int ranks = comm->getSize();
   const GlobalOrdinal n = global.numNodes();
   const auto starts = blockStarts(n, ranks);
@@ -59,56 +63,72 @@ std::vector<int> zoltanOwners(const Network& global, const Teuchos::RCP<const Co
   const auto count = static_cast<LocalOrdinal>(starts[comm->getRank() + 1] - first);
   std::vector<GlobalOrdinal> ids(count);
   std::iota(ids.begin(), ids.end(), first);
-
+  // Relative to the network's lowest corner: far from the origin (coordinates of 1e9) the
+  // cuts lose the digits that balance them.
+  std::array<double, 3> low{INFINITY, INFINITY, INFINITY};
+  for (GlobalOrdinal k = 0; k < n; ++k)
+    for (int c = 0; c < 3; ++c) low[c] = std::min(low[c], global.positions[3 * k + c]);
+  std::vector<double> shifted(3 * static_cast<size_t>(count));
+  for (LocalOrdinal k = 0; k < count; ++k)
+    for (int c = 0; c < 3; ++c) shifted[3 * k + c] = global.positions[3 * (first + k) + c] - low[c];
+  using Adapter =
+      Zoltan2::BasicVectorAdapter<Zoltan2::BasicUserTypes<double, LocalOrdinal, GlobalOrdinal>>;
+  const double* x = shifted.data();
+  Adapter adapter(count, ids.data(), x, x + 1, global.dimension == 3 ? x + 2 : nullptr, 3, 3, 3);
   Teuchos::ParameterList params("Zoltan2");
+  params.set("algorithm", "multijagged");
   params.set("num_global_parts", ranks);
   params.set("imbalance_tolerance", imbalance);
-  std::vector<int> mine(n, 0);
-  const auto collect = [&](const int* parts) {
-    for (LocalOrdinal k = 0; k < count; ++k) mine[first + k] = parts[k];
-  };
-  if (graph) {
-    const auto map = Teuchos::rcp(new Map(n, count, 0, comm));
-    std::vector<std::vector<GlobalOrdinal>> rows(count);
+  Zoltan2::PartitioningProblem<Adapter> problem(&adapter, &params, comm);
+  problem.solve();
+  std::vector<int> mine(n, 0), owner(n, 0);
+  const int* parts = problem.getSolution().getPartListView();
+  for (LocalOrdinal k = 0; k < count; ++k) mine[first + k] = parts[k];
+  Teuchos::reduceAll(*comm, Teuchos::REDUCE_SUM, static_cast<int>(n), mine.data(), owner.data());
+  return owner;
+}
+
+/// Zoltan2 + Scotch on the whole link graph, on rank 0 alone (every rank holds the network),
+/// the parts then broadcast: spread over 4 ranks, Debian's threaded PT-Scotch now and then
+/// crashed Open MPI's finalize and once hung (an adversarial review).
+std::vector<int> graphOwners(const Network& global, const Teuchos::RCP<const Comm>& comm,
+                             double imbalance) {
+  const GlobalOrdinal n = global.numNodes();
+  std::vector<int> owner(n, 0);
+  onRootOrThrow(*comm, [&] {
+    const auto self = Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_SELF));
+    std::vector<std::vector<GlobalOrdinal>> rows(n);
     for (std::int64_t l = 0; l < global.numLinks(); ++l) {
-      const GlobalOrdinal i = global.linkNodes[2 * l], j = global.linkNodes[2 * l + 1];
-      if (i >= first && i < first + count) rows[i - first].push_back(j);
-      if (j >= first && j < first + count) rows[j - first].push_back(i);
+      rows[global.linkNodes[2 * l]].push_back(global.linkNodes[2 * l + 1]);
+      rows[global.linkNodes[2 * l + 1]].push_back(global.linkNodes[2 * l]);
     }
-    std::vector<size_t> lengths(count);
-    for (LocalOrdinal k = 0; k < count; ++k) {
-      auto& row = rows[k];
-      std::sort(row.begin(), row.end());
-      row.erase(std::unique(row.begin(), row.end()), row.end());
-      lengths[k] = row.size();
+    std::vector<size_t> lengths(n);
+    for (GlobalOrdinal k = 0; k < n; ++k) {
+      std::sort(rows[k].begin(), rows[k].end());
+      rows[k].erase(std::unique(rows[k].begin(), rows[k].end()), rows[k].end());
+      lengths[k] = rows[k].size();
     }
-    const auto adjacency =
-        Teuchos::rcp(new CrsGraph(map, Teuchos::ArrayView<const size_t>(lengths)));
-    for (LocalOrdinal k = 0; k < count; ++k)
-      adjacency->insertGlobalIndices(first + k, Teuchos::ArrayView<const GlobalOrdinal>(rows[k]));
+    const auto adjacency = Teuchos::rcp(
+        new CrsGraph(Teuchos::rcp(new Map(n, 0, self)), Teuchos::ArrayView<const size_t>(lengths)));
+    for (GlobalOrdinal k = 0; k < n; ++k)
+      adjacency->insertGlobalIndices(k, Teuchos::ArrayView<const GlobalOrdinal>(rows[k]));
     adjacency->fillComplete();
     using Adapter = Zoltan2::XpetraCrsGraphAdapter<CrsGraph>;
     Adapter adapter(Teuchos::rcp_implicit_cast<const CrsGraph>(adjacency));
+    Teuchos::ParameterList params("Zoltan2");
     params.set("algorithm", "scotch");
-    Zoltan2::PartitioningProblem<Adapter> problem(&adapter, &params, comm);
-    // Scotch seeds its generator from the clock unless told otherwise: the same run would cut
-    // differently each time.
+    params.set("num_global_parts", comm->getSize());
+    params.set("imbalance_tolerance", imbalance);
+    Zoltan2::PartitioningProblem<Adapter> problem(&adapter, &params,
+                                                  Teuchos::rcp_implicit_cast<const Comm>(self));
+    // Scotch seeds its generator from the clock unless told otherwise.
     Zoltan2::SCOTCH_randomSeed(1);
     Zoltan2::SCOTCH_randomReset();
     problem.solve();
-    collect(problem.getSolution().getPartListView());
-  } else {
-    using Adapter =
-        Zoltan2::BasicVectorAdapter<Zoltan2::BasicUserTypes<double, LocalOrdinal, GlobalOrdinal>>;
-    const double* x = global.positions.data() + 3 * first;
-    Adapter adapter(count, ids.data(), x, x + 1, global.dimension == 3 ? x + 2 : nullptr, 3, 3, 3);
-    params.set("algorithm", "multijagged");
-    Zoltan2::PartitioningProblem<Adapter> problem(&adapter, &params, comm);
-    problem.solve();
-    collect(problem.getSolution().getPartListView());
-  }
-  std::vector<int> owner(n, 0);
-  Teuchos::reduceAll(*comm, Teuchos::REDUCE_SUM, static_cast<int>(n), mine.data(), owner.data());
+    const int* parts = problem.getSolution().getPartListView();
+    std::copy(parts, parts + n, owner.begin());
+  });
+  Teuchos::broadcast(*comm, 0, static_cast<int>(n), owner.data());
   return owner;
 }
 
@@ -257,8 +277,9 @@ Teuchos::RCP<const Teuchos::ParameterList> validDistributionParameters() {
       "Partition", "Automatic",
       "Which rank owns which node: Blocks (contiguous blocks of node index, the input's order), "
       "Coordinates (Zoltan2's multi-jagged cuts of the node positions), Graph (Zoltan2 with "
-      "Scotch on the link graph), Automatic (Coordinates when its cut is under 0.8 of the "
-      "blocks', else Blocks; one rank: Blocks)",
+      "Scotch on the link graph, on rank 0; the fewest cut links, but Scotch cuts differently "
+      "run to run, so reruns agree only to the solver tolerance), Automatic (Coordinates when "
+      "its cut is under 0.8 of the blocks', else Blocks; one rank: Blocks)",
       Teuchos::tuple<std::string>("Automatic", "Blocks", "Coordinates", "Graph"), valid.get());
   Teuchos::setStringToIntegralParameter<int>(
       "Renumber", "Automatic",
@@ -295,7 +316,8 @@ NodePartition partitionNetwork(const Network& global, const Teuchos::ParameterLi
   std::vector<int> owner = blockOwners(global.numNodes(), ranks);
   result.cutLinks = cutLinks(global, owner);
   if (ranks > 1 && partition != "Blocks") {
-    auto shaped = zoltanOwners(global, comm, partition == "Graph", imbalance);
+    auto shaped = partition == "Graph" ? graphOwners(global, comm, imbalance)
+                                       : coordinateOwners(global, comm, imbalance);
     const long long cut = cutLinks(global, shaped);
     if (partition != "Automatic" || cut < kClearlyFewerCuts * result.cutLinks) {
       owner = std::move(shaped);

@@ -309,8 +309,9 @@ Hooke:
   Distribution:
     # Which rank owns which node: Blocks (contiguous blocks of node index, the input's order),
     # Coordinates (Zoltan2's multi-jagged cuts of the node positions), Graph (Zoltan2 with Scotch on
-    # the link graph), Automatic (Coordinates when its cut is under 0.8 of the blocks', else Blocks;
-    # one rank: Blocks)
+    # the link graph, on rank 0; the fewest cut links, but Scotch cuts differently run to run, so
+    # reruns agree only to the solver tolerance), Automatic (Coordinates when its cut is under 0.8
+    # of the blocks', else Blocks; one rank: Blocks)
     Partition: Automatic
     # The order in which each rank keeps its own nodes (the outputs keep the input's): None
     # (increasing node index), RCM (reverse Cuthill-McKee on the links: level by level, the order
