@@ -1,7 +1,8 @@
 // The assembled Newton matrix J = M + h^2 K against central finite differences of the assembled
 // residual, column by column, on a random 3-D network where many springs are compressed (the
-// rotational term T/R is negative there) -- springs alone, then with each other effect, and with
-// a test-only effect over node triplets that are not links (a stencil: network/stencil.hpp).
+// rotational term T/R is negative there) -- springs alone, then with each other effect (checked
+// also alone, by difference with the springs alone), and with a test-only effect over node
+// triplets that are not links (a stencil: network/stencil.hpp).
 // Runs on 1 and 2 ranks: the ghost, cut-link and cut-stencil paths of the assembly are checked.
 
 #include "hooke/assembly/jacobian_graph.hpp"
@@ -110,13 +111,21 @@ struct Case {
   bool triplets = false;  ///< add the test-only Perpendicularity effect
 };
 
+/// max |J - J_fd| over the columns and max |J|; with a base problem, the same for the
+/// difference of the two problems alone (an effect's own blocks, which the springs' would hide).
+struct Mismatch {
+  double worst = 0, largest = 0;
+  double worstOwn = 0, largestOwn = 0;
+};
+
 /// x: the network's positions; Z (shifted by up to zShift) and the velocity origin Y nearby, so
 /// that inertia, velocity (dashpots, target damping) and forces all contribute. J is assembled
 /// at Z first and then at x into the same matrix, so that an entry left unwritten shows.
-/// Returns max |J - J_fd| over the free columns, and max |J|.
-std::pair<double, double> mismatch(StepProblem& problem, const DistributedNetwork& network,
-                                   const Network& global, const std::set<std::int64_t>& pinned,
-                                   double zShift) {
+/// `base` (the same network with springs alone, or null) is assembled and differenced the same
+/// way, and subtracted for Mismatch's own figures.
+Mismatch mismatch(StepProblem& problem, const DistributedNetwork& network, const Network& global,
+                  const std::set<std::int64_t>& pinned, double zShift,
+                  StepProblem* base = nullptr) {
   Vector x(network.dofMap()), z(network.dofMap()), y(network.dofMap());
   for (size_t i = 0; i < network.dofMap()->getNodeNumElements(); ++i) {
     const auto gid = network.dofMap()->getGlobalElement(i);
@@ -125,14 +134,20 @@ std::pair<double, double> mismatch(StepProblem& problem, const DistributedNetwor
     z.replaceLocalValue(li, global.positions[gid] + zShift * std::sin(gid));
     y.replaceLocalValue(li, global.positions[gid] - 0.02 * std::cos(0.7 * gid));
   }
-  problem.setStep(z, y, {0.1 * 0.1, 10.0, 0.1});  // h^2 S / M up to 1e3: forces dominate J
-  const auto J = problem.createMatrix();
-  problem.evaluate(z, nullptr, J.get());
-  problem.evaluate(x, nullptr, J.get());
+  Teuchos::RCP<CrsMatrix> J, baseJ;
+  for (StepProblem* p : {&problem, base}) {
+    if (!p) continue;
+    p->setStep(z, y, {0.1 * 0.1, 10.0, 0.1});  // h^2 S / M up to 1e3: forces dominate J
+    auto& matrix = p == base ? baseJ : J;
+    matrix = p->createMatrix();
+    p->evaluate(z, nullptr, matrix.get());
+    p->evaluate(x, nullptr, matrix.get());
+  }
   const double eps = 1e-6 * global.lengthScale();
   Vector xp(network.dofMap()), xm(network.dofMap()), rp(network.dofMap()), rm(network.dofMap());
   Vector unit(network.dofMap()), column(network.dofMap());
-  double worst = 0, largest = 0;
+  Vector baseFd(network.dofMap()), baseColumn(network.dofMap());
+  Mismatch result;
   const auto n = static_cast<GlobalOrdinal>(network.dofMap()->getGlobalNumElements());
   for (GlobalOrdinal c = 0; c < n; ++c) {
     Tpetra::deep_copy(xp, x);
@@ -151,11 +166,21 @@ std::pair<double, double> mismatch(StepProblem& problem, const DistributedNetwor
     if (pinned.count(c / 3) && network.dofMap()->isNodeGlobalElement(c))
       rp.sumIntoGlobalValue(c, global.masses[c / 3]);
     J->apply(unit, column);
-    largest = std::max(largest, column.normInf());
+    result.largest = std::max(result.largest, column.normInf());
+    if (base) {
+      base->evaluate(xp, &baseFd, nullptr);
+      base->evaluate(xm, &rm, nullptr);
+      baseFd.update(-1.0 / (2 * eps), rm, 1.0 / (2 * eps));
+      baseJ->apply(unit, baseColumn);
+      baseColumn.update(1.0, column, -1.0);  // the effect's own column of J
+      result.largestOwn = std::max(result.largestOwn, baseColumn.normInf());
+      baseColumn.update(-1.0, rp, 1.0, baseFd, 1.0);  // minus its finite differences
+      result.worstOwn = std::max(result.worstOwn, baseColumn.normInf());
+    }
     column.update(-1.0, rp, 1.0);
-    worst = std::max(worst, column.normInf());
+    result.worst = std::max(result.worst, column.normInf());
   }
-  return {worst, largest};
+  return result;
 }
 
 class JacobianFiniteDifferences : public ::testing::TestWithParam<Case> {};
@@ -213,11 +238,27 @@ TEST_P(JacobianFiniteDifferences, RandomNetworkWithCompressedSprings) {
   std::set<std::int64_t> pinned;
   for (const auto& effect : problem.effects())
     for (auto node : effect->pinnedNodes()) pinned.insert(node);
+  // The springs alone, on the same distribution, to see the effect's own blocks by difference.
+  const Discretization springs =
+      discretize(global, Teuchos::ParameterList(), comm, dir.path(), xml, registry);
 
   // Half the nodes sit below the ground.
-  const auto [worst, largest] = mismatch(problem, network, global, pinned, 0.01);
-  EXPECT_LT(worst / largest, 1e-6) << "max |J - J_fd| = " << worst << ", max |J| = " << largest;
-  EXPECT_GT(largest, 100 * global.masses[0]);  // K, not M, dominates the entries checked
+  const Mismatch m = mismatch(problem, network, global, pinned, 0.01, springs.problem.get());
+  EXPECT_LT(m.worst / m.largest, 1e-6)
+      << "max |J - J_fd| = " << m.worst << ", max |J| = " << m.largest;
+  EXPECT_GT(m.largest, 100 * global.masses[0]);  // K, not M, dominates the entries checked
+  // The effect's own blocks, checked against their own size, not against the springs': a
+  // tangent wrong by 1e-4 of itself would pass above where the springs are 1e3 times larger.
+  // Gravity and point loads add no blocks: what they leave must be round-off of the springs'.
+  if (m.largestOwn > 1e-9 * m.largest)
+    EXPECT_LT(m.worstOwn / m.largestOwn, 1e-6)
+        << "the effect alone: max |J - J_fd| = " << m.worstOwn << ", max |J| = " << m.largestOwn;
+  else
+    EXPECT_LT(m.worstOwn, 1e-6 * m.largest) << "an effect without blocks changed J";
+  const std::string name = GetParam().name;
+  const bool blockless = name == "springs" || name == "gravity" || name == "loads";
+  EXPECT_EQ(m.largestOwn > 1e-9 * m.largest, !blockless)
+      << "max |J_effect| = " << m.largestOwn << " against max |J| = " << m.largest;
   if (std::string(GetParam().name) == "pinned") {
     EXPECT_EQ(pinned.size(), 3u);
   }
@@ -278,10 +319,10 @@ TEST(JacobianFiniteDifferences, RepeatedLinks) {
   const Scene scene = loadScene(xml, SceneOptions(), *comm);
   const Discretization discretization =
       discretize(global, scene.params->sublist("Scene").sublist("Effects"), comm, dir.path(), xml);
-  const auto [worst, largest] =
-      mismatch(*discretization.problem, *discretization.network, global, {}, 0.05);
-  EXPECT_LT(worst / largest, 1e-6) << "max |J - J_fd| = " << worst << ", max |J| = " << largest;
-  EXPECT_GT(largest, 100 * global.masses[0]);
+  const Mismatch m = mismatch(*discretization.problem, *discretization.network, global, {}, 0.05);
+  EXPECT_LT(m.worst / m.largest, 1e-6)
+      << "max |J - J_fd| = " << m.worst << ", max |J| = " << m.largest;
+  EXPECT_GT(m.largest, 100 * global.masses[0]);
 }
 
 }  // namespace
