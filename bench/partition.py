@@ -4,7 +4,8 @@
 1 and 2 ranks, with the defaults (Partition and Renumber Automatic) and with the input's order
 kept (Partition = Blocks, Renumber = None: Hooke before Distribution) and each renumbering.
 Seconds per step are medians of --repeats runs taken round robin, so that every ratio comes from
-one run of this script. Writes docs/performance/partition.json and the table between the
+one run of this script; then the peak memory of every rank on 1, 2 and 4 ranks, and what it
+says of a network of 1e9 links. Writes docs/performance/partition.json and the tables between the
 'partition table' markers of docs/performance.md, and prints it.
 
     python3 bench/partition.py [--hooke build/bin/hooke] [--size 40] [--steps 3] [--repeats 3]
@@ -45,6 +46,64 @@ def run(hooke, ranks, scene, out, extra):
     return {"seconds_per_step": t["wall_seconds"]["steps"] / t["steps"],
             "cg_per_newton": t["linear_iterations"] / max(1, t["newton_iterations"]),
             "setup_seconds": s["setup_seconds"], "partition": s["partition"]}
+
+
+def memory_run(hooke, ranks, scene, out):
+    """Peak resident memory of every rank (/usr/bin/time around each), and the summary's
+    partition."""
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    record = os.path.join(out, "rss")
+    os.makedirs(out, exist_ok=True)
+    timed = f"/usr/bin/time -f %M -o {record}.${{OMPI_COMM_WORLD_RANK:-0}} {hooke} {scene} " \
+            f"--output-dir {out} --set 'Time Integration/Number of Steps=1'"
+    cmd = (["mpirun", "--oversubscribe", "-np", str(ranks)] if ranks > 1 else []) + \
+        ["sh", "-c", timed]
+    subprocess.run(cmd, check=True, capture_output=True, env=env)
+    rss = [int(open(f"{record}.{r}").read().split()[-1]) * 1024 for r in range(ranks)]
+    s = json.load(open(os.path.join(out, "summary.json")))
+    return {"ranks": ranks, "rss": rss, "links": s["links"], "nodes": s["nodes"],
+            "partition": s["partition"]}
+
+
+def memory_table(runs, baseline):
+    """Per-rank memory against ranks, and what it says of a 1e9-link network on 64 machines.
+    `baseline`: the peak of a run of 8 nodes, what the process takes before any network."""
+    p = np.array([r["ranks"] for r in runs], float)
+    peak = np.array([max(r["rss"]) for r in runs], float)
+    # peak = R + D / P: R what every rank holds whatever P (libraries, and today the whole
+    # network, read on every rank), D what is shared out.
+    A = np.stack([np.ones_like(p), 1 / p], 1)
+    (R, D), *_ = np.linalg.lstsq(A, peak, rcond=None)
+    R = max(R - baseline, 0.0)
+    links, nodes = runs[0]["links"], runs[0]["nodes"]
+    lines = ["| ranks | peak RSS per rank (MiB, largest) | smallest | ghosts per rank (largest) "
+             "| halo per CG iteration per rank |",
+             "| --- | --- | --- | --- | --- |"]
+    for r in runs:
+        ghosts = max(x["ghosts"] for x in r["partition"]["ranks"])
+        lines.append(f"| {r['ranks']} | {max(r['rss']) / 2**20:.0f} | {min(r['rss']) / 2**20:.0f} "
+                     f"| {ghosts} | {ghosts * 24 / 1024:.0f} kB |")
+    # The halo of a box of m nodes in a lattice: c m^(2/3) ghosts, c from the largest run.
+    last = runs[-1]
+    m = nodes / last["ranks"]
+    c = max(x["ghosts"] for x in last["partition"]["ranks"]) / m ** (2 / 3)
+    big_links, machines = 1e9, 64
+    big_nodes = big_links * nodes / links
+    lines += ["", f"Fit over these runs: peak per rank = {baseline / 2**20:.0f} MiB (a run of 8 "
+              f"nodes: libraries and buffers) + {R / 2**20:.0f} MiB + {D / 2**20:.0f} MiB / ranks, "
+              f"that is {R / links:.0f} bytes per link on every rank and {D / links:.0f} bytes per "
+              f"link shared out ({links} links)."]
+    for ranks in (machines, machines * 32):
+        per = D / links * big_links / ranks
+        halo = c * (big_nodes / ranks) ** (2 / 3)
+        lines.append(
+            f"A network of 1e9 links ({big_nodes:.2g} nodes, this lattice's links per node) on "
+            f"{ranks} ranks ({machines} machines{'' if ranks == machines else ', 32 ranks each'}): "
+            f"{per / 2**30:.1f} GiB a rank of shared-out data, a halo of {halo:.2g} nodes "
+            f"({halo * 24 / 2**20:.1f} MiB a CG iteration a rank, one Import per SpMV); but "
+            f"also {R / links * big_links / 2**30:.0f} GiB a rank of what every rank holds today, "
+            f"which is why the network must be read in parallel (issue 19) before it can run.")
+    return "\n".join(lines)
 
 
 def table(rows, size):
@@ -97,13 +156,20 @@ def main():
             ref = next(x for x in rows if x["ranks"] == r["ranks"] and x["numbering"] == "ordered")
             r["ratio"] = r["seconds_per_step"] / ref["seconds_per_step"]
         text = table(rows, args.size)
+        memory = [memory_run(args.hooke, ranks, scenes["ordered"], os.path.join(out, f"mem{ranks}"))
+                  for ranks in ([1, 2] if args.quick else [1, 2, 4])]
+        tiny = write_case(os.path.join(out, "tiny"), np.arange(8), lattice(2, seed=7), 1)
+        baseline = max(memory_run(args.hooke, 1, tiny, os.path.join(out, "mem-tiny"))["rss"])
+        text += "\n\nMemory per rank, the ordered lattice with the defaults (one step, " \
+                "ranks oversubscribed past 2; /usr/bin/time around each rank):\n\n" + \
+                memory_table(memory, baseline)
         print(text)
         if args.quick:
             return
         folder = os.path.join(ROOT, "docs", "performance")
         with open(os.path.join(folder, "partition.json"), "w") as f:
             json.dump({"size": args.size, "steps": args.steps, "repeats": args.repeats,
-                       "rows": rows}, f, indent=1)
+                       "rows": rows, "memory": memory, "baseline_rss": baseline}, f, indent=1)
         doc = os.path.join(ROOT, "docs", "performance.md")
         start, end = "<!-- partition table start -->", "<!-- partition table end -->"
         page = open(doc).read()

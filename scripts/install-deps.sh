@@ -12,6 +12,7 @@ packages=(
   python3 python3-numpy    # test drivers that compare output files; eigenvalues in hard cases
   python3-vtk9             # the test that reads the ParaView output back with VTK's reader
   python3-matplotlib       # scripts/render_gallery.py and the benchmarks' plots
+  time                     # /usr/bin/time: the benchmarks' peak memory (bench/partition.py, bench/performance.py)
   python3-dev pybind11-dev # the Python module (import hooke)
   python3-mpi4py           # the Python module on several ranks (optional for it, used by its tests)
   clang libclang-rt-14-dev # scripts/sanitize.sh and scripts/fuzz.sh: ASan, UBSan, libFuzzer

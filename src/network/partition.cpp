@@ -68,7 +68,9 @@ std::vector<int> coordinateOwners(const Network& global, const Teuchos::RCP<cons
   std::array<double, 3> low{INFINITY, INFINITY, INFINITY};
   for (GlobalOrdinal k = 0; k < n; ++k)
     for (int c = 0; c < 3; ++c) low[c] = std::min(low[c], global.positions[3 * k + c]);
-  std::vector<double> shifted(3 * static_cast<size_t>(count));
+  // Never empty: a rank of no nodes (more ranks than nodes) still hands Zoltan2 three strided
+  // pointers, which must point into an array.
+  std::vector<double> shifted(3 * std::max<size_t>(count, 1));
   for (LocalOrdinal k = 0; k < count; ++k)
     for (int c = 0; c < 3; ++c) shifted[3 * k + c] = global.positions[3 * (first + k) + c] - low[c];
   using Adapter =
@@ -213,8 +215,8 @@ std::vector<GlobalOrdinal> reverseCuthillMcKee(const Network& global, const std:
   const auto degree = [&](std::int64_t a) { return start[a + 1] - start[a]; };
   std::vector<std::int64_t> order, level(count, -1);
   order.reserve(count);
-  // Breadth first from `root` over the unvisited nodes, appending to order; returns where this
-  // search began in it. With `probe`, the levels are reset afterwards.
+  // Breadth first from `root` over the unvisited nodes, appending them to order, and returns
+  // root; with `probe`, forgets the search and returns the far node it found instead.
   const auto search = [&](std::int64_t root, bool probe) {
     const size_t begin = order.size();
     order.push_back(root);
