@@ -5,7 +5,8 @@
 
 Scenes: two nodes and a spring (one normal mode, exact solution), a hanging chain swinging
 under gravity, and a stiff jittered 3-D lattice. Sweeps: backward Euler and BDF2 over six
-time steps; adaptive BE and BDF2 over four tolerances; Newton relative tolerance 1e-4 ... 1e-12;
+time steps; Velocity Verlet (explicit) at four fractions of its stability limit; adaptive BE
+and BDF2 over four tolerances; Newton relative tolerance 1e-4 ... 1e-12;
 CG tolerance 1e-2 ... 1e-10; the preconditioners. Every run's error is measured against the
 exact solution or a reference run (BDF2 at the finest swept dt / 16, tolerances 1e-12); its
 cost is the median wall time of the time steps over the repeats (setup excluded), with Newton
@@ -15,21 +16,22 @@ exercises every sweep on short runs and writes to a scratch folder instead.
 """
 import argparse
 import csv
-import json
 import math
 import os
 import re
 import statistics
-import subprocess
+import sys
 import tempfile
 
 from plotting import plt, save, style
-from python_needs import need  # noqa: E402  (on the path plotting put it on)
-
-np = need("numpy")
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
+sys.path.insert(0, os.path.join(ROOT, "tests", "tools"))
+from hooke_tools import (mpi_env, need, read_summary, read_text, run,  # noqa: E402
+                         write_file)
+
+np = need("numpy")
 PRESETS = os.path.join(ROOT, "xml-params", "linear-solver")
 
 # The two-node mode: stretch y(t) = Y0 cos(w t) + (V0 / w) sin(w t), w^2 = 2 S / m.
@@ -57,7 +59,9 @@ SCENES = {
     <Parameter name="Node Mass" type="double" value="0.02"/>
     <ParameterList name="Effects">
       <ParameterList name="Gravity"/>
-      <ParameterList name="Pinned Nodes"><Parameter name="Nodes" type="Array(int)" value="{0}"/></ParameterList>
+      <ParameterList name="Pinned Nodes">
+        <Parameter name="Nodes" type="Array(int)" value="{0}"/>
+      </ParameterList>
     </ParameterList>"""),
     "lattice": dict(
         title="stiff jittered 3-D lattice (6x6x6, diagonals)", T=0.005, dt0=1.25e-4, files={},
@@ -79,13 +83,17 @@ CG_TOLS = [1e-2, 1e-4, 1e-6, 1e-8, 1e-10]
 PRECONDITIONERS = ["block-sgs", "jacobi", "chebyshev", "sgs", "riluk", "muelu"]
 FORCING = ["Eisenstat-Walker", "Constant"]  # Nonlinear Solver/Forcing Term
 METHODS = {"BE": "Backward Euler", "BDF2": "BDF2"}
+# The explicit method, swept at fractions of the stability limit Hooke estimates and reports
+# (a Time Step above it is refused): the price of accuracy where no solve is needed.
+EXPLICIT = {"VV": "Velocity Verlet"}
+LIMIT_FRACTIONS = [0.9, 0.45, 0.225, 0.1125]
 
 
 class Runner:
     def __init__(self, hooke, work, repeats):
         self.hooke, self.work, self.repeats = hooke, work, repeats
         self.count = 0
-        self.env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+        self.env = mpi_env()
 
     def scene_file(self, name):
         folder = os.path.join(self.work, name)
@@ -93,8 +101,8 @@ class Runner:
         if not os.path.exists(path):
             os.makedirs(folder, exist_ok=True)
             for f, text in SCENES[name]["files"].items():
-                open(os.path.join(folder, f), "w").write(text)
-            open(path, "w").write(f"""<ParameterList name="Hooke">
+                write_file(os.path.join(folder, f), text)
+            write_file(path, f"""<ParameterList name="Hooke">
   <ParameterList name="Scene">
     {SCENES[name]["scene"]}
   </ParameterList>
@@ -105,17 +113,17 @@ class Runner:
     def solver_file(self, preconditioner, cg_tol):
         path = os.path.join(self.work, f"{preconditioner}-{cg_tol:g}.xml")
         if not os.path.exists(path):
-            text = open(os.path.join(PRESETS, f"cg-{preconditioner}.xml")).read()
+            text = read_text(os.path.join(PRESETS, f"cg-{preconditioner}.xml"))
             text = re.sub(r'(name="Convergence Tolerance" type="double" value=")[^"]*"',
                           rf'\g<1>{cg_tol!r}"', text)
-            open(path, "w").write(text)
+            write_file(path, text)
         return path
 
     def run(self, name, method, dt, steps, newton_tol=1e-10, cg_tol=1e-10,
             preconditioner="block-sgs", adaptive=None, repeats=None, forcing=None):
         """Median stepping seconds over the repeats, with the first repeat's results."""
         out = os.path.join(self.work, "out")
-        sets = {"Time Integration/Method": METHODS[method],
+        sets = {"Time Integration/Method": {**METHODS, **EXPLICIT}[method],
                 "Time Integration/Time Step": repr(dt),
                 "Time Integration/Number of Steps": str(steps),
                 "Nonlinear Solver/Relative Tolerance": repr(newton_tol),
@@ -130,11 +138,11 @@ class Runner:
             cmd += ["--set", f"{k}={v}"]
         seconds, result = [], None
         for _ in range(repeats or self.repeats):
-            run = subprocess.run(cmd, capture_output=True, text=True, env=self.env)
+            done = run(cmd, env=self.env)
             self.count += 1
-            if run.returncode != 0:
-                raise SystemExit(f"{' '.join(cmd)}: exit {run.returncode}\n{run.stderr}")
-            summary = json.load(open(os.path.join(out, "summary.json")))
+            if done.returncode != 0:
+                raise SystemExit(f"{' '.join(cmd)}: exit {done.returncode}\n{done.stderr}")
+            summary = read_summary(out)
             seconds.append(summary["totals"]["wall_seconds"]["steps"])
             if result is None:
                 x = np.loadtxt(os.path.join(out, "positions.txt")).reshape(-1, 3)
@@ -144,10 +152,13 @@ class Runner:
 
 
 def energies(summary):
-    total = lambda inv: inv["kinetic_energy"] + inv["potential_energy"]
+    def total(inv):
+        return inv["kinetic_energy"] + inv["potential_energy"]
+
     steps = summary["steps"]
-    return total(summary["initial"]), [total(s["invariants"]) for s in steps], \
-        max([summary["initial"]["kinetic_energy"]] + [s["invariants"]["kinetic_energy"] for s in steps])
+    kinetic = [summary["initial"]["kinetic_energy"]] + [s["invariants"]["kinetic_energy"]
+                                                        for s in steps]
+    return total(summary["initial"]), [total(s["invariants"]) for s in steps], max(kinetic)
 
 
 def exact_two_node(x0, T):
@@ -214,6 +225,13 @@ def study(runner, quick):
             for tol in ADAPTIVE_TOLS[:2] if quick else ADAPTIVE_TOLS:
                 record("adaptive", method, dt0,
                        runner.run(name, method, dt0, round(T / dt0), adaptive=tol), adaptive=tol)
+        # The probe takes no step: it only asks Hooke for Velocity Verlet's stability limit.
+        limit = runner.run(name, "VV", 1e-12, 0, repeats=1)["summary"]["stability_limit"]
+        for fraction in LIMIT_FRACTIONS[:2] if quick else LIMIT_FRACTIONS:
+            steps = math.ceil(T / (fraction * limit))  # whole steps that land on T
+            row = record("explicit", "VV", T / steps, runner.run(name, "VV", T / steps, steps))
+            row["stability_limit"] = limit
+            row["dt_over_limit"] = T / steps / limit
         steps0 = round(T / dt0)
         for tol in NEWTON_TOLS[::2] if quick else NEWTON_TOLS:
             record("newton", "BDF2", dt0, runner.run(name, "BDF2", dt0, steps0, newton_tol=tol,
@@ -255,8 +273,12 @@ def cost_at(points, target, key="seconds"):
     pts = sorted(points, key=lambda p: -p["error"])
     for a, b in zip(pts, pts[1:]):
         if a["error"] >= target >= b["error"]:
-            w = (math.log(target) - math.log(a["error"])) / (math.log(b["error"]) - math.log(a["error"]))
-            lerp = lambda u, v: math.exp(math.log(u) + w * (math.log(v) - math.log(u)))
+            w = ((math.log(target) - math.log(a["error"]))
+                 / (math.log(b["error"]) - math.log(a["error"])))
+
+            def lerp(u, v):
+                return math.exp(math.log(u) + w * (math.log(v) - math.log(u)))
+
             return lerp(a[key], b[key]), lerp(a["dt"], b["dt"])
     if pts and pts[-1]["error"] <= target and pts[0]["error"] <= target:
         return pts[0][key], pts[0]["dt"]
@@ -276,6 +298,9 @@ def plots(rows, decay, folder):
             pts = select(rows, scene=name, sweep="adaptive", method=m)
             ax.loglog([p["seconds"] for p in pts], [p["error"] for p in pts], "--" + mk, color=c,
                       mfc="none", label=f"{m}, adaptive")
+        pts = select(rows, scene=name, sweep="explicit")
+        ax.loglog([p["seconds"] for p in pts], [p["error"] for p in pts], "-^", color="tab:green",
+                  label="Velocity Verlet (explicit)")
         ax.set_title(SCENES[name]["title"], fontsize=9)
         style(ax, "wall time of the steps [s]", "error / network size", 7)
     save(fig, folder, "error-vs-time.png")
@@ -286,12 +311,17 @@ def plots(rows, decay, folder):
             pts = select(rows, scene=name, sweep="dt", method=m)
             ax.loglog([p["dt"] for p in pts], [p["error"] for p in pts], "-" + mk, color=c,
                       label=f"{m} (slope {slope(pts):.2f})")
+        pts = select(rows, scene=name, sweep="explicit")
+        ax.loglog([p["dt"] for p in pts], [p["error"] for p in pts], "-^", color="tab:green",
+                  label=f"Velocity Verlet (slope {slope(pts):.2f})")
+        ax.axvline(pts[0]["stability_limit"], color="tab:green", ls=":", lw=1,
+                   label="explicit stability limit")
         pts = select(rows, scene=name, sweep="dt", method="BE")
         dts = np.array([p["dt"] for p in pts])
         anchor = min(pts, key=lambda p: p["dt"])
         for order, ls in ((1, ":"), (2, "-.")):
-            ax.loglog(dts, anchor["error"] * (dts / anchor["dt"]) ** order * (0.5 if order == 2 else 2),
-                      ls, color="gray", label=f"order {order}")
+            guide = anchor["error"] * (dts / anchor["dt"]) ** order * (0.5 if order == 2 else 2)
+            ax.loglog(dts, guide, ls, color="gray", label=f"order {order}")
         ax.set_title(SCENES[name]["title"], fontsize=9)
         style(ax, "dt [s]", "error / network size", 7)
     save(fig, folder, "error-vs-dt.png")
@@ -312,8 +342,9 @@ def plots(rows, decay, folder):
     save(fig, folder, "energy-decay.png")
 
     fig, axes = plt.subplots(2, len(names), figsize=(5 * len(names), 7))
-    for row, (sweep, key, label) in enumerate((("newton", "newton_tol", "Newton relative tolerance"),
-                                               ("cg", "cg_tol", "CG tolerance"))):
+    sweeps = (("newton", "newton_tol", "Newton relative tolerance"),
+              ("cg", "cg_tol", "CG tolerance"))
+    for row, (sweep, key, label) in enumerate(sweeps):
         for ax, name in zip(axes[row], names):
             pts = select(rows, scene=name, sweep=sweep)
             per = [p["seconds"] / p["steps"] * 1e3 for p in pts]
@@ -338,6 +369,41 @@ def plots(rows, decay, folder):
     save(fig, folder, "cost-by-tolerance.png", top=0.94)
 
 
+def explicit_finding(vv, bdf2):
+    """Where Velocity Verlet stands against BDF2 on one scene, and from which dt implicit steps
+    pay: the smallest BDF2 dt whose run is faster than the cheapest explicit one."""
+    limit = vv[0]["stability_limit"]
+    cheapest = max(vv, key=lambda p: p["dt"])
+    text = (f"  Velocity Verlet (explicit): stability limit {limit:.3g} s (Hooke's estimate); "
+            f"measured order {slope(vv):.2f}; at {cheapest['dt_over_limit']:.2f} of the limit it "
+            f"reaches {cheapest['error']:.1e} in {cheapest['seconds']:.3g} s.")
+    b = cost_at(bdf2, cheapest["error"])
+    if b:
+        faster = "Velocity Verlet" if cheapest["seconds"] < b[0] else "BDF2"
+        ratio = max(b[0], cheapest["seconds"]) / min(b[0], cheapest["seconds"])
+        text += (f" BDF2 reaches that error at dt ≈ {b[1]:.2g} in {b[0]:.3g} s: {faster} is "
+                 f"{ratio:.1f}× as fast there.")
+    else:
+        text += " BDF2's fixed-dt sweep does not reach that error."
+    paying = sorted((p for p in bdf2 if p["seconds"] < cheapest["seconds"]),
+                    key=lambda p: p["dt"])
+    if paying:
+        p = paying[0]
+        text += (f" Implicit steps pay from dt ≈ {p['dt']:.3g} = {p['dt'] / limit:.2g}× the "
+                 f"explicit limit (BDF2 there: {p['seconds']:.3g} s, error {p['error']:.1e}), "
+                 "for a user who can accept that error.")
+    else:
+        # Beyond the sweep: a step of BDF2 (its largest swept dt, the dearest per step) costs
+        # so many explicit steps, so it pays from that many times the explicit step on.
+        coarse = max(bdf2, key=lambda p: p["dt"])
+        per_step = (coarse["seconds"] / coarse["steps"]) / (cheapest["seconds"] / cheapest["steps"])
+        text += (f" No BDF2 run of the sweep is faster: a BDF2 step costs {per_step:.0f} "
+                 f"Velocity Verlet steps here, so implicit steps pay only from dt ≈ "
+                 f"{per_step * cheapest['dt']:.2g} ({per_step * cheapest['dt_over_limit']:.0f}× "
+                 "the explicit limit) on, where the error there is acceptable.")
+    return text
+
+
 def markdown(rows, decay, repeats, runs):
     out = ["# What accuracy costs in time", "",
            "Generated by `python3 bench/accuracy.py` (build first: `scripts/setup.sh test` or "
@@ -359,7 +425,8 @@ def markdown(rows, decay, repeats, runs):
            "## What the numbers say", ""]
     findings = []
     for name, sc in SCENES.items():
-        be, bdf2 = select(rows, scene=name, sweep="dt", method="BE"), select(rows, scene=name, sweep="dt", method="BDF2")
+        be = select(rows, scene=name, sweep="dt", method="BE")
+        bdf2 = select(rows, scene=name, sweep="dt", method="BDF2")
         line = (f"- **{sc['title']}**: measured order {slope(be):.2f} for backward Euler and "
                 f"{slope(bdf2):.2f} for BDF2 over dt = {min(p['dt'] for p in be):.3g} … "
                 f"{max(p['dt'] for p in be):.3g}.")
@@ -373,8 +440,9 @@ def markdown(rows, decay, repeats, runs):
                      f"{a[0]:.3g} s, BDF2 dt ≈ {b[1]:.2g} and {b[0]:.3g} s "
                      f"(BDF2 {a[0] / b[0]:.1f}× as fast).")
         else:
-            line += (f" No error is reached by both: BE's smallest is "
-                     f"{min(p['error'] for p in be):.1e}, BDF2's {min(p['error'] for p in bdf2):.1e}.")
+            line += (" No error is reached by both: BE's smallest is "
+                     f"{min(p['error'] for p in be):.1e}, BDF2's "
+                     f"{min(p['error'] for p in bdf2):.1e}.")
         for m in METHODS:
             ad = select(rows, scene=name, sweep="adaptive", method=m)
             fixed = select(rows, scene=name, sweep="dt", method=m)
@@ -386,6 +454,7 @@ def markdown(rows, decay, repeats, runs):
                          f"{best[0]['error']:.1e} in {best[0]['steps']} steps, "
                          f"{best[1]:.2f}× the speed of fixed-dt {m} at that error.")
         findings.append(line)
+        findings.append(explicit_finding(select(rows, scene=name, sweep="explicit"), bdf2))
         nt = select(rows, scene=name, sweep="newton")
         tight = min(nt, key=lambda p: p["newton_tol"])
         enough = [p for p in nt if abs(p["error"] - tight["error"]) <= 0.01 * tight["error"]]
@@ -393,9 +462,10 @@ def markdown(rows, decay, repeats, runs):
             loose = max(enough, key=lambda p: p["newton_tol"])
             loosest = max(nt, key=lambda p: p["newton_tol"])
             text = (f"  Newton tolerance {loose['newton_tol']:.0e} is the loosest that gives the "
-                    f"error of 1e-12 (within 1 %), and runs {tight['seconds'] / loose['seconds']:.2f}× "
-                    f"as fast ({loose['newton_per_step']:.1f} against "
-                    f"{tight['newton_per_step']:.1f} Newton iterations a step)")
+                    "error of 1e-12 (within 1 %), and runs "
+                    f"{tight['seconds'] / loose['seconds']:.2f}× as fast "
+                    f"({loose['newton_per_step']:.1f} against {tight['newton_per_step']:.1f} "
+                    "Newton iterations a step)")
             if loose is not loosest:
                 text += (f"; looser, Newton's error shows in the result (1e-4: error "
                          f"{loosest['error']:.1e} against {tight['error']:.1e})")
@@ -414,7 +484,8 @@ def markdown(rows, decay, repeats, runs):
         findings.append(
             "  Preconditioners (time; CG iterations per Newton iteration): " +
             ", ".join(f"{p['preconditioner']} {p['seconds'] / best['seconds']:.2f}× "
-                      f"({p['cg_per_newton']:.1f})" for p in pcs) + f"; {best['preconditioner']} is fastest.")
+                      f"({p['cg_per_newton']:.1f})" for p in pcs)
+            + f"; {best['preconditioner']} is fastest.")
         fts = {p["forcing"]: p for p in select(rows, scene=name, sweep="forcing")}
         if len(fts) == 2:
             ew, const = fts["Eisenstat-Walker"], fts["Constant"]
@@ -430,9 +501,9 @@ def markdown(rows, decay, repeats, runs):
     if be:
         worst = max(abs(d["first"] - 1 / (1 + d["omega_dt"] ** 2)) for d in be)
         findings.append(
-            f"- **Numerical damping** (two-node mode): backward Euler loses exactly the analytic "
-            f"fraction 1 − 1/(1 + ω²dt²) of the energy each step (largest deviation {worst:.1e}); at "
-            f"ω dt = {max(d['omega_dt'] for d in be):.2f} that is "
+            "- **Numerical damping** (two-node mode): backward Euler loses exactly the analytic "
+            f"fraction 1 − 1/(1 + ω²dt²) of the energy each step (largest deviation {worst:.1e}); "
+            f"at ω dt = {max(d['omega_dt'] for d in be):.2f} that is "
             f"{100 * (1 - 1 / (1 + max(d['omega_dt'] for d in be) ** 2)):.1f} % a step. BDF2 loses "
             "far less (fourth order in ω dt), which is why it keeps undamped modes alive.")
     out += findings + [""]
@@ -462,6 +533,8 @@ def markdown(rows, decay, repeats, runs):
         head = ["steps", "error", "energy error", "time [s]", "ms/step", "Newton/step", "CG/Newton"]
         out += table("Fixed dt", ["method", "dt"] + head, ["method", "dt"] + base,
                      select(rows, scene=name, sweep="dt"))
+        out += table("Velocity Verlet (explicit)", ["dt", "dt / limit"] + head,
+                     ["dt", "dt_over_limit"] + base, select(rows, scene=name, sweep="explicit"))
         out += table("Adaptive", ["method", "tolerance", "largest estimate", "rejected"] + head,
                      ["method", "adaptive_tol", "max_error_estimate", "rejected"] + base,
                      select(rows, scene=name, sweep="adaptive"))
@@ -479,7 +552,7 @@ def markdown(rows, decay, repeats, runs):
 def check(rows, decay):
     """What must hold whatever the machine: every sweep ran and converged, and backward Euler
     damps the two-node mode by exactly 1 / (1 + w^2 dt^2) a step."""
-    for sweep in ("dt", "adaptive", "newton", "cg", "preconditioner", "forcing"):
+    for sweep in ("dt", "explicit", "adaptive", "newton", "cg", "preconditioner", "forcing"):
         for name in SCENES:
             if not select(rows, scene=name, sweep=sweep):
                 raise SystemExit(f"accuracy: no '{sweep}' runs on {name}")
@@ -495,14 +568,16 @@ def check(rows, decay):
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = argparse.ArgumentParser(description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--hooke", default=os.path.join(ROOT, "build", "bin", "hooke"))
     p.add_argument("--repeats", type=int, default=3)
     p.add_argument("--quick", action="store_true", help="smoke run into a scratch folder")
     p.add_argument("--out", help="where the CSV, plots and markdown go (default: docs/)")
     args = p.parse_args()
     with tempfile.TemporaryDirectory(prefix="hooke-accuracy-") as work:
-        docs = args.out or (os.path.join(work, "docs") if args.quick else os.path.join(ROOT, "docs"))
+        scratch = os.path.join(work, "docs")
+        docs = args.out or (scratch if args.quick else os.path.join(ROOT, "docs"))
         folder = os.path.join(docs, "accuracy")
         os.makedirs(folder, exist_ok=True)
         runner = Runner(args.hooke, work, 1 if args.quick else args.repeats)
@@ -514,7 +589,7 @@ def main():
         plots(rows, decay, folder)
         text = markdown(rows, decay, runner.repeats, runner.count)
         check(rows, decay)
-        open(os.path.join(docs, "accuracy.md"), "w").write(text + "\n")
+        write_file(os.path.join(docs, "accuracy.md"), text + "\n")
         print(text.split("## What the numbers say")[1].split("\n## ")[0])
         print(f"wrote {os.path.join(docs, 'accuracy.md')} and {folder}/")
 

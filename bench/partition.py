@@ -12,17 +12,17 @@ says of a network of 1e9 links. Writes docs/performance/partition.json and the t
     python3 bench/partition.py --quick   # tiny, into a scratch folder (the tests run it)
 """
 import argparse
-import json
 import os
 import statistics
-import subprocess
 import sys
 import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, "tests", "tools"))
-from check_partition import lattice, need, write_case  # noqa: E402
+from check_partition import lattice, write_case  # noqa: E402
+from hooke_tools import (mpi_env, mpi_launcher, need, read_text, run_summary,  # noqa: E402
+                         splice_file, write_json)
 
 np = need("numpy")
 
@@ -37,11 +37,8 @@ CONFIGS = [  # (numbering, label, extra arguments)
 
 
 def run(hooke, ranks, scene, out, extra):
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    cmd = (["mpirun", "--oversubscribe", "-np", str(ranks)] if ranks > 1 else []) + \
-        [hooke, scene, "--output-dir", out] + extra
-    subprocess.run(cmd, check=True, capture_output=True, env=env)
-    s = json.load(open(os.path.join(out, "summary.json")))
+    cmd = (mpi_launcher(ranks) if ranks > 1 else []) + [hooke, scene, "--output-dir", out] + extra
+    s = run_summary(cmd, out, env=mpi_env())
     t = s["totals"]
     return {"seconds_per_step": t["wall_seconds"]["steps"] / t["steps"],
             "cg_per_newton": t["linear_iterations"] / max(1, t["newton_iterations"]),
@@ -51,16 +48,13 @@ def run(hooke, ranks, scene, out, extra):
 def memory_run(hooke, ranks, scene, out):
     """Peak resident memory of every rank (/usr/bin/time around each), and the summary's
     partition."""
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     record = os.path.join(out, "rss")
     os.makedirs(out, exist_ok=True)
     timed = f"/usr/bin/time -f %M -o {record}.${{OMPI_COMM_WORLD_RANK:-0}} {hooke} {scene} " \
             f"--output-dir {out} --set 'Time Integration/Number of Steps=1'"
-    cmd = (["mpirun", "--oversubscribe", "-np", str(ranks)] if ranks > 1 else []) + \
-        ["sh", "-c", timed]
-    subprocess.run(cmd, check=True, capture_output=True, env=env)
-    rss = [int(open(f"{record}.{r}").read().split()[-1]) * 1024 for r in range(ranks)]
-    s = json.load(open(os.path.join(out, "summary.json")))
+    cmd = (mpi_launcher(ranks) if ranks > 1 else []) + ["sh", "-c", timed]
+    s = run_summary(cmd, out, env=mpi_env())
+    rss = [int(read_text(f"{record}.{r}").split()[-1]) * 1024 for r in range(ranks)]
     return {"ranks": ranks, "rss": rss, "links": s["links"], "nodes": s["nodes"],
             "partition": s["partition"]}
 
@@ -110,8 +104,8 @@ def table(rows, size):
     lines = [f"{size}³ lattice ({size ** 3} nodes), every effect on; seconds per step the median "
              f"of the repeats, against the ordered lattice's with the defaults on as many ranks.",
              "",
-             "| ranks | numbering | settings | partition | renumbered | cut links | ghosts per rank "
-             "| CG per Newton | s/step | vs ordered | set-up s |",
+             "| ranks | numbering | settings | partition | renumbered | cut links "
+             "| ghosts per rank | CG per Newton | s/step | vs ordered | set-up s |",
              "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     for r in rows:
         p = r["partition"]
@@ -150,7 +144,8 @@ def main():
         rows = []
         for (ranks, numbering, label), runs in samples.items():
             rows.append(dict(runs[-1], ranks=ranks, numbering=numbering, label=label,
-                             seconds_per_step=statistics.median(r["seconds_per_step"] for r in runs),
+                             seconds_per_step=statistics.median(r["seconds_per_step"]
+                                                                for r in runs),
                              setup_seconds=statistics.median(r["setup_seconds"] for r in runs)))
         for r in rows:
             ref = next(x for x in rows if x["ranks"] == r["ranks"] and x["numbering"] == "ordered")
@@ -167,15 +162,11 @@ def main():
         if args.quick:
             return
         folder = os.path.join(ROOT, "docs", "performance")
-        with open(os.path.join(folder, "partition.json"), "w") as f:
-            json.dump({"size": args.size, "steps": args.steps, "repeats": args.repeats,
-                       "rows": rows, "memory": memory, "baseline_rss": baseline}, f, indent=1)
-        doc = os.path.join(ROOT, "docs", "performance.md")
-        start, end = "<!-- partition table start -->", "<!-- partition table end -->"
-        page = open(doc).read()
-        head, rest = page.split(start)
-        page = head + start + "\n" + text + "\n" + end + rest.split(end)[1]
-        open(doc, "w").write(page)
+        write_json(os.path.join(folder, "partition.json"),
+                   {"size": args.size, "steps": args.steps, "repeats": args.repeats,
+                    "rows": rows, "memory": memory, "baseline_rss": baseline}, indent=1)
+        splice_file(os.path.join(ROOT, "docs", "performance.md"),
+                    "<!-- partition table start -->", "<!-- partition table end -->", text)
 
 
 if __name__ == "__main__":

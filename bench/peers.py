@@ -14,7 +14,6 @@ Needs the peers' build dependencies (petsc-dev, libeigen3-dev, libsuitesparse-de
 ../shared/peers/README.md) and a built hooke (build/bin/hooke).
 """
 import argparse
-import json
 import math
 import os
 import re
@@ -23,6 +22,9 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(HERE)
+sys.path.insert(0, os.path.join(REPO, "tests", "tools"))
+from hooke_tools import (read_json, read_rows, read_summary, read_text, splice,  # noqa: E402
+                         write_file, write_json)
 
 PEERS = os.path.join(os.path.dirname(REPO), "shared", "peers")
 DOC = os.path.join(REPO, "docs", "performance.md")
@@ -33,8 +35,8 @@ STEPS = {30: 3, 50: 2}
 
 
 def read_xyz(path):
-    with open(path) as f:
-        return [float(v) for line in f if line.strip() for v in line.split()[:3]]
+    """positions.txt's coordinates, flat."""
+    return [float(v) for row in read_rows(path) for v in row[:3]]
 
 
 def read_run(run_dir):
@@ -50,11 +52,11 @@ def read_run(run_dir):
     implicit_steps = None
     out = []
     for r in rows:
-        wall, rss = (float(v) for v in open(os.path.join(r["dir"], "time.txt")).read().split()[-2:])
+        wall, rss = (float(v) for v in read_text(os.path.join(r["dir"], "time.txt")).split()[-2:])
         row = dict(label=r["label"], ranks=r["ranks"], program=r["program"], ok=r["rc"] == 0,
                    rss_mib=rss / 1024, wall=wall)
         try:
-            s = json.load(open(os.path.join(r["dir"], "summary.json")))
+            s = read_summary(r["dir"])
         except (OSError, ValueError):
             row["ok"] = False
             out.append(row)
@@ -114,15 +116,15 @@ def run(sizes, factors, run_root):
             subprocess.run(["bash", os.path.join(PEERS, "compare.sh"), str(n), "%gx" % f,
                             str(STEPS.get(n, 2))], cwd=REPO, check=True,
                            env=dict(env, RUN_DIR=run_dir), stdout=subprocess.DEVNULL)
-            load = open(os.path.join(run_dir, "load-before.txt")).read().strip()
+            load = read_text(os.path.join(run_dir, "load-before.txt")).strip()
             results.append(dict(size=n, factor=f, load=re.sub(r".*load", "load", load),
                                 rows=read_run(run_dir)))
     return results
 
 
 def table(results):
-    lines = ["| lattice | dt / dt_explicit | ranks | Hooke default s/step | fastest peer | its s/step "
-             "| ratio | ≤ %.1f? | Hooke RSS MiB | PETSc RSS MiB (least) |" % TARGET,
+    lines = ["| lattice | dt / dt_explicit | ranks | Hooke default s/step | fastest peer "
+             "| its s/step | ratio | ≤ %.1f? | Hooke RSS MiB | PETSc RSS MiB (least) |" % TARGET,
              "|---|---|---|---|---|---|---|---|---|---|"]
     for res in results:
         for v in verdicts(res["rows"]):
@@ -177,7 +179,8 @@ def write_doc(results, doc, plots):
     the folder `plots`."""
     os.makedirs(plots, exist_ok=True)
     plot(results, os.path.join(plots, "peers.png"))
-    body = [BEGIN, "", "Measured by `python3 bench/peers.py` (data: `docs/performance/peers.json`).",
+    body = [BEGIN, "",
+            "Measured by `python3 bench/peers.py` (data: `docs/performance/peers.json`).",
             "Each row is one `../shared/peers/compare.sh SIZE DT STEPS` run, every program one "
             "after another on the same lattice; the fastest peer is the fastest implicit "
             "configuration of that run on the same rank count (PETSc SNES + KSPCG with Jacobi, "
@@ -189,12 +192,12 @@ def write_doc(results, doc, plots):
                                                                   res["load"]), "",
                  detail(res), "", "</details>", ""]
     body.append(END)
-    text = open(doc if os.path.exists(doc) else DOC).read()
+    text = read_text(doc if os.path.exists(doc) else DOC)
     if BEGIN in text:
-        text = text[:text.index(BEGIN)] + "\n".join(body) + text[text.index(END) + len(END):]
+        text = splice(text, BEGIN, END, "\n".join(body[1:-1]))  # body holds the markers
     else:
         text = text.rstrip("\n") + "\n\n## Against PETSc and Eigen\n\n" + "\n".join(body) + "\n"
-    open(doc, "w").write(text)
+    write_file(doc, text)
     rows = sum(len(verdicts(r["rows"])) for r in results)
     if rows == 0 or text.count("| %d³ |" % results[0]["size"]) == 0:
         raise SystemExit("peers: no verdicts in the data")
@@ -211,11 +214,11 @@ def main():
                         "instead of into docs/ (the tests)")
     args = parser.parse_args()
     if args.from_json:
-        results = json.load(open(args.from_json))
+        results = read_json(args.from_json)
     else:
         results = run(args.sizes, args.factors, args.runs)
         os.makedirs(os.path.dirname(args.json), exist_ok=True)
-        json.dump(results, open(args.json, "w"), indent=1)
+        write_json(args.json, results, indent=1)
     docs = args.out or os.path.join(REPO, "docs")
     write_doc(results, os.path.join(docs, "performance.md"), os.path.join(docs, "performance"))
     print(table(results))

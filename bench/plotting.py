@@ -4,8 +4,8 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
-                                "scripts"))
-from python_needs import need  # noqa: E402
+                                "tests", "tools"))
+from hooke_tools import need  # noqa: E402
 
 matplotlib = need("matplotlib")
 matplotlib.use("Agg")

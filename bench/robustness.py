@@ -9,14 +9,15 @@ between the 'robustness table' markers and prints it.
 """
 import argparse
 import glob
-import json
 import os
-import subprocess
 import sys
 import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
+sys.path.insert(0, os.path.join(ROOT, "tests", "tools"))
+import hooke_tools  # noqa: E402
+from hooke_tools import mpi_env, mpi_launcher, read_json, read_summary, splice_file  # noqa: E402
 CASES = ["stiffness_ratio", "mass_ratio", "large_dt", "all_compressed", "near_coincident",
          "zero_rest_length", "long_run", "tied_sheet", "tied_sheet_damped", "disconnected",
          "heavy_particle", "far_marker", "huge_dt", "compressed_column", "ibamr_filament",
@@ -34,26 +35,26 @@ VARIANTS = {
 
 
 def run(hooke, ranks, case, extra, out):
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    env = mpi_env()
     folder = os.path.join(ROOT, "tests", "hard", case)
-    launcher = ["mpirun", "--oversubscribe", "-np", str(ranks)]
+    launcher = mpi_launcher(ranks)
     distance = None
     if os.path.exists(os.path.join(folder, "root.json")):
         record = os.path.join(out, "record.json")
         cmd = [sys.executable, os.path.join(ROOT, "tests", "tools", "check_root.py"), "--hooke",
                hooke, "--case", folder, "--launcher", " ".join(launcher), "--json", record,
                "--keep", os.path.join(out, "kept")] + [f"--extra={a}" for a in extra]
-        subprocess.run(cmd, capture_output=True, env=env)
-        checked = json.load(open(record))
+        hooke_tools.run(cmd, env=env)
+        checked = read_json(record)
         runs = [v for v in checked.values() if isinstance(v, dict) and "exit" in v]
         code = runs[0]["exit"] if runs else 1
         distance = runs[0].get("distance") if runs else None
-        summary = json.load(open(glob.glob(os.path.join(out, "kept", "**", "summary.json"),
-                                           recursive=True)[-1]))
+        summary = read_json(glob.glob(os.path.join(out, "kept", "**", "summary.json"),
+                                      recursive=True)[-1])
     else:
         cmd = launcher + [hooke, os.path.join(folder, "scene.xml"), "--output-dir", out] + extra
-        code = subprocess.run(cmd, capture_output=True, env=env).returncode
-        summary = json.load(open(os.path.join(out, "summary.json")))
+        code = hooke_tools.run(cmd, env=env).returncode
+        summary = read_summary(out)
     steps = summary["steps"]
     done = sum(1 for s in steps if s["converged"])
     newton = [s["newton_iterations"] for s in steps]
@@ -83,7 +84,7 @@ def main():
     lines = ["| case | ranks | settings | result | Newton its / step (mean / max) | "
              "projected retries | indefinite solves | trust-region solves | backtracks | "
              "rejected solves | steps cut | saddles | distance to root / L | wall s |",
-             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+             "|" + " --- |" * 14]
     with tempfile.TemporaryDirectory() as tmp:
         for case in CASES:
             for ranks in args.ranks:
@@ -102,11 +103,8 @@ def main():
     table = "\n".join(lines)
     if args.no_docs:
         return
-    docs = os.path.join(ROOT, "docs", "robustness.md")
-    text = open(docs).read()
-    start, end = "<!-- robustness table start -->", "<!-- robustness table end -->"
-    a, b = text.index(start) + len(start), text.index(end)
-    open(docs, "w").write(text[:a] + "\n" + table + "\n" + text[b:])
+    splice_file(os.path.join(ROOT, "docs", "robustness.md"), "<!-- robustness table start -->",
+                "<!-- robustness table end -->", table)
 
 
 if __name__ == "__main__":

@@ -9,6 +9,7 @@
 #include "hooke/core/collective.hpp"
 #include "hooke/core/error.hpp"
 #include "hooke/scene/scene.hpp"
+#include "hooke/scene/scene_parameters.hpp"
 #include "hooke/simulation/simulation.hpp"
 
 #include <Teuchos_CommHelpers.hpp>

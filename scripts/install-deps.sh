@@ -10,6 +10,7 @@ packages=(
   libopenmpi-dev openmpi-bin
   libgtest-dev             # unit tests
   python3 python3-numpy    # test drivers that compare output files; eigenvalues in hard cases
+  flake8                   # CI's Python lint (.flake8)
   python3-vtk9             # the test that reads the ParaView output back with VTK's reader
   python3-matplotlib       # scripts/render_gallery.py and the benchmarks' plots
   time                     # /usr/bin/time: the benchmarks' peak memory (bench/partition.py, bench/performance.py)

@@ -81,12 +81,14 @@ times (File > Open > hooke.pvd, then Apply; colour by `tension` or `velocity`).
 
 | key | type | default | meaning |
 | --- | --- | --- | --- |
-"""
+"""  # noqa: E501  (the page's own text: its lines are the document's, not code)
 
 
 def pretty(kind, value):
     """17-digit XML values as a person writes them: 1e-10, not 1.00000000000000004e-10."""
-    number = lambda v: "%.12g" % float(v)
+    def number(v):
+        return "%.12g" % float(v)
+
     if kind == "double":
         return number(value)
     if kind == "Array(double)":
@@ -118,12 +120,16 @@ def main():
     tree = ET.fromstring(xml)
     text = HEADER + "\n".join(r.replace("\n", " ") for r in rows(tree, "")) + "\n"
     if args.check:
-        current = open(DOC).read() if os.path.exists(DOC) else ""
+        current = ""
+        if os.path.exists(DOC):
+            with open(DOC) as f:
+                current = f.read()
         if current != text:
             sys.exit(f"{DOC} has drifted from hooke --print-valid-parameters; "
                      "run python3 scripts/scene_format.py")
         return
-    open(DOC, "w").write(text)
+    with open(DOC, "w") as f:
+        f.write(text)
 
 
 if __name__ == "__main__":

@@ -11,6 +11,9 @@ add_library(hooke
   io/generators.cpp
   io/mesh_files.cpp
   io/parameter_text.cpp
+  scene/scene_parameters.cpp
+  scene/validation.cpp
+  scene/overrides.cpp
   scene/scene.cpp
   scene/structures.cpp
   assembly/jacobian_graph.cpp
@@ -34,13 +37,16 @@ add_library(hooke
   integrators/integrator.cpp
   integrators/backward_euler.cpp
   integrators/bdf2.cpp
+  integrators/velocity_verlet.cpp
   integrators/step_controller.cpp
+  simulation/simulation_setup.cpp
   simulation/simulation.cpp
   output/atomic_file.cpp
   output/json_writer.cpp
   output/vtk_writer.cpp
   output/run_output.cpp
   output/checkpoint.cpp
+  output/run_checkpoint.cpp
   output/output_paths.cpp
 )
 set(git_revision ${CMAKE_CURRENT_BINARY_DIR}/generated/git_revision.cpp)
@@ -59,7 +65,7 @@ add_library(Hooke::hooke ALIAS hooke)
 # What the fuzz targets read gets libFuzzer's coverage feedback; the rest need not.
 if(HOOKE_FUZZ)
   set_source_files_properties(core/error.cpp io/network_files.cpp io/parameter_text.cpp
-    scene/scene.cpp scene/structures.cpp
+    scene/validation.cpp scene/overrides.cpp scene/scene.cpp scene/structures.cpp
     PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 endif()
 

@@ -286,8 +286,12 @@ add_test(NAME house.include-direction.must-fail
     --root ${CMAKE_CURRENT_SOURCE_DIR}/tools/fixtures/backward-include)
 set_tests_properties(house.include-direction.must-fail PROPERTIES PASS_REGULAR_EXPRESSION
   "core includes hooke/scene/scene.hpp, a module above it.*1 includes against")
-set_tests_properties(house.include-direction house.include-direction.must-fail PROPERTIES
-  LABELS unit)
+# The Python tools, benches and scripts are flake8-clean (.flake8; scripts/install-deps.sh
+# installs flake8).
+add_test(NAME house.python-lint COMMAND ${Python3_EXECUTABLE} -m flake8
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(house.include-direction house.include-direction.must-fail
+  house.python-lint PROPERTIES LABELS unit)
 
 # docs/scene-format.md is what --print-valid-parameters says, not a copy that can drift.
 add_test(NAME docs.scene-format
@@ -427,6 +431,15 @@ add_test(NAME restart.bdf2_cloth_adaptive
     --scene ${CMAKE_CURRENT_SOURCE_DIR}/reference/bdf2_cloth/scene.xml
     --other-scene ${CMAKE_CURRENT_SOURCE_DIR}/reference/cloth/scene.xml --steps 40
     --set "Time Integration/Adaptive/Tolerance=1e-5" --set "Output/VTK Every=20")
+# The same with Velocity Verlet: its history is the acceleration of the current state.
+add_test(NAME restart.verlet_cloth
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_restart.py
+    --hooke $<TARGET_FILE:hooke_app> --mpiexec ${MPIEXEC_EXECUTABLE}
+    --scene ${CMAKE_CURRENT_SOURCE_DIR}/reference/bdf2_cloth/scene.xml
+    --other-scene ${CMAKE_CURRENT_SOURCE_DIR}/reference/cloth/scene.xml --steps 40
+    --set "Time Integration/Method=Velocity Verlet" --set "Time Integration/Time Step=0.001")
+set_tests_properties(restart.verlet_cloth PROPERTIES LABELS "cli;mpi" PROCESSORS 2
+  ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 600)
 # Partitions by the network's shape (Distribution; tools/check_partition.py): a lattice in its
 # own order and shuffled, every effect on, 1 to 4 ranks end at the same root in the input's
 # numbering; a shuffled network is cut by its coordinates no worse than the ordered one's blocks;

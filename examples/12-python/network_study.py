@@ -41,6 +41,7 @@ for stiffness in (10.0, 100.0, 1000.0):
     free = np.setdiff1d(np.arange(len(x)), np.r_[bottom, top])
     if hooke.rank() == 0:
         print(f"k = {stiffness:6g}: after {sim.steps} steps (t = {sim.time:.2f} s) the free nodes"
-              f" moved {u[free, 2].mean():+.4f} m on average; last step {record['newton_iterations']}"
-              f" Newton iterations, kinetic energy {record['kinetic_energy']:.2e} J")
+              f" moved {u[free, 2].mean():+.4f} m on average; last step "
+              f"{record['newton_iterations']} Newton iterations, kinetic energy "
+              f"{record['kinetic_energy']:.2e} J")
     sim.close()

@@ -15,6 +15,7 @@
 #include "hooke/core/version.hpp"
 #include "hooke/io/parameter_text.hpp"
 #include "hooke/scene/scene.hpp"
+#include "hooke/scene/scene_parameters.hpp"
 #include "hooke/simulation/simulation.hpp"
 
 #include <Teuchos_DefaultComm.hpp>

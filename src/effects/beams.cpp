@@ -48,7 +48,7 @@ struct BeamAssembly {
                         Kokkos::Experimental::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
       if (values.extent(0) > 0)
         for (int b = 0; b < 3; ++b)
-          layout.addOwnBlock(values, k, beams.blocks(m, b), s * w[b], identity);
+          layout.addBlock<Writers::Single>(values, k, beams.blocks(m, b), s * w[b], identity);
     }
   }
 };

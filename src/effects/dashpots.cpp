@@ -1,6 +1,7 @@
 #include "hooke/effects/dashpots.hpp"
 
 #include "hooke/core/error.hpp"
+#include "hooke/effects/link_gather.hpp"
 #include "hooke/io/network_files.hpp"
 
 #include <Teuchos_StandardParameterEntryValidators.hpp>
@@ -9,55 +10,44 @@ namespace hooke {
 
 namespace {
 
-/// One owned node: the forces and blocks of the dashpots on all its links, gathered as the
-/// springs gather theirs (see springs.cpp: one thread a row, rows in column order). Seen from
-/// either end, d, e and w change sign together, so the block G is the same from both.
-template <bool kTangent>
-struct DashpotAssembly {
+/// A link's dashpot, seen from its end at k. Seen from either end, d, e and w change sign
+/// together, so the block G is the same from both.
+struct DashpotEnd {
   ConstDofView x, y;
-  DofView r;
-  ScalarView magnitude;  ///< empty unless the convergence test asks
-  ValuesView values;
-  BlockLayout layout;
-  OrdinalView start, other;
   ScalarView D;  ///< per incidence entry
-  double c, h2;
+  double c;
   bool exact, projected;
 
-  KOKKOS_INLINE_FUNCTION void operator()(const LocalOrdinal k) const {
-    double force[3] = {0, 0, 0}, diagonal[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0}, size = 0;
-    for (LocalOrdinal i = start(k); i < start(k + 1); ++i) {
-      const LocalOrdinal j = other(i);
-      double d[3], w[3];
-      for (int a = 0; a < 3; ++a) {
-        d[a] = x(3 * j + a) - x(3 * k + a);
-        w[a] = c * (d[a] - (y(3 * j + a) - y(3 * k + a)));  // U_j - U_k
-      }
-      const double R = Kokkos::Experimental::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-      if (R == 0.0) continue;  // no direction, no dashpot force
-      const double inverse = 1.0 / R;
-      double e[3], v[3];
-      for (int a = 0; a < 3; ++a) e[a] = d[a] * inverse;
-      const double s = w[0] * e[0] + w[1] * e[1] + w[2] * e[2];
-      for (int a = 0; a < 3; ++a) v[a] = w[a] - s * e[a];  // (I - P) w
-      const double Dl = D(i);
-      for (int a = 0; a < 3; ++a) force[a] += Dl * s * e[a];
-      size += Kokkos::Experimental::fabs(Dl * s);
-      if constexpr (kTangent) {
-        double G[9];
-        for (int a = 0; a < 3; ++a)
-          for (int b = 0; b < 3; ++b) {
-            const double unsymmetric = exact ? e[a] * v[b] : 0.5 * (e[a] * v[b] + v[a] * e[b]);
-            const double rotation = projected && s < 0 ? 0.0 : s * ((a == b) - e[a] * e[b]);
-            G[3 * a + b] = Dl * (c * e[a] * e[b] + (rotation + unsymmetric) * inverse);
-          }
-        for (int a = 0; a < 9; ++a) diagonal[a] += G[a];
-        layout.addOwnBlock(values, k, layout.endBlock(i), -h2, G);
-      }
+  template <bool kTangent, bool kMagnitude>
+  KOKKOS_INLINE_FUNCTION void evaluate(LocalOrdinal k, LocalOrdinal i, LocalOrdinal j, double f[3],
+                                       double G[9], double& size) const {
+    double d[3], w[3];
+    for (int a = 0; a < 3; ++a) {
+      d[a] = x(3 * j + a) - x(3 * k + a);
+      w[a] = c * (d[a] - (y(3 * j + a) - y(3 * k + a)));  // U_j - U_k
     }
-    for (int a = 0; a < 3; ++a) r(3 * k + a) -= h2 * force[a];
-    if (magnitude.extent(0) > 0) magnitude(k) += h2 * size;
-    if constexpr (kTangent) layout.addOwnBlock(values, k, layout.diagonal(k), h2, diagonal);
+    const double R = Kokkos::Experimental::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    if (R == 0.0) {  // no direction, no dashpot force
+      for (int a = 0; a < 3; ++a) f[a] = 0.0;
+      if constexpr (kTangent)
+        for (int a = 0; a < 9; ++a) G[a] = 0.0;
+      return;
+    }
+    const double inverse = 1.0 / R;
+    double e[3], v[3];
+    for (int a = 0; a < 3; ++a) e[a] = d[a] * inverse;
+    const double s = w[0] * e[0] + w[1] * e[1] + w[2] * e[2];
+    for (int a = 0; a < 3; ++a) v[a] = w[a] - s * e[a];  // (I - P) w
+    const double Dl = D(i);
+    for (int a = 0; a < 3; ++a) f[a] = Dl * s * e[a];
+    if constexpr (kMagnitude) size = Kokkos::Experimental::fabs(Dl * s);
+    if constexpr (kTangent)
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+          const double unsymmetric = exact ? e[a] * v[b] : 0.5 * (e[a] * v[b] + v[a] * e[b]);
+          const double rotation = projected && s < 0 ? 0.0 : s * ((a == b) - e[a] * e[b]);
+          G[3 * a + b] = Dl * (c * e[a] * e[b] + (rotation + unsymmetric) * inverse);
+        }
   }
 };
 
@@ -100,20 +90,9 @@ Dashpots::Dashpots(const EffectContext& context)
 }
 
 void Dashpots::assemble(const AssemblyTargets& t) const {
-  const auto policy = Kokkos::RangePolicy<ExecutionSpace>(0, numOwned_);
-  const auto& in = incidence_;
-  if (t.wantsTangent()) {
-    const DashpotAssembly<true> kernel{t.positions,       t.velocityOrigin, t.residual, t.magnitude,
-                                       t.values,          t.layout,         in.start,   in.other,
-                                       damping_,          t.velocityScale,  t.h2,       exact_,
-                                       t.projectedTangent};
-    Kokkos::parallel_for("hooke::Dashpots::assemble", policy, kernel);
-  } else {
-    const DashpotAssembly<false> kernel{
-        t.positions, t.velocityOrigin, t.residual,      t.magnitude, t.values, t.layout, in.start,
-        in.other,    damping_,         t.velocityScale, t.h2,        exact_,   false};
-    Kokkos::parallel_for("hooke::Dashpots::residual", policy, kernel);
-  }
+  const DashpotEnd law{t.positions,     t.velocityOrigin, damping_,
+                       t.velocityScale, exact_,           t.projectedTangent};
+  gatherLinks("hooke::Dashpots", law, incidence_, numOwned_, t);
 }
 
 }  // namespace hooke

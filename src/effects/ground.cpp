@@ -60,7 +60,7 @@ void Ground::assemble(const AssemblyTargets& t) const {
           double B[9];
           for (int a = 0; a < 3; ++a)
             for (int b = 0; b < 3; ++b) B[3 * a + b] = k * n[a] * n[b];
-          layout.addBlock(values, i, layout.diagonal(i), h2, B);
+          layout.addBlock<Writers::Single>(values, i, layout.diagonal(i), h2, B);
         }
       });
 }

@@ -167,7 +167,7 @@ void TargetPoints::assemble(const AssemblyTargets& t) const {
         }
         if (size.extent(0) > 0)
           size(k) += h2 * (Kokkos::Experimental::sqrt(spring) + Kokkos::Experimental::sqrt(damper));
-        if (tangent) layout.addDiagonal(values, k, h2 * (kappa(m) + eta(m) * c));
+        if (tangent) layout.addDiagonal<Writers::Shared>(values, k, h2 * (kappa(m) + eta(m) * c));
       });
 }
 

@@ -3,6 +3,7 @@
 #include "hooke/integrators/backward_euler.hpp"
 #include "hooke/integrators/bdf2.hpp"
 #include "hooke/integrators/step_controller.hpp"
+#include "hooke/integrators/velocity_verlet.hpp"
 
 #include <Teuchos_StandardParameterEntryValidators.hpp>
 
@@ -15,9 +16,12 @@ Teuchos::RCP<const Teuchos::ParameterList> validTimeIntegrationParameters() {
   auto valid = Teuchos::rcp(new Teuchos::ParameterList("Time Integration"));
   Teuchos::setStringToIntegralParameter<int>(
       "Method", "Backward Euler",
-      "Time integrator: Backward Euler (first order, strongly dissipative) or BDF2 (second "
-      "order; its first step is backward Euler)",
-      Teuchos::tuple<std::string>("Backward Euler", "BDF2"), valid.get());
+      "Time integrator: Backward Euler (implicit, first order, strongly dissipative), BDF2 "
+      "(implicit, second order; its first step is backward Euler) or Velocity Verlet "
+      "(explicit, symplectic, second order; fixed steps below its stability limit, which it "
+      "estimates from the initial state and refuses a Time Step above; docs/accuracy.md says "
+      "from which dt implicit steps pay)",
+      Teuchos::tuple<std::string>("Backward Euler", "BDF2", "Velocity Verlet"), valid.get());
   const auto positive = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<double>());
   positive->setMin(std::numeric_limits<double>::min());
   valid->set("Time Step", 1e-2,
@@ -53,10 +57,11 @@ Teuchos::RCP<const Teuchos::ParameterList> validTimeIntegrationParameters() {
 }
 
 std::unique_ptr<Integrator> makeIntegrator(const Teuchos::ParameterList& params,
-                                           const Teuchos::RCP<const Map>& dofMap) {
+                                           const Teuchos::RCP<StepProblem>& problem) {
   const auto method = params.get<std::string>("Method");
   if (method == "Backward Euler") return std::make_unique<BackwardEuler>();
-  if (method == "BDF2") return std::make_unique<Bdf2>(dofMap);
+  if (method == "BDF2") return std::make_unique<Bdf2>(problem->dofMap());
+  if (method == "Velocity Verlet") return std::make_unique<VelocityVerlet>(problem);
   throw std::logic_error("hooke: the validator let through an unknown method '" + method + "'");
 }
 

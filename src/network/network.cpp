@@ -67,21 +67,22 @@ double Network::linkLengthScale() const {
   return *middle;
 }
 
-double Network::lengthScale() const {
-  const std::size_t n = positions.size() / 3;
-  if (n < 2) {
-    return 0.0;
-  }
-  double squared = 0.0;
-  for (std::size_t axis = 0; axis < 3; ++axis) {
-    double lo = positions[axis];
-    double hi = lo;
-    for (std::size_t k = 1; k < n; ++k) {
-      lo = std::min(lo, positions[3 * k + axis]);
-      hi = std::max(hi, positions[3 * k + axis]);
+Network::Bounds Network::bounds() const {
+  Bounds box;
+  for (std::size_t k = 0; 3 * k < positions.size(); ++k)
+    for (std::size_t axis = 0; axis < 3; ++axis) {
+      box.low[axis] = std::min(box.low[axis], positions[3 * k + axis]);
+      box.high[axis] = std::max(box.high[axis], positions[3 * k + axis]);
     }
-    squared += (hi - lo) * (hi - lo);
-  }
+  return box;
+}
+
+double Network::lengthScale() const {
+  if (positions.size() < 2 * 3) return 0.0;  // one node or none: no extent
+  const Bounds box = bounds();
+  double squared = 0.0;
+  for (std::size_t axis = 0; axis < 3; ++axis)
+    squared += (box.high[axis] - box.low[axis]) * (box.high[axis] - box.low[axis]);
   return std::sqrt(squared);
 }
 

@@ -52,6 +52,36 @@ std::vector<int> blockOwners(GlobalOrdinal n, int ranks) {
   return owner;
 }
 
+/// The links among some nodes as compressed rows, in the nodes' places: node nodes[a]'s
+/// neighbours are nodes[adjacent[start[a]]], ..., nodes[adjacent[start[a + 1] - 1]], in link
+/// order (a link given twice is there twice). Links to other nodes are left out.
+struct Adjacency {
+  std::vector<GlobalOrdinal> start, adjacent;
+};
+
+Adjacency linkAdjacency(const Network& global, const std::vector<GlobalOrdinal>& nodes) {
+  const auto count = static_cast<GlobalOrdinal>(nodes.size());
+  std::vector<GlobalOrdinal> place(global.numNodes(), -1);
+  for (GlobalOrdinal a = 0; a < count; ++a) place[nodes[a]] = a;
+  const auto end = [&](std::int64_t l, int side) { return place[global.linkNodes[2 * l + side]]; };
+  Adjacency rows;
+  rows.start.assign(count + 1, 0);
+  for (std::int64_t l = 0; l < global.numLinks(); ++l)
+    if (end(l, 0) >= 0 && end(l, 1) >= 0) {
+      ++rows.start[end(l, 0) + 1];
+      ++rows.start[end(l, 1) + 1];
+    }
+  for (GlobalOrdinal a = 0; a < count; ++a) rows.start[a + 1] += rows.start[a];
+  rows.adjacent.resize(rows.start[count]);
+  std::vector<GlobalOrdinal> next(rows.start.begin(), rows.start.end() - 1);
+  for (std::int64_t l = 0; l < global.numLinks(); ++l)
+    if (end(l, 0) >= 0 && end(l, 1) >= 0) {
+      rows.adjacent[next[end(l, 0)]++] = end(l, 1);
+      rows.adjacent[next[end(l, 1)]++] = end(l, 0);
+    }
+  return rows;
+}
+
 /// Zoltan2's multi-jagged cuts, given the uniform blocks (each rank its block's coordinates);
 /// the parts come back per block and are summed into one owner array on every rank.
 std::vector<int> coordinateOwners(const Network& global, const Teuchos::RCP<const Comm>& comm,
@@ -65,9 +95,7 @@ std::vector<int> coordinateOwners(const Network& global, const Teuchos::RCP<cons
   std::iota(ids.begin(), ids.end(), first);
   // Relative to the network's lowest corner: far from the origin (coordinates of 1e9) the
   // cuts lose the digits that balance them.
-  std::array<double, 3> low{INFINITY, INFINITY, INFINITY};
-  for (GlobalOrdinal k = 0; k < n; ++k)
-    for (int c = 0; c < 3; ++c) low[c] = std::min(low[c], global.positions[3 * k + c]);
+  const auto low = global.bounds().low;
   // Never empty: a rank of no nodes (more ranks than nodes) still hands Zoltan2 three strided
   // pointers, which must point into an array.
   std::vector<double> shifted(3 * std::max<size_t>(count, 1));
@@ -99,24 +127,25 @@ std::vector<int> graphOwners(const Network& global, const Teuchos::RCP<const Com
   std::vector<int> owner(n, 0);
   onRootOrThrow(*comm, [&] {
     const auto self = Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_SELF));
-    std::vector<std::vector<GlobalOrdinal>> rows(n);
-    for (std::int64_t l = 0; l < global.numLinks(); ++l) {
-      rows[global.linkNodes[2 * l]].push_back(global.linkNodes[2 * l + 1]);
-      rows[global.linkNodes[2 * l + 1]].push_back(global.linkNodes[2 * l]);
-    }
+    std::vector<GlobalOrdinal> everyNode(n);
+    std::iota(everyNode.begin(), everyNode.end(), 0);
+    auto rows = linkAdjacency(global, everyNode);
+    // Scotch wants each neighbour once.
     std::vector<size_t> lengths(n);
     for (GlobalOrdinal k = 0; k < n; ++k) {
-      std::sort(rows[k].begin(), rows[k].end());
-      rows[k].erase(std::unique(rows[k].begin(), rows[k].end()), rows[k].end());
-      lengths[k] = rows[k].size();
+      const auto begin = rows.adjacent.begin() + rows.start[k];
+      const auto end = rows.adjacent.begin() + rows.start[k + 1];
+      std::sort(begin, end);
+      lengths[k] = static_cast<size_t>(std::unique(begin, end) - begin);
     }
-    const auto adjacency = Teuchos::rcp(
+    const auto graph = Teuchos::rcp(
         new CrsGraph(Teuchos::rcp(new Map(n, 0, self)), Teuchos::ArrayView<const size_t>(lengths)));
     for (GlobalOrdinal k = 0; k < n; ++k)
-      adjacency->insertGlobalIndices(k, Teuchos::ArrayView<const GlobalOrdinal>(rows[k]));
-    adjacency->fillComplete();
+      graph->insertGlobalIndices(k, static_cast<LocalOrdinal>(lengths[k]),
+                                 rows.adjacent.data() + rows.start[k]);
+    graph->fillComplete();
     using Adapter = Zoltan2::XpetraCrsGraphAdapter<CrsGraph>;
-    Adapter adapter(Teuchos::rcp_implicit_cast<const CrsGraph>(adjacency));
+    Adapter adapter(Teuchos::rcp_implicit_cast<const CrsGraph>(graph));
     Teuchos::ParameterList params("Zoltan2");
     params.set("algorithm", "scotch");
     params.set("num_global_parts", comm->getSize());
@@ -164,16 +193,10 @@ std::uint64_t hilbertKey(std::array<std::uint32_t, 3> x) {
 
 std::vector<GlobalOrdinal> alongHilbertCurve(const Network& global,
                                              std::vector<GlobalOrdinal> nodes) {
-  std::array<double, 3> lo, span;
-  for (int c = 0; c < 3; ++c) {
-    double low = INFINITY, high = -INFINITY;
-    for (GlobalOrdinal k = 0; k < global.numNodes(); ++k) {
-      low = std::min(low, global.positions[3 * k + c]);
-      high = std::max(high, global.positions[3 * k + c]);
-    }
-    lo[c] = low;
-    span[c] = high > low ? high - low : 1;
-  }
+  const auto box = global.bounds();
+  const auto& lo = box.low;
+  std::array<double, 3> span;
+  for (int c = 0; c < 3; ++c) span[c] = box.high[c] > lo[c] ? box.high[c] - lo[c] : 1;
   const double cells = static_cast<double>((1u << kHilbertBits) - 1);
   std::vector<std::pair<std::uint64_t, GlobalOrdinal>> keyed(nodes.size());
   for (size_t a = 0; a < nodes.size(); ++a) {
@@ -192,26 +215,12 @@ std::vector<GlobalOrdinal> alongHilbertCurve(const Network& global,
 /// pseudo-peripheral node of each component, neighbours by increasing degree, then reversed.
 /// Level by level, as a lattice's natural order goes plane by plane, which is what a
 /// Gauss-Seidel sweep converges best in.
-std::vector<GlobalOrdinal> reverseCuthillMcKee(const Network& global, const std::vector<int>& owner,
-                                               int rank, const std::vector<GlobalOrdinal>& nodes) {
+std::vector<GlobalOrdinal> reverseCuthillMcKee(const Network& global,
+                                               const std::vector<GlobalOrdinal>& nodes) {
   const auto count = static_cast<std::int64_t>(nodes.size());
-  std::vector<std::int64_t> place(global.numNodes(), -1);
-  for (std::int64_t a = 0; a < count; ++a) place[nodes[a]] = a;
-  std::vector<std::int64_t> start(count + 1, 0), adjacent;
-  const auto local = [&](std::int64_t l, int end) { return place[global.linkNodes[2 * l + end]]; };
-  for (std::int64_t l = 0; l < global.numLinks(); ++l)
-    if (owner[global.linkNodes[2 * l]] == rank && owner[global.linkNodes[2 * l + 1]] == rank) {
-      ++start[local(l, 0) + 1];
-      ++start[local(l, 1) + 1];
-    }
-  for (std::int64_t a = 0; a < count; ++a) start[a + 1] += start[a];
-  adjacent.resize(start[count]);
-  std::vector<std::int64_t> next(start.begin(), start.end() - 1);
-  for (std::int64_t l = 0; l < global.numLinks(); ++l)
-    if (owner[global.linkNodes[2 * l]] == rank && owner[global.linkNodes[2 * l + 1]] == rank) {
-      adjacent[next[local(l, 0)]++] = local(l, 1);
-      adjacent[next[local(l, 1)]++] = local(l, 0);
-    }
+  const Adjacency links = linkAdjacency(global, nodes);
+  const auto& start = links.start;
+  const auto& adjacent = links.adjacent;
   const auto degree = [&](std::int64_t a) { return start[a + 1] - start[a]; };
   std::vector<std::int64_t> order, level(count, -1);
   order.reserve(count);
@@ -331,7 +340,7 @@ NodePartition partitionNetwork(const Network& global, const Teuchos::ParameterLi
     if (owner[k] == rank) result.owned.push_back(k);
   if (renumber == "None") return result;
   auto renumbered = renumber == "Hilbert" ? alongHilbertCurve(global, result.owned)
-                                          : reverseCuthillMcKee(global, owner, rank, result.owned);
+                                          : reverseCuthillMcKee(global, result.owned);
   if (renumber == "Automatic") {
     const auto input = logDistances(global, owner, rank, result.owned);
     const auto rcm = logDistances(global, owner, rank, renumbered);

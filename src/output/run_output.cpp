@@ -471,6 +471,8 @@ void RunOutput::writeSummary(const RunSummary& s) const {
     json.endArray();
     json.field("pinned_nodes", s.pinned);
     json.field("setup_seconds", s.setupSeconds);
+    if (s.stabilityLimit > 0 && std::isfinite(s.stabilityLimit))
+      json.field("stability_limit", s.stabilityLimit);
     if (s.restartStep >= 0) json.field("restarted_from_step", s.restartStep);
     json.key("initial");
     writeInvariants(json, s.initial);

@@ -27,20 +27,20 @@ DofView changedColumn(Vector& v) {
 }
 }  // namespace
 
-StepProblem::StepProblem(const DistributedNetwork& network, const Network& global,
+StepProblem::StepProblem(std::shared_ptr<const DistributedNetwork> shared, const Network& global,
                          JacobianGraph graph, std::vector<std::unique_ptr<Effect>> effects)
-    : network_(network),
+    : network_(std::move(shared)),
       graph_(std::move(graph)),
       columns_(graph_.graph->getLocalGraphDevice().entries),
-      masses_(network.ownedNodeValues(global.masses, "hooke::masses")),
+      masses_(network_->ownedNodeValues(global.masses, "hooke::masses")),
       effects_(std::move(effects)),
-      predictor_(Teuchos::rcp(new Vector(network.dofMap()))),
-      overlap_(Teuchos::rcp(new Vector(network.overlapDofMap()))),
-      originOverlap_(Teuchos::rcp(new Vector(network.overlapDofMap()))),
-      scratchResidual_("hooke::scratchResidual", kDim * network.numOwnedNodes()),
-      magnitude_("hooke::magnitude", network.numOwnedNodes()),
+      predictor_(Teuchos::rcp(new Vector(network_->dofMap()))),
+      overlap_(Teuchos::rcp(new Vector(network_->overlapDofMap()))),
+      originOverlap_(Teuchos::rcp(new Vector(network_->overlapDofMap()))),
+      scratchResidual_("hooke::scratchResidual", kDim * network_->numOwnedNodes()),
+      magnitude_("hooke::magnitude", network_->numOwnedNodes()),
       space_(Thyra::createVectorSpace<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>(
-          network.dofMap())) {
+          network_->dofMap())) {
   planar_ = global.dimension == 2;
   MEB::InArgsSetup<double> inArgs;
   inArgs.setModelEvalDescription(description());
@@ -53,7 +53,7 @@ StepProblem::StepProblem(const DistributedNetwork& network, const Network& globa
     smooth_ = smooth_ && effect->smooth();
   }
   int properties[2] = {conservative_ ? 1 : 0, smooth_ ? 1 : 0}, agreed[2] = {0, 0};
-  Teuchos::reduceAll(*network.comm(), Teuchos::REDUCE_MIN, 2, properties, agreed);
+  Teuchos::reduceAll(*network_->comm(), Teuchos::REDUCE_MIN, 2, properties, agreed);
   conservative_ = agreed[0] == 1;
   smooth_ = agreed[1] == 1;
 
@@ -62,7 +62,7 @@ StepProblem::StepProblem(const DistributedNetwork& network, const Network& globa
     for (auto node : effect->pinnedNodes()) pinned[node] = 1;
   for (char p : pinned) numPinnedGlobal_ += p;
   pinnedFlags_.assign(pinned.begin(), pinned.end());
-  const auto& overlap = network.overlapNodes();
+  const auto& overlap = network_->overlapNodes();
   std::vector<LocalOrdinal> mine;
   for (size_t n = 0; n < overlap.size(); ++n)
     if (pinned[overlap[n]]) mine.push_back(static_cast<LocalOrdinal>(n));
@@ -78,9 +78,9 @@ StepProblem::StepProblem(const DistributedNetwork& network, const Network& globa
   Kokkos::deep_copy(isPinned_, flag);
 
   for (int a = 0; a < kDim; ++a) {
-    translations_[a] = Teuchos::rcp(new Vector(network.dofMap()));
+    translations_[a] = Teuchos::rcp(new Vector(network_->dofMap()));
     auto t = translations_[a]->getLocalViewHost(Tpetra::Access::OverwriteAll);
-    for (LocalOrdinal k = 0; k < network.numOwnedNodes(); ++k)
+    for (LocalOrdinal k = 0; k < network_->numOwnedNodes(); ++k)
       for (int b = 0; b < kDim; ++b)
         t(kDim * k + b, 0) = (b == a && !flag(k) && !(planar_ && a == 2)) ? 1.0 : 0.0;
   }
@@ -89,7 +89,7 @@ StepProblem::StepProblem(const DistributedNetwork& network, const Network& globa
 void StepProblem::setStep(const Vector& predictor, const Vector& velocityOrigin,
                           const StepData& data) {
   Tpetra::deep_copy(*predictor_, predictor);
-  originOverlap_->doImport(velocityOrigin, *network_.overlapImport(), Tpetra::INSERT);
+  originOverlap_->doImport(velocityOrigin, *network_->overlapImport(), Tpetra::INSERT);
   step_ = data;
 }
 
@@ -109,11 +109,11 @@ void StepProblem::setPinned(const DofView& v, LocalOrdinal nodes, bool zero, boo
 }
 
 void StepProblem::enforcePins(Vector& x) const {
-  setPinned(changedColumn(x), network_.numOwnedNodes(), false, planar_);
+  setPinned(changedColumn(x), network_->numOwnedNodes(), false, planar_);
 }
 
 void StepProblem::zeroPinned(Vector& x) const {
-  setPinned(changedColumn(x), network_.numOwnedNodes(), true, planar_);
+  setPinned(changedColumn(x), network_->numOwnedNodes(), true, planar_);
 }
 
 void StepProblem::setLinearSolverFactory(
@@ -122,10 +122,10 @@ void StepProblem::setLinearSolverFactory(
 }
 
 ConstDofView StepProblem::overlapPositions(const Vector& x) const {
-  overlap_->doImport(x, *network_.overlapImport(), Tpetra::INSERT);
+  overlap_->doImport(x, *network_->overlapImport(), Tpetra::INSERT);
   // Forces see pinned nodes where they are held, whatever the iterate says: r then does not
   // depend on pinned dofs, which is what zeroing their columns of J asserts.
-  setPinned(changedColumn(*overlap_), static_cast<LocalOrdinal>(network_.overlapNodes().size()),
+  setPinned(changedColumn(*overlap_), static_cast<LocalOrdinal>(network_->overlapNodes().size()),
             false, false);
   return column(*overlap_);
 }
@@ -134,7 +134,7 @@ void StepProblem::constrainPinned(const DofView& r, const ValuesView& values) co
   const auto pinned = isPinned_;
   const auto layout = graph_.layout;
   const auto M = masses_;
-  const LocalOrdinal numOwned = network_.numOwnedNodes();
+  const LocalOrdinal numOwned = network_->numOwnedNodes();
   const bool tangent = values.extent(0) > 0;
   Kokkos::parallel_for(
       "hooke::StepProblem::pinnedRows", Kokkos::RangePolicy<ExecutionSpace>(0, numOwned),
@@ -144,7 +144,7 @@ void StepProblem::constrainPinned(const DofView& r, const ValuesView& values) co
         if (!tangent) return;
         const size_t start = layout.rowStart(k), length = layout.rowLength(k);
         for (size_t e = start; e < start + kDim * length; ++e) values(e) = 0.0;
-        layout.addDiagonal(values, k, M(k));
+        layout.addDiagonal<Writers::Single>(values, k, M(k));
       });
   if (!tangent) return;
   // Columns: a free node's block coupling it to a pinned node, by a link or a stencil. Every
@@ -167,7 +167,8 @@ void StepProblem::constrainPlane(const DofView& r, const ValuesView& values) con
   const auto M = masses_;
   const bool tangent = values.extent(0) > 0;
   Kokkos::parallel_for(
-      "hooke::StepProblem::plane", Kokkos::RangePolicy<ExecutionSpace>(0, network_.numOwnedNodes()),
+      "hooke::StepProblem::plane",
+      Kokkos::RangePolicy<ExecutionSpace>(0, network_->numOwnedNodes()),
       KOKKOS_LAMBDA(const LocalOrdinal k) {
         if (pinned(k)) return;
         r(kDim * k + 2) = 0.0;
@@ -216,8 +217,10 @@ void StepProblem::evaluate(const Vector& x, Vector* residual, CrsMatrix* jacobia
     const auto layout = targets.layout;
     Kokkos::parallel_for(
         "hooke::StepProblem::massDiagonal",
-        Kokkos::RangePolicy<ExecutionSpace>(0, network_.numOwnedNodes()),
-        KOKKOS_LAMBDA(const LocalOrdinal k) { layout.addDiagonal(values, k, M(k)); });
+        Kokkos::RangePolicy<ExecutionSpace>(0, network_->numOwnedNodes()),
+        KOKKOS_LAMBDA(const LocalOrdinal k) {
+          layout.addDiagonal<Writers::Single>(values, k, M(k));
+        });
   };
   // When the first effect writes every entry of J's owned rows, J is not zeroed first and the
   // masses are added after it (the same sums, in the same order).
@@ -231,11 +234,16 @@ void StepProblem::evaluate(const Vector& x, Vector* residual, CrsMatrix* jacobia
       addMassDiagonal();
     }
   }
+  // One fence, at the end. The host execution spaces Hooke is built for (Serial, OpenMP) return
+  // from a kernel when it is done, so each effect's timer reads its kernels' time without a fence
+  // of its own; on a device, where launches return at once, the profiling regions are what Kokkos
+  // Tools time per effect.
   for (size_t e = 0; e < effects_.size(); ++e) {
     Kokkos::Timer effectTimer;
+    Kokkos::Profiling::pushRegion("hooke::" + effectCosts_[e].name);
     targets.overwrite = firstWrites && e == 0;
     effects_[e]->assemble(targets);
-    Kokkos::fence();
+    Kokkos::Profiling::popRegion();
     effectCosts_[e].seconds += effectTimer.seconds();
     ++effectCosts_[e].evaluations;
     if (targets.overwrite) addMassDiagonal();
@@ -296,7 +304,7 @@ double StepProblem::convergenceRatio(const Vector& x, const Vector& r, double rt
       },
       Kokkos::Max<double>(local));
   double global = 0;
-  Teuchos::reduceAll(*network_.comm(), Teuchos::REDUCE_MAX, local, Teuchos::outArg(global));
+  Teuchos::reduceAll(*network_->comm(), Teuchos::REDUCE_MAX, local, Teuchos::outArg(global));
   return global;
 }
 
@@ -318,7 +326,7 @@ double StepProblem::potentialEnergy(const Vector& x, double time) const {
   double local = 0;
   for (const auto& effect : effects_) local += effect->energy(positions, time);
   double global = 0;
-  Teuchos::reduceAll(*network_.comm(), Teuchos::REDUCE_SUM, local, Teuchos::outArg(global));
+  Teuchos::reduceAll(*network_->comm(), Teuchos::REDUCE_SUM, local, Teuchos::outArg(global));
   return global;
 }
 
@@ -343,7 +351,7 @@ double StepProblem::incrementalPotential(const Vector& x) const {
                  effect->dampingPotential(positions, origin, step_.velocityScale);
   local += step_.h2 * potential;
   double global = 0;
-  Teuchos::reduceAll(*network_.comm(), Teuchos::REDUCE_SUM, local, Teuchos::outArg(global));
+  Teuchos::reduceAll(*network_->comm(), Teuchos::REDUCE_SUM, local, Teuchos::outArg(global));
   return global;
 }
 
@@ -401,13 +409,13 @@ Discretization discretize(const Network& global, const Teuchos::ParameterList& e
   std::vector<const Stencil*> stencils;
   for (const auto& effect : plan)
     if (effect.stencil.arity > 0) stencils.push_back(&effect.stencil);
-  result.network = std::make_unique<DistributedNetwork>(
+  result.network = std::make_shared<const DistributedNetwork>(
       global, comm, stencils, partitionNetwork(global, distribution, comm));
   JacobianGraph graph = buildJacobianGraph(*result.network);
   auto built =
       EffectRegistry::build(plan, global, *result.network, graph, directory, &result.warnings);
   result.problem =
-      Teuchos::rcp(new StepProblem(*result.network, global, std::move(graph), std::move(built)));
+      Teuchos::rcp(new StepProblem(result.network, global, std::move(graph), std::move(built)));
   return result;
 }
 

@@ -1,19 +1,14 @@
 #include "hooke/simulation/simulation.hpp"
 
-#include "hooke/core/collective.hpp"
 #include "hooke/core/error.hpp"
 #include "hooke/core/interrupt.hpp"
-#include "hooke/integrators/step_controller.hpp"
-#include "hooke/output/checkpoint.hpp"
-#include "hooke/solvers/linear_solver.hpp"
 
 #include <Kokkos_Timer.hpp>
-
 #include <Teuchos_CommHelpers.hpp>
 #include <Tpetra_Vector.hpp>
+
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 
 namespace hooke {
 
@@ -39,164 +34,6 @@ void RunTotals::add(const StepRecord& step) {
     if (++cutSteps <= static_cast<long>(kListed)) cutStepNumbers.push_back(step.step);
   }
 }
-
-namespace {
-
-/// CG needs a symmetric matrix; an effect with an unsymmetric tangent needs another solver.
-void checkSymmetry(const StepProblem& problem, const Teuchos::ParameterList& linear,
-                   const std::string& scenePath) {
-  for (const auto& effect : problem.effects()) {
-    if (effect->symmetricTangent()) continue;
-    if (!linear.isType<std::string>("Linear Solver Type") ||
-        linear.get<std::string>("Linear Solver Type") != "Belos")
-      continue;
-    const auto& belos = linear.sublist("Linear Solver Types").sublist("Belos");
-    const auto type = belos.isType<std::string>("Solver Type")
-                          ? belos.get<std::string>("Solver Type")
-                          : std::string("Pseudo Block GMRES");
-    if (type.find("CG") != std::string::npos || type == "MINRES")
-      throw InputError(scenePath + ": Scene/Effects/" + effect->name() +
-                       " adds an unsymmetric tangent, which Belos '" + type +
-                       "' cannot solve; use GMRES (xml-params/linear-solver/gmres-sgs.xml) or "
-                       "its 'Tangent' = 'Symmetrized'");
-  }
-}
-
-PartitionReport partitionReport(const DistributedNetwork& network) {
-  const auto& comm = *network.comm();
-  PartitionReport report;
-  report.method = network.partition().method;
-  report.renumbered = network.partition().renumbered;
-  report.cutLinks = network.partition().cutLinks;
-  const std::array<long long, 3> mine{network.numOwnedNodes(), network.numGhostNodes(),
-                                      network.numCutLinks()};
-  std::vector<long long> all(3 * comm.getSize());
-  Teuchos::gatherAll(comm, 3, mine.data(), static_cast<int>(all.size()), all.data());
-  for (int p = 0; p < comm.getSize(); ++p)
-    report.ranks.push_back({all[3 * p], all[3 * p + 1], all[3 * p + 2]});
-  return report;
-}
-
-}  // namespace
-
-Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm) : scene_(scene) {
-  Kokkos::Timer timer;
-  const auto& params = *scene.params;
-  const auto& sceneParams = params.sublist("Scene");
-  Discretization discretization = discretize(
-      scene.network,
-      sceneParams.isSublist("Effects") ? sceneParams.sublist("Effects") : Teuchos::ParameterList(),
-      comm, scene.directory, scene.path,
-      params.isSublist("Distribution") ? params.sublist("Distribution") : Teuchos::ParameterList());
-  network_ = std::move(discretization.network);
-  problem_ = discretization.problem;
-  const auto& effectWarnings = discretization.warnings;
-  printWarnings(*comm, effectWarnings);
-  const auto& linear = params.sublist("Linear Solver");
-  checkSymmetry(*problem_, linear, scene.path);
-  const std::string& solverFile =
-      scene.linearSolverPath.empty() ? scene.path : scene.linearSolverPath;
-  try {
-    Teuchos::RCP<MultiVector> modes;
-    if (usesMueLu(linear)) {
-      Vector x0(network_->dofMap());
-      Kokkos::deep_copy(
-          Kokkos::subview(x0.getLocalViewDevice(Tpetra::Access::OverwriteAll), Kokkos::ALL(), 0),
-          network_->ownedDofValues(scene.network.positions, "hooke::x0"));
-      modes = rigidBodyModes(x0);
-    }
-    problem_->setLinearSolverFactory(buildLinearSolverFactory(linear, *comm, modes));
-  } catch (const InputError& e) {
-    throw InputError::at(solverFile, 0, e.what());
-  } catch (const std::exception& e) {
-    throw InputError::at(solverFile, 0, "Linear Solver: " + trilinosReason(e.what()));
-  }
-  const auto& time = params.sublist("Time Integration");
-  integrator_ = makeIntegrator(time, network_->dofMap());
-  dt_ = time.get<double>("Time Step");
-  const auto& checkpoints = params.sublist("Checkpoint");
-  checkpointEvery_ = checkpoints.get<int>("Every");
-  checkpointSeconds_ = checkpoints.get<double>("Every Seconds");
-  checkpointAtEnd_ = checkpoints.get<bool>("At End");
-  checkpointFile_ = (std::filesystem::path(params.sublist("Output").get<std::string>("Directory")) /
-                     checkpoints.get<std::string>("File"))
-                        .string();
-  maxHalvings_ = time.get<int>("Maximum Step Halvings");
-  inertialGuess_ =
-      params.sublist("Nonlinear Solver").get<std::string>("Initial Guess") == "Inertial Predictor";
-  numSteps_ = time.get<int>("Number of Steps");
-  endTime_ = numSteps_ * dt_;
-  if (const double end = time.get<double>("End Time"); end > 0) {
-    endTime_ = end;
-    numSteps_ = std::lround(end / dt_);
-    if (!time.isSublist("Adaptive") && std::abs(numSteps_ * dt_ - end) > 1e-9 * end)
-      throw InputError::at(scene.path, 0,
-                           "Time Integration/End Time " + std::to_string(end) +
-                               " is not a whole number of Time Steps (" + std::to_string(dt_) +
-                               "); give Adaptive, or an End Time of " +
-                               std::to_string(numSteps_ * dt_));
-  }
-  if (time.isSublist("Adaptive"))
-    controller_ = std::make_unique<StepController>(time.sublist("Adaptive"), dt_);
-  const double size = scene.network.lengthScale();
-  errorScale_ = size > 0 ? size : std::max(1.0, scene.network.positionScale());
-  try {
-    newton_ = std::make_unique<NewtonSolver>(problem_, params.sublist("Nonlinear Solver"), linear,
-                                             scene.network.linkLengthScale());
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw InputError::at(scene.path, 0, "Nonlinear Solver/NOX: " + trilinosReason(e.what()));
-  } catch (const char* e) {
-    // NOX throws string literals for lists it cannot build from.
-    throw InputError::at(scene.path, 0,
-                         std::string("Nonlinear Solver/NOX: ") + e +
-                             " (NOX could not build its solver; Hooke uses 'Line Search Based')");
-  }
-  output_ =
-      std::make_unique<RunOutput>(params.sublist("Output"), checkpoints.get<std::string>("File"),
-                                  scene.inputs, scene.network, *network_, problem_->pinnedFlags());
-  if (controller_) {
-    framePeriod_ = params.sublist("Output").get<int>("VTK Every") * dt_;
-    output_->setFramePeriod(framePeriod_);
-  }
-
-  state_.positions = Teuchos::rcp(new Vector(network_->dofMap()));
-  state_.velocities = Teuchos::rcp(new Vector(network_->dofMap()));
-  Kokkos::deep_copy(
-      Kokkos::subview(state_.positions->getLocalViewDevice(Tpetra::Access::OverwriteAll),
-                      Kokkos::ALL(), 0),
-      network_->ownedDofValues(scene.network.positions, "hooke::x0"));
-  Kokkos::deep_copy(
-      Kokkos::subview(state_.velocities->getLocalViewDevice(Tpetra::Access::OverwriteAll),
-                      Kokkos::ALL(), 0),
-      network_->ownedDofValues(scene.network.velocities, "hooke::u0"));
-  predictor_ = Teuchos::rcp(new Vector(network_->dofMap()));
-  origin_ = Teuchos::rcp(new Vector(network_->dofMap()));
-  iterate_ = Teuchos::rcp(new Vector(network_->dofMap()));
-  force_ = Teuchos::rcp(new Vector(network_->dofMap()));
-  error_ = Teuchos::rcp(new Vector(network_->dofMap()));
-  masses_ = network_->ownedNodeValues(scene.network.masses, "hooke::masses");
-
-  summary_.scene = scene.path;
-  summary_.commandLine = scene.commandLine;
-  summary_.inputWarnings = scene.warnings;
-  summary_.inputWarnings.insert(summary_.inputWarnings.end(), effectWarnings.begin(),
-                                effectWarnings.end());
-  summary_.parameters = scene.params;
-  summary_.method = integrator_->name();
-  summary_.ranks = comm->getSize();
-  summary_.threads = ExecutionSpace::concurrency();
-  summary_.executionSpace = ExecutionSpace::name();
-  summary_.nodes = scene.network.numNodes();
-  summary_.links = scene.network.numLinks();
-  summary_.partition = partitionReport(*network_);
-  summary_.pinned = problem_->numPinned();
-  summary_.initial = invariants();
-  summary_.setupSeconds = timer.seconds();
-}
-
-Simulation::~Simulation() = default;
 
 Invariants Simulation::invariants() const {
   const auto U = Kokkos::subview(state_.velocities->getLocalViewDevice(Tpetra::Access::ReadOnly),
@@ -276,6 +113,18 @@ std::vector<std::string> runWarnings(const RunTotals& t) {
 
 bool Simulation::solve(double dt, bool inertialGuess, bool trustRegion, NewtonReport& report) {
   problem_->setStep(*predictor_, *origin_, integrator_->predict(state_, dt, *predictor_, *origin_));
+  if (integrator_->isExplicit()) {
+    // No solve: the predictor is the step. What blows up shows first in the positions.
+    Tpetra::deep_copy(*iterate_, *predictor_);
+    problem_->enforcePins(*iterate_);
+    report = NewtonReport();
+    report.converged = std::isfinite(iterate_->norm2());
+    if (!report.converged)
+      report.failure = integrator_->name() +
+                       ": the positions are no longer finite; the step is above the stability "
+                       "limit of the network as it is now";
+    return report.converged;
+  }
   // X^n is the reference solver's choice and, on stiff networks, much nearer the root than the
   // inertial predictor Z (4 against 12-17 iterations measured on random_network); Z can win
   // when the motion is fast and smooth.
@@ -300,6 +149,7 @@ bool Simulation::solveEither(double dt, StepRecord& record) {
     if (solved) return true;
     ++record.rejected;
     record.newton.failure = report.failure;
+    if (integrator_->isExplicit()) break;  // the same from any guess: one attempt
   }
   return false;
 }
@@ -434,46 +284,11 @@ void Simulation::writeFrame() {
 }
 
 void Simulation::checkpoint() {
-  checkpointStep_ = state_.step;
-  CheckpointData data;
-  data.fingerprint = networkFingerprint(scene_.network);
-  data.step = state_.step;
-  data.time = state_.time;
-  data.nodes = scene_.network.numNodes();
-  data.historyDt = integrator_->historyDt();
-  data.controllerDt = controller_ ? controller_->proposed() : 0.0;
-  data.vectors.push_back(output_->gather(*state_.positions));
-  data.vectors.push_back(output_->gather(*state_.velocities));
-  for (const auto& v : integrator_->history()) data.vectors.push_back(output_->gather(*v));
-  output_->checkpoint(checkpointFile_, data);
+  checkpoints_.write(*output_, scene_.network, state_, *integrator_, controller_.get());
 }
 
 void Simulation::restart(const std::string& file) {
-  const auto& comm = *network_->comm();
-  CheckpointData data;
-  onRootOrThrow(comm, [&] {
-    data = readCheckpoint(file, scene_.network);
-    const size_t expected = 2 + integrator_->history().size();
-    if (data.vectors.size() != expected)
-      throw InputError::at(file, 0,
-                           "the checkpoint was written by another integrator (" +
-                               std::to_string(data.vectors.size()) + " vectors, " +
-                               summary_.method + " needs " + std::to_string(expected) + ")");
-  });
-  long long step = data.step;
-  Teuchos::broadcast(comm, 0, &step);
-  Teuchos::broadcast(comm, 0, &data.time);
-  Teuchos::broadcast(comm, 0, &data.historyDt);
-  Teuchos::broadcast(comm, 0, &data.controllerDt);
-  const auto history = integrator_->history();
-  std::vector<Teuchos::RCP<Vector>> targets = {state_.positions, state_.velocities};
-  targets.insert(targets.end(), history.begin(), history.end());
-  for (size_t v = 0; v < targets.size(); ++v)
-    output_->scatter(comm.getRank() == 0 ? data.vectors[v] : std::vector<double>(), *targets[v]);
-  state_.step = static_cast<long>(step);
-  state_.time = data.time;
-  integrator_->setHistoryDt(data.historyDt);
-  if (controller_ && data.controllerDt > 0) controller_->setProposed(data.controllerDt);
+  checkpoints_.read(file, *output_, scene_.network, state_, *integrator_, controller_.get());
   output_->resume(state_);
   summary_.restartStep = state_.step;
   summary_.initial = invariants();
@@ -522,7 +337,7 @@ const RunSummary& Simulation::runSteps(const StepObserver& observer) {
                             " (t = " + std::to_string(state_.time) + ")";
       checkpoint();
       writeOutputs("interrupted");
-      throw Interrupted(summary_.stopReason, signal, checkpointFile_);
+      throw Interrupted(summary_.stopReason, signal, checkpoints_.file());
     }
     Kokkos::Timer timer;
     auto record = step();
@@ -535,10 +350,7 @@ const RunSummary& Simulation::runSteps(const StepObserver& observer) {
                                     : static_cast<double>(state_.step) / std::max(1L, numSteps_);
     output_->progress(record, numSteps_, done, clock.seconds());
     if (record.newton.converged) {
-      // Rank 0's clock decides, so that every rank writes the same checkpoints.
-      int byTime = checkpointSeconds_ > 0 && sinceCheckpoint.seconds() >= checkpointSeconds_;
-      Teuchos::broadcast(*network_->comm(), 0, &byTime);
-      if (byTime || (checkpointEvery_ > 0 && state_.step % checkpointEvery_ == 0)) {
+      if (checkpoints_.dueAfter(state_.step, sinceCheckpoint.seconds(), *network_->comm())) {
         checkpoint();
         sinceCheckpoint.reset();
       }
@@ -551,12 +363,12 @@ const RunSummary& Simulation::runSteps(const StepObserver& observer) {
       throw SolverError(summary_.failure + " (after " + std::to_string(record.rejected) +
                         " rejected solves); the last good state (step " +
                         std::to_string(state_.step) + ", t = " + std::to_string(state_.time) +
-                        ") is in " + output_->path("Positions File") + " and " + checkpointFile_ +
-                        " (continue with --restart)");
+                        ") is in " + output_->path("Positions File") + " and " +
+                        checkpoints_.file() + " (continue with --restart)");
     }
   }
   // So that the run can be continued past its end (--restart, a later End Time).
-  if (checkpointAtEnd_ && checkpointStep_ != state_.step) checkpoint();
+  if (checkpoints_.dueAtEnd(state_.step)) checkpoint();
   writeOutputs("completed");
   return summary_;
 }

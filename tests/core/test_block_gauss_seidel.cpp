@@ -143,7 +143,7 @@ class BlockGaussSeidelTest : public ::testing::Test {
   Teuchos::RCP<const Teuchos::Comm<int>> comm_;
   std::unique_ptr<test::ScratchDir> dir_;
   std::unique_ptr<Scene> scene_;
-  std::unique_ptr<DistributedNetwork> network_;
+  std::shared_ptr<const DistributedNetwork> network_;
   Teuchos::RCP<StepProblem> problem_;
   Teuchos::RCP<Vector> x_;
   Teuchos::RCP<CrsMatrix> J_;

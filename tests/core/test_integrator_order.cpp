@@ -1,13 +1,16 @@
 // The integrators against the exact solution of one linear mode: two free nodes joined by a
 // spring along a line, centre of mass at rest, stretch y(t) = y0 cos(w t) + (v0 / w) sin(w t)
 // with w^2 = 2 S / m.
-//  * measured order of accuracy at a fixed final time: backward Euler 1, BDF2 2 (within 0.1);
+//  * measured order of accuracy at a fixed final time: backward Euler 1, BDF2 2, Velocity
+//    Verlet 2 (within 0.1); Velocity Verlet's energy does not drift, and its stability limit
+//    is the exact 2 / w;
 //  * backward Euler's energy decays by exactly 1 / (1 + w^2 dt^2) a step;
 //  * the local error estimates are right: backward Euler's matches the true error of a step
 //    from the exact state, BDF2's falls as dt^3;
 //  * adaptive steps keep the estimate within the tolerance, land on the end time, and their
 //    true error falls with the tolerance as tol^(1/2) (BE) and tol^(2/3) (BDF2).
 
+#include "hooke/core/error.hpp"
 #include "hooke/simulation/simulation.hpp"
 #include "scene_fixture.hpp"
 
@@ -89,6 +92,52 @@ void expectOrder(const std::string& method, double expected) {
 TEST(IntegratorOrder, BackwardEulerIsFirstOrder) { expectOrder("Backward Euler", 1.0); }
 
 TEST(IntegratorOrder, Bdf2IsSecondOrder) { expectOrder("BDF2", 2.0); }
+
+TEST(IntegratorOrder, VelocityVerletIsSecondOrder) { expectOrder("Velocity Verlet", 2.0); }
+
+TEST(IntegratorOrder, VelocityVerletKeepsTheEnergyWithoutDrift) {
+  // Symplectic: the energy oscillates by O((w dt)^2) about its start and does not drift, where
+  // backward Euler's decays. 3000 steps at w dt = 0.18 are 86 periods.
+  const auto comm = Teuchos::DefaultComm<int>::getComm();
+  test::ScratchDir dir("verlet-energy", *comm);
+  const double dt = 0.02, w = std::sqrt(2 * kStiffness / kMass);
+  const Scene scene = mode(dir, *comm, "Velocity Verlet", dt, 3000);
+  Simulation simulation(scene, comm);
+  std::vector<double> energies;
+  const auto& summary = simulation.run([&](const StepRecord& step) {
+    energies.push_back(step.invariants.kinetic + step.invariants.potential);
+  });
+  const double start = summary.initial.kinetic + summary.initial.potential;
+  const auto largestDeviation = [&](size_t from, size_t to) {
+    double largest = 0;
+    for (size_t s = from; s < to; ++s)
+      largest = std::max(largest, std::abs(energies[s] - start) / start);
+    return largest;
+  };
+  const double early = largestDeviation(0, 300), late = largestDeviation(2700, 3000);
+  EXPECT_LT(early, 0.25 * w * dt * w * dt);
+  EXPECT_GT(early, 0.0) << "the energy of a discrete orbit is not exactly conserved";
+  EXPECT_LT(late, 1.05 * early) << "the energy drifted: early " << early << ", late " << late;
+}
+
+TEST(IntegratorOrder, VelocityVerletKnowsItsStabilityLimit) {
+  // One spring: Gershgorin's bound is exact, w^2 = 2 S / m, and the limit is 2 / w.
+  const auto comm = Teuchos::DefaultComm<int>::getComm();
+  test::ScratchDir dir("verlet-limit", *comm);
+  const double limit = 2 / std::sqrt(2 * kStiffness / kMass);
+  {
+    const Scene below = mode(dir, *comm, "Velocity Verlet", 0.99 * limit, 1);
+    Simulation simulation(below, comm);
+    EXPECT_NEAR(simulation.run().stabilityLimit, limit, 1e-12 * limit);
+  }
+  const Scene above = mode(dir, *comm, "Velocity Verlet", 1.01 * limit, 1);
+  try {
+    Simulation refused(above, comm);
+    ADD_FAILURE() << "a Time Step above the stability limit was taken";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("stability limit"), std::string::npos) << e.what();
+  }
+}
 
 TEST(IntegratorOrder, BackwardEulerEnergyDecaysByTheAnalyticFactor) {
   const auto comm = Teuchos::DefaultComm<int>::getComm();

@@ -94,7 +94,7 @@ class Perpendicularity final : public Effect {
               for (int a = 0; a < 3; ++a)
                 for (int b = 0; b < 3; ++b)
                   B[3 * a + b] = grad[role][a] * grad[p][b] + (a == b ? dot * second[role][p] : 0);
-              layout.addOwnBlock(values, k, groups.blocks(m, p), h2c, B);
+              layout.addBlock<Writers::Single>(values, k, groups.blocks(m, p), h2c, B);
             }
           }
         });

@@ -4,6 +4,7 @@
 
 #include "hooke/io/parameter_text.hpp"
 #include "hooke/scene/scene.hpp"
+#include "hooke/scene/scene_parameters.hpp"
 
 #include <gtest/gtest.h>
 

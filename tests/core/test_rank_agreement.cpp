@@ -16,22 +16,27 @@ namespace {
 using namespace hooke;
 
 std::vector<double> finalPositions(const std::string& xml, const Teuchos::RCP<const Comm>& comm,
-                                   const std::string& outDir) {
+                                   const std::string& outDir,
+                                   const std::vector<std::string>& overrides) {
   SceneOptions options;
   options.outputDirectory = outDir;
+  options.overrides = overrides;
   const Scene scene = loadScene(xml, options, *comm);
   Simulation simulation(scene, comm);
   simulation.run();
   return test::gatherAll(*simulation.state().positions);
 }
 
-void expectSameOnOneAndAllRanks(const std::string& xml, const std::string& name) {
+/// `tolerance`: of the length scale. `overrides`: as --set gives them.
+void expectSameOnOneAndAllRanks(const std::string& xml, const std::string& name,
+                                double tolerance = 1e-10,
+                                const std::vector<std::string>& overrides = {}) {
   const auto world = Teuchos::DefaultComm<int>::getComm();
   const auto alone = world->split(world->getRank() == 0 ? 0 : 1, world->getRank());
   test::ScratchDir dir(name, *world);
-  const auto all = finalPositions(xml, world, dir.path() + "/all");
+  const auto all = finalPositions(xml, world, dir.path() + "/all", overrides);
   std::vector<double> one;
-  if (world->getRank() == 0) one = finalPositions(xml, alone, dir.path() + "/one");
+  if (world->getRank() == 0) one = finalPositions(xml, alone, dir.path() + "/one", overrides);
   if (world->getRank() != 0) return;
   double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
   for (size_t i = 0; i < one.size(); ++i) {
@@ -42,7 +47,7 @@ void expectSameOnOneAndAllRanks(const std::string& xml, const std::string& name)
   ASSERT_EQ(one.size(), all.size());
   double worst = 0;
   for (size_t i = 0; i < one.size(); ++i) worst = std::max(worst, std::abs(one[i] - all[i]));
-  EXPECT_LT(worst / L, 1e-10) << name << ": " << world->getSize() << " ranks";
+  EXPECT_LE(worst / L, tolerance) << name << ": " << world->getSize() << " ranks";
 }
 
 TEST(RankAgreement, DefaultScene) {
@@ -60,6 +65,15 @@ TEST(RankAgreement, CompressedReferenceCase) {
 
 TEST(RankAgreement, EveryEffectAtOnce) {
   expectSameOnOneAndAllRanks(HOOKE_TESTS_DIR "/scenes/all-effects.xml", "ranks-all-effects");
+}
+
+TEST(RankAgreement, VelocityVerletIsTheSameOnAnyNumberOfRanks) {
+  // No solve: the forces alone make the step, and they do not depend on the partition, so
+  // the runs agree to the last bit.
+  expectSameOnOneAndAllRanks(
+      HOOKE_TESTS_DIR "/scenes/all-effects.xml", "ranks-verlet", 0.0,
+      {"Time Integration/Method=Velocity Verlet", "Time Integration/Time Step=1e-4",
+       "Time Integration/Number of Steps=200"});
 }
 
 }  // namespace

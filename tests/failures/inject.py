@@ -40,7 +40,8 @@ import xml.etree.ElementTree as ET
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(REPO, "tests", "tools"))
-from check_signal import read_checkpoint, triples  # noqa: E402  (shared helpers)
+from check_signal import read_checkpoint  # noqa: E402  (tests/tools is not a package)
+from hooke_tools import read_triples  # noqa: E402
 
 SKIP = 77  # ctest's SKIP_RETURN_CODE for these tests
 WHEEL = os.path.join(REPO, "examples", "04-ibamr-wheel")
@@ -281,7 +282,7 @@ def check_file(path, name, nodes):
                 return f"line {n}: {e}"
         return None
     if name.endswith(".txt"):
-        rows = triples(path)
+        rows = read_triples(path, skip_blank=False)  # a blank line is a malformed file
         if nodes is not None and len(rows) != nodes:
             return f"{len(rows)} lines, {nodes} nodes"
         if any(len(r) != 3 or not all(math.isfinite(v) for v in r) for r in rows):
@@ -383,7 +384,7 @@ def wheel_inputs(folder):
     write("wheel.mass", [[0.01 * (1 + 0.03 * (i % 7))] for i in range(n)])
     write("wheel.velocity", [[0.0, 0.0, 0.05 * math.sin(i)] for i in range(n)])
     write("wheel.target-positions", [[x, y, z + 0.01] for x, y, z in
-                                      (vertices[i] for i in targets)])
+                                     (vertices[i] for i in targets)])
     write("wheel.damping", [[0.001 * (1 + i % 3)] for i in range(links)])
     with open(os.path.join(folder, "scene.xml"), "w") as f:
         f.write(f"""<ParameterList name="Hooke">
@@ -488,7 +489,7 @@ def files_setup(h, tmp):
     r = h.run(h.mpiexec([(ref, [], WHEEL_ARGS)]), limit)
     if r.code != 0:
         sys.exit(f"FAILED: the 1-rank reference run:\n{r.describe()}")
-    return prep, nodes, triples(os.path.join(ref, "hooke-output", "positions.txt"))
+    return prep, nodes, read_triples(os.path.join(ref, "hooke-output", "positions.txt"))
 
 
 def rank_folders(tmp, name, ranks):
@@ -513,7 +514,7 @@ def case_files_on_rank0_only(h, tmp):
         if listing(folder):
             h.fail(label, f"rank {folders.index(folder)} wrote into its folder: {listing(folder)}")
     out = os.path.join(folders[0], "hooke-output")
-    got = triples(os.path.join(out, "positions.txt"))
+    got = read_triples(os.path.join(out, "positions.txt"))
     if len(got) != len(expected) or len(got) != nodes:
         h.fail(label, f"{len(got)} positions, the 1-rank run wrote {len(expected)}")
         return

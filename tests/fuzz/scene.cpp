@@ -6,6 +6,7 @@
 
 #include "hooke/scene/scene.hpp"
 #include "hooke/core/error.hpp"
+#include "hooke/scene/scene_parameters.hpp"
 
 #include <Teuchos_Array.hpp>
 

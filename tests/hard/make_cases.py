@@ -5,14 +5,19 @@ net.velocity, and scene.xml. What each case must satisfy is in its checks.json."
 import math
 import os
 import random
+import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "tools"))
+from hooke_tools import vector_lines, write_counted  # noqa: E402  (tests/tools is not a package)
 
 
 def lattice(nx, ny, nz, h, jitter, rng, origin=(0.0, 0.0, 0.0)):
     """nx * ny * nz nodes, axis and face-diagonal links; jitter
     moves every coordinate by up to jitter * h. Returns positions and links (i, j)."""
-    idx = lambda x, y, z: x + nx * (y + ny * z)
+    def idx(x, y, z):
+        return x + nx * (y + ny * z)
+
     pos = [[origin[0] + x * h + jitter * h * rng.uniform(-1, 1),
             origin[1] + y * h + jitter * h * rng.uniform(-1, 1),
             origin[2] + z * h + jitter * h * rng.uniform(-1, 1)]
@@ -38,21 +43,17 @@ def write_network(d, pos, springs, mass=None, masses=None, velocities=None):
     """Writes net.vertex, net.spring and, when given, net.mass and net.velocity into folder d
     (IBAMR formats, 17 digits); returns the scene's Parameter lines that name them."""
     os.makedirs(d, exist_ok=True)
-    with open(os.path.join(d, "net.vertex"), "w") as f:
-        f.write(f"{len(pos)}\n" + "".join("%.17g %.17g %.17g\n" % tuple(p) for p in pos))
-    with open(os.path.join(d, "net.spring"), "w") as f:
-        f.write(f"{len(springs)}\n" + "".join("%d %d %.17g %.17g\n" % s for s in springs))
+    write_counted(os.path.join(d, "net.vertex"), vector_lines(pos))
+    write_counted(os.path.join(d, "net.spring"), ["%d %d %.17g %.17g" % s for s in springs])
     files = ['<Parameter name="Vertex File" type="string" value="net.vertex"/>',
              '<Parameter name="Spring File" type="string" value="net.spring"/>']
     if masses is not None:
-        with open(os.path.join(d, "net.mass"), "w") as f:
-            f.write(f"{len(masses)}\n" + "".join("%.17g\n" % m for m in masses))
+        write_counted(os.path.join(d, "net.mass"), ["%.17g" % m for m in masses])
         files.append('<Parameter name="Mass File" type="string" value="net.mass"/>')
     else:
         files.append(f'<Parameter name="Node Mass" type="double" value="{mass!r}"/>')
     if velocities is not None:
-        with open(os.path.join(d, "net.velocity"), "w") as f:
-            f.write(f"{len(velocities)}\n" + "".join("%.17g %.17g %.17g\n" % tuple(v) for v in velocities))
+        write_counted(os.path.join(d, "net.velocity"), vector_lines(velocities))
         files.append('<Parameter name="Velocity File" type="string" value="net.velocity"/>')
     return files
 
@@ -112,7 +113,8 @@ def main():
     # Near-coincident endpoints (1e-9 apart) with a non-zero rest length, inside a small net.
     pos, links = lattice(3, 3, 3, 0.1, 0.1, rng)
     pos.append([pos[13][0] + 1e-9, pos[13][1], pos[13][2]])
-    springs = [(i, j, 100.0, dist(pos[i], pos[j])) for i, j in links] + [(13, len(pos) - 1, 100.0, 0.05)]
+    springs = [(i, j, 100.0, dist(pos[i], pos[j])) for i, j in links]
+    springs += [(13, len(pos) - 1, 100.0, 0.05)]
     springs += [(len(pos) - 1, 4, 100.0, dist(pos[4], pos[13]))]
     write_case("near_coincident", pos, springs, mass=0.01, dt=0.005, steps=30)
     # Zero-rest-length springs (IBAMR allows them), some with coincident endpoints.

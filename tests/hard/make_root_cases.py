@@ -20,13 +20,16 @@ from make_cases import dist, lattice, random_velocities, write_network, write_sc
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "tools"))
 from check_hard import omega_max_of  # noqa: E402  (tests/tools is not a package)
+from hooke_tools import vector_lines, write_counted  # noqa: E402
 
 SHARED_FILAMENT = os.path.normpath(os.path.join(HERE, "../../../shared/cases/ibamr_filament"))
 
 
 def sheet(n, h):
     """An n x n sheet in the plane z = 0: axis links and both diagonals of every square."""
-    idx = lambda x, y: x + n * y
+    def idx(x, y):
+        return x + n * y
+
     pos = [[x * h, y * h, 0.0] for y in range(n) for x in range(n)]
     links = []
     for y in range(n):
@@ -55,12 +58,10 @@ def write_case(name, pos, springs, root, mass=None, masses=None, velocities=None
     d = os.path.join(HERE, name)
     files = write_network(d, pos, springs, mass, masses, velocities)
     if targets is not None:
-        with open(os.path.join(d, "net.target"), "w") as f:
-            f.write(f"{len(targets)}\n" + "".join(
-                ("%d %.17g\n" % t) if len(t) == 2 else ("%d %.17g %.17g\n" % t) for t in targets))
-        with open(os.path.join(d, "net.targetpos"), "w") as f:
-            f.write(f"{len(target_positions)}\n" +
-                    "".join("%.17g %.17g %.17g\n" % tuple(p) for p in target_positions))
+        write_counted(os.path.join(d, "net.target"),
+                      [("%d %.17g" % t) if len(t) == 2 else ("%d %.17g %.17g" % t)
+                       for t in targets])
+        write_counted(os.path.join(d, "net.targetpos"), vector_lines(target_positions))
         effects += """
       <ParameterList name="Target Points">
         <Parameter name="File" type="string" value="net.target"/>
@@ -149,7 +150,8 @@ def main():
     n = len(lat)
     write_case("far_marker", lat + [[1e9, 0.0, 0.0]], springs,
                {"length_scale_nodes": [0, n],
-                "note": "a 2 mm stressed lattice + an isolated marker at x = 1e9; L = the lattice's size"},
+                "note": "a 2 mm stressed lattice + an isolated marker at x = 1e9; "
+                        "L = the lattice's size"},
                mass=1e-6, velocities=random_velocities(n, rng, 0.05) + [[0.0, 0.0, 0.0]],
                dt=1e-3)
 
@@ -185,7 +187,8 @@ def main():
         <Parameter name="Stiffness" type="double" value="1e10"/>
       </ParameterList>"""
     write_case("ground_impact", lat, springs,
-               {"note": "a lattice hitting the ground at 50 m/s, penalty 1e10; step 2 is the impact"},
+               {"note": "a lattice hitting the ground at 50 m/s, penalty 1e10; "
+                        "step 2 is the impact"},
                mass=1e-3, velocities=vel, dt=8e-4, steps=2, effects=ground)
 
     # A stiff 4^3 lattice (spacing 1, S = 1e6, M = 1e-3) at x = y = z = 1e12, translating at
@@ -231,7 +234,8 @@ def main():
             shutil.copyfile(os.path.join(SHARED_FILAMENT, name), os.path.join(d, name))
     with open(os.path.join(d, "root.json"), "w") as f:
         json.dump({"max_distance": 1e-8, "steps": 1, "compare_ranks": True, "rank_tol": 1e-9,
-                   "note": "IBAMR ex3 filament: exact tangent indefinite at step 1, r0 at round-off"},
+                   "note": "IBAMR ex3 filament: exact tangent indefinite at step 1, "
+                           "r0 at round-off"},
                   f, indent=1)
         f.write("\n")
 

@@ -5,16 +5,11 @@ max |X - X_expected| / length_scale <= positions_tol_rel, and likewise for veloc
 With --expect-mismatch it is its own must-fail twin: a run changed by --extra must fail the
 comparison."""
 import argparse
-import json
 import os
-import subprocess
 import sys
 import tempfile
 
-
-def read_triples(path):
-    with open(path) as f:
-        return [[float(v) for v in line.split()] for line in f if line.strip()]
+from hooke_tools import read_json, read_summary, read_triples, run_or_exit
 
 
 def max_diff(a, b):
@@ -34,17 +29,15 @@ def main():
                         "its answer is outside the tolerances (the --extra arguments change it)")
     args = p.parse_args()
 
-    meta = json.load(open(os.path.join(args.case, "scene.json")))
+    meta = read_json(os.path.join(args.case, "scene.json"))
     compare = meta["compare"]
     with tempfile.TemporaryDirectory(prefix="hooke-case-") as out:
         cmd = args.launcher.split() + [args.hooke, os.path.join(args.case, "scene.xml"),
                                        "--output-dir", out] + args.extra
-        run = subprocess.run(cmd, capture_output=True, text=True)
-        if run.returncode != 0:
-            sys.exit(f"{' '.join(cmd)} exited {run.returncode}\n{run.stdout}\n{run.stderr}")
+        run_or_exit(cmd)
         x = read_triples(os.path.join(out, "positions.txt"))
         u = read_triples(os.path.join(out, "velocities.txt"))
-        summary = json.load(open(os.path.join(out, "summary.json")))
+        summary = read_summary(out)
 
     ex = read_triples(os.path.join(args.case, meta["expected"]["positions"]))
     eu = read_triples(os.path.join(args.case, meta["expected"]["velocities"]))

@@ -54,7 +54,9 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(REPO, "tests", "failures"))
-from check_signal import children, fnv1a, read_checkpoint, text, triples  # noqa: E402
+from check_signal import children, fnv1a, read_checkpoint  # noqa: E402
+from hooke_tools import (mpi_env, mpi_launcher, read_summary, read_text,  # noqa: E402
+                         read_triples, write_file)
 from inject import kill_session, quote, session_processes  # noqa: E402
 
 DEFAULT_SCENE = os.path.join(REPO, "xml-params", "default-scene.xml")
@@ -172,8 +174,8 @@ class Case:
         """The command line that runs hooke with `words` on the case's rank count."""
         if self.args.ranks == 1:
             return [self.args.hooke] + list(words)
-        return [self.args.mpiexec, "--oversubscribe", "-n", str(self.args.ranks),
-                self.args.hooke] + list(words)
+        return mpi_launcher(self.args.ranks, self.args.mpiexec, flag="-n") + [
+            self.args.hooke] + list(words)
 
     def start(self, words, cwd=None):
         return Job(self.hooke(words), self.env, cwd)
@@ -205,7 +207,8 @@ class Case:
             why.append(f"took {result.seconds:.1f} s, the bound is {limit:.0f} s")
         if result.strays:
             why.append("processes were left running after the job ended")
-        said = next((l for l in result.output.splitlines() if l.startswith("hooke: error")), "")
+        said = next((line for line in result.output.splitlines()
+                     if line.startswith("hooke: error")), "")
         memory = f", {result.maxrss_kb // 1024} MiB peak" if result.maxrss_kb else ""
         print(f"  {label[:100]}: exit {result.code} in {result.seconds:.1f} s{memory}"
               + (f" -- {said[:200]}" if said else ""))
@@ -242,12 +245,6 @@ def listing(folder):
     return sorted(found)
 
 
-def write(path, content, mode="w"):
-    with open(path, mode) as f:
-        f.write(content)
-    return path
-
-
 def tiny_scene(folder, name="scene.xml", vertex="good.vertex", spring="good.spring", extra=""):
     """A scene of tests/bad-input's 3 nodes and 2 springs (or given files), copied into
     `folder`; `extra` is XML added inside the root list."""
@@ -255,7 +252,7 @@ def tiny_scene(folder, name="scene.xml", vertex="good.vertex", spring="good.spri
     for f in ("good.vertex", "good.spring"):
         if not os.path.exists(os.path.join(folder, f)):
             shutil.copy(os.path.join(GOOD, f), folder)
-    return write(os.path.join(folder, name), f"""<ParameterList name="Hooke">
+    return write_file(os.path.join(folder, name), f"""<ParameterList name="Hooke">
   <ParameterList name="Scene">
     <Parameter name="Vertex File" type="string" value="{vertex}"/>
     <Parameter name="Spring File" type="string" value="{spring}"/>
@@ -370,10 +367,10 @@ def case_not_a_file(c):
     os.makedirs(directory)
     with open(good, "rb") as f:
         scene_bytes = f.read()
-    gz = write(os.path.join(folder, "gz.xml"), gzip.compress(scene_bytes), "wb")
-    binary = write(os.path.join(folder, "binary.xml"),
-                   scene_bytes[:40] + b"\0\0\0\x01\x02" + scene_bytes[40:], "wb")
-    bom = write(os.path.join(folder, "bom.xml"), b"\xef\xbb\xbf" + scene_bytes, "wb")
+    gz = write_file(os.path.join(folder, "gz.xml"), gzip.compress(scene_bytes), "wb")
+    binary = write_file(os.path.join(folder, "binary.xml"),
+                        scene_bytes[:40] + b"\0\0\0\x01\x02" + scene_bytes[40:], "wb")
+    bom = write_file(os.path.join(folder, "bom.xml"), b"\xef\xbb\xbf" + scene_bytes, "wb")
     runs = [("a FIFO as the scene", fifo, 1, ["FIFO", "fifo.xml"]),
             ("a FIFO as the vertex file", fifo_vertex, 1, ["FIFO", "fifo.vertex"]),
             ("a folder as the scene", directory, 1, ["is a folder"]),
@@ -388,7 +385,7 @@ def case_not_a_file(c):
         if code:
             c.nothing_written(label, out)
         elif r.code == 0:
-            summary = json.loads(text(os.path.join(out, "summary.json")))
+            summary = read_summary(out)
             if summary.get("status") != "completed":
                 c.fail(label, f"summary status {summary.get('status')!r}")
 
@@ -396,7 +393,7 @@ def case_not_a_file(c):
 def case_duplicate_key(c):
     folder = os.path.join(c.tmp, "in")
     tiny_scene(folder)
-    scene = write(os.path.join(folder, "twice.xml"), """<ParameterList name="Hooke">
+    scene = write_file(os.path.join(folder, "twice.xml"), """<ParameterList name="Hooke">
   <ParameterList name="Scene">
     <Parameter name="Vertex File" type="string" value="good.vertex"/>
     <Parameter name="Spring File" type="string" value="good.spring"/>
@@ -417,10 +414,10 @@ def case_duplicate_key(c):
 
 def case_deep_nesting(c):
     depth = 10000
-    scene = write(os.path.join(c.tmp, "deep.xml"),
-                  '<ParameterList name="Hooke">\n'
-                  + "".join(f'<ParameterList name="L{i}">\n' for i in range(depth))
-                  + "</ParameterList>\n" * depth + "</ParameterList>\n")
+    scene = write_file(os.path.join(c.tmp, "deep.xml"),
+                       '<ParameterList name="Hooke">\n'
+                       + "".join(f'<ParameterList name="L{i}">\n' for i in range(depth))
+                       + "</ParameterList>\n" * depth + "</ParameterList>\n")
     out = os.path.join(c.tmp, "out")
     r = c.run([scene, "--output-dir", out] + QUIET, timeout=30)
     label = f"{depth} nested ParameterLists"
@@ -430,7 +427,7 @@ def case_deep_nesting(c):
 
 def case_long_message(c):
     key = "k" * 1000000
-    scene = write(os.path.join(c.tmp, "long.xml"), f"""<ParameterList name="Hooke">
+    scene = write_file(os.path.join(c.tmp, "long.xml"), f"""<ParameterList name="Hooke">
   <ParameterList name="Output">
     <Parameter name="{key}" type="int" value="1"/>
   </ParameterList>
@@ -449,17 +446,18 @@ def case_repeated_warnings(c):
     folder = os.path.join(c.tmp, "in")
     copies = 1000
     os.makedirs(folder)
-    write(os.path.join(folder, "three.vertex"), "3\n0 0 0\n1 0 0\n0 1 0\n")
-    write(os.path.join(folder, "repeated.spring"), f"{copies}\n" + "0 1 10 1\n" * copies)
+    write_file(os.path.join(folder, "three.vertex"), "3\n0 0 0\n1 0 0\n0 1 0\n")
+    write_file(os.path.join(folder, "repeated.spring"), f"{copies}\n" + "0 1 10 1\n" * copies)
     scene = tiny_scene(folder, vertex="three.vertex", spring="repeated.spring")
     out = os.path.join(c.tmp, "out")
     r = c.run([scene, "--output-dir", out] + QUIET, timeout=60)
     label = f"one spring given {copies} times"
     if not c.expect(label, r, 0):
         return
-    lines = [l for l in r.output.splitlines() if "warning" in l and "repeated.spring" in l]
-    more = [l for l in lines if re.search(r"\.\.\. and \d+ more", l)]
-    single = [l for l in lines if l not in more]
+    lines = [line for line in r.output.splitlines()
+             if "warning" in line and "repeated.spring" in line]
+    more = [line for line in lines if re.search(r"\.\.\. and \d+ more", line)]
+    single = [line for line in lines if line not in more]
     if len(lines) > 12:
         c.fail(label, f"{len(lines)} warning lines name the spring file, expected at most 12")
     # 1000 copies: 999 repeat the first; the count line must account for the rest of them.
@@ -489,7 +487,7 @@ def case_output_paths(c):
         out = out if os.path.isabs(out) else os.path.join(c.tmp, out)
         shutil.rmtree(os.path.join(c.tmp, "out"), ignore_errors=True)
         before = listing(out)
-        vertex = text(os.path.join(folder, "good.vertex"))
+        vertex = read_text(os.path.join(folder, "good.vertex"))
         words = [scene, "--output-dir", out] + QUIET
         for key, value in sets:
             words += ["--set", f"{key}={value}"]
@@ -500,7 +498,7 @@ def case_output_paths(c):
             if os.path.exists(stray):
                 c.fail(label, f"wrote {stray}")
                 os.remove(stray)
-        if text(os.path.join(folder, "good.vertex")) != vertex:
+        if read_text(os.path.join(folder, "good.vertex")) != vertex:
             c.fail(label, "the vertex file (an input) was changed")
 
 
@@ -552,7 +550,7 @@ def case_lock(c):
                    "--set", "Time Integration/Number of Steps=5"] + own + QUIET, timeout=120)
         if c.expect(label, r, 0):
             try:
-                summary = json.loads(text(os.path.join(out, "b-summary.json")))
+                summary = read_summary(out, "b-summary.json")
                 if summary.get("status") != "completed" or len(summary.get("steps", [])) != 5:
                     c.fail(label, f"b-summary.json: status {summary.get('status')!r}, "
                                   f"{len(summary.get('steps', []))} steps")
@@ -566,7 +564,7 @@ def case_lock(c):
         r = first.finish(120)
         label = "the first run, SIGTERMed after the others"
         if c.expect(label, r, 128 + signal.SIGTERM, ["interrupted by SIGTERM"]):
-            summary = json.loads(text(os.path.join(out, "summary.json")))
+            summary = read_summary(out)
             if summary.get("status") != "interrupted":
                 c.fail(label, f"summary status {summary.get('status')!r}")
     finally:
@@ -579,8 +577,8 @@ def case_stale_temporaries(c):
     os.makedirs(out)
     stale = ["positions.txt.tmp.999999", ".hooke-probe.999998"]
     for name in stale:
-        write(os.path.join(out, name), "left by a killed run\n")
-    write(os.path.join(out, "keep.txt"), "the user's\n")
+        write_file(os.path.join(out, name), "left by a killed run\n")
+    write_file(os.path.join(out, "keep.txt"), "the user's\n")
     r = c.run([scene, "--output-dir", out] + QUIET, timeout=60)
     label = "a run into a folder with stale temporaries"
     if not c.expect(label, r, 0):
@@ -589,7 +587,7 @@ def case_stale_temporaries(c):
     if left:
         c.fail(label, f"left {left}")
     if not os.path.exists(os.path.join(out, "keep.txt")) or \
-            text(os.path.join(out, "keep.txt")) != "the user's\n":
+            read_text(os.path.join(out, "keep.txt")) != "the user's\n":
         c.fail(label, "keep.txt was removed or changed")
     temporaries = [f for f in listing(out) if ".tmp." in f or ".hooke-probe." in f]
     if temporaries:
@@ -640,7 +638,7 @@ def case_restart_history(c):
         c.fail(label, f"steps.jsonl holds {len(recorded)} lines, steps {compress(recorded)}, "
                       f"expected 1..40 once each")
     try:
-        summary = json.loads(text(os.path.join(out, "summary.json")))
+        summary = read_summary(out)
     except (OSError, ValueError) as e:
         c.fail(label, f"summary.json: {e}")
         return
@@ -697,7 +695,7 @@ def case_checkpoint_crafted(c):
         struct.pack_into(fmt, blob, offset, value)
         if fix_checksum:
             struct.pack_into("<Q", blob, len(blob) - 8, fnv1a(bytes(blob[:-8])))
-        return write(os.path.join(c.tmp, name), bytes(blob), "wb")
+        return write_file(os.path.join(c.tmp, name), bytes(blob), "wb")
 
     # Bit 62: 2^62 + 4096 nodes, so 2 vectors x 3 x 8 bytes x nodes wraps modulo 2^64 to the
     # true size; a size check that overflows would take the header at its word.
@@ -722,11 +720,11 @@ def case_checkpoint_crafted(c):
 def case_degenerate(c):
     folder = os.path.join(c.tmp, "in")
     os.makedirs(folder)
-    write(os.path.join(folder, "none.vertex"), "0\n")
-    write(os.path.join(folder, "none.spring"), "0\n")
-    write(os.path.join(folder, "one.vertex"), "1\n0 0 0\n")
-    write(os.path.join(folder, "two.vertex"), "2\n0 0 0\n1 0 0\n")
-    write(os.path.join(folder, "two.spring"), "1\n0 1 10 1\n")
+    write_file(os.path.join(folder, "none.vertex"), "0\n")
+    write_file(os.path.join(folder, "none.spring"), "0\n")
+    write_file(os.path.join(folder, "one.vertex"), "1\n0 0 0\n")
+    write_file(os.path.join(folder, "two.vertex"), "2\n0 0 0\n1 0 0\n")
+    write_file(os.path.join(folder, "two.spring"), "1\n0 1 10 1\n")
     runs = [("0 nodes", "none.vertex", "none.spring", [], 1, ["no nodes"]),
             ("one node at the origin, no springs", "one.vertex", "none.spring", [], 0, []),
             ("two nodes at rest, a spring at rest length, Update Tolerance = 0", "two.vertex",
@@ -741,10 +739,10 @@ def case_degenerate(c):
             c.nothing_written(label, out)
             continue
         want = [tuple(float(v) for v in line.split())
-                for line in text(os.path.join(folder, vertex)).splitlines()[1:]]
+                for line in read_text(os.path.join(folder, vertex)).splitlines()[1:]]
         try:
-            got = triples(os.path.join(out, "positions.txt"))
-            speeds = triples(os.path.join(out, "velocities.txt"))
+            got = read_triples(os.path.join(out, "positions.txt"))
+            speeds = read_triples(os.path.join(out, "velocities.txt"))
         except (OSError, ValueError) as e:
             c.fail(label, f"outputs: {e}")
             continue
@@ -794,7 +792,7 @@ def case_huge_lattice(c):
 
 def case_tiny_normal(c):
     def scene(name, normal):
-        return write(os.path.join(c.tmp, name), f"""<ParameterList name="Hooke">
+        return write_file(os.path.join(c.tmp, name), f"""<ParameterList name="Hooke">
   <ParameterList name="Scene">
     <ParameterList name="Generator">
       <Parameter name="Type" type="string" value="Lattice"/>
@@ -830,7 +828,7 @@ def case_tiny_normal(c):
         if not c.expect(label, r, 0):
             continue
         try:
-            results[name] = triples(os.path.join(out, "positions.txt"))
+            results[name] = read_triples(os.path.join(out, "positions.txt"))
         except (OSError, ValueError) as e:
             c.fail(label, f"positions.txt: {e}")
             continue
@@ -881,10 +879,8 @@ def main():
     args.hooke = os.path.abspath(args.hooke)
     if not os.access(args.hooke, os.X_OK):
         sys.exit(f"FAILED: {args.hooke} is not an executable file")
-    env = dict(os.environ)
-    if os.geteuid() == 0:  # Open MPI refuses root unless told (tests/CMakeLists.txt does too)
-        env.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
-        env.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+    # Open MPI refuses root unless told (tests/CMakeLists.txt does too).
+    env = mpi_env() if os.geteuid() == 0 else dict(os.environ)
     selected = args.case or list(CASES)
     work = tempfile.mkdtemp(prefix="hooke-edges-")
     failed = []

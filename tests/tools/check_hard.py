@@ -4,21 +4,17 @@ converged, nothing NaN or Inf, the energy never increasing (no external work), m
 conserved, the time step's ratio to the explicit limit, and the reference answer where one
 exists. Prints the Newton iterations, retries and wall time per case."""
 import argparse
-import json
 import math
 import os
-import subprocess
 import sys
 import tempfile
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
-    os.path.abspath(__file__)))), "scripts"))
-from python_needs import need  # noqa: E402
+from hooke_tools import need, read_json, read_rows, read_summary, read_text, run_or_exit
 
 
 def triples(path):
-    with open(path) as f:
-        rows = [line.split() for line in f if line.strip()]
+    """The x y z rows of an IBAMR .vertex file (after its count line) or of positions.txt."""
+    rows = read_rows(path)
     return rows[1:] if len(rows[0]) == 1 else rows
 
 
@@ -47,7 +43,7 @@ def omega_max(case):
     with open(os.path.join(case, "net.spring")) as f:
         springs = [(int(a), int(b), float(c), float(d)) for a, b, c, d, *_ in
                    (line.split() for line in list(f)[1:])]
-    scene = open(os.path.join(case, "scene.xml")).read()
+    scene = read_text(os.path.join(case, "scene.xml"))
     mass = float(scene.split('name="Node Mass" type="double" value="')[1].split('"')[0])
     return omega_max_of(x, springs, [mass] * len(x))
 
@@ -58,15 +54,13 @@ def main():
     p.add_argument("--case", required=True)
     p.add_argument("--launcher", default="")
     args = p.parse_args()
-    checks = json.load(open(os.path.join(args.case, "checks.json")))
+    checks = read_json(os.path.join(args.case, "checks.json"))
     failures = []
     with tempfile.TemporaryDirectory(prefix="hooke-hard-") as out:
         cmd = args.launcher.split() + [args.hooke, os.path.join(args.case, "scene.xml"),
                                        "--output-dir", out]
-        run = subprocess.run(cmd, capture_output=True, text=True)
-        if run.returncode != 0:
-            sys.exit(f"{' '.join(cmd)} exited {run.returncode}\n{run.stdout}\n{run.stderr}")
-        summary = json.load(open(os.path.join(out, "summary.json")))
+        run_or_exit(cmd)
+        summary = read_summary(out)
         x = triples(os.path.join(out, "positions.txt"))
         u = triples(os.path.join(out, "velocities.txt"))
     if not all(math.isfinite(float(v)) for r in x + u for v in r):
@@ -86,7 +80,8 @@ def main():
     if checks.get("energy_non_increasing"):
         worst = max(b - a for a, b in zip(energies, energies[1:]))
         if worst > checks["energy_rtol"] * scale:
-            failures.append(f"energy rose by {worst:.3e} in one step ({worst / scale:.2e} relative)")
+            failures.append(f"energy rose by {worst:.3e} in one step "
+                            f"({worst / scale:.2e} relative)")
     if checks.get("momentum_rtol") is not None:
         p0 = initial["momentum"]
         norm = math.sqrt(sum(v * v for v in p0)) or 1.0
@@ -104,7 +99,8 @@ def main():
           f"mean {sum(newton) / len(newton):.2f} max {max(newton)}, projected-tangent retries "
           f"{sum(s['projected_tangent_retries'] for s in steps)}, backtracks "
           f"{sum(s['line_search_backtracks'] for s in steps)}, rejected solves "
-          f"{sum(s['rejected_solves'] for s in steps)}, wall {summary['totals']['wall_seconds']['steps']:.2f} s; "
+          f"{sum(s['rejected_solves'] for s in steps)}, "
+          f"wall {summary['totals']['wall_seconds']['steps']:.2f} s; "
           f"energy {energies[0]:.6g} -> {energies[-1]:.6g}")
     if failures:
         sys.exit("FAILED: " + "; ".join(failures))

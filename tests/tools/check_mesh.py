@@ -2,20 +2,17 @@
 """Meshes as networks, checked against the mesh file itself (read here independently, with
 numpy): a run's first VTK frame has one point per mesh point, one link per distinct edge of the
 cells, each node's mass its share of the cells' volume (tetrahedra, .vtk) or area (triangles,
-.obj) times the density, and the pinned nodes those in the Box or the mesh group; in free fall (--fall) the
-momentum is the lumped mass times g t at every step, exactly as backward Euler has it."""
+.obj) times the density, and the pinned nodes those in the Box or the mesh group; in free fall
+(--fall) the momentum is the lumped mass times g t at every step, exactly as backward Euler has
+it."""
 import argparse
-import json
 import os
 import shlex
-import subprocess
 import sys
 import tempfile
 import xml.etree.ElementTree as ET
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
-    os.path.abspath(__file__)))), "scripts"))
-from python_needs import need  # noqa: E402
+from hooke_tools import need, read_summary, read_text, run_printed
 
 np = need("numpy")
 vtk = need("vtk")
@@ -27,7 +24,7 @@ def read_mesh(path):
     points, cells, groups = [], [], {}
     if path.endswith(".obj"):
         group = []
-        for line in open(path):
+        for line in read_text(path).splitlines():
             w = line.split("#")[0].split()
             if w and w[0] == "v":
                 points.append([float(v) for v in w[1:4]])
@@ -40,7 +37,7 @@ def read_mesh(path):
             elif w and w[0] == "g":
                 group = w[1:]
     else:
-        words = open(path).read().split()
+        words = read_text(path).split()
         at = words.index("POINTS")
         n = int(words[at + 1])
         points = np.array(words[at + 3:at + 3 + 3 * n], float).reshape(n, 3).tolist()
@@ -56,7 +53,7 @@ def read_mesh(path):
         pairs = ([(a, b) for a in range(4) for b in range(a + 1, 4)] if len(c) == 4 and
                  not path.endswith(".obj") else [(a, (a + 1) % len(c)) for a in range(len(c))])
         edges |= {tuple(sorted((c[a], c[b]))) for a, b in pairs}
-    for line in open(path) if path.endswith(".obj") else []:
+    for line in read_text(path).splitlines() if path.endswith(".obj") else []:
         w = line.split("#")[0].split()
         if w and w[0] == "l":
             nodes = [int(v) - 1 for v in w[1:]]
@@ -104,10 +101,9 @@ def main():
     masses = args.density * lumped(points, cells, args.mesh.endswith(".obj"))
     with tempfile.TemporaryDirectory(prefix="hooke-mesh-") as out:
         cmd = shlex.split(args.launcher) + [args.hooke, args.scene, "--output-dir", out]
-        run = subprocess.run(cmd, capture_output=True, text=True)
-        print(" ".join(cmd) + "\n" + run.stdout + run.stderr)
-        if run.returncode != 0:
-            sys.exit(f"exit code {run.returncode}")
+        done = run_printed(cmd)
+        if done.returncode != 0:
+            sys.exit(f"exit code {done.returncode}")
         series = ET.parse(os.path.join(out, "hooke.pvd")).getroot().find("Collection")
         first = os.path.join(out, list(series)[0].get("file"))
         nodes, links, mass, pinned, x = frame(first)
@@ -131,7 +127,7 @@ def main():
                 failures.append(f"pinned {int(pinned.sum())} nodes, the group holds "
                                 f"{int(inside.sum())}")
         if args.fall:
-            summary = json.load(open(os.path.join(out, "summary.json")))
+            summary = read_summary(out)
             g = 9.81
             for step in summary["steps"]:
                 expected = -mass.sum() * g * step["time"]

@@ -8,16 +8,14 @@ covers every node once. On 2 ranks the shuffled network must be cut by its coord
 more than 1.25 times the links the ordered one's blocks cut, and the ordered one must keep its
 blocks (and its results, bit for bit, against Partition = Blocks)."""
 import argparse
-import json
 import os
 import shlex
 import subprocess
 import sys
 import tempfile
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
-    os.path.abspath(__file__)))), "scripts"))
-from python_needs import need  # noqa: E402
+from hooke_tools import (mpi_launcher, need, read_summary, vector_lines, write_counted,
+                         write_file)
 
 np = need("numpy")
 
@@ -87,30 +85,24 @@ def write_case(folder, perm, net, steps):
     placed = np.empty_like(pos)
     placed[perm] = pos
     rest = np.linalg.norm(pos[links[:, 0]] - pos[links[:, 1]], axis=1)
-    with open(os.path.join(folder, "net.vertex"), "w") as f:
-        f.write(f"{len(pos)}\n" + "".join("%.17g %.17g %.17g\n" % tuple(p) for p in placed))
-    with open(os.path.join(folder, "net.spring"), "w") as f:
-        f.write(f"{len(links)}\n" + "".join(f"{perm[i]} {perm[j]} 300 {r!r}\n"
-                                            for (i, j), r in zip(links, rest)))
-    with open(os.path.join(folder, "net.beam"), "w") as f:
-        f.write(f"{len(beams)}\n" + "".join(f"{perm[a]} {perm[b]} {perm[c]} 0.05\n"
-                                            for a, b, c in beams))
-    with open(os.path.join(folder, "net.target"), "w") as f:
-        f.write(f"{len(targets)}\n" + "".join(f"{perm[k]} 20\n" for k in targets))
-    with open(os.path.join(folder, "net.loads"), "w") as f:
-        f.write(f"{len(loads)}\n" + "".join(f"{perm[k]} 0.02 0.01 0\n" for k in loads))
-    with open(os.path.join(folder, "scene.xml"), "w") as f:
-        f.write(SCENE.format(pinned=", ".join(str(perm[k]) for k in pinned), steps=steps))
-    return os.path.join(folder, "scene.xml")
+    write_counted(os.path.join(folder, "net.vertex"), vector_lines(placed))
+    write_counted(os.path.join(folder, "net.spring"),
+                  [f"{perm[i]} {perm[j]} 300 {r!r}" for (i, j), r in zip(links, rest)])
+    write_counted(os.path.join(folder, "net.beam"),
+                  [f"{perm[a]} {perm[b]} {perm[c]} 0.05" for a, b, c in beams])
+    write_counted(os.path.join(folder, "net.target"), [f"{perm[k]} 20" for k in targets])
+    write_counted(os.path.join(folder, "net.loads"), [f"{perm[k]} 0.02 0.01 0" for k in loads])
+    return write_file(os.path.join(folder, "scene.xml"),
+                      SCENE.format(pinned=", ".join(str(perm[k]) for k in pinned), steps=steps))
 
 
 def run(args, scene, ranks, out, extra=()):
-    cmd = ([args.mpiexec, "--oversubscribe", "-np", str(ranks)] if ranks > 1 else []) + \
+    cmd = (mpi_launcher(ranks, args.mpiexec) if ranks > 1 else []) + \
         [args.hooke, scene, "--output-dir", out, *extra]
     proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     if proc.returncode != 0:
         sys.exit(f"FAIL: {shlex.join(cmd)} exited {proc.returncode}:\n{proc.stdout[-3000:]}")
-    summary = json.load(open(os.path.join(out, "summary.json")))
+    summary = read_summary(out)
     return np.loadtxt(os.path.join(out, "positions.txt")), summary["partition"], summary
 
 
@@ -143,8 +135,9 @@ def main():
                                       ("shuffled", shuffled, shuffle)):
                 x, part, _ = run(args, scene, ranks, os.path.join(tmp, f"{name}{ranks}"))
                 d = np.abs(x[perm] - ref).max()
-                print(f"{name:8s} {ranks} ranks: {part['method']:11s} renumbered={part['renumbered']!s:5s} "
-                      f"cut {part['cut_links']:6d}  ghosts {[r['ghosts'] for r in part['ranks']]}  "
+                print(f"{name:8s} {ranks} ranks: {part['method']:11s} "
+                      f"renumbered={part['renumbered']!s:5s} cut {part['cut_links']:6d}  "
+                      f"ghosts {[r['ghosts'] for r in part['ranks']]}  "
                       f"|x - x_ref| = {d / size:.2e} of the size")
                 if d > tol:
                     failures.append(f"{name} on {ranks} ranks ends {d / size:.2e} of the size from "
@@ -168,7 +161,8 @@ def main():
                                             f"{part['method']}, not by its coordinates")
                         if part["cut_links"] > 1.25 * blocks_cut:
                             failures.append(f"the shuffled network's cut ({part['cut_links']} "
-                                            f"links) is over 1.25 x the ordered one's ({blocks_cut})")
+                                            f"links) is over 1.25 x the ordered one's "
+                                            f"({blocks_cut})")
                         for method in ("Graph",):
                             y, other, _ = run(args, scene, 2, os.path.join(tmp, method),
                                               ["--set", f"Distribution/Partition={method}",

@@ -37,20 +37,17 @@ prints every measured number either way. --self-test instead checks the checker:
 Hooke's answer by 1e-6 L and requires the measure to see it.
 """
 import argparse
-import json
-import math
 import os
 import shlex
 import shutil
-import subprocess
 import sys
 import tempfile
 import time
 import xml.etree.ElementTree as ET
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
-    os.path.abspath(__file__)))), "scripts"))
-from python_needs import need  # noqa: E402
+import hooke_tools
+from hooke_tools import (mpi_launcher, need, read_json, read_rows, read_summary, vector_lines,
+                         write_counted, write_json)
 
 np = need("numpy")
 
@@ -87,13 +84,6 @@ def read_vertices(path):
     rows = data_lines(path)
     return np.array([[float(r[0]), float(r[1]), float(r[2]) if len(r) > 2 else 0.0]
                      for r in rows], dtype=float).reshape(-1, 3)
-
-
-def read_triples_plain(path):
-    """Hooke's positions.txt / velocities.txt: x y z a line, no count line."""
-    with open(path) as f:
-        rows = [line.split() for line in f if line.strip()]
-    return rows
 
 
 # ---------------------------------------------------------------------------------------------
@@ -176,7 +166,8 @@ class Step:
             apply_set(self.params, spec)
         p = self.params
         if isinstance(p.get("Scene", {}).get("Generator"), dict):
-            raise CheckError("a Generator scene: the checker rebuilds the step from data files only")
+            raise CheckError("a Generator scene: the checker rebuilds the step from data files "
+                             "only")
         if isinstance(p.get("Time Integration", {}).get("Adaptive"), dict):
             raise CheckError("adaptive time steps: the checker knows the step only at a fixed dt")
         self.method = lookup(p, "Time Integration/Method", "Backward Euler")
@@ -340,8 +331,9 @@ class Step:
             np.add.at(F, j, -f)
             if tangent:
                 P = e[:, :, None] * e[:, None, :]
-                G = D[:, None, None] * (c * P + (s[:, None, None] * (np.eye(3) - P) +
-                                                 e[:, :, None] * v[:, None, :]) * inv[:, None, None])
+                G = D[:, None, None] * (c * P + (s[:, None, None] * (np.eye(3) - P)
+                                                 + e[:, :, None] * v[:, None, :])
+                                        * inv[:, None, None])
                 G = np.where(ok[:, None, None], G, 0.0)
                 add_link_blocks(i, j, G)
         if self.gravity is not None:
@@ -555,28 +547,23 @@ def run_hooke(opts, launcher, scene, out, steps):
         "--set", "Output/VTK Every=0", "--set", "Checkpoint/Every=0",
         "--set", "Checkpoint/Every Seconds=0"]
     start = time.monotonic()
-    run = subprocess.run(cmd, capture_output=True, text=True)
+    done = hooke_tools.run(cmd)
     wall = time.monotonic() - start
-    summary = None
-    path = os.path.join(out, "summary.json")
-    if os.path.exists(path):
-        with open(path) as f:
-            summary = json.load(f)
-    return run, wall, summary, cmd
+    summary = read_summary(out) if os.path.exists(os.path.join(out, "summary.json")) else None
+    return done, wall, summary, cmd
 
 
 def write_state_copy(opts, step0, prefix_out, folder):
     """A copy of the scene that starts from the prefix run's final state: data paths made
     absolute, Vertex / Velocity File the prefix run's outputs (with a count line), and the
     targets, which default to the initial positions, written out from the original scene."""
-    xrows = read_triples_plain(os.path.join(prefix_out, "positions.txt"))
-    urows = read_triples_plain(os.path.join(prefix_out, "velocities.txt"))
+    xrows = read_rows(os.path.join(prefix_out, "positions.txt"))
+    urows = read_rows(os.path.join(prefix_out, "velocities.txt"))
     check_precision(xrows, "positions.txt")
     check_precision(urows, "velocities.txt")
     os.makedirs(folder, exist_ok=True)
     for name, rows in (("state.vertex", xrows), ("state.velocity", urows)):
-        with open(os.path.join(folder, name), "w") as f:
-            f.write(f"{len(rows)}\n" + "".join(" ".join(r) + "\n" for r in rows))
+        write_counted(os.path.join(folder, name), [" ".join(r) for r in rows])
     tree = ET.parse(step0.path)
     root = tree.getroot()
     for element in root.iter("Parameter"):
@@ -593,8 +580,7 @@ def write_state_copy(opts, step0, prefix_out, folder):
         if targets.find("Parameter[@name='Target Positions File']") is None:
             nodes, _, _, T = step0.targets
             path = os.path.join(folder, "targets.vertex")
-            with open(path, "w") as f:
-                f.write(f"{len(T)}\n" + "".join("%.17g %.17g %.17g\n" % tuple(t) for t in T))
+            write_counted(path, vector_lines(T))
             ET.SubElement(targets, "Parameter", {"name": "Target Positions File", "type": "string",
                                                  "value": path})
     copy = os.path.join(folder, "scene.xml")
@@ -623,7 +609,7 @@ def solve_and_measure(opts, launcher, scene_checked, x0, scales, work, label):
         result["message"] = (run.stdout + run.stderr).strip()[-2000:]
         return result, None
     X = np.array([[float(v) for v in r] for r in
-                  read_triples_plain(os.path.join(out, "positions.txt"))])
+                  read_rows(os.path.join(out, "positions.txt"))])
     result["X"] = X
     return result, out
 
@@ -654,7 +640,7 @@ def default_rank_launcher(launcher):
         if flag in words and words.index(flag) + 1 < len(words):
             words[words.index(flag) + 1] = "2"
             return " ".join(shlex.quote(w) for w in words)
-    return "mpirun --oversubscribe -np 2"
+    return " ".join(mpi_launcher(2))
 
 
 def load_case_options(path):
@@ -662,8 +648,7 @@ def load_case_options(path):
     scene = os.path.join(path, "scene.xml") if os.path.isdir(path) else path
     meta = {}
     if os.path.exists(os.path.join(folder, "root.json")):
-        with open(os.path.join(folder, "root.json")) as f:
-            meta = json.load(f)
+        meta = read_json(os.path.join(folder, "root.json"))
     return folder, scene, meta
 
 
@@ -677,7 +662,8 @@ def main():
     p.add_argument("--steps", type=int, default=None, help="check step N (default 1)")
     p.add_argument("--max-distance", type=float, default=None)
     p.add_argument("--length-scale", type=float, default=None)
-    p.add_argument("--length-scale-nodes", type=int, nargs=2, default=None, metavar=("FIRST", "END"))
+    p.add_argument("--length-scale-nodes", type=int, nargs=2, default=None,
+                   metavar=("FIRST", "END"))
     p.add_argument("--per-component", action="store_true", default=None)
     p.add_argument("--compare-ranks", action="store_true", default=None)
     p.add_argument("--rank-tol", type=float, default=None)
@@ -721,7 +707,8 @@ def main():
         x0 = step0.x0
         L, scales = node_scales(x0, step0, opts)
         record.update(nodes=step0.n, length_scale=L, steps=opts.steps)
-        print(f"{name}: {step0.n} nodes, {len(step0.S)} links, effects {(['Springs'] if len(step0.S) else []) + step0.effects}, "
+        effects = (["Springs"] if len(step0.S) else []) + step0.effects
+        print(f"{name}: {step0.n} nodes, {len(step0.S)} links, effects {effects}, "
               f"dt {step0.dt:g}, L = {L:.6g}{' (per component)' if opts.per_component else ''}, "
               f"checking step {opts.steps}")
         if step0.method != "Backward Euler":
@@ -759,7 +746,8 @@ def main():
                 answers[label] = X
                 if len(X) != step.n:
                     raise CheckError(f"{label}: positions.txt has {len(X)} nodes, not {step.n}")
-                moved = np.abs(X[step.pinned] - step.x0[step.pinned]).max() if step.pinned.any() else 0
+                moved = (np.abs(X[step.pinned] - step.x0[step.pinned]).max()
+                         if step.pinned.any() else 0)
                 if moved > 0:
                     failures.append(f"{label}: a pinned node moved by {moved:.3e}")
                 m = measure(step, X, scales)
@@ -793,10 +781,10 @@ def main():
                 judged = [] if opts.self_test else failures
                 if m["distance"] > opts.max_distance:
                     judged.append(f"{label}: distance to the root {m['distance']:.3e} > "
-                                    f"{opts.max_distance:g} (node {m['worst_node']})")
+                                  f"{opts.max_distance:g} (node {m['worst_node']})")
                 if res.get("substeps", 1) > 1 and not opts.allow_substeps:
                     judged.append(f"{label}: the step was solved as {res['substeps']} substeps, "
-                                    f"not at the dt asked for")
+                                  f"not at the dt asked for")
                 if opts.self_test:
                     self_test(step, X, scales, m, res, failures)
             print(f"  {label}: {describe(res)}")
@@ -841,8 +829,7 @@ def main():
             shutil.rmtree(work, ignore_errors=True)
     record["failures"] = failures
     if opts.json:
-        with open(opts.json, "w") as f:
-            json.dump(record, f, indent=1, default=float)
+        write_json(opts.json, record, indent=1, default=float)
     if failures:
         print(f"FAILED {name}:\n  " + "\n  ".join(failures))
         sys.exit(1)

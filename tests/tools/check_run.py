@@ -3,12 +3,13 @@
 what it wrote: the positions and velocities files (one node a line, three numbers), a completed
 summary with the expected step count, and the VTK series."""
 import argparse
-import json
 import math
 import os
 import subprocess
 import sys
 import tempfile
+
+from hooke_tools import read_rows, read_summary
 
 
 def main():
@@ -26,19 +27,22 @@ def main():
             sys.exit(f"exit code {run.returncode}")
         out = os.path.join(cwd, "hooke-output")
         for name in ("positions.txt", "velocities.txt"):
-            rows = [line.split() for line in open(os.path.join(out, name))]
+            # Blank lines kept: they break the one-node-a-line format this checks.
+            rows = read_rows(os.path.join(out, name), skip_blank=False)
             if len(rows) != args.nodes or any(len(r) != 3 for r in rows):
                 sys.exit(f"{name}: {len(rows)} lines, expected {args.nodes} of 3 numbers")
             if not all(math.isfinite(float(v)) for r in rows for v in r):
                 sys.exit(f"{name}: non-finite values")
-        summary = json.load(open(os.path.join(out, "summary.json")))
+        summary = read_summary(out)
         if summary["status"] != "completed" or len(summary["steps"]) != args.steps:
             sys.exit(f"summary: {summary['status']}, {len(summary['steps'])} steps")
         for step in summary["steps"]:
-            if not step["converged"] or len(step["residual_norms"]) != step["newton_iterations"] + 1:
+            norms = len(step["residual_norms"])
+            if not step["converged"] or norms != step["newton_iterations"] + 1:
                 sys.exit(f"summary: step {step['step']} is inconsistent")
         frames = [f for f in os.listdir(out) if f.endswith(".vtu")]
-        if len(frames) != args.vtk or (args.vtk and not os.path.exists(os.path.join(out, "hooke.pvd"))):
+        if len(frames) != args.vtk or (args.vtk and
+                                       not os.path.exists(os.path.join(out, "hooke.pvd"))):
             sys.exit(f"{len(frames)} .vtu frames, expected {args.vtk}")
 
 

@@ -12,7 +12,6 @@ Cases:
   sigint           1 rank without mpiexec; SIGINT, as Ctrl-C sends it (exit 130)
 """
 import argparse
-import json
 import math
 import os
 import re
@@ -24,6 +23,8 @@ import sys
 import tempfile
 import time
 import xml.etree.ElementTree as ET
+
+from hooke_tools import mpi_launcher, read_summary, read_text, read_triples
 
 TOTAL_STEPS = 100000  # far more than the job can do before it is signalled
 MORE_STEPS = 6  # the resumed run goes this far past the interruption
@@ -68,7 +69,7 @@ def children(pid):
     for entry in os.listdir("/proc"):
         if entry.isdigit():
             try:
-                stat = text(f"/proc/{entry}/stat")
+                stat = read_text(f"/proc/{entry}/stat")
             except OSError:
                 continue
             if int(stat[stat.rindex(")") + 2:].split()[1]) == pid:
@@ -93,15 +94,6 @@ def wait_until_stepping(proc, out, count):
         time.sleep(0.05)
 
 
-def text(path):
-    with open(path) as f:
-        return f.read()
-
-
-def triples(path):
-    return [tuple(float(v) for v in line.split()) for line in text(path).splitlines()]
-
-
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("--hooke", required=True)
@@ -111,7 +103,7 @@ def main():
     args = p.parse_args()
     ranks, through_mpiexec, sig, whom, expected_exit = CASES[args.case]
     name = signal.Signals(sig).name
-    launcher = [args.mpiexec, "--oversubscribe", "-n", str(ranks)] if through_mpiexec else []
+    launcher = mpi_launcher(ranks, args.mpiexec, flag="-n") if through_mpiexec else []
     env = dict(os.environ)
     if whom == "mpiexec":
         # Open MPI 4's mpiexec passes SIGTERM on after this many seconds and sends SIGKILL as
@@ -144,7 +136,7 @@ def main():
         except subprocess.TimeoutExpired:
             proc.kill()
             sys.exit("the signalled job did not stop within 300 s")
-        stderr = text(messages)
+        stderr = read_text(messages)
 
         if proc.returncode != expected_exit:
             failures.append(f"exit {proc.returncode}, expected {expected_exit}")
@@ -161,13 +153,14 @@ def main():
             sys.exit(f"FAILED: the checkpoint is not valid: {e}")
         if not VTK_EVERY <= step < TOTAL_STEPS:
             failures.append(f"the checkpoint is of step {step}")
-        summary = json.loads(text(os.path.join(out, "summary.json")))
+        summary = read_summary(out)
         if summary["status"] != "interrupted" or name not in summary.get("stop_reason", ""):
             failures.append(f"summary: status {summary['status']}, {summary.get('stop_reason')}")
         if len(summary["steps"]) != step or summary["steps"][-1]["step"] != step:
             failures.append(f"summary lists {len(summary['steps'])} steps, checkpoint {step}")
         for file, vector in (("positions.txt", vectors[0]), ("velocities.txt", vectors[1])):
-            values = triples(os.path.join(out, file))
+            # Blank lines kept: the file must hold one node a line and nothing else.
+            values = read_triples(os.path.join(out, file), skip_blank=False)
             flat = [v for t in values for v in t]
             if len(values) != nodes or any(len(t) != 3 for t in values):
                 failures.append(f"{file}: {len(values)} lines for {nodes} nodes")
@@ -199,7 +192,7 @@ def main():
         if run.returncode != 0:
             sys.exit(f"FAILED: the uninterrupted run: exit {run.returncode}\n{run.stderr}")
         for file in ("positions.txt", "velocities.txt"):
-            if text(os.path.join(resumed, file)) != text(os.path.join(whole, file)):
+            if read_text(os.path.join(resumed, file)) != read_text(os.path.join(whole, file)):
                 failures.append(f"resumed {file} differs from the uninterrupted run's")
 
     if failures:

@@ -25,14 +25,14 @@ import subprocess
 import sys
 import tempfile
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from check_signal import triples  # noqa: E402
+import hooke_tools
+from hooke_tools import mpi_launcher, read_summary, read_text, read_triples
 
 STEPS = 40  # the default scene's, 10 frames apart
 
 
 def run(cmd, **kw):
-    return subprocess.run(cmd, capture_output=True, text=True, timeout=600, **kw)
+    return hooke_tools.run(cmd, timeout=600, **kw)
 
 
 def through_pty(cmd):
@@ -82,7 +82,8 @@ def check_progress_pty(args, d):
         return f"exit {code}: {out[-300:]!r}"
     updates = out.count("\r")
     if updates < STEPS // 2 or "\x1b[K" not in out:
-        return f"{updates} in-place updates, line clearing {'present' if chr(27) in out else 'absent'}"
+        return (f"{updates} in-place updates, line clearing "
+                f"{'present' if chr(27) in out else 'absent'}")
     final = out.rfind("hooke: ")
     if final <= 0 or out[final - 1] != "\n":
         return f"the final message starts mid-line: {out[max(0, final - 80):final + 20]!r}"
@@ -90,7 +91,7 @@ def check_progress_pty(args, d):
 
 
 def check_progress_mpiexec(args, d):
-    return logged_lines([args.mpiexec, "--oversubscribe", "-n", "2", args.hooke, "--output-dir", d])
+    return logged_lines(mpi_launcher(2, args.mpiexec, flag="-n") + [args.hooke, "--output-dir", d])
 
 
 def check_continue_finished(args, d):
@@ -107,18 +108,21 @@ def check_continue_finished(args, d):
     once = run([args.hooke, "--output-dir", whole, "--set", end])
     if more.returncode != 0 or once.returncode != 0:
         return f"continued: exit {more.returncode} {more.stderr[-200:]}; whole: {once.returncode}"
-    a = triples(os.path.join(half, "positions.txt"))
-    b = triples(os.path.join(whole, "positions.txt"))
+    a = read_triples(os.path.join(half, "positions.txt"))
+    b = read_triples(os.path.join(whole, "positions.txt"))
     if a != b:
         return "the continued run does not end bit-identical to the whole run"
-    summary = json.load(open(os.path.join(half, "summary.json")))
+    summary = read_summary(half)
     steps = [s["step"] for s in summary["steps"]]
-    records = [json.loads(line)["step"] for line in open(os.path.join(half, "steps.jsonl"))]
-    pvd = re.findall(r'file="([^"]+)"', open(os.path.join(half, "hooke.pvd")).read())
+    records = [json.loads(line)["step"]
+               for line in read_text(os.path.join(half, "steps.jsonl")).splitlines()]
+    pvd = re.findall(r'file="([^"]+)"', read_text(os.path.join(half, "hooke.pvd")))
     if steps != list(range(1, STEPS + 1)) or records != steps:
         return f"summary steps {steps[:3]}...{steps[-3:]} ({len(steps)}), records {len(records)}"
-    if summary.get("restarted_from_step") != STEPS // 2 or summary["totals"]["steps"] != STEPS // 2:
-        return f"restarted_from_step {summary.get('restarted_from_step')}, totals {summary['totals']}"
+    if (summary.get("restarted_from_step") != STEPS // 2
+            or summary["totals"]["steps"] != STEPS // 2):
+        return (f"restarted_from_step {summary.get('restarted_from_step')}, "
+                f"totals {summary['totals']}")
     if len(pvd) != STEPS // 10 + 1 or not all(os.path.exists(os.path.join(half, f)) for f in pvd):
         return f"the .pvd lists {pvd}"
     return None
@@ -128,7 +132,7 @@ def check_provenance(args, d):
     r = run([args.hooke, "--output-dir", d, "--set", "Time Integration/Number of Steps=2"])
     if r.returncode != 0:
         return f"exit {r.returncode}"
-    s = json.load(open(os.path.join(d, "summary.json")))
+    s = read_summary(d)
     version = run([args.hooke, "--version"]).stdout
     problems = []
     if "Number of Steps=2" not in s.get("command_line", ""):
@@ -152,7 +156,7 @@ def check_set_array(args, d):
                 "--set", "Scene/Effects/Gravity/Acceleration={0, 0, -9.81}"])
     if good.returncode != 0:
         return f"an array by --set: exit {good.returncode}: {good.stderr[-200:]}"
-    params = json.load(open(os.path.join(d, "summary.json")))["parameters"]
+    params = read_summary(d)["parameters"]
     if "-9.81" not in params["Scene"]["Effects"]["Gravity"]["Acceleration"]:
         return f"the array set is {params['Scene']['Effects']['Gravity']}"
     bad = run([args.hooke, "--output-dir", d, "--set",
@@ -175,7 +179,7 @@ def check_end_is_start(args, d):
                   "--set", "Time Integration/Number of Steps=0"])
     if second.returncode != 0:
         return f"the run from final.vertex: exit {second.returncode}: {second.stderr[-200:]}"
-    if triples(os.path.join(d, "second", "positions.txt")) != triples(
+    if read_triples(os.path.join(d, "second", "positions.txt")) != read_triples(
             os.path.join(d, "first", "positions.txt")):
         return "the run from final.vertex does not start where the first ended"
     return None

@@ -6,16 +6,12 @@ at the positions of positions.txt, one line cell per link, and the point and cel
 ParaView shows (velocity, force, mass, pinned; tension, strain) with values that match the
 velocities file and the links' own tension."""
 import argparse
-import math
 import os
-import subprocess
 import sys
 import tempfile
 import xml.etree.ElementTree as ET
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
-    os.path.abspath(__file__)))), "scripts"))
-from python_needs import need  # noqa: E402
+from hooke_tools import need, read_triples, run
 
 vtk = need("vtk")
 vtk_to_numpy = need("vtk.util.numpy_support").vtk_to_numpy
@@ -29,10 +25,9 @@ def main():
     cmd = args.cmd[1:] if args.cmd[0] == "--" else args.cmd
     failures = []
     with tempfile.TemporaryDirectory(prefix="hooke-vtk-") as out:
-        run = subprocess.run(args.launcher.split() + cmd + ["--output-dir", out],
-                             capture_output=True, text=True)
-        if run.returncode != 0:
-            sys.exit(f"exit {run.returncode}\n{run.stdout}{run.stderr}")
+        done = run(args.launcher.split() + cmd + ["--output-dir", out])
+        if done.returncode != 0:
+            sys.exit(f"exit {done.returncode}\n{done.stdout}{done.stderr}")
         series = ET.parse(os.path.join(out, "hooke.pvd")).getroot().find("Collection")
         frames = [(float(d.get("timestep")), d.get("file")) for d in series]
         times = [t for t, _ in frames]
@@ -47,8 +42,8 @@ def main():
             failures.append(f"the last frame's TimeValue is "
                             f"{None if stamp is None else stamp.GetValue(0)}, the .pvd says "
                             f"{frames[-1][0]}")
-        x = [[float(v) for v in line.split()] for line in open(os.path.join(out, "positions.txt"))]
-        u = [[float(v) for v in line.split()] for line in open(os.path.join(out, "velocities.txt"))]
+        x = read_triples(os.path.join(out, "positions.txt"))
+        u = read_triples(os.path.join(out, "velocities.txt"))
     points = vtk_to_numpy(grid.GetPoints().GetData())
     if grid.GetNumberOfPoints() != len(x):
         failures.append(f"{grid.GetNumberOfPoints()} points, {len(x)} nodes")
@@ -70,11 +65,12 @@ def main():
             failures.append("cells are not lines")
         # A link's tension from the points it joins and its strain agree: T = S (R - R0),
         # strain = (R - R0) / R0, so T / strain / R0 = S is positive wherever strain != 0.
-        tension, strain = vtk_to_numpy(cd.GetArray("tension")), vtk_to_numpy(cd.GetArray("strain"))
+        tension = vtk_to_numpy(cd.GetArray("tension"))
+        strain = vtk_to_numpy(cd.GetArray("strain"))
         if any(s != 0 and t / s <= 0 for t, s in zip(tension, strain)):
             failures.append("tension and strain disagree in sign")
-    print(f"{len(frames)} frames, {grid.GetNumberOfPoints()} points, {grid.GetNumberOfCells()} cells, "
-          f"last time {frames[-1][0]}")
+    print(f"{len(frames)} frames, {grid.GetNumberOfPoints()} points, "
+          f"{grid.GetNumberOfCells()} cells, last time {frames[-1][0]}")
     if failures:
         sys.exit("FAILED: " + "; ".join(failures))
 

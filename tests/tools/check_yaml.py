@@ -1,25 +1,25 @@
 #!/usr/bin/env python3
 """The same scene in XML and in YAML gives the same run: runs hooke on both (with the same extra
-arguments, under the same launcher; each with its own --linear-solver file when given) and requires bit-identical positions, velocities and final
-vertex files, and the same resolved parameters in summary.json (but for the output folder)."""
+arguments, under the same launcher; each with its own --linear-solver file when given) and
+requires bit-identical positions, velocities and final vertex files, and the same resolved
+parameters in summary.json (but for the output folder)."""
 import argparse
 import filecmp
 import json
 import os
 import shlex
-import subprocess
 import sys
 import tempfile
+
+from hooke_tools import read_summary, run_printed
 
 
 def run(launcher, hooke, scene, extra, out):
     cmd = shlex.split(launcher) + [hooke, scene, "--output-dir", out] + extra
-    done = subprocess.run(cmd, capture_output=True, text=True)
-    print(" ".join(cmd) + "\n" + done.stdout + done.stderr)
+    done = run_printed(cmd)
     if done.returncode != 0:
         sys.exit(f"{scene}: exit code {done.returncode}")
-    with open(os.path.join(out, "summary.json")) as f:
-        parameters = json.load(f)["parameters"]
+    parameters = read_summary(out)["parameters"]
     parameters["Output"].pop("Directory")
     return parameters
 
@@ -37,7 +37,8 @@ def main():
     extra = args.extra[1:] if args.extra[:1] == ["--"] else args.extra
     with tempfile.TemporaryDirectory(prefix="hooke-yaml-") as tmp:
         outs = [os.path.join(tmp, name) for name in ("xml", "yaml")]
-        solvers = [["--linear-solver", f] if f else [] for f in (args.xml_solver, args.yaml_solver)]
+        solvers = [["--linear-solver", f] if f else []
+                   for f in (args.xml_solver, args.yaml_solver)]
         lists = [run(args.launcher, args.hooke, scene, solver + extra, out)
                  for scene, solver, out in zip((args.xml, args.yaml), solvers, outs)]
         failed = []

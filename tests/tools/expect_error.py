@@ -8,6 +8,8 @@ import subprocess
 import sys
 import tempfile
 
+from hooke_tools import read_summary
+
 
 def main():
     p = argparse.ArgumentParser()
@@ -27,18 +29,18 @@ def main():
         run = subprocess.run(cmd + extra, capture_output=True, text=True)
         written = []
         if os.path.isdir(outdir):
-            written = [f for f in os.listdir(outdir)]
+            written = os.listdir(outdir)
         status = None
         if args.failed_run and "summary.json" in written:
-            import json
-            status = json.load(open(os.path.join(outdir, "summary.json")))["status"]
+            status = read_summary(outdir)["status"]
     message = run.stderr + run.stdout
     failures = []
     if run.returncode != args.exit:
         failures.append(f"exit code {run.returncode}, expected {args.exit}")
     failures += [f"message lacks {text!r}" for text in args.contains if text not in message]
     if args.failed_run:
-        missing = {"positions.txt", "velocities.txt", "summary.json", "checkpoint.hkp"} - set(written)
+        missing = ({"positions.txt", "velocities.txt", "summary.json", "checkpoint.hkp"}
+                   - set(written))
         if missing or status != "failed":
             failures.append(f"missing {sorted(missing)} or summary status {status!r}")
     elif written:

@@ -3,12 +3,11 @@
 and reports each --contains text both on a 'hooke: warning:' line and in summary.json's
 'warnings', and that the final line counts the warnings."""
 import argparse
-import json
-import os
 import re
-import subprocess
 import sys
 import tempfile
+
+from hooke_tools import read_summary, run
 
 
 def main():
@@ -18,11 +17,11 @@ def main():
     args = p.parse_args()
     command = args.command[1:] if args.command[:1] == ["--"] else args.command
     with tempfile.TemporaryDirectory(prefix="hooke-warnings-") as out:
-        run = subprocess.run(command + ["--output-dir", out], capture_output=True, text=True)
-        if run.returncode != 0:
-            sys.exit(f"exit {run.returncode}\n{run.stdout}\n{run.stderr}")
-        warnings = json.load(open(os.path.join(out, "summary.json")))["warnings"]
-    lines = run.stdout.strip().splitlines()
+        done = run(command + ["--output-dir", out])
+        if done.returncode != 0:
+            sys.exit(f"exit {done.returncode}\n{done.stdout}\n{done.stderr}")
+        warnings = read_summary(out)["warnings"]
+    lines = done.stdout.strip().splitlines()
     printed = [line for line in lines if line.startswith("hooke: warning: ")]
     failures = []
     count = re.search(r"; (\d+) warning\(s\), listed above", lines[-1])

@@ -14,6 +14,13 @@
 
 namespace hooke {
 
+/// Who writes a node's rows within one kernel, said at every add so that the choice is seen
+/// where it is made. Single: the kernel gives each owned row to one thread (a loop over owned
+/// nodes, a gather over the incidence), so plain adds are safe under threads. Shared: threads
+/// may meet on a row (a loop over targets, where two may name one node), so adds are atomic
+/// when threads run.
+enum class Writers { Single, Shared };
+
 struct BlockLayout {
   /// Per owned node k: index in the values array of the first entry of row 3k.
   Kokkos::View<size_t*, DeviceType> rowStart;
@@ -26,26 +33,19 @@ struct BlockLayout {
   /// it in sequence.
   OrdinalView endBlock;
 
-  /// Adds s * B to the block at in-row offset `offset` of node k's rows (B symmetric, row-major).
+  /// Adds s * B to the block at in-row offset `offset` of node k's rows (B row-major).
+  template <Writers kWriters>
   KOKKOS_INLINE_FUNCTION void addBlock(const ValuesView& values, LocalOrdinal k,
                                        LocalOrdinal offset, double s, const double B[9]) const {
     const size_t start = rowStart(k) + offset;
     const size_t stride = rowLength(k);
     for (int a = 0; a < kDim; ++a)
-      for (int b = 0; b < kDim; ++b) scatterAdd(values(start + a * stride + b), s * B[3 * a + b]);
+      for (int b = 0; b < kDim; ++b)
+        add<kWriters>(values(start + a * stride + b), s * B[3 * a + b]);
   }
 
-  /// addBlock for kernels that give each row to one thread (gathers over the incidence):
-  /// plain adds, no atomics even when threads run.
-  KOKKOS_INLINE_FUNCTION void addOwnBlock(const ValuesView& values, LocalOrdinal k,
-                                          LocalOrdinal offset, double s, const double B[9]) const {
-    const size_t start = rowStart(k) + offset;
-    const size_t stride = rowLength(k);
-    for (int a = 0; a < kDim; ++a)
-      for (int b = 0; b < kDim; ++b) values(start + a * stride + b) += s * B[3 * a + b];
-  }
-
-  /// Overwrites the block at in-row offset `offset` of node k's rows with s * B.
+  /// Overwrites the block at in-row offset `offset` of node k's rows with s * B. Only a kernel
+  /// that gives each row to one thread can overwrite.
   KOKKOS_INLINE_FUNCTION void setBlock(const ValuesView& values, LocalOrdinal k,
                                        LocalOrdinal offset, double s, const double B[9]) const {
     const size_t start = rowStart(k) + offset;
@@ -55,11 +55,21 @@ struct BlockLayout {
   }
 
   /// Adds s to the three diagonal entries of node k's own block.
+  template <Writers kWriters>
   KOKKOS_INLINE_FUNCTION void addDiagonal(const ValuesView& values, LocalOrdinal k,
                                           double s) const {
     const size_t start = rowStart(k) + diagonal(k);
     const size_t stride = rowLength(k);
-    for (int a = 0; a < kDim; ++a) scatterAdd(values(start + a * stride + a), s);
+    for (int a = 0; a < kDim; ++a) add<kWriters>(values(start + a * stride + a), s);
+  }
+
+ private:
+  template <Writers kWriters>
+  KOKKOS_INLINE_FUNCTION static void add(double& entry, double v) {
+    if constexpr (kWriters == Writers::Shared)
+      scatterAdd(entry, v);
+    else
+      entry += v;
   }
 };
 

@@ -8,6 +8,7 @@
 
 #include <Teuchos_ParameterList.hpp>
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -25,6 +26,14 @@ class Integrator {
  public:
   virtual ~Integrator() = default;
   virtual std::string name() const = 0;
+  /// True for a method that steps without solving (Velocity Verlet): the predictor is then
+  /// the new positions, and advance() evaluates the forces there itself.
+  virtual bool isExplicit() const { return false; }
+  /// The largest step that stays stable from `state` (the same on every rank): unbounded for
+  /// the implicit methods.
+  virtual double stabilityLimit(const State& /*state*/) const {
+    return std::numeric_limits<double>::infinity();
+  }
 
   /// For a step of size dt from `state`: sets the predictor Z and the velocity origin Y
   /// (U = c (X - Y) at the new time) and returns h^2, c and the new time. Called again when a
@@ -51,8 +60,9 @@ class Integrator {
 /// The `Time Integration` sublist: every key with its default, validator and documentation.
 Teuchos::RCP<const Teuchos::ParameterList> validTimeIntegrationParameters();
 
-/// The integrator the validated `Time Integration` sublist names, for states on `dofMap`.
+/// The integrator the validated `Time Integration` sublist names, for the states of `problem`
+/// (an explicit one evaluates its forces).
 std::unique_ptr<Integrator> makeIntegrator(const Teuchos::ParameterList& params,
-                                           const Teuchos::RCP<const Map>& dofMap);
+                                           const Teuchos::RCP<StepProblem>& problem);
 
 }  // namespace hooke

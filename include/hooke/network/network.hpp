@@ -2,6 +2,8 @@
 // The whole network as read or generated: node data and link topology in global node order.
 // Plain host arrays, free of Trilinos, so readers, generators and fuzzers can use it alone.
 
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -49,6 +51,12 @@ struct Network {
   /// The nodes the structure's files number: all but the massive points.
   std::int64_t numStructureNodes() const { return numNodes() - numMassivePoints; }
   std::int64_t numLinks() const { return static_cast<std::int64_t>(stiffness.size()); }
+
+  /// The box of the positions, per axis: low > high when there are none.
+  struct Bounds {
+    std::array<double, 3> low{INFINITY, INFINITY, INFINITY}, high{-INFINITY, -INFINITY, -INFINITY};
+  };
+  Bounds bounds() const;
 
   /// Diagonal of the bounding box of the positions: the length scale of the network.
   double lengthScale() const;

@@ -35,6 +35,11 @@ class RunOutput {
   RunOutput(const Teuchos::ParameterList& params, const std::string& checkpointName,
             const std::vector<std::string>& inputs, const Network& global,
             const DistributedNetwork& local, std::vector<double> pinned);
+  /// A run output refers to the global network (its links, for each frame's tensions), which
+  /// must outlive it: a temporary would not.
+  RunOutput(const Teuchos::ParameterList& params, const std::string& checkpointName,
+            const std::vector<std::string>& inputs, Network&& global,
+            const DistributedNetwork& local, std::vector<double> pinned) = delete;
   ~RunOutput();
 
   /// The progress line of `Progress Every` (rank 0 only); `done`: the fraction of the run's
@@ -91,10 +96,10 @@ class RunOutput {
   std::unique_ptr<output::DirectoryLock> lock_;
   std::string stepsPath_;  ///< Output/Steps File, or a temporary in Output/Directory
   bool stepsTemporary_ = false;
-  int stepsFd_ = -1;     ///< open for appending after the first record
-  long stepsBytes_ = 0;  ///< its length after the last whole record
-  long resumedStep_ = -1;
-  bool progressLineOpen_ = false;  ///< the step a restart continues from; -1: a fresh run
+  int stepsFd_ = -1;               ///< open for appending after the first record
+  long stepsBytes_ = 0;            ///< its length after the last whole record
+  long resumedStep_ = -1;          ///< the step a restart continues from; -1: a fresh run
+  bool progressLineOpen_ = false;  ///< a progress line on a terminal, not yet ended
 };
 
 }  // namespace hooke

@@ -81,6 +81,8 @@ struct RunSummary {
   std::vector<EffectCost> effects;  ///< the active effects, with their evaluation cost
   long long pinned = 0;
   double setupSeconds = 0;
+  /// An explicit method's largest stable step, estimated at the initial state; 0: implicit
+  double stabilityLimit = 0;
   Invariants initial;
   /// The step a restart continued from (-1: none); `steps` in the summary then holds the whole
   /// history, `totals` the steps of this process.

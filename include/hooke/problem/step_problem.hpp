@@ -40,9 +40,10 @@ class EffectRegistry;
 class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
  public:
   /// Pinned nodes (from the effects that pin) are held at their positions in `global`. The
-  /// graph is built from `network` (buildJacobianGraph), which the effects were built on.
-  StepProblem(const DistributedNetwork& network, const Network& global, JacobianGraph graph,
-              std::vector<std::unique_ptr<Effect>> effects);
+  /// graph is built from `network` (buildJacobianGraph), which the effects were built on; the
+  /// problem shares it, so it lives as long as the problem does.
+  StepProblem(std::shared_ptr<const DistributedNetwork> network, const Network& global,
+              JacobianGraph graph, std::vector<std::unique_ptr<Effect>> effects);
 
   /// The step's predictor Z, velocity origin Y and coefficients.
   void setStep(const Vector& predictor, const Vector& velocityOrigin, const StepData& data);
@@ -70,6 +71,8 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
   /// The net force F(x) of all effects on every owned node, at the current step's time and
   /// velocities (pinned nodes included: there it is the reaction the pin takes up).
   void force(const Vector& x, Vector& f) const;
+  /// The mass of every owned node.
+  const ScalarView& masses() const { return masses_; }
   /// 1 for each pinned node, 0 for a free one, in global node order (every rank).
   const std::vector<double>& pinnedFlags() const { return pinnedFlags_; }
 
@@ -103,7 +106,7 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
   long long numPinned() const { return numPinnedGlobal_; }
   const AssemblyStats& stats() const { return stats_; }
   void resetStats() const { stats_ = AssemblyStats(); }
-  Teuchos::RCP<const Map> dofMap() const { return network_.dofMap(); }
+  Teuchos::RCP<const Map> dofMap() const { return network_->dofMap(); }
 
   // Thyra::ModelEvaluator
   Teuchos::RCP<const Thyra::VectorSpaceBase<double>> get_x_space() const override;
@@ -132,7 +135,7 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
   /// coupling to x or y.
   void constrainPlane(const DofView& residual, const ValuesView& values) const;
 
-  const DistributedNetwork& network_;
+  std::shared_ptr<const DistributedNetwork> network_;
   JacobianGraph graph_;
   /// Local column index of every entry of J (the graph's), for the pinned-column pass.
   Kokkos::View<const LocalOrdinal*, DeviceType> columns_;
@@ -164,7 +167,7 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
 /// distributed as the links and those stencils ask, the Jacobian graph built from both, the
 /// effects made on them, and the step problem over it all: the one recipe every caller uses.
 struct Discretization {
-  std::unique_ptr<DistributedNetwork> network;  ///< first: the problem refers to it
+  std::shared_ptr<const DistributedNetwork> network;  ///< shared with the problem
   Teuchos::RCP<StepProblem> problem;
   /// What the effects' files hold that is allowed but often a mistake (complete on rank 0).
   std::vector<std::string> warnings;

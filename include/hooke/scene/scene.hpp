@@ -22,14 +22,6 @@ struct SceneOptions {
   std::string commandLine;             ///< how hooke was called, for the summary
 };
 
-/// Every key Hooke accepts, with its default, validator and documentation.
-Teuchos::RCP<const Teuchos::ParameterList> validSceneParameters();
-
-/// The valid list as `hooke --print-valid-parameters` shows it: Hooke's own Linear Solver list
-/// (CG + Block Gauss-Seidel) in place of Stratimikos's defaults (Amesos, GMRES), which are not
-/// what Hooke runs with.
-Teuchos::RCP<const Teuchos::ParameterList> documentedSceneParameters();
-
 /// A scene from a network built in code and parameters (any subset of the keys; the rest take
 /// their defaults); validated exactly as a file would be. Every rank passes the same network.
 /// `integersAsNumbers`: an int where a key wants a double is taken for one (as from Python).

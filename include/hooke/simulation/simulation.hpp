@@ -5,6 +5,7 @@
 #include "hooke/integrators/integrator.hpp"
 #include "hooke/integrators/step_controller.hpp"
 #include "hooke/network/distribution.hpp"
+#include "hooke/output/run_checkpoint.hpp"
 #include "hooke/output/run_output.hpp"
 #include "hooke/output/run_summary.hpp"
 #include "hooke/simulation/scene.hpp"
@@ -80,7 +81,7 @@ class Simulation {
   void writeOutputs(const std::string& status);
 
   const Scene& scene_;
-  std::unique_ptr<DistributedNetwork> network_;
+  std::shared_ptr<const DistributedNetwork> network_;
   Teuchos::RCP<StepProblem> problem_;
   std::unique_ptr<Integrator> integrator_;
   std::unique_ptr<StepController> controller_;  ///< null: fixed steps
@@ -91,11 +92,7 @@ class Simulation {
   std::vector<Teuchos::RCP<Vector>> backup_;  ///< the state at the start of the step
   ScalarView masses_;
   double dt_ = 0;
-  int checkpointEvery_ = 0;
-  double checkpointSeconds_ = 0;
-  bool checkpointAtEnd_ = true;
-  std::string checkpointFile_;
-  long checkpointStep_ = -1;  ///< the step of the last checkpoint written
+  RunCheckpoints checkpoints_;
   int maxHalvings_ = 0;
   bool inertialGuess_ = false;
   long numSteps_ = 0;

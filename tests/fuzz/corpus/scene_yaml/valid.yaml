@@ -216,8 +216,10 @@ Hooke:
       Seed: 1
   # Time stepping
   Time Integration:
-    # Time integrator: Backward Euler (first order, strongly dissipative) or BDF2 (second order; its
-    # first step is backward Euler)
+    # Time integrator: Backward Euler (implicit, first order, strongly dissipative), BDF2 (implicit,
+    # second order; its first step is backward Euler) or Velocity Verlet (explicit, symplectic,
+    # second order; fixed steps below its stability limit, which it estimates from the initial state
+    # and refuses a Time Step above; docs/accuracy.md says from which dt implicit steps pay)
     Method: Backward Euler
     # Time step dt (> 0); with Adaptive, the first step and the unit of the output times
     Time Step: 0.01

@@ -1,0 +1,196 @@
+#include "hooke/simulation/simulation.hpp"
+
+#include "hooke/core/collective.hpp"
+#include "hooke/core/error.hpp"
+#include "hooke/solvers/linear_solver.hpp"
+
+#include <Kokkos_Timer.hpp>
+#include <Teuchos_CommHelpers.hpp>
+#include <Tpetra_Vector.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+// The composition root: a validated scene becomes the distributed network, the step problem
+// with its effects and linear solver, the integrator, Newton and the outputs. Everything that
+// can fail on bad input fails here, before a step is taken or an output written.
+
+namespace hooke {
+
+namespace {
+
+/// CG needs a symmetric matrix; an effect with an unsymmetric tangent needs another solver.
+void checkSymmetry(const StepProblem& problem, const Teuchos::ParameterList& linear,
+                   const std::string& scenePath) {
+  for (const auto& effect : problem.effects()) {
+    if (effect->symmetricTangent()) continue;
+    if (!linear.isType<std::string>("Linear Solver Type") ||
+        linear.get<std::string>("Linear Solver Type") != "Belos")
+      continue;
+    const auto& belos = linear.sublist("Linear Solver Types").sublist("Belos");
+    const auto type = belos.isType<std::string>("Solver Type")
+                          ? belos.get<std::string>("Solver Type")
+                          : std::string("Pseudo Block GMRES");
+    if (type.find("CG") != std::string::npos || type == "MINRES")
+      throw InputError(scenePath + ": Scene/Effects/" + effect->name() +
+                       " adds an unsymmetric tangent, which Belos '" + type +
+                       "' cannot solve; use GMRES (xml-params/linear-solver/gmres-sgs.xml) or "
+                       "its 'Tangent' = 'Symmetrized'");
+  }
+}
+
+PartitionReport partitionReport(const DistributedNetwork& network) {
+  const auto& comm = *network.comm();
+  PartitionReport report;
+  report.method = network.partition().method;
+  report.renumbered = network.partition().renumbered;
+  report.cutLinks = network.partition().cutLinks;
+  const std::array<long long, 3> mine{network.numOwnedNodes(), network.numGhostNodes(),
+                                      network.numCutLinks()};
+  std::vector<long long> all(3 * comm.getSize());
+  Teuchos::gatherAll(comm, 3, mine.data(), static_cast<int>(all.size()), all.data());
+  for (int p = 0; p < comm.getSize(); ++p)
+    report.ranks.push_back({all[3 * p], all[3 * p + 1], all[3 * p + 2]});
+  return report;
+}
+
+/// Six significant digits, as a user would write the value back.
+std::string shortNumber(double value) {
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+
+}  // namespace
+
+Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm)
+    : scene_(scene), checkpoints_(*scene.params) {
+  Kokkos::Timer timer;
+  const auto& params = *scene.params;
+  const auto& sceneParams = params.sublist("Scene");
+  Discretization discretization = discretize(
+      scene.network,
+      sceneParams.isSublist("Effects") ? sceneParams.sublist("Effects") : Teuchos::ParameterList(),
+      comm, scene.directory, scene.path,
+      params.isSublist("Distribution") ? params.sublist("Distribution") : Teuchos::ParameterList());
+  network_ = std::move(discretization.network);
+  problem_ = discretization.problem;
+  const auto& effectWarnings = discretization.warnings;
+  printWarnings(*comm, effectWarnings);
+  const auto& linear = params.sublist("Linear Solver");
+  checkSymmetry(*problem_, linear, scene.path);
+  const std::string& solverFile =
+      scene.linearSolverPath.empty() ? scene.path : scene.linearSolverPath;
+  try {
+    Teuchos::RCP<MultiVector> modes;
+    if (usesMueLu(linear)) {
+      Vector x0(network_->dofMap());
+      Kokkos::deep_copy(
+          Kokkos::subview(x0.getLocalViewDevice(Tpetra::Access::OverwriteAll), Kokkos::ALL(), 0),
+          network_->ownedDofValues(scene.network.positions, "hooke::x0"));
+      modes = rigidBodyModes(x0);
+    }
+    problem_->setLinearSolverFactory(buildLinearSolverFactory(linear, *comm, modes));
+  } catch (const InputError& e) {
+    throw InputError::at(solverFile, 0, e.what());
+  } catch (const std::exception& e) {
+    throw InputError::at(solverFile, 0, "Linear Solver: " + trilinosReason(e.what()));
+  }
+  const auto& time = params.sublist("Time Integration");
+  integrator_ = makeIntegrator(time, problem_);
+  dt_ = time.get<double>("Time Step");
+  maxHalvings_ = time.get<int>("Maximum Step Halvings");
+  inertialGuess_ =
+      params.sublist("Nonlinear Solver").get<std::string>("Initial Guess") == "Inertial Predictor";
+  numSteps_ = time.get<int>("Number of Steps");
+  endTime_ = numSteps_ * dt_;
+  if (const double end = time.get<double>("End Time"); end > 0) {
+    endTime_ = end;
+    numSteps_ = std::lround(end / dt_);
+    if (!time.isSublist("Adaptive") && std::abs(numSteps_ * dt_ - end) > 1e-9 * end)
+      throw InputError::at(scene.path, 0,
+                           "Time Integration/End Time " + std::to_string(end) +
+                               " is not a whole number of Time Steps (" + std::to_string(dt_) +
+                               "); give Adaptive, or an End Time of " +
+                               std::to_string(numSteps_ * dt_));
+  }
+  if (time.isSublist("Adaptive")) {
+    if (integrator_->isExplicit())
+      throw InputError::at(scene.path, 0,
+                           "Time Integration/Adaptive: " + integrator_->name() +
+                               " takes fixed steps; leave Adaptive out, or choose an implicit "
+                               "Method (Backward Euler, BDF2)");
+    controller_ = std::make_unique<StepController>(time.sublist("Adaptive"), dt_);
+  }
+  const double size = scene.network.lengthScale();
+  errorScale_ = size > 0 ? size : std::max(1.0, scene.network.positionScale());
+  try {
+    newton_ = std::make_unique<NewtonSolver>(problem_, params.sublist("Nonlinear Solver"), linear,
+                                             scene.network.linkLengthScale());
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError::at(scene.path, 0, "Nonlinear Solver/NOX: " + trilinosReason(e.what()));
+  } catch (const char* e) {
+    // NOX throws string literals for lists it cannot build from.
+    throw InputError::at(scene.path, 0,
+                         std::string("Nonlinear Solver/NOX: ") + e +
+                             " (NOX could not build its solver; Hooke uses 'Line Search Based')");
+  }
+  state_.positions = Teuchos::rcp(new Vector(network_->dofMap()));
+  state_.velocities = Teuchos::rcp(new Vector(network_->dofMap()));
+  Kokkos::deep_copy(
+      Kokkos::subview(state_.positions->getLocalViewDevice(Tpetra::Access::OverwriteAll),
+                      Kokkos::ALL(), 0),
+      network_->ownedDofValues(scene.network.positions, "hooke::x0"));
+  Kokkos::deep_copy(
+      Kokkos::subview(state_.velocities->getLocalViewDevice(Tpetra::Access::OverwriteAll),
+                      Kokkos::ALL(), 0),
+      network_->ownedDofValues(scene.network.velocities, "hooke::u0"));
+  predictor_ = Teuchos::rcp(new Vector(network_->dofMap()));
+  origin_ = Teuchos::rcp(new Vector(network_->dofMap()));
+  iterate_ = Teuchos::rcp(new Vector(network_->dofMap()));
+  force_ = Teuchos::rcp(new Vector(network_->dofMap()));
+  error_ = Teuchos::rcp(new Vector(network_->dofMap()));
+  masses_ = network_->ownedNodeValues(scene.network.masses, "hooke::masses");
+  if (integrator_->isExplicit()) {
+    summary_.stabilityLimit = integrator_->stabilityLimit(state_);
+    if (dt_ > summary_.stabilityLimit)
+      throw InputError::at(
+          scene.path, 0,
+          "Time Integration/Time Step " + shortNumber(dt_) + " is above " + integrator_->name() +
+              "'s stability limit " + shortNumber(summary_.stabilityLimit) +
+              ", estimated from the initial state (Gershgorin's bound on the network's highest "
+              "frequency); take a Time Step of at most that, or an implicit Method");
+  }
+
+  output_ = std::make_unique<RunOutput>(
+      params.sublist("Output"), params.sublist("Checkpoint").get<std::string>("File"), scene.inputs,
+      scene.network, *network_, problem_->pinnedFlags());
+  if (controller_) {
+    framePeriod_ = params.sublist("Output").get<int>("VTK Every") * dt_;
+    output_->setFramePeriod(framePeriod_);
+  }
+
+  summary_.scene = scene.path;
+  summary_.commandLine = scene.commandLine;
+  summary_.inputWarnings = scene.warnings;
+  summary_.inputWarnings.insert(summary_.inputWarnings.end(), effectWarnings.begin(),
+                                effectWarnings.end());
+  summary_.parameters = scene.params;
+  summary_.method = integrator_->name();
+  summary_.ranks = comm->getSize();
+  summary_.threads = ExecutionSpace::concurrency();
+  summary_.executionSpace = ExecutionSpace::name();
+  summary_.nodes = scene.network.numNodes();
+  summary_.links = scene.network.numLinks();
+  summary_.partition = partitionReport(*network_);
+  summary_.pinned = problem_->numPinned();
+  summary_.initial = invariants();
+  summary_.setupSeconds = timer.seconds();
+}
+
+Simulation::~Simulation() = default;
+
+}  // namespace hooke
