@@ -178,7 +178,7 @@ hooke_case_test(reference.compressed_mild.backtrack CASE compressed_mild LABELS 
 foreach(example 01-hanging-chain.xml 02-cloth-drape.xml 03-lattice-on-ground.xml
                 04-ibamr-wheel/scene.xml 05-compressed-lattice.xml 07-ibamr-filament/scene.xml
                 08-cross-linked-filaments/scene.xml 09-cloth-drape.yaml 10-mesh-ball/scene.xml
-                11-mesh-cloth/scene.xml)
+                11-mesh-cloth/scene.xml 13-explicit-chain.xml)
   string(REGEX REPLACE "[/.]" "-" name ${example})
   add_test(NAME example.${name}
     COMMAND $<TARGET_FILE:hooke_app> ${PROJECT_SOURCE_DIR}/examples/${example}
@@ -415,31 +415,25 @@ function(hooke_label_tests)
 endfunction()
 add_subdirectory(bad-input)
 
-# Checkpoint and restart (BDF2, so that the integrator's history is part of it).
-add_test(NAME restart.bdf2_cloth
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_restart.py
-    --hooke $<TARGET_FILE:hooke_app> --mpiexec ${MPIEXEC_EXECUTABLE}
-    --scene ${CMAKE_CURRENT_SOURCE_DIR}/reference/bdf2_cloth/scene.xml
-    --other-scene ${CMAKE_CURRENT_SOURCE_DIR}/reference/cloth/scene.xml --steps 40)
-set_tests_properties(restart.bdf2_cloth PROPERTIES LABELS "cli;mpi" PROCESSORS 2
-  ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 600)
-# The same with adaptive steps: the controller's next step is part of the checkpoint. Frames
-# every 20 steps' worth of time make the uninterrupted run land on the half-way time too.
-add_test(NAME restart.bdf2_cloth_adaptive
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_restart.py
-    --hooke $<TARGET_FILE:hooke_app> --mpiexec ${MPIEXEC_EXECUTABLE}
-    --scene ${CMAKE_CURRENT_SOURCE_DIR}/reference/bdf2_cloth/scene.xml
-    --other-scene ${CMAKE_CURRENT_SOURCE_DIR}/reference/cloth/scene.xml --steps 40
-    --set "Time Integration/Adaptive/Tolerance=1e-5" --set "Output/VTK Every=20")
-# The same with Velocity Verlet: its history is the acceleration of the current state.
-add_test(NAME restart.verlet_cloth
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_restart.py
-    --hooke $<TARGET_FILE:hooke_app> --mpiexec ${MPIEXEC_EXECUTABLE}
-    --scene ${CMAKE_CURRENT_SOURCE_DIR}/reference/bdf2_cloth/scene.xml
-    --other-scene ${CMAKE_CURRENT_SOURCE_DIR}/reference/cloth/scene.xml --steps 40
-    --set "Time Integration/Method=Velocity Verlet" --set "Time Integration/Time Step=0.001")
-set_tests_properties(restart.verlet_cloth PROPERTIES LABELS "cli;mpi" PROCESSORS 2
-  ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 600)
+# Checkpoint and restart (tools/check_restart.py): the cloth with BDF2, so that the
+# integrator's history is part of it, stopped half-way and continued; `ARGS`: --set overrides.
+function(hooke_restart_test name)
+  add_test(NAME restart.${name}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_restart.py
+      --hooke $<TARGET_FILE:hooke_app> --mpiexec ${MPIEXEC_EXECUTABLE}
+      --scene ${CMAKE_CURRENT_SOURCE_DIR}/reference/bdf2_cloth/scene.xml
+      --other-scene ${CMAKE_CURRENT_SOURCE_DIR}/reference/cloth/scene.xml --steps 40 ${ARGN})
+  set_tests_properties(restart.${name} PROPERTIES LABELS "cli;mpi" PROCESSORS 2
+    ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 600)
+endfunction()
+hooke_restart_test(bdf2_cloth)
+# With adaptive steps: the controller's next step is part of the checkpoint. Frames every 20
+# steps' worth of time make the uninterrupted run land on the half-way time too.
+hooke_restart_test(bdf2_cloth_adaptive
+  --set "Time Integration/Adaptive/Tolerance=1e-5" --set "Output/VTK Every=20")
+# With Velocity Verlet: its history is the acceleration of the current state.
+hooke_restart_test(verlet_cloth
+  --set "Time Integration/Method=Velocity Verlet" --set "Time Integration/Time Step=0.001")
 # Partitions by the network's shape (Distribution; tools/check_partition.py): a lattice in its
 # own order and shuffled, every effect on, 1 to 4 ranks end at the same root in the input's
 # numbering; a shuffled network is cut by its coordinates no worse than the ordered one's blocks;
@@ -448,8 +442,6 @@ add_test(NAME partition.shuffled
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_partition.py
     --hooke $<TARGET_FILE:hooke_app> --mpiexec ${MPIEXEC_EXECUTABLE})
 set_tests_properties(partition.shuffled PROPERTIES LABELS "numerics;mpi" PROCESSORS 2
-  ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 600)
-set_tests_properties(restart.bdf2_cloth_adaptive PROPERTIES LABELS "cli;mpi" PROCESSORS 2
   ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 600)
 
 # The benchmarks, tiny, so that they never rot (no timing is asserted).

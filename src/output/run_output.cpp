@@ -3,6 +3,7 @@
 #include "hooke/core/collective.hpp"
 #include "hooke/core/error.hpp"
 #include "hooke/core/version.hpp"
+#include "hooke/effects/spring_law.hpp"
 #include "hooke/output/atomic_file.hpp"
 #include "hooke/output/checkpoint.hpp"
 #include "hooke/output/json_writer.hpp"
@@ -368,11 +369,11 @@ void RunOutput::writeFrame(long step, double time, const std::vector<double>& x,
   std::vector<double> tension(g.numLinks()), strain(g.numLinks());
   for (std::int64_t l = 0; l < g.numLinks(); ++l) {
     const auto i = g.linkNodes[2 * l], j = g.linkNodes[2 * l + 1];
-    const double dx = x[3 * j] - x[3 * i], dy = x[3 * j + 1] - x[3 * i + 1],
-                 dz = x[3 * j + 2] - x[3 * i + 2];
-    const double R = std::sqrt(dx * dx + dy * dy + dz * dz), R0 = g.restLength[l];
-    tension[l] = g.stiffness[l] * (R - R0);
-    strain[l] = R0 > 0 ? (R - R0) / R0 : 0.0;
+    const double d[3] = {x[3 * j] - x[3 * i], x[3 * j + 1] - x[3 * i + 1],
+                         x[3 * j + 2] - x[3 * i + 2]};
+    const double R0 = g.restLength[l];
+    tension[l] = SpringLaw::tension(d, g.stiffness[l], R0);
+    strain[l] = R0 > 0 ? (std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) - R0) / R0 : 0.0;
   }
   output::VtkFrame vtk;
   vtk.positions = &x;

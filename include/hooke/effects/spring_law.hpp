@@ -62,6 +62,12 @@ struct SpringLaw {
     }
   }
 
+  /// The tension T = S (R - R0): positive when stretched (what a frame shows per link).
+  KOKKOS_INLINE_FUNCTION static double tension(const double d[3], double S, double R0) {
+    const double R = Kokkos::Experimental::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    return S * (R - R0);
+  }
+
   KOKKOS_INLINE_FUNCTION static double energy(const double d[3], double S, double R0) {
     const double R = Kokkos::Experimental::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
     return 0.5 * S * (R - R0) * (R - R0);
