@@ -304,12 +304,13 @@ def plots(data, folder):
     names = ["assembly", "SpMV", "CG iteration"] + [f"step,\nCG + {v}" for v in SCALING_SOLVERS]
     fig, ax = plt.subplots(figsize=(11, 4))
     width = 0.8 / len(labels)
-    for i, l in enumerate(labels):
-        ref = s[reference_run(l)]
-        ratios = [ref[kk] / s[l][kk] for kk in kernels] + [
-            ref["steps_by_solver"][v]["step_seconds"] / s[l]["steps_by_solver"][v]["step_seconds"]
+    for i, run_label in enumerate(labels):
+        ref, measured = s[reference_run(run_label)], s[run_label]
+        ratios = [ref[kk] / measured[kk] for kk in kernels] + [
+            ref["steps_by_solver"][v]["step_seconds"]
+            / measured["steps_by_solver"][v]["step_seconds"]
             for v in SCALING_SOLVERS]
-        ax.bar([j + i * width for j in range(len(names))], ratios, width, label=l)
+        ax.bar([j + i * width for j in range(len(names))], ratios, width, label=run_label)
     ax.axhline(1.8, color="k", ls=":", label="target 1.8")
     ax.set_xticks([j + 0.4 - width / 2 for j in range(len(names))], names, fontsize=8)
     ax.set_ylabel("speed-up over 1 core")

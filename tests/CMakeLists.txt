@@ -286,10 +286,21 @@ add_test(NAME house.include-direction.must-fail
     --root ${CMAKE_CURRENT_SOURCE_DIR}/tools/fixtures/backward-include)
 set_tests_properties(house.include-direction.must-fail PROPERTIES PASS_REGULAR_EXPRESSION
   "core includes hooke/scene/scene.hpp, a module above it.*1 includes against")
-# The Python tools, benches and scripts are flake8-clean (.flake8; scripts/install-deps.sh
-# installs flake8).
-add_test(NAME house.python-lint COMMAND ${Python3_EXECUTABLE} -m flake8
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# The Python tools, benches and scripts are Ruff-clean (scripts/ruff/lint.js; Ruff comes with
+# scripts/install-deps.sh, and its absence fails the test).
+find_program(HOOKE_NODE node)
+if(HOOKE_NODE)
+  add_test(NAME house.python-lint COMMAND ${HOOKE_NODE} ${PROJECT_SOURCE_DIR}/scripts/ruff/lint.js)
+  # Its twin: a file with an unused import (not .py, so the lint of the tracked files skips it).
+  add_test(NAME house.python-lint.must-fail COMMAND ${HOOKE_NODE}
+    ${PROJECT_SOURCE_DIR}/scripts/ruff/lint.js
+    ${CMAKE_CURRENT_SOURCE_DIR}/tools/fixtures/lint/unused-import.py.txt)
+  set_tests_properties(house.python-lint.must-fail PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION
+    "unused-import.py.txt:2:8: F401 `os` imported but unused.*1 findings")
+else()
+  add_test(NAME house.python-lint COMMAND sh -c
+    "echo 'house.python-lint: no node; run scripts/install-deps.sh' >&2; exit 1")
+endif()
 set_tests_properties(house.include-direction house.include-direction.must-fail
   house.python-lint PROPERTIES LABELS unit)
 
