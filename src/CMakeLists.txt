@@ -27,6 +27,7 @@ add_library(hooke
   effects/ground.cpp
   effects/beams.cpp
   problem/step_problem.cpp
+  problem/discretize.cpp
   solvers/linear_solver.cpp
   solvers/block_gauss_seidel.cpp
   solvers/newton_solver.cpp

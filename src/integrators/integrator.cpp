@@ -18,9 +18,11 @@ Teuchos::RCP<const Teuchos::ParameterList> validTimeIntegrationParameters() {
       "Method", "Backward Euler",
       "Time integrator: Backward Euler (implicit, first order, strongly dissipative), BDF2 "
       "(implicit, second order; its first step is backward Euler) or Velocity Verlet "
-      "(explicit, symplectic, second order; fixed steps below its stability limit, which it "
-      "estimates from the initial state and refuses a Time Step above; docs/accuracy.md says "
-      "from which dt implicit steps pay)",
+      "(explicit, symplectic, second order, first order in velocity-dependent forces such as "
+      "Dashpots; fixed steps below its stability limit, which it estimates from the initial "
+      "state, a Ground's stiffness included, and refuses a Time Step above; a step that the "
+      "network has stiffened beyond it is halved; docs/accuracy.md says from which dt implicit "
+      "steps pay)",
       Teuchos::tuple<std::string>("Backward Euler", "BDF2", "Velocity Verlet"), valid.get());
   const auto positive = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<double>());
   positive->setMin(std::numeric_limits<double>::min());

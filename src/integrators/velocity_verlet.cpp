@@ -6,33 +6,42 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 namespace hooke {
 
 namespace {
 
-/// The largest, over the free rows of A - D (D: the mass diagonal, in `masses` per node), of
-/// each row's absolute sum over its node's mass: Gershgorin's bound on the eigenvalues of
-/// M^-1 (A - D). A pinned row is M I alone and gives 0.
-double gershgorinBound(const CrsMatrix& A, const ScalarView& masses, bool subtractMass) {
+/// The largest, over the rows of A where `free` is not 0, of the row's absolute sum over its
+/// node's mass: Gershgorin's bound on the eigenvalues of M^-1 A restricted to the free dofs.
+double gershgorinBound(const CrsMatrix& A, const ScalarView& masses, const Vector& free) {
   const auto M = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), masses);
+  const auto keep = free.getLocalViewHost(Tpetra::Access::ReadOnly);
   const auto local = A.getLocalMatrixHost();
-  const auto& rows = *A.getRowMap();
-  const auto& columns = *A.getColMap();
   double largest = 0;
   for (LocalOrdinal i = 0; i < static_cast<LocalOrdinal>(local.numRows()); ++i) {
-    const LocalOrdinal node = i / kDim;
-    const GlobalOrdinal self = rows.getGlobalElement(i);
+    if (keep(i, 0) == 0) continue;
     double sum = 0;
-    for (auto e = local.graph.row_map(i); e < local.graph.row_map(i + 1); ++e) {
-      double v = local.values(e);
-      if (subtractMass && columns.getGlobalElement(local.graph.entries(e)) == self) v -= M(node);
-      sum += std::abs(v);
-    }
-    largest = std::max(largest, sum / M(node));
+    for (auto e = local.graph.row_map(i); e < local.graph.row_map(i + 1); ++e)
+      sum += std::abs(local.values(e));
+    largest = std::max(largest, sum / M(i / kDim));
   }
   double global = 0;
-  Teuchos::reduceAll(*rows.getComm(), Teuchos::REDUCE_MAX, largest, Teuchos::outArg(global));
+  Teuchos::reduceAll(*A.getRowMap()->getComm(), Teuchos::REDUCE_MAX, largest,
+                     Teuchos::outArg(global));
+  return global;
+}
+
+/// The least mass of a node with a free dof, over all ranks.
+double lightestFreeMass(const ScalarView& masses, const Vector& free) {
+  const auto M = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), masses);
+  const auto keep = free.getLocalViewHost(Tpetra::Access::ReadOnly);
+  double lightest = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < keep.extent(0); ++i)
+    if (keep(i, 0) != 0) lightest = std::min(lightest, M(i / kDim));
+  double global = 0;
+  Teuchos::reduceAll(*free.getMap()->getComm(), Teuchos::REDUCE_MIN, lightest,
+                     Teuchos::outArg(global));
   return global;
 }
 
@@ -41,29 +50,33 @@ double gershgorinBound(const CrsMatrix& A, const ScalarView& masses, bool subtra
 VelocityVerlet::VelocityVerlet(Teuchos::RCP<StepProblem> problem)
     : problem_(std::move(problem)),
       acceleration_(Teuchos::rcp(new Vector(problem_->dofMap()))),
+      next_(Teuchos::rcp(new Vector(problem_->dofMap()))),
+      reference_(Teuchos::rcp(new Vector(problem_->dofMap()))),
       force_(Teuchos::rcp(new Vector(problem_->dofMap()))),
-      origin_(Teuchos::rcp(new Vector(problem_->dofMap()))) {}
+      origin_(Teuchos::rcp(new Vector(problem_->dofMap()))),
+      scratch_(Teuchos::rcp(new Vector(problem_->dofMap()))) {}
 
-void VelocityVerlet::accelerate(const Vector& x, double time) {
-  problem_->setStep(x, *origin_, {0.0, 1.0, time});
+void VelocityVerlet::accelerate(const Vector& x, const Vector& origin, double time,
+                                Vector& acceleration) {
+  problem_->setStep(x, origin, {0.0, 1.0, time});
   problem_->force(x, *force_);
   const auto f =
       Kokkos::subview(force_->getLocalViewDevice(Tpetra::Access::ReadOnly), Kokkos::ALL(), 0);
-  const auto a = Kokkos::subview(acceleration_->getLocalViewDevice(Tpetra::Access::OverwriteAll),
+  const auto a = Kokkos::subview(acceleration.getLocalViewDevice(Tpetra::Access::OverwriteAll),
                                  Kokkos::ALL(), 0);
   const auto M = problem_->masses();
   Kokkos::parallel_for(
       "hooke::VelocityVerlet::accelerate", Kokkos::RangePolicy<ExecutionSpace>(0, a.extent(0)),
       KOKKOS_LAMBDA(const LocalOrdinal i) { a(i) = f(i) / M(i / kDim); });
-  problem_->zeroPinned(*acceleration_);
+  problem_->zeroPinned(acceleration);
 }
 
 StepData VelocityVerlet::predict(const State& state, double dt, Vector& predictor,
                                  Vector& velocityOrigin) {
   if (!known_) {
-    origin_->update(1.0, *state.positions, -1.0, *state.velocities, 0.0);  // U = U^n
-    problem_->enforcePins(*origin_);  // pins do not move, whatever velocity they were given
-    accelerate(*state.positions, state.time);
+    scratch_->update(1.0, *state.positions, -1.0, *state.velocities, 0.0);  // U = U^n
+    problem_->enforcePins(*scratch_);  // pins do not move, whatever velocity they were given
+    accelerate(*state.positions, *scratch_, state.time, *acceleration_);
     known_ = true;
   }
   predictor.update(1.0, *state.positions, dt, *state.velocities, 0.0);
@@ -76,9 +89,56 @@ StepData VelocityVerlet::predict(const State& state, double dt, Vector& predicto
   return {0.0, 1.0, state.time + dt};
 }
 
+double VelocityVerlet::frequencySquared(const Vector& a1, const Vector& a0, const Vector& x1,
+                                        const Vector& x0) const {
+  const auto view = [](const Vector& v) {
+    return Kokkos::subview(v.getLocalViewDevice(Tpetra::Access::ReadOnly), Kokkos::ALL(), 0);
+  };
+  const auto A1 = view(a1), A0 = view(a0), X1 = view(x1), X0 = view(x0);
+  const auto M = problem_->masses();
+  double local[2] = {0, 0}, global[2] = {0, 0};  // |da|_M^2, |dx|_M^2
+  Kokkos::parallel_reduce(
+      "hooke::VelocityVerlet::accelerationChange",
+      Kokkos::RangePolicy<ExecutionSpace>(0, A0.extent(0)),
+      KOKKOS_LAMBDA(const LocalOrdinal i, double& sum) {
+        const double d = A1(i) - A0(i);
+        sum += M(i / kDim) * d * d;
+      },
+      local[0]);
+  Kokkos::parallel_reduce(
+      "hooke::VelocityVerlet::positionChange", Kokkos::RangePolicy<ExecutionSpace>(0, X0.extent(0)),
+      KOKKOS_LAMBDA(const LocalOrdinal i, double& sum) {
+        const double d = X1(i) - X0(i);
+        sum += M(i / kDim) * d * d;
+      },
+      local[1]);
+  Teuchos::reduceAll(*problem_->dofMap()->getComm(), Teuchos::REDUCE_SUM, 2, local, global);
+  return global[1] > 0 ? std::sqrt(global[0] / global[1]) : 0.0;
+}
+
+std::string VelocityVerlet::checkStep(const State& state, const Vector& solved, double dt) {
+  accelerate(solved, *origin_, state.time + dt, *next_);
+  const double limit = 4 / (dt * dt);
+  if (!(frequencySquared(*next_, *acceleration_, solved, *state.positions) > limit)) return "";
+  // The change may be the clock's (a load that switched on) and not the positions': the same
+  // forces at the old positions, at the new time and velocities, tell them apart.
+  scratch_->update(1.0, *origin_, 1.0, *state.positions, 0.0);  // old X minus the new U
+  scratch_->update(-1.0, solved, 1.0);
+  accelerate(*state.positions, *scratch_, state.time + dt, *reference_);
+  const double q = frequencySquared(*next_, *reference_, solved, *state.positions);
+  if (!(q > limit)) return "";
+  std::ostringstream why;
+  why << name() << ": the network has stiffened since the start (a contact, or links far from "
+      << "their rest length): a mode with w dt = " << std::sqrt(q) * dt
+      << " grows, where w dt must stay below 2; take a smaller Time Step, or an implicit Method";
+  return why.str();
+}
+
 void VelocityVerlet::advance(State& state, const Vector& solved, double dt) {
   state.velocities->update(0.5 * dt, *acceleration_, 1.0);
-  accelerate(solved, state.time + dt);
+  // A copy, not a swap: the simulation keeps (and restores, when a step fails) the vectors
+  // history() gave it.
+  Tpetra::deep_copy(*acceleration_, *next_);
   state.velocities->update(0.5 * dt, *acceleration_, 1.0);
   Tpetra::deep_copy(*state.positions, solved);
   state.time += dt;
@@ -90,27 +150,34 @@ int VelocityVerlet::localError(const State&, const Vector&, double, Vector& erro
 }
 
 double VelocityVerlet::stabilityLimit(const State& state) const {
-  // K and C from the Newton matrix J = M + h^2 (K + c C) at h^2 = 1: at c = 0, J - M = K; the
-  // difference of c = 1 and c = 0 is C. Velocities U^n: U = c (X - Y) with Y = X - U^n.
-  const auto J = problem_->createMatrix();
+  // K at c = 0; K + C at c = 1 (U = c (X - Y) = U^n with Y = X - U^n), C their difference;
+  // both without the masses, which would swamp a soft K in round-off.
+  Vector free(problem_->dofMap());
+  free.putScalar(1.0);
+  problem_->zeroPinned(free);
   Vector origin(problem_->dofMap());
   origin.update(1.0, *state.positions, -1.0, *state.velocities, 0.0);
   problem_->enforcePins(origin);
+  const auto K = problem_->createMatrix();
   problem_->setStep(*state.positions, origin, {1.0, 0.0, state.time});
-  problem_->evaluate(*state.positions, nullptr, J.get());
-  const double w2 = gershgorinBound(*J, problem_->masses(), true);
-  // At c = 1, J = M + K + C: C is the difference (both matrices share one graph and layout).
+  problem_->tangent(*state.positions, *K);
+  // A contact adds at most its stiffness over the node's mass to the largest eigenvalue (Weyl).
+  double contact = 0;
+  for (const auto& effect : problem_->effects()) contact += effect->contactStiffness();
+  const double w2 = gershgorinBound(*K, problem_->masses(), free) +
+                    (contact > 0 ? contact / lightestFreeMass(problem_->masses(), free) : 0.0);
+  // Both matrices share one graph and layout: C is the difference of their values.
   const auto C = problem_->createMatrix();
   problem_->setStep(*state.positions, origin, {1.0, 1.0, state.time});
-  problem_->evaluate(*state.positions, nullptr, C.get());
+  problem_->tangent(*state.positions, *C);
   C->resumeFill();
   const auto c = C->getLocalMatrixDevice().values;
-  const auto k = J->getLocalMatrixDevice().values;
+  const auto k = K->getLocalMatrixDevice().values;
   Kokkos::parallel_for(
       "hooke::VelocityVerlet::damping", Kokkos::RangePolicy<ExecutionSpace>(0, c.extent(0)),
       KOKKOS_LAMBDA(const size_t e) { c(e) -= k(e); });
   C->fillComplete();
-  const double g = gershgorinBound(*C, problem_->masses(), false);
+  const double g = gershgorinBound(*C, problem_->masses(), free);
   if (w2 <= 0) return g > 0 ? 2 / g : std::numeric_limits<double>::infinity();
   const double w = std::sqrt(w2), z = g / (2 * w);
   return 2 / w * (std::sqrt(1 + z * z) - z);

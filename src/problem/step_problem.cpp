@@ -1,7 +1,5 @@
 #include "hooke/problem/step_problem.hpp"
 
-#include "hooke/effects/registry.hpp"
-
 #include <Kokkos_Timer.hpp>
 #include <Teuchos_CommHelpers.hpp>
 #include <Thyra_TpetraLinearOp.hpp>
@@ -195,6 +193,15 @@ AssemblyTargets StepProblem::targetsAt(const Vector& x) const {
 }
 
 void StepProblem::evaluate(const Vector& x, Vector* residual, CrsMatrix* jacobian) const {
+  assemble(x, residual, jacobian, true);
+}
+
+void StepProblem::tangent(const Vector& x, CrsMatrix& stiffness) const {
+  assemble(x, nullptr, &stiffness, false);
+}
+
+void StepProblem::assemble(const Vector& x, Vector* residual, CrsMatrix* jacobian,
+                           bool inertia) const {
   Kokkos::Timer timer;
   AssemblyTargets targets = targetsAt(x);
   const auto M = masses_;
@@ -231,7 +238,7 @@ void StepProblem::evaluate(const Vector& x, Vector* residual, CrsMatrix* jacobia
     targets.values = jacobian->getLocalMatrixDevice().values;
     if (!firstWrites) {
       jacobian->setAllToScalar(0.0);
-      addMassDiagonal();
+      if (inertia) addMassDiagonal();
     }
   }
   // One fence, at the end. The host execution spaces Hooke is built for (Serial, OpenMP) return
@@ -246,7 +253,7 @@ void StepProblem::evaluate(const Vector& x, Vector* residual, CrsMatrix* jacobia
     Kokkos::Profiling::popRegion();
     effectCosts_[e].seconds += effectTimer.seconds();
     ++effectCosts_[e].evaluations;
-    if (targets.overwrite) addMassDiagonal();
+    if (targets.overwrite && inertia) addMassDiagonal();
   }
   if (numPinnedGlobal_ > 0) constrainPinned(targets.residual, targets.values);
   if (planar_) constrainPlane(targets.residual, targets.values);
@@ -398,33 +405,6 @@ void StepProblem::evalModelImpl(const MEB::InArgs<double>& inArgs,
           ? Teuchos::rcp_dynamic_cast<CrsMatrix>(Extract::getTpetraOperator(W), true)
           : Teuchos::null;
   evaluate(*x, residual.get(), jacobian.get());
-}
-
-Discretization discretize(const Network& global, const Teuchos::ParameterList& effects,
-                          Teuchos::RCP<const Comm> comm, const std::string& directory,
-                          const std::string& scenePath, const EffectRegistry& registry,
-                          const Teuchos::ParameterList& distribution) {
-  Discretization result;
-  const auto plan = registry.plan(effects, global, comm, directory, scenePath, &result.warnings);
-  std::vector<const Stencil*> stencils;
-  for (const auto& effect : plan)
-    if (effect.stencil.arity > 0) stencils.push_back(&effect.stencil);
-  result.network = std::make_shared<const DistributedNetwork>(
-      global, comm, stencils, partitionNetwork(global, distribution, comm));
-  JacobianGraph graph = buildJacobianGraph(*result.network);
-  auto built =
-      EffectRegistry::build(plan, global, *result.network, graph, directory, &result.warnings);
-  result.problem =
-      Teuchos::rcp(new StepProblem(result.network, global, std::move(graph), std::move(built)));
-  return result;
-}
-
-Discretization discretize(const Network& global, const Teuchos::ParameterList& effects,
-                          Teuchos::RCP<const Comm> comm, const std::string& directory,
-                          const std::string& scenePath,
-                          const Teuchos::ParameterList& distribution) {
-  return discretize(global, effects, std::move(comm), directory, scenePath,
-                    EffectRegistry::builtIn(), distribution);
 }
 
 }  // namespace hooke

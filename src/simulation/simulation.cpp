@@ -118,11 +118,13 @@ bool Simulation::solve(double dt, bool inertialGuess, bool trustRegion, NewtonRe
     Tpetra::deep_copy(*iterate_, *predictor_);
     problem_->enforcePins(*iterate_);
     report = NewtonReport();
-    report.converged = std::isfinite(iterate_->norm2());
-    if (!report.converged)
+    if (!std::isfinite(iterate_->norm2()))
       report.failure = integrator_->name() +
                        ": the positions are no longer finite; the step is above the stability "
                        "limit of the network as it is now";
+    else
+      report.failure = integrator_->checkStep(state_, *iterate_, dt);
+    report.converged = report.failure.empty();
     return report.converged;
   }
   // X^n is the reference solver's choice and, on stiff networks, much nearer the root than the

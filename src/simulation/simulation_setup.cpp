@@ -2,6 +2,7 @@
 
 #include "hooke/core/collective.hpp"
 #include "hooke/core/error.hpp"
+#include "hooke/problem/discretize.hpp"
 #include "hooke/solvers/linear_solver.hpp"
 
 #include <Kokkos_Timer.hpp>
@@ -10,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 // The composition root: a validated scene becomes the distributed network, the step problem
@@ -55,10 +57,10 @@ PartitionReport partitionReport(const DistributedNetwork& network) {
   return report;
 }
 
-/// Six significant digits, as a user would write the value back.
+/// Ten significant digits: enough to tell a Time Step from a limit just below it.
 std::string shortNumber(double value) {
   std::ostringstream text;
-  text << value;
+  text << std::setprecision(10) << value;
   return text.str();
 }
 
@@ -148,6 +150,9 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm)
       Kokkos::subview(state_.velocities->getLocalViewDevice(Tpetra::Access::OverwriteAll),
                       Kokkos::ALL(), 0),
       network_->ownedDofValues(scene.network.velocities, "hooke::u0"));
+  // A pinned node does not move, whatever velocity its file gives it; the initial invariants
+  // are then those of the motion simulated.
+  problem_->zeroPinned(*state_.velocities);
   predictor_ = Teuchos::rcp(new Vector(network_->dofMap()));
   origin_ = Teuchos::rcp(new Vector(network_->dofMap()));
   iterate_ = Teuchos::rcp(new Vector(network_->dofMap()));

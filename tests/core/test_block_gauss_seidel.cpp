@@ -4,7 +4,7 @@
 // Newton matrix of a random network in tension (its 3x3 blocks well conditioned, so round-off
 // stays small), with pins and ghosts (1 and 2 ranks).
 
-#include "hooke/problem/step_problem.hpp"
+#include "hooke/problem/discretize.hpp"
 #include "hooke/solvers/block_gauss_seidel.hpp"
 #include "scene_fixture.hpp"
 

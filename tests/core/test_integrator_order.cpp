@@ -130,6 +130,16 @@ TEST(IntegratorOrder, VelocityVerletKnowsItsStabilityLimit) {
     Simulation simulation(below, comm);
     EXPECT_NEAR(simulation.run().stabilityLimit, limit, 1e-12 * limit);
   }
+  {
+    // A Ground, untouched at the start: a contact may begin in any step, so its stiffness
+    // over the mass counts from the start (Weyl's bound: the frequencies add in squares).
+    const double k = 1000, withGround = 2 / std::sqrt(2 * kStiffness / kMass + k / kMass);
+    const Scene ground =
+        mode(dir, *comm, "Velocity Verlet", 0.99 * withGround, 1,
+             {"Scene/Effects/Ground/Stiffness=1000", "Scene/Effects/Ground/Offset=-1"});
+    Simulation simulation(ground, comm);
+    EXPECT_NEAR(simulation.run().stabilityLimit, withGround, 1e-12 * withGround);
+  }
   const Scene above = mode(dir, *comm, "Velocity Verlet", 1.01 * limit, 1);
   try {
     Simulation refused(above, comm);

@@ -7,7 +7,7 @@
 
 #include "hooke/assembly/jacobian_graph.hpp"
 #include "hooke/effects/registry.hpp"
-#include "hooke/problem/step_problem.hpp"
+#include "hooke/problem/discretize.hpp"
 #include "scene_fixture.hpp"
 
 #include <gtest/gtest.h>

@@ -5,7 +5,7 @@
 // cleanly) and with the default On Demand (which must pass). The direct solve that takes such
 // a J, gathered on rank 0, is exact on any number of ranks.
 
-#include "hooke/problem/step_problem.hpp"
+#include "hooke/problem/discretize.hpp"
 #include "hooke/solvers/linear_solver.hpp"
 #include "hooke/solvers/root_direct_solver.hpp"
 #include "scene_fixture.hpp"

@@ -91,6 +91,12 @@ class Effect {
   /// Newton's model is then wrong beyond the jump, and unchecked full steps (the watchdog line
   /// search) are not taken.
   virtual bool smooth() const { return true; }
+
+  /// The stiffness a penalty adds to a node's diagonal block while the node touches something
+  /// (Ground: its Stiffness), as the largest eigenvalue of that block. An explicit method's
+  /// stability limit counts it from the start: a contact can begin in any step, and one that
+  /// begins and ends within a step can gain energy unseen.
+  virtual double contactStiffness() const { return 0; }
 };
 
 }  // namespace hooke

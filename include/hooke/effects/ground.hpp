@@ -17,6 +17,7 @@ class Ground final : public Effect {
   void assemble(const AssemblyTargets& targets) const override;
   double energy(const ConstDofView& positions, double time) const override;
   bool smooth() const override { return false; }
+  double contactStiffness() const override { return stiffness_; }
 
  private:
   LocalOrdinal numOwned_;

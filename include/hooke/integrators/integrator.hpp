@@ -29,6 +29,11 @@ class Integrator {
   /// True for a method that steps without solving (Velocity Verlet): the predictor is then
   /// the new positions, and advance() evaluates the forces there itself.
   virtual bool isExplicit() const { return false; }
+  /// An explicit method's step to `solved` (its predictor, pins held), before advance():
+  /// evaluates what the step needs there and returns why it must not be taken ("": it may).
+  virtual std::string checkStep(const State& /*state*/, const Vector& /*solved*/, double /*dt*/) {
+    return "";
+  }
   /// The largest step that stays stable from `state` (the same on every rank): unbounded for
   /// the implicit methods.
   virtual double stabilityLimit(const State& /*state*/) const {

@@ -10,8 +10,18 @@
 // Stable for dt <= 2 / w_max (sqrt(1 + z^2) - z) with z = g / (2 w_max) (Belytschko, Liu and
 // Moran, "Nonlinear Finite Elements", 2000, sec. 6.2: central differences with damping), where
 // w_max^2 bounds the eigenvalues of M^-1 K and g those of M^-1 C (C the damping matrix).
-// stabilityLimit() bounds both by Gershgorin's discs of the scene's own Newton matrix at the
-// initial state: a safe estimate, exact for a single spring.
+// stabilityLimit() bounds both by Gershgorin's discs of the scene's own tangent (K and C, no
+// masses) at the initial state, plus, for a contact (Ground), its stiffness over the lightest
+// node's mass, whether or not a node touches at the start: a safe estimate, exact for a single
+// spring.
+//
+// A network can stiffen as it moves (a contact starts, links stretch or collapse), so each step
+// is also watched: the mass-weighted ratio q = |a(X) - a(X^n)|_M / |X - X^n|_M, both at the new
+// time and velocities, is at most w_max^2 of the tangent between X^n and X (M^-1 K is
+// self-adjoint in the M inner product), and tends to w^2 of the mode that grows when one does.
+// A step with q dt^2 > 4 is refused, and the simulation halves it (Time Integration/Maximum
+// Step Halvings). The check costs a reduction a step; a^n stands in for a(X^n) at the new time
+// until the difference says more, and only then are the forces at X^n evaluated again.
 
 #include "hooke/integrators/integrator.hpp"
 
@@ -27,6 +37,9 @@ class VelocityVerlet final : public Integrator {
   StepData predict(const State& state, double dt, Vector& predictor,
                    Vector& velocityOrigin) override;
   void advance(State& state, const Vector& solved, double dt) override;
+  /// The acceleration at `solved`, kept for advance(); refuses the step (a reason) when it
+  /// is unstable, by the check in the header's comment.
+  std::string checkStep(const State& state, const Vector& solved, double dt) override;
   /// No estimate: Velocity Verlet takes fixed steps (the scene's Adaptive is refused).
   int localError(const State& state, const Vector& solved, double dt, Vector& error) const override;
   /// The acceleration of the current state, kept so that a restart continues bit for bit.
@@ -39,11 +52,17 @@ class VelocityVerlet final : public Integrator {
   double stabilityLimit(const State& state) const override;
 
  private:
-  /// acceleration_ = M^-1 F at positions x, with U = x - origin, at `time`; zero at pins.
-  void accelerate(const Vector& x, double time);
+  /// a = M^-1 F at positions x, with U = x - origin, at `time`; zero at pins.
+  void accelerate(const Vector& x, const Vector& origin, double time, Vector& a);
+  /// |a1 - a0|_M / |x1 - x0|_M (0 when x1 = x0): q of the header's comment.
+  double frequencySquared(const Vector& a1, const Vector& a0, const Vector& x1,
+                          const Vector& x0) const;
 
   Teuchos::RCP<StepProblem> problem_;
-  Teuchos::RCP<Vector> acceleration_, force_, origin_;
+  Teuchos::RCP<Vector> acceleration_;  ///< a^n
+  Teuchos::RCP<Vector> next_;          ///< a^(n+1), from checkStep()
+  Teuchos::RCP<Vector> reference_;     ///< the forces at X^n, new time and velocities, over M
+  Teuchos::RCP<Vector> force_, origin_, scratch_;
   bool known_ = false;
 };
 

@@ -35,8 +35,6 @@ struct StepData {
   double time = 0;  ///< at the end of the step
 };
 
-class EffectRegistry;
-
 class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
  public:
   /// Pinned nodes (from the effects that pin) are held at their positions in `global`. The
@@ -60,6 +58,10 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
 
   /// r(x) into `residual` and/or J(x) into `jacobian` (either may be null).
   void evaluate(const Vector& x, Vector* residual, CrsMatrix* jacobian) const;
+  /// h^2 K(x) alone into `stiffness`, without the masses (pinned rows and a planar run's z rows
+  /// hold M I, as in J): what an explicit method's stability depends on, with no round-off
+  /// against the masses.
+  void tangent(const Vector& x, CrsMatrix& stiffness) const;
 
   /// Newton's stopping measure at x, with r = r(x) (docs/robustness.md): the largest, over
   /// free nodes k and all ranks, of |r_k| / (rtol s_k), s_k = M_k |x_k - Z_k| + h^2 sum |f|,
@@ -131,6 +133,8 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
   void setPinned(const DofView& v, LocalOrdinal nodes, bool zero, bool plane) const;
   /// Pinned rows: zero residual, mass on the diagonal, no coupling in rows or columns.
   void constrainPinned(const DofView& residual, const ValuesView& values) const;
+  /// evaluate(), with the mass terms only when `inertia`.
+  void assemble(const Vector& x, Vector* residual, CrsMatrix* jacobian, bool inertia) const;
   /// A planar run's z dofs, held like pinned ones: zero residual, mass on the diagonal, no
   /// coupling to x or y.
   void constrainPlane(const DofView& residual, const ValuesView& values) const;
@@ -162,27 +166,5 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
   Thyra::ModelEvaluatorBase::InArgs<double> nominal_;
   mutable AssemblyStats stats_;
 };
-
-/// A network made ready to step. The effects a scene names declare their stencils; the network is
-/// distributed as the links and those stencils ask, the Jacobian graph built from both, the
-/// effects made on them, and the step problem over it all: the one recipe every caller uses.
-struct Discretization {
-  std::shared_ptr<const DistributedNetwork> network;  ///< shared with the problem
-  Teuchos::RCP<StepProblem> problem;
-  /// What the effects' files hold that is allowed but often a mistake (complete on rank 0).
-  std::vector<std::string> warnings;
-};
-
-/// `effects`: the scene's validated Scene/Effects sublist; `directory` and `scenePath` locate the
-/// effects' files and name them in messages; `distribution`: the scene's Distribution list
-/// (empty: its defaults).
-Discretization discretize(const Network& global, const Teuchos::ParameterList& effects,
-                          Teuchos::RCP<const Comm> comm, const std::string& directory,
-                          const std::string& scenePath, const EffectRegistry& registry,
-                          const Teuchos::ParameterList& distribution = Teuchos::ParameterList());
-Discretization discretize(const Network& global, const Teuchos::ParameterList& effects,
-                          Teuchos::RCP<const Comm> comm, const std::string& directory,
-                          const std::string& scenePath,
-                          const Teuchos::ParameterList& distribution = Teuchos::ParameterList());
 
 }  // namespace hooke

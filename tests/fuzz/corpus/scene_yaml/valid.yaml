@@ -218,8 +218,10 @@ Hooke:
   Time Integration:
     # Time integrator: Backward Euler (implicit, first order, strongly dissipative), BDF2 (implicit,
     # second order; its first step is backward Euler) or Velocity Verlet (explicit, symplectic,
-    # second order; fixed steps below its stability limit, which it estimates from the initial state
-    # and refuses a Time Step above; docs/accuracy.md says from which dt implicit steps pay)
+    # second order, first order in velocity-dependent forces such as Dashpots; fixed steps below its
+    # stability limit, which it estimates from the initial state, a Ground's stiffness included, and
+    # refuses a Time Step above; a step that the network has stiffened beyond it is halved;
+    # docs/accuracy.md says from which dt implicit steps pay)
     Method: Backward Euler
     # Time step dt (> 0); with Adaptive, the first step and the unit of the output times
     Time Step: 0.01

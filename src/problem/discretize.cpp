@@ -1,0 +1,36 @@
+#include "hooke/problem/discretize.hpp"
+
+#include "hooke/assembly/jacobian_graph.hpp"
+#include "hooke/effects/registry.hpp"
+#include "hooke/network/partition.hpp"
+
+namespace hooke {
+
+Discretization discretize(const Network& global, const Teuchos::ParameterList& effects,
+                          Teuchos::RCP<const Comm> comm, const std::string& directory,
+                          const std::string& scenePath, const EffectRegistry& registry,
+                          const Teuchos::ParameterList& distribution) {
+  Discretization result;
+  const auto plan = registry.plan(effects, global, comm, directory, scenePath, &result.warnings);
+  std::vector<const Stencil*> stencils;
+  for (const auto& effect : plan)
+    if (effect.stencil.arity > 0) stencils.push_back(&effect.stencil);
+  result.network = std::make_shared<const DistributedNetwork>(
+      global, comm, stencils, partitionNetwork(global, distribution, comm));
+  JacobianGraph graph = buildJacobianGraph(*result.network);
+  auto built =
+      EffectRegistry::build(plan, global, *result.network, graph, directory, &result.warnings);
+  result.problem =
+      Teuchos::rcp(new StepProblem(result.network, global, std::move(graph), std::move(built)));
+  return result;
+}
+
+Discretization discretize(const Network& global, const Teuchos::ParameterList& effects,
+                          Teuchos::RCP<const Comm> comm, const std::string& directory,
+                          const std::string& scenePath,
+                          const Teuchos::ParameterList& distribution) {
+  return discretize(global, effects, std::move(comm), directory, scenePath,
+                    EffectRegistry::builtIn(), distribution);
+}
+
+}  // namespace hooke
