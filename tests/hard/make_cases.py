@@ -9,7 +9,8 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "tools"))
-from hooke_tools import vector_lines, write_counted  # noqa: E402  (tests/tools is not a package)
+# tests/tools is not a package: its folder is put on the path first.
+from hooke_tools import scene_xml, vector_lines, write_counted, write_file  # noqa: E402
 
 
 def lattice(nx, ny, nz, h, jitter, rng, origin=(0.0, 0.0, 0.0)):
@@ -60,18 +61,7 @@ def write_network(d, pos, springs, mass=None, masses=None, velocities=None):
 
 def write_scene(d, comment, body, dt, steps, extra=""):
     """scene.xml in folder d: the Scene sublist's body, the time step and count, then extra."""
-    with open(os.path.join(d, "scene.xml"), "w") as f:
-        f.write(f"""<!-- {comment} -->
-<ParameterList name="Hooke">
-  <ParameterList name="Scene">
-    {body}
-  </ParameterList>
-  <ParameterList name="Time Integration">
-    <Parameter name="Time Step" type="double" value="{dt!r}"/>
-    <Parameter name="Number of Steps" type="int" value="{steps}"/>
-  </ParameterList>{extra}
-</ParameterList>
-""")
+    write_file(os.path.join(d, "scene.xml"), scene_xml(body, dt, steps, extra, comment))
 
 
 def write_case(name, pos, springs, mass=None, masses=None, velocities=None, dt=0.01, steps=20,

@@ -123,6 +123,22 @@ def run_summary(cmd, out, **kw):
 # ---------------------------------------------------------------------------------------------
 # Scenes and pages.
 
+def scene_xml(scene, dt, steps, extra="", comment=None):
+    """A scene file's text: the Scene sublist's body (indented for its place), the time step
+    and the step count, then `extra` (further sublists); `comment` first, when given."""
+    head = f"<!-- {comment} -->\n" if comment else ""
+    return f"""{head}<ParameterList name="Hooke">
+  <ParameterList name="Scene">
+    {scene}
+  </ParameterList>
+  <ParameterList name="Time Integration">
+    <Parameter name="Time Step" type="double" value="{dt!r}"/>
+    <Parameter name="Number of Steps" type="int" value="{steps}"/>
+  </ParameterList>{extra}
+</ParameterList>
+"""
+
+
 def lattice_scene(n, dt, steps, effects=None, quiet=False):
     """The scene of bench/perf_kernels.cpp's lattice, n nodes a side: jittered by 5 % of its
     spacing 0.02, axis links of stiffness 300, face diagonals of 150, nodes of mass 0.001.
@@ -135,9 +151,7 @@ def lattice_scene(n, dt, steps, effects=None, quiet=False):
     <Parameter name="VTK Every" type="int" value="0"/>
     <Parameter name="Progress Every" type="int" value="-1"/>
   </ParameterList>"""
-    return f"""<ParameterList name="Hooke">
-  <ParameterList name="Scene">
-    <ParameterList name="Generator">
+    return scene_xml(f"""<ParameterList name="Generator">
       <Parameter name="Nodes X" type="int" value="{n}"/>
       <Parameter name="Nodes Y" type="int" value="{n}"/>
       <Parameter name="Nodes Z" type="int" value="{n}"/>
@@ -146,14 +160,7 @@ def lattice_scene(n, dt, steps, effects=None, quiet=False):
       <Parameter name="Diagonal Stiffness" type="double" value="150"/>
       <Parameter name="Position Jitter" type="double" value="0.05"/>
     </ParameterList>
-    <Parameter name="Node Mass" type="double" value="0.001"/>{lists}
-  </ParameterList>
-  <ParameterList name="Time Integration">
-    <Parameter name="Time Step" type="double" value="{dt!r}"/>
-    <Parameter name="Number of Steps" type="int" value="{steps}"/>
-  </ParameterList>{output}
-</ParameterList>
-"""
+    <Parameter name="Node Mass" type="double" value="0.001"/>{lists}""", dt, steps, output)
 
 
 def splice(text, start, end, inner):
