@@ -1,6 +1,8 @@
 #include "hooke/core/error.hpp"
 
 #include <cstddef>
+#include <iomanip>
+#include <sstream>
 
 namespace hooke {
 
@@ -26,6 +28,12 @@ InputError InputError::at(const std::string& file, long line, const std::string&
     what += "')";
   }
   return InputError(what);
+}
+
+std::string messageNumber(double value, int digits) {
+  std::ostringstream text;
+  text << std::setprecision(digits) << value;
+  return text.str();
 }
 
 std::string trilinosReason(const std::string& message) {

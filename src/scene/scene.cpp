@@ -14,7 +14,6 @@
 
 #include <filesystem>
 #include <map>
-#include <sstream>
 
 namespace hooke {
 
@@ -37,12 +36,6 @@ void collectFiles(const ParameterList& list, const std::string& directory,
   }
 }
 
-std::string shortNumber(double value) {
-  std::ostringstream text;
-  text << value;
-  return text.str();
-}
-
 /// A planar run holds z: what an effect is given along z alone does nothing, which is worth a
 /// word (the default gravity points along z).
 std::vector<std::string> planarWarnings(const ParameterList& params) {
@@ -56,7 +49,7 @@ std::vector<std::string> planarWarnings(const ParameterList& params) {
       warnings.push_back(
           "Scene/Dimension is 2, so z is held: the z component of "
           "Scene/Effects/Gravity/Acceleration (" +
-          shortNumber(g[2]) + ") moves nothing; give gravity in the plane, e.g. {0, -9.81, 0}");
+          messageNumber(g[2]) + ") moves nothing; give gravity in the plane, e.g. {0, -9.81, 0}");
   }
   if (effects.isSublist("Ground")) {
     const auto& n = effects.sublist("Ground").get<Teuchos::Array<double>>("Normal");

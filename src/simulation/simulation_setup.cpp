@@ -11,8 +11,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iomanip>
-#include <sstream>
 
 // The composition root: a validated scene becomes the distributed network, the step problem
 // with its effects and linear solver, the integrator, Newton and the outputs. Everything that
@@ -55,13 +53,6 @@ PartitionReport partitionReport(const DistributedNetwork& network) {
   for (int p = 0; p < comm.getSize(); ++p)
     report.ranks.push_back({all[3 * p], all[3 * p + 1], all[3 * p + 2]});
   return report;
-}
-
-/// Ten significant digits: enough to tell a Time Step from a limit just below it.
-std::string shortNumber(double value) {
-  std::ostringstream text;
-  text << std::setprecision(10) << value;
-  return text.str();
 }
 
 }  // namespace
@@ -160,12 +151,14 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm)
   error_ = Teuchos::rcp(new Vector(network_->dofMap()));
   masses_ = network_->ownedNodeValues(scene.network.masses, "hooke::masses");
   if (integrator_->isExplicit()) {
+    // Ten digits in the message: enough to tell a Time Step from a limit just below it.
     summary_.stabilityLimit = integrator_->stabilityLimit(state_);
     if (dt_ > summary_.stabilityLimit)
       throw InputError::at(
           scene.path, 0,
-          "Time Integration/Time Step " + shortNumber(dt_) + " is above " + integrator_->name() +
-              "'s stability limit " + shortNumber(summary_.stabilityLimit) +
+          "Time Integration/Time Step " + messageNumber(dt_, 10) + " is above " +
+              integrator_->name() + "'s stability limit " +
+              messageNumber(summary_.stabilityLimit, 10) +
               ", estimated from the initial state (Gershgorin's bound on the network's highest "
               "frequency); take a Time Step of at most that, or an implicit Method");
   }

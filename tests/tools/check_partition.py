@@ -14,14 +14,15 @@ import subprocess
 import sys
 import tempfile
 
-from hooke_tools import (mpi_launcher, need, read_summary, vector_lines, write_counted,
-                         write_file)
+from hooke_tools import (mpi_launcher, need, read_summary, scene_xml, vector_lines,
+                         write_counted, write_file)
 
 np = need("numpy")
 
-SCENE = """<ParameterList name="Hooke">
-  <ParameterList name="Scene">
-    <Parameter name="Vertex File" type="string" value="net.vertex"/>
+
+def scene(pinned, steps):
+    """The scene: every effect on the network of net.* (lattice() and write())."""
+    return scene_xml(f"""<Parameter name="Vertex File" type="string" value="net.vertex"/>
     <Parameter name="Spring File" type="string" value="net.spring"/>
     <Parameter name="Node Mass" type="double" value="0.01"/>
     <ParameterList name="Effects">
@@ -44,17 +45,10 @@ SCENE = """<ParameterList name="Hooke">
       <ParameterList name="Beams">
         <Parameter name="File" type="string" value="net.beam"/>
       </ParameterList>
-    </ParameterList>
-  </ParameterList>
-  <ParameterList name="Time Integration">
-    <Parameter name="Time Step" type="double" value="0.004"/>
-    <Parameter name="Number of Steps" type="int" value="{steps}"/>
-  </ParameterList>
+    </ParameterList>""", 0.004, steps, """
   <ParameterList name="Nonlinear Solver">
     <Parameter name="Relative Tolerance" type="double" value="1e-10"/>
-  </ParameterList>
-</ParameterList>
-"""
+  </ParameterList>""")
 
 
 def lattice(n, seed):
@@ -93,7 +87,7 @@ def write_case(folder, perm, net, steps):
     write_counted(os.path.join(folder, "net.target"), [f"{perm[k]} 20" for k in targets])
     write_counted(os.path.join(folder, "net.loads"), [f"{perm[k]} 0.02 0.01 0" for k in loads])
     return write_file(os.path.join(folder, "scene.xml"),
-                      SCENE.format(pinned=", ".join(str(perm[k]) for k in pinned), steps=steps))
+                      scene(", ".join(str(perm[k]) for k in pinned), steps))
 
 
 def run(args, scene, ranks, out, extra=()):

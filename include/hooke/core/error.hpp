@@ -23,6 +23,9 @@ class InputError : public std::runtime_error {
 /// on one line.
 std::string trilinosReason(const std::string& message);
 
+/// A number as a message quotes it: `digits` significant digits, the shortest form.
+std::string messageNumber(double value, int digits = 6);
+
 /// A failure of the numerical solution (Newton did not converge, a linear solve broke down...).
 class SolverError : public std::runtime_error {
  public:
