@@ -69,4 +69,33 @@ double Springs::energy(const ConstDofView& x, double) const {
   return total;
 }
 
+Stiffening Springs::stiffening(const ConstDofView& before, const ConstDofView& after) const {
+  const auto start = incidence_.start, entries = incidence_.entries, other = incidence_.other;
+  const auto R0 = restLength_;
+  int worst = 0;
+  Kokkos::parallel_reduce(
+      "hooke::Springs::stiffening", Kokkos::RangePolicy<ExecutionSpace>(0, numOwned_),
+      KOKKOS_LAMBDA(const LocalOrdinal k, int& most) {
+        for (LocalOrdinal i = start(k); i < start(k + 1); ++i) {
+          // Each link once, from its first end; B = S I at every length where R0 = 0.
+          if (entries(i) % 2 != 0 || R0(i) == 0.0) continue;
+          const LocalOrdinal j = other(i);
+          double turn = 0, squared = 0;
+          for (int a = 0; a < 3; ++a) {
+            const double now = after(3 * j + a) - after(3 * k + a);
+            turn += (before(3 * j + a) - before(3 * k + a)) * now;
+            squared += now * now;
+          }
+          if (!(turn > 0.0)) {
+            most = static_cast<int>(Stiffening::Unresolved);
+          } else if (4.0 * squared < R0(i) * R0(i) &&
+                     most < static_cast<int>(Stiffening::Possible)) {
+            most = static_cast<int>(Stiffening::Possible);
+          }
+        }
+      },
+      Kokkos::Max<int>(worst));
+  return static_cast<Stiffening>(worst);
+}
+
 }  // namespace hooke

@@ -1,5 +1,7 @@
 #include "hooke/integrators/velocity_verlet.hpp"
 
+#include "hooke/core/error.hpp"
+
 #include <Teuchos_CommHelpers.hpp>
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_Vector.hpp>
@@ -118,6 +120,25 @@ double VelocityVerlet::frequencySquared(const Vector& a1, const Vector& a0, cons
 
 std::string VelocityVerlet::checkStep(const State& state, const Vector& solved, double dt) {
   accelerate(solved, *origin_, state.time + dt, *next_);
+  // Where a link collapsed or its ends passed each other, the tangent can outgrow the start's
+  // bound within one step, too fast for the secant below to see.
+  switch (problem_->stiffening(*state.positions, solved)) {
+    case Stiffening::Unresolved:
+      return name() +
+             ": the ends of a link met or passed each other within one step (it turned by a "
+             "right angle or more); its force flips there, which no explicit step follows: take "
+             "an implicit Method (or a smaller Time Step, where the step and not the motion "
+             "made the ends pass)";
+    case Stiffening::Possible:
+      if (const double here = limitAt(solved, *origin_, state.time + dt); dt > here)
+        return name() + ": a link compressed below half its rest length is stiffer than at the " +
+               "start: the stability limit at the new positions is " + messageNumber(here) +
+               ", below the Time Step " + messageNumber(dt) +
+               "; take a smaller Time Step, or an implicit Method";
+      break;
+    case Stiffening::None:
+      break;
+  }
   const double limit = 4 / (dt * dt);
   if (!(frequencySquared(*next_, *acceleration_, solved, *state.positions) > limit)) return "";
   // The change may be the clock's (a load that switched on) and not the positions': the same
@@ -150,17 +171,21 @@ int VelocityVerlet::localError(const State&, const Vector&, double, Vector& erro
 }
 
 double VelocityVerlet::stabilityLimit(const State& state) const {
+  Vector origin(problem_->dofMap());
+  origin.update(1.0, *state.positions, -1.0, *state.velocities, 0.0);
+  problem_->enforcePins(origin);
+  return limitAt(*state.positions, origin, state.time);
+}
+
+double VelocityVerlet::limitAt(const Vector& x, const Vector& origin, double time) const {
   // K at c = 0; K + C at c = 1 (U = c (X - Y) = U^n with Y = X - U^n), C their difference;
   // both without the masses, which would swamp a soft K in round-off.
   Vector free(problem_->dofMap());
   free.putScalar(1.0);
   problem_->zeroPinned(free);
-  Vector origin(problem_->dofMap());
-  origin.update(1.0, *state.positions, -1.0, *state.velocities, 0.0);
-  problem_->enforcePins(origin);
   const auto K = problem_->createMatrix();
-  problem_->setStep(*state.positions, origin, {1.0, 0.0, state.time});
-  problem_->tangent(*state.positions, *K);
+  problem_->setStep(x, origin, {1.0, 0.0, time});
+  problem_->tangent(x, *K);
   // A contact adds at most its stiffness over the node's mass to the largest eigenvalue (Weyl).
   double contact = 0;
   for (const auto& effect : problem_->effects()) contact += effect->contactStiffness();
@@ -168,8 +193,8 @@ double VelocityVerlet::stabilityLimit(const State& state) const {
                     (contact > 0 ? contact / lightestFreeMass(problem_->masses(), free) : 0.0);
   // Both matrices share one graph and layout: C is the difference of their values.
   const auto C = problem_->createMatrix();
-  problem_->setStep(*state.positions, origin, {1.0, 1.0, state.time});
-  problem_->tangent(*state.positions, *C);
+  problem_->setStep(x, origin, {1.0, 1.0, time});
+  problem_->tangent(x, *C);
   C->resumeFill();
   const auto c = C->getLocalMatrixDevice().values;
   const auto k = K->getLocalMatrixDevice().values;

@@ -324,6 +324,20 @@ void StepProblem::force(const Vector& x, Vector& f) const {
   Kokkos::fence();
 }
 
+Stiffening StepProblem::stiffening(const Vector& before, const Vector& after) const {
+  if (previousOverlap_.is_null())
+    previousOverlap_ = Teuchos::rcp(new Vector(network_->overlapDofMap()));
+  previousOverlap_->doImport(before, *network_->overlapImport(), Tpetra::INSERT);
+  const auto was = column(*previousOverlap_);
+  const auto now = overlapPositions(after);
+  int local = 0;
+  for (const auto& effect : effects_)
+    local = std::max(local, static_cast<int>(effect->stiffening(was, now)));
+  int global = 0;
+  Teuchos::reduceAll(*network_->comm(), Teuchos::REDUCE_MAX, local, Teuchos::outArg(global));
+  return static_cast<Stiffening>(global);
+}
+
 Teuchos::RCP<CrsMatrix> StepProblem::createMatrix() const {
   return Teuchos::rcp(new CrsMatrix(graph_.graph));
 }

@@ -26,14 +26,16 @@ using namespace hooke;
 constexpr double kMass = 0.5, kStiffness = 20, kRest = 1, kStretch = 0.1, kSpeed = 0.4;
 
 /// The two-node scene in `dir`, with the given method, step and step count.
+/// `speed`: the rate at which the two nodes part at the start (negative: they approach).
 Scene mode(const test::ScratchDir& dir, const Teuchos::Comm<int>& comm, const std::string& method,
-           double dt, int steps, const std::vector<std::string>& extra = {}) {
+           double dt, int steps, const std::vector<std::string>& extra = {},
+           double speed = kSpeed) {
   char text[256];
   std::snprintf(text, sizeof text, "2\n0 0 0\n%.17g 0 0\n", kRest + kStretch);
   dir.write("two.vertex", text);
   std::snprintf(text, sizeof text, "1\n0 1 %.17g %.17g\n", kStiffness, kRest);
   dir.write("two.spring", text);
-  std::snprintf(text, sizeof text, "2\n%.17g 0 0\n%.17g 0 0\n", -kSpeed / 2, kSpeed / 2);
+  std::snprintf(text, sizeof text, "2\n%.17g 0 0\n%.17g 0 0\n", -speed / 2, speed / 2);
   dir.write("two.velocity", text);
   const auto xml = dir.write("scene.xml", test::sceneXml(R"(
     <ParameterList name="Scene">
@@ -147,6 +149,48 @@ TEST(IntegratorOrder, VelocityVerletKnowsItsStabilityLimit) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("stability limit"), std::string::npos) << e.what();
   }
+}
+
+TEST(IntegratorOrder, VelocityVerletRefusesWhatItsStepsCannotFollow) {
+  // Two nodes driven at each other. The spring stiffens as it collapses (|T| / R = S (R0 / R -
+  // 1) > S below R0 / 2), and where its ends pass each other its force flips: both within a
+  // step, where the secant check of the whole step saw nothing (a head-on pass at 0.9 of the
+  // limit finished with exit 0 and its energy grown twelvefold).
+  const auto comm = Teuchos::DefaultComm<int>::getComm();
+  test::ScratchDir dir("verlet-collapse", *comm);
+  const double limit = 2 / std::sqrt(2 * kStiffness / kMass);
+  struct Outcome {
+    std::string failure;
+    int rejected = 0;
+    double energyChange = 0;  ///< the largest |E - E0| / E0 of the steps
+  };
+  const auto approach = [&](double speed, double fraction) {
+    const Scene scene = mode(dir, *comm, "Velocity Verlet", fraction * limit, 40, {}, -speed);
+    const double start = kMass * speed * speed / 4 + kStiffness * kStretch * kStretch / 2;
+    Simulation simulation(scene, comm);
+    Outcome outcome;
+    try {
+      simulation.run([&](const StepRecord& step) {
+        outcome.rejected += step.rejected;
+        const double energy = step.invariants.kinetic + step.invariants.potential;
+        outcome.energyChange = std::max(outcome.energyChange, std::abs(energy - start) / start);
+      });
+    } catch (const SolverError& e) {
+      outcome.failure = e.what();
+    }
+    return outcome;
+  };
+  // E0 = 50 > S R0^2 / 2 = 10: nothing stops the ends before zero length. The first step
+  // jumps across (4 > R0), halved ones meet the crossing itself: the run fails.
+  const Outcome pass = approach(20, 0.9);
+  EXPECT_NE(pass.failure.find("passed each other"), std::string::npos) << pass.failure;
+  // E0 = 7.2: the spring turns them at R = 0.15 R0, where |T| / R = 5.7 S bounds the limit at
+  // 0.42 of the start's. Those steps at half the start's limit are refused and halved; the
+  // run completes, its energy within what Verlet keeps at such steps (0.22 measured).
+  const Outcome bounce = approach(7.55, 0.5);
+  EXPECT_EQ(bounce.failure, "");
+  EXPECT_GT(bounce.rejected, 0);
+  EXPECT_LT(bounce.energyChange, 0.3);
 }
 
 TEST(IntegratorOrder, BackwardEulerEnergyDecaysByTheAnalyticFactor) {

@@ -44,6 +44,14 @@ struct AssemblyTargets {
   bool wantsTangent() const { return values.extent(0) > 0; }
 };
 
+/// How far an effect's stiffness may have moved within one explicit step from what the
+/// method bounded at the start (Effect::stiffening); ordered, so that the worst is the largest.
+enum class Stiffening {
+  None,        ///< within the start's bound
+  Possible,    ///< maybe beyond it: the bound is taken again at the new positions
+  Unresolved,  ///< the step jumped over what its force does (a link's ends passed each other)
+};
+
 class Effect {
  public:
   virtual ~Effect() = default;
@@ -97,6 +105,14 @@ class Effect {
   /// stability limit counts it from the start: a contact can begin in any step, and one that
   /// begins and ends within a step can gain energy unseen.
   virtual double contactStiffness() const { return 0; }
+
+  /// Between the overlap positions before and after one explicit step, whether this rank's
+  /// share of its tangent may have outgrown the stability bound taken at the start. An effect
+  /// whose tangent is constant (or bounded by contactStiffness) has nothing to report.
+  virtual Stiffening stiffening(const ConstDofView& /*before*/,
+                                const ConstDofView& /*after*/) const {
+    return Stiffening::None;
+  }
 };
 
 }  // namespace hooke

@@ -15,6 +15,12 @@ class Springs final : public Effect {
   double energy(const ConstDofView& positions, double time) const override;
   /// Every link of the network is a spring, so it writes every link and diagonal block.
   bool writesLinkBlocks() const override { return true; }
+  /// Possible where a link is compressed below half its rest length: its rotational stiffness
+  /// |T|/R = S (R0/R - 1) then exceeds S, the largest eigenvalue of its block at any other
+  /// length. Unresolved where a link turned by a right angle or more: its ends passed each
+  /// other (or met), its force flipped within the step, and no step size near the start's
+  /// limit follows that.
+  Stiffening stiffening(const ConstDofView& before, const ConstDofView& after) const override;
 
  private:
   DistributedNetwork::Incidence incidence_;

@@ -22,6 +22,11 @@
 // A step with q dt^2 > 4 is refused, and the simulation halves it (Time Integration/Maximum
 // Step Halvings). The check costs a reduction a step; a^n stands in for a(X^n) at the new time
 // until the difference says more, and only then are the forces at X^n evaluated again.
+//
+// The secant averages over the step, so it misses a stiffness that rises within one: a link
+// collapsing towards zero length (its rotational stiffness |T|/R grows without bound) or whose
+// ends pass each other (its force flips). The effects report those (Effect::stiffening): the
+// bound is then taken again at the new positions, or the step is refused outright.
 
 #include "hooke/integrators/integrator.hpp"
 
@@ -52,6 +57,8 @@ class VelocityVerlet final : public Integrator {
   double stabilityLimit(const State& state) const override;
 
  private:
+  /// The limit of the header's comment, from the tangent at positions x with U = x - origin.
+  double limitAt(const Vector& x, const Vector& origin, double time) const;
   /// a = M^-1 F at positions x, with U = x - origin, at `time`; zero at pins.
   void accelerate(const Vector& x, const Vector& origin, double time, Vector& a);
   /// |a1 - a0|_M / |x1 - x0|_M (0 when x1 = x0): q of the header's comment.

@@ -73,6 +73,8 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
   /// The net force F(x) of all effects on every owned node, at the current step's time and
   /// velocities (pinned nodes included: there it is the reaction the pin takes up).
   void force(const Vector& x, Vector& f) const;
+  /// The worst of every effect's Effect::stiffening between `before` and `after`, on all ranks.
+  Stiffening stiffening(const Vector& before, const Vector& after) const;
   /// The mass of every owned node.
   const ScalarView& masses() const { return masses_; }
   /// 1 for each pinned node, 0 for a free one, in global node order (every rank).
@@ -146,6 +148,7 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
   ScalarView masses_;
   std::vector<std::unique_ptr<Effect>> effects_;
   Teuchos::RCP<Vector> predictor_, overlap_, originOverlap_;
+  mutable Teuchos::RCP<Vector> previousOverlap_;  ///< for stiffening(); explicit methods only
   DofView scratchResidual_;
   ScalarView magnitude_;  ///< per owned node, for convergenceRatio
   StepData step_;
