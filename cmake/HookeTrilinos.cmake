@@ -14,6 +14,13 @@ find_package(Trilinos 13.2 REQUIRED
   COMPONENTS Teuchos Kokkos KokkosKernels TpetraCore Belos Ifpack2 Amesos2 NOX Thyra Zoltan2Core
              ThyraTpetraAdapters Stratimikos MueLu)
 
+# Distribution/Partition = Graph calls Zoltan2's Scotch, which Debian's build has; a Trilinos
+# built without it would fail at compile time, far from the cause.
+if(NOT "Scotch" IN_LIST Zoltan2Core_TPL_LIST)
+  message(FATAL_ERROR "Hooke: the Trilinos at ${Trilinos_DIR} has Zoltan2 without Scotch; "
+    "configure it with -DTPL_ENABLE_Scotch=ON (scripts/build-trilinos-openmp.sh does)")
+endif()
+
 function(_hooke_drop_missing_paths out_var)
   set(kept)
   foreach(lib IN LISTS ARGN)

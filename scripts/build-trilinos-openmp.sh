@@ -8,8 +8,12 @@
 # Why from source: Debian's trilinos-all-dev has Kokkos Serial only. Why these options: see
 # ../shared/notes/trilinos-openmp.md (one-shot configure so NOX's Tpetra stack is not cached OFF;
 # Thyra enabled as a whole so MueLu registers with Stratimikos; Epetra and Galeri off; only the types
-# Hooke instantiates). Measured on 2 cores: ~35 min wall for the build, 153 MB installed.
+# Hooke instantiates; Scotch, as Debian's build has it, for Distribution/Partition = Graph).
+# Measured on 2 cores: ~35 min wall for the build on an idle machine (42 min beside other
+# builds), 153 MB installed.
 # Scratch space (source 0.8 GB, build 0.5 GB) goes to WORK_DIR (default /var/tmp/hooke-trilinos).
+# Cached: a PREFIX that already holds the build of this very script (its digest is stamped into
+# PREFIX/share/hooke-trilinos-openmp.sha256) is left as it is, and the script returns at once.
 set -euo pipefail
 
 prefix=${1:-/opt/trilinos-openmp}
@@ -17,13 +21,22 @@ work=${WORK_DIR:-/var/tmp/hooke-trilinos}
 jobs=${JOBS:-$(nproc)}
 here=$(cd "$(dirname "$0")" && pwd)
 
+stamp="$prefix/share/hooke-trilinos-openmp.sha256"
+digest=$(sha256sum "$here/$(basename "$0")" | cut -d' ' -f1)
+if [ -f "$prefix/lib/cmake/Trilinos/TrilinosConfig.cmake" ] && [ -f "$stamp" ] &&
+  [ "$(cat "$stamp")" = "$digest" ]; then
+  echo "build-trilinos-openmp: $prefix already holds this build"
+  exit 0
+fi
+
 sudo=""
 if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
 
 # Build tools and the libraries Trilinos links; Hooke's own dependencies (MPI, GTest, …) come from
 # install-deps.sh so both Trilinos paths need the same machine set-up.
 "$here/install-deps.sh"
-need=(dpkg-dev cmake ninja-build g++ libopenmpi-dev openmpi-bin libblas-dev liblapack-dev)
+need=(dpkg-dev cmake ninja-build g++ libopenmpi-dev openmpi-bin libblas-dev liblapack-dev
+      libptscotch-dev)
 missing=()
 for p in "${need[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q '^install ok installed$' || missing+=("$p")
@@ -77,6 +90,7 @@ cmake -G Ninja -S src -B build \
   -DTrilinos_ENABLE_Epetra=OFF -DTrilinos_ENABLE_Galeri=OFF \
   -DTrilinos_ENABLE_Stratimikos=ON \
   -DTrilinos_ENABLE_MueLu=ON -DTrilinos_ENABLE_Zoltan2=ON \
+  -DTPL_ENABLE_Scotch=ON -DScotch_INCLUDE_DIRS=/usr/include/scotch \
   -DNOX_ENABLE_KOKKOS_SOLVER_STACK=ON \
   -DTpetra_INST_OPENMP=ON -DTpetra_INST_SERIAL=OFF \
   -DTpetra_INST_DOUBLE=ON -DTpetra_INST_FLOAT=OFF -DTpetra_INST_LONG_DOUBLE=OFF \
@@ -88,6 +102,8 @@ cmake -G Ninja -S src -B build \
 
 ninja -C build -j "$jobs"
 $sudo ninja -C build install
+$sudo mkdir -p "$(dirname "$stamp")"
+echo "$digest" | $sudo tee "$stamp" > /dev/null
 
 echo "build-trilinos-openmp: installed into $prefix in $(( ($(date +%s) - start) / 60 )) min"
 echo "  build Hooke with: cmake -S . -B build-omp -DTrilinos_DIR=$prefix/lib/cmake/Trilinos"

@@ -2,7 +2,8 @@
 # Hooke under Kokkos OpenMP threads: builds the OpenMP Trilinos when its prefix does not hold it
 # yet (scripts/build-trilinos-openmp.sh, about 35 min on a fresh 2-core machine, then cached),
 # builds Hooke on it, checks that the binary really runs threads, and runs the numerics,
-# reference and hard tests with OMP_NUM_THREADS threads a rank. CI runs it (.ci/run).
+# reference and hard tests: those of one rank with OMP_NUM_THREADS threads, those of several
+# ranks with one thread a rank (2 cores). CI runs it (.ci/run).
 # Environment: HOOKE_OPENMP_TRILINOS (default /opt/trilinos-openmp), HOOKE_OMP_BUILD_DIR
 # (default ./build-omp), HOOKE_CMAKE_ARGS, OMP_NUM_THREADS (default 2).
 set -euo pipefail
@@ -41,7 +42,33 @@ if space != "OpenMP" or threads != int(sys.argv[2]):
     sys.exit(f"test-openmp: expected OpenMP with {sys.argv[2]} threads")
 EOF
 
-# One test at a time: each takes the machine's cores with its threads (2-rank tests
-# oversubscribe them, as they do on one thread).
+# One test at a time, and no more threads than cores: a test of one rank takes the threads, a
+# test of several ranks one thread a rank. Oversubscribed, every kernel's barrier and every MPI
+# wait costs a scheduler time slice: a 2-rank test (PinnedNodes.NeverMoveToTheBit) took 431 s
+# with two threads a rank on two cores, against 1.6 s with Debian's Serial Trilinos.
 cd "$build"
-exec ctest -j 1 -L 'numerics|regression|hard' --output-on-failure "$@"
+labels='numerics|regression|hard'
+# The tests' names by the processors they take (ctest's PROCESSORS property), as regexes.
+tests_taking() {
+  ctest --show-only=json-v1 -L "$labels" | python3 -c '
+import json
+import sys
+
+wanted = sys.argv[1]
+names = []
+for test in json.load(sys.stdin)["tests"]:
+    processors = 1
+    for prop in test.get("properties", []):
+        if prop["name"] == "PROCESSORS":
+            processors = prop["value"]
+    if (processors == 1) == (wanted == "one"):
+        names.append(test["name"].replace(".", "[.]"))
+print("^(" + "|".join(names) + ")$")
+' "$1"
+}
+status=0
+OMP_NUM_THREADS=$threads ctest -j 1 -R "$(tests_taking one)" --output-on-failure "$@" || status=1
+# Unbound: bound, each rank's one thread would take the first place, the same core for all.
+OMP_NUM_THREADS=1 OMP_PROC_BIND=false OMP_PLACES='' \
+  ctest -j 1 -R "$(tests_taking several)" --output-on-failure "$@" || status=1
+exit $status
