@@ -9,6 +9,7 @@ same lattice: compare ratios within a run, not seconds across runs (a shared mac
 
     python3 bench/peers.py                                  # 30^3 and 50^3 at 10x, 100x, 1000x
     python3 bench/peers.py --sizes 30 --factors 10 100     # a part of it
+    python3 bench/peers.py --sizes 50 --keep               # a part, the data's other runs kept
     python3 bench/peers.py --from-json docs/performance/peers.json   # re-render only
 Needs the peers' build dependencies (petsc-dev, libeigen3-dev, libsuitesparse-dev; see
 ../shared/peers/README.md) and a built hooke (build/bin/hooke).
@@ -210,6 +211,9 @@ def main():
     parser.add_argument("--runs", default=os.path.join(REPO, "peer-runs", "bench"))
     parser.add_argument("--json", default=os.path.join(REPO, "docs", "performance", "peers.json"))
     parser.add_argument("--from-json", help="re-render the doc from this data, run nothing")
+    parser.add_argument("--keep", action="store_true",
+                        help="keep the data file's runs of the lattices and time steps not run "
+                        "now (each is still one compare.sh run)")
     parser.add_argument("--out", help="write performance.md and performance/peers.png here "
                         "instead of into docs/ (the tests)")
     args = parser.parse_args()
@@ -217,6 +221,11 @@ def main():
         results = read_json(args.from_json)
     else:
         results = run(args.sizes, args.factors, args.runs)
+        if args.keep and os.path.exists(args.json):
+            done = {(r["size"], r["factor"]) for r in results}
+            results = sorted([r for r in read_json(args.json)
+                              if (r["size"], r["factor"]) not in done] + results,
+                             key=lambda r: (r["size"], r["factor"]))
         os.makedirs(os.path.dirname(args.json), exist_ok=True)
         write_json(args.json, results, indent=1)
     docs = args.out or os.path.join(REPO, "docs")

@@ -183,7 +183,11 @@ double VelocityVerlet::limitAt(const Vector& x, const Vector& origin, double tim
   Vector free(problem_->dofMap());
   free.putScalar(1.0);
   problem_->zeroPinned(free);
-  const auto K = problem_->createMatrix();
+  if (stiffness_.is_null()) {
+    stiffness_ = problem_->createMatrix();
+    damping_ = problem_->createMatrix();
+  }
+  const auto& K = stiffness_;
   problem_->setStep(x, origin, {1.0, 0.0, time});
   problem_->tangent(x, *K);
   // A contact adds at most its stiffness over the node's mass to the largest eigenvalue (Weyl).
@@ -192,7 +196,7 @@ double VelocityVerlet::limitAt(const Vector& x, const Vector& origin, double tim
   const double w2 = gershgorinBound(*K, problem_->masses(), free) +
                     (contact > 0 ? contact / lightestFreeMass(problem_->masses(), free) : 0.0);
   // Both matrices share one graph and layout: C is the difference of their values.
-  const auto C = problem_->createMatrix();
+  const auto& C = damping_;
   problem_->setStep(x, origin, {1.0, 1.0, time});
   problem_->tangent(x, *C);
   C->resumeFill();

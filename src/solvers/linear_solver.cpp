@@ -5,6 +5,7 @@
 
 #include "hooke/core/error.hpp"
 #include "hooke/solvers/block_gauss_seidel_factory.hpp"
+#include "hooke/solvers/eisenstat_solver.hpp"
 #include "hooke/solvers/reusing_ifpack2_factory.hpp"
 
 #include <Ifpack2_Factory.hpp>
@@ -54,6 +55,20 @@ const Teuchos::ParameterList* sublistAt(const Teuchos::ParameterList& params,
 
 std::string solverType(const Teuchos::ParameterList& params) {
   return stringOr(params, "Linear Solver Type", "Belos");
+}
+
+/// Belos CG with block Gauss-Seidel, and the trick not turned off.
+bool usesEisenstatTrick(const Teuchos::ParameterList& params) {
+  if (solverType(params) != "Belos" ||
+      stringOr(params, "Preconditioner Type", "None") != "Block Gauss-Seidel")
+    return false;
+  const auto* belos = sublistAt(params, "Linear Solver Types/Belos");
+  const std::string krylov =
+      belos ? stringOr(*belos, "Solver Type", "Pseudo Block GMRES") : "Pseudo Block GMRES";
+  if (krylov != "Pseudo Block CG" && krylov != "Block CG") return false;
+  const auto* sgs = sublistAt(params, "Preconditioner Types/Block Gauss-Seidel");
+  return !sgs || !sgs->isParameter(BlockGaussSeidelFactory::kEisenstat) ||
+         sgs->get<bool>(BlockGaussSeidelFactory::kEisenstat);
 }
 
 }  // namespace
@@ -173,8 +188,17 @@ Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> buildLinearSolverFacto
     for (auto it = given->begin(); it != given->end(); ++it)
       if (given->isSublist(given->name(it)) && known->isSublist(given->name(it)))
         given->sublist(given->name(it)).validateParameters(known->sublist(given->name(it)));
+  // With the trick no Block Gauss-Seidel factory sees its sublist (Belos gets no
+  // preconditioner of Stratimikos's), so its keys are checked here.
+  if (const auto* sgs = sublistAt(params, "Preconditioner Types/Block Gauss-Seidel"))
+    sgs->validateParameters(*BlockGaussSeidelFactory().getValidParameters());
+  const bool eisenstat = usesEisenstatTrick(params);
+  // The trick hands Belos its preconditioner (the block diagonal) itself.
+  if (eisenstat) list->set("Preconditioner Type", "None");
   builder.setParameterList(list);
-  return builder.createLinearSolveStrategy("");
+  const auto factory = builder.createLinearSolveStrategy("");
+  if (!eisenstat) return factory;
+  return Teuchos::rcp(new EisenstatSolveFactory(factory));
 }
 
 Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> buildIndefiniteSolverFactory(

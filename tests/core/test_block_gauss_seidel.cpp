@@ -2,14 +2,20 @@
 // M = (D + L) D^-1 (D + U) over 3x3 node blocks of each rank's own rows. M z is rebuilt here
 // from the matrix rows (D^-1 by Gaussian elimination, not the preconditioner's cofactors), on a
 // Newton matrix of a random network in tension (its 3x3 blocks well conditioned, so round-off
-// stays small), with pins and ghosts (1 and 2 ranks).
+// stays small), with pins and ghosts (1 and 2 ranks). Then Eisenstat's trick: its products
+// against the same rebuilt triangles and Tpetra's product with A, and CG through it against CG
+// with the sweep as Belos's preconditioner.
 
 #include "hooke/problem/discretize.hpp"
 #include "hooke/solvers/block_gauss_seidel.hpp"
+#include "hooke/solvers/linear_solver.hpp"
 #include "scene_fixture.hpp"
 
 #include <gtest/gtest.h>
+#include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_DefaultComm.hpp>
+#include <Thyra_LinearOpWithSolveFactoryHelpers.hpp>
+#include <Thyra_TpetraThyraWrappers.hpp>
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_Vector.hpp>
 
@@ -45,22 +51,26 @@ std::array<double, 3> solveBlock(Block B, std::array<double, 3> w) {
   return x;
 }
 
+/// (D + U) x, (D + L) x or D x on this rank's rows (ghost columns are not in this rank's M).
+std::vector<double> part(const CrsMatrix& J, const std::vector<double>& x, bool upper, bool lower) {
+  const auto local = J.getLocalMatrixHost();
+  const LocalOrdinal rows = local.numRows();
+  std::vector<double> y(rows, 0.0);
+  for (LocalOrdinal i = 0; i < rows; ++i)
+    for (auto e = local.graph.row_map(i); e < local.graph.row_map(i + 1); ++e) {
+      const LocalOrdinal c = local.graph.entries(e);
+      if (c >= rows) continue;
+      const bool inUpper = c / 3 > i / 3, inLower = c / 3 < i / 3;
+      if ((inUpper && upper) || (inLower && lower) || c / 3 == i / 3)
+        y[i] += local.values(e) * x[c];
+    }
+  return y;
+}
+
 /// M z on this rank's rows: w = (D + U) z, v = D^-1 w, then (D + L) v.
 std::vector<double> applyM(const CrsMatrix& J, const std::vector<double>& z) {
   const auto local = J.getLocalMatrixHost();
   const LocalOrdinal rows = local.numRows(), nodes = rows / 3;
-  const auto part = [&](const std::vector<double>& x, bool upper, bool lower) {
-    std::vector<double> y(rows, 0.0);
-    for (LocalOrdinal i = 0; i < rows; ++i)
-      for (auto e = local.graph.row_map(i); e < local.graph.row_map(i + 1); ++e) {
-        const LocalOrdinal c = local.graph.entries(e);
-        if (c >= rows) continue;  // a ghost column: not in this rank's M
-        const bool inUpper = c / 3 > i / 3, inLower = c / 3 < i / 3;
-        if ((inUpper && upper) || (inLower && lower) || c / 3 == i / 3)
-          y[i] += local.values(e) * x[c];
-      }
-    return y;
-  };
   const auto diagonal = [&](LocalOrdinal k) {
     Block D{};
     for (int a = 0; a < 3; ++a)
@@ -68,13 +78,25 @@ std::vector<double> applyM(const CrsMatrix& J, const std::vector<double>& z) {
         if (local.graph.entries(e) / 3 == k) D[a][local.graph.entries(e) % 3] = local.values(e);
     return D;
   };
-  const auto w = part(z, true, false);
+  const auto w = part(J, z, true, false);
   std::vector<double> v(rows);
   for (LocalOrdinal k = 0; k < nodes; ++k) {
     const auto x = solveBlock(diagonal(k), {w[3 * k], w[3 * k + 1], w[3 * k + 2]});
     for (int a = 0; a < 3; ++a) v[3 * k + a] = x[a];
   }
-  return part(v, false, true);
+  return part(J, v, false, true);
+}
+
+/// max |a - b| / max |b| over every rank.
+double relativeDifference(const std::vector<double>& a, const std::vector<double>& b,
+                          const Teuchos::Comm<int>& comm) {
+  double local[2] = {0, 0}, global[2];
+  for (size_t i = 0; i < b.size(); ++i) {
+    local[0] = std::max(local[0], std::abs(a[i] - b[i]));
+    local[1] = std::max(local[1], std::abs(b[i]));
+  }
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, 2, local, global);
+  return global[0] / global[1];
 }
 
 std::vector<double> values(const Vector& v) {
@@ -122,13 +144,56 @@ class BlockGaussSeidelTest : public ::testing::Test {
     problem_->evaluate(*x_, nullptr, J_.get());
   }
 
-  /// max |M (M^-1 b) - b| / max |b| for a b that differs between ranks and calls.
-  double identityError(const BlockGaussSeidel& sgs, double seed) const {
-    Vector b(network_->dofMap()), z(network_->dofMap());
+  /// A vector that differs between ranks and seeds.
+  Vector wave(double seed) const {
+    Vector b(network_->dofMap());
     const auto& map = *network_->dofMap();
     for (size_t i = 0; i < map.getNodeNumElements(); ++i)
       b.replaceLocalValue(static_cast<LocalOrdinal>(i),
                           std::sin(seed * static_cast<double>(map.getGlobalElement(i)) + 1));
+    return b;
+  }
+
+  /// J x = b by the default solver, the trick on or off, from x (zero unless given) to
+  /// `tolerance` relative to ||b|| (or to ||b - J x0|| when `fromInitial`).
+  struct Solved {
+    Thyra::SolveStatus<double> status;
+    double residual;  ///< ||b - J x|| over that norm
+    int iterations;
+  };
+  Solved solve(bool eisenstat, double tolerance, const Vector& b, Vector& x,
+               bool fromInitial = false) const {
+    auto params = *defaultLinearSolverParameters();
+    params.sublist("Preconditioner Types")
+        .sublist("Block Gauss-Seidel")
+        .set("Eisenstat Trick", eisenstat);
+    const auto factory = buildLinearSolverFactory(params, *comm_);
+    const auto lows = factory->createOp();
+    const auto op = Thyra::createConstLinearOp(
+        Teuchos::rcp_implicit_cast<const BlockGaussSeidel::Operator>(J_.getConst()));
+    Thyra::initializeOp(*factory, op, lows.ptr());
+    Vector r(b, Teuchos::Copy);
+    J_->apply(x, r, Teuchos::NO_TRANS, -1.0, 1.0);
+    const double scale = fromInitial ? r.norm2() : b.norm2();
+    const Thyra::SolveCriteria<double> criteria(
+        Thyra::SolveMeasureType(
+            Thyra::SOLVE_MEASURE_NORM_RESIDUAL,
+            fromInitial ? Thyra::SOLVE_MEASURE_NORM_INIT_RESIDUAL : Thyra::SOLVE_MEASURE_NORM_RHS),
+        tolerance);
+    Solved solved;
+    solved.status = Thyra::solve<double>(
+        *lows, Thyra::NOTRANS, *Thyra::createConstVector(Teuchos::rcpFromRef(b).getConst()),
+        Thyra::createVector(Teuchos::rcpFromRef(x)).ptr(), Teuchos::constPtr(criteria));
+    Tpetra::deep_copy(r, b);
+    J_->apply(x, r, Teuchos::NO_TRANS, -1.0, 1.0);
+    solved.residual = r.norm2() / scale;
+    solved.iterations = solved.status.extraParameters->get("Iteration Count", -1);
+    return solved;
+  }
+
+  /// max |M (M^-1 b) - b| / max |b| for a b that differs between ranks and calls.
+  double identityError(const BlockGaussSeidel& sgs, double seed) const {
+    Vector b = wave(seed), z(network_->dofMap());
     sgs.apply(b, z);
     const auto Mz = applyM(*J_, values(z));
     const auto bv = values(b);
@@ -212,6 +277,66 @@ TEST_F(BlockGaussSeidelTest, RefusesOtherLayoutsAndSingularBlocks) {
   EXPECT_THROW(sgs.compute(), std::runtime_error);
   Vector b(network_->dofMap()), z(network_->dofMap());
   EXPECT_THROW(sgs.apply(b, z), std::logic_error);
+}
+
+TEST_F(BlockGaussSeidelTest, EisenstatProductsInvertTheirTrianglesAndSplitA) {
+  BlockGaussSeidel sgs(J_);
+  sgs.compute();
+  const Vector v = wave(0.53);
+  Vector t(network_->dofMap()), w(network_->dofMap()), At(network_->dofMap());
+  sgs.upperSolve(v, t);
+  EXPECT_LT(relativeDifference(part(*J_, values(t), true, false), values(v), *comm_), 1e-13);
+  sgs.lowerSolve(v, w);
+  EXPECT_LT(relativeDifference(part(*J_, values(w), false, true), values(v), *comm_), 1e-13);
+  sgs.diagonalProduct(v, w);
+  EXPECT_LT(relativeDifference(values(w), part(*J_, values(v), false, false), *comm_), 1e-15);
+  // Â v = (D + L)^-1 A (D + U)^-1 v, A's product by Tpetra, with the ghost columns.
+  J_->apply(t, At);
+  Vector expected(network_->dofMap()), transformed(network_->dofMap());
+  sgs.lowerSolve(At, expected);
+  BlockGaussSeidelProduct product(Teuchos::rcpFromRef(sgs),
+                                  BlockGaussSeidelProduct::Kind::Transformed);
+  product.apply(v, transformed);
+  EXPECT_LT(relativeDifference(values(transformed), values(expected), *comm_), 1e-12);
+  // Symmetric, as CG needs: u . Â v = v . Â u.
+  const Vector u = wave(1.37);
+  Vector transformedU(network_->dofMap());
+  product.apply(u, transformedU);
+  EXPECT_NEAR(u.dot(transformed), v.dot(transformedU), 1e-12 * std::abs(u.dot(transformed)));
+  // Y = beta Y + alpha Â X, and X may be Y.
+  Vector y(u, Teuchos::Copy);
+  product.apply(v, y, Teuchos::NO_TRANS, 2.0, -3.0);
+  y.update(-2.0, transformed, 3.0, u, 1.0);
+  EXPECT_LT(y.normInf(), 1e-13 * transformed.normInf());
+  Tpetra::deep_copy(y, v);
+  product.apply(y, y);
+  y.update(-1.0, transformed, 1.0);
+  EXPECT_LT(y.normInf(), 1e-15 * transformed.normInf());
+}
+
+TEST_F(BlockGaussSeidelTest, CgWithTheTrickMeetsItsToleranceOnAInTheSweepsIterations) {
+  const Vector b = wave(0.71);
+  for (const double tolerance : {1e-4, 1e-10}) {
+    Vector x(network_->dofMap()), plainX(network_->dofMap());
+    const auto trick = solve(true, tolerance, b, x);
+    const auto plain = solve(false, tolerance, b, plainX);
+    EXPECT_EQ(trick.status.solveStatus, Thyra::SOLVE_STATUS_CONVERGED);
+    EXPECT_LE(trick.residual, tolerance);
+    // It reports ||b - A x|| / ||b||, not the transformed system's residual.
+    EXPECT_NEAR(trick.status.achievedTol, trick.residual, 1e-6 * trick.residual);
+    EXPECT_GT(trick.iterations, 0);
+    EXPECT_LE(std::abs(trick.iterations - plain.iterations), 2 + plain.iterations / 10)
+        << trick.iterations << " against " << plain.iterations;
+  }
+}
+
+TEST_F(BlockGaussSeidelTest, CgWithTheTrickStartsFromTheGuessItIsGiven) {
+  const Vector b = wave(0.29);
+  Vector x = wave(2.3);
+  const auto solved = solve(true, 1e-8, b, x, true);
+  EXPECT_EQ(solved.status.solveStatus, Thyra::SOLVE_STATUS_CONVERGED);
+  EXPECT_LE(solved.residual, 1e-8);
+  EXPECT_NEAR(solved.status.achievedTol, solved.residual, 1e-6 * solved.residual);
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 <!-- CG preconditioned by one symmetric block Gauss-Seidel sweep over nodes (Hooke's own: 3x3 node blocks inverted, one pass
-     over the matrix a sweep; per rank on several ranks): Hooke's default, written out.
+     over the matrix a sweep; per rank on several ranks): Hooke's default, written out. With CG the sweep is applied by
+     Eisenstat's trick, which does CG's product with the matrix in the same pass; 'Eisenstat Trick' = false gives Belos
+     the sweep as its preconditioner instead (the same iterations, about 1.7 times the time of a solve).
      Use: give xml-params/linear-solver/cg-block-sgs.xml to the linear-solver option of hooke -->
 <ParameterList name="Linear Solver">
   <Parameter name="Linear Solver Type" type="string" value="Belos"/>
@@ -18,4 +20,9 @@
     </ParameterList>
   </ParameterList>
   <Parameter name="Preconditioner Type" type="string" value="Block Gauss-Seidel"/>
+  <ParameterList name="Preconditioner Types">
+    <ParameterList name="Block Gauss-Seidel">
+      <Parameter name="Eisenstat Trick" type="bool" value="true"/>
+    </ParameterList>
+  </ParameterList>
 </ParameterList>

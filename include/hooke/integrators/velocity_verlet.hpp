@@ -70,6 +70,8 @@ class VelocityVerlet final : public Integrator {
   Teuchos::RCP<Vector> next_;          ///< a^(n+1), from checkStep()
   Teuchos::RCP<Vector> reference_;     ///< the forces at X^n, new time and velocities, over M
   Teuchos::RCP<Vector> force_, origin_, scratch_;
+  /// limitAt()'s K and K + C, made at its first call: a link held compressed calls it each step.
+  mutable Teuchos::RCP<CrsMatrix> stiffness_, damping_;
   bool known_ = false;
 };
 

@@ -17,6 +17,15 @@
 // block Jacobi over ranks with block SGS inside: symmetric, as CG needs.
 // The sweep is a recurrence, run on the host in node order; it is the same on any Kokkos
 // backend (with OpenMP threads it runs on one of them).
+//
+// Eisenstat's trick (S. C. Eisenstat, SIAM J. Sci. Stat. Comput. 2, 1981) uses the same
+// splitting A = (D + L) + (D + U) - D + C, C the couplings to other ranks' nodes: CG with M on
+// A is CG with the block diagonal D as preconditioner on  Â = (D + L)^-1 A (D + U)^-1
+// (symmetric when A is, since U = L^T), and
+//   Â v = t + (D + L)^-1 (v - D t + C t),  t = (D + U)^-1 v,
+// is one backward and one forward pass over the blocks: the product with A comes free with the
+// sweeps, one pass over the matrix an iteration where a product and a sweep make two.
+// (solvers/eisenstat_solver.hpp maps the right-hand side and the solution in and out.)
 
 #include "hooke/core/tpetra.hpp"
 
@@ -54,12 +63,31 @@ class BlockGaussSeidel : public Tpetra::Operator<Scalar, LocalOrdinal, GlobalOrd
              Scalar alpha = Teuchos::ScalarTraits<Scalar>::one(),
              Scalar beta = Teuchos::ScalarTraits<Scalar>::zero()) const override;
 
+  /// Eisenstat's trick, column by column (X and Y not aliased).
+  /// Y = (D + L)^-1 X: the right-hand side of the transformed system.
+  void lowerSolve(const MV& X, MV& Y) const;
+  /// Y = (D + U)^-1 X: the transformed system's solution mapped back.
+  void upperSolve(const MV& X, MV& Y) const;
+  /// Y = (D + U) X: an initial guess mapped into the transformed system.
+  void upperProduct(const MV& X, MV& Y) const;
+  /// Y = Â X, with Â = (D + L)^-1 A (D + U)^-1.
+  void transformedProduct(const MV& X, MV& Y) const;
+  /// Y = D X.
+  void diagonalProduct(const MV& X, MV& Y) const;
+
  private:
   using HostOrdinals = Kokkos::View<LocalOrdinal*, Kokkos::HostSpace>;
   using HostValues = Kokkos::View<double*, Kokkos::HostSpace>;
 
   /// z = M^-1 b for one column, z and b of length 3 n (not aliased).
   void sweep(const double* b, double* z) const;
+  /// y = (D + L)^-1 (b - D t + (C t)), the terms in t left out where t is null.
+  void forward(const double* b, const double* t, const double* ghosts, double* y) const;
+  /// t = (D + U)^-1 v.
+  void backward(const double* v, double* t) const;
+  /// Calls `each(Y's column, X's column)` for every column, after checking `computed_`.
+  template <class Each>
+  void columns(const MV& X, MV& Y, Each each) const;
 
   Teuchos::RCP<const Matrix> matrix_;
   LocalOrdinal nodes_ = 0;
@@ -68,8 +96,37 @@ class BlockGaussSeidel : public Tpetra::Operator<Scalar, LocalOrdinal, GlobalOrd
   HostOrdinals lowerColumn_;  ///< per left block: its column node's first dof
   HostValues lower_;          ///< per left block: 9 values, row-major
   HostValues inverse_;        ///< per node: D_k^-1, 9 values, row-major
+  HostValues block_;          ///< per node: D_k, 9 values, row-major
+  HostOrdinals ghostStart_;   ///< per node: where its blocks in other ranks' columns begin
+  HostOrdinals ghostFirst_;   ///< per node: the index of its first such block in its row
+  HostOrdinals ghostColumn_;  ///< per ghost block: its column node's first dof (column map)
+  HostValues ghost_;          ///< per ghost block: 9 values, row-major
   mutable std::vector<double> scatter_;  ///< the backward sweep's sums (U z)_k
+  mutable std::vector<double> upper_;    ///< the transformed product's t = (D + U)^-1 v
+  /// t on the column map, for C t (only where the rank has ghosts).
+  mutable Teuchos::RCP<MV> overlap_, owned_;
   bool computed_ = false;
+};
+
+/// A product of Eisenstat's trick as an operator Belos can apply: the transformed matrix Â, or
+/// the block diagonal D (CG's preconditioner on Â). Both are symmetric when A is.
+class BlockGaussSeidelProduct : public BlockGaussSeidel::Operator {
+ public:
+  enum class Kind { Transformed, Diagonal };
+  BlockGaussSeidelProduct(Teuchos::RCP<const BlockGaussSeidel> sgs, Kind kind);
+
+  Teuchos::RCP<const Map> getDomainMap() const override { return sgs_->getDomainMap(); }
+  Teuchos::RCP<const Map> getRangeMap() const override { return sgs_->getRangeMap(); }
+  bool hasTransposeApply() const override { return true; }
+
+  /// Y = beta Y + alpha P X, P = Â or D.
+  void apply(const MultiVector& X, MultiVector& Y, Teuchos::ETransp mode = Teuchos::NO_TRANS,
+             Scalar alpha = Teuchos::ScalarTraits<Scalar>::one(),
+             Scalar beta = Teuchos::ScalarTraits<Scalar>::zero()) const override;
+
+ private:
+  Teuchos::RCP<const BlockGaussSeidel> sgs_;
+  Kind kind_;
 };
 
 }  // namespace hooke

@@ -67,11 +67,24 @@ class BlockGaussSeidelFactory : public Thyra::PreconditionerFactoryBase<Scalar> 
     return old;
   }
   Teuchos::RCP<const Teuchos::ParameterList> getParameterList() const override { return list_; }
-  /// No keys: one sweep, undamped (damping did not lower CG's iterations on Hooke's lattices).
+  /// One sweep, undamped (damping did not lower CG's iterations on Hooke's lattices); the
+  /// one key says how CG uses it (read by buildLinearSolverFactory, not here).
   Teuchos::RCP<const Teuchos::ParameterList> getValidParameters() const override {
-    static const auto valid = Teuchos::rcp(new Teuchos::ParameterList("Block Gauss-Seidel"));
+    static const auto valid = [] {
+      auto list = Teuchos::rcp(new Teuchos::ParameterList("Block Gauss-Seidel"));
+      list->set(kEisenstat, true,
+                "With Belos CG ('Pseudo Block CG' or 'Block CG'): CG runs on (D+L)^-1 A "
+                "(D+U)^-1 with D as its preconditioner (Eisenstat's trick), whose product is "
+                "the two sweeps, one pass over the matrix an iteration instead of two; the "
+                "iterations are those of CG with the sweep on A, the tolerance is met on "
+                "b - A x. false: the sweep is Belos's preconditioner on A. Other Krylov "
+                "solvers (GMRES, ...) always use it so");
+      return list;
+    }();
     return valid;
   }
+
+  static constexpr const char* kEisenstat = "Eisenstat Trick";
 
  private:
   static Teuchos::RCP<const BlockGaussSeidel::Matrix> matrixOf(

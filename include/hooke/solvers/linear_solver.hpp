@@ -16,7 +16,8 @@ namespace hooke {
 
 /// Hooke's default: Belos Pseudo Block CG, relative tolerance 1e-10, preconditioned by one
 /// symmetric block Gauss-Seidel sweep of Hooke's own (solvers/block_gauss_seidel.hpp: cheap,
-/// symmetric, and strong on the mass-dominated matrices of implicit mass-spring steps).
+/// symmetric, and strong on the mass-dominated matrices of implicit mass-spring steps),
+/// applied by Eisenstat's trick (solvers/eisenstat_solver.hpp).
 Teuchos::RCP<Teuchos::ParameterList> defaultLinearSolverParameters();
 
 /// Everything Stratimikos (with Ifpack2 and MueLu) accepts, with its documentation.
@@ -27,8 +28,9 @@ Teuchos::RCP<const Teuchos::ParameterList> validLinearSolverParameters();
 /// aggregation needs to build coarse spaces that can move and turn.
 Teuchos::RCP<MultiVector> rigidBodyModes(const MultiVector& positions);
 
-/// Builds the solver factory; throws InputError for settings Trilinos 13.2 gets wrong on more
-/// than one rank (Amesos2 direct solves, MueLu with a KLU2 coarse solve). A MueLu
+/// Builds the solver factory (Belos CG with Block Gauss-Seidel wrapped in EisenstatSolveFactory
+/// unless its `Eisenstat Trick` is false); throws InputError for settings Trilinos 13.2 gets wrong
+/// on more than one rank (Amesos2 direct solves, MueLu with a KLU2 coarse solve). A MueLu
 /// preconditioner is given `nearNullSpace` (when not null) as its "Nullspace" unless the list
 /// names one.
 Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> buildLinearSolverFactory(
