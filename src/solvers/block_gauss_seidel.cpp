@@ -241,21 +241,6 @@ void BlockGaussSeidel::upperSolve(const MV& X, MV& Y) const {
   columns(X, Y, [&](const double* v, double* out) { backward(v, out); });
 }
 
-void BlockGaussSeidel::upperProduct(const MV& X, MV& Y) const {
-  columns(X, Y, [&](const double* x, double* y) {
-    for (LocalOrdinal k = 0; k < nodes_; ++k)
-      multiply(&block_(kBlock * static_cast<size_t>(k)), x + kDim * k, y + kDim * k);
-    // (U x)_j gets L_kj^T x_k from every row k > j.
-    for (LocalOrdinal k = 0; k < nodes_; ++k)
-      for (LocalOrdinal e = lowerStart_(k); e < lowerStart_(k + 1); ++e) {
-        const double* w = &lower_(kBlock * static_cast<size_t>(e));
-        const double* xk = x + kDim * k;
-        double* yj = y + lowerColumn_(e);
-        for (int c = 0; c < kDim; ++c) yj[c] += w[c] * xk[0] + w[3 + c] * xk[1] + w[6 + c] * xk[2];
-      }
-  });
-}
-
 void BlockGaussSeidel::diagonalProduct(const MV& X, MV& Y) const {
   columns(X, Y, [&](const double* x, double* y) {
     for (LocalOrdinal k = 0; k < nodes_; ++k)

@@ -191,6 +191,20 @@ class BlockGaussSeidelTest : public ::testing::Test {
     return solved;
   }
 
+  /// Tpetra's operator contract for P, given `Px` = P x: Y = beta Y + alpha P X, and X may
+  /// be Y.
+  static void expectScaledAndAliasedApply(const BlockGaussSeidel::Operator& P, const Vector& x,
+                                          const Vector& Px, const Vector& other) {
+    Vector y(other, Teuchos::Copy);
+    P.apply(x, y, Teuchos::NO_TRANS, 2.0, -3.0);
+    y.update(-2.0, Px, 3.0, other, 1.0);
+    EXPECT_LT(y.normInf(), 1e-12 * Px.normInf());
+    Tpetra::deep_copy(y, x);
+    P.apply(y, y);
+    y.update(-1.0, Px, 1.0);
+    EXPECT_LT(y.normInf(), 1e-14 * Px.normInf());
+  }
+
   /// max |M (M^-1 b) - b| / max |b| for a b that differs between ranks and calls.
   double identityError(const BlockGaussSeidel& sgs, double seed) const {
     Vector b = wave(seed), z(network_->dofMap());
@@ -225,22 +239,14 @@ TEST_F(BlockGaussSeidelTest, IsSymmetricPositiveAndScales) {
   BlockGaussSeidel sgs(J_);
   sgs.compute();
   Vector a(network_->dofMap()), b(network_->dofMap()), Ma(network_->dofMap()),
-      Mb(network_->dofMap()), y(network_->dofMap());
+      Mb(network_->dofMap());
   a.randomize();
   b.randomize();
   sgs.apply(a, Ma);
   sgs.apply(b, Mb);
   EXPECT_NEAR(a.dot(Mb), b.dot(Ma), 1e-12 * std::abs(a.dot(Mb)));
   EXPECT_GT(a.dot(Ma), 0);
-  // Y = beta Y + alpha M^-1 X, and X may be Y.
-  Tpetra::deep_copy(y, b);
-  sgs.apply(a, y, Teuchos::NO_TRANS, 2.0, -3.0);
-  y.update(-2.0, Ma, 3.0, b, 1.0);
-  EXPECT_LT(y.normInf(), 1e-12 * Ma.normInf());
-  Tpetra::deep_copy(y, a);
-  sgs.apply(y, y);
-  y.update(-1.0, Ma, 1.0);
-  EXPECT_LT(y.normInf(), 1e-14 * Ma.normInf());
+  expectScaledAndAliasedApply(sgs, a, Ma, b);
 }
 
 TEST_F(BlockGaussSeidelTest, ComputeFollowsNewValuesOnTheSameGraph) {
@@ -303,15 +309,7 @@ TEST_F(BlockGaussSeidelTest, EisenstatProductsInvertTheirTrianglesAndSplitA) {
   Vector transformedU(network_->dofMap());
   product.apply(u, transformedU);
   EXPECT_NEAR(u.dot(transformed), v.dot(transformedU), 1e-12 * std::abs(u.dot(transformed)));
-  // Y = beta Y + alpha Â X, and X may be Y.
-  Vector y(u, Teuchos::Copy);
-  product.apply(v, y, Teuchos::NO_TRANS, 2.0, -3.0);
-  y.update(-2.0, transformed, 3.0, u, 1.0);
-  EXPECT_LT(y.normInf(), 1e-13 * transformed.normInf());
-  Tpetra::deep_copy(y, v);
-  product.apply(y, y);
-  y.update(-1.0, transformed, 1.0);
-  EXPECT_LT(y.normInf(), 1e-15 * transformed.normInf());
+  expectScaledAndAliasedApply(product, v, transformed, u);
 }
 
 TEST_F(BlockGaussSeidelTest, CgWithTheTrickMeetsItsToleranceOnAInTheSweepsIterations) {

@@ -68,8 +68,6 @@ class BlockGaussSeidel : public Tpetra::Operator<Scalar, LocalOrdinal, GlobalOrd
   void lowerSolve(const MV& X, MV& Y) const;
   /// Y = (D + U)^-1 X: the transformed system's solution mapped back.
   void upperSolve(const MV& X, MV& Y) const;
-  /// Y = (D + U) X: an initial guess mapped into the transformed system.
-  void upperProduct(const MV& X, MV& Y) const;
   /// Y = Â X, with Â = (D + L)^-1 A (D + U)^-1.
   void transformedProduct(const MV& X, MV& Y) const;
   /// Y = D X.
@@ -85,7 +83,7 @@ class BlockGaussSeidel : public Tpetra::Operator<Scalar, LocalOrdinal, GlobalOrd
   void forward(const double* b, const double* t, const double* ghosts, double* y) const;
   /// t = (D + U)^-1 v.
   void backward(const double* v, double* t) const;
-  /// Calls `each(Y's column, X's column)` for every column, after checking `computed_`.
+  /// Calls `each(X's column, Y's column)` for every column, after checking `computed_`.
   template <class Each>
   void columns(const MV& X, MV& Y, Each each) const;
 
@@ -102,9 +100,9 @@ class BlockGaussSeidel : public Tpetra::Operator<Scalar, LocalOrdinal, GlobalOrd
   HostOrdinals ghostColumn_;  ///< per ghost block: its column node's first dof (column map)
   HostValues ghost_;          ///< per ghost block: 9 values, row-major
   mutable std::vector<double> scatter_;  ///< the backward sweep's sums (U z)_k
-  mutable std::vector<double> upper_;    ///< the transformed product's t = (D + U)^-1 v
-  /// t on the column map, for C t (only where the rank has ghosts).
-  mutable Teuchos::RCP<MV> overlap_, owned_;
+  /// The transformed product's t = (D + U)^-1 v, and t on the column map for C t (only where
+  /// the rank has ghosts).
+  mutable Teuchos::RCP<MV> owned_, overlap_;
   bool computed_ = false;
 };
 

@@ -77,8 +77,8 @@ class BlockGaussSeidelFactory : public Thyra::PreconditionerFactoryBase<Scalar> 
                 "(D+U)^-1 with D as its preconditioner (Eisenstat's trick), whose product is "
                 "the two sweeps, one pass over the matrix an iteration instead of two; the "
                 "iterations are those of CG with the sweep on A, the tolerance is met on "
-                "b - A x. false: the sweep is Belos's preconditioner on A. Other Krylov "
-                "solvers (GMRES, ...) always use it so");
+                "b - A x. false: the sweep is Belos's preconditioner on A, as it always is "
+                "for GMRES and the other Krylov solvers");
       return list;
     }();
     return valid;
