@@ -108,9 +108,14 @@ class EisenstatSolve : public Thyra::LinearOpWithSolveBase<Scalar> {
     MultiVector r(b->getMap(), columns, false), bHat(b->getMap(), columns, false),
         y(b->getMap(), columns, false);
     std::vector<double> norms(columns), scale(columns);
-    const auto residual = [&] {  // r = b - A x, and the largest ||r_j|| / scale_j
-      sgs_->matrix().apply(*x, r);
-      r.update(1.0, *b, -1.0);
+    const auto residual = [&](bool start) {  // r = b - A x, and the largest ||r_j|| / scale_j
+      if (start) x->normInf(norms);
+      if (start && *std::max_element(norms.begin(), norms.end()) == 0) {
+        Tpetra::deep_copy(r, *b);  // NOX's zero guess: no product needed
+      } else {
+        sgs_->matrix().apply(*x, r);
+        r.update(1.0, *b, -1.0);
+      }
       r.norm2(norms);
       double largest = 0;
       for (size_t j = 0; j < columns; ++j)
@@ -126,12 +131,12 @@ class EisenstatSolve : public Thyra::LinearOpWithSolveBase<Scalar> {
     const double tolerance = given ? criteria->requestedTol : 0.0;
     if (fromInitial) {
       std::fill(scale.begin(), scale.end(), 1.0);
-      residual();
+      residual(true);
       scale = norms;
     } else {
       b->norm2(scale);
     }
-    double achieved = residual();
+    double achieved = residual(true);
     Thyra::SolveStatus<Scalar> inner;
     int iterations = 0;
     for (int round = 0; round <= kRounds; ++round) {
@@ -154,7 +159,7 @@ class EisenstatSolve : public Thyra::LinearOpWithSolveBase<Scalar> {
         iterations += inner.extraParameters->get("Iteration Count", 0);
       sgs_->upperSolve(y, bHat);
       x->update(1.0, bHat, 1.0);
-      achieved = residual();
+      achieved = residual(false);
       if (!given || !(achieved > tolerance) || inner.solveStatus != Thyra::SOLVE_STATUS_CONVERGED)
         break;
     }
