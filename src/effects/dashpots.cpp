@@ -80,12 +80,15 @@ Dashpots::Dashpots(const EffectContext& context)
       numOwned_(context.local.numOwnedNodes()),
       exact_(context.params.get<std::string>("Tangent") == "Exact") {
   const auto file = effectFile(context, "File");
-  const auto numLinks = context.global.numLinks();
-  std::vector<double> perLink(numLinks, context.params.get<double>("Damping"));
-  if (!file.empty())
-    readOnRoot(
-        context, [&] { perLink = io::readLinkValueFile(file, numLinks, "damping"); }, perLink);
+  const auto numLinks = context.network.numLinks;
   if (numLinks == 0) throw InputError(context.origin + ": the network has no links to damp");
+  std::vector<double> perLink(context.local.numLocalLinks(), context.params.get<double>("Damping"));
+  if (!file.empty()) {
+    std::vector<double> global;
+    readOnRoot(
+        context, [&] { global = io::readLinkValueFile(file, numLinks, "damping"); }, global);
+    perLink = context.local.localLinkValues(global);
+  }
   damping_ = context.local.incidenceValues(perLink, "hooke::Dashpots::damping");
 }
 

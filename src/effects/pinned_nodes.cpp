@@ -3,6 +3,7 @@
 #include "hooke/core/error.hpp"
 #include "hooke/io/network_files.hpp"
 
+#include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_StandardParameterEntryValidators.hpp>
 
 namespace hooke {
@@ -38,7 +39,7 @@ EffectRegistration PinnedNodes::registration() {
 }
 
 PinnedNodes::PinnedNodes(const EffectContext& context) {
-  const auto n = context.global.numNodes();
+  const auto n = context.network.numNodes;
   for (int node : context.params.get<Teuchos::Array<int>>("Nodes")) {
     if (node >= n)
       throw InputError(context.origin + "/Nodes: node " + std::to_string(node) +
@@ -60,20 +61,24 @@ PinnedNodes::PinnedNodes(const EffectContext& context) {
     if (box.size() != 6 || box[0] > box[3] || box[1] > box[4] || box[2] > box[5])
       throw InputError(context.origin +
                        "/Box: give {xmin, ymin, zmin, xmax, ymax, zmax}, each min <= its max");
-    const auto& x = context.global.positions;
-    std::int64_t inside = 0;
-    for (std::int64_t node = 0; node < n; ++node) {
+    // Each rank looks at the nodes it owns: the pins of others' nodes reach it with their
+    // ghosts (StepProblem).
+    const auto& x = context.local.positions();
+    const auto& overlap = context.local.overlapNodes();
+    long long inside = 0;
+    for (LocalOrdinal k = 0; k < context.local.numOwnedNodes(); ++k) {
       bool in = true;
-      for (int a = 0; a < 3; ++a)
-        in = in && x[3 * node + a] >= box[a] && x[3 * node + a] <= box[a + 3];
+      for (int a = 0; a < 3; ++a) in = in && x[3 * k + a] >= box[a] && x[3 * k + a] <= box[a + 3];
       if (in) {
-        nodes_.push_back(node);
+        nodes_.push_back(overlap[k]);
         ++inside;
       }
     }
-    if (inside == 0) throw InputError(context.origin + "/Box: no node lies in the box");
+    long long anywhere = 0;
+    Teuchos::reduceAll(*context.comm, Teuchos::REDUCE_SUM, inside, Teuchos::outArg(anywhere));
+    if (anywhere == 0) throw InputError(context.origin + "/Box: no node lies in the box");
   }
-  const auto& groups = context.global.nodeGroups;
+  const auto& groups = context.network.nodeGroups;
   for (const auto& name : context.params.get<Teuchos::Array<std::string>>("Mesh Groups")) {
     const auto group = groups.find(name);
     if (group == groups.end()) {

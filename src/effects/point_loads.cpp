@@ -34,7 +34,7 @@ PointLoads::PointLoads(const EffectContext& context)
   if (file.empty()) throw InputError(context.origin + "/File: a load file is required");
   io::PointLoadData loads;
   readOnRoot(
-      context, [&] { loads = io::readPointLoadFile(file, context.global.numNodes()); }, loads.nodes,
+      context, [&] { loads = io::readPointLoadFile(file, context.network.numNodes); }, loads.nodes,
       loads.forces);
   // Keep the loads on owned nodes: each load acts once, on its owner.
   std::vector<LocalOrdinal> nodes;

@@ -30,8 +30,8 @@ std::vector<NodeFile> nodeFiles(const EffectInput& input, const std::string& key
                                 const std::string& structureKey) {
   std::vector<NodeFile> files;
   if (const auto own = effectFile(input, key); !own.empty())
-    files.push_back({own, 0, input.global.numStructureNodes()});
-  for (const auto& structure : input.global.structures)
+    files.push_back({own, 0, input.network.numStructureNodes()});
+  for (const auto& structure : input.network.structures)
     if (const auto it = structure.effectFiles.find(structureKey); it != structure.effectFiles.end())
       files.push_back({it->second, structure.firstNode, structure.numNodes});
   return files;
@@ -71,7 +71,7 @@ Teuchos::RCP<const Teuchos::ParameterList> EffectRegistry::validParameters() con
 }
 
 std::vector<PlannedEffect> EffectRegistry::plan(const Teuchos::ParameterList& effects,
-                                                const Network& global,
+                                                const NetworkInfo& network,
                                                 Teuchos::RCP<const Comm> comm,
                                                 const std::string& directory,
                                                 const std::string& scenePath,
@@ -83,32 +83,34 @@ std::vector<PlannedEffect> EffectRegistry::plan(const Teuchos::ParameterList& ef
     PlannedEffect effect{entry, &params, scenePath + ": Scene/Effects/" + name, Stencil()};
     if (entry->stencil)
       effect.stencil =
-          entry->stencil(EffectInput{global, params, directory, effect.origin, comm, warnings});
+          entry->stencil(EffectInput{network, params, directory, effect.origin, comm, warnings});
     planned.push_back(std::move(effect));
   };
   static const Teuchos::ParameterList none;
-  if (global.numLinks() > 0)
+  if (network.numLinks > 0)
     add("Springs", effects.isSublist("Springs") ? effects.sublist("Springs") : none);
   for (auto it = effects.begin(); it != effects.end(); ++it)
     if (effects.name(it) != "Springs") add(effects.name(it), effects.sublist(effects.name(it)));
   return planned;
 }
 
-std::vector<std::unique_ptr<Effect>> EffectRegistry::build(
-    const std::vector<PlannedEffect>& plan, const Network& global, const DistributedNetwork& local,
-    const JacobianGraph& graph, const std::string& directory, std::vector<std::string>* warnings) {
+std::vector<std::unique_ptr<Effect>> EffectRegistry::build(const std::vector<PlannedEffect>& plan,
+                                                           const DistributedNetwork& local,
+                                                           const JacobianGraph& graph,
+                                                           const std::string& directory,
+                                                           std::vector<std::string>* warnings) {
   std::vector<std::unique_ptr<Effect>> built;
   static const DistributedNetwork::LocalStencil none;
   // The network holds one local stencil per effect that declared one, in the plan's order.
   size_t stencil = 0;
   for (const auto& effect : plan) {
     const bool declared = effect.stencil.arity > 0;
-    built.push_back(effect.registration->make(
-        EffectContext{{global, *effect.params, directory, effect.origin, local.comm(), warnings},
-                      local,
-                      graph,
-                      effect.stencil,
-                      declared ? local.stencils().at(stencil++) : none}));
+    built.push_back(effect.registration->make(EffectContext{
+        {local.info(), *effect.params, directory, effect.origin, local.comm(), warnings},
+        local,
+        graph,
+        effect.stencil,
+        declared ? local.stencils().at(stencil++) : none}));
   }
   return built;
 }

@@ -29,10 +29,10 @@ struct SpringEnd {
 
 }  // namespace
 
-Springs::Springs(const Network& global, const DistributedNetwork& local)
+Springs::Springs(const DistributedNetwork& local)
     : incidence_(local.incidence()),
-      stiffness_(local.incidenceValues(global.stiffness, "hooke::stiffness")),
-      restLength_(local.incidenceValues(global.restLength, "hooke::restLength")),
+      stiffness_(local.incidenceValues(local.linkStiffness(), "hooke::stiffness")),
+      restLength_(local.incidenceValues(local.linkRestLength(), "hooke::restLength")),
       numOwned_(local.numOwnedNodes()) {}
 
 void Springs::assemble(const AssemblyTargets& t) const {
@@ -45,7 +45,7 @@ EffectRegistration Springs::registration() {
           "Hookean links (Peskin's note): the links of Spring File or the Generator; they exist "
           "whenever the network has links, and need no sublist",
           [] { return Teuchos::rcp(new Teuchos::ParameterList("Springs")); },
-          [](const EffectContext& c) { return std::make_unique<Springs>(c.global, c.local); }};
+          [](const EffectContext& c) { return std::make_unique<Springs>(c.local); }};
 }
 
 double Springs::energy(const ConstDofView& x, double) const {

@@ -43,30 +43,6 @@ EffectRegistration TargetPoints::registration() {
           [](const EffectContext& c) { return std::make_unique<TargetPoints>(c); }};
 }
 
-namespace {
-
-/// IBAMR's uniform target keys give every node of the structure a target point (readTargetPoint-
-/// Files sets them for every vertex), with the file's values where the uniform ones are not given.
-void applyUniformValues(const EffectContext& context, io::TargetData& data) {
-  const double kappa = context.params.get<double>("Uniform Stiffness");
-  const double eta = context.params.get<double>("Uniform Damping");
-  if (kappa < 0 && eta < 0) return;
-  const std::int64_t n = context.global.numStructureNodes();
-  std::vector<double> stiffness(n, 0.0), damping(n, 0.0);
-  for (size_t t = 0; t < data.nodes.size(); ++t) {
-    stiffness[data.nodes[t]] = data.stiffness[t];
-    damping[data.nodes[t]] = data.damping[t];
-  }
-  if (kappa >= 0) std::fill(stiffness.begin(), stiffness.end(), kappa);
-  if (eta >= 0) std::fill(damping.begin(), damping.end(), eta);
-  data.nodes.resize(n);
-  for (std::int64_t k = 0; k < n; ++k) data.nodes[k] = k;
-  data.stiffness = std::move(stiffness);
-  data.damping = std::move(damping);
-}
-
-}  // namespace
-
 TargetPoints::TargetPoints(const EffectContext& context) {
   const auto files = nodeFiles(context, "File", "Target File");
   const bool uniform = context.params.get<double>("Uniform Stiffness") >= 0 ||
@@ -75,7 +51,6 @@ TargetPoints::TargetPoints(const EffectContext& context) {
     throw InputError(context.origin +
                      "/File: a .target file is required (or a structure's Target File, or Uniform "
                      "Stiffness or Uniform Damping, which make every node a target)");
-  const auto& global = context.global;
   io::TargetData data;
   readOnRoot(
       context,
@@ -101,7 +76,6 @@ TargetPoints::TargetPoints(const EffectContext& context) {
         }
       },
       data.nodes, data.stiffness, data.damping);
-  applyUniformValues(context, data);
   std::vector<double> where;
   const auto positionsFile = effectFile(context, "Target Positions File");
   if (uniform && !positionsFile.empty())
@@ -109,7 +83,7 @@ TargetPoints::TargetPoints(const EffectContext& context) {
                      ": Target Positions File lists one position a line of File, but Uniform "
                      "Stiffness or Uniform Damping makes every node a target, at its initial "
                      "position (as IBAMR does); give one or the other");
-  if (!positionsFile.empty() && !global.structures.empty())
+  if (!positionsFile.empty() && !context.network.structures.empty())
     throw InputError(context.origin +
                      ": Target Positions File is not read in a scene of several structures "
                      "(Scene/Structures), whose targets come from several files: the targets "
@@ -120,21 +94,47 @@ TargetPoints::TargetPoints(const EffectContext& context) {
     if (where.size() != 3 * data.nodes.size())
       throw InputError(positionsFile + ": " + std::to_string(where.size() / 3) +
                        " target positions for " + std::to_string(data.nodes.size()) + " targets");
-  } else {
-    for (auto node : data.nodes)
-      where.insert(where.end(), global.positions.begin() + 3 * node,
-                   global.positions.begin() + 3 * node + 3);
   }
-  // Keep the targets of owned nodes: each acts once, on its owner.
+  // Keep the targets of owned nodes: each acts once, on its owner, at its initial position
+  // unless the positions file says otherwise.
   std::vector<LocalOrdinal> local;
   std::vector<double> targets, kappa, eta;
-  for (size_t i = 0; i < data.nodes.size(); ++i) {
-    const LocalOrdinal k = context.local.ownedIndex(data.nodes[i]);
-    if (k < 0) continue;
+  const auto& initial = context.local.positions();
+  const auto keep = [&](LocalOrdinal k, double stiffness, double damping, const double* at) {
     local.push_back(k);
-    kappa.push_back(data.stiffness[i]);
-    eta.push_back(data.damping[i]);
-    targets.insert(targets.end(), where.begin() + 3 * i, where.begin() + 3 * i + 3);
+    kappa.push_back(stiffness);
+    eta.push_back(damping);
+    targets.insert(targets.end(), at, at + 3);
+  };
+  if (uniform) {
+    // IBAMR's uniform target keys give every node of the structure a target point (readTarget-
+    // PointFiles sets them for every vertex), with the files' values where the uniform ones
+    // are not given.
+    std::map<std::int64_t, size_t> inFile;
+    for (size_t t = 0; t < data.nodes.size(); ++t) inFile.emplace(data.nodes[t], t);
+    const double uniformKappa = context.params.get<double>("Uniform Stiffness");
+    const double uniformEta = context.params.get<double>("Uniform Damping");
+    // In the order of the nodes' numbers, as the files' targets are (the sums of energies
+    // then do not depend on how a rank orders its nodes).
+    const auto& overlap = context.local.overlapNodes();
+    std::vector<std::pair<std::int64_t, LocalOrdinal>> owned;
+    for (LocalOrdinal k = 0; k < context.local.numOwnedNodes(); ++k)
+      if (overlap[k] < context.network.numStructureNodes()) owned.emplace_back(overlap[k], k);
+    std::sort(owned.begin(), owned.end());
+    for (const auto& [node, k] : owned) {
+      const auto it = inFile.find(node);
+      const double fileKappa = it == inFile.end() ? 0.0 : data.stiffness[it->second];
+      const double fileEta = it == inFile.end() ? 0.0 : data.damping[it->second];
+      keep(k, uniformKappa >= 0 ? uniformKappa : fileKappa, uniformEta >= 0 ? uniformEta : fileEta,
+           &initial[3 * k]);
+    }
+  } else {
+    for (size_t i = 0; i < data.nodes.size(); ++i) {
+      const LocalOrdinal k = context.local.ownedIndex(data.nodes[i]);
+      if (k >= 0)
+        keep(k, data.stiffness[i], data.damping[i],
+             where.empty() ? &initial[3 * k] : &where[3 * i]);
+    }
   }
   nodes_ = toDevice<OrdinalView>(local, "hooke::TargetPoints::nodes");
   targets_ = toDevice<DofView>(targets, "hooke::TargetPoints::targets");

@@ -9,36 +9,37 @@ namespace hooke {
 
 DistributedNetwork::DistributedNetwork(const Network& global, Teuchos::RCP<const Comm> comm,
                                        const std::vector<const Stencil*>& stencils)
-    : DistributedNetwork(global, comm, stencils, blockPartition(global.numNodes(), *comm)) {}
+    : DistributedNetwork(global, describe(global), comm, stencils,
+                         blockPartition(global.numNodes(), *comm)) {}
 
-DistributedNetwork::DistributedNetwork(const Network& global, Teuchos::RCP<const Comm> comm,
+DistributedNetwork::DistributedNetwork(const Network& global, NetworkInfo info,
+                                       Teuchos::RCP<const Comm> comm,
                                        const std::vector<const Stencil*>& stencils,
                                        NodePartition partition)
-    : comm_(std::move(comm)),
-      numGlobalNodes_(global.numNodes()),
-      numGlobalLinks_(global.numLinks()),
-      partition_(std::move(partition)) {
+    : comm_(std::move(comm)), info_(std::move(info)), partition_(std::move(partition)) {
   using Teuchos::rcp;
   const GlobalOrdinal indexBase = 0;
+  const GlobalOrdinal numGlobalNodes = info_.numNodes;
+  const std::int64_t numGlobalLinks = info_.numLinks;
   const auto& ownedNodes = partition_.owned;
   numOwned_ = static_cast<LocalOrdinal>(ownedNodes.size());
-  localOwned_.assign(numGlobalNodes_, -1);
-  for (LocalOrdinal k = 0; k < numOwned_; ++k) localOwned_[ownedNodes[k]] = k;
-  const auto owned = [&](GlobalOrdinal g) { return localOwned_[g] >= 0; };
+  std::vector<LocalOrdinal> localOwned(numGlobalNodes, -1);
+  for (LocalOrdinal k = 0; k < numOwned_; ++k) localOwned[ownedNodes[k]] = k;
+  const auto owned = [&](GlobalOrdinal g) { return localOwned[g] >= 0; };
   const auto invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
   std::vector<GlobalOrdinal> ownedDofs(kDim * ownedNodes.size());
   for (size_t k = 0; k < ownedNodes.size(); ++k)
     for (int c = 0; c < kDim; ++c) ownedDofs[kDim * k + c] = kDim * ownedNodes[k] + c;
   // Blocks of index in their order keep the contiguous map (and Tpetra's fast paths for it).
   const bool blocks = partition_.method == "Blocks" && !partition_.renumbered;
-  dofMap_ = blocks ? rcp(new Map(static_cast<Tpetra::global_size_t>(kDim * numGlobalNodes_),
+  dofMap_ = blocks ? rcp(new Map(static_cast<Tpetra::global_size_t>(kDim * numGlobalNodes),
                                  ownedDofs.size(), indexBase, comm_))
                    : rcp(new Map(invalid, Teuchos::ArrayView<const GlobalOrdinal>(ownedDofs),
                                  indexBase, comm_));
 
   std::vector<GlobalOrdinal> ghosts;
   const auto& ends = global.linkNodes;
-  for (std::int64_t l = 0; l < numGlobalLinks_; ++l) {
+  for (std::int64_t l = 0; l < numGlobalLinks; ++l) {
     const GlobalOrdinal i = ends[2 * l], j = ends[2 * l + 1];
     const bool ownI = owned(i), ownJ = owned(j);
     if (!ownI && !ownJ) continue;
@@ -66,7 +67,7 @@ DistributedNetwork::DistributedNetwork(const Network& global, Teuchos::RCP<const
   std::copy(ghosts.begin(), ghosts.end(), overlapNodes_.begin() + numOwned_);
 
   const auto overlapIndex = [&](GlobalOrdinal g) -> LocalOrdinal {
-    if (owned(g)) return localOwned_[g];
+    if (owned(g)) return localOwned[g];
     const auto it = std::lower_bound(ghosts.begin(), ghosts.end(), g);
     return numOwned_ + static_cast<LocalOrdinal>(it - ghosts.begin());
   };
@@ -75,6 +76,19 @@ DistributedNetwork::DistributedNetwork(const Network& global, Teuchos::RCP<const
     const std::int64_t l = globalLinks_[a];
     linkNodesHost_[2 * a] = overlapIndex(ends[2 * l]);
     linkNodesHost_[2 * a + 1] = overlapIndex(ends[2 * l + 1]);
+  }
+  linkStiffness_ = localLinkValues(global.stiffness);
+  linkRestLength_ = localLinkValues(global.restLength);
+  positions_.resize(kDim * overlapNodes_.size());
+  for (size_t n = 0; n < overlapNodes_.size(); ++n)
+    for (int c = 0; c < kDim; ++c)
+      positions_[kDim * n + c] = global.positions[kDim * overlapNodes_[n] + c];
+  velocities_.resize(kDim * static_cast<size_t>(numOwned_));
+  masses_.resize(numOwned_);
+  for (LocalOrdinal k = 0; k < numOwned_; ++k) {
+    masses_[k] = global.masses[ownedNodes[k]];
+    for (int c = 0; c < kDim; ++c)
+      velocities_[kDim * k + c] = global.velocities[kDim * ownedNodes[k] + c];
   }
   buildIncidence();
   for (size_t s = 0; s < stencils.size(); ++s) {
@@ -128,27 +142,23 @@ void DistributedNetwork::buildIncidence() {
   incidence_.other = toDevice<OrdinalView>(other, "hooke::incidenceOther");
 }
 
-ScalarView DistributedNetwork::incidenceValues(const std::vector<double>& global,
+LocalOrdinal DistributedNetwork::ownedIndex(std::int64_t node) const {
+  const LocalOrdinal dof = dofMap_->getLocalElement(kDim * node);
+  return dof == Teuchos::OrdinalTraits<LocalOrdinal>::invalid() ? -1 : dof / kDim;
+}
+
+ScalarView DistributedNetwork::incidenceValues(const std::vector<double>& perLink,
                                                const char* label) const {
   const auto entries = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), incidence_.entries);
   std::vector<double> values(entries.extent(0));
-  for (size_t i = 0; i < values.size(); ++i) values[i] = global[globalLinks_[entries(i) / 2]];
+  for (size_t i = 0; i < values.size(); ++i) values[i] = perLink[entries(i) / 2];
   return toDevice<ScalarView>(values, label);
 }
 
-ScalarView DistributedNetwork::ownedNodeValues(const std::vector<double>& global,
-                                               const char* label) const {
-  std::vector<double> values(numOwned_);
-  for (LocalOrdinal k = 0; k < numOwned_; ++k) values[k] = global[overlapNodes_[k]];
-  return toDevice<ScalarView>(values, label);
-}
-
-DofView DistributedNetwork::ownedDofValues(const std::vector<double>& global,
-                                           const char* label) const {
-  std::vector<double> values(kDim * numOwned_);
-  for (LocalOrdinal k = 0; k < numOwned_; ++k)
-    for (int c = 0; c < kDim; ++c) values[kDim * k + c] = global[kDim * overlapNodes_[k] + c];
-  return toDevice<DofView>(values, label);
+std::vector<double> DistributedNetwork::localLinkValues(const std::vector<double>& global) const {
+  std::vector<double> values(globalLinks_.size());
+  for (size_t a = 0; a < values.size(); ++a) values[a] = global[globalLinks_[a]];
+  return values;
 }
 
 }  // namespace hooke

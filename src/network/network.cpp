@@ -6,6 +6,7 @@
 #include <cstddef>
 
 #include "hooke/core/error.hpp"
+#include "hooke/core/hash.hpp"
 
 namespace hooke {
 
@@ -84,6 +85,37 @@ double Network::lengthScale() const {
   for (std::size_t axis = 0; axis < 3; ++axis)
     squared += (box.high[axis] - box.low[axis]) * (box.high[axis] - box.low[axis]);
   return std::sqrt(squared);
+}
+
+std::uint64_t Network::fingerprint() const {
+  const auto mix = [](const auto& v, std::uint64_t hash) {
+    return fnv1a(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(v[0]), hash);
+  };
+  std::uint64_t hash = fnv1a(nullptr, 0);
+  hash = mix(linkNodes, hash);
+  hash = mix(stiffness, hash);
+  hash = mix(restLength, hash);
+  hash = mix(masses, hash);
+  // A planar run holds z at 0: its state is not a 3-D run's. Only then mixed in, so the
+  // checkpoints of 3-D runs keep their fingerprints.
+  if (dimension != 3) hash = fnv1a(reinterpret_cast<const char*>(&dimension), sizeof(int), hash);
+  return hash;
+}
+
+NetworkInfo describe(const Network& network) {
+  NetworkInfo info;
+  info.numNodes = network.numNodes();
+  info.numLinks = network.numLinks();
+  info.numMassivePoints = network.numMassivePoints;
+  info.dimension = network.dimension;
+  info.structures = network.structures;
+  info.nodeGroups = network.nodeGroups;
+  info.bounds = network.bounds();
+  info.lengthScale = network.lengthScale();
+  info.positionScale = network.positionScale();
+  info.linkLengthScale = network.linkLengthScale();
+  info.fingerprint = network.fingerprint();
+  return info;
 }
 
 void Network::check(const std::string& origin) const {

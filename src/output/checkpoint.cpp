@@ -1,6 +1,7 @@
 #include "hooke/output/checkpoint.hpp"
 
 #include "hooke/core/error.hpp"
+#include "hooke/core/hash.hpp"
 #include "hooke/io/input_file.hpp"
 #include "hooke/network/network.hpp"
 #include "hooke/output/atomic_file.hpp"
@@ -19,38 +20,12 @@ namespace {
 constexpr char kMagic[8] = {'H', 'O', 'O', 'K', 'E', 'C', 'K', 'P'};
 constexpr std::uint32_t kVersion = 2;
 
-std::uint64_t fnv1a(const char* data, size_t size, std::uint64_t hash = 14695981039346656037ull) {
-  for (size_t i = 0; i < size; ++i) {
-    hash ^= static_cast<unsigned char>(data[i]);
-    hash *= 1099511628211ull;
-  }
-  return hash;
-}
-
 template <class T>
 void put(std::string& out, const T& value) {
   out.append(reinterpret_cast<const char*>(&value), sizeof value);
 }
 
-template <class T>
-std::uint64_t hashOf(const std::vector<T>& v, std::uint64_t hash) {
-  return fnv1a(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T), hash);
-}
-
 }  // namespace
-
-std::uint64_t networkFingerprint(const Network& n) {
-  std::uint64_t hash = fnv1a(nullptr, 0);
-  hash = hashOf(n.linkNodes, hash);
-  hash = hashOf(n.stiffness, hash);
-  hash = hashOf(n.restLength, hash);
-  hash = hashOf(n.masses, hash);
-  // A planar run holds z at 0: its state is not a 3-D run's. Only then mixed in, so the
-  // checkpoints of 3-D runs keep their fingerprints.
-  if (n.dimension != 3)
-    hash = fnv1a(reinterpret_cast<const char*>(&n.dimension), sizeof(int), hash);
-  return hash;
-}
 
 void writeCheckpoint(const std::string& path, const CheckpointData& data) {
   std::string bytes(kMagic, sizeof kMagic);
@@ -69,7 +44,7 @@ void writeCheckpoint(const std::string& path, const CheckpointData& data) {
                               [&](std::ostream& out) { out.write(bytes.data(), bytes.size()); });
 }
 
-CheckpointData readCheckpoint(const std::string& path, const Network& network) {
+CheckpointData readCheckpoint(const std::string& path, const NetworkInfo& network) {
   std::ifstream in = io::openRegularFile(path);
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const auto fail = [&](const std::string& why) { return InputError::at(path, 0, why); };
@@ -118,9 +93,9 @@ CheckpointData readCheckpoint(const std::string& path, const Network& network) {
   take(&checksum, sizeof checksum);
   if (checksum != expected) throw fail("checksum mismatch: the checkpoint is corrupt");
   if (at != bytes.size()) throw fail("trailing data after the checkpoint");
-  if (data.nodes != network.numNodes() || data.fingerprint != networkFingerprint(network))
+  if (data.nodes != network.numNodes || data.fingerprint != network.fingerprint)
     throw fail("the checkpoint belongs to another network (" + std::to_string(data.nodes) +
-               " nodes; this scene has " + std::to_string(network.numNodes()) +
+               " nodes; this scene has " + std::to_string(network.numNodes) +
                "; or its links, stiffnesses, rest lengths, masses or Scene/Dimension differ)");
   return data;
 }

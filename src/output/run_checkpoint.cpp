@@ -27,14 +27,14 @@ bool RunCheckpoints::dueAfter(long step, double secondsSinceLast,
   return byTime || (every_ > 0 && step % every_ == 0);
 }
 
-void RunCheckpoints::write(const RunOutput& output, const Network& global, const State& state,
+void RunCheckpoints::write(const RunOutput& output, const NetworkInfo& network, const State& state,
                            const Integrator& integrator, const StepController* controller) {
   lastStep_ = state.step;
   CheckpointData data;
-  data.fingerprint = networkFingerprint(global);
+  data.fingerprint = network.fingerprint;
   data.step = state.step;
   data.time = state.time;
-  data.nodes = global.numNodes();
+  data.nodes = network.numNodes;
   data.historyDt = integrator.historyDt();
   data.controllerDt = controller ? controller->proposed() : 0.0;
   data.vectors.push_back(output.gather(*state.positions));
@@ -43,12 +43,13 @@ void RunCheckpoints::write(const RunOutput& output, const Network& global, const
   output.checkpoint(file_, data);
 }
 
-void RunCheckpoints::read(const std::string& path, const RunOutput& output, const Network& global,
-                          State& state, Integrator& integrator, StepController* controller) const {
+void RunCheckpoints::read(const std::string& path, const RunOutput& output,
+                          const NetworkInfo& network, State& state, Integrator& integrator,
+                          StepController* controller) const {
   const auto& comm = *state.positions->getMap()->getComm();
   CheckpointData data;
   onRootOrThrow(comm, [&] {
-    data = readCheckpoint(path, global);
+    data = readCheckpoint(path, network);
     const size_t expected = 2 + integrator.history().size();
     if (data.vectors.size() != expected)
       throw InputError::at(path, 0,

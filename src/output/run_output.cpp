@@ -84,13 +84,12 @@ Teuchos::RCP<const Teuchos::ParameterList> validOutputParameters() {
 
 RunOutput::RunOutput(const Teuchos::ParameterList& params, const std::string& checkpointName,
                      const std::vector<std::string>& inputs, const Network& global,
-                     const DistributedNetwork& local, std::vector<double> pinned)
+                     const DistributedNetwork& local, const std::vector<double>& pinned)
     : directory_(params.get<std::string>("Directory")),
       params_(params),
       global_(global),
-      vtkEvery_(params.get<int>("VTK Every")),
-      pinned_(std::move(pinned)) {
-  if (!global.structures.empty()) {
+      vtkEvery_(params.get<int>("VTK Every")) {
+  if (local.comm()->getRank() == 0 && !global.structures.empty()) {
     structure_.assign(global.numNodes(), -1.0);
     for (std::size_t s = 0; s < global.structures.size(); ++s)
       std::fill_n(structure_.begin() + global.structures[s].firstNode,
@@ -119,6 +118,16 @@ RunOutput::RunOutput(const Teuchos::ParameterList& params, const std::string& ch
       new Map(dofs, comm.getRank() == 0 ? static_cast<size_t>(dofs) : 0, 0, local.comm()));
   toRoot_ = Teuchos::rcp(new Import(local.dofMap(), rootMap));
   rootVector_ = Teuchos::rcp(new Vector(rootMap));
+  // The pins, one flag an owned node, become point data on rank 0.
+  Vector flags(local.dofMap());
+  {
+    const auto view = flags.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (size_t k = 0; k < pinned.size(); ++k)
+      for (int a = 0; a < 3; ++a) view(3 * k + a, 0) = pinned[k];
+  }
+  const auto all = gather(flags);
+  pinned_.resize(all.size() / 3);
+  for (size_t k = 0; k < pinned_.size(); ++k) pinned_[k] = all[3 * k];
   if (vtkEvery_ > 0 && comm.getRank() == 0)
     series_ = std::make_unique<output::PvdSeries>(
         (fs::path(directory_) / (params.get<std::string>("VTK Name") + ".pvd")).string());

@@ -11,17 +11,17 @@ Discretization discretize(const Network& global, const Teuchos::ParameterList& e
                           const std::string& scenePath, const EffectRegistry& registry,
                           const Teuchos::ParameterList& distribution) {
   Discretization result;
-  const auto plan = registry.plan(effects, global, comm, directory, scenePath, &result.warnings);
+  NetworkInfo info = describe(global);
+  const auto plan = registry.plan(effects, info, comm, directory, scenePath, &result.warnings);
   std::vector<const Stencil*> stencils;
   for (const auto& effect : plan)
     if (effect.stencil.arity > 0) stencils.push_back(&effect.stencil);
   result.network = std::make_shared<const DistributedNetwork>(
-      global, comm, stencils, partitionNetwork(global, distribution, comm));
+      global, std::move(info), comm, stencils, partitionNetwork(global, distribution, comm));
   JacobianGraph graph = buildJacobianGraph(*result.network);
-  auto built =
-      EffectRegistry::build(plan, global, *result.network, graph, directory, &result.warnings);
+  auto built = EffectRegistry::build(plan, *result.network, graph, directory, &result.warnings);
   result.problem =
-      Teuchos::rcp(new StepProblem(result.network, global, std::move(graph), std::move(built)));
+      Teuchos::rcp(new StepProblem(result.network, std::move(graph), std::move(built)));
   return result;
 }
 

@@ -25,12 +25,12 @@ DofView changedColumn(Vector& v) {
 }
 }  // namespace
 
-StepProblem::StepProblem(std::shared_ptr<const DistributedNetwork> shared, const Network& global,
-                         JacobianGraph graph, std::vector<std::unique_ptr<Effect>> effects)
+StepProblem::StepProblem(std::shared_ptr<const DistributedNetwork> shared, JacobianGraph graph,
+                         std::vector<std::unique_ptr<Effect>> effects)
     : network_(std::move(shared)),
       graph_(std::move(graph)),
       columns_(graph_.graph->getLocalGraphDevice().entries),
-      masses_(network_->ownedNodeValues(global.masses, "hooke::masses")),
+      masses_(toDevice<ScalarView>(network_->masses(), "hooke::masses")),
       effects_(std::move(effects)),
       predictor_(Teuchos::rcp(new Vector(network_->dofMap()))),
       overlap_(Teuchos::rcp(new Vector(network_->overlapDofMap()))),
@@ -39,7 +39,7 @@ StepProblem::StepProblem(std::shared_ptr<const DistributedNetwork> shared, const
       magnitude_("hooke::magnitude", network_->numOwnedNodes()),
       space_(Thyra::createVectorSpace<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>(
           network_->dofMap())) {
-  planar_ = global.dimension == 2;
+  planar_ = network_->info().dimension == 2;
   MEB::InArgsSetup<double> inArgs;
   inArgs.setModelEvalDescription(description());
   inArgs.setSupports(MEB::IN_ARG_x);
@@ -55,19 +55,37 @@ StepProblem::StepProblem(std::shared_ptr<const DistributedNetwork> shared, const
   conservative_ = agreed[0] == 1;
   smooth_ = agreed[1] == 1;
 
-  std::vector<char> pinned(global.numNodes(), 0);
+  // Each rank marks the pins of the nodes it owns; the ghosts' come from their owners, who alone
+  // may know them (a Box is looked at by each owner).
+  const LocalOrdinal numOwned = network_->numOwnedNodes();
+  pinnedFlags_.assign(numOwned, 0.0);
   for (const auto& effect : effects_)
-    for (auto node : effect->pinnedNodes()) pinned[node] = 1;
-  for (char p : pinned) numPinnedGlobal_ += p;
-  pinnedFlags_.assign(pinned.begin(), pinned.end());
+    for (auto node : effect->pinnedNodes())
+      if (const LocalOrdinal k = network_->ownedIndex(node); k >= 0) pinnedFlags_[k] = 1.0;
+  long long pinnedHere = 0;
+  Vector ownedPins(network_->dofMap()), overlapPins(network_->overlapDofMap());
+  {
+    const auto view = ownedPins.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (LocalOrdinal k = 0; k < numOwned; ++k) {
+      for (int a = 0; a < kDim; ++a) view(kDim * k + a, 0) = pinnedFlags_[k];
+      pinnedHere += pinnedFlags_[k] > 0;
+    }
+  }
+  Teuchos::reduceAll(*network_->comm(), Teuchos::REDUCE_SUM, pinnedHere,
+                     Teuchos::outArg(numPinnedGlobal_));
+  overlapPins.doImport(ownedPins, *network_->overlapImport(), Tpetra::INSERT);
   const auto& overlap = network_->overlapNodes();
+  const auto& initial = network_->positions();
   std::vector<LocalOrdinal> mine;
-  for (size_t n = 0; n < overlap.size(); ++n)
-    if (pinned[overlap[n]]) mine.push_back(static_cast<LocalOrdinal>(n));
   std::vector<double> where;
-  for (const auto n : mine)
-    where.insert(where.end(), global.positions.begin() + 3 * overlap[n],
-                 global.positions.begin() + 3 * overlap[n] + 3);
+  {
+    const auto view = overlapPins.getLocalViewHost(Tpetra::Access::ReadOnly);
+    for (size_t n = 0; n < overlap.size(); ++n)
+      if (view(kDim * n, 0) > 0) {
+        mine.push_back(static_cast<LocalOrdinal>(n));
+        where.insert(where.end(), initial.begin() + kDim * n, initial.begin() + kDim * n + kDim);
+      }
+  }
   pinnedOverlap_ = toDevice<OrdinalView>(mine, "hooke::pinnedOverlap");
   pinnedPositions_ = toDevice<DofView>(where, "hooke::pinnedPositions");
   isPinned_ = Kokkos::View<bool*, DeviceType>("hooke::isPinned", overlap.size());

@@ -286,11 +286,11 @@ void Simulation::writeFrame() {
 }
 
 void Simulation::checkpoint() {
-  checkpoints_.write(*output_, scene_.network, state_, *integrator_, controller_.get());
+  checkpoints_.write(*output_, network_->info(), state_, *integrator_, controller_.get());
 }
 
 void Simulation::restart(const std::string& file) {
-  checkpoints_.read(file, *output_, scene_.network, state_, *integrator_, controller_.get());
+  checkpoints_.read(file, *output_, network_->info(), state_, *integrator_, controller_.get());
   output_->resume(state_);
   summary_.restartStep = state_.step;
   summary_.initial = invariants();

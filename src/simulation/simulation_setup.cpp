@@ -55,10 +55,16 @@ PartitionReport partitionReport(const DistributedNetwork& network) {
   return report;
 }
 
+/// The owned entries of v from `values`, which lists the owned nodes first, 3 values a node.
+void fillOwned(Vector& v, const std::vector<double>& values) {
+  const auto view = v.getLocalViewHost(Tpetra::Access::OverwriteAll);
+  for (size_t i = 0; i < view.extent(0); ++i) view(i, 0) = values[i];
+}
+
 }  // namespace
 
 Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm)
-    : scene_(scene), checkpoints_(*scene.params) {
+    : checkpoints_(*scene.params) {
   Kokkos::Timer timer;
   const auto& params = *scene.params;
   const auto& sceneParams = params.sublist("Scene");
@@ -79,9 +85,7 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm)
     Teuchos::RCP<MultiVector> modes;
     if (usesMueLu(linear)) {
       Vector x0(network_->dofMap());
-      Kokkos::deep_copy(
-          Kokkos::subview(x0.getLocalViewDevice(Tpetra::Access::OverwriteAll), Kokkos::ALL(), 0),
-          network_->ownedDofValues(scene.network.positions, "hooke::x0"));
+      fillOwned(x0, network_->positions());
       modes = rigidBodyModes(x0);
     }
     problem_->setLinearSolverFactory(buildLinearSolverFactory(linear, *comm, modes));
@@ -116,11 +120,11 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm)
                                "Method (Backward Euler, BDF2)");
     controller_ = std::make_unique<StepController>(time.sublist("Adaptive"), dt_);
   }
-  const double size = scene.network.lengthScale();
-  errorScale_ = size > 0 ? size : std::max(1.0, scene.network.positionScale());
+  const NetworkInfo& info = network_->info();
+  errorScale_ = info.lengthScale > 0 ? info.lengthScale : std::max(1.0, info.positionScale);
   try {
     newton_ = std::make_unique<NewtonSolver>(problem_, params.sublist("Nonlinear Solver"), linear,
-                                             scene.network.linkLengthScale());
+                                             info.linkLengthScale);
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
@@ -133,14 +137,8 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm)
   }
   state_.positions = Teuchos::rcp(new Vector(network_->dofMap()));
   state_.velocities = Teuchos::rcp(new Vector(network_->dofMap()));
-  Kokkos::deep_copy(
-      Kokkos::subview(state_.positions->getLocalViewDevice(Tpetra::Access::OverwriteAll),
-                      Kokkos::ALL(), 0),
-      network_->ownedDofValues(scene.network.positions, "hooke::x0"));
-  Kokkos::deep_copy(
-      Kokkos::subview(state_.velocities->getLocalViewDevice(Tpetra::Access::OverwriteAll),
-                      Kokkos::ALL(), 0),
-      network_->ownedDofValues(scene.network.velocities, "hooke::u0"));
+  fillOwned(*state_.positions, network_->positions());
+  fillOwned(*state_.velocities, network_->velocities());
   // A pinned node does not move, whatever velocity its file gives it; the initial invariants
   // are then those of the motion simulated.
   problem_->zeroPinned(*state_.velocities);
@@ -149,7 +147,7 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm)
   iterate_ = Teuchos::rcp(new Vector(network_->dofMap()));
   force_ = Teuchos::rcp(new Vector(network_->dofMap()));
   error_ = Teuchos::rcp(new Vector(network_->dofMap()));
-  masses_ = network_->ownedNodeValues(scene.network.masses, "hooke::masses");
+  masses_ = problem_->masses();
   if (integrator_->isExplicit()) {
     // Ten digits in the message: enough to tell a Time Step from a limit just below it.
     summary_.stabilityLimit = integrator_->stabilityLimit(state_);
@@ -181,8 +179,8 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm)
   summary_.ranks = comm->getSize();
   summary_.threads = ExecutionSpace::concurrency();
   summary_.executionSpace = ExecutionSpace::name();
-  summary_.nodes = scene.network.numNodes();
-  summary_.links = scene.network.numLinks();
+  summary_.nodes = info.numNodes;
+  summary_.links = info.numLinks;
   summary_.partition = partitionReport(*network_);
   summary_.pinned = problem_->numPinned();
   summary_.initial = invariants();

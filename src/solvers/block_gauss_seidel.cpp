@@ -21,6 +21,18 @@ inline void multiply(const double* B, const double* in, double* out) {
   for (int a = 0; a < kDim; ++a)
     out[a] = B[kDim * a] * in[0] + B[kDim * a + 1] * in[1] + B[kDim * a + 2] * in[2];
 }
+
+/// The sums (U x)_j of the rows j left of a node gain its terms, given its x_k: U = L^T, so its
+/// blocks left of the diagonal (blocks[9 e], columns[e] for e in [first, last)), transposed,
+/// carry x_k to those rows. Both backward passes go up the nodes this way.
+inline void scatterTransposed(const double* blocks, const LocalOrdinal* columns, LocalOrdinal first,
+                              LocalOrdinal last, const double* xk, double* sum) {
+  for (LocalOrdinal e = first; e < last; ++e) {
+    const double* w = blocks + kBlock * static_cast<size_t>(e);
+    double* sj = sum + columns[e];
+    for (int c = 0; c < kDim; ++c) sj[c] += w[c] * xk[0] + w[3 + c] * xk[1] + w[6 + c] * xk[2];
+  }
+}
 }  // namespace
 
 BlockGaussSeidel::BlockGaussSeidel(Teuchos::RCP<const Matrix> matrix) : matrix_(std::move(matrix)) {
@@ -36,14 +48,19 @@ BlockGaussSeidel::BlockGaussSeidel(Teuchos::RCP<const Matrix> matrix) : matrix_(
   const auto columns = local.graph.entries;
   const LocalOrdinal numRows = local.numRows();
   if (numRows % kDim != 0) fail(std::to_string(numRows) + " rows on a rank");
-  if (!matrix_->getRowMap()->isSameAs(*matrix_->getDomainMap())) fail("row and domain maps differ");
+  const auto& rowMap = *matrix_->getRowMap();
+  if (!rowMap.isSameAs(*matrix_->getDomainMap())) fail("row and domain maps differ");
+  const auto& columnMap = *matrix_->getColMap();
+  for (LocalOrdinal i = 0; i < numRows; ++i)
+    if (columnMap.getGlobalElement(i) != rowMap.getGlobalElement(i))
+      fail("the column map does not begin with the rows, in their order");
   nodes_ = numRows / kDim;
   diagonal_ = HostOrdinals("hooke::BlockGaussSeidel::diagonal", nodes_);
   lowerStart_ = HostOrdinals("hooke::BlockGaussSeidel::lowerStart", nodes_ + 1);
   ghostFirst_ = HostOrdinals("hooke::BlockGaussSeidel::ghostFirst", nodes_);
   ghostStart_ = HostOrdinals("hooke::BlockGaussSeidel::ghostStart", nodes_ + 1);
-  // The owned dofs come first in the column map, in row order: a column below numRows is the
-  // row of the same local index, and the ghost columns (left out) come after them.
+  // The owned dofs come first in the column map, in row order (checked above): a column below
+  // numRows is the row of the same local index, and the ghost columns come after them.
   for (LocalOrdinal k = 0; k < nodes_; ++k) {
     const auto start = rows(kDim * k);
     const auto length = rows(kDim * k + 1) - start;
@@ -166,21 +183,14 @@ void BlockGaussSeidel::forward(const double* b, const double* t, const double* g
 }
 
 void BlockGaussSeidel::backward(const double* v, double* t) const {
-  const double* blocks = lower_.data();
-  const LocalOrdinal* columns = lowerColumn_.data();
   double* sum = scatter_.data();
   std::fill(scatter_.begin(), scatter_.end(), 0.0);
   for (LocalOrdinal k = nodes_ - 1; k >= 0; --k) {
     const double s[kDim] = {v[kDim * k] - sum[kDim * k], v[kDim * k + 1] - sum[kDim * k + 1],
                             v[kDim * k + 2] - sum[kDim * k + 2]};
-    double* tk = t + kDim * k;
-    multiply(&inverse_(kBlock * static_cast<size_t>(k)), s, tk);
-    // U = L^T: L's blocks of row k, transposed, carry t_k to the rows left of k.
-    for (LocalOrdinal e = lowerStart_(k); e < lowerStart_(k + 1); ++e) {
-      const double* w = blocks + kBlock * static_cast<size_t>(e);
-      double* sj = sum + columns[e];
-      for (int c = 0; c < kDim; ++c) sj[c] += w[c] * tk[0] + w[3 + c] * tk[1] + w[6 + c] * tk[2];
-    }
+    multiply(&inverse_(kBlock * static_cast<size_t>(k)), s, t + kDim * k);
+    scatterTransposed(lower_.data(), lowerColumn_.data(), lowerStart_(k), lowerStart_(k + 1),
+                      t + kDim * k, sum);
   }
 }
 
@@ -188,20 +198,14 @@ void BlockGaussSeidel::sweep(const double* b, double* z) const {
   forward(b, nullptr, nullptr, z);  // (D + L) y = b, y kept in z
   // Backward: (D + U) z = D y, that is z_k = y_k - D_k^-1 (U z)_k (one product with D less
   // than backward(D y)).
-  const double* blocks = lower_.data();
-  const LocalOrdinal* columns = lowerColumn_.data();
-  double* t = scatter_.data();
+  double* sum = scatter_.data();
   std::fill(scatter_.begin(), scatter_.end(), 0.0);
   for (LocalOrdinal k = nodes_ - 1; k >= 0; --k) {
     double correction[kDim];
-    multiply(&inverse_(kBlock * static_cast<size_t>(k)), t + kDim * k, correction);
-    double* zk = z + kDim * k;
-    for (int a = 0; a < kDim; ++a) zk[a] -= correction[a];
-    for (LocalOrdinal e = lowerStart_(k); e < lowerStart_(k + 1); ++e) {
-      const double* v = blocks + kBlock * static_cast<size_t>(e);
-      double* tj = t + columns[e];
-      for (int c = 0; c < kDim; ++c) tj[c] += v[c] * zk[0] + v[3 + c] * zk[1] + v[6 + c] * zk[2];
-    }
+    multiply(&inverse_(kBlock * static_cast<size_t>(k)), sum + kDim * k, correction);
+    for (int a = 0; a < kDim; ++a) z[kDim * k + a] -= correction[a];
+    scatterTransposed(lower_.data(), lowerColumn_.data(), lowerStart_(k), lowerStart_(k + 1),
+                      z + kDim * k, sum);
   }
 }
 

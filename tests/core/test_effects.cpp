@@ -654,9 +654,9 @@ TEST(Dimension, IsPartOfTheCheckpointsNetworkFingerprint) {
   network.linkNodes = {0, 1};
   network.stiffness = {10};
   network.restLength = {1};
-  const auto spatial = networkFingerprint(network);
+  const auto spatial = network.fingerprint();
   network.dimension = 2;
-  EXPECT_NE(networkFingerprint(network), spatial);
+  EXPECT_NE(network.fingerprint(), spatial);
 }
 
 }  // namespace

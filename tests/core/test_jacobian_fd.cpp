@@ -35,13 +35,13 @@ class Perpendicularity final : public Effect {
       : layout_(buildStencilLayout(context.localStencil, context.graph)),
         numOwned_(context.local.numOwnedNodes()) {}
 
-  /// Every pair of link neighbours of every third node: (i, j, k) with j in the middle.
-  static EffectRegistration registration() {
+  /// Every pair of link neighbours of every third node of `net`: (i, j, k) with j in the
+  /// middle (a stencil hook sees no links, so the test hands them over).
+  static EffectRegistration registration(const Network& net) {
     EffectRegistration r{
         "Perpendicularity", "test only", [] { return Teuchos::rcp(new Teuchos::ParameterList); },
         [](const EffectContext& c) { return std::make_unique<Perpendicularity>(c); }};
-    r.stencil = [](const EffectInput& input) {
-      const auto& net = input.global;
+    r.stencil = [&net](const EffectInput&) {
       std::vector<std::vector<std::int64_t>> neighbours(net.numNodes());
       for (std::int64_t l = 0; l < net.numLinks(); ++l) {
         neighbours[net.linkNodes[2 * l]].push_back(net.linkNodes[2 * l + 1]);
@@ -228,7 +228,7 @@ TEST_P(JacobianFiniteDifferences, RandomNetworkWithCompressedSprings) {
   ASSERT_GT(compressed, global.numLinks() / 4);
 
   EffectRegistry registry = EffectRegistry::builtIn();
-  registry.add(Perpendicularity::registration());
+  registry.add(Perpendicularity::registration(global));
   Teuchos::ParameterList effects = scene.params->sublist("Scene").sublist("Effects");
   if (GetParam().triplets) effects.sublist("Perpendicularity");
   const Discretization discretization =

@@ -67,8 +67,9 @@ class Effect {
   /// Dissipative effects have none and return 0.
   virtual double energy(const ConstDofView& positions, double time) const = 0;
 
-  /// Global indices of the nodes this effect holds fixed (Pinned Nodes); the step problem
-  /// removes them from the unknowns.
+  /// Global indices of the nodes this effect holds fixed (Pinned Nodes), at least every one this
+  /// rank owns (others' may be there or not); the step problem removes them from the unknowns
+  /// and learns the ghosts' pins from their owners.
   virtual std::vector<std::int64_t> pinnedNodes() const { return {}; }
 
   /// False when the tangent it adds is not symmetric (exact dashpots): CG cannot solve with it.

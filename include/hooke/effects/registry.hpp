@@ -28,7 +28,7 @@ struct JacobianGraph;
 
 /// What an effect's stencil hook may use: the scene's data, before the network is distributed.
 struct EffectInput {
-  const Network& global;
+  const NetworkInfo& network;            ///< the whole network's sizes, structures and groups
   const Teuchos::ParameterList& params;  ///< its validated sublist of Scene/Effects
   std::string directory;                 ///< the scene's folder: effect files are relative to it
   std::string origin;                    ///< "scene.xml: Scene/Effects/<name>", for messages
@@ -106,14 +106,13 @@ class EffectRegistry {
   /// Springs when the network has links, then each effect `effects` names, in its order, each
   /// with its stencil. The effects' files' warnings go to `warnings` (rank 0's list holds them
   /// all); `effects` must outlive the plan.
-  std::vector<PlannedEffect> plan(const Teuchos::ParameterList& effects, const Network& global,
+  std::vector<PlannedEffect> plan(const Teuchos::ParameterList& effects, const NetworkInfo& network,
                                   Teuchos::RCP<const Comm> comm, const std::string& directory,
                                   const std::string& scenePath,
                                   std::vector<std::string>* warnings) const;
 
   /// The planned effects, on the network distributed with their stencils and its graph.
   static std::vector<std::unique_ptr<Effect>> build(const std::vector<PlannedEffect>& plan,
-                                                    const Network& global,
                                                     const DistributedNetwork& local,
                                                     const JacobianGraph& graph,
                                                     const std::string& directory,

@@ -7,7 +7,7 @@ namespace hooke {
 
 class Springs final : public Effect {
  public:
-  Springs(const Network& global, const DistributedNetwork& local);
+  explicit Springs(const DistributedNetwork& local);
   static EffectRegistration registration();
 
   std::string name() const override { return "Springs"; }

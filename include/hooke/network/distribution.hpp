@@ -34,15 +34,18 @@ namespace hooke {
 
 class DistributedNetwork {
  public:
-  /// Every rank passes the same global network and stencils (the effects' groups beyond the
-  /// links); each keeps only what it needs from them.
-  DistributedNetwork(const Network& global, Teuchos::RCP<const Comm> comm,
+  /// Every rank passes the same global network (`info` its description) and stencils (the
+  /// effects' groups beyond the links); each keeps only what it needs from them, so that the
+  /// global network can be let go once the run is built.
+  DistributedNetwork(const Network& global, NetworkInfo info, Teuchos::RCP<const Comm> comm,
                      const std::vector<const Stencil*>& stencils, NodePartition partition);
   /// Contiguous blocks of global index.
   DistributedNetwork(const Network& global, Teuchos::RCP<const Comm> comm,
                      const std::vector<const Stencil*>& stencils = {});
 
   Teuchos::RCP<const Comm> comm() const { return comm_; }
+  /// The whole network's sizes, structures, groups and scales.
+  const NetworkInfo& info() const { return info_; }
 
   /// Owned degrees of freedom, gid = 3 * node + component: the row, domain and range map.
   Teuchos::RCP<const Map> dofMap() const { return dofMap_; }
@@ -54,7 +57,7 @@ class DistributedNetwork {
   LocalOrdinal numOwnedNodes() const { return numOwned_; }
 
   /// The local index of a global node if this rank owns it, else -1.
-  LocalOrdinal ownedIndex(std::int64_t node) const { return localOwned_[node]; }
+  LocalOrdinal ownedIndex(std::int64_t node) const;
 
   /// How the nodes were shared out, with this rank's cut links (those with a ghost end).
   const NodePartition& partition() const { return partition_; }
@@ -78,9 +81,15 @@ class DistributedNetwork {
     OrdinalView start, entries, other;
   };
   const Incidence& incidence() const { return incidence_; }
-  /// A per-link property of the global network, one value per incidence entry (each link twice,
-  /// once for each owned end): gathers read it in order instead of jumping to the link.
-  ScalarView incidenceValues(const std::vector<double>& global, const char* label) const;
+  /// A per-link property, one value per local link, as one value per incidence entry (each
+  /// link twice, once for each owned end): gathers read it in order instead of jumping to the
+  /// link.
+  ScalarView incidenceValues(const std::vector<double>& perLink, const char* label) const;
+  /// The local links' values of a property given for every link of the network.
+  std::vector<double> localLinkValues(const std::vector<double>& global) const;
+  /// The local links' stiffnesses and rest lengths.
+  const std::vector<double>& linkStiffness() const { return linkStiffness_; }
+  const std::vector<double>& linkRestLength() const { return linkRestLength_; }
 
   /// A stencil's groups as this rank evaluates them: every group that touches an owned node.
   struct LocalStencil {
@@ -97,25 +106,25 @@ class DistributedNetwork {
   /// One per stencil passed to the constructor, in its order.
   const std::vector<LocalStencil>& stencils() const { return stencils_; }
 
-  /// A per-node property (one value a node) restricted to the owned nodes, on the device.
-  ScalarView ownedNodeValues(const std::vector<double>& global, const char* label) const;
-  /// A per-dof property (3 values a node) restricted to the owned nodes, on the device.
-  DofView ownedDofValues(const std::vector<double>& global, const char* label) const;
+  /// The initial positions of the overlap nodes (3 values a node, owned nodes first).
+  const std::vector<double>& positions() const { return positions_; }
+  /// The owned nodes' initial velocities (3 values a node) and masses.
+  const std::vector<double>& velocities() const { return velocities_; }
+  const std::vector<double>& masses() const { return masses_; }
 
  private:
   Teuchos::RCP<const Comm> comm_;
+  NetworkInfo info_;
   Teuchos::RCP<const Map> dofMap_, overlapDofMap_;
   Teuchos::RCP<const Import> overlapImport_;
-  GlobalOrdinal numGlobalNodes_ = 0;
-  std::int64_t numGlobalLinks_ = 0;
   LocalOrdinal numOwned_ = 0;
   NodePartition partition_;
   long long numCutLinks_ = 0;
-  /// Per global node, its local index here, or -1.
-  std::vector<LocalOrdinal> localOwned_;
   std::vector<GlobalOrdinal> overlapNodes_;
   std::vector<std::int64_t> globalLinks_;
   std::vector<LocalOrdinal> linkNodesHost_;
+  std::vector<double> linkStiffness_, linkRestLength_;
+  std::vector<double> positions_, velocities_, masses_;
   Incidence incidence_;
   std::vector<LocalStencil> stencils_;
 

@@ -70,10 +70,34 @@ struct Network {
   /// else 1: the local length Newton's update test measures a node near the origin against.
   double linkLengthScale() const;
 
+  /// Of what a run's state belongs to: the links, stiffnesses, rest lengths, masses and a
+  /// planar dimension (a checkpoint is refused by another network).
+  std::uint64_t fingerprint() const;
+
   /// Throws InputError (naming `origin`) if sizes disagree, a value is not finite, a mass is not
   /// positive, a link index is out of range, a link joins a node to itself, S or R0 is negative,
   /// or the structures do not tile the structure nodes.
   void check(const std::string& origin) const;
 };
+
+/// What every rank knows of the whole network once each holds only its part of the arrays:
+/// sizes, structures, named groups, and the scales and fingerprint computed from the whole.
+struct NetworkInfo {
+  std::int64_t numNodes = 0;
+  std::int64_t numLinks = 0;
+  std::int64_t numMassivePoints = 0;
+  int dimension = 3;
+  std::vector<Structure> structures;
+  std::map<std::string, std::vector<std::int64_t>> nodeGroups;
+  Network::Bounds bounds;
+  double lengthScale = 0;      ///< Network::lengthScale
+  double positionScale = 0;    ///< Network::positionScale
+  double linkLengthScale = 1;  ///< Network::linkLengthScale
+  std::uint64_t fingerprint = 0;
+
+  std::int64_t numStructureNodes() const { return numNodes - numMassivePoints; }
+};
+
+NetworkInfo describe(const Network& network);
 
 }  // namespace hooke

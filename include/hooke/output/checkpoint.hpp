@@ -19,10 +19,10 @@ namespace hooke {
 /// The `Checkpoint` sublist: every key with its default, validator and documentation.
 Teuchos::RCP<const Teuchos::ParameterList> validCheckpointParameters();
 
-struct Network;
+struct NetworkInfo;
 
 struct CheckpointData {
-  /// of the network: nodes, links, stiffness, rest lengths, masses, and a planar dimension
+  /// of the network (Network::fingerprint)
   std::uint64_t fingerprint = 0;
   long step = 0;
   double time = 0;
@@ -32,12 +32,9 @@ struct CheckpointData {
   std::vector<std::vector<double>> vectors;  ///< positions, velocities, integrator history
 };
 
-/// A fingerprint of the network a checkpoint belongs to.
-std::uint64_t networkFingerprint(const Network& network);
-
 void writeCheckpoint(const std::string& path, const CheckpointData& data);
 /// Throws InputError naming the file when it is truncated, corrupt, of another version, or
 /// does not belong to `network`.
-CheckpointData readCheckpoint(const std::string& path, const Network& network);
+CheckpointData readCheckpoint(const std::string& path, const NetworkInfo& network);
 
 }  // namespace hooke

@@ -30,12 +30,12 @@ class RunCheckpoints {
 
   /// Writes the checkpoint of `state`, with `integrator`'s history and the next step of
   /// `controller` (null: fixed steps).
-  void write(const RunOutput& output, const Network& global, const State& state,
+  void write(const RunOutput& output, const NetworkInfo& network, const State& state,
              const Integrator& integrator, const StepController* controller);
   /// Reads `path` (on rank 0) into `state`, `integrator`'s history and `controller`. Throws
   /// InputError naming the file when it is not a checkpoint of this network and integrator.
-  void read(const std::string& path, const RunOutput& output, const Network& global, State& state,
-            Integrator& integrator, StepController* controller) const;
+  void read(const std::string& path, const RunOutput& output, const NetworkInfo& network,
+            State& state, Integrator& integrator, StepController* controller) const;
 
  private:
   int every_ = 0;

@@ -30,16 +30,16 @@ class RunOutput {
  public:
   /// Checks every output name (output/output_paths.hpp) against each other, the checkpoint's
   /// and the run's `inputs`, creates the folders and locks Output/Directory, before any work
-  /// is done; throws InputError naming the key. `pinned`: 1 for each pinned node (global
-  /// order), shown as point data.
+  /// is done; throws InputError naming the key. `pinned`: 1 for each pinned owned node, shown
+  /// as point data.
   RunOutput(const Teuchos::ParameterList& params, const std::string& checkpointName,
             const std::vector<std::string>& inputs, const Network& global,
-            const DistributedNetwork& local, std::vector<double> pinned);
-  /// A run output refers to the global network (its links, for each frame's tensions), which
-  /// must outlive it: a temporary would not.
+            const DistributedNetwork& local, const std::vector<double>& pinned);
+  /// A run output refers to rank 0's global network (its links, for each frame's tensions),
+  /// which must outlive it there: a temporary would not. The other ranks' may be let go.
   RunOutput(const Teuchos::ParameterList& params, const std::string& checkpointName,
             const std::vector<std::string>& inputs, Network&& global,
-            const DistributedNetwork& local, std::vector<double> pinned) = delete;
+            const DistributedNetwork& local, const std::vector<double>& pinned) = delete;
   ~RunOutput();
 
   /// The progress line of `Progress Every` (rank 0 only); `done`: the fraction of the run's

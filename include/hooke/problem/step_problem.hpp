@@ -37,11 +37,11 @@ struct StepData {
 
 class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
  public:
-  /// Pinned nodes (from the effects that pin) are held at their positions in `global`. The
-  /// graph is built from `network` (buildJacobianGraph), which the effects were built on; the
-  /// problem shares it, so it lives as long as the problem does.
-  StepProblem(std::shared_ptr<const DistributedNetwork> network, const Network& global,
-              JacobianGraph graph, std::vector<std::unique_ptr<Effect>> effects);
+  /// Pinned nodes (from the effects that pin) are held at their initial positions. The graph is
+  /// built from `network` (buildJacobianGraph), which the effects were built on; the problem
+  /// shares it, so it lives as long as the problem does.
+  StepProblem(std::shared_ptr<const DistributedNetwork> network, JacobianGraph graph,
+              std::vector<std::unique_ptr<Effect>> effects);
 
   /// The step's predictor Z, velocity origin Y and coefficients.
   void setStep(const Vector& predictor, const Vector& velocityOrigin, const StepData& data);
@@ -77,7 +77,7 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
   Stiffening stiffening(const Vector& before, const Vector& after) const;
   /// The mass of every owned node.
   const ScalarView& masses() const { return masses_; }
-  /// 1 for each pinned node, 0 for a free one, in global node order (every rank).
+  /// 1 for each pinned owned node, 0 for a free one, in the owned nodes' order.
   const std::vector<double>& pinnedFlags() const { return pinnedFlags_; }
 
   /// A new matrix on the shared graph.

@@ -22,9 +22,11 @@ using StepObserver = std::function<void(const StepRecord&)>;
 
 class Simulation {
  public:
-  /// Everything that can fail on bad input fails here, before any output is written.
+  /// Everything that can fail on bad input fails here, before any output is written. Each rank
+  /// keeps its part of the scene's network; rank 0's outputs go on referring to the whole of
+  /// it, which must outlive the simulation there (a temporary would not), while the other
+  /// ranks may let theirs go once the simulation is built.
   Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm);
-  /// A simulation refers to its scene, which must outlive it: a temporary would not.
   Simulation(Scene&& scene, Teuchos::RCP<const Comm> comm) = delete;
   ~Simulation();
 
@@ -80,7 +82,6 @@ class Simulation {
   /// The final state and the summary of a run that ends here with `status`.
   void writeOutputs(const std::string& status);
 
-  const Scene& scene_;
   std::shared_ptr<const DistributedNetwork> network_;
   Teuchos::RCP<StepProblem> problem_;
   std::unique_ptr<Integrator> integrator_;

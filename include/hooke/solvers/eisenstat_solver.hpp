@@ -105,8 +105,12 @@ class EisenstatSolve : public Thyra::LinearOpWithSolveBase<Scalar> {
     const auto b = Extract::getConstTpetraMultiVector(Teuchos::rcpFromRef(B));
     const auto x = Extract::getTpetraMultiVector(Teuchos::rcpFromPtr(X));
     const size_t columns = b->getNumVectors();
-    MultiVector r(b->getMap(), columns, false), bHat(b->getMap(), columns, false),
-        y(b->getMap(), columns, false);
+    if (work_.size() != 3 || work_[0]->getNumVectors() != columns) {
+      work_.clear();
+      for (int v = 0; v < 3; ++v)
+        work_.push_back(Teuchos::rcp(new MultiVector(b->getMap(), columns, false)));
+    }
+    MultiVector &r = *work_[0], &bHat = *work_[1], &y = *work_[2];
     std::vector<double> norms(columns), scale(columns);
     const auto residual = [&](bool start) {  // r = b - A x, and the largest ||r_j|| / scale_j
       if (start) x->normInf(norms);
@@ -194,6 +198,9 @@ class EisenstatSolve : public Thyra::LinearOpWithSolveBase<Scalar> {
   Teuchos::RCP<const Thyra::LinearOpBase<Scalar>> transformed_;
   Teuchos::RCP<const Thyra::PreconditionerBase<Scalar>> diagonal_;
   Teuchos::RCP<Thyra::LinearOpWithSolveBase<Scalar>> inner_;
+  /// r, the transformed right-hand side and y, kept from solve to solve as the sweep keeps its
+  /// own vectors.
+  mutable std::vector<Teuchos::RCP<MultiVector>> work_;
 };
 
 /// Wraps the Belos factory Stratimikos built (without a preconditioner of its own).
