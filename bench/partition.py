@@ -62,41 +62,46 @@ def memory_run(hooke, ranks, scene, out):
 def memory_table(runs, baseline):
     """Per-rank memory against ranks, and what it says of a 1e9-link network on 64 machines.
     `baseline`: the peak of a run of 8 nodes, what the process takes before any network."""
-    p = np.array([r["ranks"] for r in runs], float)
-    peak = np.array([max(r["rss"]) for r in runs], float)
-    # peak = R + D / P: R what every rank holds whatever P (libraries, and today the whole
-    # network, read on every rank), D what is shared out.
-    A = np.stack([np.ones_like(p), 1 / p], 1)
-    (R, D), *_ = np.linalg.lstsq(A, peak, rcond=None)
+    # Every rank's peak = R + D / P + N on rank 0: R what every rank holds whatever P
+    # (libraries and buffers), D what is shared out, N the whole network, which rank 0 reads
+    # and deals out (network/network_part.hpp) and keeps for the outputs.
+    rows, peaks = [], []
+    for r in runs:
+        for rank, rss in enumerate(r["rss"]):
+            rows.append([1.0, 1.0 / r["ranks"], 1.0 if rank == 0 else 0.0])
+            peaks.append(rss)
+    (R, D, N), *_ = np.linalg.lstsq(np.array(rows), np.array(peaks, float), rcond=None)
     R = max(R - baseline, 0.0)
     links, nodes = runs[0]["links"], runs[0]["nodes"]
-    lines = ["| ranks | peak RSS per rank (MiB, largest) | smallest | ghosts per rank (largest) "
-             "| halo per CG iteration per rank |",
-             "| --- | --- | --- | --- | --- |"]
+    lines = ["| ranks | peak RSS of rank 0 (MiB) | of the others (largest) | smallest "
+             "| ghosts per rank (largest) | halo per CG iteration per rank |",
+             "| --- | --- | --- | --- | --- | --- |"]
     for r in runs:
         ghosts = max(x["ghosts"] for x in r["partition"]["ranks"])
-        lines.append(f"| {r['ranks']} | {max(r['rss']) / 2**20:.0f} | {min(r['rss']) / 2**20:.0f} "
-                     f"| {ghosts} | {ghosts * 24 / 1024:.0f} kB |")
+        others = f"{max(r['rss'][1:]) / 2**20:.0f}" if r["ranks"] > 1 else "–"
+        lines.append(f"| {r['ranks']} | {r['rss'][0] / 2**20:.0f} | {others} | "
+                     f"{min(r['rss']) / 2**20:.0f} | {ghosts} | {ghosts * 24 / 1024:.0f} kB |")
     # The halo of a box of m nodes in a lattice: c m^(2/3) ghosts, c from the largest run.
     last = runs[-1]
     m = nodes / last["ranks"]
     c = max(x["ghosts"] for x in last["partition"]["ranks"]) / m ** (2 / 3)
     big_links, machines = 1e9, 64
     big_nodes = big_links * nodes / links
-    lines += ["", f"Fit over these runs: peak per rank = {baseline / 2**20:.0f} MiB (a run of 8 "
-              f"nodes: libraries and buffers) + {R / 2**20:.0f} MiB + {D / 2**20:.0f} MiB / ranks, "
-              f"that is {R / links:.0f} bytes per link on every rank and {D / links:.0f} bytes per "
-              f"link shared out ({links} links)."]
+    lines += ["", f"Fit over every rank of these runs: peak per rank = {baseline / 2**20:.0f} MiB "
+              f"(a run of 8 nodes: libraries and buffers) + {R / 2**20:.0f} MiB + "
+              f"{D / 2**20:.0f} MiB / ranks, and on rank 0 {N / 2**20:.0f} MiB more: "
+              f"{R / links:.0f} bytes per link on every rank, {D / links:.0f} bytes per link "
+              f"shared out and {N / links:.0f} bytes per link on rank 0 alone ({links} links)."]
     for ranks in (machines, machines * 32):
         per = D / links * big_links / ranks
         halo = c * (big_nodes / ranks) ** (2 / 3)
         lines.append(
             f"A network of 1e9 links ({big_nodes:.2g} nodes, this lattice's links per node) on "
             f"{ranks} ranks ({machines} machines{'' if ranks == machines else ', 32 ranks each'}): "
-            f"{per / 2**30:.1f} GiB a rank of shared-out data, a halo of {halo:.2g} nodes "
-            f"({halo * 24 / 2**20:.1f} MiB a CG iteration a rank, one Import per SpMV); but "
-            f"also {R / links * big_links / 2**30:.0f} GiB a rank of what every rank holds today, "
-            f"which is why the network must be read in parallel (issue 19) before it can run.")
+            f"{(per + R / links * big_links) / 2**30:.1f} GiB a rank, a halo of {halo:.2g} nodes "
+            f"({halo * 24 / 2**20:.1f} MiB a CG iteration a rank, one Import per SpMV); rank 0 "
+            f"also {N / links * big_links / 2**30:.0f} GiB, the whole network it reads and deals "
+            f"out, which a machine of its own must hold until it is read in pieces (issue 19).")
     return "\n".join(lines)
 
 

@@ -8,6 +8,7 @@
 
 #include "hooke/core/collective.hpp"
 #include "hooke/core/error.hpp"
+#include "hooke/core/hash.hpp"
 #include "hooke/scene/scene.hpp"
 #include "hooke/scene/scene_parameters.hpp"
 #include "hooke/simulation/simulation.hpp"
@@ -270,10 +271,8 @@ PySimulation fromFile(const std::string& path, const std::vector<std::string>& o
 /// A 64-bit FNV-1a hash of `values`' bytes, to compare what the ranks were given.
 template <class T>
 std::uint64_t hashOf(const std::vector<T>& values, std::uint64_t hash) {
-  const auto* bytes = reinterpret_cast<const unsigned char*>(values.data());
-  for (std::size_t i = 0; i < values.size() * sizeof(T); ++i)
-    hash = (hash ^ bytes[i]) * 1099511628211ull;
-  return hash;
+  return hooke::fnv1a(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T),
+                      hash);
 }
 
 PySimulation fromArrays(const py::handle& positions, const py::handle& links,
@@ -305,7 +304,7 @@ PySimulation fromArrays(const py::handle& positions, const py::handle& links,
   });
   // Every rank must pass the same network.
   const auto& net = scene.network;
-  std::uint64_t hash = 14695981039346656037ull;
+  std::uint64_t hash = hooke::kFnvOffset;
   hash = hashOf(net.positions, hashOf(net.velocities, hashOf(net.masses, hash)));
   hash = hashOf(net.linkNodes, hashOf(net.stiffness, hashOf(net.restLength, hash)));
   const auto local = static_cast<long long>(hash >> 1);

@@ -58,6 +58,7 @@ hooke_mpi_test(test_numerics RANKS 1 2 SOURCES
   core/test_effects.cpp core/test_integrator_order.cpp core/test_linear_solver.cpp
   core/test_block_gauss_seidel.cpp)
 hooke_mpi_test(test_rank_agreement RANKS 2 SOURCES core/test_rank_agreement.cpp LABELS regression)
+hooke_mpi_test(test_network_part RANKS 1 2 3 SOURCES core/test_network_part.cpp)
 
 # hooke_case_test(name CASE case [RANKS n] [LABELS ...] [EXTRA hooke arguments...]): hooke on
 # tests/reference/<case>, its final state compared with the independent solver's by
@@ -400,7 +401,7 @@ function(hooke_label_tests)
   get_property(names DIRECTORY PROPERTY TESTS)
   foreach(name IN LISTS names)
     set(labels)
-    if(name MATCHES "^(test_numerics|test_rank_agreement|test_hard_path|reference|root|hard|edges|mesh)[.]")
+    if(name MATCHES "^(test_numerics|test_network_part|test_rank_agreement|test_hard_path|reference|root|hard|edges|mesh)[.]")
       list(APPEND labels numerics)
     endif()
     if(name MATCHES "^(bad-input|docs)[.]" OR name MATCHES

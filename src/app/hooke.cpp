@@ -172,10 +172,8 @@ int runHooke(int argc, char* argv[], bool help, const Teuchos::Comm<int>& comm,
     if (!sceneGiven) scenePath = defaultScene(argv[0]);
     for (int i = 0; i < argc; ++i) options.commandLine += (i ? " " : "") + shellQuoted(argv[i]);
 
-    hooke::Scene scene = hooke::loadScene(scenePath, options, comm);
+    const hooke::Scene scene = hooke::loadScene(scenePath, options, comm);
     hooke::Simulation simulation(scene, Teuchos::rcpFromRef(comm));
-    // Each rank now holds its part; rank 0's outputs still read the whole network.
-    if (!root) scene.network = hooke::Network();
     if (!restartFile.empty()) simulation.restart(restartFile);
     const auto& summary = simulation.run();
     if (root) {

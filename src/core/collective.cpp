@@ -70,17 +70,44 @@ void raiseFirstFailure(const Teuchos::Comm<int>& comm, const std::exception_ptr&
   }
 }
 
+// Pieces of at most this many values a message: MPI counts are ints.
+constexpr long long kChunk = 1 << 26;
+
 template <class T>
 void broadcastVector(const Teuchos::Comm<int>& comm, std::vector<T>& values) {
   long long size = static_cast<long long>(values.size());
   Teuchos::broadcast(comm, 0, &size);
   values.resize(size);
-  constexpr long long kChunk = 1 << 26;
   for (long long at = 0; at < size; at += kChunk) {
     const int count = static_cast<int>(std::min(kChunk, size - at));
     Teuchos::broadcast(comm, 0, count, values.data() + at);
   }
 }
+
+template <class T>
+void sendVector(const Teuchos::Comm<int>& comm, const T* values, long long size, int to) {
+  Teuchos::send(comm, 1, &size, to);
+  for (long long at = 0; at < size; at += kChunk)
+    Teuchos::send(comm, static_cast<int>(std::min(kChunk, size - at)), values + at, to);
+}
+
+template <class T>
+void receiveVector(const Teuchos::Comm<int>& comm, int from, std::vector<T>& values) {
+  long long size = 0;
+  Teuchos::receive(comm, from, 1, &size);
+  values.resize(size);
+  for (long long at = 0; at < size; at += kChunk)
+    Teuchos::receive(comm, from, static_cast<int>(std::min(kChunk, size - at)), values.data() + at);
+}
+
+template void sendVector(const Teuchos::Comm<int>&, const int*, long long, int);
+template void sendVector(const Teuchos::Comm<int>&, const long*, long long, int);
+template void sendVector(const Teuchos::Comm<int>&, const long long*, long long, int);
+template void sendVector(const Teuchos::Comm<int>&, const double*, long long, int);
+template void receiveVector(const Teuchos::Comm<int>&, int, std::vector<int>&);
+template void receiveVector(const Teuchos::Comm<int>&, int, std::vector<long>&);
+template void receiveVector(const Teuchos::Comm<int>&, int, std::vector<long long>&);
+template void receiveVector(const Teuchos::Comm<int>&, int, std::vector<double>&);
 
 template void broadcastVector(const Teuchos::Comm<int>&, std::vector<char>&);
 template void broadcastVector(const Teuchos::Comm<int>&, std::vector<int>&);

@@ -21,7 +21,7 @@ EffectRegistration Gravity::registration() {
 }
 
 Gravity::Gravity(const EffectContext& context)
-    : masses_(toDevice<ScalarView>(context.local.masses(), "hooke::Gravity::masses")) {
+    : masses_(toDevice<ScalarView>(context.values.masses, "hooke::Gravity::masses")) {
   const auto g = threeVector(context, "Acceleration");
   for (int a = 0; a < 3; ++a) g_[a] = g[a];
 }

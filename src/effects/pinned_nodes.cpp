@@ -63,7 +63,7 @@ PinnedNodes::PinnedNodes(const EffectContext& context) {
                        "/Box: give {xmin, ymin, zmin, xmax, ymax, zmax}, each min <= its max");
     // Each rank looks at the nodes it owns: the pins of others' nodes reach it with their
     // ghosts (StepProblem).
-    const auto& x = context.local.positions();
+    const auto& x = context.values.positions;
     const auto& overlap = context.local.overlapNodes();
     long long inside = 0;
     for (LocalOrdinal k = 0; k < context.local.numOwnedNodes(); ++k) {
@@ -90,7 +90,10 @@ PinnedNodes::PinnedNodes(const EffectContext& context) {
     }
     nodes_.insert(nodes_.end(), group->second.begin(), group->second.end());
   }
-  if (nodes_.empty())
+  // A Box's nodes are on their owners only: the question is whether any rank pins a node.
+  long long here = static_cast<long long>(nodes_.size()), total = 0;
+  Teuchos::reduceAll(*context.comm, Teuchos::REDUCE_SUM, here, Teuchos::outArg(total));
+  if (total == 0)
     throw InputError(context.origin +
                      ": no nodes pinned; give 'Nodes', 'Box', 'Mesh Groups' or 'File' (or a "
                      "structure's Anchor File)");

@@ -96,6 +96,7 @@ std::vector<PlannedEffect> EffectRegistry::plan(const Teuchos::ParameterList& ef
 
 std::vector<std::unique_ptr<Effect>> EffectRegistry::build(const std::vector<PlannedEffect>& plan,
                                                            const DistributedNetwork& local,
+                                                           const NetworkValues& values,
                                                            const JacobianGraph& graph,
                                                            const std::string& directory,
                                                            std::vector<std::string>* warnings) {
@@ -108,6 +109,7 @@ std::vector<std::unique_ptr<Effect>> EffectRegistry::build(const std::vector<Pla
     built.push_back(effect.registration->make(EffectContext{
         {local.info(), *effect.params, directory, effect.origin, local.comm(), warnings},
         local,
+        values,
         graph,
         effect.stencil,
         declared ? local.stencils().at(stencil++) : none}));

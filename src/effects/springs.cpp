@@ -29,10 +29,10 @@ struct SpringEnd {
 
 }  // namespace
 
-Springs::Springs(const DistributedNetwork& local)
+Springs::Springs(const DistributedNetwork& local, const NetworkValues& values)
     : incidence_(local.incidence()),
-      stiffness_(local.incidenceValues(local.linkStiffness(), "hooke::stiffness")),
-      restLength_(local.incidenceValues(local.linkRestLength(), "hooke::restLength")),
+      stiffness_(local.incidenceValues(values.stiffness, "hooke::stiffness")),
+      restLength_(local.incidenceValues(values.restLength, "hooke::restLength")),
       numOwned_(local.numOwnedNodes()) {}
 
 void Springs::assemble(const AssemblyTargets& t) const {
@@ -45,7 +45,7 @@ EffectRegistration Springs::registration() {
           "Hookean links (Peskin's note): the links of Spring File or the Generator; they exist "
           "whenever the network has links, and need no sublist",
           [] { return Teuchos::rcp(new Teuchos::ParameterList("Springs")); },
-          [](const EffectContext& c) { return std::make_unique<Springs>(c.local); }};
+          [](const EffectContext& c) { return std::make_unique<Springs>(c.local, c.values); }};
 }
 
 double Springs::energy(const ConstDofView& x, double) const {

@@ -99,7 +99,7 @@ TargetPoints::TargetPoints(const EffectContext& context) {
   // unless the positions file says otherwise.
   std::vector<LocalOrdinal> local;
   std::vector<double> targets, kappa, eta;
-  const auto& initial = context.local.positions();
+  const auto& initial = context.values.positions;
   const auto keep = [&](LocalOrdinal k, double stiffness, double damping, const double* at) {
     local.push_back(k);
     kappa.push_back(stiffness);

@@ -2,59 +2,58 @@
 
 #include <Tpetra_Import.hpp>
 #include <Tpetra_Map.hpp>
+#include <Tpetra_Vector.hpp>
 
 #include <algorithm>
 
 namespace hooke {
 
-DistributedNetwork::DistributedNetwork(const Network& global, Teuchos::RCP<const Comm> comm,
-                                       const std::vector<const Stencil*>& stencils)
-    : DistributedNetwork(global, describe(global), comm, stencils,
-                         blockPartition(global.numNodes(), *comm)) {}
-
-DistributedNetwork::DistributedNetwork(const Network& global, NetworkInfo info,
+DistributedNetwork::DistributedNetwork(const NetworkPart& part, NetworkInfo info,
                                        Teuchos::RCP<const Comm> comm,
                                        const std::vector<const Stencil*>& stencils,
                                        NodePartition partition)
     : comm_(std::move(comm)), info_(std::move(info)), partition_(std::move(partition)) {
   using Teuchos::rcp;
   const GlobalOrdinal indexBase = 0;
-  const GlobalOrdinal numGlobalNodes = info_.numNodes;
-  const std::int64_t numGlobalLinks = info_.numLinks;
   const auto& ownedNodes = partition_.owned;
   numOwned_ = static_cast<LocalOrdinal>(ownedNodes.size());
-  std::vector<LocalOrdinal> localOwned(numGlobalNodes, -1);
-  for (LocalOrdinal k = 0; k < numOwned_; ++k) localOwned[ownedNodes[k]] = k;
-  const auto owned = [&](GlobalOrdinal g) { return localOwned[g] >= 0; };
+  // Where each of the part's nodes (increasing) is kept here.
+  std::vector<LocalOrdinal> localOfPlace(part.nodes.size());
+  for (LocalOrdinal k = 0; k < numOwned_; ++k) localOfPlace[part.place(ownedNodes[k])] = k;
+  const auto local = [&](GlobalOrdinal g) -> LocalOrdinal {
+    const auto a = part.place(g);
+    return a < 0 ? -1 : localOfPlace[a];
+  };
+  const auto owned = [&](GlobalOrdinal g) { return part.place(g) >= 0; };
   const auto invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
   std::vector<GlobalOrdinal> ownedDofs(kDim * ownedNodes.size());
   for (size_t k = 0; k < ownedNodes.size(); ++k)
     for (int c = 0; c < kDim; ++c) ownedDofs[kDim * k + c] = kDim * ownedNodes[k] + c;
   // Blocks of index in their order keep the contiguous map (and Tpetra's fast paths for it).
   const bool blocks = partition_.method == "Blocks" && !partition_.renumbered;
-  dofMap_ = blocks ? rcp(new Map(static_cast<Tpetra::global_size_t>(kDim * numGlobalNodes),
+  dofMap_ = blocks ? rcp(new Map(static_cast<Tpetra::global_size_t>(kDim * info_.numNodes),
                                  ownedDofs.size(), indexBase, comm_))
                    : rcp(new Map(invalid, Teuchos::ArrayView<const GlobalOrdinal>(ownedDofs),
                                  indexBase, comm_));
 
+  // Every link of the part touches an owned node (network/network_part.hpp).
   std::vector<GlobalOrdinal> ghosts;
-  const auto& ends = global.linkNodes;
-  for (std::int64_t l = 0; l < numGlobalLinks; ++l) {
-    const GlobalOrdinal i = ends[2 * l], j = ends[2 * l + 1];
+  const auto& ends = part.linkNodes;
+  globalLinks_ = part.links;
+  for (size_t a = 0; a < part.links.size(); ++a) {
+    const GlobalOrdinal i = ends[2 * a], j = ends[2 * a + 1];
     const bool ownI = owned(i), ownJ = owned(j);
-    if (!ownI && !ownJ) continue;
-    globalLinks_.push_back(l);
     numCutLinks_ += ownI != ownJ;
     if (!ownI) ghosts.push_back(i);
     if (!ownJ) ghosts.push_back(j);
   }
   for (const Stencil* stencil : stencils) {
-    LocalStencil& local = stencils_.emplace_back();
-    local.arity = stencil->arity;
+    LocalStencil& group = stencils_.emplace_back();
+    group.arity = stencil->arity;
     for (std::int64_t g = 0; g < stencil->numGroups(); ++g) {
       const auto first = stencil->nodes.begin() + stencil->arity * g;
       if (std::none_of(first, first + stencil->arity, owned)) continue;
-      local.groups.push_back(g);
+      group.groups.push_back(g);
       for (auto node = first; node != first + stencil->arity; ++node)
         if (!owned(*node)) ghosts.push_back(*node);
     }
@@ -67,47 +66,30 @@ DistributedNetwork::DistributedNetwork(const Network& global, NetworkInfo info,
   std::copy(ghosts.begin(), ghosts.end(), overlapNodes_.begin() + numOwned_);
 
   const auto overlapIndex = [&](GlobalOrdinal g) -> LocalOrdinal {
-    if (owned(g)) return localOwned[g];
+    if (const LocalOrdinal k = local(g); k >= 0) return k;
     const auto it = std::lower_bound(ghosts.begin(), ghosts.end(), g);
     return numOwned_ + static_cast<LocalOrdinal>(it - ghosts.begin());
   };
-  linkNodesHost_.resize(2 * globalLinks_.size());
-  for (size_t a = 0; a < globalLinks_.size(); ++a) {
-    const std::int64_t l = globalLinks_[a];
-    linkNodesHost_[2 * a] = overlapIndex(ends[2 * l]);
-    linkNodesHost_[2 * a + 1] = overlapIndex(ends[2 * l + 1]);
-  }
-  linkStiffness_ = localLinkValues(global.stiffness);
-  linkRestLength_ = localLinkValues(global.restLength);
-  positions_.resize(kDim * overlapNodes_.size());
-  for (size_t n = 0; n < overlapNodes_.size(); ++n)
-    for (int c = 0; c < kDim; ++c)
-      positions_[kDim * n + c] = global.positions[kDim * overlapNodes_[n] + c];
-  velocities_.resize(kDim * static_cast<size_t>(numOwned_));
-  masses_.resize(numOwned_);
-  for (LocalOrdinal k = 0; k < numOwned_; ++k) {
-    masses_[k] = global.masses[ownedNodes[k]];
-    for (int c = 0; c < kDim; ++c)
-      velocities_[kDim * k + c] = global.velocities[kDim * ownedNodes[k] + c];
-  }
+  linkNodesHost_.resize(ends.size());
+  for (size_t e = 0; e < ends.size(); ++e) linkNodesHost_[e] = overlapIndex(ends[e]);
   buildIncidence();
   for (size_t s = 0; s < stencils.size(); ++s) {
-    LocalStencil& local = stencils_[s];
-    const int arity = local.arity;
-    local.nodes.reserve(arity * local.groups.size());
-    for (const std::int64_t g : local.groups)
+    LocalStencil& group = stencils_[s];
+    const int arity = group.arity;
+    group.nodes.reserve(arity * group.groups.size());
+    for (const std::int64_t g : group.groups)
       for (int a = 0; a < arity; ++a)
-        local.nodes.push_back(overlapIndex(stencils[s]->nodes[arity * g + a]));
+        group.nodes.push_back(overlapIndex(stencils[s]->nodes[arity * g + a]));
     // Groups are in global order, so filling each node's list in group order sorts it.
-    local.start.assign(numOwned_ + 1, 0);
-    for (const LocalOrdinal n : local.nodes)
-      if (n < numOwned_) ++local.start[n + 1];
-    for (LocalOrdinal k = 0; k < numOwned_; ++k) local.start[k + 1] += local.start[k];
-    local.entries.resize(local.start[numOwned_]);
-    std::vector<LocalOrdinal> next(local.start.begin(), local.start.end() - 1);
-    for (size_t e = 0; e < local.nodes.size(); ++e)
-      if (local.nodes[e] < numOwned_)
-        local.entries[next[local.nodes[e]]++] = static_cast<LocalOrdinal>(e);
+    group.start.assign(numOwned_ + 1, 0);
+    for (const LocalOrdinal n : group.nodes)
+      if (n < numOwned_) ++group.start[n + 1];
+    for (LocalOrdinal k = 0; k < numOwned_; ++k) group.start[k + 1] += group.start[k];
+    group.entries.resize(group.start[numOwned_]);
+    std::vector<LocalOrdinal> next(group.start.begin(), group.start.end() - 1);
+    for (size_t e = 0; e < group.nodes.size(); ++e)
+      if (group.nodes[e] < numOwned_)
+        group.entries[next[group.nodes[e]]++] = static_cast<LocalOrdinal>(e);
   }
 
   std::vector<GlobalOrdinal> overlapDofs(kDim * overlapNodes_.size());
@@ -158,6 +140,34 @@ ScalarView DistributedNetwork::incidenceValues(const std::vector<double>& perLin
 std::vector<double> DistributedNetwork::localLinkValues(const std::vector<double>& global) const {
   std::vector<double> values(globalLinks_.size());
   for (size_t a = 0; a < values.size(); ++a) values[a] = global[globalLinks_[a]];
+  return values;
+}
+
+NetworkValues localValues(const DistributedNetwork& network, const NetworkPart& part) {
+  NetworkValues values;
+  // The part's links are the local links, in their order.
+  values.stiffness = part.stiffness;
+  values.restLength = part.restLength;
+  const LocalOrdinal numOwned = network.numOwnedNodes();
+  const auto& overlap = network.overlapNodes();
+  values.velocities.resize(kDim * static_cast<size_t>(numOwned));
+  values.masses.resize(numOwned);
+  Vector owned(network.dofMap()), ghosted(network.overlapDofMap());
+  {
+    const auto view = owned.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (LocalOrdinal k = 0; k < numOwned; ++k) {
+      const auto a = part.place(overlap[k]);
+      values.masses[k] = part.masses[a];
+      for (int c = 0; c < kDim; ++c) {
+        values.velocities[kDim * k + c] = part.velocities[kDim * a + c];
+        view(kDim * k + c, 0) = part.positions[kDim * a + c];
+      }
+    }
+  }
+  ghosted.doImport(owned, *network.overlapImport(), Tpetra::INSERT);
+  const auto view = ghosted.getLocalViewHost(Tpetra::Access::ReadOnly);
+  values.positions.resize(view.extent(0));
+  for (size_t i = 0; i < values.positions.size(); ++i) values.positions[i] = view(i, 0);
   return values;
 }
 

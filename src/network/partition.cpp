@@ -52,21 +52,25 @@ std::vector<int> blockOwners(GlobalOrdinal n, int ranks) {
   return owner;
 }
 
-/// The links among some nodes as compressed rows, in the nodes' places: node nodes[a]'s
-/// neighbours are nodes[adjacent[start[a]]], ..., nodes[adjacent[start[a + 1] - 1]], in link
-/// order (a link given twice is there twice). Links to other nodes are left out.
+/// The links among some nodes (increasing) as compressed rows, in the nodes' places: node
+/// nodes[a]'s neighbours are nodes[adjacent[start[a]]], ..., nodes[adjacent[start[a + 1] - 1]],
+/// in the order of `linkNodes` (two ends a link; a link given twice is there twice). Links to
+/// other nodes are left out.
 struct Adjacency {
   std::vector<GlobalOrdinal> start, adjacent;
 };
 
-Adjacency linkAdjacency(const Network& global, const std::vector<GlobalOrdinal>& nodes) {
+Adjacency linkAdjacency(const std::vector<std::int64_t>& linkNodes,
+                        const std::vector<GlobalOrdinal>& nodes) {
   const auto count = static_cast<GlobalOrdinal>(nodes.size());
-  std::vector<GlobalOrdinal> place(global.numNodes(), -1);
-  for (GlobalOrdinal a = 0; a < count; ++a) place[nodes[a]] = a;
-  const auto end = [&](std::int64_t l, int side) { return place[global.linkNodes[2 * l + side]]; };
+  const auto numLinks = static_cast<std::int64_t>(linkNodes.size() / 2);
+  const auto end = [&](std::int64_t l, int side) -> GlobalOrdinal {
+    const auto it = std::lower_bound(nodes.begin(), nodes.end(), linkNodes[2 * l + side]);
+    return it != nodes.end() && *it == linkNodes[2 * l + side] ? it - nodes.begin() : -1;
+  };
   Adjacency rows;
   rows.start.assign(count + 1, 0);
-  for (std::int64_t l = 0; l < global.numLinks(); ++l)
+  for (std::int64_t l = 0; l < numLinks; ++l)
     if (end(l, 0) >= 0 && end(l, 1) >= 0) {
       ++rows.start[end(l, 0) + 1];
       ++rows.start[end(l, 1) + 1];
@@ -74,7 +78,7 @@ Adjacency linkAdjacency(const Network& global, const std::vector<GlobalOrdinal>&
   for (GlobalOrdinal a = 0; a < count; ++a) rows.start[a + 1] += rows.start[a];
   rows.adjacent.resize(rows.start[count]);
   std::vector<GlobalOrdinal> next(rows.start.begin(), rows.start.end() - 1);
-  for (std::int64_t l = 0; l < global.numLinks(); ++l)
+  for (std::int64_t l = 0; l < numLinks; ++l)
     if (end(l, 0) >= 0 && end(l, 1) >= 0) {
       rows.adjacent[next[end(l, 0)]++] = end(l, 1);
       rows.adjacent[next[end(l, 1)]++] = end(l, 0);
@@ -82,54 +86,68 @@ Adjacency linkAdjacency(const Network& global, const std::vector<GlobalOrdinal>&
   return rows;
 }
 
-/// Zoltan2's multi-jagged cuts, given the uniform blocks (each rank its block's coordinates);
-/// the parts come back per block and are summed into one owner array on every rank.
-std::vector<int> coordinateOwners(const Network& global, const Teuchos::RCP<const Comm>& comm,
-                                  double imbalance) {
-  const int ranks = comm->getSize();
-  const GlobalOrdinal n = global.numNodes();
-  const auto starts = blockStarts(n, ranks);
-  const GlobalOrdinal first = starts[comm->getRank()];
-  const auto count = static_cast<LocalOrdinal>(starts[comm->getRank() + 1] - first);
+/// Zoltan2's multi-jagged cuts, given the uniform blocks: rank 0 sends each rank its block's
+/// coordinates and gathers the parts back into the owners of every node (on rank 0 only).
+std::vector<int> coordinateOwners(const Network& global, const NetworkInfo& info,
+                                  const Teuchos::RCP<const Comm>& comm, double imbalance) {
+  const int ranks = comm->getSize(), rank = comm->getRank();
+  const auto starts = blockStarts(info.numNodes, ranks);
+  const GlobalOrdinal first = starts[rank];
+  const auto count = static_cast<LocalOrdinal>(starts[rank + 1] - first);
+  std::vector<double> block;
+  if (rank == 0) {
+    for (int p = 1; p < ranks; ++p)
+      sendVector(*comm, global.positions.data() + 3 * starts[p], 3 * (starts[p + 1] - starts[p]),
+                 p);
+    block.assign(global.positions.begin(), global.positions.begin() + 3 * count);
+  } else {
+    receiveVector(*comm, 0, block);
+  }
   std::vector<GlobalOrdinal> ids(count);
   std::iota(ids.begin(), ids.end(), first);
   // Relative to the network's lowest corner: far from the origin (coordinates of 1e9) the
-  // cuts lose the digits that balance them.
-  const auto low = global.bounds().low;
-  // Never empty: a rank of no nodes (more ranks than nodes) still hands Zoltan2 three strided
-  // pointers, which must point into an array.
+  // cuts lose the digits that balance them. Never empty: a rank of no nodes (more ranks than
+  // nodes) still hands Zoltan2 three strided pointers, which must point into an array.
+  const auto& low = info.bounds.low;
   std::vector<double> shifted(3 * std::max<size_t>(count, 1));
   for (LocalOrdinal k = 0; k < count; ++k)
-    for (int c = 0; c < 3; ++c) shifted[3 * k + c] = global.positions[3 * (first + k) + c] - low[c];
+    for (int c = 0; c < 3; ++c) shifted[3 * k + c] = block[3 * k + c] - low[c];
   using Adapter =
       Zoltan2::BasicVectorAdapter<Zoltan2::BasicUserTypes<double, LocalOrdinal, GlobalOrdinal>>;
   const double* x = shifted.data();
-  Adapter adapter(count, ids.data(), x, x + 1, global.dimension == 3 ? x + 2 : nullptr, 3, 3, 3);
+  Adapter adapter(count, ids.data(), x, x + 1, info.dimension == 3 ? x + 2 : nullptr, 3, 3, 3);
   Teuchos::ParameterList params("Zoltan2");
   params.set("algorithm", "multijagged");
   params.set("num_global_parts", ranks);
   params.set("imbalance_tolerance", imbalance);
   Zoltan2::PartitioningProblem<Adapter> problem(&adapter, &params, comm);
   problem.solve();
-  std::vector<int> mine(n, 0), owner(n, 0);
   const int* parts = problem.getSolution().getPartListView();
-  for (LocalOrdinal k = 0; k < count; ++k) mine[first + k] = parts[k];
-  Teuchos::reduceAll(*comm, Teuchos::REDUCE_SUM, static_cast<int>(n), mine.data(), owner.data());
+  if (rank != 0) {
+    sendVector(*comm, parts, count, 0);
+    return {};
+  }
+  std::vector<int> owner(parts, parts + count);
+  for (int p = 1; p < ranks; ++p) {
+    std::vector<int> theirs;
+    receiveVector(*comm, p, theirs);
+    owner.insert(owner.end(), theirs.begin(), theirs.end());
+  }
   return owner;
 }
 
-/// Zoltan2 + Scotch on the whole link graph, on rank 0 alone (every rank holds the network),
-/// the parts then broadcast: spread over 4 ranks, Debian's threaded PT-Scotch now and then
-/// crashed Open MPI's finalize and once hung (an adversarial review).
+/// Zoltan2 + Scotch on the whole link graph, on rank 0 alone (which holds the network), the
+/// owners there only: spread over 4 ranks, Debian's threaded PT-Scotch now and then crashed
+/// Open MPI's finalize and once hung (an adversarial review).
 std::vector<int> graphOwners(const Network& global, const Teuchos::RCP<const Comm>& comm,
                              double imbalance) {
   const GlobalOrdinal n = global.numNodes();
-  std::vector<int> owner(n, 0);
+  std::vector<int> owner;
   onRootOrThrow(*comm, [&] {
     const auto self = Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_SELF));
     std::vector<GlobalOrdinal> everyNode(n);
     std::iota(everyNode.begin(), everyNode.end(), 0);
-    auto rows = linkAdjacency(global, everyNode);
+    auto rows = linkAdjacency(global.linkNodes, everyNode);
     // Scotch wants each neighbour once.
     std::vector<size_t> lengths(n);
     for (GlobalOrdinal k = 0; k < n; ++k) {
@@ -157,9 +175,8 @@ std::vector<int> graphOwners(const Network& global, const Teuchos::RCP<const Com
     Zoltan2::SCOTCH_randomReset();
     problem.solve();
     const int* parts = problem.getSolution().getPartListView();
-    std::copy(parts, parts + n, owner.begin());
+    owner.assign(parts, parts + n);
   });
-  Teuchos::broadcast(*comm, 0, static_cast<int>(n), owner.data());
   return owner;
 }
 
@@ -191,9 +208,9 @@ std::uint64_t hilbertKey(std::array<std::uint32_t, 3> x) {
   return key;
 }
 
-std::vector<GlobalOrdinal> alongHilbertCurve(const Network& global,
-                                             std::vector<GlobalOrdinal> nodes) {
-  const auto box = global.bounds();
+/// The part's nodes along the curve through the network's box.
+std::vector<GlobalOrdinal> alongHilbertCurve(const NetworkPart& part, const Network::Bounds& box) {
+  std::vector<GlobalOrdinal> nodes = part.nodes;
   const auto& lo = box.low;
   std::array<double, 3> span;
   for (int c = 0; c < 3; ++c) span[c] = box.high[c] > lo[c] ? box.high[c] - lo[c] : 1;
@@ -203,7 +220,7 @@ std::vector<GlobalOrdinal> alongHilbertCurve(const Network& global,
     std::array<std::uint32_t, 3> cell;
     for (int c = 0; c < 3; ++c)
       cell[c] = static_cast<std::uint32_t>(
-          std::clamp((global.positions[3 * nodes[a] + c] - lo[c]) / span[c], 0.0, 1.0) * cells);
+          std::clamp((part.positions[3 * a + c] - lo[c]) / span[c], 0.0, 1.0) * cells);
     keyed[a] = {hilbertKey(cell), nodes[a]};
   }
   std::sort(keyed.begin(), keyed.end());
@@ -211,14 +228,14 @@ std::vector<GlobalOrdinal> alongHilbertCurve(const Network& global,
   return nodes;
 }
 
-/// Reverse Cuthill-McKee on the links among `nodes` (this rank's): breadth first from a
-/// pseudo-peripheral node of each component, neighbours by increasing degree, then reversed.
+/// Reverse Cuthill-McKee on the links among the part's nodes (this rank's): breadth first from
+/// a pseudo-peripheral node of each component, neighbours by increasing degree, then reversed.
 /// Level by level, as a lattice's natural order goes plane by plane, which is what a
 /// Gauss-Seidel sweep converges best in.
-std::vector<GlobalOrdinal> reverseCuthillMcKee(const Network& global,
-                                               const std::vector<GlobalOrdinal>& nodes) {
+std::vector<GlobalOrdinal> reverseCuthillMcKee(const NetworkPart& part) {
+  const auto& nodes = part.nodes;
   const auto count = static_cast<std::int64_t>(nodes.size());
-  const Adjacency links = linkAdjacency(global, nodes);
+  const Adjacency links = linkAdjacency(part.linkNodes, nodes);
   const auto& start = links.start;
   const auto& adjacent = links.adjacent;
   const auto degree = [&](std::int64_t a) { return start[a + 1] - start[a]; };
@@ -266,18 +283,30 @@ std::vector<GlobalOrdinal> reverseCuthillMcKee(const Network& global,
 
 /// Over the links between this rank's own nodes: the sum of log2(1 + the distance of their ends
 /// in `order`), and their number.
-std::array<double, 2> logDistances(const Network& global, const std::vector<int>& owner, int rank,
+std::array<double, 2> logDistances(const NetworkPart& part,
                                    const std::vector<GlobalOrdinal>& order) {
-  std::vector<std::int64_t> place(global.numNodes(), -1);
-  for (size_t a = 0; a < order.size(); ++a) place[order[a]] = static_cast<std::int64_t>(a);
+  std::vector<std::int64_t> at(order.size());  // by place in part.nodes
+  for (size_t a = 0; a < order.size(); ++a) at[part.place(order[a])] = static_cast<std::int64_t>(a);
   std::array<double, 2> sum{0, 0};
-  for (std::int64_t l = 0; l < global.numLinks(); ++l) {
-    const auto i = global.linkNodes[2 * l], j = global.linkNodes[2 * l + 1];
-    if (owner[i] != rank || owner[j] != rank) continue;
-    sum[0] += std::log2(1.0 + static_cast<double>(std::abs(place[i] - place[j])));
+  for (size_t e = 0; e < part.links.size(); ++e) {
+    const auto i = part.place(part.linkNodes[2 * e]), j = part.place(part.linkNodes[2 * e + 1]);
+    if (i < 0 || j < 0) continue;
+    sum[0] += std::log2(1.0 + static_cast<double>(std::abs(at[i] - at[j])));
     sum[1] += 1;
   }
   return sum;
+}
+
+struct Settings {
+  std::string partition, renumber;
+  double imbalance;
+};
+
+Settings settings(const Teuchos::ParameterList& distribution) {
+  Teuchos::ParameterList list(distribution);
+  list.validateParametersAndSetDefaults(*validDistributionParameters());
+  return {list.get<std::string>("Partition"), list.get<std::string>("Renumber"),
+          list.get<double>("Imbalance Tolerance")};
 }
 
 }  // namespace
@@ -306,44 +335,49 @@ Teuchos::RCP<const Teuchos::ParameterList> validDistributionParameters() {
   return valid;
 }
 
-NodePartition blockPartition(GlobalOrdinal numNodes, const Comm& comm) {
-  const auto starts = blockStarts(numNodes, comm.getSize());
-  NodePartition result;
-  result.owned.resize(starts[comm.getRank() + 1] - starts[comm.getRank()]);
-  std::iota(result.owned.begin(), result.owned.end(), starts[comm.getRank()]);
+NodeOwners assignOwners(const Network& global, const NetworkInfo& info,
+                        const Teuchos::ParameterList& distribution,
+                        const Teuchos::RCP<const Comm>& comm) {
+  const auto [partition, renumber, imbalance] = settings(distribution);
+  const int ranks = comm->getSize(), rank = comm->getRank();
+  NodeOwners result;
+  if (rank == 0) {
+    result.owner = blockOwners(info.numNodes, ranks);
+    result.cutLinks = cutLinks(global, result.owner);
+  }
+  int shapedBy = 0;  // 1: Coordinates, 2: Graph, as rank 0 decides
+  if (ranks > 1 && partition != "Blocks") {
+    auto shaped = partition == "Graph" ? graphOwners(global, comm, imbalance)
+                                       : coordinateOwners(global, info, comm, imbalance);
+    if (rank == 0) {
+      const long long cut = cutLinks(global, shaped);
+      if (partition != "Automatic" || cut < kClearlyFewerCuts * result.cutLinks) {
+        result.owner = std::move(shaped);
+        result.cutLinks = cut;
+        shapedBy = partition == "Graph" ? 2 : 1;
+      }
+    }
+  }
+  Teuchos::broadcast(*comm, 0, &shapedBy);
+  Teuchos::broadcast(*comm, 0, &result.cutLinks);
+  result.method = shapedBy == 2 ? "Graph" : shapedBy == 1 ? "Coordinates" : "Blocks";
   return result;
 }
 
-NodePartition partitionNetwork(const Network& global, const Teuchos::ParameterList& distribution,
-                               const Teuchos::RCP<const Comm>& comm) {
-  Teuchos::ParameterList list(distribution);
-  list.validateParametersAndSetDefaults(*validDistributionParameters());
-  const auto partition = list.get<std::string>("Partition");
-  const auto renumber = list.get<std::string>("Renumber");
-  const double imbalance = list.get<double>("Imbalance Tolerance");
-  const int ranks = comm->getSize(), rank = comm->getRank();
-
+NodePartition orderPart(const NetworkPart& part, const NetworkInfo& info, const NodeOwners& owners,
+                        const Teuchos::ParameterList& distribution,
+                        const Teuchos::RCP<const Comm>& comm) {
+  const auto renumber = settings(distribution).renumber;
   NodePartition result;
-  std::vector<int> owner = blockOwners(global.numNodes(), ranks);
-  result.cutLinks = cutLinks(global, owner);
-  if (ranks > 1 && partition != "Blocks") {
-    auto shaped = partition == "Graph" ? graphOwners(global, comm, imbalance)
-                                       : coordinateOwners(global, comm, imbalance);
-    const long long cut = cutLinks(global, shaped);
-    if (partition != "Automatic" || cut < kClearlyFewerCuts * result.cutLinks) {
-      owner = std::move(shaped);
-      result.cutLinks = cut;
-      result.method = partition == "Graph" ? "Graph" : "Coordinates";
-    }
-  }
-  for (GlobalOrdinal k = 0; k < global.numNodes(); ++k)
-    if (owner[k] == rank) result.owned.push_back(k);
+  result.method = owners.method;
+  result.cutLinks = owners.cutLinks;
+  result.owned = part.nodes;
   if (renumber == "None") return result;
-  auto renumbered = renumber == "Hilbert" ? alongHilbertCurve(global, result.owned)
-                                          : reverseCuthillMcKee(global, result.owned);
+  auto renumbered =
+      renumber == "Hilbert" ? alongHilbertCurve(part, info.bounds) : reverseCuthillMcKee(part);
   if (renumber == "Automatic") {
-    const auto input = logDistances(global, owner, rank, result.owned);
-    const auto rcm = logDistances(global, owner, rank, renumbered);
+    const auto input = logDistances(part, result.owned);
+    const auto rcm = logDistances(part, renumbered);
     const std::array<double, 3> mine{input[0], rcm[0], input[1]};
     std::array<double, 3> sums{};
     Teuchos::reduceAll(*comm, Teuchos::REDUCE_SUM, 3, mine.data(), sums.data());

@@ -2,6 +2,7 @@
 
 #include "hooke/assembly/jacobian_graph.hpp"
 #include "hooke/effects/registry.hpp"
+#include "hooke/network/network_part.hpp"
 #include "hooke/network/partition.hpp"
 
 namespace hooke {
@@ -11,17 +12,25 @@ Discretization discretize(const Network& global, const Teuchos::ParameterList& e
                           const std::string& scenePath, const EffectRegistry& registry,
                           const Teuchos::ParameterList& distribution) {
   Discretization result;
-  NetworkInfo info = describe(global);
+  NetworkInfo info = shareInfo(global, *comm);
   const auto plan = registry.plan(effects, info, comm, directory, scenePath, &result.warnings);
   std::vector<const Stencil*> stencils;
   for (const auto& effect : plan)
     if (effect.stencil.arity > 0) stencils.push_back(&effect.stencil);
-  result.network = std::make_shared<const DistributedNetwork>(
-      global, std::move(info), comm, stencils, partitionNetwork(global, distribution, comm));
+  {
+    // Rank 0's owners and the parts it deals are let go once each rank has its own.
+    const NodeOwners owners = assignOwners(global, info, distribution, comm);
+    const NetworkPart part = dealNetwork(global, owners.owner, *comm);
+    NodePartition partition = orderPart(part, info, owners, distribution, comm);
+    result.network = std::make_shared<const DistributedNetwork>(part, std::move(info), comm,
+                                                                stencils, std::move(partition));
+    result.values = localValues(*result.network, part);
+  }
   JacobianGraph graph = buildJacobianGraph(*result.network);
-  auto built = EffectRegistry::build(plan, *result.network, graph, directory, &result.warnings);
-  result.problem =
-      Teuchos::rcp(new StepProblem(result.network, std::move(graph), std::move(built)));
+  auto built = EffectRegistry::build(plan, *result.network, result.values, graph, directory,
+                                     &result.warnings);
+  result.problem = Teuchos::rcp(
+      new StepProblem(result.network, result.values, std::move(graph), std::move(built)));
   return result;
 }
 

@@ -25,12 +25,13 @@ DofView changedColumn(Vector& v) {
 }
 }  // namespace
 
-StepProblem::StepProblem(std::shared_ptr<const DistributedNetwork> shared, JacobianGraph graph,
+StepProblem::StepProblem(std::shared_ptr<const DistributedNetwork> shared,
+                         const NetworkValues& values, JacobianGraph graph,
                          std::vector<std::unique_ptr<Effect>> effects)
     : network_(std::move(shared)),
       graph_(std::move(graph)),
       columns_(graph_.graph->getLocalGraphDevice().entries),
-      masses_(toDevice<ScalarView>(network_->masses(), "hooke::masses")),
+      masses_(toDevice<ScalarView>(values.masses, "hooke::masses")),
       effects_(std::move(effects)),
       predictor_(Teuchos::rcp(new Vector(network_->dofMap()))),
       overlap_(Teuchos::rcp(new Vector(network_->overlapDofMap()))),
@@ -75,7 +76,7 @@ StepProblem::StepProblem(std::shared_ptr<const DistributedNetwork> shared, Jacob
                      Teuchos::outArg(numPinnedGlobal_));
   overlapPins.doImport(ownedPins, *network_->overlapImport(), Tpetra::INSERT);
   const auto& overlap = network_->overlapNodes();
-  const auto& initial = network_->positions();
+  const auto& initial = values.positions;
   std::vector<LocalOrdinal> mine;
   std::vector<double> where;
   {

@@ -61,31 +61,6 @@ std::vector<std::string> planarWarnings(const ParameterList& params) {
   return warnings;
 }
 
-/// Rank 0's node groups on every rank: their names (each ended by a NUL), sizes and nodes.
-void broadcastNodeGroups(const Teuchos::Comm<int>& comm,
-                         std::map<std::string, std::vector<std::int64_t>>& groups) {
-  std::vector<char> names;
-  std::vector<std::int64_t> sizes, nodes;
-  for (const auto& [name, members] : groups) {
-    names.insert(names.end(), name.begin(), name.end());
-    names.push_back('\0');
-    sizes.push_back(static_cast<std::int64_t>(members.size()));
-    nodes.insert(nodes.end(), members.begin(), members.end());
-  }
-  broadcastVector(comm, names);
-  broadcastVector(comm, sizes);
-  broadcastVector(comm, nodes);
-  groups.clear();
-  std::size_t name = 0, node = 0;
-  for (const auto size : sizes) {
-    const std::string key(names.data() + name);
-    name += key.size() + 1;
-    groups[key].assign(nodes.begin() + static_cast<std::ptrdiff_t>(node),
-                       nodes.begin() + static_cast<std::ptrdiff_t>(node + size));
-    node += static_cast<std::size_t>(size);
-  }
-}
-
 }  // namespace
 
 Scene makeScene(Network network, Teuchos::RCP<Teuchos::ParameterList> params,
@@ -176,45 +151,15 @@ Scene loadScene(const std::string& path, const SceneOptions& options,
   if (!options.linearSolverFile.empty()) scene.inputs.push_back(options.linearSolverFile);
   collectFiles(params->sublist("Scene"), scene.directory, scene.inputs);
 
-  // Generators are deterministic, so every rank builds its own copy; files are read once.
-  const bool hasGenerator = params->sublist("Scene").isSublist("Generator");
+  // Rank 0 alone holds the network: the simulation deals each rank its part of it.
   const std::size_t before = scene.warnings.size();
   const auto& sceneList = params->sublist("Scene");
-  if (hasGenerator) {
-    everyRankOrThrow(comm, [&] {
-      scene.network = readNetwork(sceneList, scene.directory, path, scene.warnings);
-    });
-    printWarnings(comm, scene.warnings, before);
-  } else {
-    onRootOrThrow(comm, [&] {
-      scene.network = readNetwork(sceneList, scene.directory, path, scene.warnings);
+  onRootOrThrow(comm, [&] {
+    scene.network = readNetwork(sceneList, scene.directory, path, scene.warnings);
+    if (!sceneList.isSublist("Generator"))
       noteUnreadStructureFiles(sceneList, scene.directory, scene.inputs, scene.warnings);
-    });
-    printWarnings(comm, scene.warnings, before);
-    auto& net = scene.network;
-    broadcastVector(comm, net.positions);
-    broadcastVector(comm, net.velocities);
-    broadcastVector(comm, net.masses);
-    broadcastVector(comm, net.linkNodes);
-    broadcastVector(comm, net.stiffness);
-    broadcastVector(comm, net.restLength);
-    net.dimension = sceneList.get<int>("Dimension");
-    // The counts are rank 0's; the rest every rank has in the parameters.
-    std::vector<std::int64_t> counts{net.numMassivePoints};
-    for (const auto& structure : net.structures) counts.push_back(structure.numNodes);
-    broadcastVector(comm, counts);
-    net.numMassivePoints = counts.at(0);
-    broadcastNodeGroups(comm, net.nodeGroups);
-    if (comm.getRank() != 0) {
-      net.structures = listStructures(sceneList, scene.directory);
-      std::int64_t first = 0;
-      for (std::size_t s = 0; s < net.structures.size(); ++s) {
-        net.structures[s].firstNode = first;
-        net.structures[s].numNodes = counts.at(s + 1);
-        first += counts.at(s + 1);
-      }
-    }
-  }
+  });
+  printWarnings(comm, scene.warnings, before);
   return scene;
 }
 

@@ -278,6 +278,10 @@ void setStructureKeys(ParameterList& valid, bool several) {
             number);
 }
 
+namespace {
+
+/// The structures a validated Scene sublist lists in Scene/Structures, in order, with their
+/// effects' files found from `directory`, their nodes not yet counted; empty for one structure.
 std::vector<Structure> listStructures(const ParameterList& scene, const std::string& directory) {
   std::vector<Structure> structures;
   if (!scene.isSublist("Structures")) return structures;
@@ -291,6 +295,8 @@ std::vector<Structure> listStructures(const ParameterList& scene, const std::str
   }
   return structures;
 }
+
+}  // namespace
 
 Network readNetwork(const ParameterList& scene, const std::string& directory,
                     const std::string& scenePath, std::vector<std::string>& warnings) {

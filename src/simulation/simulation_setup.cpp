@@ -85,7 +85,7 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm)
     Teuchos::RCP<MultiVector> modes;
     if (usesMueLu(linear)) {
       Vector x0(network_->dofMap());
-      fillOwned(x0, network_->positions());
+      fillOwned(x0, discretization.values.positions);
       modes = rigidBodyModes(x0);
     }
     problem_->setLinearSolverFactory(buildLinearSolverFactory(linear, *comm, modes));
@@ -137,8 +137,8 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm)
   }
   state_.positions = Teuchos::rcp(new Vector(network_->dofMap()));
   state_.velocities = Teuchos::rcp(new Vector(network_->dofMap()));
-  fillOwned(*state_.positions, network_->positions());
-  fillOwned(*state_.velocities, network_->velocities());
+  fillOwned(*state_.positions, discretization.values.positions);
+  fillOwned(*state_.velocities, discretization.values.velocities);
   // A pinned node does not move, whatever velocity its file gives it; the initial invariants
   // are then those of the motion simulated.
   problem_->zeroPinned(*state_.velocities);

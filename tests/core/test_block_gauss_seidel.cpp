@@ -135,10 +135,9 @@ class BlockGaussSeidelTest : public ::testing::Test {
     network_ = std::move(discretization.network);
     problem_ = discretization.problem;
     x_ = Teuchos::rcp(new Vector(network_->dofMap()));
-    const auto& map = *network_->dofMap();
-    for (size_t i = 0; i < map.getNodeNumElements(); ++i)
-      x_->replaceLocalValue(static_cast<LocalOrdinal>(i),
-                            scene_->network.positions[map.getGlobalElement(i)]);
+    // The owned dofs in order are the first values of the network's positions.
+    for (size_t i = 0; i < network_->dofMap()->getNodeNumElements(); ++i)
+      x_->replaceLocalValue(static_cast<LocalOrdinal>(i), discretization.values.positions[i]);
     problem_->setStep(*x_, *x_, {0.05 * 0.05, 20.0, 0.05});  // h^2 S / M up to 250
     J_ = problem_->createMatrix();
     problem_->evaluate(*x_, nullptr, J_.get());

@@ -98,7 +98,8 @@ TEST(Gravity, FreeFallFollowsTheBackwardEulerRecurrence) {
       </ParameterList></ParameterList>)xml",
                                 dt, 50);
   Simulation simulation(scene, comm);
-  std::vector<double> x = scene.network.positions, u = scene.network.velocities;
+  const Network whole = test::wholeNetwork(scene, *comm);
+  std::vector<double> x = whole.positions, u = whole.velocities;
   for (int n = 1; n <= 50; ++n) {
     ASSERT_TRUE(simulation.step().newton.converged);
     for (size_t i = 0; i < x.size(); ++i) {
@@ -273,9 +274,10 @@ TEST(PinnedNodes, NeverMoveToTheBit) {
   simulation.run();
   const auto X = test::gatherAll(*simulation.state().positions);
   const auto U = test::gatherAll(*simulation.state().velocities);
+  const auto initial = test::wholeNetwork(scene, *comm).positions;
   for (int node : {0, 11, 77})
     for (int a = 0; a < 3; ++a) {
-      EXPECT_EQ(X[3 * node + a], scene.network.positions[3 * node + a]) << node;
+      EXPECT_EQ(X[3 * node + a], initial[3 * node + a]) << node;
       EXPECT_EQ(U[3 * node + a], 0.0) << node;
     }
   EXPECT_LT(X[3 * 143 + 2], -0.1);  // the free far corner fell
@@ -355,7 +357,8 @@ TEST(MassivePoints, HangBelowTheirNodesByTheirWeightOverTheStiffness) {
                                   1e3, 3);
     Simulation simulation(scene, comm);
     simulation.run();
-    return std::make_pair(scene.network, test::gatherAll(*simulation.state().positions));
+    return std::make_pair(test::wholeNetwork(scene, *comm),
+                          test::gatherAll(*simulation.state().positions));
   };
   {
     const auto [network, X] =
@@ -403,9 +406,9 @@ TEST(Dimension, APlanarRunIgnoresZAndMovesAsThePlanarNetworkDoesIn3D) {
             <Parameter name="Nodes" type="Array(int)" value="{0}"/></ParameterList>
         </ParameterList>)xml",
                                   0.02, 30);
-    if (dimension == 2) {
-      EXPECT_EQ(scene.network.dimension, 2);
-      for (std::int64_t k = 0; k < 4; ++k) EXPECT_EQ(scene.network.positions[3 * k + 2], 0.0);
+    if (const Network whole = test::wholeNetwork(scene, *comm); dimension == 2) {
+      EXPECT_EQ(whole.dimension, 2);
+      for (std::int64_t k = 0; k < 4; ++k) EXPECT_EQ(whole.positions[3 * k + 2], 0.0);
     }
     Simulation simulation(scene, comm);
     simulation.run();
@@ -518,15 +521,16 @@ TEST(StructureKeys, AreAppliedAsIbamrAppliesThem) {
         <Parameter name="Length Scale Factor" type="double" value="2"/>
         <Parameter name="Position Shift" type="Array(double)" value="{1, 0, 0.5}"/>
         <Parameter name="Uniform Spring Stiffness" type="double" value="40"/>)xml");
-    EXPECT_EQ(s.network.positions, (std::vector<double>{4, 0, 1, 6, 0, 1, 6, 2, 1}));
-    EXPECT_EQ(s.network.restLength, (std::vector<double>{2, 1}));
-    EXPECT_EQ(s.network.stiffness, (std::vector<double>{40, 40}));
+    const Network whole = test::wholeNetwork(s, *comm);
+    EXPECT_EQ(whole.positions, (std::vector<double>{4, 0, 1, 6, 0, 1, 6, 2, 1}));
+    EXPECT_EQ(whole.restLength, (std::vector<double>{2, 1}));
+    EXPECT_EQ(whole.stiffness, (std::vector<double>{40, 40}));
   }
   {
     const Scene s = scene(files + R"xml(
         <Parameter name="Length Scale Factor" type="double" value="2"/>
         <Parameter name="Uniform Spring Rest Length" type="double" value="0.75"/>)xml");
-    EXPECT_EQ(s.network.restLength, (std::vector<double>{0.75, 0.75}));
+    EXPECT_EQ(test::wholeNetwork(s, *comm).restLength, (std::vector<double>{0.75, 0.75}));
   }
   {
     // Every node a target with kappa 100 (the file's 5 replaced): all hang m g / kappa low.
@@ -551,8 +555,9 @@ TEST(StructureKeys, AreAppliedAsIbamrAppliesThem) {
         <ParameterList name="Effects"><ParameterList name="Target Points">
           <Parameter name="File" type="string" value="far.target"/></ParameterList>
         </ParameterList>)xml");
-    ASSERT_EQ(s.network.numNodes(), 4);
-    ASSERT_EQ(s.network.numStructureNodes(), 3);
+    const Network whole = test::wholeNetwork(s, *comm);
+    ASSERT_EQ(whole.numNodes(), 4);
+    ASSERT_EQ(whole.numStructureNodes(), 3);
     try {
       Simulation simulation(s, comm);
       ADD_FAILURE() << "a target on a massive point was accepted";
@@ -616,19 +621,22 @@ TEST(Structures, NumberEachStructuresNodesAfterThePreviousOnes) {
           file("Massive Points File", "all.mass") +
           effects(file("File", "all.beam"), file("File", "all.target"), file("File", "all.anchor")),
       1e-2, 5);
-  const auto& net = several.network;
-  ASSERT_EQ(net.structures.size(), 2u);
-  EXPECT_EQ(net.structures[0].name, "a");
-  EXPECT_EQ(net.structures[1].name, "b");
-  EXPECT_EQ(net.structures[1].firstNode, 3);
-  EXPECT_EQ(net.structures[1].numNodes, 2);
+  if (comm->getRank() == 0) {  // the reader's structures, on the rank that reads
+    const auto& structures = several.network.structures;
+    ASSERT_EQ(structures.size(), 2u);
+    EXPECT_EQ(structures[0].name, "a");
+    EXPECT_EQ(structures[1].name, "b");
+    EXPECT_EQ(structures[1].firstNode, 3);
+    EXPECT_EQ(structures[1].numNodes, 2);
+  }
+  const Network net = test::wholeNetwork(several, *comm), all = test::wholeNetwork(one, *comm);
   EXPECT_EQ(net.numNodes(), 6);
   EXPECT_EQ(net.numMassivePoints, 1);
-  EXPECT_EQ(net.linkNodes, one.network.linkNodes);
-  EXPECT_EQ(net.stiffness, one.network.stiffness);
+  EXPECT_EQ(net.linkNodes, all.linkNodes);
+  EXPECT_EQ(net.stiffness, all.stiffness);
   // The cross springs' rest lengths are scaled as the structures' are.
   EXPECT_EQ(net.restLength, (std::vector<double>{2, 2, 2, 2, 1, 0}));
-  EXPECT_EQ(net.positions, one.network.positions);
+  EXPECT_EQ(net.positions, all.positions);
   // One run at a time: a run holds its output folder.
   const auto run = [&](const Scene& scene) {
     Simulation simulation(scene, comm);

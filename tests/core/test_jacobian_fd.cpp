@@ -214,7 +214,7 @@ TEST_P(JacobianFiniteDifferences, RandomNetworkWithCompressedSprings) {
       </ParameterList>
     </ParameterList>)"));
   const Scene scene = loadScene(xml, SceneOptions(), *comm);
-  const Network& global = scene.network;
+  const Network global = test::wholeNetwork(scene, *comm);
 
   // The test only means something if compressed links are present.
   long compressed = 0;

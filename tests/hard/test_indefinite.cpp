@@ -58,10 +58,10 @@ struct FirstIterate {
         discretization(
             discretize(scene.network, Teuchos::ParameterList(), comm, scene.directory, scene.path)),
         x(discretization.network->dofMap()) {
-    const auto& map = *discretization.network->dofMap();
-    for (size_t i = 0; i < map.getNodeNumElements(); ++i)
-      x.replaceLocalValue(static_cast<LocalOrdinal>(i),
-                          scene.network.positions[map.getGlobalElement(i)]);
+    // The owned dofs in order are the first values of the network's positions.
+    const auto& initial = discretization.values.positions;
+    for (size_t i = 0; i < discretization.network->dofMap()->getNodeNumElements(); ++i)
+      x.replaceLocalValue(static_cast<LocalOrdinal>(i), initial[i]);
     const double dt = scene.params->sublist("Time Integration").get<double>("Time Step");
     // at rest: Z = Y = X^n, Newton's first iterate
     discretization.problem->setStep(x, x, {dt * dt, 1 / dt, dt});

@@ -1,5 +1,8 @@
 #include "scene_fixture.hpp"
 
+#include "hooke/core/collective.hpp"
+
+#include <Teuchos_CommHelpers.hpp>
 #include <Tpetra_Import.hpp>
 #include <Tpetra_Vector.hpp>
 
@@ -49,6 +52,19 @@ std::string sceneXml(const std::string& body) {
 std::string outputSublist(const ScratchDir& dir) {
   return "<ParameterList name=\"Output\"><Parameter name=\"Directory\" type=\"string\" value=\"" +
          dir.path() + "/out\"/></ParameterList>";
+}
+
+Network wholeNetwork(const Scene& scene, const Teuchos::Comm<int>& comm) {
+  Network network = scene.network;
+  broadcastVector(comm, network.positions);
+  broadcastVector(comm, network.velocities);
+  broadcastVector(comm, network.masses);
+  broadcastVector(comm, network.linkNodes);
+  broadcastVector(comm, network.stiffness);
+  broadcastVector(comm, network.restLength);
+  Teuchos::broadcast(comm, 0, &network.dimension);
+  Teuchos::broadcast(comm, 0, &network.numMassivePoints);
+  return network;
 }
 
 std::vector<double> gatherAll(const Vector& v) {

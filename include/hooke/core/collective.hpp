@@ -68,6 +68,17 @@ void everyRankOrThrow(const Teuchos::Comm<int>& comm, Work&& work) {
 template <class T>
 void broadcastVector(const Teuchos::Comm<int>& comm, std::vector<T>& values);
 
+/// Sends `values` to rank `to`, which receives them with receiveVector(comm, from, ...): one
+/// message of the size, then pieces small enough for MPI's int counts.
+template <class T>
+void sendVector(const Teuchos::Comm<int>& comm, const T* values, long long size, int to);
+template <class T>
+void sendVector(const Teuchos::Comm<int>& comm, const std::vector<T>& values, int to) {
+  sendVector(comm, values.data(), static_cast<long long>(values.size()), to);
+}
+template <class T>
+void receiveVector(const Teuchos::Comm<int>& comm, int from, std::vector<T>& values);
+
 /// Ends a multi-rank job together. Every rank calls finish() once, on the way out of main: a
 /// barrier on a communicator of its own, so that it can never be mistaken for a collective the
 /// run was in. A rank that failed waits a bounded time there; if some rank does not come (it is

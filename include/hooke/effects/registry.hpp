@@ -41,6 +41,7 @@ struct EffectInput {
 /// its hook declared with this rank's part of it (both empty without a hook).
 struct EffectContext : EffectInput {
   const DistributedNetwork& local;
+  const NetworkValues& values;  ///< the initial values of the rank's part, in local order
   const JacobianGraph& graph;
   const Stencil& stencil;
   const DistributedNetwork::LocalStencil& localStencil;
@@ -114,6 +115,7 @@ class EffectRegistry {
   /// The planned effects, on the network distributed with their stencils and its graph.
   static std::vector<std::unique_ptr<Effect>> build(const std::vector<PlannedEffect>& plan,
                                                     const DistributedNetwork& local,
+                                                    const NetworkValues& values,
                                                     const JacobianGraph& graph,
                                                     const std::string& directory,
                                                     std::vector<std::string>* warnings);

@@ -7,7 +7,7 @@ namespace hooke {
 
 class Springs final : public Effect {
  public:
-  explicit Springs(const DistributedNetwork& local);
+  Springs(const DistributedNetwork& local, const NetworkValues& values);
   static EffectRegistration registration();
 
   std::string name() const override { return "Springs"; }

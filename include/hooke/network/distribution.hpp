@@ -34,14 +34,12 @@ namespace hooke {
 
 class DistributedNetwork {
  public:
-  /// Every rank passes the same global network (`info` its description) and stencils (the
-  /// effects' groups beyond the links); each keeps only what it needs from them, so that the
-  /// global network can be let go once the run is built.
-  DistributedNetwork(const Network& global, NetworkInfo info, Teuchos::RCP<const Comm> comm,
+  /// Each rank passes its part (network/network_part.hpp: the nodes it owns, in `partition`'s
+  /// order there, and the links touching them), the whole network's description and the same
+  /// stencils (the effects' groups beyond the links); the ghosts' positions come from their
+  /// owners. Collective.
+  DistributedNetwork(const NetworkPart& part, NetworkInfo info, Teuchos::RCP<const Comm> comm,
                      const std::vector<const Stencil*>& stencils, NodePartition partition);
-  /// Contiguous blocks of global index.
-  DistributedNetwork(const Network& global, Teuchos::RCP<const Comm> comm,
-                     const std::vector<const Stencil*>& stencils = {});
 
   Teuchos::RCP<const Comm> comm() const { return comm_; }
   /// The whole network's sizes, structures, groups and scales.
@@ -87,9 +85,6 @@ class DistributedNetwork {
   ScalarView incidenceValues(const std::vector<double>& perLink, const char* label) const;
   /// The local links' values of a property given for every link of the network.
   std::vector<double> localLinkValues(const std::vector<double>& global) const;
-  /// The local links' stiffnesses and rest lengths.
-  const std::vector<double>& linkStiffness() const { return linkStiffness_; }
-  const std::vector<double>& linkRestLength() const { return linkRestLength_; }
 
   /// A stencil's groups as this rank evaluates them: every group that touches an owned node.
   struct LocalStencil {
@@ -106,12 +101,6 @@ class DistributedNetwork {
   /// One per stencil passed to the constructor, in its order.
   const std::vector<LocalStencil>& stencils() const { return stencils_; }
 
-  /// The initial positions of the overlap nodes (3 values a node, owned nodes first).
-  const std::vector<double>& positions() const { return positions_; }
-  /// The owned nodes' initial velocities (3 values a node) and masses.
-  const std::vector<double>& velocities() const { return velocities_; }
-  const std::vector<double>& masses() const { return masses_; }
-
  private:
   Teuchos::RCP<const Comm> comm_;
   NetworkInfo info_;
@@ -123,12 +112,26 @@ class DistributedNetwork {
   std::vector<GlobalOrdinal> overlapNodes_;
   std::vector<std::int64_t> globalLinks_;
   std::vector<LocalOrdinal> linkNodesHost_;
-  std::vector<double> linkStiffness_, linkRestLength_;
-  std::vector<double> positions_, velocities_, masses_;
   Incidence incidence_;
   std::vector<LocalStencil> stencils_;
 
   void buildIncidence();
 };
+
+/// The values of a rank's part in the distributed network's local order, which the run is
+/// built from and then lets go (the network keeps only its shape): what the effects, the step
+/// problem and the initial state read once.
+struct NetworkValues {
+  /// The initial positions of the overlap nodes (3 values a node, owned nodes first).
+  std::vector<double> positions;
+  /// The owned nodes' initial velocities (3 values a node) and masses.
+  std::vector<double> velocities, masses;
+  /// The local links' stiffnesses and rest lengths.
+  std::vector<double> stiffness, restLength;
+};
+
+/// Collective: `part`'s values, for the network built from it; the ghosts' positions come from
+/// their owners.
+NetworkValues localValues(const DistributedNetwork& network, const NetworkPart& part);
 
 }  // namespace hooke

@@ -12,6 +12,7 @@
 
 #include "hooke/core/tpetra.hpp"
 #include "hooke/network/network.hpp"
+#include "hooke/network/network_part.hpp"
 
 #include <Teuchos_ParameterList.hpp>
 #include <Teuchos_RCP.hpp>
@@ -34,12 +35,28 @@ struct NodePartition {
 /// The `Distribution` list: Partition, Renumber, Imbalance Tolerance.
 Teuchos::RCP<const Teuchos::ParameterList> validDistributionParameters();
 
-/// Tpetra's uniform map: contiguous blocks of global index, the first (n mod P) one node longer.
-NodePartition blockPartition(GlobalOrdinal numNodes, const Comm& comm);
+/// Which rank owns each node, as rank 0 decides it (from the whole network, which it alone
+/// holds), and how.
+struct NodeOwners {
+  /// The owner of every node, on rank 0; empty on the others.
+  std::vector<int> owner;
+  /// "Blocks", "Coordinates" or "Graph" (Automatic resolved), on every rank.
+  std::string method = "Blocks";
+  /// Links whose two ends have different owners, on every rank.
+  long long cutLinks = 0;
+};
 
-/// `distribution`: a validated Distribution list (an empty list means the defaults). Collective;
-/// every rank passes the same network and gets its own part.
-NodePartition partitionNetwork(const Network& global, const Teuchos::ParameterList& distribution,
-                               const Teuchos::RCP<const Comm>& comm);
+/// Collective. `global`: the whole network on rank 0 (not read elsewhere); `info` its
+/// description on every rank; `distribution`: a validated Distribution list (an empty list
+/// means the defaults).
+NodeOwners assignOwners(const Network& global, const NetworkInfo& info,
+                        const Teuchos::ParameterList& distribution,
+                        const Teuchos::RCP<const Comm>& comm);
+
+/// Collective: the order in which this rank keeps the nodes of its part (dealt by
+/// network/network_part.hpp from `owners`), as `distribution`'s Renumber says.
+NodePartition orderPart(const NetworkPart& part, const NetworkInfo& info, const NodeOwners& owners,
+                        const Teuchos::ParameterList& distribution,
+                        const Teuchos::RCP<const Comm>& comm);
 
 }  // namespace hooke

@@ -22,11 +22,15 @@ class EffectRegistry;
 struct Discretization {
   std::shared_ptr<const DistributedNetwork> network;  ///< shared with the problem
   Teuchos::RCP<StepProblem> problem;
+  /// The initial values of this rank's part: for the run's initial state, then let go.
+  NetworkValues values;
   /// What the effects' files hold that is allowed but often a mistake (complete on rank 0).
   std::vector<std::string> warnings;
 };
 
-/// `effects`: the scene's validated Scene/Effects sublist; `directory` and `scenePath` locate the
+/// Collective. `global`: the whole network on rank 0, which deals each rank its part (the other
+/// ranks' is not read: theirs may be empty); `effects`: the scene's validated Scene/Effects
+/// sublist; `directory` and `scenePath` locate the
 /// effects' files and name them in messages; `distribution`: the scene's Distribution list
 /// (empty: its defaults).
 Discretization discretize(const Network& global, const Teuchos::ParameterList& effects,

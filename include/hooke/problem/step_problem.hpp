@@ -37,11 +37,11 @@ struct StepData {
 
 class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
  public:
-  /// Pinned nodes (from the effects that pin) are held at their initial positions. The graph is
-  /// built from `network` (buildJacobianGraph), which the effects were built on; the problem
-  /// shares it, so it lives as long as the problem does.
-  StepProblem(std::shared_ptr<const DistributedNetwork> network, JacobianGraph graph,
-              std::vector<std::unique_ptr<Effect>> effects);
+  /// Pinned nodes (from the effects that pin) are held at their initial positions in `values`,
+  /// which also give the masses. The graph is built from `network` (buildJacobianGraph), which
+  /// the effects were built on; the problem shares it, so it lives as long as the problem does.
+  StepProblem(std::shared_ptr<const DistributedNetwork> network, const NetworkValues& values,
+              JacobianGraph graph, std::vector<std::unique_ptr<Effect>> effects);
 
   /// The step's predictor Z, velocity origin Y and coefficients.
   void setStep(const Vector& predictor, const Vector& velocityOrigin, const StepData& data);

@@ -33,11 +33,6 @@ inline constexpr std::array<StructureEffectFile, 3> kStructureEffectFiles = {
 /// (kStructureEffectFiles); a scene of one structure gives those as the effects' own File.
 void setStructureKeys(Teuchos::ParameterList& valid, bool several);
 
-/// The structures a validated Scene sublist lists in Scene/Structures, in order, with their
-/// effects' files found from `directory`, their nodes not yet counted; empty for one structure.
-std::vector<Structure> listStructures(const Teuchos::ParameterList& scene,
-                                      const std::string& directory);
-
 /// The network of a validated Scene sublist: generated, or read from its files (found from
 /// `directory`), with IBAMR's structure keys applied. `scenePath` names the scene in messages;
 /// `warnings` gets what the files hold that is allowed but often a mistake.

@@ -17,6 +17,8 @@ struct Scene {
   Teuchos::RCP<Teuchos::ParameterList> params;  ///< validated, every default filled in
   /// Where `Linear Solver` was written, for its messages: a --linear-solver file, or `path`.
   std::string linearSolverPath;
+  /// The whole network on rank 0, which reads or generates it; empty on the other ranks, which
+  /// are dealt their parts when a simulation is built (problem/discretize.hpp).
   Network network;
   /// Every file the run reads (the XML, its data and effect files, the solver file), which no
   /// output may overwrite.

@@ -22,10 +22,9 @@ using StepObserver = std::function<void(const StepRecord&)>;
 
 class Simulation {
  public:
-  /// Everything that can fail on bad input fails here, before any output is written. Each rank
-  /// keeps its part of the scene's network; rank 0's outputs go on referring to the whole of
-  /// it, which must outlive the simulation there (a temporary would not), while the other
-  /// ranks may let theirs go once the simulation is built.
+  /// Everything that can fail on bad input fails here, before any output is written. Rank 0
+  /// deals each rank its part of the scene's network; its outputs go on referring to the whole
+  /// of it, which must outlive the simulation (a temporary would not).
   Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm);
   Simulation(Scene&& scene, Teuchos::RCP<const Comm> comm) = delete;
   ~Simulation();
