@@ -90,15 +90,17 @@ def memory_table(runs, baseline):
     lines += ["", f"Fit over every rank of these runs: peak per rank = {baseline / 2**20:.0f} MiB "
               f"(a run of 8 nodes: libraries and buffers) + {R / 2**20:.0f} MiB + "
               f"{D / 2**20:.0f} MiB / ranks, and on rank 0 {N / 2**20:.0f} MiB more: "
-              f"{R / links:.0f} bytes per link on every rank, {D / links:.0f} bytes per link "
-              f"shared out and {N / links:.0f} bytes per link on rank 0 alone ({links} links)."]
+              f"{D / links:.0f} bytes per link shared out and {N / links:.0f} bytes per link on "
+              f"rank 0 alone ({links} links). The {R / 2**20:.0f} MiB every rank adds whatever "
+              f"the ranks (a rank's buffers for its peers, and the fit's share of the halo) "
+              f"is taken as fixed below: one network cannot tell it from a cost per link."]
     for ranks in (machines, machines * 32):
         per = D / links * big_links / ranks
         halo = c * (big_nodes / ranks) ** (2 / 3)
         lines.append(
             f"A network of 1e9 links ({big_nodes:.2g} nodes, this lattice's links per node) on "
             f"{ranks} ranks ({machines} machines{'' if ranks == machines else ', 32 ranks each'}): "
-            f"{(per + R / links * big_links) / 2**30:.1f} GiB a rank, a halo of {halo:.2g} nodes "
+            f"{(per + R + baseline) / 2**30:.1f} GiB a rank, a halo of {halo:.2g} nodes "
             f"({halo * 24 / 2**20:.1f} MiB a CG iteration a rank, one Import per SpMV); rank 0 "
             f"also {N / links * big_links / 2**30:.0f} GiB, the whole network it reads and deals "
             f"out, which a machine of its own must hold until it is read in pieces (issue 19).")

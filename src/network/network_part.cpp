@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstring>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 
@@ -119,8 +120,26 @@ struct Groups {
 }  // namespace
 
 std::int64_t NetworkPart::place(GlobalOrdinal node) const {
-  const auto it = std::lower_bound(nodes.begin(), nodes.end(), node);
-  return it != nodes.end() && *it == node ? it - nodes.begin() : -1;
+  if (!indexed_) throw std::logic_error("NetworkPart::place before index()");
+  if (places_.empty()) {
+    const bool in = !nodes.empty() && node >= nodes.front() && node <= nodes.back();
+    return in ? node - nodes.front() : -1;
+  }
+  const auto it = places_.find(node);
+  return it == places_.end() ? -1 : it->second;
+}
+
+void NetworkPart::index() {
+  places_.clear();
+  // Every link end and stencil node of the rank is looked up: bisection costs a tenth of a
+  // second on a 40^3 lattice.
+  if (!nodes.empty() &&
+      nodes.back() - nodes.front() + 1 != static_cast<GlobalOrdinal>(nodes.size())) {
+    places_.reserve(nodes.size());
+    for (size_t a = 0; a < nodes.size(); ++a)
+      places_.emplace(nodes[a], static_cast<std::int64_t>(a));
+  }
+  indexed_ = true;
 }
 
 NetworkInfo shareInfo(const Network& global, const Comm& comm) {
@@ -147,6 +166,7 @@ NetworkPart dealNetwork(const Network& global, const std::vector<int>& owner, co
     receiveVector(comm, 0, mine.linkNodes);
     receiveVector(comm, 0, mine.stiffness);
     receiveVector(comm, 0, mine.restLength);
+    mine.index();
     return mine;
   }
   const int ranks = comm.getSize();
@@ -180,6 +200,16 @@ NetworkPart dealNetwork(const Network& global, const std::vector<int>& owner, co
   }
   const auto partOf = [&](int p) {
     NetworkPart part;
+    const auto numNodes = nodes.start[p + 1] - nodes.start[p];
+    const auto numLinks = links.start[p + 1] - links.start[p];
+    part.nodes.reserve(numNodes);
+    part.masses.reserve(numNodes);
+    part.positions.reserve(3 * numNodes);
+    part.velocities.reserve(3 * numNodes);
+    part.links.reserve(numLinks);
+    part.linkNodes.reserve(2 * numLinks);
+    part.stiffness.reserve(numLinks);
+    part.restLength.reserve(numLinks);
     for (std::int64_t e = nodes.start[p]; e < nodes.start[p + 1]; ++e) {
       const std::int64_t k = nodes.members[e];
       part.nodes.push_back(k);
@@ -197,6 +227,7 @@ NetworkPart dealNetwork(const Network& global, const std::vector<int>& owner, co
       part.stiffness.push_back(global.stiffness[l]);
       part.restLength.push_back(global.restLength[l]);
     }
+    part.index();
     return part;
   };
   for (int p = 1; p < ranks; ++p) {

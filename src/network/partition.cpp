@@ -52,21 +52,20 @@ std::vector<int> blockOwners(GlobalOrdinal n, int ranks) {
   return owner;
 }
 
-/// The links among some nodes (increasing) as compressed rows, in the nodes' places: node
-/// nodes[a]'s neighbours are nodes[adjacent[start[a]]], ..., nodes[adjacent[start[a + 1] - 1]],
-/// in the order of `linkNodes` (two ends a link; a link given twice is there twice). Links to
-/// other nodes are left out.
+/// The links among `count` nodes as compressed rows, in the nodes' places (`place(node)`, or
+/// -1 for a node not among them): the node at place a has its neighbours at places
+/// adjacent[start[a]], ..., adjacent[start[a + 1] - 1], in the order of `linkNodes` (two ends
+/// a link; a link given twice is there twice). Links to other nodes are left out.
 struct Adjacency {
   std::vector<GlobalOrdinal> start, adjacent;
 };
 
-Adjacency linkAdjacency(const std::vector<std::int64_t>& linkNodes,
-                        const std::vector<GlobalOrdinal>& nodes) {
-  const auto count = static_cast<GlobalOrdinal>(nodes.size());
+template <class Place>
+Adjacency linkAdjacency(const std::vector<std::int64_t>& linkNodes, GlobalOrdinal count,
+                        Place place) {
   const auto numLinks = static_cast<std::int64_t>(linkNodes.size() / 2);
   const auto end = [&](std::int64_t l, int side) -> GlobalOrdinal {
-    const auto it = std::lower_bound(nodes.begin(), nodes.end(), linkNodes[2 * l + side]);
-    return it != nodes.end() && *it == linkNodes[2 * l + side] ? it - nodes.begin() : -1;
+    return place(linkNodes[2 * l + side]);
   };
   Adjacency rows;
   rows.start.assign(count + 1, 0);
@@ -145,9 +144,7 @@ std::vector<int> graphOwners(const Network& global, const Teuchos::RCP<const Com
   std::vector<int> owner;
   onRootOrThrow(*comm, [&] {
     const auto self = Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_SELF));
-    std::vector<GlobalOrdinal> everyNode(n);
-    std::iota(everyNode.begin(), everyNode.end(), 0);
-    auto rows = linkAdjacency(global.linkNodes, everyNode);
+    auto rows = linkAdjacency(global.linkNodes, n, [](GlobalOrdinal node) { return node; });
     // Scotch wants each neighbour once.
     std::vector<size_t> lengths(n);
     for (GlobalOrdinal k = 0; k < n; ++k) {
@@ -235,7 +232,8 @@ std::vector<GlobalOrdinal> alongHilbertCurve(const NetworkPart& part, const Netw
 std::vector<GlobalOrdinal> reverseCuthillMcKee(const NetworkPart& part) {
   const auto& nodes = part.nodes;
   const auto count = static_cast<std::int64_t>(nodes.size());
-  const Adjacency links = linkAdjacency(part.linkNodes, nodes);
+  const Adjacency links =
+      linkAdjacency(part.linkNodes, count, [&](GlobalOrdinal node) { return part.place(node); });
   const auto& start = links.start;
   const auto& adjacent = links.adjacent;
   const auto degree = [&](std::int64_t a) { return start[a + 1] - start[a]; };

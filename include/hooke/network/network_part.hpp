@@ -9,6 +9,7 @@
 #include <Teuchos_Comm.hpp>
 
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 namespace hooke {
@@ -23,8 +24,15 @@ struct NetworkPart {
   std::vector<std::int64_t> links, linkNodes;
   std::vector<double> stiffness, restLength;
 
-  /// The place of a node in `nodes`, or -1 if it is not there.
+  /// The place of a node in `nodes`, or -1 if it is not there, in constant time; index() must
+  /// have run since `nodes` was filled (dealNetwork's parts come indexed).
   std::int64_t place(GlobalOrdinal node) const;
+  /// Makes place() a subtraction when `nodes` is one run of numbers (blocks), else a lookup.
+  void index();
+
+ private:
+  bool indexed_ = false;
+  std::unordered_map<GlobalOrdinal, std::int64_t> places_;  ///< empty for one run of numbers
 };
 
 /// Collective: rank 0's description of its `global` (the other ranks' is not read), on every
