@@ -26,6 +26,7 @@
 
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -275,6 +276,24 @@ std::uint64_t hashOf(const std::vector<T>& values, std::uint64_t hash) {
                       hash);
 }
 
+/// Every key of `list` with its type and value, sublists nested: what a run reads of it, without
+/// the used flags (which differ between ranks) that its XML carries.
+void printValues(const Teuchos::ParameterList& list, std::ostream& out) {
+  for (auto it = list.begin(); it != list.end(); ++it) {
+    const auto& entry = list.entry(it);
+    out << list.name(it) << ':';
+    if (entry.isList()) {
+      out << '{';
+      printValues(Teuchos::getValue<Teuchos::ParameterList>(entry), out);
+      out << '}';
+    } else {
+      out << entry.getAny(false).typeName() << '=';
+      entry.getAny(false).print(out);
+    }
+    out << ';';
+  }
+}
+
 PySimulation fromArrays(const py::handle& positions, const py::handle& links,
                         const py::handle& stiffness, const py::handle& restLengths,
                         const py::handle& masses, const py::handle& velocities,
@@ -302,18 +321,32 @@ PySimulation fromArrays(const py::handle& positions, const py::handle& links,
                                               : doubles(velocities, n, 3, "velocities");
     scene = hooke::makeScene(std::move(network), parameterList(parameters), true);
   });
-  // Every rank must pass the same network.
+  // Every rank must pass the same network and parameters: rank 0's network is the one run, and
+  // a parameter one rank alone refuses (or reads otherwise) would leave the others waiting.
+  const auto sameOnEveryRank = [&](std::uint64_t hash) {
+    const auto local = static_cast<long long>(hash >> 1);
+    long long lowest = 0, highest = 0;
+    Teuchos::reduceAll(*comm, Teuchos::REDUCE_MIN, local, Teuchos::outArg(lowest));
+    Teuchos::reduceAll(*comm, Teuchos::REDUCE_MAX, local, Teuchos::outArg(highest));
+    return lowest == highest;
+  };
   const auto& net = scene.network;
   std::uint64_t hash = hooke::kFnvOffset;
   hash = hashOf(net.positions, hashOf(net.velocities, hashOf(net.masses, hash)));
   hash = hashOf(net.linkNodes, hashOf(net.stiffness, hashOf(net.restLength, hash)));
-  const auto local = static_cast<long long>(hash >> 1);
-  long long lowest = 0, highest = 0;
-  Teuchos::reduceAll(*comm, Teuchos::REDUCE_MIN, local, Teuchos::outArg(lowest));
-  Teuchos::reduceAll(*comm, Teuchos::REDUCE_MAX, local, Teuchos::outArg(highest));
-  if (lowest != highest)
+  if (!sameOnEveryRank(hash))
     throw hooke::InputError(
         "from_arrays: the ranks passed different networks; every rank must pass the same arrays");
+  // Output/Directory excepted: rank 0 alone writes, so a folder of each rank's own (a
+  // temporary one) is rank 0's.
+  Teuchos::ParameterList compared(*scene.params);
+  compared.sublist("Output").remove("Directory", false);
+  std::ostringstream values;
+  printValues(compared, values);
+  const std::string text = values.str();
+  if (!sameOnEveryRank(hooke::fnv1a(text.data(), text.size())))
+    throw hooke::InputError(
+        "from_arrays: the ranks passed different parameters; every rank must pass the same");
   return PySimulation(std::move(scene));
 }
 

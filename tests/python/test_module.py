@@ -176,7 +176,12 @@ def main():
              "mass")] + ([
             ("ranks passing different arrays", lambda: hooke.from_arrays(
                 x, links, stiffness, rest, masses * (1 + hooke.rank())),
-             "the ranks passed different networks")] if hooke.ranks() > 1 else []):
+             "the ranks passed different networks"),
+            # A pin one rank alone refuses used to leave the others waiting.
+            ("ranks passing different parameters", lambda: hooke.from_arrays(
+                x, links, stiffness, rest, masses, parameters={"Scene": {"Effects": {
+                    "Pinned Nodes": {"Nodes": [0] if hooke.rank() else [0, 10**6]}}}}),
+             "the ranks passed different parameters")] if hooke.ranks() > 1 else []):
         try:
             make()
             check(False, f"{what} is refused")
