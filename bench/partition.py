@@ -62,15 +62,16 @@ def memory_run(hooke, ranks, scene, out):
 def memory_table(runs, baseline):
     """Per-rank memory against ranks, and what it says of a 1e9-link network on 64 machines.
     `baseline`: the peak of a run of 8 nodes, what the process takes before any network."""
-    # Every rank's peak = R + D / P + N on rank 0: R what every rank holds whatever P
-    # (libraries and buffers), D what is shared out, N the whole network, which rank 0 reads
-    # and deals out (network/network_part.hpp) and keeps for the outputs.
+    # Every rank's peak = R + D / P: R what every rank holds whatever P (libraries and
+    # buffers), D what is shared out. Rank 0 lets the whole network go once dealt, before the
+    # matrix and the solver are built, so its peak is the others' here; what it holds while it
+    # reads and deals (below) is counted from the arrays, not fitted.
     rows, peaks = [], []
     for r in runs:
-        for rank, rss in enumerate(r["rss"]):
-            rows.append([1.0, 1.0 / r["ranks"], 1.0 if rank == 0 else 0.0])
+        for rss in r["rss"]:
+            rows.append([1.0, 1.0 / r["ranks"]])
             peaks.append(rss)
-    (R, D, N), *_ = np.linalg.lstsq(np.array(rows), np.array(peaks, float), rcond=None)
+    (R, D), *_ = np.linalg.lstsq(np.array(rows), np.array(peaks, float), rcond=None)
     R = max(R - baseline, 0.0)
     links, nodes = runs[0]["links"], runs[0]["nodes"]
     lines = ["| ranks | peak RSS of rank 0 (MiB) | of the others (largest) | smallest "
@@ -87,13 +88,24 @@ def memory_table(runs, baseline):
     c = max(x["ghosts"] for x in last["partition"]["ranks"]) / m ** (2 / 3)
     big_links, machines = 1e9, 64
     big_nodes = big_links * nodes / links
+    # Rank 0 while it reads and deals (network/network_part.cpp): the network's arrays (x, v: 48
+    # bytes, m: 8 a node; ends 16, S and R0 16 a link), the owners (4 a node) and the dealing's
+    # buckets (8 a node, 8 a link end's owner).
+    def reading(numNodes, numLinks):
+        return 60 * numNodes + 40 * numLinks
+
     lines += ["", f"Fit over every rank of these runs: peak per rank = {baseline / 2**20:.0f} MiB "
               f"(a run of 8 nodes: libraries and buffers) + {R / 2**20:.0f} MiB + "
-              f"{D / 2**20:.0f} MiB / ranks, and on rank 0 {N / 2**20:.0f} MiB more: "
-              f"{D / links:.0f} bytes per link shared out and {N / links:.0f} bytes per link on "
-              f"rank 0 alone ({links} links). The {R / 2**20:.0f} MiB every rank adds whatever "
-              f"the ranks (a rank's buffers for its peers, and the fit's share of the halo) "
-              f"is taken as fixed below: one network cannot tell it from a cost per link."]
+              f"{D / 2**20:.0f} MiB / ranks: {D / links:.0f} bytes per link shared out "
+              f"({links} links). Rank 0 lets the whole network go once it is dealt, before the "
+              f"matrix and the solver are built: its peak is the others'. While it reads and "
+              f"deals it holds the network's arrays, the owners and the dealing's buckets, "
+              f"{reading(nodes, links) / 2**20:.0f} MiB here (counted from the arrays: 60 bytes "
+              f"a node and 40 a link), under the peak of the solve up to "
+              f"{D / max(reading(nodes, links) - R, 1.0):.0f} ranks of this network. The "
+              f"{R / 2**20:.0f} MiB every rank adds whatever the ranks (a rank's buffers for its "
+              f"peers, and the fit's share of the halo) is taken as fixed below: one network "
+              f"cannot tell it from a cost per link."]
     for ranks in (machines, machines * 32):
         per = D / links * big_links / ranks
         halo = c * (big_nodes / ranks) ** (2 / 3)
@@ -101,9 +113,10 @@ def memory_table(runs, baseline):
             f"A network of 1e9 links ({big_nodes:.2g} nodes, this lattice's links per node) on "
             f"{ranks} ranks ({machines} machines{'' if ranks == machines else ', 32 ranks each'}): "
             f"{(per + R + baseline) / 2**30:.1f} GiB a rank, a halo of {halo:.2g} nodes "
-            f"({halo * 24 / 2**20:.1f} MiB a CG iteration a rank, one Import per SpMV); rank 0 "
-            f"also {N / links * big_links / 2**30:.0f} GiB, the whole network it reads and deals "
-            f"out, which a machine of its own must hold until it is read in pieces (issue 19).")
+            f"({halo * 24 / 2**20:.1f} MiB a CG iteration a rank, one Import per SpMV); rank 0, "
+            f"while it reads and deals, {reading(big_nodes, big_links) / 2**30:.0f} GiB, the "
+            f"whole network, which a machine of its own must hold until the network is read "
+            f"in pieces (issue 19).")
     return "\n".join(lines)
 
 

@@ -2,6 +2,7 @@
 add_library(hooke
   core/error.cpp
   core/collective.cpp
+  core/root_stream.cpp
   core/interrupt.cpp
   network/network.cpp
   network/distribution.cpp
@@ -49,6 +50,7 @@ add_library(hooke
   output/run_output.cpp
   output/checkpoint.cpp
   output/run_checkpoint.cpp
+  output/root_file.cpp
   output/output_paths.cpp
 )
 set(git_revision ${CMAKE_CURRENT_BINARY_DIR}/generated/git_revision.cpp)

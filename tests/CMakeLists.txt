@@ -59,6 +59,7 @@ hooke_mpi_test(test_numerics RANKS 1 2 SOURCES
   core/test_block_gauss_seidel.cpp)
 hooke_mpi_test(test_rank_agreement RANKS 2 SOURCES core/test_rank_agreement.cpp LABELS regression)
 hooke_mpi_test(test_network_part RANKS 1 2 3 SOURCES core/test_network_part.cpp)
+hooke_mpi_test(test_root_stream RANKS 1 2 3 SOURCES core/test_root_stream.cpp)
 
 # hooke_case_test(name CASE case [RANKS n] [LABELS ...] [EXTRA hooke arguments...]): hooke on
 # tests/reference/<case>, its final state compared with the independent solver's by
@@ -382,13 +383,19 @@ add_test(NAME yaml.linear-solver-file
     -- --set "Time Integration/Number of Steps=3")
 set_tests_properties(yaml.linear-solver-file PROPERTIES LABELS cli ENVIRONMENT "${HOOKE_TEST_ENV}")
 
-# The ParaView output, read back by VTK's own reader, on 1 and 2 ranks (gathered on rank 0).
-foreach(np 1 2)
+# The ParaView output, read back by VTK's own reader, on 1 and 2 ranks, and on 3 ranks cut by
+# coordinates and renumbered, so that every rank sends rank 0 scattered runs of nodes and links
+# (core/root_stream.hpp).
+foreach(np 1 2 3)
+  set(cut)
+  if(np EQUAL 3)
+    set(cut --set "Distribution/Partition=Coordinates" --set "Distribution/Renumber=RCM")
+  endif()
   add_test(NAME vtk.read-back.np${np}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_vtk.py
       "--launcher=${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${np}" --
       $<TARGET_FILE:hooke_app> ${PROJECT_SOURCE_DIR}/examples/02-cloth-drape.xml
-      --set "Time Integration/Number of Steps=20" --set "Output/VTK Every=10")
+      --set "Time Integration/Number of Steps=20" --set "Output/VTK Every=10" ${cut})
   set_tests_properties(vtk.read-back.np${np} PROPERTIES LABELS cli PROCESSORS ${np}
     ENVIRONMENT "${HOOKE_TEST_ENV}")
 endforeach()

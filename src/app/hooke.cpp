@@ -172,8 +172,10 @@ int runHooke(int argc, char* argv[], bool help, const Teuchos::Comm<int>& comm,
     if (!sceneGiven) scenePath = defaultScene(argv[0]);
     for (int i = 0; i < argc; ++i) options.commandLine += (i ? " " : "") + shellQuoted(argv[i]);
 
-    const hooke::Scene scene = hooke::loadScene(scenePath, options, comm);
-    hooke::Simulation simulation(scene, Teuchos::rcpFromRef(comm));
+    hooke::Scene scene = hooke::loadScene(scenePath, options, comm);
+    const auto directory = scene.params->sublist("Output").get<std::string>("Directory");
+    // Rank 0's whole network goes once each rank holds its part.
+    hooke::Simulation simulation(std::move(scene), Teuchos::rcpFromRef(comm));
     if (!restartFile.empty()) simulation.restart(restartFile);
     const auto& summary = simulation.run();
     if (root) {
@@ -185,8 +187,7 @@ int runHooke(int argc, char* argv[], bool help, const Teuchos::Comm<int>& comm,
       if (!summary.warnings.empty())
         std::cout << "; " << summary.warnings.size() << " warning(s), listed above and in "
                   << "summary.json";
-      std::cout << "; outputs in " << scene.params->sublist("Output").get<std::string>("Directory")
-                << '\n';
+      std::cout << "; outputs in " << directory << '\n';
     }
     return 0;
   } catch (const hooke::InputError& e) {

@@ -1,10 +1,14 @@
 #include "hooke/effects/dashpots.hpp"
 
+#include "hooke/core/collective.hpp"
 #include "hooke/core/error.hpp"
+#include "hooke/core/root_stream.hpp"
 #include "hooke/effects/link_gather.hpp"
 #include "hooke/io/network_files.hpp"
 
 #include <Teuchos_StandardParameterEntryValidators.hpp>
+
+#include <algorithm>
 
 namespace hooke {
 
@@ -84,10 +88,17 @@ Dashpots::Dashpots(const EffectContext& context)
   if (numLinks == 0) throw InputError(context.origin + ": the network has no links to damp");
   std::vector<double> perLink(context.local.numLocalLinks(), context.params.get<double>("Damping"));
   if (!file.empty()) {
+    // Rank 0 reads the file whole and sends each rank its local links' values alone.
     std::vector<double> global;
-    readOnRoot(
-        context, [&] { global = io::readLinkValueFile(file, numLinks, "damping"); }, global);
-    perLink = context.local.localLinkValues(global);
+    onRootOrThrow(*context.comm,
+                  [&] { global = io::readLinkValueFile(file, numLinks, "damping"); });
+    const RootStream links(context.comm, context.local.globalLinks(), numLinks);
+    links.scatter<double>(
+        1,
+        [&](std::int64_t first, std::vector<double>& values) {
+          std::copy_n(global.begin() + first, values.size(), values.begin());
+        },
+        [&](std::size_t a, const double* value) { perLink[a] = *value; });
   }
   damping_ = context.local.incidenceValues(perLink, "hooke::Dashpots::damping");
 }

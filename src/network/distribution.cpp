@@ -137,12 +137,6 @@ ScalarView DistributedNetwork::incidenceValues(const std::vector<double>& perLin
   return toDevice<ScalarView>(values, label);
 }
 
-std::vector<double> DistributedNetwork::localLinkValues(const std::vector<double>& global) const {
-  std::vector<double> values(globalLinks_.size());
-  for (size_t a = 0; a < values.size(); ++a) values[a] = global[globalLinks_[a]];
-  return values;
-}
-
 NetworkValues localValues(const DistributedNetwork& network, const NetworkPart& part) {
   NetworkValues values;
   // The part's links are the local links, in their order.

@@ -4,14 +4,15 @@
 #include "hooke/core/hash.hpp"
 #include "hooke/io/input_file.hpp"
 #include "hooke/network/network.hpp"
-#include "hooke/output/atomic_file.hpp"
 
 #include <Teuchos_StandardParameterEntryValidators.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
-#include <iterator>
+#include <stdexcept>
+#include <vector>
 
 namespace hooke {
 
@@ -20,84 +21,127 @@ namespace {
 constexpr char kMagic[8] = {'H', 'O', 'O', 'K', 'E', 'C', 'K', 'P'};
 constexpr std::uint32_t kVersion = 2;
 
-template <class T>
-void put(std::string& out, const T& value) {
-  out.append(reinterpret_cast<const char*>(&value), sizeof value);
-}
-
 }  // namespace
 
-void writeCheckpoint(const std::string& path, const CheckpointData& data) {
-  std::string bytes(kMagic, sizeof kMagic);
-  put(bytes, kVersion);
-  put(bytes, data.fingerprint);
-  put(bytes, static_cast<std::int64_t>(data.step));
-  put(bytes, data.time);
-  put(bytes, data.nodes);
-  put(bytes, static_cast<std::uint32_t>(data.vectors.size()));
-  put(bytes, data.historyDt);
-  put(bytes, data.controllerDt);
-  for (const auto& v : data.vectors)
-    bytes.append(reinterpret_cast<const char*>(v.data()), v.size() * 8);
-  put(bytes, fnv1a(bytes.data(), bytes.size()));
-  output::writeFileAtomically(path,
-                              [&](std::ostream& out) { out.write(bytes.data(), bytes.size()); });
+CheckpointWriter::CheckpointWriter(std::ostream& out, const CheckpointHeader& header)
+    : out_(out), hash_(kFnvOffset) {
+  const auto step = static_cast<std::int64_t>(header.step);
+  write(kMagic, sizeof kMagic);
+  write(&kVersion, sizeof kVersion);
+  write(&header.fingerprint, sizeof header.fingerprint);
+  write(&step, sizeof step);
+  write(&header.time, sizeof header.time);
+  write(&header.nodes, sizeof header.nodes);
+  write(&header.vectors, sizeof header.vectors);
+  write(&header.historyDt, sizeof header.historyDt);
+  write(&header.controllerDt, sizeof header.controllerDt);
+  expected_ = std::uint64_t{header.vectors} * 3 * static_cast<std::uint64_t>(header.nodes);
 }
 
-CheckpointData readCheckpoint(const std::string& path, const NetworkInfo& network) {
-  std::ifstream in = io::openRegularFile(path);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const auto fail = [&](const std::string& why) { return InputError::at(path, 0, why); };
-  size_t at = 0;
-  const auto take = [&](void* target, size_t size) {
-    if (at + size > bytes.size())
-      throw fail("truncated checkpoint (" + std::to_string(bytes.size()) + " bytes)");
-    std::memcpy(target, bytes.data() + at, size);
-    at += size;
+void CheckpointWriter::write(const void* bytes, std::size_t size) {
+  hash_ = fnv1a(static_cast<const char*>(bytes), size, hash_);
+  out_.write(static_cast<const char*>(bytes), static_cast<std::streamsize>(size));
+}
+
+void CheckpointWriter::put(const double* values, std::size_t count) {
+  if (given_ + count > expected_)
+    throw std::logic_error("CheckpointWriter: values beyond its size");
+  write(values, count * sizeof(double));
+  given_ += count;
+}
+
+void CheckpointWriter::finish() {
+  if (given_ != expected_)
+    throw std::logic_error("CheckpointWriter: " + std::to_string(given_) + " of " +
+                           std::to_string(expected_) + " values");
+  const std::uint64_t checksum = hash_;
+  out_.write(reinterpret_cast<const char*>(&checksum), sizeof checksum);
+}
+
+CheckpointReader::CheckpointReader(const std::string& path, const NetworkInfo& network)
+    : path_(path), in_(io::openRegularFile(path)) {
+  in_.seekg(0, std::ios::end);
+  const auto bytes = static_cast<std::uint64_t>(in_.tellg());
+  in_.seekg(0);
+  const auto fail = [&](const std::string& why) { return InputError::at(path_, 0, why); };
+  const auto truncated = [&] {
+    return fail("truncated checkpoint (" + std::to_string(bytes) + " bytes)");
   };
   char magic[8];
-  take(magic, sizeof magic);
+  if (bytes < sizeof magic) throw truncated();
+  read(magic, sizeof magic);
   if (std::memcmp(magic, kMagic, sizeof kMagic) != 0) throw fail("not a Hooke checkpoint");
+  constexpr std::uint64_t kHeaderBytes = sizeof kMagic + sizeof kVersion + 8 * 6 + 4;
+  if (bytes < kHeaderBytes) throw truncated();
   std::uint32_t version = 0;
-  take(&version, sizeof version);
+  read(&version, sizeof version);
   if (version != kVersion)
     throw fail("checkpoint version " + std::to_string(version) + "; this Hooke reads version " +
                std::to_string(kVersion));
-  CheckpointData data;
   std::int64_t step = 0;
-  std::uint32_t count = 0;
-  take(&data.fingerprint, sizeof data.fingerprint);
-  take(&step, sizeof step);
-  take(&data.time, sizeof data.time);
-  take(&data.nodes, sizeof data.nodes);
-  take(&count, sizeof count);
-  take(&data.historyDt, sizeof data.historyDt);
-  take(&data.controllerDt, sizeof data.controllerDt);
-  data.step = static_cast<long>(step);
-  if (data.nodes < 0 || count > 16) throw fail("corrupt checkpoint header");
-  // Before allocating: a flipped bit in the node count must not ask for gigabytes.
-  const std::size_t payload = static_cast<std::size_t>(count) * 3 * sizeof(double);
-  if (data.nodes > 0 && (bytes.size() - at) / payload < static_cast<std::size_t>(data.nodes))
-    throw fail("truncated checkpoint (" + std::to_string(bytes.size()) +
-               " bytes), or a corrupt header: it announces " + std::to_string(data.nodes) +
+  read(&header_.fingerprint, sizeof header_.fingerprint);
+  read(&step, sizeof step);
+  read(&header_.time, sizeof header_.time);
+  read(&header_.nodes, sizeof header_.nodes);
+  read(&header_.vectors, sizeof header_.vectors);
+  read(&header_.historyDt, sizeof header_.historyDt);
+  read(&header_.controllerDt, sizeof header_.controllerDt);
+  header_.step = static_cast<long>(step);
+  if (header_.nodes < 0 || header_.vectors > 16) throw fail("corrupt checkpoint header");
+  // Before any value is read: a flipped bit in the node count must not ask for gigabytes.
+  left_ = std::uint64_t{header_.vectors} * 3 * static_cast<std::uint64_t>(header_.nodes);
+  const std::uint64_t payload = bytes - kHeaderBytes;
+  if (payload < sizeof(std::uint64_t) || (payload - sizeof(std::uint64_t)) / sizeof(double) < left_)
+    throw fail("truncated checkpoint (" + std::to_string(bytes) +
+               " bytes), or a corrupt header: it announces " + std::to_string(header_.nodes) +
                " nodes");
-  if (!std::isfinite(data.time) || !std::isfinite(data.historyDt) || data.historyDt < 0 ||
-      !std::isfinite(data.controllerDt) || data.controllerDt < 0 || data.step < 0)
-    throw fail("corrupt checkpoint: step " + std::to_string(data.step) + ", time " +
-               std::to_string(data.time) + ", history dt " + std::to_string(data.historyDt) +
-               ", controller dt " + std::to_string(data.controllerDt));
-  data.vectors.assign(count, std::vector<double>(3 * static_cast<size_t>(data.nodes)));
-  for (auto& v : data.vectors) take(v.data(), v.size() * sizeof(double));
-  const std::uint64_t expected = fnv1a(bytes.data(), at);
-  std::uint64_t checksum = 0;
-  take(&checksum, sizeof checksum);
-  if (checksum != expected) throw fail("checksum mismatch: the checkpoint is corrupt");
-  if (at != bytes.size()) throw fail("trailing data after the checkpoint");
-  if (data.nodes != network.numNodes || data.fingerprint != network.fingerprint)
-    throw fail("the checkpoint belongs to another network (" + std::to_string(data.nodes) +
+  if (!std::isfinite(header_.time) || !std::isfinite(header_.historyDt) || header_.historyDt < 0 ||
+      !std::isfinite(header_.controllerDt) || header_.controllerDt < 0 || header_.step < 0)
+    throw fail("corrupt checkpoint: step " + std::to_string(header_.step) + ", time " +
+               std::to_string(header_.time) + ", history dt " + std::to_string(header_.historyDt) +
+               ", controller dt " + std::to_string(header_.controllerDt));
+  // The whole file's checksum before anything is believed of it: a bit flipped anywhere is
+  // reported as corruption, not as whatever the flipped value would mean. A first pass, so
+  // that the values can then be read a chunk at a time.
+  {
+    const std::uint64_t checked = bytes - sizeof(std::uint64_t);
+    std::vector<char> block(std::size_t{1} << 20);
+    std::uint64_t expected = kFnvOffset;
+    in_.seekg(0);
+    for (std::uint64_t at = 0; at < checked;) {
+      const auto size =
+          static_cast<std::size_t>(std::min<std::uint64_t>(block.size(), checked - at));
+      read(block.data(), size);
+      expected = fnv1a(block.data(), size, expected);
+      at += size;
+    }
+    std::uint64_t checksum = 0;
+    read(&checksum, sizeof checksum);
+    if (checksum != expected) throw fail("checksum mismatch: the checkpoint is corrupt");
+    in_.seekg(static_cast<std::streamoff>(kHeaderBytes));
+  }
+  if (payload - sizeof(std::uint64_t) > left_ * sizeof(double))
+    throw fail("trailing data after the checkpoint");
+  if (header_.nodes != network.numNodes || header_.fingerprint != network.fingerprint)
+    throw fail("the checkpoint belongs to another network (" + std::to_string(header_.nodes) +
                " nodes; this scene has " + std::to_string(network.numNodes) +
                "; or its links, stiffnesses, rest lengths, masses or Scene/Dimension differ)");
-  return data;
+}
+
+void CheckpointReader::read(void* bytes, std::size_t size) {
+  in_.read(static_cast<char*>(bytes), static_cast<std::streamsize>(size));
+  if (static_cast<std::size_t>(in_.gcount()) != size)
+    throw InputError::at(path_, 0, "cannot read the checkpoint: it was cut short as it was read");
+}
+
+void CheckpointReader::get(double* values, std::size_t count) {
+  if (count > left_) throw std::logic_error("CheckpointReader: values beyond its size");
+  read(values, count * sizeof(double));
+  left_ -= count;
+}
+
+void CheckpointReader::finish() const {
+  if (left_ != 0) throw std::logic_error("CheckpointReader: values left unread");
 }
 
 Teuchos::RCP<const Teuchos::ParameterList> validCheckpointParameters() {

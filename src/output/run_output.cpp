@@ -8,6 +8,7 @@
 #include "hooke/output/checkpoint.hpp"
 #include "hooke/output/json_writer.hpp"
 #include "hooke/output/output_paths.hpp"
+#include "hooke/output/root_file.hpp"
 #include "hooke/output/vtk_writer.hpp"
 
 #include <Teuchos_CommHelpers.hpp>
@@ -82,20 +83,72 @@ Teuchos::RCP<const Teuchos::ParameterList> validOutputParameters() {
   return valid;
 }
 
+namespace {
+
+/// The local links of which this rank owns the first end: each link of the network is one
+/// rank's to write.
+std::vector<LocalOrdinal> writtenLinks(const DistributedNetwork& network) {
+  std::vector<LocalOrdinal> links;
+  const auto& ends = network.linkNodesHost();
+  for (LocalOrdinal a = 0; a < network.numLocalLinks(); ++a)
+    if (ends[2 * a] < network.numOwnedNodes()) links.push_back(a);
+  return links;
+}
+
+std::vector<std::int64_t> globalLinks(const DistributedNetwork& network,
+                                      const std::vector<LocalOrdinal>& links) {
+  std::vector<std::int64_t> ids;
+  ids.reserve(links.size());
+  for (const auto a : links) ids.push_back(network.globalLinks()[a]);
+  return ids;
+}
+
+template <class T>
+std::vector<T> picked(const std::vector<T>& values, const std::vector<LocalOrdinal>& at) {
+  std::vector<T> some;
+  some.reserve(at.size());
+  for (const auto a : at) some.push_back(values[a]);
+  return some;
+}
+
+}  // namespace
+
+struct RunOutput::Frames {
+  Frames(const DistributedNetwork& network, const NetworkValues& values,
+         std::vector<double> pinnedFlags)
+      : masses(values.masses),
+        pinned(std::move(pinnedFlags)),
+        links(writtenLinks(network)),
+        stream(network.comm(), globalLinks(network, links), network.info().numLinks),
+        stiffness(picked(values.stiffness, links)),
+        restLength(picked(values.restLength, links)),
+        overlap(Teuchos::rcp(new Vector(network.overlapDofMap()))) {}
+
+  /// The owned nodes' masses and pinned flags (1: pinned), shown as point data.
+  std::vector<double> masses, pinned;
+  /// The local links of which this rank owns the first end, which it writes; their stiffnesses
+  /// and rest lengths, for the tensions.
+  std::vector<LocalOrdinal> links;
+  RootStream stream;
+  std::vector<double> stiffness, restLength;
+  Teuchos::RCP<Vector> overlap;  ///< the positions of the ends of the local links
+};
+
 RunOutput::RunOutput(const Teuchos::ParameterList& params, const std::string& checkpointName,
-                     const std::vector<std::string>& inputs, const Network& global,
-                     const DistributedNetwork& local, const std::vector<double>& pinned)
+                     const std::vector<std::string>& inputs,
+                     std::shared_ptr<const DistributedNetwork> network, const NetworkValues& values,
+                     const std::vector<double>& pinned)
     : directory_(params.get<std::string>("Directory")),
       params_(params),
-      global_(global),
+      network_(std::move(network)),
+      nodes_(
+          network_->comm(),
+          std::vector<std::int64_t>(network_->overlapNodes().begin(),
+                                    network_->overlapNodes().begin() + network_->numOwnedNodes()),
+          network_->info().numNodes),
       vtkEvery_(params.get<int>("VTK Every")) {
-  if (local.comm()->getRank() == 0 && !global.structures.empty()) {
-    structure_.assign(global.numNodes(), -1.0);
-    for (std::size_t s = 0; s < global.structures.size(); ++s)
-      std::fill_n(structure_.begin() + global.structures[s].firstNode,
-                  global.structures[s].numNodes, static_cast<double>(s));
-  }
-  const auto& comm = *local.comm();
+  if (vtkEvery_ > 0) frames_ = std::make_unique<const Frames>(*network_, values, pinned);
+  const auto& comm = *network_->comm();
   // Rank 0 alone writes, so its view of the file system is the one that counts.
   onRootOrThrow(comm, [&] {
     const auto outputs = output::checkedOutputPaths(params, checkpointName, inputs);
@@ -113,21 +166,6 @@ RunOutput::RunOutput(const Teuchos::ParameterList& params, const std::string& ch
     for (const auto& folder : folders) output::removeStaleTemporaries(folder, exclusive);
   });
 
-  const auto dofs = static_cast<Tpetra::global_size_t>(local.dofMap()->getGlobalNumElements());
-  const auto rootMap = Teuchos::rcp(
-      new Map(dofs, comm.getRank() == 0 ? static_cast<size_t>(dofs) : 0, 0, local.comm()));
-  toRoot_ = Teuchos::rcp(new Import(local.dofMap(), rootMap));
-  rootVector_ = Teuchos::rcp(new Vector(rootMap));
-  // The pins, one flag an owned node, become point data on rank 0.
-  Vector flags(local.dofMap());
-  {
-    const auto view = flags.getLocalViewHost(Tpetra::Access::OverwriteAll);
-    for (size_t k = 0; k < pinned.size(); ++k)
-      for (int a = 0; a < 3; ++a) view(3 * k + a, 0) = pinned[k];
-  }
-  const auto all = gather(flags);
-  pinned_.resize(all.size() / 3);
-  for (size_t k = 0; k < pinned_.size(); ++k) pinned_[k] = all[3 * k];
   if (vtkEvery_ > 0 && comm.getRank() == 0)
     series_ = std::make_unique<output::PvdSeries>(
         (fs::path(directory_) / (params.get<std::string>("VTK Name") + ".pvd")).string());
@@ -148,20 +186,42 @@ std::string RunOutput::path(const std::string& key) const {
   return name.empty() ? name : (fs::path(directory_) / name).string();
 }
 
-std::vector<double> RunOutput::gather(const Vector& v) const {
-  rootVector_->doImport(v, *toRoot_, Tpetra::INSERT);
-  const auto view = rootVector_->getLocalViewHost(Tpetra::Access::ReadOnly);
-  std::vector<double> all(view.extent(0));
-  for (size_t i = 0; i < all.size(); ++i) all[i] = view(i, 0);
-  return all;
+void RunOutput::gather(
+    const Vector& v,
+    const std::function<void(std::int64_t, const std::vector<double>&)>& consume) const {
+  const auto view = v.getLocalViewHost(Tpetra::Access::ReadOnly);
+  nodes_.gather<double>(
+      3,
+      [&](std::size_t k, double* out) {
+        for (int c = 0; c < 3; ++c) out[c] = view(3 * k + c, 0);
+      },
+      consume);
 }
 
-void RunOutput::scatter(const std::vector<double>& all, Vector& v) const {
-  {
-    auto view = rootVector_->getLocalViewHost(Tpetra::Access::OverwriteAll);
-    for (size_t i = 0; i < view.extent(0); ++i) view(i, 0) = all[i];
-  }
-  v.doExport(*rootVector_, *toRoot_, Tpetra::INSERT);
+void RunOutput::scatter(
+    Vector& v, const std::function<void(std::int64_t, std::vector<double>&)>& produce) const {
+  const auto view = v.getLocalViewHost(Tpetra::Access::OverwriteAll);
+  nodes_.scatter<double>(3, produce, [&](std::size_t k, const double* in) {
+    for (int c = 0; c < 3; ++c) view(3 * k + c, 0) = in[c];
+  });
+}
+
+void RunOutput::writeNodeTriples(const std::string& file, const Vector& v, bool counted,
+                                 std::int64_t nodes) const {
+  if (nodes < 0) nodes = nodes_.size();
+  writeFileOnRoot(comm(), file, [&](std::ostream* out) {
+    if (out && counted) *out << nodes << '\n';
+    gather(v, [&](std::int64_t first, const std::vector<double>& values) {
+      if (!out) return;
+      char line[96];
+      const auto end = std::min<std::int64_t>(nodes - first, values.size() / 3);
+      for (std::int64_t k = 0; k < end; ++k) {
+        const int n = std::snprintf(line, sizeof line, "%.17g %.17g %.17g\n", values[3 * k],
+                                    values[3 * k + 1], values[3 * k + 2]);
+        out->write(line, n);
+      }
+    });
+  });
 }
 
 namespace {
@@ -176,20 +236,6 @@ void writeOnRoot(const Teuchos::Comm<int>& comm, Write&& write) {
       throw;
     } catch (const std::exception& e) {
       throw OutputError(e.what());
-    }
-  });
-}
-
-/// `counted`: the node count on a line first, as IBAMR's .vertex files have it.
-void writeNodeTriples(const std::string& file, const std::vector<double>& values,
-                      bool counted = false) {
-  output::writeFileAtomically(file, [&](std::ostream& out) {
-    if (counted) out << values.size() / 3 << '\n';
-    char line[96];
-    for (size_t k = 0; k + 2 < values.size(); k += 3) {
-      const int n = std::snprintf(line, sizeof line, "%.17g %.17g %.17g\n", values[k],
-                                  values[k + 1], values[k + 2]);
-      out.write(line, n);
     }
   });
 }
@@ -365,41 +411,105 @@ bool RunOutput::wantsFrame(const State& state) const {
   return std::abs(frames - std::round(frames)) <= 1e-9 * std::max(1.0, frames);
 }
 
-void RunOutput::frame(const State& state, const Vector& force) {
-  const auto x = gather(*state.positions);
-  const auto u = gather(*state.velocities);
-  const auto f = gather(force);
-  writeOnRoot(comm(), [&] { writeFrame(state.step, state.time, x, u, f); });
+namespace {
+
+/// Rank 0's part of one streamed array: `begin` before its first values and `end` after its
+/// last, so that every call on the writer runs where RootStream catches what it throws.
+template <class T>
+auto intoFrame(output::VtuWriter* vtu, std::int64_t size, int width,
+               const std::function<void()>& begin, const std::function<void()>& end = {}) {
+  return [=](std::int64_t first, const std::vector<T>& values) {
+    if (!vtu) return;
+    if (first == 0) begin();
+    vtu->put(values.data(), values.size());
+    if (first + static_cast<std::int64_t>(values.size()) / width == size) {
+      vtu->endArray();
+      if (end) end();
+    }
+  };
 }
 
-void RunOutput::writeFrame(long step, double time, const std::vector<double>& x,
-                           const std::vector<double>& u, const std::vector<double>& f) {
-  const auto& g = global_;
-  std::vector<double> tension(g.numLinks()), strain(g.numLinks());
-  for (std::int64_t l = 0; l < g.numLinks(); ++l) {
-    const auto i = g.linkNodes[2 * l], j = g.linkNodes[2 * l + 1];
-    const double d[3] = {x[3 * j] - x[3 * i], x[3 * j + 1] - x[3 * i + 1],
-                         x[3 * j + 2] - x[3 * i + 2]};
-    const double R0 = g.restLength[l];
-    tension[l] = SpringLaw::tension(d, g.stiffness[l], R0);
-    strain[l] = R0 > 0 ? (std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) - R0) / R0 : 0.0;
-  }
-  output::VtkFrame vtk;
-  vtk.positions = &x;
-  vtk.links = &g.linkNodes;
-  vtk.pointData = {
-      {"velocity", 3, &u}, {"force", 3, &f}, {"mass", 1, &g.masses}, {"pinned", 1, &pinned_}};
-  if (!structure_.empty()) vtk.pointData.push_back({"structure", 1, &structure_});
-  vtk.cellData = {{"tension", 1, &tension}, {"strain", 1, &strain}};
-  vtk.time = time;
+}  // namespace
+
+void RunOutput::frame(const State& state, const Vector& force) {
+  const auto& info = network_->info();
+  const Frames& data = *frames_;
+  data.overlap->doImport(*state.positions, *network_->overlapImport(), Tpetra::INSERT);
+  const auto x = data.overlap->getLocalViewHost(Tpetra::Access::ReadOnly);
+  const auto u = state.velocities->getLocalViewHost(Tpetra::Access::ReadOnly);
+  const auto f = force.getLocalViewHost(Tpetra::Access::ReadOnly);
+  const auto& ends = network_->linkNodesHost();
+  const auto& overlapNodes = network_->overlapNodes();
   const fs::path base = fs::path(directory_) / params_.get<std::string>("VTK Name");
   char number[32];
-  std::snprintf(number, sizeof number, "_%06ld.vtu", step);
+  std::snprintf(number, sizeof number, "_%06ld.vtu", state.step);
   // The .pvd names its frames relative to its own folder.
   const std::string name = base.filename().string() + number;
-  output::writeVtu((base.parent_path() / name).string(), vtk);
-  series_->add(time, name);
-  series_->write();
+  writeFileOnRoot(comm(), (base.parent_path() / name).string(), [&](std::ostream* out) {
+    std::unique_ptr<output::VtuWriter> vtu;
+    if (out)
+      vtu = std::make_unique<output::VtuWriter>(*out, info.numNodes, info.numLinks, state.time);
+    output::VtuWriter* const w = vtu.get();
+    const auto nodeField = [&](const std::string& field, int width, const auto& local) {
+      nodes_.gather<double>(width, local, intoFrame<double>(w, info.numNodes, width, [=] {
+                              w->beginNodeField(field, width);
+                            }));
+    };
+    const auto vector = [](const auto& view) {
+      return [&view](std::size_t k, double* v) {
+        for (int c = 0; c < 3; ++c) v[c] = view(3 * k + c, 0);
+      };
+    };
+    nodeField("velocity", 3, vector(u));
+    nodeField("force", 3, vector(f));
+    nodeField("mass", 1, [&](std::size_t k, double* v) { *v = data.masses[k]; });
+    nodeField("pinned", 1, [&](std::size_t k, double* v) { *v = data.pinned[k]; });
+    if (!info.structures.empty())
+      nodeField("structure", 1, [&](std::size_t k, double* v) {
+        // Its structure's index in Network::structures, so that ParaView can colour or
+        // threshold by it; -1 for a massive point.
+        const auto node = overlapNodes[k];
+        const auto it =
+            std::upper_bound(info.structures.begin(), info.structures.end(), node,
+                             [](std::int64_t g, const Structure& s) { return g < s.firstNode; });
+        const auto s = it - info.structures.begin() - 1;
+        *v = node < info.numStructureNodes() ? static_cast<double>(s) : -1.0;
+      });
+    // Per link: its tension and strain from the positions of its ends.
+    const auto linkField = [&](const std::string& field, bool tension) {
+      data.stream.gather<double>(
+          1,
+          [&](std::size_t a, double* v) {
+            const auto l = data.links[a];
+            const auto i = ends[2 * l], j = ends[2 * l + 1];
+            const double d[3] = {x(3 * j, 0) - x(3 * i, 0), x(3 * j + 1, 0) - x(3 * i + 1, 0),
+                                 x(3 * j + 2, 0) - x(3 * i + 2, 0)};
+            const double R0 = data.restLength[a];
+            *v = tension  ? SpringLaw::tension(d, data.stiffness[a], R0)
+                 : R0 > 0 ? (std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) - R0) / R0
+                          : 0.0;
+          },
+          intoFrame<double>(w, info.numLinks, 1, [=] { w->beginLinkField(field, 1); }));
+    };
+    linkField("tension", true);
+    linkField("strain", false);
+    const auto ownedPositions = state.positions->getLocalViewHost(Tpetra::Access::ReadOnly);
+    nodes_.gather<double>(3, vector(ownedPositions),
+                          intoFrame<double>(w, info.numNodes, 3, [=] { w->beginPoints(); }));
+    data.stream.gather<std::int64_t>(
+        2,
+        [&](std::size_t a, std::int64_t* v) {
+          const auto l = data.links[a];
+          v[0] = overlapNodes[ends[2 * l]];
+          v[1] = overlapNodes[ends[2 * l + 1]];
+        },
+        intoFrame<std::int64_t>(
+            w, info.numLinks, 2, [=] { w->beginLinks(); }, [=] { w->finish(); }));
+  });
+  writeOnRoot(comm(), [&] {
+    series_->add(state.time, name);
+    series_->write();
+  });
 }
 
 void RunOutput::resume(const State& state) {
@@ -410,25 +520,15 @@ void RunOutput::resume(const State& state) {
 }
 
 void RunOutput::finalState(const State& state) {
-  const auto x = gather(*state.positions);
-  const auto u = gather(*state.velocities);
-  writeOnRoot(comm(), [&] {
-    if (!path("Positions File").empty()) writeNodeTriples(path("Positions File"), x);
-    if (!path("Velocities File").empty()) writeNodeTriples(path("Velocities File"), u);
-    // Massive points are made again from the structure by the next run's scene, so writing
-    // them too would double them.
-    if (!path("Final Vertex File").empty())
-      writeNodeTriples(path("Final Vertex File"),
-                       std::vector<double>(x.begin(), x.begin() + 3 * global_.numStructureNodes()),
-                       true);
-  });
+  if (!path("Positions File").empty()) writeNodeTriples(path("Positions File"), *state.positions);
+  if (!path("Velocities File").empty())
+    writeNodeTriples(path("Velocities File"), *state.velocities);
+  // Massive points are made again from the structure by the next run's scene, so writing
+  // them too would double them.
+  if (!path("Final Vertex File").empty())
+    writeNodeTriples(path("Final Vertex File"), *state.positions, true,
+                     network_->info().numStructureNodes());
 }
-
-void RunOutput::checkpoint(const std::string& file, const CheckpointData& data) const {
-  writeOnRoot(comm(), [&] { writeCheckpoint(file, data); });
-}
-
-const Teuchos::Comm<int>& RunOutput::comm() const { return *rootVector_->getMap()->getComm(); }
 
 void RunOutput::summary(const RunSummary& s) const {
   if (path("Summary File").empty()) return;
@@ -452,9 +552,9 @@ void RunOutput::writeSummary(const RunSummary& s) const {
     json.field("ranks", s.ranks).field("threads", s.threads);
     json.field("execution_space", s.executionSpace);
     json.field("nodes", s.nodes).field("links", s.links);
-    if (!global_.structures.empty()) {
+    if (const auto& structures = network_->info().structures; !structures.empty()) {
       json.key("structures").beginArray();
-      for (const auto& structure : global_.structures)
+      for (const auto& structure : structures)
         json.beginObject()
             .field("name", structure.name)
             .field("first_node", structure.firstNode)

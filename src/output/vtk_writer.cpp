@@ -16,6 +16,7 @@
 #include <stdexcept>
 
 namespace hooke::output {
+
 namespace {
 
 static_assert(std::numeric_limits<double>::is_iec559 && sizeof(double) == 8,
@@ -23,6 +24,8 @@ static_assert(std::numeric_limits<double>::is_iec559 && sizeof(double) == 8,
 
 // VTK line cell.
 constexpr std::uint64_t kVtkLine = 3;
+
+}  // namespace
 
 // Encodes a stream of bytes in chunks of whole 3-byte groups, so padding can only come at the
 // end and memory stays constant however large the array.
@@ -79,6 +82,8 @@ void Base64Writer::encode() {
   size_ = 0;
 }
 
+namespace {
+
 std::uint64_t bitsOf(double v) {
   std::uint64_t bits;
   std::memcpy(&bits, &v, sizeof bits);
@@ -132,23 +137,6 @@ void writeDataArray(std::ostream& out, const std::string& attributes, std::uint6
   out << "\n        </DataArray>\n";
 }
 
-void writeFloat64(std::ostream& out, const std::string& attributes,
-                  const std::vector<double>& values) {
-  writeDataArray(out, "type=\"Float64\" " + attributes, values.size(), 8,
-                 [&values](std::uint64_t i) { return bitsOf(values[i]); });
-}
-
-void writeFields(std::ostream& out, const char* section, const std::vector<VtkField>& fields) {
-  out << "      <" << section << ">\n";
-  for (const VtkField& field : fields) {
-    writeFloat64(out,
-                 "Name=\"" + xmlEscaped(field.name) + "\" NumberOfComponents=\"" +
-                     std::to_string(field.components) + "\"",
-                 *field.values);
-  }
-  out << "      </" << section << ">\n";
-}
-
 void checkFields(const std::vector<VtkField>& fields, std::size_t count, const char* kind) {
   for (const VtkField& field : fields) {
     const std::string name = std::string("writeVtu: ") + kind + " field '" + field.name + "'";
@@ -180,61 +168,144 @@ void checkFrame(const VtkFrame& frame) {
     throw std::invalid_argument("writeVtu: " + std::to_string(frame.links->size()) +
                                 " link node indices are not pairs");
   }
-  // An out-of-range index would make ParaView read past its point array.
-  const auto numNodes = static_cast<std::int64_t>(frame.positions->size() / 3);
-  for (std::size_t i = 0; i < frame.links->size(); ++i) {
-    const std::int64_t node = (*frame.links)[i];
-    if (node < 0 || node >= numNodes) {
-      throw std::invalid_argument("writeVtu: link " + std::to_string(i / 2) + " refers to node " +
-                                  std::to_string(node) + " of a frame with " +
-                                  std::to_string(numNodes) + " nodes");
-    }
-  }
   checkFields(frame.pointData, frame.positions->size() / 3, "node");
   checkFields(frame.cellData, frame.links->size() / 2, "link");
 }
 
 }  // namespace
 
+VtuWriter::VtuWriter(std::ostream& out, std::uint64_t points, std::uint64_t cells, double time)
+    : out_(out), points_(points), cells_(cells) {
+  out_ << "<?xml version=\"1.0\"?>\n"
+          "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+          "header_type=\"UInt64\">\n"
+          "  <UnstructuredGrid>\n";
+  if (std::isfinite(time))
+    out_ << "    <FieldData>\n"
+            "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
+            "format=\"ascii\">"
+         << formatDouble(time)
+         << "</DataArray>\n"
+            "    </FieldData>\n";
+  out_ << "    <Piece NumberOfPoints=\"" << points_ << "\" NumberOfCells=\"" << cells_ << "\">\n";
+}
+
+VtuWriter::~VtuWriter() = default;
+
+void VtuWriter::enter(Section section) {
+  static const char* const kNames[] = {"", "PointData", "CellData", "Points", "Cells"};
+  if (encoder_ || section < section_)
+    throw std::logic_error("VtuWriter: an array out of the file's order");
+  if (section == section_) return;
+  if (section_ != Section::kNone) out_ << "      </" << kNames[static_cast<int>(section_)] << ">\n";
+  // The sections before the one entered are written empty, as VTK's own writer does.
+  for (int s = static_cast<int>(section_) + 1; s < static_cast<int>(section); ++s)
+    if (s <= static_cast<int>(Section::kCellData))
+      out_ << "      <" << kNames[s] << ">\n      </" << kNames[s] << ">\n";
+  section_ = section;
+  if (section_ != Section::kDone) out_ << "      <" << kNames[static_cast<int>(section_)] << ">\n";
+}
+
+void VtuWriter::beginArray(const std::string& attributes, std::uint64_t values, int bytesPerValue) {
+  out_ << "        <DataArray " << attributes << " format=\"binary\">\n          ";
+  encoder_ = std::make_unique<Base64Writer>(out_);
+  encoder_->putLittleEndian(values * static_cast<std::uint64_t>(bytesPerValue), 8);
+  expected_ = values;
+  given_ = 0;
+}
+
+void VtuWriter::beginNodeField(const std::string& name, int components) {
+  enter(Section::kPointData);
+  beginArray("type=\"Float64\" Name=\"" + xmlEscaped(name) + "\" NumberOfComponents=\"" +
+                 std::to_string(components) + "\"",
+             points_ * static_cast<std::uint64_t>(components), 8);
+}
+
+void VtuWriter::beginLinkField(const std::string& name, int components) {
+  enter(Section::kCellData);
+  beginArray("type=\"Float64\" Name=\"" + xmlEscaped(name) + "\" NumberOfComponents=\"" +
+                 std::to_string(components) + "\"",
+             cells_ * static_cast<std::uint64_t>(components), 8);
+}
+
+void VtuWriter::beginPoints() {
+  enter(Section::kPoints);
+  beginArray("type=\"Float64\" NumberOfComponents=\"3\"", 3 * points_, 8);
+}
+
+void VtuWriter::beginLinks() {
+  enter(Section::kCells);
+  beginArray("type=\"Int64\" Name=\"connectivity\"", 2 * cells_, 8);
+}
+
+void VtuWriter::put(const double* values, std::size_t count) {
+  if (!encoder_ || section_ == Section::kCells || given_ + count > expected_)
+    throw std::logic_error("VtuWriter: values beyond the array's size");
+  for (std::size_t i = 0; i < count; ++i) encoder_->putLittleEndian(bitsOf(values[i]), 8);
+  given_ += count;
+}
+
+void VtuWriter::put(const std::int64_t* nodes, std::size_t count) {
+  if (!encoder_ || section_ != Section::kCells || given_ + count > expected_)
+    throw std::logic_error("VtuWriter: link ends beyond the links' count");
+  for (std::size_t i = 0; i < count; ++i) {
+    // An out-of-range index would make ParaView read past its point array.
+    if (nodes[i] < 0 || static_cast<std::uint64_t>(nodes[i]) >= points_)
+      throw std::invalid_argument("writeVtu: link " + std::to_string((given_ + i) / 2) +
+                                  " refers to node " + std::to_string(nodes[i]) +
+                                  " of a frame with " + std::to_string(points_) + " nodes");
+    encoder_->putLittleEndian(static_cast<std::uint64_t>(nodes[i]), 8);
+  }
+  given_ += count;
+}
+
+void VtuWriter::endArray() {
+  if (!encoder_ || given_ != expected_)
+    throw std::logic_error("VtuWriter: an array closed with " + std::to_string(given_) + " of " +
+                           std::to_string(expected_) + " values");
+  encoder_->finish();
+  encoder_.reset();
+  out_ << "\n        </DataArray>\n";
+}
+
+void VtuWriter::finish() {
+  if (section_ != Section::kCells || encoder_)
+    throw std::logic_error("VtuWriter: finished before its links");
+  // Offsets and types are implied by every cell being a two-node line, so they are generated
+  // on the fly rather than stored.
+  writeDataArray(out_, "type=\"Int64\" Name=\"offsets\"", cells_, 8,
+                 [](std::uint64_t i) { return 2 * (i + 1); });
+  writeDataArray(out_, "type=\"UInt8\" Name=\"types\"", cells_, 1,
+                 [](std::uint64_t) { return kVtkLine; });
+  enter(Section::kDone);
+  out_ << "    </Piece>\n"
+          "  </UnstructuredGrid>\n"
+          "</VTKFile>\n";
+}
+
 void writeVtu(const std::string& path, const VtkFrame& frame) {
   checkFrame(frame);
   const std::vector<double>& positions = *frame.positions;
   const std::vector<std::int64_t>& links = *frame.links;
-  const std::uint64_t numLinks = links.size() / 2;
-
   writeFileAtomically(path, [&](std::ostream& out) {
-    out << "<?xml version=\"1.0\"?>\n"
-           "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
-           "header_type=\"UInt64\">\n"
-           "  <UnstructuredGrid>\n";
-    if (std::isfinite(frame.time))
-      out << "    <FieldData>\n"
-             "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
-             "format=\"ascii\">"
-          << formatDouble(frame.time)
-          << "</DataArray>\n"
-             "    </FieldData>\n";
-    out << "    <Piece NumberOfPoints=\"" << positions.size() / 3 << "\" NumberOfCells=\""
-        << numLinks << "\">\n";
-    writeFields(out, "PointData", frame.pointData);
-    writeFields(out, "CellData", frame.cellData);
-
-    out << "      <Points>\n";
-    writeFloat64(out, "NumberOfComponents=\"3\"", positions);
-    out << "      </Points>\n"
-           "      <Cells>\n";
-    writeDataArray(out, "type=\"Int64\" Name=\"connectivity\"", links.size(), 8,
-                   [&links](std::uint64_t i) { return static_cast<std::uint64_t>(links[i]); });
-    // Offsets and types are implied by every cell being a two-node line, so they are generated
-    // on the fly rather than stored.
-    writeDataArray(out, "type=\"Int64\" Name=\"offsets\"", numLinks, 8,
-                   [](std::uint64_t i) { return 2 * (i + 1); });
-    writeDataArray(out, "type=\"UInt8\" Name=\"types\"", numLinks, 1,
-                   [](std::uint64_t) { return kVtkLine; });
-    out << "      </Cells>\n"
-           "    </Piece>\n"
-           "  </UnstructuredGrid>\n"
-           "</VTKFile>\n";
+    VtuWriter vtu(out, positions.size() / 3, links.size() / 2, frame.time);
+    for (const VtkField& field : frame.pointData) {
+      vtu.beginNodeField(field.name, field.components);
+      vtu.put(field.values->data(), field.values->size());
+      vtu.endArray();
+    }
+    for (const VtkField& field : frame.cellData) {
+      vtu.beginLinkField(field.name, field.components);
+      vtu.put(field.values->data(), field.values->size());
+      vtu.endArray();
+    }
+    vtu.beginPoints();
+    vtu.put(positions.data(), positions.size());
+    vtu.endArray();
+    vtu.beginLinks();
+    vtu.put(links.data(), links.size());
+    vtu.endArray();
+    vtu.finish();
   });
 }
 

@@ -7,10 +7,14 @@
 
 namespace hooke {
 
-Discretization discretize(const Network& global, const Teuchos::ParameterList& effects,
-                          Teuchos::RCP<const Comm> comm, const std::string& directory,
-                          const std::string& scenePath, const EffectRegistry& registry,
-                          const Teuchos::ParameterList& distribution) {
+namespace {
+
+/// `release`: &global, to be let go once dealt; null: left as it is.
+Discretization discretized(const Network& global, Network* release,
+                           const Teuchos::ParameterList& effects, Teuchos::RCP<const Comm> comm,
+                           const std::string& directory, const std::string& scenePath,
+                           const EffectRegistry& registry,
+                           const Teuchos::ParameterList& distribution) {
   Discretization result;
   NetworkInfo info = shareInfo(global, *comm);
   const auto plan = registry.plan(effects, info, comm, directory, scenePath, &result.warnings);
@@ -21,6 +25,7 @@ Discretization discretize(const Network& global, const Teuchos::ParameterList& e
     // Rank 0's owners and the parts it deals are let go once each rank has its own.
     const NodeOwners owners = assignOwners(global, info, distribution, comm);
     const NetworkPart part = dealNetwork(global, owners.owner, *comm);
+    if (release) *release = Network();
     NodePartition partition = orderPart(part, info, owners, distribution, comm);
     result.network = std::make_shared<const DistributedNetwork>(part, std::move(info), comm,
                                                                 stencils, std::move(partition));
@@ -34,12 +39,30 @@ Discretization discretize(const Network& global, const Teuchos::ParameterList& e
   return result;
 }
 
+}  // namespace
+
+Discretization discretize(const Network& global, const Teuchos::ParameterList& effects,
+                          Teuchos::RCP<const Comm> comm, const std::string& directory,
+                          const std::string& scenePath, const EffectRegistry& registry,
+                          const Teuchos::ParameterList& distribution) {
+  return discretized(global, nullptr, effects, std::move(comm), directory, scenePath, registry,
+                     distribution);
+}
+
 Discretization discretize(const Network& global, const Teuchos::ParameterList& effects,
                           Teuchos::RCP<const Comm> comm, const std::string& directory,
                           const std::string& scenePath,
                           const Teuchos::ParameterList& distribution) {
-  return discretize(global, effects, std::move(comm), directory, scenePath,
-                    EffectRegistry::builtIn(), distribution);
+  return discretized(global, nullptr, effects, std::move(comm), directory, scenePath,
+                     EffectRegistry::builtIn(), distribution);
+}
+
+Discretization discretize(Network&& global, const Teuchos::ParameterList& effects,
+                          Teuchos::RCP<const Comm> comm, const std::string& directory,
+                          const std::string& scenePath,
+                          const Teuchos::ParameterList& distribution) {
+  return discretized(global, &global, effects, std::move(comm), directory, scenePath,
+                     EffectRegistry::builtIn(), distribution);
 }
 
 }  // namespace hooke

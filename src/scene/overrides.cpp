@@ -41,7 +41,7 @@ void applyOverride(ParameterList& params, const ParameterList& valid, const std:
   const auto invalid = [&](const std::string& why) {
     return InputError("--set '" + spec + "': '" + path + "' " + why);
   };
-  // The elements of "{a, b, c}", each read as strictly as the XML's numbers.
+  // The elements of "{a, b, c}", numbers read as strictly as the XML's; `type` "": text.
   const auto elements = [&](const std::string& type) {
     const auto open = value.find('{'), close = value.rfind('}');
     if (open != 0 || close != value.size() - 1)
@@ -49,7 +49,7 @@ void applyOverride(ParameterList& params, const ParameterList& valid, const std:
     std::vector<std::string> items;
     std::stringstream text(value.substr(1, value.size() - 2));
     for (std::string item; std::getline(text, item, ',');) {
-      const std::string why = numberProblem(type, item);
+      const std::string why = type.empty() ? "" : numberProblem(type, item);
       if (!why.empty())
         throw invalid("element " + std::to_string(items.size()) + " " + why + " ('" +
                       trimmed(item) + "')");
@@ -80,6 +80,10 @@ void applyOverride(ParameterList& params, const ParameterList& valid, const std:
   } else if (typed && typed->isType<Teuchos::Array<int>>()) {
     Teuchos::Array<int> array;
     for (const auto& item : elements("int")) array.push_back(std::stoi(item));
+    list->set(name, array);
+  } else if (typed && typed->isType<Teuchos::Array<std::string>>()) {
+    Teuchos::Array<std::string> array;
+    for (const auto& item : elements("")) array.push_back(item);
     list->set(name, array);
   } else {
     list->set(name, value);

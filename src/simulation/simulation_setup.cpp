@@ -64,15 +64,24 @@ void fillOwned(Vector& v, const std::vector<double>& values) {
 }  // namespace
 
 Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm)
+    : Simulation(scene, nullptr, std::move(comm)) {}
+
+Simulation::Simulation(Scene&& scene, Teuchos::RCP<const Comm> comm)
+    : Simulation(scene, &scene.network, std::move(comm)) {}
+
+Simulation::Simulation(const Scene& scene, Network* release, Teuchos::RCP<const Comm> comm)
     : checkpoints_(*scene.params) {
   Kokkos::Timer timer;
   const auto& params = *scene.params;
   const auto& sceneParams = params.sublist("Scene");
-  Discretization discretization = discretize(
-      scene.network,
-      sceneParams.isSublist("Effects") ? sceneParams.sublist("Effects") : Teuchos::ParameterList(),
-      comm, scene.directory, scene.path,
-      params.isSublist("Distribution") ? params.sublist("Distribution") : Teuchos::ParameterList());
+  const auto effects =
+      sceneParams.isSublist("Effects") ? sceneParams.sublist("Effects") : Teuchos::ParameterList();
+  const auto distribution =
+      params.isSublist("Distribution") ? params.sublist("Distribution") : Teuchos::ParameterList();
+  Discretization discretization =
+      release ? discretize(std::move(*release), effects, comm, scene.directory, scene.path,
+                           distribution)
+              : discretize(scene.network, effects, comm, scene.directory, scene.path, distribution);
   network_ = std::move(discretization.network);
   problem_ = discretization.problem;
   const auto& effectWarnings = discretization.warnings;
@@ -163,7 +172,7 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm)
 
   output_ = std::make_unique<RunOutput>(
       params.sublist("Output"), params.sublist("Checkpoint").get<std::string>("File"), scene.inputs,
-      scene.network, *network_, problem_->pinnedFlags());
+      network_, discretization.values, problem_->pinnedFlags());
   if (controller_) {
     framePeriod_ = params.sublist("Output").get<int>("VTK Every") * dt_;
     output_->setFramePeriod(framePeriod_);

@@ -76,4 +76,13 @@ TEST(RankAgreement, VelocityVerletIsTheSameOnAnyNumberOfRanks) {
        "Time Integration/Number of Steps=200"});
 }
 
+TEST(RankAgreement, APerLinkDampingFileReachesTheLinksOfEveryRank) {
+  // Rank 0 reads the file and sends each rank its local links' values, a cut link's to both of
+  // its ranks: a value sent to the wrong link, or to one rank only, would move the nodes apart.
+  expectSameOnOneAndAllRanks(
+      HOOKE_TESTS_DIR "/scenes/all-effects.xml", "ranks-damping-file", 0.0,
+      {"Scene/Effects/Dashpots/File=lattice.damping", "Time Integration/Method=Velocity Verlet",
+       "Time Integration/Time Step=1e-4", "Time Integration/Number of Steps=200"});
+}
+
 }  // namespace

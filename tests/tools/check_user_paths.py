@@ -11,7 +11,8 @@
                      and summary cover the whole history
   provenance         summary.json names the command line, the version and git revision, and
                      holds the whole parameter list, with the linear solver Hooke built
-  set-array          --set gives an array parameter ({0, 0, -9.81}); a bad element is named
+  set-array          --set gives an array parameter ({0, 0, -9.81}, {clamped}); a bad element is
+                     named
   end-is-start       final.vertex, the run's end as an IBAMR .vertex file, starts another run
                      where the first ended
 """
@@ -163,6 +164,19 @@ def check_set_array(args, d):
                "Scene/Effects/Gravity/Acceleration={0, g, -9.81}"])
     if bad.returncode != 1 or "element 1 is not a number" not in bad.stderr:
         return f"a bad element: exit {bad.returncode}: {bad.stderr[-200:]}"
+    # An array of names: the cloth's group named by --set is the one pinned, and a group the
+    # mesh lacks is refused by name, so the array did reach the effect.
+    cloth = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "examples",
+                         "11-mesh-cloth", "scene.xml")
+    names = run([args.hooke, cloth, "--output-dir", os.path.join(d, "names"),
+                 "--set", "Time Integration/Number of Steps=1",
+                 "--set", "Scene/Effects/Pinned Nodes/Mesh Groups={clamped}"])
+    if names.returncode != 0:
+        return f"an array of names by --set: exit {names.returncode}: {names.stderr[-200:]}"
+    missing = run([args.hooke, cloth, "--output-dir", os.path.join(d, "missing"),
+                   "--set", "Scene/Effects/Pinned Nodes/Mesh Groups={clamped, hem}"])
+    if missing.returncode != 1 or "no group 'hem'" not in missing.stderr:
+        return f"a missing group by --set: exit {missing.returncode}: {missing.stderr[-200:]}"
     return None
 
 

@@ -69,6 +69,8 @@ class DistributedNetwork {
   /// Endpoints of each local link as overlap node indices.
   const std::vector<LocalOrdinal>& linkNodesHost() const { return linkNodesHost_; }
   LocalOrdinal numLocalLinks() const { return static_cast<LocalOrdinal>(globalLinks_.size()); }
+  /// Global index of each local link, increasing.
+  const std::vector<std::int64_t>& globalLinks() const { return globalLinks_; }
 
   /// Per owned node k, the link ends at k: entries(start(k)) ... entries(start(k + 1) - 1), each
   /// 2 l + s for local link l whose end s (0 or 1) is k, ordered by the other end's global
@@ -83,8 +85,6 @@ class DistributedNetwork {
   /// link twice, once for each owned end): gathers read it in order instead of jumping to the
   /// link.
   ScalarView incidenceValues(const std::vector<double>& perLink, const char* label) const;
-  /// The local links' values of a property given for every link of the network.
-  std::vector<double> localLinkValues(const std::vector<double>& global) const;
 
   /// A stencil's groups as this rank evaluates them: every group that touches an owned node.
   struct LocalStencil {

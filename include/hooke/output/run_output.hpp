@@ -2,18 +2,22 @@
 // Everything a run writes: the final positions and velocities (one node a line, x y z with 17
 // significant digits, global node order), the JSON summary, and a VTK series for ParaView.
 //
-// Node data are gathered to rank 0, which alone writes; every file is written to a temporary
-// name and renamed, so a crash never leaves a truncated file behind. A write that fails on rank 0
-// is an OutputError on every rank (core/collective.hpp).
+// Rank 0 alone writes, each file as its data come, a chunk of global indices at a time
+// (core/root_stream.hpp): no rank holds a whole array or the network's links. Every file is
+// written to a temporary name and renamed, so a crash never leaves a truncated file behind. A
+// write that fails on rank 0 is an OutputError on every rank (core/collective.hpp).
 
+#include "hooke/core/root_stream.hpp"
 #include "hooke/integrators/integrator.hpp"
 #include "hooke/network/distribution.hpp"
 #include "hooke/output/run_summary.hpp"
 
 #include <Teuchos_ParameterList.hpp>
 
+#include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace hooke {
 
@@ -21,7 +25,6 @@ namespace output {
 class PvdSeries;
 class DirectoryLock;
 }  // namespace output
-struct CheckpointData;
 
 /// The `Output` sublist: every key with its default, validator and documentation.
 Teuchos::RCP<const Teuchos::ParameterList> validOutputParameters();
@@ -30,16 +33,13 @@ class RunOutput {
  public:
   /// Checks every output name (output/output_paths.hpp) against each other, the checkpoint's
   /// and the run's `inputs`, creates the folders and locks Output/Directory, before any work
-  /// is done; throws InputError naming the key. `pinned`: 1 for each pinned owned node, shown
-  /// as point data.
+  /// is done; throws InputError naming the key. `values`: the network's masses and links'
+  /// values, read here; `pinned`: 1 for each pinned owned node, shown as point data.
+  /// Collective.
   RunOutput(const Teuchos::ParameterList& params, const std::string& checkpointName,
-            const std::vector<std::string>& inputs, const Network& global,
-            const DistributedNetwork& local, const std::vector<double>& pinned);
-  /// A run output refers to rank 0's global network (its links, for each frame's tensions),
-  /// which must outlive it there: a temporary would not. The other ranks' may be let go.
-  RunOutput(const Teuchos::ParameterList& params, const std::string& checkpointName,
-            const std::vector<std::string>& inputs, Network&& global,
-            const DistributedNetwork& local, const std::vector<double>& pinned) = delete;
+            const std::vector<std::string>& inputs,
+            std::shared_ptr<const DistributedNetwork> network, const NetworkValues& values,
+            const std::vector<double>& pinned);
   ~RunOutput();
 
   /// The progress line of `Progress Every` (rank 0 only); `done`: the fraction of the run's
@@ -63,35 +63,36 @@ class RunOutput {
   /// The positions and velocities files.
   void finalState(const State& state);
   void summary(const RunSummary& summary) const;
-  /// A checkpoint (output/checkpoint.hpp) of data gathered to rank 0.
-  void checkpoint(const std::string& file, const CheckpointData& data) const;
 
   /// Full path of a configured file ("" when that output is switched off).
   std::string path(const std::string& key) const;
 
-  /// x y z of every node on rank 0 (empty elsewhere), in global node order.
-  std::vector<double> gather(const Vector& v) const;
-  /// The reverse: rank 0's values (global node order) into the distributed v.
-  void scatter(const std::vector<double>& all, Vector& v) const;
+  /// Collective: v's values (3 an owned node) to rank 0's `consume(first, values)`, in global
+  /// node order a chunk at a time (RootStream::gather).
+  void gather(const Vector& v,
+              const std::function<void(std::int64_t, const std::vector<double>&)>& consume) const;
+  /// Collective, the other way: rank 0's `produce(first, values)` into the distributed v.
+  void scatter(Vector& v,
+               const std::function<void(std::int64_t, std::vector<double>&)>& produce) const;
 
  private:
-  const Teuchos::Comm<int>& comm() const;
-  // Rank 0's halves of frame() and summary(), on gathered data.
-  void writeFrame(long step, double time, const std::vector<double>& x,
-                  const std::vector<double>& u, const std::vector<double>& f);
+  const Teuchos::Comm<int>& comm() const { return *network_->comm(); }
+  /// A file of one line a node, x y z, written from v as it comes; `counted`: the node count
+  /// on a line first and the first `nodes` nodes only, as IBAMR's .vertex files have them.
+  void writeNodeTriples(const std::string& file, const Vector& v, bool counted = false,
+                        std::int64_t nodes = -1) const;
   void writeSummary(const RunSummary& summary) const;
 
   std::string directory_;
   Teuchos::ParameterList params_;
-  const Network& global_;
-  Teuchos::RCP<const Import> toRoot_;
-  Teuchos::RCP<Vector> rootVector_;
+  std::shared_ptr<const DistributedNetwork> network_;
+  RootStream nodes_;  ///< the owned nodes
   int vtkEvery_ = 0;
   double framePeriod_ = 0;  ///< 0: frames every VTK Every steps
-  std::vector<double> pinned_;
-  /// Each node's structure (its index in Network::structures; -1 for a massive point), so that
-  /// ParaView can colour or threshold by it; empty for a scene of one structure.
-  std::vector<double> structure_;
+  /// What the frames alone read (the links this rank writes, their values, ...), kept only
+  /// when VTK Every > 0.
+  struct Frames;
+  std::unique_ptr<const Frames> frames_;
   std::unique_ptr<output::PvdSeries> series_;
   std::unique_ptr<output::DirectoryLock> lock_;
   std::string stepsPath_;  ///< Output/Steps File, or a temporary in Output/Directory

@@ -41,5 +41,11 @@ Discretization discretize(const Network& global, const Teuchos::ParameterList& e
                           Teuchos::RCP<const Comm> comm, const std::string& directory,
                           const std::string& scenePath,
                           const Teuchos::ParameterList& distribution = Teuchos::ParameterList());
+/// The same, letting `global` go as soon as it is dealt, before anything else is built: rank 0
+/// then holds no more than its part, as the other ranks do.
+Discretization discretize(Network&& global, const Teuchos::ParameterList& effects,
+                          Teuchos::RCP<const Comm> comm, const std::string& directory,
+                          const std::string& scenePath,
+                          const Teuchos::ParameterList& distribution = Teuchos::ParameterList());
 
 }  // namespace hooke

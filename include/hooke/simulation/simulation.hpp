@@ -23,10 +23,11 @@ using StepObserver = std::function<void(const StepRecord&)>;
 class Simulation {
  public:
   /// Everything that can fail on bad input fails here, before any output is written. Rank 0
-  /// deals each rank its part of the scene's network; its outputs go on referring to the whole
-  /// of it, which must outlive the simulation (a temporary would not).
+  /// deals each rank its part of the scene's network, which is left as it is.
   Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm);
-  Simulation(Scene&& scene, Teuchos::RCP<const Comm> comm) = delete;
+  /// The same, letting rank 0's network go as soon as it is dealt, so that rank 0 holds no
+  /// more than its part from then on; the rest of `scene` is left as it is.
+  Simulation(Scene&& scene, Teuchos::RCP<const Comm> comm);
   ~Simulation();
 
   /// Runs every step and writes the outputs. Throws SolverError (after writing the last good
@@ -54,6 +55,8 @@ class Simulation {
   Invariants invariants() const;
 
  private:
+  /// `release`: &scene.network, to be let go once dealt; null: left as it is.
+  Simulation(const Scene& scene, Network* release, Teuchos::RCP<const Comm> comm);
   const RunSummary& runSteps(const StepObserver& observer);
   /// One Newton (or trust-region) solve of a step of size dt from the current state, into
   /// iterate_.
