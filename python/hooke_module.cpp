@@ -159,14 +159,14 @@ std::vector<double> doubles(const py::handle& array, py::ssize_t rows, py::ssize
   return std::vector<double>(a.data(), a.data() + a.size());
 }
 
-/// A scene and the simulation of it, which refers to it: one object, so that Python keeps both
-/// alive together.
+/// A scene's simulation, and the scene's parameters, which parameters() shows: the simulation
+/// takes the scene's network, which rank 0 lets go once it is dealt.
 class PySimulation {
  public:
   explicit PySimulation(hooke::Scene scene)
       : comm_(Teuchos::DefaultComm<int>::getComm()),
         scene_(std::make_unique<hooke::Scene>(std::move(scene))),
-        simulation_(std::make_unique<hooke::Simulation>(*scene_, comm_)) {}
+        simulation_(std::make_unique<hooke::Simulation>(std::move(*scene_), comm_)) {}
 
   py::dict run() {
     const auto& summary = live().run();

@@ -21,20 +21,25 @@ namespace {
 constexpr char kMagic[8] = {'H', 'O', 'O', 'K', 'E', 'C', 'K', 'P'};
 constexpr std::uint32_t kVersion = 2;
 
+/// The header's fields after the magic and the version, in the file's order, for both ways.
+template <class Io, class Header>
+void headerFields(Io&& io, Header& header) {
+  io(&header.fingerprint, sizeof header.fingerprint);
+  io(&header.step, sizeof header.step);
+  io(&header.time, sizeof header.time);
+  io(&header.nodes, sizeof header.nodes);
+  io(&header.vectors, sizeof header.vectors);
+  io(&header.historyDt, sizeof header.historyDt);
+  io(&header.controllerDt, sizeof header.controllerDt);
+}
+
 }  // namespace
 
 CheckpointWriter::CheckpointWriter(std::ostream& out, const CheckpointHeader& header)
     : out_(out), hash_(kFnvOffset) {
-  const auto step = static_cast<std::int64_t>(header.step);
   write(kMagic, sizeof kMagic);
   write(&kVersion, sizeof kVersion);
-  write(&header.fingerprint, sizeof header.fingerprint);
-  write(&step, sizeof step);
-  write(&header.time, sizeof header.time);
-  write(&header.nodes, sizeof header.nodes);
-  write(&header.vectors, sizeof header.vectors);
-  write(&header.historyDt, sizeof header.historyDt);
-  write(&header.controllerDt, sizeof header.controllerDt);
+  headerFields([this](const void* field, std::size_t size) { write(field, size); }, header);
   expected_ = std::uint64_t{header.vectors} * 3 * static_cast<std::uint64_t>(header.nodes);
 }
 
@@ -78,15 +83,7 @@ CheckpointReader::CheckpointReader(const std::string& path, const NetworkInfo& n
   if (version != kVersion)
     throw fail("checkpoint version " + std::to_string(version) + "; this Hooke reads version " +
                std::to_string(kVersion));
-  std::int64_t step = 0;
-  read(&header_.fingerprint, sizeof header_.fingerprint);
-  read(&step, sizeof step);
-  read(&header_.time, sizeof header_.time);
-  read(&header_.nodes, sizeof header_.nodes);
-  read(&header_.vectors, sizeof header_.vectors);
-  read(&header_.historyDt, sizeof header_.historyDt);
-  read(&header_.controllerDt, sizeof header_.controllerDt);
-  header_.step = static_cast<long>(step);
+  headerFields([this](void* field, std::size_t size) { read(field, size); }, header_);
   if (header_.nodes < 0 || header_.vectors > 16) throw fail("corrupt checkpoint header");
   // Before any value is read: a flipped bit in the node count must not ask for gigabytes.
   left_ = std::uint64_t{header_.vectors} * 3 * static_cast<std::uint64_t>(header_.nodes);
@@ -100,11 +97,11 @@ CheckpointReader::CheckpointReader(const std::string& path, const NetworkInfo& n
     throw fail("corrupt checkpoint: step " + std::to_string(header_.step) + ", time " +
                std::to_string(header_.time) + ", history dt " + std::to_string(header_.historyDt) +
                ", controller dt " + std::to_string(header_.controllerDt));
-  // The whole file's checksum before anything is believed of it: a bit flipped anywhere is
-  // reported as corruption, not as whatever the flipped value would mean. A first pass, so
-  // that the values can then be read a chunk at a time.
+  // The checksum, which follows the values, before anything is believed of them: a bit flipped
+  // anywhere is reported as corruption, not as whatever the flipped value would mean. A first
+  // pass, so that the values can then be read a chunk at a time.
   {
-    const std::uint64_t checked = bytes - sizeof(std::uint64_t);
+    const std::uint64_t checked = kHeaderBytes + left_ * sizeof(double);
     std::vector<char> block(std::size_t{1} << 20);
     std::uint64_t expected = kFnvOffset;
     in_.seekg(0);
@@ -120,6 +117,7 @@ CheckpointReader::CheckpointReader(const std::string& path, const NetworkInfo& n
     if (checksum != expected) throw fail("checksum mismatch: the checkpoint is corrupt");
     in_.seekg(static_cast<std::streamoff>(kHeaderBytes));
   }
+  // A whole checkpoint with more after it was not written by Hooke as it is.
   if (payload - sizeof(std::uint64_t) > left_ * sizeof(double))
     throw fail("trailing data after the checkpoint");
   if (header_.nodes != network.numNodes || header_.fingerprint != network.fingerprint)

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Checkpoint and restart: a run stopped at the middle and continued with --restart ends
 bit-identical to an uninterrupted run on the same rank count, and within 1e-12 relative on
-another rank count; a truncated, corrupt or foreign checkpoint is refused with a message."""
+another rank count; a truncated, corrupt, overlong or foreign checkpoint is refused with a
+message."""
 import argparse
 import os
 import sys
@@ -59,8 +60,10 @@ def main():
         with open(d("first1/checkpoint.hkp"), "rb") as f:
             good = f.read()
         bad = {"truncated": good[: len(good) // 2],
-               "corrupt": good[:100] + bytes([good[100] ^ 0x40]) + good[101:]}
-        expect = {"truncated": "truncated", "corrupt": "checksum", "foreign": "another network"}
+               "corrupt": good[:100] + bytes([good[100] ^ 0x40]) + good[101:],
+               "trailing": good + bytes(8)}
+        expect = {"truncated": "truncated", "corrupt": "checksum", "trailing": "trailing data",
+                  "foreign": "another network"}
         for name, data in bad.items():
             write_file(d(f"{name}.hkp"), data, "wb")
         for name, text in expect.items():
@@ -77,7 +80,7 @@ def main():
     if failures:
         sys.exit("FAILED: " + "; ".join(failures))
     print("restart bit-identical on 1 and 2 ranks, across rank counts within 1e-12; "
-          "truncated, corrupt and foreign checkpoints refused")
+          "truncated, corrupt, overlong and foreign checkpoints refused")
 
 
 if __name__ == "__main__":

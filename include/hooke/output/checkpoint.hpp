@@ -27,7 +27,7 @@ struct NetworkInfo;
 struct CheckpointHeader {
   /// of the network (NetworkInfo::fingerprint)
   std::uint64_t fingerprint = 0;
-  long step = 0;
+  std::int64_t step = 0;
   double time = 0;
   std::int64_t nodes = 0;
   std::uint32_t vectors = 0;  ///< positions, velocities, then the integrator's history
