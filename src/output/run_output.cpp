@@ -103,6 +103,14 @@ std::vector<std::int64_t> globalLinks(const DistributedNetwork& network,
   return ids;
 }
 
+/// A vector's values at owned node k, from its host view, as RootStream asks for them.
+template <class View>
+auto nodeTriples(const View& view) {
+  return [&view](std::size_t k, double* out) {
+    for (int c = 0; c < 3; ++c) out[c] = view(3 * k + c, 0);
+  };
+}
+
 template <class T>
 std::vector<T> picked(const std::vector<T>& values, const std::vector<LocalOrdinal>& at) {
   std::vector<T> some;
@@ -190,12 +198,7 @@ void RunOutput::gather(
     const Vector& v,
     const std::function<void(std::int64_t, const std::vector<double>&)>& consume) const {
   const auto view = v.getLocalViewHost(Tpetra::Access::ReadOnly);
-  nodes_.gather<double>(
-      3,
-      [&](std::size_t k, double* out) {
-        for (int c = 0; c < 3; ++c) out[c] = view(3 * k + c, 0);
-      },
-      consume);
+  nodes_.gather<double>(3, nodeTriples(view), consume);
 }
 
 void RunOutput::scatter(
@@ -455,13 +458,8 @@ void RunOutput::frame(const State& state, const Vector& force) {
                               w->beginNodeField(field, width);
                             }));
     };
-    const auto vector = [](const auto& view) {
-      return [&view](std::size_t k, double* v) {
-        for (int c = 0; c < 3; ++c) v[c] = view(3 * k + c, 0);
-      };
-    };
-    nodeField("velocity", 3, vector(u));
-    nodeField("force", 3, vector(f));
+    nodeField("velocity", 3, nodeTriples(u));
+    nodeField("force", 3, nodeTriples(f));
     nodeField("mass", 1, [&](std::size_t k, double* v) { *v = data.masses[k]; });
     nodeField("pinned", 1, [&](std::size_t k, double* v) { *v = data.pinned[k]; });
     if (!info.structures.empty())
@@ -494,7 +492,7 @@ void RunOutput::frame(const State& state, const Vector& force) {
     linkField("tension", true);
     linkField("strain", false);
     const auto ownedPositions = state.positions->getLocalViewHost(Tpetra::Access::ReadOnly);
-    nodes_.gather<double>(3, vector(ownedPositions),
+    nodes_.gather<double>(3, nodeTriples(ownedPositions),
                           intoFrame<double>(w, info.numNodes, 3, [=] { w->beginPoints(); }));
     data.stream.gather<std::int64_t>(
         2,
