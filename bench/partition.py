@@ -63,9 +63,9 @@ def memory_table(runs, baseline):
     """Per-rank memory against ranks, and what it says of a 1e9-link network on 64 machines.
     `baseline`: the peak of a run of 8 nodes, what the process takes before any network."""
     # Every rank's peak = R + D / P: R what every rank holds whatever P (libraries and
-    # buffers), D what is shared out. Rank 0 lets the whole network go once dealt, before the
-    # matrix and the solver are built, so its peak is the others' here; what it holds while it
-    # reads and deals (below) is counted from the arrays, not fitted.
+    # buffers), D what is shared out. Rank 0 lets a network read from files go once it has sent
+    # the blocks, before the matrix and the solver are built, so its peak is the others' here;
+    # what it holds while it reads and sends (below) is counted from the arrays, not fitted.
     rows, peaks = [], []
     for r in runs:
         for rss in r["rss"]:
@@ -88,21 +88,23 @@ def memory_table(runs, baseline):
     c = max(x["ghosts"] for x in last["partition"]["ranks"]) / m ** (2 / 3)
     big_links, machines = 1e9, 64
     big_nodes = big_links * nodes / links
-    # Rank 0 while it reads and deals (network/network_part.cpp): the network's arrays (x, v: 48
-    # bytes, m: 8 a node; ends 16, S and R0 16 a link), the owners (4 a node) and the dealing's
-    # buckets (8 a node, 8 a link end's owner).
+    # Rank 0 while it reads a network from files and sends the blocks
+    # (network/network_block.cpp): the network's arrays (x, v: 48 bytes, m: 8 a node; ends 16,
+    # S and R0 16 a link). A generated grid is built in blocks: no rank holds it whole.
     def reading(numNodes, numLinks):
-        return 60 * numNodes + 40 * numLinks
+        return 56 * numNodes + 32 * numLinks
 
     lines += ["", f"Fit over every rank of these runs: peak per rank = {baseline / 2**20:.0f} MiB "
               f"(a run of 8 nodes: libraries and buffers) + {R / 2**20:.0f} MiB + "
               f"{D / 2**20:.0f} MiB / ranks: {D / links:.0f} bytes per link shared out "
-              f"({links} links). Rank 0 lets the whole network go once it is dealt, before the "
-              f"matrix and the solver are built: its peak is the others'. While it reads and "
-              f"deals it holds the network's arrays, the owners and the dealing's buckets, "
-              f"{reading(nodes, links) / 2**20:.0f} MiB here (counted from the arrays: 60 bytes "
-              f"a node and 40 a link), under the peak of the solve up to "
-              f"{D / max(reading(nodes, links) - R, 1.0):.0f} ranks of this network. The "
+              f"({links} links). Every rank holds a block of the network, and the blocks are "
+              f"dealt to the owners in one exchange: rank 0's peak is the others'. A network "
+              f"read from files (as this one is) passes whole through rank 0 first: while it "
+              f"reads and sends the blocks it holds the network's arrays, "
+              f"{reading(nodes, links) / 2**20:.0f} MiB here (counted from the arrays: 56 bytes "
+              f"a node and 32 a link), under the peak of the solve up to "
+              f"{D / max(reading(nodes, links) - R, 1.0):.0f} ranks of this network; a generated "
+              f"grid is built a block on each rank, and no rank holds it whole. The "
               f"{R / 2**20:.0f} MiB every rank adds whatever the ranks (a rank's buffers for its "
               f"peers, and the fit's share of the halo) is taken as fixed below: one network "
               f"cannot tell it from a cost per link."]
@@ -113,10 +115,11 @@ def memory_table(runs, baseline):
             f"A network of 1e9 links ({big_nodes:.2g} nodes, this lattice's links per node) on "
             f"{ranks} ranks ({machines} machines{'' if ranks == machines else ', 32 ranks each'}): "
             f"{(per + R + baseline) / 2**30:.1f} GiB a rank, a halo of {halo:.2g} nodes "
-            f"({halo * 24 / 2**20:.1f} MiB a CG iteration a rank, one Import per SpMV); rank 0, "
-            f"while it reads and deals, {reading(big_nodes, big_links) / 2**30:.0f} GiB, the "
-            f"whole network, which a machine of its own must hold until the network is read "
-            f"in pieces (issue 19).")
+            f"({halo * 24 / 2**20:.1f} MiB a CG iteration a rank, one Import per SpMV). Read "
+            f"from files, it would first pass through rank 0: "
+            f"{reading(big_nodes, big_links) / 2**30:.0f} GiB, which a machine of its own must "
+            f"hold until files are read in pieces (issue 19); generated, no rank holds more "
+            f"than its share.")
     return "\n".join(lines)
 
 

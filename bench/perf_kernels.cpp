@@ -159,7 +159,9 @@ int main(int argc, char* argv[]) {
   const Scene scene = lattice(o, directory);
   Simulation simulation(scene, comm);
   out["setup_seconds"] = setup.seconds();
-  const double nodes = scene.network.numNodes(), links = scene.network.numLinks();
+  const auto& info = simulation.network().info();
+  const double nodes = static_cast<double>(info.numNodes);
+  const double links = static_cast<double>(info.numLinks);
   out["nodes"] = nodes;
   out["links"] = links;
 

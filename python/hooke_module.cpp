@@ -160,7 +160,7 @@ std::vector<double> doubles(const py::handle& array, py::ssize_t rows, py::ssize
 }
 
 /// A scene's simulation, and the scene's parameters, which parameters() shows: the simulation
-/// takes the scene's network, which rank 0 lets go once it is dealt.
+/// takes the scene's network (rank 0's whole, or each rank's block), let go once it is sent.
 class PySimulation {
  public:
   explicit PySimulation(hooke::Scene scene)

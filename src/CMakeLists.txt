@@ -6,6 +6,7 @@ add_library(hooke
   core/interrupt.cpp
   network/network.cpp
   network/distribution.cpp
+  network/network_block.cpp
   network/network_part.cpp
   network/partition.cpp
   io/input_file.cpp

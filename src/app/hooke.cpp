@@ -174,7 +174,7 @@ int runHooke(int argc, char* argv[], bool help, const Teuchos::Comm<int>& comm,
 
     hooke::Scene scene = hooke::loadScene(scenePath, options, comm);
     const auto directory = scene.params->sublist("Output").get<std::string>("Directory");
-    // Rank 0's whole network goes once each rank holds its part.
+    // The network (rank 0's whole, or each rank's block) goes once each rank holds its part.
     hooke::Simulation simulation(std::move(scene), Teuchos::rcpFromRef(comm));
     if (!restartFile.empty()) simulation.restart(restartFile);
     const auto& summary = simulation.run();

@@ -4,12 +4,15 @@
 
 #include <mpi.h>
 #include <Teuchos_CommHelpers.hpp>
+#include <Teuchos_DefaultMpiComm.hpp>
 
 #include <algorithm>
 #include <chrono>
 #include <iostream>
+#include <limits>
 #include <new>
 #include <thread>
+#include <tuple>
 
 namespace hooke {
 
@@ -99,6 +102,70 @@ void receiveVector(const Teuchos::Comm<int>& comm, int from, std::vector<T>& val
   for (long long at = 0; at < size; at += kChunk)
     Teuchos::receive(comm, from, static_cast<int>(std::min(kChunk, size - at)), values.data() + at);
 }
+
+template <class T>
+MPI_Datatype mpiType();
+template <>
+MPI_Datatype mpiType<int>() {
+  return MPI_INT;
+}
+template <>
+MPI_Datatype mpiType<long>() {
+  return MPI_LONG;
+}
+template <>
+MPI_Datatype mpiType<long long>() {
+  return MPI_LONG_LONG;
+}
+template <>
+MPI_Datatype mpiType<double>() {
+  return MPI_DOUBLE;
+}
+
+template <class T>
+std::vector<T> allToAll(const Teuchos::Comm<int>& comm, std::vector<T> values,
+                        const std::vector<long long>& counts, std::vector<long long>* received) {
+  const int ranks = comm.getSize();
+  const auto* mpi = dynamic_cast<const Teuchos::MpiComm<int>*>(&comm);
+  if (ranks == 1 || !mpi) {
+    if (received) *received = counts;
+    return values;
+  }
+  std::vector<long long> from(ranks);
+  const MPI_Comm raw = (*mpi->getRawMpiComm())();
+  MPI_Alltoall(counts.data(), 1, MPI_LONG_LONG, from.data(), 1, MPI_LONG_LONG, raw);
+  // MPI's counts and displacements are ints.
+  const auto offsets = [](const std::vector<long long>& sizes) {
+    std::vector<int> counted(sizes.size()), at(sizes.size());
+    long long total = 0;
+    for (size_t p = 0; p < sizes.size(); ++p) {
+      if (total + sizes[p] > std::numeric_limits<int>::max())
+        throw std::length_error("an exchange between the ranks of over 2^31 values on one rank");
+      counted[p] = static_cast<int>(sizes[p]);
+      at[p] = static_cast<int>(total);
+      total += sizes[p];
+    }
+    return std::make_tuple(counted, at, total);
+  };
+  const auto [sendCounts, sendAt, sent] = offsets(counts);
+  const auto [receiveCounts, receiveAt, total] = offsets(from);
+  if (sent != static_cast<long long>(values.size()))
+    throw std::logic_error("allToAll: the counts do not add up to the values");
+  std::vector<T> result(total);
+  MPI_Alltoallv(values.data(), sendCounts.data(), sendAt.data(), mpiType<T>(), result.data(),
+                receiveCounts.data(), receiveAt.data(), mpiType<T>(), raw);
+  if (received) *received = std::move(from);
+  return result;
+}
+
+template std::vector<int> allToAll(const Teuchos::Comm<int>&, std::vector<int>,
+                                   const std::vector<long long>&, std::vector<long long>*);
+template std::vector<long> allToAll(const Teuchos::Comm<int>&, std::vector<long>,
+                                    const std::vector<long long>&, std::vector<long long>*);
+template std::vector<long long> allToAll(const Teuchos::Comm<int>&, std::vector<long long>,
+                                         const std::vector<long long>&, std::vector<long long>*);
+template std::vector<double> allToAll(const Teuchos::Comm<int>&, std::vector<double>,
+                                      const std::vector<long long>&, std::vector<long long>*);
 
 template void sendVector(const Teuchos::Comm<int>&, const int*, long long, int);
 template void sendVector(const Teuchos::Comm<int>&, const long*, long long, int);

@@ -29,6 +29,9 @@ class UnitRandom {
  public:
   explicit UnitRandom(std::uint64_t seed) : engine_(seed) {}
   double operator()() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+  /// As `count` calls would: the jitter of a block's first node is the draw the whole's would
+  /// give it.
+  void skip(std::uint64_t count) { engine_.discard(count); }
 
  private:
   std::mt19937_64 engine_;
@@ -81,57 +84,76 @@ void jitter(Network& network, double amount, UnitRandom& random) {
 
 using GridIndex = std::array<std::int64_t, 3>;
 
-/// Visits every node of an n[0] x n[1] x n[2] grid in id order, x fastest.
-template <class Visit>
-void forEachGridNode(const GridIndex& n, Visit&& visit) {
-  std::int64_t id = 0;
-  for (std::int64_t iz = 0; iz < n[2]; ++iz) {
-    for (std::int64_t iy = 0; iy < n[1]; ++iy) {
-      for (std::int64_t ix = 0; ix < n[0]; ++ix) {
-        visit(id++, GridIndex{ix, iy, iz});
-      }
-    }
+/// The Lattice, which with n[2] = 1 is the Cloth and with n[1] = n[2] = 1 the Chain, by
+/// arithmetic: any node's position, and any link's ends, from its index alone, so that every rank
+/// builds its own block. Its links come in groups, each in the order of its anchor nodes: the
+/// axis links along x, y and z (one an anchor), then the diagonals of the faces normal to z, y
+/// and x (two an anchor).
+class Grid {
+ public:
+  Grid(const GridIndex& n, double spacing, double stiffness, double diagonalStiffness)
+      : n_(n), spacing_(spacing) {
+    for (std::int64_t axis = 0; axis < 3; ++axis) add(axis, -1, stiffness);
+    if (diagonalStiffness > 0.0)
+      for (const auto& [u, v] : {std::pair{0, 1}, std::pair{0, 2}, std::pair{1, 2}})
+        add(u, v, diagonalStiffness);
   }
-}
 
-/// The Lattice, which with n[2] = 1 is the Cloth and with n[1] = n[2] = 1 the Chain.
-Network gridNetwork(const GridIndex& n, double spacing, double stiffness,
-                    double diagonalStiffness) {
-  if (n[0] * n[1] > std::numeric_limits<std::int64_t>::max() / n[2]) {
-    throw InputError::at(kOrigin, 0, "the grid has too many nodes to count");
-  }
-  Network network = withNodes(n[0] * n[1] * n[2]);
-  const GridIndex stride{1, n[0], n[0] * n[1]};
-  forEachGridNode(n, [&](std::int64_t id, const GridIndex& index) {
-    for (std::int64_t axis = 0; axis < 3; ++axis) {
-      network.positions[3 * id + axis] = spacing * static_cast<double>(index[axis]);
-    }
-  });
+  std::int64_t numNodes() const { return n_[0] * n_[1] * n_[2]; }
+  std::int64_t numLinks() const { return groups_.empty() ? 0 : groups_.back().end; }
 
-  for (std::int64_t axis = 0; axis < 3; ++axis) {
-    forEachGridNode(n, [&](std::int64_t id, const GridIndex& index) {
-      if (index[axis] + 1 < n[axis]) {
-        addLink(network, id, id + stride[axis], stiffness);
-      }
-    });
+  std::array<double, 3> position(std::int64_t id) const {
+    const GridIndex index{id % n_[0], id / n_[0] % n_[1], id / (n_[0] * n_[1])};
+    std::array<double, 3> x;
+    for (std::int64_t axis = 0; axis < 3; ++axis)
+      x[axis] = spacing_ * static_cast<double>(index[axis]);
+    return x;
   }
-  if (diagonalStiffness > 0.0) {
-    // Edge axes (u, v) of the faces normal to z, y and x.
-    const std::array<std::pair<std::int64_t, std::int64_t>, 3> faces{{{0, 1}, {0, 2}, {1, 2}}};
-    for (const auto& face : faces) {
-      // Named copies: lambdas cannot capture structured bindings before C++20.
-      const std::int64_t u = face.first;
-      const std::int64_t v = face.second;
-      forEachGridNode(n, [&](std::int64_t a, const GridIndex& index) {
-        if (index[u] + 1 < n[u] && index[v] + 1 < n[v]) {
-          addLink(network, a, a + stride[u] + stride[v], diagonalStiffness);
-          addLink(network, a + stride[u], a + stride[v], diagonalStiffness);
-        }
-      });
-    }
+
+  struct Link {
+    std::int64_t i, j;
+    double stiffness;
+  };
+  Link link(std::int64_t l) const {
+    const Group* group = groups_.data();
+    while (l >= group->end) ++group;
+    const std::int64_t offset = l - (group->end - group->count);
+    const std::int64_t perAnchor = group->v < 0 ? 1 : 2;
+    const std::int64_t k = offset / perAnchor;
+    const auto& m = group->anchors;
+    const std::int64_t a = k % m[0] + n_[0] * (k / m[0] % m[1] + n_[1] * (k / (m[0] * m[1])));
+    const std::int64_t su = stride(group->u);
+    if (group->v < 0) return {a, a + su, group->stiffness};
+    const std::int64_t sv = stride(group->v);
+    return offset % perAnchor == 0 ? Link{a, a + su + sv, group->stiffness}
+                                   : Link{a + su, a + sv, group->stiffness};
   }
-  return network;
-}
+
+ private:
+  /// The links from the anchors (the nodes with room to go one step along u, and along v when
+  /// v >= 0), up to link end - 1.
+  struct Group {
+    GridIndex anchors;
+    std::int64_t u, v, count, end;
+    double stiffness;
+  };
+
+  std::int64_t stride(std::int64_t axis) const {
+    return axis == 0 ? 1 : axis == 1 ? n_[0] : n_[0] * n_[1];
+  }
+
+  void add(std::int64_t u, std::int64_t v, double stiffness) {
+    GridIndex anchors = n_;
+    --anchors[u];
+    if (v >= 0) --anchors[v];
+    const std::int64_t count = anchors[0] * anchors[1] * anchors[2] * (v < 0 ? 1 : 2);
+    if (count > 0) groups_.push_back({anchors, u, v, count, numLinks() + count, stiffness});
+  }
+
+  GridIndex n_;
+  double spacing_;
+  std::vector<Group> groups_;
+};
 
 /// The pairs (i, j), i < j, sorted, where j is among the k nearest points to i or i among the k
 /// nearest to j; ties go to the lower index. Points are binned into a uniform grid of cells that
@@ -306,6 +328,8 @@ Teuchos::RCP<const Teuchos::ParameterList> validGeneratorParameters() {
   return valid;
 }
 
+namespace {
+
 /// Refuses, before allocating, a network this machine cannot hold: an allocation failing
 /// midway (or the kernel's out-of-memory killer) would say nothing the user can act on.
 void checkFitsInMemory(double nodes, double links) {
@@ -334,47 +358,87 @@ double gridLinks(const GridIndex& n, bool diagonals) {
   return links;
 }
 
-Network generateNetwork(const Teuchos::ParameterList& generator) {
-  const auto type = static_cast<GeneratorType>(Teuchos::getIntegralValue<int>(generator, "Type"));
-  const std::int64_t nx = generator.get<int>("Nodes X");
-  const std::int64_t ny = generator.get<int>("Nodes Y");
-  const std::int64_t nz = generator.get<int>("Nodes Z");
-  const double spacing = generator.get<double>("Spacing");
-  const double stiffness = generator.get<double>("Stiffness");
-  const double diagonalStiffness = generator.get<double>("Diagonal Stiffness");
-  UnitRandom random(static_cast<std::uint64_t>(generator.get<int>("Seed")));
+GeneratorType typeOf(const Teuchos::ParameterList& generator) {
+  return static_cast<GeneratorType>(Teuchos::getIntegralValue<int>(generator, "Type"));
+}
 
-  const GridIndex grid = {nx, type == GeneratorType::Chain ? 1 : ny,
-                          type == GeneratorType::Lattice ? nz : 1};
-  if (type == GeneratorType::RandomNetwork) {
+/// The grid of a Chain, Cloth or Lattice, once it is known to fit in memory.
+Grid gridOf(const Teuchos::ParameterList& generator) {
+  const auto type = typeOf(generator);
+  const GridIndex n{generator.get<int>("Nodes X"),
+                    type == GeneratorType::Chain ? 1 : generator.get<int>("Nodes Y"),
+                    type == GeneratorType::Lattice ? generator.get<int>("Nodes Z") : 1};
+  if (n[0] * n[1] > std::numeric_limits<std::int64_t>::max() / n[2]) {
+    throw InputError::at(kOrigin, 0, "the grid has too many nodes to count");
+  }
+  const double diagonalStiffness =
+      type == GeneratorType::Chain ? 0.0 : generator.get<double>("Diagonal Stiffness");
+  checkFitsInMemory(static_cast<double>(n[0]) * n[1] * n[2], gridLinks(n, diagonalStiffness > 0));
+  return Grid(n, generator.get<double>("Spacing"), generator.get<double>("Stiffness"),
+              diagonalStiffness);
+}
+
+}  // namespace
+
+bool generatesInBlocks(const Teuchos::ParameterList& generator) {
+  return typeOf(generator) != GeneratorType::RandomNetwork;
+}
+
+NetworkBlock generateBlock(const Teuchos::ParameterList& generator, int ranks, int rank) {
+  const Grid grid = gridOf(generator);
+  NetworkBlock block;
+  block.whole.numNodes = grid.numNodes();
+  block.whole.numLinks = grid.numLinks();
+  block.firstNode = blockStart(grid.numNodes(), ranks, rank);
+  block.firstLink = blockStart(grid.numLinks(), ranks, rank);
+  const std::int64_t numNodes = blockStart(grid.numNodes(), ranks, rank + 1) - block.firstNode;
+  const std::int64_t numLinks = blockStart(grid.numLinks(), ranks, rank + 1) - block.firstLink;
+  block.positions.reserve(3 * numNodes);
+  for (std::int64_t a = 0; a < numNodes; ++a) {
+    const auto x = grid.position(block.firstNode + a);
+    block.positions.insert(block.positions.end(), x.begin(), x.end());
+  }
+  block.velocities.assign(3 * numNodes, 0.0);
+  block.masses.assign(numNodes, 1.0);
+  block.linkNodes.reserve(2 * numLinks);
+  block.stiffness.reserve(numLinks);
+  block.restLength.reserve(numLinks);
+  const double factor = generator.get<double>("Rest Length Factor");
+  for (std::int64_t e = 0; e < numLinks; ++e) {
+    const auto link = grid.link(block.firstLink + e);
+    block.linkNodes.insert(block.linkNodes.end(), {link.i, link.j});
+    block.stiffness.push_back(link.stiffness);
+    const auto xi = grid.position(link.i), xj = grid.position(link.j);
+    double squared = 0.0;
+    for (std::int64_t axis = 0; axis < 3; ++axis) {
+      const double d = xi[axis] - xj[axis];
+      squared += d * d;
+    }
+    block.restLength.push_back(factor * std::sqrt(squared));
+  }
+  if (const double jitter = generator.get<double>("Position Jitter"); jitter > 0.0) {
+    const double amount = jitter * generator.get<double>("Spacing");
+    UnitRandom random(static_cast<std::uint64_t>(generator.get<int>("Seed")));
+    random.skip(3 * static_cast<std::uint64_t>(block.firstNode));
+    for (double& x : block.positions) x += (2.0 * random() - 1.0) * amount;
+  }
+  return block;
+}
+
+Network generateNetwork(const Teuchos::ParameterList& generator) {
+  Network network;
+  if (generatesInBlocks(generator)) {
+    moveArrays(generateBlock(generator, 1, 0), network);
+  } else {
     const double nodes = generator.get<int>("Number of Nodes");
     checkFitsInMemory(nodes, nodes * generator.get<int>("Neighbours"));
-  } else {
-    checkFitsInMemory(static_cast<double>(grid[0]) * grid[1] * grid[2],
-                      gridLinks(grid, type != GeneratorType::Chain && diagonalStiffness > 0));
-  }
-
-  Network network;
-  switch (type) {
-    case GeneratorType::Chain:
-      network = gridNetwork({nx, 1, 1}, spacing, stiffness, 0.0);
-      break;
-    case GeneratorType::Cloth:
-      network = gridNetwork({nx, ny, 1}, spacing, stiffness, diagonalStiffness);
-      break;
-    case GeneratorType::Lattice:
-      network = gridNetwork({nx, ny, nz}, spacing, stiffness, diagonalStiffness);
-      break;
-    case GeneratorType::RandomNetwork:
-      network =
-          randomNetwork(generator.get<int>("Number of Nodes"), generator.get<int>("Neighbours"),
-                        spacing, stiffness, generator.get<double>("Maximum Stiffness"), random);
-      break;
-  }
-  setRestLengths(network, generator.get<double>("Rest Length Factor"));
-  const double positionJitter = generator.get<double>("Position Jitter");
-  if (positionJitter > 0.0) {
-    jitter(network, positionJitter * spacing, random);
+    UnitRandom random(static_cast<std::uint64_t>(generator.get<int>("Seed")));
+    network = randomNetwork(generator.get<int>("Number of Nodes"), generator.get<int>("Neighbours"),
+                            generator.get<double>("Spacing"), generator.get<double>("Stiffness"),
+                            generator.get<double>("Maximum Stiffness"), random);
+    setRestLengths(network, generator.get<double>("Rest Length Factor"));
+    if (const double amount = generator.get<double>("Position Jitter"); amount > 0.0)
+      jitter(network, amount * generator.get<double>("Spacing"), random);
   }
   network.check("generator");
   return network;

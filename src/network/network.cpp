@@ -5,8 +5,10 @@
 #include <cmath>
 #include <cstddef>
 
+#include "hooke/core/collective.hpp"
 #include "hooke/core/error.hpp"
 #include "hooke/core/hash.hpp"
+#include "hooke/network/network_block.hpp"
 
 namespace hooke {
 
@@ -29,13 +31,62 @@ void checkSize(const std::string& origin, const char* what, std::size_t actual,
 }
 
 void checkNodeVector(const std::string& origin, const std::vector<double>& values,
-                     const char* what) {
+                     std::int64_t firstNode, const char* what) {
   static const char* const kAxes[] = {"x", "y", "z"};
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (!std::isfinite(values[i])) {
       throw InputError::at(origin, 0,
-                           "node " + std::to_string(i / 3) + " has " + what + " " + kAxes[i % 3] +
-                               " = " + toText(values[i]) + ", which is not finite");
+                           "node " + std::to_string(firstNode + static_cast<std::int64_t>(i / 3)) +
+                               " has " + what + " " + kAxes[i % 3] + " = " + toText(values[i]) +
+                               ", which is not finite");
+    }
+  }
+}
+
+/// Network::check's rules for the values of nodes firstNode, firstNode + 1, ... and links
+/// firstLink, ... of a network of `numNodes` nodes (`arrays`: a Network or a NetworkBlock).
+template <class Arrays>
+void checkValues(const std::string& origin, const Arrays& arrays, std::int64_t firstNode,
+                 std::int64_t firstLink, std::int64_t numNodes) {
+  const auto& masses = arrays.masses;
+  const auto& linkNodes = arrays.linkNodes;
+  const auto& stiffness = arrays.stiffness;
+  const auto& restLength = arrays.restLength;
+  checkNodeVector(origin, arrays.positions, firstNode, "position");
+  checkNodeVector(origin, arrays.velocities, firstNode, "velocity");
+  for (std::size_t a = 0; a < masses.size(); ++a) {
+    // Written so that NaN fails too.
+    if (!(masses[a] > 0.0 && std::isfinite(masses[a]))) {
+      throw InputError::at(origin, 0,
+                           "node " + std::to_string(firstNode + static_cast<std::int64_t>(a)) +
+                               " has mass " + toText(masses[a]) +
+                               "; masses must be positive and finite");
+    }
+  }
+
+  for (std::size_t e = 0; e < stiffness.size(); ++e) {
+    const std::string link = "link " + std::to_string(firstLink + static_cast<std::int64_t>(e));
+    const std::int64_t i = linkNodes[2 * e];
+    const std::int64_t j = linkNodes[2 * e + 1];
+    for (const std::int64_t node : {i, j}) {
+      if (node < 0 || node >= numNodes) {
+        throw InputError::at(origin, 0,
+                             link + " refers to node " + std::to_string(node) +
+                                 ", outside the valid range [0, " + std::to_string(numNodes) + ")");
+      }
+    }
+    if (i == j) {
+      throw InputError::at(origin, 0, link + " joins node " + std::to_string(i) + " to itself");
+    }
+    if (!(stiffness[e] >= 0.0 && std::isfinite(stiffness[e]))) {
+      throw InputError::at(origin, 0,
+                           link + " has stiffness " + toText(stiffness[e]) +
+                               "; stiffness must be non-negative and finite");
+    }
+    if (!(restLength[e] >= 0.0 && std::isfinite(restLength[e]))) {
+      throw InputError::at(origin, 0,
+                           link + " has rest length " + toText(restLength[e]) +
+                               "; rest lengths must be non-negative and finite");
     }
   }
 }
@@ -103,13 +154,7 @@ std::uint64_t Network::fingerprint() const {
 }
 
 NetworkInfo describe(const Network& network) {
-  NetworkInfo info;
-  info.numNodes = network.numNodes();
-  info.numLinks = network.numLinks();
-  info.numMassivePoints = network.numMassivePoints;
-  info.dimension = network.dimension;
-  info.structures = network.structures;
-  info.nodeGroups = network.nodeGroups;
+  NetworkInfo info = shapeOf(network);
   info.bounds = network.bounds();
   info.lengthScale = network.lengthScale();
   info.positionScale = network.positionScale();
@@ -130,42 +175,7 @@ void Network::check(const std::string& origin) const {
             "2 per link for " + std::to_string(m) + " links");
   checkSize(origin, "rest lengths", restLength.size(), m, "one per link, as many as stiffnesses");
 
-  checkNodeVector(origin, positions, "position");
-  checkNodeVector(origin, velocities, "velocity");
-  for (std::int64_t k = 0; k < n; ++k) {
-    // Written so that NaN fails too.
-    if (!(masses[k] > 0.0 && std::isfinite(masses[k]))) {
-      throw InputError::at(origin, 0,
-                           "node " + std::to_string(k) + " has mass " + toText(masses[k]) +
-                               "; masses must be positive and finite");
-    }
-  }
-
-  for (std::int64_t l = 0; l < m; ++l) {
-    const std::string link = "link " + std::to_string(l);
-    const std::int64_t i = linkNodes[2 * l];
-    const std::int64_t j = linkNodes[2 * l + 1];
-    for (const std::int64_t node : {i, j}) {
-      if (node < 0 || node >= n) {
-        throw InputError::at(origin, 0,
-                             link + " refers to node " + std::to_string(node) +
-                                 ", outside the valid range [0, " + std::to_string(n) + ")");
-      }
-    }
-    if (i == j) {
-      throw InputError::at(origin, 0, link + " joins node " + std::to_string(i) + " to itself");
-    }
-    if (!(stiffness[l] >= 0.0 && std::isfinite(stiffness[l]))) {
-      throw InputError::at(origin, 0,
-                           link + " has stiffness " + toText(stiffness[l]) +
-                               "; stiffness must be non-negative and finite");
-    }
-    if (!(restLength[l] >= 0.0 && std::isfinite(restLength[l]))) {
-      throw InputError::at(origin, 0,
-                           link + " has rest length " + toText(restLength[l]) +
-                               "; rest lengths must be non-negative and finite");
-    }
-  }
+  checkValues(origin, *this, 0, 0, n);
   std::int64_t next = 0;
   for (const auto& structure : structures) {
     if (structure.firstNode != next || structure.numNodes <= 0)
@@ -180,6 +190,13 @@ void Network::check(const std::string& origin) const {
     throw InputError::at(origin, 0,
                          "the structures hold " + std::to_string(next) + " nodes, not the " +
                              std::to_string(numStructureNodes()) + " structure nodes");
+}
+
+void checkBlock(const NetworkBlock& block, const std::string& origin,
+                const Teuchos::Comm<int>& comm) {
+  everyRankOrThrow(comm, [&] {
+    checkValues(origin, block, block.firstNode, block.firstLink, block.whole.numNodes);
+  });
 }
 
 }  // namespace hooke

@@ -1,121 +1,53 @@
 #include "hooke/network/network_part.hpp"
 
 #include "hooke/core/collective.hpp"
+#include "hooke/network/partition.hpp"
 
-#include <Teuchos_CommHelpers.hpp>
-
-#include <algorithm>
-#include <cstring>
-#include <map>
+#include <numeric>
 #include <stdexcept>
-#include <string>
 #include <type_traits>
+#include <utility>
 
 namespace hooke {
 
 namespace {
 
-/// Every field of a structure and of a network's description, in one order, for both ways
-/// (Writer and Reader).
-template <class Archive, class S>
-void structureFields(Archive& bytes, S& structure) {
-  bytes(structure.name);
-  bytes(structure.firstNode);
-  bytes(structure.numNodes);
-  bytes(structure.effectFiles);
-}
+/// Items sent to their ranks: `order` lists the items by destination (each rank's in
+/// increasing order), `counts` how many go to each rank.
+struct Sending {
+  std::vector<std::int64_t> order;
+  std::vector<long long> counts;
 
-template <class Archive, class I>
-void infoFields(Archive& bytes, I& info) {
-  bytes(info.numNodes);
-  bytes(info.numLinks);
-  bytes(info.numMassivePoints);
-  bytes(info.dimension);
-  bytes(info.bounds);
-  bytes(info.lengthScale);
-  bytes(info.positionScale);
-  bytes(info.linkLengthScale);
-  bytes(info.fingerprint);
-  bytes(info.structures);
-  bytes(info.nodeGroups);
-}
-
-/// NetworkInfo as bytes: numbers as they lie in memory (every rank runs the same build),
-/// containers after their sizes.
-struct Writer {
-  std::vector<char> data;
-
+  /// `width` values an item, from `values`, in the order sent; the counts are `width` times.
   template <class T>
-  void operator()(const T& value) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    const auto* p = reinterpret_cast<const char*>(&value);
-    data.insert(data.end(), p, p + sizeof value);
-  }
-  void operator()(const std::string& text) {
-    (*this)(static_cast<std::uint64_t>(text.size()));
-    data.insert(data.end(), text.begin(), text.end());
-  }
-  void operator()(const std::vector<std::int64_t>& values) {
-    (*this)(static_cast<std::uint64_t>(values.size()));
-    for (const auto v : values) (*this)(v);
-  }
-  void operator()(const std::vector<Structure>& structures) {
-    (*this)(static_cast<std::uint64_t>(structures.size()));
-    for (const auto& structure : structures) structureFields(*this, structure);
-  }
-  template <class V>
-  void operator()(const std::map<std::string, V>& entries) {
-    (*this)(static_cast<std::uint64_t>(entries.size()));
-    for (const auto& [key, value] : entries) {
-      (*this)(key);
-      (*this)(value);
-    }
+  std::pair<std::vector<T>, std::vector<long long>> pack(const std::vector<T>& values,
+                                                         int width) const {
+    std::vector<T> packed;
+    packed.reserve(width * order.size());
+    for (const auto item : order)
+      packed.insert(packed.end(), values.begin() + width * item,
+                    values.begin() + width * (item + 1));
+    std::vector<long long> sized(counts);
+    for (auto& count : sized) count *= width;
+    return {std::move(packed), std::move(sized)};
   }
 };
 
-struct Reader {
-  const std::vector<char>& data;
-  size_t at = 0;
-
-  template <class T>
-  void operator()(T& value) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    std::memcpy(&value, data.data() + at, sizeof value);
-    at += sizeof value;
-  }
-  std::uint64_t size() {
-    std::uint64_t count = 0;
-    (*this)(count);
-    return count;
-  }
-  void operator()(std::string& text) {
-    const auto count = size();
-    text.assign(data.data() + at, count);
-    at += count;
-  }
-  void operator()(std::vector<std::int64_t>& values) {
-    values.resize(size());
-    for (auto& v : values) (*this)(v);
-  }
-  void operator()(std::vector<Structure>& structures) {
-    structures.resize(size());
-    for (auto& structure : structures) structureFields(*this, structure);
-  }
-  template <class V>
-  void operator()(std::map<std::string, V>& entries) {
-    for (auto count = size(); count > 0; --count) {
-      std::string key;
-      (*this)(key);
-      (*this)(entries[key]);
-    }
-  }
-};
-
-/// Indices 0 ... count - 1 grouped by `key`, in increasing order within each group:
-/// members[start[p]] ... members[start[p + 1] - 1] are those of group p.
-struct Groups {
-  std::vector<std::int64_t> start, members;
-};
+/// Each of `count` items sent to `destinations(item, add)`, which calls add(rank) once for
+/// each rank the item goes to.
+template <class Destinations>
+Sending sending(std::int64_t count, int ranks, Destinations destinations) {
+  Sending result;
+  result.counts.assign(ranks, 0);
+  for (std::int64_t item = 0; item < count; ++item)
+    destinations(item, [&](int p) { ++result.counts[p]; });
+  std::vector<long long> next(ranks, 0);
+  for (int p = 1; p < ranks; ++p) next[p] = next[p - 1] + result.counts[p - 1];
+  result.order.resize(next.back() + result.counts.back());
+  for (std::int64_t item = 0; item < count; ++item)
+    destinations(item, [&](int p) { result.order[next[p]++] = item; });
+  return result;
+}
 
 }  // namespace
 
@@ -142,106 +74,54 @@ void NetworkPart::index() {
   indexed_ = true;
 }
 
-NetworkInfo shareInfo(const Network& global, const Comm& comm) {
-  Writer out;
-  if (comm.getRank() == 0) {
-    const NetworkInfo described = describe(global);
-    infoFields(out, described);
-  }
-  broadcastVector(comm, out.data);
-  NetworkInfo info;
-  Reader in{out.data};
-  infoFields(in, info);
-  return info;
-}
-
-NetworkPart dealNetwork(const Network& global, const std::vector<int>& owner, const Comm& comm) {
+NetworkPart dealBlocks(NetworkBlock&& block, const NodeOwners& owners, const Comm& comm) {
+  const int ranks = comm.getSize();
   NetworkPart mine;
-  if (comm.getRank() != 0) {
-    receiveVector(comm, 0, mine.nodes);
-    receiveVector(comm, 0, mine.positions);
-    receiveVector(comm, 0, mine.velocities);
-    receiveVector(comm, 0, mine.masses);
-    receiveVector(comm, 0, mine.links);
-    receiveVector(comm, 0, mine.linkNodes);
-    receiveVector(comm, 0, mine.stiffness);
-    receiveVector(comm, 0, mine.restLength);
+  const auto count = [](std::int64_t first, std::int64_t size) {
+    std::vector<GlobalOrdinal> indices(size);
+    std::iota(indices.begin(), indices.end(), first);
+    return indices;
+  };
+  if (ranks == 1) {
+    // The block is the whole network, and the part.
+    mine.nodes = count(0, block.numNodes());
+    const auto links = count(0, block.numLinks());
+    mine.links.assign(links.begin(), links.end());
+    moveArrays(std::move(block), mine);
     mine.index();
     return mine;
   }
-  const int ranks = comm.getSize();
-  // Each node once, under its owner; each link under the owners of its ends (twice when cut).
-  Groups nodes, links;
-  nodes.start.assign(ranks + 1, 0);
-  links.start.assign(ranks + 1, 0);
-  const auto ends = [&](std::int64_t l) {
-    const int p = owner[global.linkNodes[2 * l]], q = owner[global.linkNodes[2 * l + 1]];
-    return std::make_pair(p, q);
+  // Each node to its owner; each link to the owners of its ends (to both when cut). The blocks
+  // lie in rank order, so what arrives, in the senders' order, is in increasing global order.
+  const Sending nodes =
+      sending(block.numNodes(), ranks, [&](std::int64_t a, auto add) { add(owners.owner[a]); });
+  const Sending links = sending(block.numLinks(), ranks, [&](std::int64_t e, auto add) {
+    const int p = owners.endOwner[2 * e], q = owners.endOwner[2 * e + 1];
+    add(p);
+    if (q != p) add(q);
+  });
+  // Each array of the block is let go once packed.
+  const auto deal = [&](const Sending& items, auto& values, int width) {
+    auto [packed, counts] = items.pack(values, width);
+    std::decay_t<decltype(values)>().swap(values);
+    return allToAll(comm, std::move(packed), counts);
   };
-  for (std::int64_t k = 0; k < global.numNodes(); ++k) ++nodes.start[owner[k] + 1];
-  for (std::int64_t l = 0; l < global.numLinks(); ++l) {
-    const auto [p, q] = ends(l);
-    ++links.start[p + 1];
-    if (q != p) ++links.start[q + 1];
-  }
-  for (int p = 0; p < ranks; ++p) {
-    nodes.start[p + 1] += nodes.start[p];
-    links.start[p + 1] += links.start[p];
-  }
-  nodes.members.resize(nodes.start[ranks]);
-  links.members.resize(links.start[ranks]);
-  std::vector<std::int64_t> nextNode(nodes.start.begin(), nodes.start.end() - 1),
-      nextLink(links.start.begin(), links.start.end() - 1);
-  for (std::int64_t k = 0; k < global.numNodes(); ++k) nodes.members[nextNode[owner[k]]++] = k;
-  for (std::int64_t l = 0; l < global.numLinks(); ++l) {
-    const auto [p, q] = ends(l);
-    links.members[nextLink[p]++] = l;
-    if (q != p) links.members[nextLink[q]++] = l;
-  }
-  const auto partOf = [&](int p) {
-    NetworkPart part;
-    const auto numNodes = nodes.start[p + 1] - nodes.start[p];
-    const auto numLinks = links.start[p + 1] - links.start[p];
-    part.nodes.reserve(numNodes);
-    part.masses.reserve(numNodes);
-    part.positions.reserve(3 * numNodes);
-    part.velocities.reserve(3 * numNodes);
-    part.links.reserve(numLinks);
-    part.linkNodes.reserve(2 * numLinks);
-    part.stiffness.reserve(numLinks);
-    part.restLength.reserve(numLinks);
-    for (std::int64_t e = nodes.start[p]; e < nodes.start[p + 1]; ++e) {
-      const std::int64_t k = nodes.members[e];
-      part.nodes.push_back(k);
-      part.masses.push_back(global.masses[k]);
-      for (int c = 0; c < 3; ++c) {
-        part.positions.push_back(global.positions[3 * k + c]);
-        part.velocities.push_back(global.velocities[3 * k + c]);
-      }
-    }
-    for (std::int64_t e = links.start[p]; e < links.start[p + 1]; ++e) {
-      const std::int64_t l = links.members[e];
-      part.links.push_back(l);
-      part.linkNodes.push_back(global.linkNodes[2 * l]);
-      part.linkNodes.push_back(global.linkNodes[2 * l + 1]);
-      part.stiffness.push_back(global.stiffness[l]);
-      part.restLength.push_back(global.restLength[l]);
-    }
-    part.index();
-    return part;
+  const auto indices = [&](const Sending& items, std::int64_t first) {
+    std::vector<long long> global(items.order.size());
+    for (size_t i = 0; i < global.size(); ++i) global[i] = first + items.order[i];
+    return allToAll(comm, std::move(global), items.counts);
   };
-  for (int p = 1; p < ranks; ++p) {
-    const NetworkPart part = partOf(p);
-    sendVector(comm, part.nodes, p);
-    sendVector(comm, part.positions, p);
-    sendVector(comm, part.velocities, p);
-    sendVector(comm, part.masses, p);
-    sendVector(comm, part.links, p);
-    sendVector(comm, part.linkNodes, p);
-    sendVector(comm, part.stiffness, p);
-    sendVector(comm, part.restLength, p);
-  }
-  return partOf(0);
+  mine.nodes = indices(nodes, block.firstNode);
+  mine.positions = deal(nodes, block.positions, 3);
+  mine.velocities = deal(nodes, block.velocities, 3);
+  mine.masses = deal(nodes, block.masses, 1);
+  const auto linkIds = indices(links, block.firstLink);
+  mine.links.assign(linkIds.begin(), linkIds.end());
+  mine.linkNodes = deal(links, block.linkNodes, 2);
+  mine.stiffness = deal(links, block.stiffness, 1);
+  mine.restLength = deal(links, block.restLength, 1);
+  mine.index();
+  return mine;
 }
 
 }  // namespace hooke

@@ -1,6 +1,7 @@
 #include "hooke/network/partition.hpp"
 
 #include "hooke/core/collective.hpp"
+#include "hooke/network/network_block.hpp"
 
 #include <mpi.h>
 #include <Teuchos_CommHelpers.hpp>
@@ -31,25 +32,13 @@ constexpr double kClearlyFewerCuts = 0.8;
 constexpr double kClearlyFarther = 4;
 constexpr int kHilbertBits = 21;  // three coordinates in one 63-bit key
 
-std::vector<GlobalOrdinal> blockStarts(GlobalOrdinal n, int ranks) {
-  std::vector<GlobalOrdinal> starts(ranks + 1, 0);
-  for (int p = 0; p < ranks; ++p) starts[p + 1] = starts[p] + n / ranks + (p < n % ranks ? 1 : 0);
-  return starts;
-}
-
-long long cutLinks(const Network& global, const std::vector<int>& owner) {
-  long long cut = 0;
-  for (std::int64_t l = 0; l < global.numLinks(); ++l)
-    cut += owner[global.linkNodes[2 * l]] != owner[global.linkNodes[2 * l + 1]];
+/// Links whose two ends have different owners, over every rank's block (`endOwner`: two a
+/// link of the block).
+long long cutLinks(const std::vector<int>& endOwner, const Comm& comm) {
+  long long mine = 0, cut = 0;
+  for (size_t e = 0; 2 * e < endOwner.size(); ++e) mine += endOwner[2 * e] != endOwner[2 * e + 1];
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, mine, Teuchos::outArg(cut));
   return cut;
-}
-
-std::vector<int> blockOwners(GlobalOrdinal n, int ranks) {
-  const auto starts = blockStarts(n, ranks);
-  std::vector<int> owner(n);
-  for (int p = 0; p < ranks; ++p)
-    std::fill(owner.begin() + starts[p], owner.begin() + starts[p + 1], p);
-  return owner;
 }
 
 /// The links among `count` nodes as compressed rows, in the nodes' places (`place(node)`, or
@@ -85,66 +74,56 @@ Adjacency linkAdjacency(const std::vector<std::int64_t>& linkNodes, GlobalOrdina
   return rows;
 }
 
-/// Zoltan2's multi-jagged cuts, given the uniform blocks: rank 0 sends each rank its block's
-/// coordinates and gathers the parts back into the owners of every node (on rank 0 only).
-std::vector<int> coordinateOwners(const Network& global, const NetworkInfo& info,
+/// Zoltan2's multi-jagged cuts of the coordinates, from the blocks: the parts of this rank's
+/// block's nodes.
+std::vector<int> coordinateOwners(const NetworkBlock& block, const NetworkInfo& info,
                                   const Teuchos::RCP<const Comm>& comm, double imbalance) {
-  const int ranks = comm->getSize(), rank = comm->getRank();
-  const auto starts = blockStarts(info.numNodes, ranks);
-  const GlobalOrdinal first = starts[rank];
-  const auto count = static_cast<LocalOrdinal>(starts[rank + 1] - first);
-  std::vector<double> block;
-  if (rank == 0) {
-    for (int p = 1; p < ranks; ++p)
-      sendVector(*comm, global.positions.data() + 3 * starts[p], 3 * (starts[p + 1] - starts[p]),
-                 p);
-    block.assign(global.positions.begin(), global.positions.begin() + 3 * count);
-  } else {
-    receiveVector(*comm, 0, block);
-  }
+  const auto count = static_cast<LocalOrdinal>(block.numNodes());
   std::vector<GlobalOrdinal> ids(count);
-  std::iota(ids.begin(), ids.end(), first);
+  std::iota(ids.begin(), ids.end(), block.firstNode);
   // Relative to the network's lowest corner: far from the origin (coordinates of 1e9) the
   // cuts lose the digits that balance them. Never empty: a rank of no nodes (more ranks than
   // nodes) still hands Zoltan2 three strided pointers, which must point into an array.
   const auto& low = info.bounds.low;
   std::vector<double> shifted(3 * std::max<size_t>(count, 1));
   for (LocalOrdinal k = 0; k < count; ++k)
-    for (int c = 0; c < 3; ++c) shifted[3 * k + c] = block[3 * k + c] - low[c];
+    for (int c = 0; c < 3; ++c) shifted[3 * k + c] = block.positions[3 * k + c] - low[c];
   using Adapter =
       Zoltan2::BasicVectorAdapter<Zoltan2::BasicUserTypes<double, LocalOrdinal, GlobalOrdinal>>;
   const double* x = shifted.data();
   Adapter adapter(count, ids.data(), x, x + 1, info.dimension == 3 ? x + 2 : nullptr, 3, 3, 3);
   Teuchos::ParameterList params("Zoltan2");
   params.set("algorithm", "multijagged");
-  params.set("num_global_parts", ranks);
+  params.set("num_global_parts", comm->getSize());
   params.set("imbalance_tolerance", imbalance);
   Zoltan2::PartitioningProblem<Adapter> problem(&adapter, &params, comm);
   problem.solve();
   const int* parts = problem.getSolution().getPartListView();
-  if (rank != 0) {
-    sendVector(*comm, parts, count, 0);
-    return {};
-  }
-  std::vector<int> owner(parts, parts + count);
-  for (int p = 1; p < ranks; ++p) {
-    std::vector<int> theirs;
-    receiveVector(*comm, p, theirs);
-    owner.insert(owner.end(), theirs.begin(), theirs.end());
-  }
-  return owner;
+  return std::vector<int>(parts, parts + count);
 }
 
-/// Zoltan2 + Scotch on the whole link graph, on rank 0 alone (which holds the network), the
-/// owners there only: spread over 4 ranks, Debian's threaded PT-Scotch now and then crashed
-/// Open MPI's finalize and once hung (an adversarial review).
-std::vector<int> graphOwners(const Network& global, const Teuchos::RCP<const Comm>& comm,
+/// Zoltan2 + Scotch on the whole link graph, gathered on rank 0 and partitioned there alone
+/// (spread over 4 ranks, Debian's threaded PT-Scotch now and then crashed Open MPI's finalize
+/// and once hung: an adversarial review): the parts of this rank's block's nodes.
+std::vector<int> graphOwners(const NetworkBlock& block, const Teuchos::RCP<const Comm>& comm,
                              double imbalance) {
-  const GlobalOrdinal n = global.numNodes();
+  const GlobalOrdinal n = block.whole.numNodes;
+  const int ranks = comm->getSize();
   std::vector<int> owner;
+  std::vector<std::int64_t> linkNodes;
+  if (comm->getRank() != 0) {
+    sendVector(*comm, block.linkNodes, 0);
+  } else {
+    linkNodes = block.linkNodes;
+    for (int p = 1; p < ranks; ++p) {
+      std::vector<std::int64_t> theirs;
+      receiveVector(*comm, p, theirs);
+      linkNodes.insert(linkNodes.end(), theirs.begin(), theirs.end());
+    }
+  }
   onRootOrThrow(*comm, [&] {
     const auto self = Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_SELF));
-    auto rows = linkAdjacency(global.linkNodes, n, [](GlobalOrdinal node) { return node; });
+    auto rows = linkAdjacency(linkNodes, n, [](GlobalOrdinal node) { return node; });
     // Scotch wants each neighbour once.
     std::vector<size_t> lengths(n);
     for (GlobalOrdinal k = 0; k < n; ++k) {
@@ -174,6 +153,14 @@ std::vector<int> graphOwners(const Network& global, const Teuchos::RCP<const Com
     const int* parts = problem.getSolution().getPartListView();
     owner.assign(parts, parts + n);
   });
+  if (comm->getRank() != 0) {
+    receiveVector(*comm, 0, owner);
+    return owner;
+  }
+  for (int p = 1; p < ranks; ++p)
+    sendVector(*comm, owner.data() + blockStart(n, ranks, p),
+               blockStart(n, ranks, p + 1) - blockStart(n, ranks, p), p);
+  owner.resize(block.numNodes());
   return owner;
 }
 
@@ -333,32 +320,30 @@ Teuchos::RCP<const Teuchos::ParameterList> validDistributionParameters() {
   return valid;
 }
 
-NodeOwners assignOwners(const Network& global, const NetworkInfo& info,
+NodeOwners assignOwners(const NetworkBlock& block, const NetworkInfo& info,
                         const Teuchos::ParameterList& distribution,
                         const Teuchos::RCP<const Comm>& comm) {
   const auto [partition, renumber, imbalance] = settings(distribution);
-  const int ranks = comm->getSize(), rank = comm->getRank();
+  const int ranks = comm->getSize();
   NodeOwners result;
-  if (rank == 0) {
-    result.owner = blockOwners(info.numNodes, ranks);
-    result.cutLinks = cutLinks(global, result.owner);
+  result.owner.assign(block.numNodes(), comm->getRank());
+  result.endOwner.resize(block.linkNodes.size());
+  for (size_t e = 0; e < block.linkNodes.size(); ++e)
+    result.endOwner[e] = blockHolder(block.linkNodes[e], info.numNodes, ranks);
+  result.cutLinks = cutLinks(result.endOwner, *comm);
+  if (ranks == 1 || partition == "Blocks") return result;
+  auto shaped = partition == "Graph" ? graphOwners(block, comm, imbalance)
+                                     : coordinateOwners(block, info, comm, imbalance);
+  const NodeLookup<int> shapedOwner(*comm, block, block.linkNodes, shaped, 1);
+  std::vector<int> endOwner(block.linkNodes.size());
+  for (size_t e = 0; e < endOwner.size(); ++e) endOwner[e] = *shapedOwner(block.linkNodes[e]);
+  const long long cut = cutLinks(endOwner, *comm);
+  if (partition != "Automatic" || cut < kClearlyFewerCuts * result.cutLinks) {
+    result.owner = std::move(shaped);
+    result.endOwner = std::move(endOwner);
+    result.cutLinks = cut;
+    result.method = partition == "Graph" ? "Graph" : "Coordinates";
   }
-  int shapedBy = 0;  // 1: Coordinates, 2: Graph, as rank 0 decides
-  if (ranks > 1 && partition != "Blocks") {
-    auto shaped = partition == "Graph" ? graphOwners(global, comm, imbalance)
-                                       : coordinateOwners(global, info, comm, imbalance);
-    if (rank == 0) {
-      const long long cut = cutLinks(global, shaped);
-      if (partition != "Automatic" || cut < kClearlyFewerCuts * result.cutLinks) {
-        result.owner = std::move(shaped);
-        result.cutLinks = cut;
-        shapedBy = partition == "Graph" ? 2 : 1;
-      }
-    }
-  }
-  Teuchos::broadcast(*comm, 0, &shapedBy);
-  Teuchos::broadcast(*comm, 0, &result.cutLinks);
-  result.method = shapedBy == 2 ? "Graph" : shapedBy == 1 ? "Coordinates" : "Blocks";
   return result;
 }
 

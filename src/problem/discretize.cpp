@@ -9,23 +9,20 @@ namespace hooke {
 
 namespace {
 
-/// `release`: &global, to be let go once dealt; null: left as it is.
-Discretization discretized(const Network& global, Network* release,
-                           const Teuchos::ParameterList& effects, Teuchos::RCP<const Comm> comm,
-                           const std::string& directory, const std::string& scenePath,
-                           const EffectRegistry& registry,
+Discretization discretized(NetworkBlock block, const Teuchos::ParameterList& effects,
+                           Teuchos::RCP<const Comm> comm, const std::string& directory,
+                           const std::string& scenePath, const EffectRegistry& registry,
                            const Teuchos::ParameterList& distribution) {
   Discretization result;
-  NetworkInfo info = shareInfo(global, *comm);
+  NetworkInfo info = describe(block, *comm);
   const auto plan = registry.plan(effects, info, comm, directory, scenePath, &result.warnings);
   std::vector<const Stencil*> stencils;
   for (const auto& effect : plan)
     if (effect.stencil.arity > 0) stencils.push_back(&effect.stencil);
   {
-    // Rank 0's owners and the parts it deals are let go once each rank has its own.
-    const NodeOwners owners = assignOwners(global, info, distribution, comm);
-    const NetworkPart part = dealNetwork(global, owners.owner, *comm);
-    if (release) *release = Network();
+    // The blocks and their owners are let go once each rank has its part.
+    const NodeOwners owners = assignOwners(block, info, distribution, comm);
+    const NetworkPart part = dealBlocks(std::move(block), owners, *comm);
     NodePartition partition = orderPart(part, info, owners, distribution, comm);
     result.network = std::make_shared<const DistributedNetwork>(part, std::move(info), comm,
                                                                 stencils, std::move(partition));
@@ -45,7 +42,7 @@ Discretization discretize(const Network& global, const Teuchos::ParameterList& e
                           Teuchos::RCP<const Comm> comm, const std::string& directory,
                           const std::string& scenePath, const EffectRegistry& registry,
                           const Teuchos::ParameterList& distribution) {
-  return discretized(global, nullptr, effects, std::move(comm), directory, scenePath, registry,
+  return discretized(scatterBlocks(global, *comm), effects, comm, directory, scenePath, registry,
                      distribution);
 }
 
@@ -53,15 +50,25 @@ Discretization discretize(const Network& global, const Teuchos::ParameterList& e
                           Teuchos::RCP<const Comm> comm, const std::string& directory,
                           const std::string& scenePath,
                           const Teuchos::ParameterList& distribution) {
-  return discretized(global, nullptr, effects, std::move(comm), directory, scenePath,
-                     EffectRegistry::builtIn(), distribution);
+  return discretize(global, effects, std::move(comm), directory, scenePath,
+                    EffectRegistry::builtIn(), distribution);
 }
 
 Discretization discretize(Network&& global, const Teuchos::ParameterList& effects,
                           Teuchos::RCP<const Comm> comm, const std::string& directory,
                           const std::string& scenePath,
                           const Teuchos::ParameterList& distribution) {
-  return discretized(global, &global, effects, std::move(comm), directory, scenePath,
+  // Before comm is moved into the call.
+  NetworkBlock block = scatterBlocks(std::move(global), *comm);
+  return discretized(std::move(block), effects, std::move(comm), directory, scenePath,
+                     EffectRegistry::builtIn(), distribution);
+}
+
+Discretization discretize(NetworkBlock&& block, const Teuchos::ParameterList& effects,
+                          Teuchos::RCP<const Comm> comm, const std::string& directory,
+                          const std::string& scenePath,
+                          const Teuchos::ParameterList& distribution) {
+  return discretized(std::move(block), effects, std::move(comm), directory, scenePath,
                      EffectRegistry::builtIn(), distribution);
 }
 

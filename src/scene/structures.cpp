@@ -1,11 +1,13 @@
 #include "hooke/scene/structures.hpp"
 
+#include "hooke/core/collective.hpp"
 #include "hooke/core/error.hpp"
 #include "hooke/io/generators.hpp"
 #include "hooke/io/input_file.hpp"
 #include "hooke/io/mesh_files.hpp"
 #include "hooke/io/network_files.hpp"
 
+#include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_StandardParameterEntryValidators.hpp>
 
 #include <algorithm>
@@ -52,7 +54,8 @@ void noteZeroStiffness(const std::string& path, const std::vector<double>& stiff
 
 /// IBAMR's order (IBStandardInitializer): positions shifted then scaled, X = scale (X + shift);
 /// rest lengths scaled; then the structure's uniform values (not scaled) replace its springs'.
-void applyStructureKeys(const ParameterList& scene, const Source& source, Network& part) {
+template <class Part>
+void applyStructureKeys(const ParameterList& scene, const Source& source, Part& part) {
   const double scale = scene.get<double>("Length Scale Factor");
   auto shift = scene.get<Teuchos::Array<double>>("Position Shift");
   // A planar run has no z to shift (IBAMR's 2-D posn_shift has two components).
@@ -187,6 +190,15 @@ void addMassivePoints(const std::vector<Source>& list, const std::string& direct
                        " zero stiffness: tied to nothing, they move on their own");
 }
 
+InputError liftedOffThePlane(const std::string& scenePath, long long lifted, std::int64_t nodes) {
+  return InputError::at(scenePath, 0,
+                        "Scene/Generator builds " + std::to_string(lifted) + " of " +
+                            std::to_string(nodes) +
+                            " nodes off the plane z = 0, which a planar run (Scene/Dimension 2) "
+                            "would pile onto it; give a network in the plane (a Chain or a "
+                            "Cloth, or a Lattice with Nodes Z = 1)");
+}
+
 /// A planar run (Dimension 2) reads x and y only, as IBAMR's 2-D reader does; what a third
 /// column held is dropped, with a word when it was not 0.
 void flatten(const std::string& scenePath, bool generated, Network& network,
@@ -200,13 +212,7 @@ void flatten(const std::string& scenePath, bool generated, Network& network,
     network.velocities[3 * k + 2] = 0;
   }
   // A file's third column is IBAMR's to ignore; a generator's z is the network's own shape.
-  if (generated && lifted > 0)
-    throw InputError::at(scenePath, 0,
-                         "Scene/Generator builds " + std::to_string(lifted) + " of " +
-                             std::to_string(network.numNodes()) +
-                             " nodes off the plane z = 0, which a planar run (Scene/Dimension 2) "
-                             "would pile onto it; give a network in the plane (a Chain or a "
-                             "Cloth, or a Lattice with Nodes Z = 1)");
+  if (generated && lifted > 0) throw liftedOffThePlane(scenePath, lifted, network.numNodes());
   if (lifted + moving > 0)
     warnings.push_back(scenePath + ": Scene/Dimension is 2: the z of " + std::to_string(lifted) +
                        " nodes and the z velocity of " + std::to_string(moving) +
@@ -392,6 +398,36 @@ void noteUnreadStructureFiles(const ParameterList& scene, const std::string& dir
                          what);
     }
   }
+}
+
+bool readsInBlocks(const ParameterList& scene) {
+  if (!scene.isSublist("Generator") || !io::generatesInBlocks(scene.sublist("Generator")) ||
+      scene.isSublist("Structures"))
+    return false;
+  // What needs the whole network, or makes a generator's scene an error, is rank 0's to read.
+  for (const char* key : {"Vertex File", "Spring File", "Cross Spring File", "Mesh File",
+                          "Massive Points File", "Mass File", "Velocity File"})
+    if (!scene.get<std::string>(key).empty()) return false;
+  return scene.get<double>("Uniform Boundary Mass") < 0;
+}
+
+NetworkBlock readBlock(const ParameterList& scene, const std::string& scenePath,
+                       const Teuchos::Comm<int>& comm) {
+  NetworkBlock block;
+  everyRankOrThrow(comm, [&] {
+    block = io::generateBlock(scene.sublist("Generator"), comm.getSize(), comm.getRank());
+    applyStructureKeys(scene, sources(scene).front(), block);
+    std::fill(block.masses.begin(), block.masses.end(), scene.get<double>("Node Mass"));
+  });
+  if (scene.get<int>("Dimension") == 2) {
+    block.whole.dimension = 2;
+    long long lifted = 0, all = 0;
+    for (std::int64_t a = 0; a < block.numNodes(); ++a) lifted += block.positions[3 * a + 2] != 0;
+    Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, lifted, Teuchos::outArg(all));
+    if (all > 0) throw liftedOffThePlane(scenePath, all, block.whole.numNodes);
+  }
+  checkBlock(block, scenePath, comm);
+  return block;
 }
 
 }  // namespace hooke

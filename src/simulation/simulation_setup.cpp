@@ -67,9 +67,9 @@ Simulation::Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm)
     : Simulation(scene, nullptr, std::move(comm)) {}
 
 Simulation::Simulation(Scene&& scene, Teuchos::RCP<const Comm> comm)
-    : Simulation(scene, &scene.network, std::move(comm)) {}
+    : Simulation(scene, &scene, std::move(comm)) {}
 
-Simulation::Simulation(const Scene& scene, Network* release, Teuchos::RCP<const Comm> comm)
+Simulation::Simulation(const Scene& scene, Scene* release, Teuchos::RCP<const Comm> comm)
     : checkpoints_(*scene.params) {
   Kokkos::Timer timer;
   const auto& params = *scene.params;
@@ -78,10 +78,15 @@ Simulation::Simulation(const Scene& scene, Network* release, Teuchos::RCP<const 
       sceneParams.isSublist("Effects") ? sceneParams.sublist("Effects") : Teuchos::ParameterList();
   const auto distribution =
       params.isSublist("Distribution") ? params.sublist("Distribution") : Teuchos::ParameterList();
-  Discretization discretization =
-      release ? discretize(std::move(*release), effects, comm, scene.directory, scene.path,
-                           distribution)
-              : discretize(scene.network, effects, comm, scene.directory, scene.path, distribution);
+  Discretization discretization = [&] {
+    const auto& dir = scene.directory;
+    if (scene.block)
+      return discretize(release ? std::move(*release->block) : NetworkBlock(*scene.block), effects,
+                        comm, dir, scene.path, distribution);
+    if (release)
+      return discretize(std::move(release->network), effects, comm, dir, scene.path, distribution);
+    return discretize(scene.network, effects, comm, dir, scene.path, distribution);
+  }();
   network_ = std::move(discretization.network);
   problem_ = discretization.problem;
   const auto& effectWarnings = discretization.warnings;

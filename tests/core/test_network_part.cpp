@@ -1,14 +1,18 @@
-// Rank 0 alone holds the network; the others get its description and their parts. Run on 1, 2
-// and 3 ranks: every rank checks what it was dealt against its own copy of the same network,
-// which rank 0 alone passes to the dealing.
+// The network reaches the ranks as blocks (rank 0 sends each its own), is described from them,
+// and each rank is dealt its part from every rank's block. Run on 1, 2 and 3 ranks: every rank
+// checks what it holds against its own copy of the same network, which rank 0 alone passes on.
 
+#include "hooke/core/error.hpp"
 #include "hooke/network/network_part.hpp"
+#include "hooke/network/partition.hpp"
 #include "hooke/scene/scene.hpp"
+#include "hooke/scene/structures.hpp"
 #include "scene_fixture.hpp"
 
 #include <gtest/gtest.h>
 #include <Teuchos_DefaultComm.hpp>
 
+#include <array>
 #include <random>
 
 namespace {
@@ -50,14 +54,22 @@ std::vector<int> owners(const Network& net, int ranks) {
   return owner;
 }
 
+/// Rank 0's `net` sent out in blocks: every rank's must be its slice of `net`.
+NetworkBlock blocksOf(const Network& net, const Comm& comm) {
+  return scatterBlocks(comm.getRank() == 0 ? net : Network(), comm);
+}
+
 TEST(NetworkPart, EachRankIsDealtItsNodesAndEveryLinkTouchingThem) {
   const auto comm = Teuchos::DefaultComm<int>::getComm();
   const int rank = comm->getRank(), ranks = comm->getSize();
   const Network net = randomNetwork();
   const auto owner = owners(net, ranks);
-  // The other ranks hand over nothing: only rank 0's network and owners may be read.
-  const NetworkPart part =
-      dealNetwork(rank == 0 ? net : Network(), rank == 0 ? owner : std::vector<int>(), *comm);
+  const NetworkBlock block = blocksOf(net, *comm);
+  NodeOwners given;
+  for (std::int64_t a = 0; a < block.numNodes(); ++a)
+    given.owner.push_back(owner[block.firstNode + a]);
+  for (const auto node : block.linkNodes) given.endOwner.push_back(owner[node]);
+  const NetworkPart part = dealBlocks(NetworkBlock(block), given, *comm);
 
   std::vector<GlobalOrdinal> nodes;
   for (std::int64_t k = 0; k < net.numNodes(); ++k)
@@ -91,43 +103,163 @@ TEST(NetworkPart, EachRankIsDealtItsNodesAndEveryLinkTouchingThem) {
   }
 }
 
-TEST(NetworkPart, EveryRankLearnsRankZerosDescription) {
+TEST(NetworkPart, EachRanksBlockIsItsSliceOfTheNetwork) {
   const auto comm = Teuchos::DefaultComm<int>::getComm();
+  const int rank = comm->getRank(), ranks = comm->getSize();
   const Network net = randomNetwork();
-  const NetworkInfo info = shareInfo(comm->getRank() == 0 ? net : Network(), *comm);
+  const NetworkBlock block = blocksOf(net, *comm);
+  // 40 and 120 split evenly over 1, 2 and 3 ranks but 40 over 3: 14, 13, 13.
+  const std::array<std::int64_t, 3> thirds{0, 14, 27};
+  EXPECT_EQ(block.firstNode, ranks == 3 ? thirds[rank] : 40 * rank / ranks);
+  EXPECT_EQ(block.firstLink, 120 * rank / ranks);
+  ASSERT_EQ(block.numNodes(), blockStart(40, ranks, rank + 1) - block.firstNode);
+  ASSERT_EQ(block.numLinks(), 120 / ranks);
+  for (std::int64_t a = 0; a < block.numNodes(); ++a) {
+    EXPECT_EQ(blockHolder(block.firstNode + a, 40, ranks), rank);
+    EXPECT_EQ(block.masses[a], net.masses[block.firstNode + a]);
+    for (int c = 0; c < 3; ++c)
+      EXPECT_EQ(block.velocities[3 * a + c], net.velocities[3 * (block.firstNode + a) + c]);
+  }
+  for (std::int64_t e = 0; e < block.numLinks(); ++e) {
+    EXPECT_EQ(block.linkNodes[2 * e + 1], net.linkNodes[2 * (block.firstLink + e) + 1]);
+    EXPECT_EQ(block.restLength[e], net.restLength[block.firstLink + e]);
+  }
+  EXPECT_EQ(block.whole.structures.size(), 2u);
+  EXPECT_EQ(block.whole.nodeGroups.at("top"), (std::vector<std::int64_t>{3, 17, 39}));
+  // Each rank asks for nodes of every block, in no order, some twice.
+  std::vector<std::int64_t> asked;
+  for (std::int64_t k = 39 - rank; k >= 0; k -= 3) asked.insert(asked.end(), {k, (k * 11) % 40});
+  const NodeLookup<double> mass(*comm, block, asked, block.masses, 1);
+  const NodeLookup<double> position(*comm, block, asked, block.positions, 3);
+  for (const auto k : asked) {
+    EXPECT_EQ(*mass(k), net.masses[k]);
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(position(k)[c], net.positions[3 * k + c]);
+  }
+}
+
+/// describe() from the blocks and from the whole agree in every bit.
+void expectSameDescription(const Network& net, const Comm& comm) {
+  const NetworkInfo info = describe(blocksOf(net, comm), comm);
   const NetworkInfo expected = describe(net);
-  EXPECT_EQ(info.numNodes, 40);
-  EXPECT_EQ(info.numLinks, 120);
-  EXPECT_EQ(info.dimension, 3);
+  EXPECT_EQ(info.numNodes, expected.numNodes);
+  EXPECT_EQ(info.numLinks, expected.numLinks);
+  EXPECT_EQ(info.dimension, expected.dimension);
   EXPECT_EQ(info.lengthScale, expected.lengthScale);
   EXPECT_EQ(info.positionScale, expected.positionScale);
   EXPECT_EQ(info.linkLengthScale, expected.linkLengthScale);
-  EXPECT_EQ(info.fingerprint, net.fingerprint());
+  EXPECT_EQ(info.fingerprint, expected.fingerprint);
   EXPECT_EQ(info.bounds.low, expected.bounds.low);
   EXPECT_EQ(info.bounds.high, expected.bounds.high);
+}
+
+TEST(NetworkPart, TheBlocksDescribeTheWholeBitForBit) {
+  const auto comm = Teuchos::DefaultComm<int>::getComm();
+  Network net = randomNetwork();
+  expectSameDescription(net, *comm);
+  const NetworkInfo info = describe(blocksOf(net, *comm), *comm);
+  EXPECT_EQ(info.fingerprint, net.fingerprint());
   ASSERT_EQ(info.structures.size(), 2u);
   EXPECT_EQ(info.structures[0].name, "left");
   EXPECT_EQ(info.structures[0].effectFiles.at("Target File"), "left.target");
   EXPECT_EQ(info.structures[1].firstNode, 25);
   EXPECT_EQ(info.structures[1].numNodes, 15);
   EXPECT_EQ(info.nodeGroups.at("top"), (std::vector<std::int64_t>{3, 17, 39}));
+
+  // Lengths of one value many times over, where the median's bytes are least spread out: an
+  // even count, its upper middle; planar, whose fingerprint differs.
+  for (std::int64_t l = 0; l < 60; ++l)
+    for (int c = 0; c < 3; ++c)
+      net.positions[3 * net.linkNodes[2 * l + 1] + c] = net.positions[3 * net.linkNodes[2 * l] + c];
+  expectSameDescription(net, *comm);
+  net.dimension = 2;
+  expectSameDescription(net, *comm);
+  EXPECT_NE(describe(net).fingerprint, randomNetwork().fingerprint());
+  // Every link of length 0 (the median falls back on the box), then no links, then one node
+  // (more ranks than nodes): no extent.
+  for (auto& x : net.positions) x = 1.5;
+  net.positions[0] = -1;
+  expectSameDescription(net, *comm);
+  net.linkNodes.clear();
+  net.stiffness.clear();
+  net.restLength.clear();
+  expectSameDescription(net, *comm);
+  net.positions.resize(3);
+  net.velocities.resize(3);
+  net.masses.resize(1);
+  net.structures.clear();
+  expectSameDescription(net, *comm);
 }
 
-// What bounds each rank's memory: loading a scene leaves the network on rank 0 alone.
-TEST(NetworkPart, OnlyRankZeroHoldsTheLoadedNetwork) {
+// What bounds each rank's memory: no rank holds the whole of a generated grid, and rank 0 alone
+// holds a network read from files.
+TEST(NetworkPart, NoRankHoldsAGeneratedNetworkAndRankZeroAReadOne) {
   const auto comm = Teuchos::DefaultComm<int>::getComm();
+  const int rank = comm->getRank(), ranks = comm->getSize();
   test::ScratchDir dir("network-part", *comm);
-  const auto xml = dir.write("scene.xml", test::sceneXml(R"(
+  const auto generated = dir.write("generated.xml", test::sceneXml(R"(
     <ParameterList name="Scene">
       <ParameterList name="Generator"><Parameter name="Type" type="string" value="Lattice"/>
       </ParameterList>
     </ParameterList>)"));
-  const Scene scene = loadScene(xml, SceneOptions(), *comm);
-  if (comm->getRank() == 0) {
-    EXPECT_GT(scene.network.numNodes(), 0);
-  } else {
-    EXPECT_EQ(scene.network.numNodes() + scene.network.numLinks(), 0);
+  const Scene scene = loadScene(generated, SceneOptions(), *comm);
+  EXPECT_EQ(scene.network.numNodes() + scene.network.numLinks(), 0);
+  ASSERT_TRUE(scene.block);
+  EXPECT_EQ(scene.block->whole.numNodes, 1000);
+  EXPECT_EQ(scene.block->numNodes(),
+            blockStart(1000, ranks, rank + 1) - blockStart(1000, ranks, rank));
+  EXPECT_EQ(scene.block->numLinks(), scene.block->whole.numLinks / ranks +
+                                         (rank < scene.block->whole.numLinks % ranks ? 1 : 0));
+
+  // The scene's own keys reach each block as they reach the whole network.
+  const auto keyed = dir.write("keyed.xml", test::sceneXml(R"xml(
+    <ParameterList name="Scene">
+      <ParameterList name="Generator">
+        <Parameter name="Type" type="string" value="Cloth"/>
+        <Parameter name="Nodes X" type="int" value="7"/><Parameter name="Nodes Y" type="int" value="5"/>
+        <Parameter name="Diagonal Stiffness" type="double" value="3"/>
+      </ParameterList>
+      <Parameter name="Dimension" type="int" value="2"/>
+      <Parameter name="Length Scale Factor" type="double" value="0.3"/>
+      <Parameter name="Position Shift" type="Array(double)" value="{1, -2, 5}"/>
+      <Parameter name="Uniform Spring Rest Length" type="double" value="0.25"/>
+      <Parameter name="Node Mass" type="double" value="0.125"/>
+    </ParameterList>)xml"));
+  const Scene keyedScene = loadScene(keyed, SceneOptions(), *comm);
+  ASSERT_TRUE(keyedScene.block);
+  std::vector<std::string> warnings;
+  const Network expected =
+      readNetwork(keyedScene.params->sublist("Scene"), dir.path(), keyed, warnings);
+  const Network joined = test::wholeNetwork(keyedScene, *comm);
+  EXPECT_EQ(joined.positions, expected.positions);
+  EXPECT_EQ(joined.masses, expected.masses);
+  EXPECT_EQ(joined.linkNodes, expected.linkNodes);
+  EXPECT_EQ(joined.stiffness, expected.stiffness);
+  EXPECT_EQ(joined.restLength, expected.restLength);
+  EXPECT_EQ(joined.dimension, 2);
+  EXPECT_EQ(describe(NetworkBlock(*keyedScene.block), *comm).fingerprint, expected.fingerprint());
+  // A planar run of a grid off the plane is refused on every rank, whichever rank builds it.
+  const auto lifted = dir.write("lifted.xml", test::sceneXml(R"(
+    <ParameterList name="Scene">
+      <ParameterList name="Generator"><Parameter name="Type" type="string" value="Lattice"/>
+        <Parameter name="Nodes Z" type="int" value="2"/></ParameterList>
+      <Parameter name="Dimension" type="int" value="2"/>
+    </ParameterList>)"));
+  try {
+    loadScene(lifted, SceneOptions(), *comm);
+    ADD_FAILURE() << "a lattice off the plane was taken";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("builds 100 of 200 nodes off the plane"),
+              std::string::npos)
+        << e.what();
   }
+
+  dir.write("two.vertex", "2\n0 0 0\n1 0 0\n");
+  const auto read = dir.write("read.xml", test::sceneXml(R"(
+    <ParameterList name="Scene"><Parameter name="Vertex File" type="string" value="two.vertex"/>
+    </ParameterList>)"));
+  const Scene fromFiles = loadScene(read, SceneOptions(), *comm);
+  EXPECT_FALSE(fromFiles.block);
+  EXPECT_EQ(fromFiles.network.numNodes(), rank == 0 ? 2 : 0);
 }
 
 }  // namespace

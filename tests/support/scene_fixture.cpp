@@ -54,8 +54,41 @@ std::string outputSublist(const ScratchDir& dir) {
          dir.path() + "/out\"/></ParameterList>";
 }
 
+namespace {
+
+/// Every rank's `mine`, in rank order, on rank 0.
+template <class T>
+std::vector<T> joined(const std::vector<T>& mine, const Teuchos::Comm<int>& comm) {
+  if (comm.getRank() != 0) {
+    sendVector(comm, mine, 0);
+    return {};
+  }
+  std::vector<T> all = mine;
+  for (int p = 1; p < comm.getSize(); ++p) {
+    std::vector<T> theirs;
+    receiveVector(comm, p, theirs);
+    all.insert(all.end(), theirs.begin(), theirs.end());
+  }
+  return all;
+}
+
+}  // namespace
+
 Network wholeNetwork(const Scene& scene, const Teuchos::Comm<int>& comm) {
   Network network = scene.network;
+  if (scene.block) {
+    const NetworkBlock& block = *scene.block;
+    network.positions = joined(block.positions, comm);
+    network.velocities = joined(block.velocities, comm);
+    network.masses = joined(block.masses, comm);
+    network.linkNodes = joined(block.linkNodes, comm);
+    network.stiffness = joined(block.stiffness, comm);
+    network.restLength = joined(block.restLength, comm);
+    network.dimension = block.whole.dimension;
+    network.numMassivePoints = block.whole.numMassivePoints;
+    network.structures = block.whole.structures;
+    network.nodeGroups = block.whole.nodeGroups;
+  }
   broadcastVector(comm, network.positions);
   broadcastVector(comm, network.velocities);
   broadcastVector(comm, network.masses);

@@ -36,8 +36,8 @@ std::string outputSublist(const ScratchDir& dir);
 /// x y z of every node gathered on every rank, in global order.
 std::vector<double> gatherAll(const Vector& v);
 
-/// Rank 0's network of `scene` (the only whole one) on every rank: its arrays, dimension and
-/// massive points, for tests that check it everywhere.
+/// The network of `scene` (rank 0's whole one, or every rank's block joined) on every rank: its
+/// arrays, dimension and massive points, for tests that check it everywhere.
 Network wholeNetwork(const Scene& scene, const Teuchos::Comm<int>& comm);
 
 }  // namespace hooke::test

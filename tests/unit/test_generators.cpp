@@ -3,6 +3,7 @@
 #include <Teuchos_ParameterList.hpp>
 #include <Teuchos_XMLParameterListHelpers.hpp>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <set>
@@ -218,6 +219,78 @@ TEST(Generators, LatticeFaceDiagonalsAppearOnceEach) {
     EXPECT_DOUBLE_EQ(linkLength(network, l), diagonal ? 2.0 * std::sqrt(2.0) : 2.0) << "link " << l;
   }
   expectRestLengthsAreInitialLengths(network);
+}
+
+// The order generators.hpp documents, written out as the loops it describes: the grid builds
+// each link from its index alone, and must come out in this order.
+TEST(Generators, GridLinksComeInTheDocumentedOrder) {
+  Teuchos::ParameterList generator = grid("Lattice", 4, 3, 5);
+  generator.set("Stiffness", 2.0);
+  generator.set("Diagonal Stiffness", 5.0);
+  const Network network = generate(generator);
+  const std::int64_t n[3] = {4, 3, 5}, stride[3] = {1, 4, 12};
+  std::vector<std::int64_t> expected;
+  const auto each = [&](auto visit) {
+    for (std::int64_t iz = 0; iz < n[2]; ++iz)
+      for (std::int64_t iy = 0; iy < n[1]; ++iy)
+        for (std::int64_t ix = 0; ix < n[0]; ++ix)
+          visit(ix + n[0] * (iy + n[1] * iz), std::array<std::int64_t, 3>{ix, iy, iz});
+  };
+  for (int axis = 0; axis < 3; ++axis)
+    each([&](std::int64_t id, const std::array<std::int64_t, 3>& index) {
+      if (index[axis] + 1 < n[axis]) expected.insert(expected.end(), {id, id + stride[axis]});
+    });
+  for (const auto& [u, v] : {std::pair{0, 1}, std::pair{0, 2}, std::pair{1, 2}})
+    each([&, u = u, v = v](std::int64_t a, const std::array<std::int64_t, 3>& index) {
+      if (index[u] + 1 < n[u] && index[v] + 1 < n[v])
+        expected.insert(expected.end(),
+                        {a, a + stride[u] + stride[v], a + stride[u], a + stride[v]});
+    });
+  EXPECT_EQ(network.linkNodes, expected);
+  for (std::int64_t l = 0; l < network.numLinks(); ++l)
+    EXPECT_EQ(network.stiffness[l], l < 3 * 3 * 5 + 4 * 2 * 5 + 4 * 3 * 4 ? 2.0 : 5.0);
+}
+
+// Every rank builds its block alone: side by side, the blocks are the whole, bit for bit (the
+// jitter's draws skipped to each block's first node), over more ranks than nodes too.
+TEST(Generators, BlocksOfAGridAreItsSlices) {
+  Teuchos::ParameterList lattice = grid("Lattice", 5, 4, 3);
+  lattice.set("Diagonal Stiffness", 5.0);
+  lattice.set("Position Jitter", 0.2);
+  lattice.set("Spacing", 0.3);
+  lattice.set("Rest Length Factor", 0.7);
+  Teuchos::ParameterList chain = grid("Chain", 2, 1, 1);
+  chain.set("Position Jitter", 0.1);
+  for (const auto& generator :
+       {validated(lattice), validated(grid("Cloth", 6, 7, 1)), validated(chain)}) {
+    const Network whole = hooke::io::generateNetwork(generator);
+    for (int ranks : {1, 2, 3, 7}) {
+      Network joined;
+      for (int rank = 0; rank < ranks; ++rank) {
+        const auto block = hooke::io::generateBlock(generator, ranks, rank);
+        EXPECT_EQ(block.whole.numNodes, whole.numNodes());
+        EXPECT_EQ(block.whole.numLinks, whole.numLinks());
+        EXPECT_EQ(block.firstNode, joined.numNodes());
+        EXPECT_EQ(block.firstLink, joined.numLinks());
+        const auto append = [](auto& to, const auto& from) {
+          to.insert(to.end(), from.begin(), from.end());
+        };
+        append(joined.positions, block.positions);
+        append(joined.velocities, block.velocities);
+        append(joined.masses, block.masses);
+        append(joined.linkNodes, block.linkNodes);
+        append(joined.stiffness, block.stiffness);
+        append(joined.restLength, block.restLength);
+      }
+      EXPECT_EQ(joined.positions, whole.positions) << ranks << " ranks";
+      EXPECT_EQ(joined.velocities, whole.velocities);
+      EXPECT_EQ(joined.masses, whole.masses);
+      EXPECT_EQ(joined.linkNodes, whole.linkNodes);
+      EXPECT_EQ(joined.stiffness, whole.stiffness);
+      EXPECT_EQ(joined.restLength, whole.restLength);
+    }
+  }
+  EXPECT_FALSE(hooke::io::generatesInBlocks(validated(randomNetwork(10, 3, 1))));
 }
 
 TEST(Generators, LatticeOfOneLayerIsTheCloth) {

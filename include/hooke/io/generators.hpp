@@ -26,7 +26,7 @@
 #include <Teuchos_ParameterList.hpp>
 #include <Teuchos_RCP.hpp>
 
-#include "hooke/network/network.hpp"
+#include "hooke/network/network_block.hpp"
 
 namespace hooke::io {
 
@@ -37,5 +37,15 @@ Teuchos::RCP<const Teuchos::ParameterList> validGeneratorParameters();
 /// validGeneratorParameters() with defaults set. Throws InputError for combinations the
 /// validators cannot see (a log-uniform range that is empty or starts at 0).
 Network generateNetwork(const Teuchos::ParameterList& generator);
+
+/// Whether each rank can build its own block of `generator`'s network (generateBlock): a
+/// Chain, Cloth or Lattice, not a Random Network, whose links depend on all its points.
+bool generatesInBlocks(const Teuchos::ParameterList& generator);
+
+/// Rank `rank`'s block (of `ranks`) of generateNetwork(generator), bit for bit, its `whole`
+/// holding the sizes; built from the nodes' and links' indices alone (the jitter's draws
+/// skipped to the block's first node). `generator` as for generateNetwork, and
+/// generatesInBlocks.
+NetworkBlock generateBlock(const Teuchos::ParameterList& generator, int ranks, int rank);
 
 }  // namespace hooke::io

@@ -1,10 +1,10 @@
 #pragma once
-// How the whole network, which rank 0 alone reads, reaches the ranks without any other rank
-// holding all of it: rank 0 describes it to every rank (NetworkInfo), and deals each rank the
-// nodes it is to own with every link that touches them, one rank after another.
+// How the network reaches the ranks that own its nodes: from the blocks the ranks hold
+// (network_block.hpp), each node goes to its owner and each link to the owners of its ends,
+// in one exchange between all ranks.
 
 #include "hooke/core/tpetra.hpp"
-#include "hooke/network/network.hpp"
+#include "hooke/network/network_block.hpp"
 
 #include <Teuchos_Comm.hpp>
 
@@ -25,7 +25,7 @@ struct NetworkPart {
   std::vector<double> stiffness, restLength;
 
   /// The place of a node in `nodes`, or -1 if it is not there, in constant time; index() must
-  /// have run since `nodes` was filled (dealNetwork's parts come indexed).
+  /// have run since `nodes` was filled (dealBlocks's parts come indexed).
   std::int64_t place(GlobalOrdinal node) const;
   /// Makes place() a subtraction when `nodes` is one run of numbers (blocks), else a lookup.
   void index();
@@ -35,13 +35,10 @@ struct NetworkPart {
   std::unordered_map<GlobalOrdinal, std::int64_t> places_;  ///< empty for one run of numbers
 };
 
-/// Collective: rank 0's description of its `global` (the other ranks' is not read), on every
-/// rank.
-NetworkInfo shareInfo(const Network& global, const Comm& comm);
+struct NodeOwners;
 
-/// Collective: each rank's part, dealt by rank 0 from its `global` and `owner` (the rank of
-/// every node; neither is read elsewhere), one rank at a time, so that rank 0 holds one part
-/// beside the network.
-NetworkPart dealNetwork(const Network& global, const std::vector<int>& owner, const Comm& comm);
+/// Collective: this rank's part, gathered from every rank's `block` (let go as it is sent), as
+/// `owners` (assignOwners on the same blocks) says.
+NetworkPart dealBlocks(NetworkBlock&& block, const NodeOwners& owners, const Comm& comm);
 
 }  // namespace hooke

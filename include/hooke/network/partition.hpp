@@ -11,7 +11,7 @@
 // outputs are gathered in their order.
 
 #include "hooke/core/tpetra.hpp"
-#include "hooke/network/network.hpp"
+#include "hooke/network/network_block.hpp"
 #include "hooke/network/network_part.hpp"
 
 #include <Teuchos_ParameterList.hpp>
@@ -35,26 +35,26 @@ struct NodePartition {
 /// The `Distribution` list: Partition, Renumber, Imbalance Tolerance.
 Teuchos::RCP<const Teuchos::ParameterList> validDistributionParameters();
 
-/// Which rank owns each node, as rank 0 decides it (from the whole network, which it alone
-/// holds), and how.
+/// Which rank owns each node, and how that was decided, as each rank knows it of its block.
 struct NodeOwners {
-  /// The owner of every node, on rank 0; empty on the others.
+  /// The owner of each node of this rank's block, in order.
   std::vector<int> owner;
+  /// The owners of the two ends of each link of this rank's block.
+  std::vector<int> endOwner;
   /// "Blocks", "Coordinates" or "Graph" (Automatic resolved), on every rank.
   std::string method = "Blocks";
   /// Links whose two ends have different owners, on every rank.
   long long cutLinks = 0;
 };
 
-/// Collective. `global`: the whole network on rank 0 (not read elsewhere); `info` its
-/// description on every rank; `distribution`: a validated Distribution list (an empty list
-/// means the defaults).
-NodeOwners assignOwners(const Network& global, const NetworkInfo& info,
+/// Collective. `block`: this rank's block of the network; `info` the whole's description;
+/// `distribution`: a validated Distribution list (an empty list means the defaults).
+NodeOwners assignOwners(const NetworkBlock& block, const NetworkInfo& info,
                         const Teuchos::ParameterList& distribution,
                         const Teuchos::RCP<const Comm>& comm);
 
-/// Collective: the order in which this rank keeps the nodes of its part (dealt by
-/// network/network_part.hpp from `owners`), as `distribution`'s Renumber says.
+/// Collective: the order in which this rank keeps the nodes of its part (dealBlocks's, from
+/// `owners`), as `distribution`'s Renumber says.
 NodePartition orderPart(const NetworkPart& part, const NetworkInfo& info, const NodeOwners& owners,
                         const Teuchos::ParameterList& distribution,
                         const Teuchos::RCP<const Comm>& comm);

@@ -4,6 +4,7 @@
 // those stencils ask; the Jacobian graph is built from both; the effects are made on them; and
 // the step problem over it all.
 
+#include "hooke/network/network_block.hpp"
 #include "hooke/problem/step_problem.hpp"
 
 #include <Teuchos_ParameterList.hpp>
@@ -28,8 +29,8 @@ struct Discretization {
   std::vector<std::string> warnings;
 };
 
-/// Collective. `global`: the whole network on rank 0, which deals each rank its part (the other
-/// ranks' is not read: theirs may be empty); `effects`: the scene's validated Scene/Effects
+/// Collective. `global`: the whole network on rank 0, which sends each rank its block (the
+/// other ranks' is not read: theirs may be empty); `effects`: the scene's validated Scene/Effects
 /// sublist; `directory` and `scenePath` locate the
 /// effects' files and name them in messages; `distribution`: the scene's Distribution list
 /// (empty: its defaults).
@@ -41,9 +42,14 @@ Discretization discretize(const Network& global, const Teuchos::ParameterList& e
                           Teuchos::RCP<const Comm> comm, const std::string& directory,
                           const std::string& scenePath,
                           const Teuchos::ParameterList& distribution = Teuchos::ParameterList());
-/// The same, letting `global` go as soon as it is dealt, before anything else is built: rank 0
-/// then holds no more than its part, as the other ranks do.
+/// The same, letting `global` go as soon as its blocks are sent, before anything else is
+/// built: rank 0 then holds no more than its block, as the other ranks do.
 Discretization discretize(Network&& global, const Teuchos::ParameterList& effects,
+                          Teuchos::RCP<const Comm> comm, const std::string& directory,
+                          const std::string& scenePath,
+                          const Teuchos::ParameterList& distribution = Teuchos::ParameterList());
+/// The same from this rank's `block` (network/network_block.hpp), each rank's own.
+Discretization discretize(NetworkBlock&& block, const Teuchos::ParameterList& effects,
                           Teuchos::RCP<const Comm> comm, const std::string& directory,
                           const std::string& scenePath,
                           const Teuchos::ParameterList& distribution = Teuchos::ParameterList());

@@ -7,7 +7,7 @@
 // structure's in the network (IBAMR's index offsets); cross springs (.xspring) number the nodes
 // of all structures, as IBAMR's do. Massive points come last, after every structure's nodes.
 
-#include "hooke/network/network.hpp"
+#include "hooke/network/network_block.hpp"
 
 #include <Teuchos_ParameterList.hpp>
 
@@ -38,6 +38,16 @@ void setStructureKeys(Teuchos::ParameterList& valid, bool several);
 /// `warnings` gets what the files hold that is allowed but often a mistake.
 Network readNetwork(const Teuchos::ParameterList& scene, const std::string& directory,
                     const std::string& scenePath, std::vector<std::string>& warnings);
+
+/// Whether every rank can build its own block of the network of a validated Scene sublist
+/// (readBlock): a Chain, Cloth or Lattice generator, the scene giving nothing that needs the whole
+/// (no files, no massive points).
+bool readsInBlocks(const Teuchos::ParameterList& scene);
+
+/// Collective: this rank's block of readNetwork(scene, ...), bit for bit, built by this rank
+/// alone; readsInBlocks(scene) must hold. Errors as readNetwork's, on every rank.
+NetworkBlock readBlock(const Teuchos::ParameterList& scene, const std::string& scenePath,
+                       const Teuchos::Comm<int>& comm);
 
 /// IBAMR finds a structure's files by its name (name.spring, name.beam, ...); Hooke reads only
 /// the files a scene names. A warning names each file lying next to a structure's vertex file

@@ -2,10 +2,11 @@
 // A scene as a simulation takes it: the validated parameter list of one run and the network it
 // describes (scene/scene.hpp reads one from a file or builds one from code).
 
-#include "hooke/network/network.hpp"
+#include "hooke/network/network_block.hpp"
 
 #include <Teuchos_ParameterList.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,8 +19,12 @@ struct Scene {
   /// Where `Linear Solver` was written, for its messages: a --linear-solver file, or `path`.
   std::string linearSolverPath;
   /// The whole network on rank 0, which reads or generates it; empty on the other ranks, which
-  /// are dealt their parts when a simulation is built (problem/discretize.hpp).
+  /// are sent their blocks when a simulation is built (problem/discretize.hpp). Empty on every
+  /// rank when `block` is set.
   Network network;
+  /// This rank's block of the network, when every rank builds its own (a generated grid:
+  /// scene/structures.hpp's readsInBlocks), so that no rank holds the whole.
+  std::optional<NetworkBlock> block;
   /// Every file the run reads (the XML, its data and effect files, the solver file), which no
   /// output may overwrite.
   std::vector<std::string> inputs;

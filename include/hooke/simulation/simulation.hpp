@@ -22,11 +22,12 @@ using StepObserver = std::function<void(const StepRecord&)>;
 
 class Simulation {
  public:
-  /// Everything that can fail on bad input fails here, before any output is written. Rank 0
-  /// deals each rank its part of the scene's network, which is left as it is.
+  /// Everything that can fail on bad input fails here, before any output is written. The
+  /// scene's network (rank 0's whole, or every rank's block) is dealt to the ranks, and left
+  /// as it is.
   Simulation(const Scene& scene, Teuchos::RCP<const Comm> comm);
-  /// The same, letting rank 0's network go as soon as it is dealt, so that rank 0 holds no
-  /// more than its part from then on; the rest of `scene` is left as it is.
+  /// The same, letting the scene's network go as soon as its blocks are sent, so that rank 0
+  /// holds no more than its part from then on; the rest of `scene` is left as it is.
   Simulation(Scene&& scene, Teuchos::RCP<const Comm> comm);
   ~Simulation();
 
@@ -55,8 +56,8 @@ class Simulation {
   Invariants invariants() const;
 
  private:
-  /// `release`: &scene.network, to be let go once dealt; null: left as it is.
-  Simulation(const Scene& scene, Network* release, Teuchos::RCP<const Comm> comm);
+  /// `release`: &scene, whose network or block is let go once sent; null: left as it is.
+  Simulation(const Scene& scene, Scene* release, Teuchos::RCP<const Comm> comm);
   const RunSummary& runSteps(const StepObserver& observer);
   /// One Newton (or trust-region) solve of a step of size dt from the current state, into
   /// iterate_.
