@@ -134,21 +134,24 @@ std::vector<T> allToAll(const Teuchos::Comm<int>& comm, std::vector<T> values,
   std::vector<long long> from(ranks);
   const MPI_Comm raw = (*mpi->getRawMpiComm())();
   MPI_Alltoall(counts.data(), 1, MPI_LONG_LONG, from.data(), 1, MPI_LONG_LONG, raw);
-  // MPI's counts and displacements are ints.
-  const auto offsets = [](const std::vector<long long>& sizes) {
+  // MPI's counts and displacements are ints; the ranks agree before any of them throws.
+  int tooMany = 0;
+  const auto offsets = [&](const std::vector<long long>& sizes) {
     std::vector<int> counted(sizes.size()), at(sizes.size());
-    long long total = 0;
+    long long sum = 0;
     for (size_t p = 0; p < sizes.size(); ++p) {
-      if (total + sizes[p] > std::numeric_limits<int>::max())
-        throw std::length_error("an exchange between the ranks of over 2^31 values on one rank");
+      tooMany |= sum + sizes[p] > std::numeric_limits<int>::max();
       counted[p] = static_cast<int>(sizes[p]);
-      at[p] = static_cast<int>(total);
-      total += sizes[p];
+      at[p] = static_cast<int>(sum);
+      sum += sizes[p];
     }
-    return std::make_tuple(counted, at, total);
+    return std::make_tuple(counted, at, sum);
   };
   const auto [sendCounts, sendAt, sent] = offsets(counts);
   const auto [receiveCounts, receiveAt, total] = offsets(from);
+  MPI_Allreduce(MPI_IN_PLACE, &tooMany, 1, MPI_INT, MPI_MAX, raw);
+  if (tooMany)
+    throw std::length_error("an exchange between the ranks of over 2^31 values on one rank");
   if (sent != static_cast<long long>(values.size()))
     throw std::logic_error("allToAll: the counts do not add up to the values");
   std::vector<T> result(total);
@@ -166,6 +169,17 @@ template std::vector<long long> allToAll(const Teuchos::Comm<int>&, std::vector<
                                          const std::vector<long long>&, std::vector<long long>*);
 template std::vector<double> allToAll(const Teuchos::Comm<int>&, std::vector<double>,
                                       const std::vector<long long>&, std::vector<long long>*);
+
+int ranksOnThisMachine(const Teuchos::Comm<int>& comm) {
+  const auto* mpi = dynamic_cast<const Teuchos::MpiComm<int>*>(&comm);
+  if (comm.getSize() == 1 || !mpi) return 1;
+  MPI_Comm machine = MPI_COMM_NULL;
+  MPI_Comm_split_type((*mpi->getRawMpiComm())(), MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &machine);
+  int size = 1;
+  MPI_Comm_size(machine, &size);
+  MPI_Comm_free(&machine);
+  return size;
+}
 
 template void sendVector(const Teuchos::Comm<int>&, const int*, long long, int);
 template void sendVector(const Teuchos::Comm<int>&, const long*, long long, int);

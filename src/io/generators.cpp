@@ -330,20 +330,22 @@ Teuchos::RCP<const Teuchos::ParameterList> validGeneratorParameters() {
 
 namespace {
 
-/// Refuses, before allocating, a network this machine cannot hold: an allocation failing
-/// midway (or the kernel's out-of-memory killer) would say nothing the user can act on.
-void checkFitsInMemory(double nodes, double links) {
+/// Refuses, before allocating, a network this machine cannot hold its `share` of: an
+/// allocation failing midway (or the kernel's out-of-memory killer) would say nothing the user
+/// can act on.
+void checkFitsInMemory(double nodes, double links, double share) {
   // A whole one-rank run's peak, per node and per link (docs/performance/memory.csv).
   constexpr double kBytesPerNode = 200, kBytesPerLink = 470;
-  const double needed = kBytesPerNode * nodes + kBytesPerLink * links;
+  const double whole = kBytesPerNode * nodes + kBytesPerLink * links;
   const double pages = static_cast<double>(::sysconf(_SC_PHYS_PAGES));
   const double pageSize = static_cast<double>(::sysconf(_SC_PAGE_SIZE));
-  if (pages <= 0 || pageSize <= 0 || needed <= pages * pageSize) return;
+  if (pages <= 0 || pageSize <= 0 || share * whole <= pages * pageSize) return;
   std::ostringstream message;
   message.precision(3);
   message << "the network (" << nodes << " nodes, " << links << " links) needs about "
-          << needed / 1e9 << " GB, more than this machine's " << pages * pageSize / 1e9
-          << " GB of memory";
+          << whole / 1e9 << " GB";
+  if (share < 1) message << ", " << share * whole / 1e9 << " GB of it on this machine's ranks";
+  message << ", more than this machine's " << pages * pageSize / 1e9 << " GB of memory";
   throw InputError::at(kOrigin, 0, message.str());
 }
 
@@ -362,8 +364,9 @@ GeneratorType typeOf(const Teuchos::ParameterList& generator) {
   return static_cast<GeneratorType>(Teuchos::getIntegralValue<int>(generator, "Type"));
 }
 
-/// The grid of a Chain, Cloth or Lattice, once it is known to fit in memory.
-Grid gridOf(const Teuchos::ParameterList& generator) {
+/// The grid of a Chain, Cloth or Lattice, once this machine's `share` of it is known to fit
+/// in its memory.
+Grid gridOf(const Teuchos::ParameterList& generator, double share) {
   const auto type = typeOf(generator);
   const GridIndex n{generator.get<int>("Nodes X"),
                     type == GeneratorType::Chain ? 1 : generator.get<int>("Nodes Y"),
@@ -373,7 +376,8 @@ Grid gridOf(const Teuchos::ParameterList& generator) {
   }
   const double diagonalStiffness =
       type == GeneratorType::Chain ? 0.0 : generator.get<double>("Diagonal Stiffness");
-  checkFitsInMemory(static_cast<double>(n[0]) * n[1] * n[2], gridLinks(n, diagonalStiffness > 0));
+  checkFitsInMemory(static_cast<double>(n[0]) * n[1] * n[2], gridLinks(n, diagonalStiffness > 0),
+                    share);
   return Grid(n, generator.get<double>("Spacing"), generator.get<double>("Stiffness"),
               diagonalStiffness);
 }
@@ -384,8 +388,9 @@ bool generatesInBlocks(const Teuchos::ParameterList& generator) {
   return typeOf(generator) != GeneratorType::RandomNetwork;
 }
 
-NetworkBlock generateBlock(const Teuchos::ParameterList& generator, int ranks, int rank) {
-  const Grid grid = gridOf(generator);
+NetworkBlock generateBlock(const Teuchos::ParameterList& generator, int ranks, int rank,
+                           double machineShare) {
+  const Grid grid = gridOf(generator, machineShare);
   NetworkBlock block;
   block.whole.numNodes = grid.numNodes();
   block.whole.numLinks = grid.numLinks();
@@ -431,7 +436,7 @@ Network generateNetwork(const Teuchos::ParameterList& generator) {
     moveArrays(generateBlock(generator, 1, 0), network);
   } else {
     const double nodes = generator.get<int>("Number of Nodes");
-    checkFitsInMemory(nodes, nodes * generator.get<int>("Neighbours"));
+    checkFitsInMemory(nodes, nodes * generator.get<int>("Neighbours"), 1.0);
     UnitRandom random(static_cast<std::uint64_t>(generator.get<int>("Seed")));
     network = randomNetwork(generator.get<int>("Number of Nodes"), generator.get<int>("Neighbours"),
                             generator.get<double>("Spacing"), generator.get<double>("Stiffness"),

@@ -414,8 +414,10 @@ bool readsInBlocks(const ParameterList& scene) {
 NetworkBlock readBlock(const ParameterList& scene, const std::string& scenePath,
                        const Teuchos::Comm<int>& comm) {
   NetworkBlock block;
+  // A machine holds its ranks' blocks: on a cluster, a grid no one machine could hold.
+  const double share = static_cast<double>(ranksOnThisMachine(comm)) / comm.getSize();
   everyRankOrThrow(comm, [&] {
-    block = io::generateBlock(scene.sublist("Generator"), comm.getSize(), comm.getRank());
+    block = io::generateBlock(scene.sublist("Generator"), comm.getSize(), comm.getRank(), share);
     applyStructureKeys(scene, sources(scene).front(), block);
     std::fill(block.masses.begin(), block.masses.end(), scene.get<double>("Node Mass"));
   });

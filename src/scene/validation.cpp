@@ -180,9 +180,18 @@ InputError validationError(const std::string& path, const KeyLocator& where,
 }
 
 /// A Mesh File's structure gives neither vertex nor spring files, and the stiffness its springs
-/// take (`prefix` names its keys: "Scene/" or "Scene/Structures/<name>/").
+/// take; a Mesh Density needs a mesh (`prefix` names its keys: "Scene/" or
+/// "Scene/Structures/<name>/").
 void checkMeshKeys(const ParameterList& keys, const std::string& prefix, const KeyLocator& where) {
-  if (keys.get<std::string>("Mesh File").empty()) return;
+  if (keys.get<std::string>("Mesh File").empty()) {
+    if (keys.get<double>("Mesh Density") > 0)
+      throw where.error(prefix + "Mesh Density",
+                        "'" + prefix + "Mesh Density' lumps the masses of a mesh's nodes, and " +
+                            prefix.substr(0, prefix.size() - 1) +
+                            " gives no Mesh File; leave it out (Node Mass or a Mass File gives "
+                            "the masses)");
+    return;
+  }
   for (const char* other : {"Vertex File", "Spring File"})
     if (!keys.get<std::string>(other).empty())
       throw where.error(prefix + other, "'" + prefix + other + "' and '" + prefix +

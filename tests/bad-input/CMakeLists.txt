@@ -67,6 +67,8 @@ bad(mesh-range CONTAINS "range.vtk:13:" "point index 5 is out of range" "0, 5)" 
 bad(mesh-stiffness CONTAINS "mesh-stiffness.xml:3:" "take their stiffness from 'Scene/Uniform Spring Stiffness'")
 bad(mesh-and-vertex CONTAINS "mesh-and-vertex.xml:4:" "'Scene/Vertex File' and 'Scene/Mesh File' both give the nodes")
 bad(mesh-mass-file CONTAINS "mesh-mass-file.xml:6:" "'Scene/Mass File' and a Mesh Density both give masses")
+# Hooke 0.1 took a generator's masses of 1 then, and Node Mass was lost (an adversarial review).
+bad(density-without-mesh CONTAINS "density-without-mesh.xml:5:" "'Scene/Mesh Density'" "gives no Mesh File")
 bad(pin-box CONTAINS "pin-box.xml" "Pinned Nodes/Box: give {xmin, ymin, zmin, xmax, ymax, zmax}")
 bad(pin-box-empty CONTAINS "pin-box-empty.xml" "Pinned Nodes/Box: no node lies in the box")
 bad(mesh-group CONTAINS "mesh-group.xml" "Pinned Nodes/Mesh Groups: the mesh has no group 'edge'; it has 'sheet'")

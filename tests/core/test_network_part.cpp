@@ -2,6 +2,7 @@
 // and each rank is dealt its part from every rank's block. Run on 1, 2 and 3 ranks: every rank
 // checks what it holds against its own copy of the same network, which rank 0 alone passes on.
 
+#include "hooke/core/collective.hpp"
 #include "hooke/core/error.hpp"
 #include "hooke/network/network_part.hpp"
 #include "hooke/network/partition.hpp"
@@ -14,6 +15,7 @@
 
 #include <array>
 #include <random>
+#include <stdexcept>
 
 namespace {
 
@@ -137,6 +139,21 @@ TEST(NetworkPart, EachRanksBlockIsItsSliceOfTheNetwork) {
   }
 }
 
+// MPI counts are ints: an exchange past them is refused on every rank, before anything is sent
+// (a rank that threw alone would leave the others waiting in the exchange).
+TEST(NetworkPart, AnExchangePastMpisCountsIsRefusedOnEveryRank) {
+  const auto comm = Teuchos::DefaultComm<int>::getComm();
+  if (comm->getSize() == 1) GTEST_SKIP() << "one rank exchanges nothing";
+  std::vector<long long> counts(comm->getSize(), 0);
+  if (comm->getRank() == 0) counts[1] = std::int64_t{1} << 31;
+  EXPECT_THROW(allToAll(*comm, std::vector<double>(), counts), std::length_error);
+  // The ranks still agree afterwards.
+  counts.assign(comm->getSize(), 1);
+  const auto got = allToAll(*comm, std::vector<double>(comm->getSize(), comm->getRank()), counts);
+  ASSERT_EQ(got.size(), static_cast<size_t>(comm->getSize()));
+  for (int p = 0; p < comm->getSize(); ++p) EXPECT_EQ(got[p], p);
+}
+
 /// describe() from the blocks and from the whole agree in every bit.
 void expectSameDescription(const Network& net, const Comm& comm) {
   const NetworkInfo info = describe(blocksOf(net, comm), comm);
@@ -202,6 +219,8 @@ TEST(NetworkPart, NoRankHoldsAGeneratedNetworkAndRankZeroAReadOne) {
       </ParameterList>
     </ParameterList>)"));
   const Scene scene = loadScene(generated, SceneOptions(), *comm);
+  // Every rank of the tests runs on this machine, which must hold all their blocks.
+  EXPECT_EQ(ranksOnThisMachine(*comm), ranks);
   EXPECT_EQ(scene.network.numNodes() + scene.network.numLinks(), 0);
   ASSERT_TRUE(scene.block);
   EXPECT_EQ(scene.block->whole.numNodes, 1000);

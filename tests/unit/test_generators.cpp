@@ -293,6 +293,27 @@ TEST(Generators, BlocksOfAGridAreItsSlices) {
   EXPECT_FALSE(hooke::io::generatesInBlocks(validated(randomNetwork(10, 3, 1))));
 }
 
+// A machine is asked to hold only its ranks' share: a grid of 10^9 nodes, far beyond this
+// machine, is refused whole and built as one block of a million ranks on a thousand machines.
+TEST(Generators, AMachineHoldsItsRanksShareOfAGrid) {
+  const auto lattice = validated(grid("Lattice", 1000, 1000, 1000));
+  try {
+    hooke::io::generateBlock(lattice, 1, 0);
+    ADD_FAILURE() << "a lattice of 10^9 nodes was built on one machine";
+  } catch (const hooke::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("needs about"), std::string::npos) << e.what();
+  }
+  const auto block = hooke::io::generateBlock(lattice, 1000000, 7, 1e-3);
+  EXPECT_EQ(block.whole.numNodes, 1000000000);
+  EXPECT_EQ(block.whole.numLinks, 3 * 1000000 * std::int64_t{999});
+  EXPECT_EQ(block.firstNode, 7000);
+  ASSERT_EQ(block.numNodes(), 1000);
+  // Node 7999 = 999 + 1000 (7 + 1000 0): the end of row y = 7 of the first plane.
+  EXPECT_EQ(block.positions[3 * 999], 999.0);
+  EXPECT_EQ(block.positions[3 * 999 + 1], 7.0);
+  EXPECT_EQ(block.positions[3 * 999 + 2], 0.0);
+}
+
 TEST(Generators, LatticeOfOneLayerIsTheCloth) {
   Teuchos::ParameterList lattice = grid("Lattice", 4, 3, 1);
   Teuchos::ParameterList cloth = grid("Cloth", 4, 3, 7);

@@ -82,11 +82,15 @@ void receiveVector(const Teuchos::Comm<int>& comm, int from, std::vector<T>& val
 /// Collective (one MPI_Alltoallv): `values` holds what goes to each rank in turn, counts[p] of
 /// them to rank p; returns what the ranks sent this one, in the order of their ranks (on one
 /// rank, `values` itself), and sets `received` (if given) to how many came from each. Throws
-/// std::length_error when more than MPI's int counts would go to or come from one rank.
+/// std::length_error on every rank when more than MPI's int counts would go to or come from
+/// one rank.
 template <class T>
 std::vector<T> allToAll(const Teuchos::Comm<int>& comm, std::vector<T> values,
                         const std::vector<long long>& counts,
                         std::vector<long long>* received = nullptr);
+
+/// Collective: how many ranks of `comm` share this rank's machine (and its memory).
+int ranksOnThisMachine(const Teuchos::Comm<int>& comm);
 
 /// Ends a multi-rank job together. Every rank calls finish() once, on the way out of main: a
 /// barrier on a communicator of its own, so that it can never be mistaken for a collective the

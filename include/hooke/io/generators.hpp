@@ -45,7 +45,9 @@ bool generatesInBlocks(const Teuchos::ParameterList& generator);
 /// Rank `rank`'s block (of `ranks`) of generateNetwork(generator), bit for bit, its `whole`
 /// holding the sizes; built from the nodes' and links' indices alone (the jitter's draws
 /// skipped to the block's first node). `generator` as for generateNetwork, and
-/// generatesInBlocks.
-NetworkBlock generateBlock(const Teuchos::ParameterList& generator, int ranks, int rank);
+/// generatesInBlocks. `machineShare`: the part of the whole that the ranks on this machine
+/// build, which must fit in its memory (else InputError, before anything is allocated).
+NetworkBlock generateBlock(const Teuchos::ParameterList& generator, int ranks, int rank,
+                           double machineShare = 1.0);
 
 }  // namespace hooke::io
