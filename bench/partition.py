@@ -88,23 +88,19 @@ def memory_table(runs, baseline):
     c = max(x["ghosts"] for x in last["partition"]["ranks"]) / m ** (2 / 3)
     big_links, machines = 1e9, 64
     big_nodes = big_links * nodes / links
-    # Rank 0 while it reads a network from files and sends the blocks
-    # (network/network_block.cpp): the network's arrays (x, v: 48 bytes, m: 8 a node; ends 16,
-    # S and R0 16 a link). A generated grid is built in blocks: no rank holds it whole.
-    def reading(numNodes, numLinks):
-        return 56 * numNodes + 32 * numLinks
+    # Rank 0 reads a vertex or spring file a chunk of records at a time (io/block_files.cpp):
+    # 65 536 springs of 5 values (i j S R0 line), and the copy it sends a rank.
+    chunk = 2 * 65536 * 5 * 8
 
     lines += ["", f"Fit over every rank of these runs: peak per rank = {baseline / 2**20:.0f} MiB "
               f"(a run of 8 nodes: libraries and buffers) + {R / 2**20:.0f} MiB + "
               f"{D / 2**20:.0f} MiB / ranks: {D / links:.0f} bytes per link shared out "
               f"({links} links). Every rank holds a block of the network, and the blocks are "
-              f"dealt to the owners in one exchange: rank 0's peak is the others'. A network "
-              f"read from files (as this one is) passes whole through rank 0 first: while it "
-              f"reads and sends the blocks it holds the network's arrays, "
-              f"{reading(nodes, links) / 2**20:.0f} MiB here (counted from the arrays: 56 bytes "
-              f"a node and 32 a link), under the peak of the solve up to "
-              f"{D / max(reading(nodes, links) - R, 1.0):.0f} ranks of this network; a generated "
-              f"grid is built a block on each rank, and no rank holds it whole. The "
+              f"dealt to the owners in one exchange: rank 0's peak is the others'. No rank holds "
+              f"the whole network at any time: its vertex and spring files (as this one's) are "
+              f"read by rank 0 a chunk of 65 536 records at a time, sent to the blocks' "
+              f"holders as it goes ({chunk / 2**20:.1f} MiB of buffers), and a generated grid "
+              f"is built a block on each rank. The "
               f"{R / 2**20:.0f} MiB every rank adds whatever the ranks (a rank's buffers for its "
               f"peers, and the fit's share of the halo) is taken as fixed below: one network "
               f"cannot tell it from a cost per link."]
@@ -115,11 +111,10 @@ def memory_table(runs, baseline):
             f"A network of 1e9 links ({big_nodes:.2g} nodes, this lattice's links per node) on "
             f"{ranks} ranks ({machines} machines{'' if ranks == machines else ', 32 ranks each'}): "
             f"{(per + R + baseline) / 2**30:.1f} GiB a rank, a halo of {halo:.2g} nodes "
-            f"({halo * 24 / 2**20:.1f} MiB a CG iteration a rank, one Import per SpMV). Read "
-            f"from files, it would first pass through rank 0: "
-            f"{reading(big_nodes, big_links) / 2**30:.0f} GiB, which a machine of its own must "
-            f"hold until files are read in pieces (issue 19); generated, no rank holds more "
-            f"than its share.")
+            f"({halo * 24 / 2**20:.1f} MiB a CG iteration a rank, one Import per SpMV), "
+            f"whether it is generated or read from vertex and spring files. The files of "
+            f"the other effects (beams, targets, anchors, point loads) still reach every rank "
+            f"whole (issue 19).")
     return "\n".join(lines)
 
 

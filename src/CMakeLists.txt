@@ -11,6 +11,7 @@ add_library(hooke
   network/partition.cpp
   io/input_file.cpp
   io/network_files.cpp
+  io/block_files.cpp
   io/generators.cpp
   io/mesh_files.cpp
   io/parameter_text.cpp

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <memory>
 #include <string_view>
 #include <unordered_map>
 #include <utility>
@@ -138,23 +139,38 @@ class LineTokenizer {
   /// Records a warning about the current line. Of each kind the first few are kept, where a
   /// file with thousands would bury everything else; finish() counts the rest.
   void warn(const std::string& kind, const std::string& message) {
-    constexpr int kShown = 3;
-    if (++warned_[kind] <= kShown && sink_)
-      sink_->push_back(name_ + ":" + std::to_string(lineNumber_) + ": " + message);
+    if (++warned_[kind] <= kWarningsShown) note(lineNumber_, message);
   }
 
-  /// Sends the counts of the warnings warn() held back.
+  /// Records a warning about `line` that is not counted by kind.
+  void note(long line, const std::string& message) {
+    if (sink_) held_.emplace_back(line, name_ + ":" + std::to_string(line) + ": " + message);
+  }
+
+  /// Warnings of `kind` found by others (a streamed read's repeated springs): the first few by
+  /// line, and how many there were in all.
+  void add(const std::string& kind, const std::vector<std::pair<long, std::string>>& first,
+           std::int64_t total) {
+    warned_[kind] += total;
+    for (std::size_t w = 0; w < first.size() && w < std::size_t{kWarningsShown}; ++w)
+      note(first[w].first, first[w].second);
+  }
+
+  /// Sends the warnings kept, in line order (those of one line in the order they came), then
+  /// the counts of those held back.
   void finish() {
     if (!sink_) return;
+    std::stable_sort(held_.begin(), held_.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (auto& [line, message] : held_) sink_->push_back(std::move(message));
+    held_.clear();
     for (const auto& [kind, count] : warned_)
-      if (count > 3)
-        sink_->push_back(name_ + ": ... and " + std::to_string(count - 3) + " more line" +
-                         (count - 3 == 1 ? "" : "s") + " with " + kind);
+      if (count > kWarningsShown)
+        sink_->push_back(name_ + ": ... and " + std::to_string(count - kWarningsShown) +
+                         " more line" + (count - kWarningsShown == 1 ? "" : "s") + " with " + kind);
   }
 
   void setSink(Warnings* sink) { sink_ = sink; }
-  Warnings* sink() const { return sink_; }
-  const std::string& name() const { return name_; }
 
  private:
   void split() {
@@ -189,7 +205,8 @@ class LineTokenizer {
   std::vector<std::string_view> tokens_;
   long lineNumber_ = 0;
   Warnings* sink_ = nullptr;
-  std::map<std::string, int> warned_;
+  std::map<std::string, std::int64_t> warned_;
+  std::vector<std::pair<long, std::string>> held_;  ///< line, warning
 };
 
 /// Reads the first data line, which starts with the number of records; the rest of the line is
@@ -246,13 +263,16 @@ enum class Trailing {
 /// then deals with any data beyond them as `trailing` says.
 template <class Record>
 void readRecords(LineTokenizer& lines, std::int64_t count, const Noun& noun, Trailing trailing,
-                 Record&& record) {
-  for (std::int64_t k = 0; k < count; ++k) {
-    if (!lines.next()) {
-      lines.fail("expected " + countOf(count, noun) + ", file ends after " + std::to_string(k), {});
-    }
-    record(k);
-  }
+                 Record&& record);
+
+/// Moves to the next of the `count` records, record `k` (0-based).
+void nextRecord(LineTokenizer& lines, std::int64_t k, std::int64_t count, const Noun& noun) {
+  if (!lines.next())
+    lines.fail("expected " + countOf(count, noun) + ", file ends after " + std::to_string(k), {});
+}
+
+/// After the `count` records: deals with any data beyond them as `trailing` says.
+void readTrailing(LineTokenizer& lines, std::int64_t count, const Noun& noun, Trailing trailing) {
   if (!lines.next()) return;
   if (trailing == Trailing::Rejected)
     lines.fail("extra data after the " + countOf(count, noun) + " the first line announces",
@@ -260,10 +280,19 @@ void readRecords(LineTokenizer& lines, std::int64_t count, const Noun& noun, Tra
   const long first = lines.lineNumber();
   long more = 1;
   while (lines.next()) ++more;
-  if (auto* sink = lines.sink())
-    sink->push_back(lines.name() + ":" + std::to_string(first) + ": " + std::to_string(more) +
-                    " data line" + (more == 1 ? "" : "s") + " after the " + countOf(count, noun) +
-                    " the first line announces, ignored (as IBAMR does)");
+  lines.note(first, std::to_string(more) + " data line" + (more == 1 ? "" : "s") + " after the " +
+                        countOf(count, noun) +
+                        " the first line announces, ignored (as IBAMR does)");
+}
+
+template <class Record>
+void readRecords(LineTokenizer& lines, std::int64_t count, const Noun& noun, Trailing trailing,
+                 Record&& record) {
+  for (std::int64_t k = 0; k < count; ++k) {
+    nextRecord(lines, k, count, noun);
+    record(k);
+  }
+  readTrailing(lines, count, noun, trailing);
 }
 
 /// A line with more values than the record needs: IBAMR ignores the rest, so Hooke does too,
@@ -277,6 +306,59 @@ void noteExtraValues(LineTokenizer& lines, std::size_t used, const char* record)
 
 std::ifstream openForReading(const std::string& path) { return openTextFile(path); }
 
+/// The current line as a vertex: x y z to `x`.
+void parseVertex(LineTokenizer& lines, double* x) {
+  lines.requireValues(2, std::numeric_limits<std::size_t>::max(),
+                      "a vertex line must hold 2 or 3 values (x y [z])");
+  noteExtraValues(lines, 3, "x y z");
+  x[0] = lines.real(0, "x coordinate");
+  x[1] = lines.real(1, "y coordinate");
+  x[2] = lines.size() >= 3 ? lines.real(2, "z coordinate") : 0.0;
+}
+
+struct SpringLine {
+  std::int64_t i, j;
+  double stiffness, restLength;
+};
+
+/// The current line as spring `spring`. A spring from a node to itself is warned of here; it
+/// comes back with i == j, to be left out.
+SpringLine parseSpring(LineTokenizer& lines, std::int64_t spring, std::int64_t numNodes) {
+  lines.requireValues(4, std::numeric_limits<std::size_t>::max(),
+                      "a spring line must hold at least 4 values (i j stiffness rest_length)");
+  SpringLine s;
+  s.i = nodeIndex(lines, 0, numNodes);
+  s.j = nodeIndex(lines, 1, numNodes);
+  s.stiffness = lines.real(2, "stiffness");
+  if (s.stiffness < 0.0) {
+    lines.fail("stiffness is negative", lines.token(2));
+  }
+  s.restLength = lines.real(3, "rest length");
+  if (s.restLength < 0.0) {
+    lines.fail("rest length is negative", lines.token(3));
+  }
+  // Column 5 is IBAMR's force-function index; 0 is its default, the linear law.
+  if (lines.size() > 4 && lines.token(4) != "0")
+    lines.warn("a force-function index that is not 0",
+               "force-function index '" + std::string(lines.token(4)) +
+                   "' is not 0; Hooke applies the linear spring law to every spring");
+  // IBAMR accepts a spring from a node to itself and it exerts no force (IBStandardForceGen).
+  if (s.i == s.j)
+    lines.warn("a spring from a node to itself",
+               "spring " + std::to_string(spring) + " joins node " + std::to_string(s.i) +
+                   " to itself; it exerts no force and is left out, as in IBAMR");
+  return s;
+}
+
+constexpr const char* kRepeatedSpring = "a repeated spring";
+
+std::string repeatedSpringMessage(std::int64_t spring, std::int64_t i, std::int64_t j,
+                                  long firstLine) {
+  return "spring " + std::to_string(spring) + " joins nodes " + std::to_string(i) + " and " +
+         std::to_string(j) + " again (first on line " + std::to_string(firstLine) +
+         "); skipped, as IBAMR skips it";
+}
+
 }  // namespace
 
 std::vector<double> readVertices(std::istream& in, const std::string& name, Warnings* warnings) {
@@ -286,12 +368,9 @@ std::vector<double> readVertices(std::istream& in, const std::string& name, Warn
   std::vector<double> positions;
   positions.reserve(3 * lines.reservation(count));
   readRecords(lines, count, kVertex, Trailing::Ignored, [&](std::int64_t) {
-    lines.requireValues(2, std::numeric_limits<std::size_t>::max(),
-                        "a vertex line must hold 2 or 3 values (x y [z])");
-    noteExtraValues(lines, 3, "x y z");
-    positions.push_back(lines.real(0, "x coordinate"));
-    positions.push_back(lines.real(1, "y coordinate"));
-    positions.push_back(lines.size() >= 3 ? lines.real(2, "z coordinate") : 0.0);
+    double x[3];
+    parseVertex(lines, x);
+    positions.insert(positions.end(), x, x + 3);
   });
   lines.finish();
   return positions;
@@ -314,44 +393,19 @@ SpringData readSprings(std::istream& in, const std::string& name, std::int64_t n
   springs.stiffness.reserve(reservation);
   springs.restLength.reserve(reservation);
   readRecords(lines, count, kSpring, Trailing::Ignored, [&](std::int64_t spring) {
-    lines.requireValues(4, std::numeric_limits<std::size_t>::max(),
-                        "a spring line must hold at least 4 values (i j stiffness rest_length)");
-    const std::int64_t i = nodeIndex(lines, 0, numNodes);
-    const std::int64_t j = nodeIndex(lines, 1, numNodes);
-    const double stiffness = lines.real(2, "stiffness");
-    if (stiffness < 0.0) {
-      lines.fail("stiffness is negative", lines.token(2));
-    }
-    const double restLength = lines.real(3, "rest length");
-    if (restLength < 0.0) {
-      lines.fail("rest length is negative", lines.token(3));
-    }
-    // Column 5 is IBAMR's force-function index; 0 is its default, the linear law.
-    if (lines.size() > 4 && lines.token(4) != "0")
-      lines.warn("a force-function index that is not 0",
-                 "force-function index '" + std::string(lines.token(4)) +
-                     "' is not 0; Hooke applies the linear spring law to every spring");
-    // IBAMR accepts a spring from a node to itself and it exerts no force (IBStandardForceGen).
-    if (i == j) {
-      lines.warn("a spring from a node to itself",
-                 "spring " + std::to_string(spring) + " joins node " + std::to_string(i) +
-                     " to itself; it exerts no force and is left out, as in IBAMR");
-      return;
-    }
+    const SpringLine s = parseSpring(lines, spring, numNodes);
+    if (s.i == s.j) return;
     // IBAMR keys springs by their node pair and keeps the first of a repeat.
-    const auto pair = std::make_pair(std::min(i, j), std::max(i, j));
+    const auto pair = std::make_pair(std::min(s.i, s.j), std::max(s.i, s.j));
     const auto [it, fresh] = seen.emplace(pair, lines.lineNumber());
     if (!fresh) {
-      lines.warn("a repeated spring", "spring " + std::to_string(spring) + " joins nodes " +
-                                          std::to_string(i) + " and " + std::to_string(j) +
-                                          " again (first on line " + std::to_string(it->second) +
-                                          "); skipped, as IBAMR skips it");
+      lines.warn(kRepeatedSpring, repeatedSpringMessage(spring, s.i, s.j, it->second));
       return;
     }
-    springs.nodes.push_back(i);
-    springs.nodes.push_back(j);
-    springs.stiffness.push_back(stiffness);
-    springs.restLength.push_back(restLength);
+    springs.nodes.push_back(s.i);
+    springs.nodes.push_back(s.j);
+    springs.stiffness.push_back(s.stiffness);
+    springs.restLength.push_back(s.restLength);
   });
   lines.finish();
   return springs;
@@ -360,6 +414,64 @@ SpringData readSprings(std::istream& in, const std::string& name, std::int64_t n
 SpringData readSpringFile(const std::string& path, std::int64_t numNodes, Warnings* warnings) {
   std::ifstream in = openForReading(path);
   return readSprings(in, path, numNodes, warnings);
+}
+
+struct RecordReader::Impl {
+  Impl(const std::string& path, Kind of, std::int64_t nodes)
+      : in(openForReading(path)), lines(in, path), kind(of), numNodes(nodes) {}
+  std::ifstream in;
+  LineTokenizer lines;
+  Kind kind;
+  std::int64_t numNodes, count = 0, next = 0;
+  const Noun& noun() const { return kind == Kind::Vertices ? kVertex : kSpring; }
+};
+
+RecordReader::RecordReader(const std::string& path, Kind kind, std::int64_t numNodes,
+                           Warnings* warnings)
+    : impl_(std::make_unique<Impl>(path, kind, numNodes)) {
+  auto& lines = impl_->lines;
+  lines.setSink(warnings);
+  impl_->count = readCount(lines, impl_->noun());
+  // A count the rest of the file cannot hold would have every rank make room for records that
+  // are not there: the records are read here instead, to the error that says where they end.
+  if (static_cast<std::int64_t>(lines.reservation(impl_->count)) < impl_->count) {
+    std::vector<double> record(width());
+    while (true) read(1, record.data());
+  }
+}
+
+RecordReader::~RecordReader() = default;
+
+std::int64_t RecordReader::count() const { return impl_->count; }
+
+int RecordReader::width() const { return impl_->kind == Kind::Vertices ? 3 : 5; }
+
+void RecordReader::read(std::int64_t n, double* values) {
+  auto& m = *impl_;
+  for (std::int64_t r = 0; r < n; ++r, ++m.next, values += width()) {
+    nextRecord(m.lines, m.next, m.count, m.noun());
+    if (m.kind == Kind::Vertices) {
+      parseVertex(m.lines, values);
+      continue;
+    }
+    const SpringLine s = parseSpring(m.lines, m.next, m.numNodes);
+    // Indices and line numbers below 2^53 are exact as doubles.
+    values[0] = static_cast<double>(s.i);
+    values[1] = static_cast<double>(s.j);
+    values[2] = s.stiffness;
+    values[3] = s.restLength;
+    values[4] = static_cast<double>(m.lines.lineNumber());
+  }
+}
+
+void RecordReader::finish(const std::vector<RepeatedSpring>& first, std::int64_t repeats) {
+  auto& m = *impl_;
+  readTrailing(m.lines, m.count, m.noun(), Trailing::Ignored);
+  std::vector<std::pair<long, std::string>> notes;
+  for (const auto& r : first)
+    notes.emplace_back(r.line, repeatedSpringMessage(r.spring, r.i, r.j, r.firstLine));
+  if (repeats > 0) m.lines.add(kRepeatedSpring, notes, repeats);
+  m.lines.finish();
 }
 
 std::vector<double> readMasses(std::istream& in, const std::string& name, std::int64_t numNodes) {
@@ -622,10 +734,15 @@ std::vector<double> readLinkValueFile(const std::string& path, std::int64_t numL
 std::string zeroValuesWarning(const std::string& file, const std::vector<double>& values,
                               const std::string& records, const std::string& what,
                               const std::string& remedy) {
-  const auto zero = std::count(values.begin(), values.end(), 0.0);
+  return zeroValuesWarning(file, std::count(values.begin(), values.end(), 0.0),
+                           static_cast<std::int64_t>(values.size()), records, what, remedy);
+}
+
+std::string zeroValuesWarning(const std::string& file, std::int64_t zero, std::int64_t count,
+                              const std::string& records, const std::string& what,
+                              const std::string& remedy) {
   if (zero == 0) return "";
-  return file + ": " + std::to_string(zero) + " of " + std::to_string(values.size()) + " " +
-         records +
+  return file + ": " + std::to_string(zero) + " of " + std::to_string(count) + " " + records +
          (zero == 1 ? " has zero " + what + " and exerts" : " have zero " + what + " and exert") +
          " no force (IBAMR warns of it too)" + remedy;
 }

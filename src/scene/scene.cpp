@@ -151,16 +151,14 @@ Scene loadScene(const std::string& path, const SceneOptions& options,
   if (!options.linearSolverFile.empty()) scene.inputs.push_back(options.linearSolverFile);
   collectFiles(params->sublist("Scene"), scene.directory, scene.inputs);
 
-  // No rank holds the whole network where each can build its own block; else rank 0 alone
+  // No rank holds the whole network where it can reach the ranks as blocks; else rank 0 alone
   // reads it, and the simulation sends each rank its block.
   const auto& sceneList = params->sublist("Scene");
-  if (readsInBlocks(sceneList)) {
-    scene.block = readBlock(sceneList, path, comm);
-    return scene;
-  }
   const std::size_t before = scene.warnings.size();
+  if (readsInBlocks(sceneList))
+    scene.block = readBlock(sceneList, scene.directory, path, comm, scene.warnings);
   onRootOrThrow(comm, [&] {
-    scene.network = readNetwork(sceneList, scene.directory, path, scene.warnings);
+    if (!scene.block) scene.network = readNetwork(sceneList, scene.directory, path, scene.warnings);
     if (!sceneList.isSublist("Generator"))
       noteUnreadStructureFiles(sceneList, scene.directory, scene.inputs, scene.warnings);
   });

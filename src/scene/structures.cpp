@@ -2,6 +2,7 @@
 
 #include "hooke/core/collective.hpp"
 #include "hooke/core/error.hpp"
+#include "hooke/io/block_files.hpp"
 #include "hooke/io/generators.hpp"
 #include "hooke/io/input_file.hpp"
 #include "hooke/io/mesh_files.hpp"
@@ -70,6 +71,23 @@ void applyStructureKeys(const ParameterList& scene, const Source& source, Part& 
     std::fill(part.restLength.begin(), part.restLength.end(), restLength);
 }
 
+bool hasFiles(const ParameterList& keys) {
+  return !keys.get<std::string>("Vertex File").empty() ||
+         !keys.get<std::string>("Spring File").empty();
+}
+
+InputError noNodes(const std::string& vertexFile, const Source& source) {
+  return InputError::at(
+      vertexFile, 1,
+      source.name.empty()
+          ? "the vertex file lists no nodes: there is nothing to simulate"
+          : "structure '" + source.name + "' lists no nodes; give it some or leave it out");
+}
+
+std::string zeroStiffnessRemedy(const Source& source) {
+  return "; " + source.prefix + "Uniform Spring Stiffness gives them one";
+}
+
 /// One structure's nodes and springs, numbered from 0.
 Network readStructure(const ParameterList& scene, const Source& source,
                       const std::string& directory, const std::string& scenePath,
@@ -96,7 +114,7 @@ Network readStructure(const ParameterList& scene, const Source& source,
     return part;
   }
   if (scene.isSublist("Generator")) {
-    if (!vertexFile.empty() || !springFile.empty())
+    if (hasFiles(keys))
       throw InputError::at(
           scenePath, 0, "Scene: give either a Generator sublist or Vertex/Spring Files, not both");
     part = io::generateNetwork(scene.sublist("Generator"));
@@ -108,12 +126,7 @@ Network readStructure(const ParameterList& scene, const Source& source,
                                  "'Mesh File', a 'Generator' sublist or 'Structures'"
                                : source.prefix + "Vertex File: every structure needs one");
     part.positions = io::readVertexFile(vertexFile, &warnings);
-    if (part.positions.empty())
-      throw InputError::at(
-          vertexFile, 1,
-          source.name.empty()
-              ? "the vertex file lists no nodes: there is nothing to simulate"
-              : "structure '" + source.name + "' lists no nodes; give it some or leave it out");
+    if (part.positions.empty()) throw noNodes(vertexFile, source);
     if (!springFile.empty()) {
       auto springs = io::readSpringFile(
           springFile, static_cast<std::int64_t>(part.positions.size() / 3), &warnings);
@@ -124,8 +137,7 @@ Network readStructure(const ParameterList& scene, const Source& source,
   }
   applyStructureKeys(scene, source, part);
   if (!springFile.empty())
-    noteZeroStiffness(springFile, part.stiffness,
-                      "; " + source.prefix + "Uniform Spring Stiffness gives them one", warnings);
+    noteZeroStiffness(springFile, part.stiffness, zeroStiffnessRemedy(source), warnings);
   return part;
 }
 
@@ -199,6 +211,12 @@ InputError liftedOffThePlane(const std::string& scenePath, long long lifted, std
                             "Cloth, or a Lattice with Nodes Z = 1)");
 }
 
+std::string flattenedWarning(const std::string& scenePath, long long lifted, long long moving) {
+  return scenePath + ": Scene/Dimension is 2: the z of " + std::to_string(lifted) +
+         " nodes and the z velocity of " + std::to_string(moving) +
+         " were not 0 and are ignored (z = 0, as IBAMR's 2-D runs read them)";
+}
+
 /// A planar run (Dimension 2) reads x and y only, as IBAMR's 2-D reader does; what a third
 /// column held is dropped, with a word when it was not 0.
 void flatten(const std::string& scenePath, bool generated, Network& network,
@@ -213,10 +231,7 @@ void flatten(const std::string& scenePath, bool generated, Network& network,
   }
   // A file's third column is IBAMR's to ignore; a generator's z is the network's own shape.
   if (generated && lifted > 0) throw liftedOffThePlane(scenePath, lifted, network.numNodes());
-  if (lifted + moving > 0)
-    warnings.push_back(scenePath + ": Scene/Dimension is 2: the z of " + std::to_string(lifted) +
-                       " nodes and the z velocity of " + std::to_string(moving) +
-                       " were not 0 and are ignored (z = 0, as IBAMR's 2-D runs read them)");
+  if (lifted + moving > 0) warnings.push_back(flattenedWarning(scenePath, lifted, moving));
 }
 
 }  // namespace
@@ -401,32 +416,69 @@ void noteUnreadStructureFiles(const ParameterList& scene, const std::string& dir
 }
 
 bool readsInBlocks(const ParameterList& scene) {
-  if (!scene.isSublist("Generator") || !io::generatesInBlocks(scene.sublist("Generator")) ||
-      scene.isSublist("Structures"))
-    return false;
-  // What needs the whole network, or makes a generator's scene an error, is rank 0's to read.
-  for (const char* key : {"Vertex File", "Spring File", "Cross Spring File", "Mesh File",
-                          "Massive Points File", "Mass File", "Velocity File"})
+  if (scene.isSublist("Structures")) return false;
+  // What needs the whole network, or makes the scene an error, is rank 0's to read.
+  for (const char* key :
+       {"Cross Spring File", "Mesh File", "Massive Points File", "Mass File", "Velocity File"})
     if (!scene.get<std::string>(key).empty()) return false;
-  return scene.get<double>("Uniform Boundary Mass") < 0;
+  if (scene.get<double>("Uniform Boundary Mass") >= 0) return false;
+  if (scene.isSublist("Generator"))
+    return io::generatesInBlocks(scene.sublist("Generator")) && !hasFiles(scene);
+  return !scene.get<std::string>("Vertex File").empty();
 }
 
-NetworkBlock readBlock(const ParameterList& scene, const std::string& scenePath,
-                       const Teuchos::Comm<int>& comm) {
+namespace {
+
+/// A structure's files, as blocks: readStructure's network of the files, less its keys.
+NetworkBlock readFileBlock(const Source& source, const std::string& directory,
+                           const Teuchos::Comm<int>& comm, std::vector<std::string>& warnings) {
+  const auto vertexFile = file(*source.keys, "Vertex File", directory);
+  NetworkBlock block = io::readVertexBlock(vertexFile, comm, &warnings);
+  if (block.whole.numNodes == 0) throw noNodes(vertexFile, source);
+  if (const auto springFile = file(*source.keys, "Spring File", directory); !springFile.empty())
+    io::readSpringBlock(springFile, block, comm, &warnings);
+  return block;
+}
+
+}  // namespace
+
+NetworkBlock readBlock(const ParameterList& scene, const std::string& directory,
+                       const std::string& scenePath, const Teuchos::Comm<int>& comm,
+                       std::vector<std::string>& warnings) {
+  const Source source = sources(scene).front();
+  const bool generated = scene.isSublist("Generator");
   NetworkBlock block;
-  // A machine holds its ranks' blocks: on a cluster, a grid no one machine could hold.
-  const double share = static_cast<double>(ranksOnThisMachine(comm)) / comm.getSize();
-  everyRankOrThrow(comm, [&] {
-    block = io::generateBlock(scene.sublist("Generator"), comm.getSize(), comm.getRank(), share);
-    applyStructureKeys(scene, sources(scene).front(), block);
-    std::fill(block.masses.begin(), block.masses.end(), scene.get<double>("Node Mass"));
-  });
+  if (generated) {
+    // A machine holds its ranks' blocks: on a cluster, a grid no one machine could hold.
+    const double share = static_cast<double>(ranksOnThisMachine(comm)) / comm.getSize();
+    everyRankOrThrow(comm, [&] {
+      block = io::generateBlock(scene.sublist("Generator"), comm.getSize(), comm.getRank(), share);
+    });
+  } else {
+    block = readFileBlock(source, directory, comm, warnings);
+  }
+  applyStructureKeys(scene, source, block);
+  block.masses.assign(block.positions.size() / 3, scene.get<double>("Node Mass"));
+  block.velocities.assign(block.positions.size(), 0.0);
+  if (const auto springFile = file(scene, "Spring File", directory); !springFile.empty()) {
+    long long zero = std::count(block.stiffness.begin(), block.stiffness.end(), 0.0), all = 0;
+    Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, zero, Teuchos::outArg(all));
+    if (comm.getRank() == 0) {
+      auto warning = io::zeroValuesWarning(springFile, all, block.whole.numLinks, "springs",
+                                           "stiffness", zeroStiffnessRemedy(source));
+      if (!warning.empty()) warnings.push_back(std::move(warning));
+    }
+  }
   if (scene.get<int>("Dimension") == 2) {
     block.whole.dimension = 2;
     long long lifted = 0, all = 0;
-    for (std::int64_t a = 0; a < block.numNodes(); ++a) lifted += block.positions[3 * a + 2] != 0;
+    for (std::int64_t a = 0; a < block.numNodes(); ++a) {
+      lifted += block.positions[3 * a + 2] != 0;
+      block.positions[3 * a + 2] = 0;
+    }
     Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, lifted, Teuchos::outArg(all));
-    if (all > 0) throw liftedOffThePlane(scenePath, all, block.whole.numNodes);
+    if (generated && all > 0) throw liftedOffThePlane(scenePath, all, block.whole.numNodes);
+    if (all > 0 && comm.getRank() == 0) warnings.push_back(flattenedWarning(scenePath, all, 0));
   }
   checkBlock(block, scenePath, comm);
   return block;

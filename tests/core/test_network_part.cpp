@@ -207,6 +207,20 @@ TEST(NetworkPart, TheBlocksDescribeTheWholeBitForBit) {
   expectSameDescription(net, *comm);
 }
 
+/// The scene's blocks, side by side, are `expected` in every value, and describe the same.
+void expectBlocksOf(const Scene& scene, const Network& expected, const Comm& comm) {
+  ASSERT_TRUE(scene.block);
+  const Network joined = test::wholeNetwork(scene, comm);
+  EXPECT_EQ(joined.positions, expected.positions);
+  EXPECT_EQ(joined.velocities, expected.velocities);
+  EXPECT_EQ(joined.masses, expected.masses);
+  EXPECT_EQ(joined.linkNodes, expected.linkNodes);
+  EXPECT_EQ(joined.stiffness, expected.stiffness);
+  EXPECT_EQ(joined.restLength, expected.restLength);
+  EXPECT_EQ(joined.dimension, expected.dimension);
+  EXPECT_EQ(describe(NetworkBlock(*scene.block), comm).fingerprint, expected.fingerprint());
+}
+
 // What bounds each rank's memory: no rank holds the whole of a generated grid, and rank 0 alone
 // holds a network read from files.
 TEST(NetworkPart, NoRankHoldsAGeneratedNetworkAndRankZeroAReadOne) {
@@ -248,14 +262,8 @@ TEST(NetworkPart, NoRankHoldsAGeneratedNetworkAndRankZeroAReadOne) {
   std::vector<std::string> warnings;
   const Network expected =
       readNetwork(keyedScene.params->sublist("Scene"), dir.path(), keyed, warnings);
-  const Network joined = test::wholeNetwork(keyedScene, *comm);
-  EXPECT_EQ(joined.positions, expected.positions);
-  EXPECT_EQ(joined.masses, expected.masses);
-  EXPECT_EQ(joined.linkNodes, expected.linkNodes);
-  EXPECT_EQ(joined.stiffness, expected.stiffness);
-  EXPECT_EQ(joined.restLength, expected.restLength);
-  EXPECT_EQ(joined.dimension, 2);
-  EXPECT_EQ(describe(NetworkBlock(*keyedScene.block), *comm).fingerprint, expected.fingerprint());
+  expectBlocksOf(keyedScene, expected, *comm);
+  EXPECT_EQ(keyedScene.block->whole.dimension, 2);
   // A planar run of a grid off the plane is refused on every rank, whichever rank builds it.
   const auto lifted = dir.write("lifted.xml", test::sceneXml(R"(
     <ParameterList name="Scene">
@@ -273,12 +281,55 @@ TEST(NetworkPart, NoRankHoldsAGeneratedNetworkAndRankZeroAReadOne) {
   }
 
   dir.write("two.vertex", "2\n0 0 0\n1 0 0\n");
+  dir.write("two.mass", "2\n1\n2\n");
   const auto read = dir.write("read.xml", test::sceneXml(R"(
     <ParameterList name="Scene"><Parameter name="Vertex File" type="string" value="two.vertex"/>
+      <Parameter name="Mass File" type="string" value="two.mass"/>
     </ParameterList>)"));
   const Scene fromFiles = loadScene(read, SceneOptions(), *comm);
   EXPECT_FALSE(fromFiles.block);
   EXPECT_EQ(fromFiles.network.numNodes(), rank == 0 ? 2 : 0);
+}
+
+// IBAMR's vertex and spring files reach the ranks as blocks, read by rank 0 a chunk of records
+// at a time: the blocks side by side, and rank 0's warnings, are readNetwork's of the whole.
+TEST(NetworkPart, IbamrFilesReachTheRanksAsBlocks) {
+  const auto comm = Teuchos::DefaultComm<int>::getComm();
+  test::ScratchDir dir("network-part-files", *comm);
+  std::string vertices = "13 vertices\n";
+  for (int k = 0; k < 13; ++k)
+    vertices += std::to_string(0.25 * k) + " " + std::to_string(k % 3) + " " +
+                std::to_string(0.5 * (k % 2)) + (k == 4 ? " 9 # a fourth value\n" : "\n");
+  dir.write("net.vertex", vertices + "1 2 3\n");
+  // Repeats of a pair far apart in the file (so on other ranks than its first), either way
+  // round; springs from a node to itself; a force-function index; zero stiffness; more springs
+  // than the count, and comments.
+  std::string springs = "# springs\n22\n";
+  for (int s = 0; s < 12; ++s)
+    springs += std::to_string(s) + " " + std::to_string(s + 1) + " " + std::to_string(s % 4) +
+               " 0.3" + (s == 7 ? " 2\n" : "\n");
+  springs += "5 5 1 1\n1 0 8 1\n12 11 9 9\n0 12 1 2 # new\n2 3 1 1\n7 7 1 1\n";
+  springs += "3 2 1 1\n12 0 4 4\n0 2 1 0.5\n9 10 1 1\n0 1 1 1\n";
+  dir.write("net.spring", springs);
+  const auto path = dir.write("files.xml", test::sceneXml(R"(
+    <ParameterList name="Scene"><Parameter name="Vertex File" type="string" value="net.vertex"/>
+      <Parameter name="Spring File" type="string" value="net.spring"/>
+      <Parameter name="Length Scale Factor" type="double" value="2"/>
+      <Parameter name="Node Mass" type="double" value="0.5"/>
+    </ParameterList>)"));
+  const Scene scene = loadScene(path, SceneOptions(), *comm);
+  ASSERT_TRUE(scene.block);
+  EXPECT_EQ(scene.network.numNodes(), 0);
+  EXPECT_EQ(scene.block->numNodes(), blockStart(13, comm->getSize(), comm->getRank() + 1) -
+                                         blockStart(13, comm->getSize(), comm->getRank()));
+  std::vector<std::string> warnings;
+  const Network expected = readNetwork(scene.params->sublist("Scene"), dir.path(), path, warnings);
+  ASSERT_EQ(expected.numLinks(), 14);  // 22 less 2 to themselves and 6 repeats
+  expectBlocksOf(scene, expected, *comm);
+  if (comm->getRank() == 0) {
+    EXPECT_EQ(scene.warnings, warnings);
+    EXPECT_EQ(warnings.size(), 11u);  // 2 of the vertex file, 9 of the spring file
+  }
 }
 
 }  // namespace

@@ -55,8 +55,9 @@ struct FirstIterate {
   FirstIterate()
       : comm(Teuchos::DefaultComm<int>::getComm()),
         scene(loadScene(HOOKE_TESTS_DIR "/hard/all_compressed/scene.xml", SceneOptions(), *comm)),
-        discretization(
-            discretize(scene.network, Teuchos::ParameterList(), comm, scene.directory, scene.path)),
+        // Its vertex and spring files reach the ranks as blocks.
+        discretization(discretize(NetworkBlock(scene.block.value()), Teuchos::ParameterList(), comm,
+                                  scene.directory, scene.path)),
         x(discretization.network->dofMap()) {
     // The owned dofs in order are the first values of the network's positions.
     const auto& initial = discretization.values.positions;

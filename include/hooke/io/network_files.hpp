@@ -35,6 +35,7 @@
 
 #include <cstdint>
 #include <istream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,8 @@ namespace hooke::io {
 /// Where readers put what a file holds that is legal but often a mistake, or that Hooke reads
 /// differently from IBAMR: one message a line, "file:line: what". Null: not wanted.
 using Warnings = std::vector<std::string>;
+/// Of each kind of warning a file gives, the first this many are shown and the others counted.
+inline constexpr int kWarningsShown = 3;
 
 /// x y z of vertex k at 3k, 3k+1, 3k+2.
 std::vector<double> readVertices(std::istream& in, const std::string& name,
@@ -62,6 +65,37 @@ SpringData readSprings(std::istream& in, const std::string& name, std::int64_t n
                        Warnings* warnings = nullptr);
 SpringData readSpringFile(const std::string& path, std::int64_t numNodes,
                           Warnings* warnings = nullptr);
+
+/// Rank 0's half of reading a vertex or spring file in pieces (io/block_files.hpp): the records
+/// in file order, a chunk at a time, by the rules of readVertices and readSprings, except that
+/// repeated springs are the caller's to find and report (finish()). Throws InputError as they do.
+class RecordReader {
+ public:
+  enum class Kind { Vertices, Springs };
+  /// Opens `path` and reads its count; numNodes bounds a spring's node indices.
+  RecordReader(const std::string& path, Kind kind, std::int64_t numNodes, Warnings* warnings);
+  ~RecordReader();
+  std::int64_t count() const;
+  /// The next n records' values, 3 a vertex (x y z) or 5 a spring (i j stiffness rest_length
+  /// line: the 1-based line it is on; i == j for a spring from a node to itself, which is to be
+  /// left out).
+  void read(std::int64_t n, double* values);
+
+  /// Of a repeated spring: its record, its nodes as written, and the lines of it and of the
+  /// first spring with the same nodes.
+  struct RepeatedSpring {
+    std::int64_t spring, i, j;
+    long line, firstLine;
+  };
+  /// After the last record: the lines beyond the records, and the warnings, in line order (the
+  /// first few repeated springs, by line, among them) then the counts of those held back.
+  void finish(const std::vector<RepeatedSpring>& first = {}, std::int64_t repeats = 0);
+
+ private:
+  int width() const;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 /// One mass per node, each > 0; the count must equal numNodes.
 std::vector<double> readMasses(std::istream& in, const std::string& name, std::int64_t numNodes);
@@ -145,6 +179,10 @@ std::vector<double> readLinkValueFile(const std::string& path, std::int64_t numL
 /// too, once a file: it is mostly a forgotten uniform value (IBAMR's ex3 files hold 0s and its
 /// input file gives the value).
 std::string zeroValuesWarning(const std::string& file, const std::vector<double>& values,
+                              const std::string& records, const std::string& what,
+                              const std::string& remedy);
+/// The same, of `zero` values 0 among `count`.
+std::string zeroValuesWarning(const std::string& file, std::int64_t zero, std::int64_t count,
                               const std::string& records, const std::string& what,
                               const std::string& remedy);
 

@@ -39,15 +39,19 @@ void setStructureKeys(Teuchos::ParameterList& valid, bool several);
 Network readNetwork(const Teuchos::ParameterList& scene, const std::string& directory,
                     const std::string& scenePath, std::vector<std::string>& warnings);
 
-/// Whether every rank can build its own block of the network of a validated Scene sublist
-/// (readBlock): a Chain, Cloth or Lattice generator, the scene giving nothing that needs the whole
-/// (no files, no massive points).
+/// Whether the network of a validated Scene sublist can reach the ranks as blocks without any
+/// rank holding it whole (readBlock): a Chain, Cloth or Lattice generator, or one structure's
+/// Vertex File and Spring File, the scene giving nothing else that needs the whole (no other
+/// network files, no massive points).
 bool readsInBlocks(const Teuchos::ParameterList& scene);
 
-/// Collective: this rank's block of readNetwork(scene, ...), bit for bit, built by this rank
-/// alone; readsInBlocks(scene) must hold. Errors as readNetwork's, on every rank.
-NetworkBlock readBlock(const Teuchos::ParameterList& scene, const std::string& scenePath,
-                       const Teuchos::Comm<int>& comm);
+/// Collective: this rank's block of readNetwork(scene, ...), bit for bit: a generator's built
+/// by this rank alone, files read by rank 0 a chunk of records at a time (io/block_files.hpp);
+/// readsInBlocks(scene) must hold. Errors as readNetwork's, on every rank; its warnings, in
+/// their order, on rank 0.
+NetworkBlock readBlock(const Teuchos::ParameterList& scene, const std::string& directory,
+                       const std::string& scenePath, const Teuchos::Comm<int>& comm,
+                       std::vector<std::string>& warnings);
 
 /// IBAMR finds a structure's files by its name (name.spring, name.beam, ...); Hooke reads only
 /// the files a scene names. A warning names each file lying next to a structure's vertex file

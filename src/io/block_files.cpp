@@ -1,0 +1,198 @@
+#include "hooke/io/block_files.hpp"
+
+#include "hooke/core/collective.hpp"
+#include "hooke/core/root_stream.hpp"
+
+#include <Teuchos_CommHelpers.hpp>
+
+#include <algorithm>
+#include <array>
+#include <memory>
+#include <numeric>
+#include <tuple>
+
+namespace hooke::io {
+
+namespace {
+
+using Reader = RecordReader;
+
+/// Rank 0 opens the file and reads its count, which every rank is given.
+std::int64_t openOnRoot(std::unique_ptr<Reader>& reader, const std::string& path, Reader::Kind kind,
+                        std::int64_t numNodes, const Teuchos::Comm<int>& comm, Warnings* warnings) {
+  long long count = 0;
+  onRootOrThrow(comm, [&] {
+    reader = std::make_unique<Reader>(path, kind, numNodes, warnings);
+    count = reader->count();
+  });
+  Teuchos::broadcast(comm, 0, Teuchos::outArg(count));
+  return count;
+}
+
+/// Collective: the values of this rank's block of `count` records, `width` a record, read by
+/// rank 0's reader a chunk at a time.
+std::vector<double> scatterRecords(Reader* reader, std::int64_t count, int width,
+                                   const Teuchos::Comm<int>& comm) {
+  const std::int64_t first = blockStart(count, comm.getSize(), comm.getRank());
+  std::vector<std::int64_t> ids(blockStart(count, comm.getSize(), comm.getRank() + 1) - first);
+  std::iota(ids.begin(), ids.end(), first);
+  const RootStream stream(Teuchos::rcpFromRef(comm), ids, count);
+  std::vector<double> values(ids.size() * width);
+  stream.scatter<double>(
+      width,
+      [&](std::int64_t, std::vector<double>& chunk) {
+        reader->read(static_cast<std::int64_t>(chunk.size()) / width, chunk.data());
+      },
+      [&](std::size_t i, const double* in) { std::copy(in, in + width, &values[i * width]); });
+  return values;
+}
+
+/// `values`, `width` a record, regrouped by destination: dest(r) of record r, one rank after
+/// another, with the counts for allToAll.
+template <class T, class Dest>
+std::vector<T> bucket(const std::vector<T>& values, int width, int ranks, Dest&& dest,
+                      std::vector<long long>& counts) {
+  const std::size_t records = values.size() / width;
+  counts.assign(ranks, 0);
+  std::vector<int> to(records);
+  for (std::size_t r = 0; r < records; ++r) counts[to[r] = dest(r)] += width;
+  std::vector<long long> at(ranks, 0);
+  std::partial_sum(counts.begin(), counts.end() - 1, at.begin() + 1);
+  std::vector<T> out(values.size());
+  for (std::size_t r = 0; r < records; ++r) {
+    std::copy_n(&values[r * width], width, &out[at[to[r]]]);
+    at[to[r]] += width;
+  }
+  return out;
+}
+
+}  // namespace
+
+NetworkBlock readVertexBlock(const std::string& path, const Teuchos::Comm<int>& comm,
+                             Warnings* warnings) {
+  std::unique_ptr<Reader> reader;
+  NetworkBlock block;
+  block.whole.numNodes = openOnRoot(reader, path, Reader::Kind::Vertices, 0, comm, warnings);
+  block.firstNode = blockStart(block.whole.numNodes, comm.getSize(), comm.getRank());
+  block.positions = scatterRecords(reader.get(), block.whole.numNodes, 3, comm);
+  onRootOrThrow(comm, [&] { reader->finish(); });
+  return block;
+}
+
+void readSpringBlock(const std::string& path, NetworkBlock& block, const Teuchos::Comm<int>& comm,
+                     Warnings* warnings) {
+  const int ranks = comm.getSize(), rank = comm.getRank();
+  const std::int64_t numNodes = block.whole.numNodes;
+  std::unique_ptr<Reader> reader;
+  const std::int64_t count =
+      openOnRoot(reader, path, Reader::Kind::Springs, numNodes, comm, warnings);
+  constexpr int kWidth = 5;  // i j stiffness rest_length line
+  std::vector<double> records = scatterRecords(reader.get(), count, kWidth, comm);
+  const std::int64_t firstRecord = blockStart(count, ranks, rank);
+  const auto numRecords = static_cast<std::int64_t>(records.size() / kWidth);
+  const auto field = [&](std::int64_t r, int f) {
+    return static_cast<std::int64_t>(records[kWidth * r + f]);
+  };
+  std::vector<char> keep(numRecords);
+  for (std::int64_t r = 0; r < numRecords; ++r) keep[r] = field(r, 0) != field(r, 1);
+
+  // Each spring between two nodes goes to the holder of its lower node as (i, j, record, line).
+  constexpr int kAsk = 4;
+  std::vector<std::int64_t> asks;
+  asks.reserve(kAsk * numRecords);
+  for (std::int64_t r = 0; r < numRecords; ++r)
+    if (keep[r]) asks.insert(asks.end(), {field(r, 0), field(r, 1), firstRecord + r, field(r, 4)});
+  std::vector<long long> counts;
+  const auto lower = [&](std::size_t a) {
+    return blockHolder(std::min(asks[kAsk * a], asks[kAsk * a + 1]), numNodes, ranks);
+  };
+  auto grouped = bucket(asks, kAsk, ranks, lower, counts);
+  std::vector<std::int64_t>().swap(asks);
+  const auto held = allToAll(comm, std::move(grouped), counts);
+
+  // The holder keeps the first spring of each pair, by record; the others are repeats.
+  const std::size_t numHeld = held.size() / kAsk;
+  const auto pairOf = [&](std::size_t a) {
+    const std::int64_t i = held[kAsk * a], j = held[kAsk * a + 1];
+    return std::make_tuple(std::min(i, j), std::max(i, j), held[kAsk * a + 2]);
+  };
+  std::vector<std::size_t> order(numHeld);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return pairOf(a) < pairOf(b); });
+  constexpr int kRepeat = 5;  // record, i, j, line, the line of the pair's first spring
+  std::vector<std::array<std::int64_t, kRepeat>> repeats;
+  for (std::size_t s = 1, first = 0; s < numHeld; ++s) {
+    const std::size_t a = order[s], f = order[first];
+    if (std::get<0>(pairOf(a)) != std::get<0>(pairOf(f)) ||
+        std::get<1>(pairOf(a)) != std::get<1>(pairOf(f))) {
+      first = s;
+      continue;
+    }
+    repeats.push_back({held[kAsk * a + 2], held[kAsk * a], held[kAsk * a + 1], held[kAsk * a + 3],
+                       held[kAsk * f + 3]});
+  }
+  std::sort(repeats.begin(), repeats.end());
+
+  // The first few repeats of each holder to rank 0, for its warnings; every repeat back to the
+  // holder of its record, which leaves it out.
+  std::vector<std::int64_t> shown, dropped;
+  for (std::size_t s = 0; s < repeats.size() && s < std::size_t{kWarningsShown}; ++s)
+    shown.insert(shown.end(), repeats[s].begin(), repeats[s].end());
+  counts.assign(ranks, 0);
+  counts[0] = static_cast<long long>(shown.size());
+  shown = allToAll(comm, std::move(shown), counts);
+  counts.assign(ranks, 0);
+  for (const auto& repeat : repeats) {
+    ++counts[blockHolder(repeat[0], count, ranks)];
+    dropped.push_back(repeat[0]);  // by record, so by its holder
+  }
+  long long numRepeats = 0;
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, static_cast<long long>(repeats.size()),
+                     Teuchos::outArg(numRepeats));
+  std::vector<std::array<std::int64_t, kRepeat>>().swap(repeats);
+  for (const std::int64_t record : allToAll(comm, std::move(dropped), counts))
+    keep[record - firstRecord] = 0;
+
+  // The springs kept, numbered in file order, to the blocks of the links: a rank's run of links
+  // goes to the holders in increasing order.
+  const auto kept = static_cast<long long>(std::count(keep.begin(), keep.end(), 1));
+  long long upTo = 0, numLinks = 0;
+  Teuchos::scan(comm, Teuchos::REDUCE_SUM, kept, Teuchos::outArg(upTo));
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, kept, Teuchos::outArg(numLinks));
+  std::vector<std::int64_t> ends;
+  std::vector<double> values;
+  ends.reserve(2 * kept);
+  values.reserve(2 * kept);
+  counts.assign(ranks, 0);
+  for (std::int64_t r = 0, link = upTo - kept; r < numRecords; ++r) {
+    if (!keep[r]) continue;
+    counts[blockHolder(link++, numLinks, ranks)] += 2;
+    ends.insert(ends.end(), {field(r, 0), field(r, 1)});
+    values.insert(values.end(), {records[kWidth * r + 2], records[kWidth * r + 3]});
+  }
+  std::vector<double>().swap(records);
+  block.whole.numLinks = numLinks;
+  block.firstLink = blockStart(numLinks, ranks, rank);
+  block.linkNodes = allToAll(comm, std::move(ends), counts);
+  values = allToAll(comm, std::move(values), counts);
+  block.stiffness.resize(values.size() / 2);
+  block.restLength.resize(values.size() / 2);
+  for (std::size_t l = 0; l < block.stiffness.size(); ++l) {
+    block.stiffness[l] = values[2 * l];
+    block.restLength[l] = values[2 * l + 1];
+  }
+
+  onRootOrThrow(comm, [&] {
+    std::vector<Reader::RepeatedSpring> first;
+    for (std::size_t s = 0; s + kRepeat <= shown.size(); s += kRepeat)
+      first.push_back({shown[s], shown[s + 1], shown[s + 2], static_cast<long>(shown[s + 3]),
+                       static_cast<long>(shown[s + 4])});
+    std::sort(first.begin(), first.end(),
+              [](const auto& a, const auto& b) { return a.spring < b.spring; });
+    if (first.size() > std::size_t{kWarningsShown}) first.resize(kWarningsShown);
+    reader->finish(first, numRepeats);
+  });
+}
+
+}  // namespace hooke::io
