@@ -47,7 +47,7 @@ endfunction()
 
 add_executable(hooke_unit_tests
   unit/test_network_files.cpp unit/test_generators.cpp unit/test_output_writers.cpp
-  unit/test_mesh_files.cpp
+  unit/test_mesh_files.cpp unit/test_preconditioner_reuse.cpp
   core/test_spring_law.cpp core/test_parameters.cpp)
 target_link_libraries(hooke_unit_tests PRIVATE hooke GTest::gtest_main hooke_warnings)
 add_test(NAME unit COMMAND hooke_unit_tests)
@@ -115,6 +115,23 @@ foreach(preset cg-block-sgs cg-jacobi cg-sgs cg-two-stage-sgs cg-chebyshev cg-ri
       EXTRA --linear-solver ${HOOKE_PARAMS_DIR}/linear-solver/${preset}.xml)
   endforeach()
 endforeach()
+
+# A straight chain long enough for MueLu's coarse levels: its near-null space has no rotation
+# about the chain's axis (a zero column, which MueLu refused with exit 3).
+add_test(NAME preset.cg-muelu.straight-chain
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_run.py --nodes 2000
+    --steps 2 -- $<TARGET_FILE:hooke_app> ${PROJECT_SOURCE_DIR}/examples/01-hanging-chain.xml
+    --linear-solver ${HOOKE_PARAMS_DIR}/linear-solver/cg-muelu.xml
+    --set "Scene/Generator/Nodes X=2000" --set "Time Integration/Number of Steps=2"
+    --set "Output/VTK Every=0")
+set_tests_properties(preset.cg-muelu.straight-chain PROPERTIES LABELS cli
+  ENVIRONMENT "${HOOKE_TEST_ENV}")
+# MueLu's hierarchy is kept across Newton iterations and steps, and the answer is the default's.
+add_test(NAME solver.muelu-kept
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_reuse.py
+    --hooke $<TARGET_FILE:hooke_app> --preset ${HOOKE_PARAMS_DIR}/linear-solver/cg-muelu.xml)
+set_tests_properties(solver.muelu-kept PROPERTIES LABELS "cli;mpi" PROCESSORS 2
+  ENVIRONMENT "${HOOKE_TEST_ENV}")
 
 function(hooke_expect_error name)
   cmake_parse_arguments(T "FAILED_RUN;KEEP_OUTPUT_DIR" "EXIT;RANKS" "CONTAINS;ARGS" ${ARGN})
@@ -548,6 +565,20 @@ foreach(case tied_sheet huge_dt)
       "--launcher=${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 1"
       "--rank-launcher=${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2")
   set_tests_properties(root.${case}.trust-region PROPERTIES LABELS "hard;mpi" PROCESSORS 2
+    ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 300)
+endforeach()
+# CG + MueLu, its hierarchy kept across Newton iterations, on a tied sheet whose J is indefinite
+# at first (a hierarchy built from it broke CG down at every iteration after it until it was
+# built anew on failure).
+foreach(case tied_sheet)
+  add_test(NAME root.${case}.muelu
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_root.py
+      --hooke $<TARGET_FILE:hooke_app> --case ${CMAKE_CURRENT_SOURCE_DIR}/hard/${case}
+      --compare-ranks --extra=--linear-solver
+      --extra=${HOOKE_PARAMS_DIR}/linear-solver/cg-muelu.xml
+      "--launcher=${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 1"
+      "--rank-launcher=${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2")
+  set_tests_properties(root.${case}.muelu PROPERTIES LABELS "hard;mpi" PROCESSORS 2
     ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 300)
 endforeach()
 add_test(NAME root.self-test

@@ -259,12 +259,6 @@ enum class Trailing {
   Rejected,
 };
 
-/// Hands each of the `count` data lines after the count line to `record`, with its 0-based index,
-/// then deals with any data beyond them as `trailing` says.
-template <class Record>
-void readRecords(LineTokenizer& lines, std::int64_t count, const Noun& noun, Trailing trailing,
-                 Record&& record);
-
 /// Moves to the next of the `count` records, record `k` (0-based).
 void nextRecord(LineTokenizer& lines, std::int64_t k, std::int64_t count, const Noun& noun) {
   if (!lines.next())
@@ -285,6 +279,8 @@ void readTrailing(LineTokenizer& lines, std::int64_t count, const Noun& noun, Tr
                         " the first line announces, ignored (as IBAMR does)");
 }
 
+/// Hands each of the `count` data lines after the count line to `record`, with its 0-based index,
+/// then deals with any data beyond them as `trailing` says.
 template <class Record>
 void readRecords(LineTokenizer& lines, std::int64_t count, const Noun& noun, Trailing trailing,
                  Record&& record) {

@@ -1,9 +1,11 @@
 #include "hooke/network/network.hpp"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 
 #include "hooke/core/collective.hpp"
 #include "hooke/core/error.hpp"
@@ -44,51 +46,58 @@ void checkNodeVector(const std::string& origin, const std::vector<double>& value
 }
 
 /// Network::check's rules for the values of nodes firstNode, firstNode + 1, ... and links
-/// firstLink, ... of a network of `numNodes` nodes (`arrays`: a Network or a NetworkBlock).
+/// firstLink, ... of a network of `numNodes` nodes (`arrays`: a Network or a NetworkBlock), as
+/// checks in the order they are made: every position, every velocity, every mass, every link.
 template <class Arrays>
-void checkValues(const std::string& origin, const Arrays& arrays, std::int64_t firstNode,
-                 std::int64_t firstLink, std::int64_t numNodes) {
-  const auto& masses = arrays.masses;
-  const auto& linkNodes = arrays.linkNodes;
-  const auto& stiffness = arrays.stiffness;
-  const auto& restLength = arrays.restLength;
-  checkNodeVector(origin, arrays.positions, firstNode, "position");
-  checkNodeVector(origin, arrays.velocities, firstNode, "velocity");
-  for (std::size_t a = 0; a < masses.size(); ++a) {
-    // Written so that NaN fails too.
-    if (!(masses[a] > 0.0 && std::isfinite(masses[a]))) {
-      throw InputError::at(origin, 0,
-                           "node " + std::to_string(firstNode + static_cast<std::int64_t>(a)) +
-                               " has mass " + toText(masses[a]) +
-                               "; masses must be positive and finite");
-    }
-  }
-
-  for (std::size_t e = 0; e < stiffness.size(); ++e) {
-    const std::string link = "link " + std::to_string(firstLink + static_cast<std::int64_t>(e));
-    const std::int64_t i = linkNodes[2 * e];
-    const std::int64_t j = linkNodes[2 * e + 1];
-    for (const std::int64_t node : {i, j}) {
-      if (node < 0 || node >= numNodes) {
+std::array<std::function<void()>, 4> valueChecks(const std::string& origin, const Arrays& arrays,
+                                                 std::int64_t firstNode, std::int64_t firstLink,
+                                                 std::int64_t numNodes) {
+  const auto masses = [&, firstNode] {
+    for (std::size_t a = 0; a < arrays.masses.size(); ++a) {
+      const double mass = arrays.masses[a];
+      // Written so that NaN fails too.
+      if (!(mass > 0.0 && std::isfinite(mass))) {
         throw InputError::at(origin, 0,
-                             link + " refers to node " + std::to_string(node) +
-                                 ", outside the valid range [0, " + std::to_string(numNodes) + ")");
+                             "node " + std::to_string(firstNode + static_cast<std::int64_t>(a)) +
+                                 " has mass " + toText(mass) +
+                                 "; masses must be positive and finite");
       }
     }
-    if (i == j) {
-      throw InputError::at(origin, 0, link + " joins node " + std::to_string(i) + " to itself");
+  };
+  const auto links = [&, firstLink, numNodes] {
+    const auto& linkNodes = arrays.linkNodes;
+    const auto& stiffness = arrays.stiffness;
+    const auto& restLength = arrays.restLength;
+    for (std::size_t e = 0; e < stiffness.size(); ++e) {
+      const std::string link = "link " + std::to_string(firstLink + static_cast<std::int64_t>(e));
+      const std::int64_t i = linkNodes[2 * e];
+      const std::int64_t j = linkNodes[2 * e + 1];
+      for (const std::int64_t node : {i, j}) {
+        if (node < 0 || node >= numNodes) {
+          throw InputError::at(origin, 0,
+                               link + " refers to node " + std::to_string(node) +
+                                   ", outside the valid range [0, " + std::to_string(numNodes) +
+                                   ")");
+        }
+      }
+      if (i == j) {
+        throw InputError::at(origin, 0, link + " joins node " + std::to_string(i) + " to itself");
+      }
+      if (!(stiffness[e] >= 0.0 && std::isfinite(stiffness[e]))) {
+        throw InputError::at(origin, 0,
+                             link + " has stiffness " + toText(stiffness[e]) +
+                                 "; stiffness must be non-negative and finite");
+      }
+      if (!(restLength[e] >= 0.0 && std::isfinite(restLength[e]))) {
+        throw InputError::at(origin, 0,
+                             link + " has rest length " + toText(restLength[e]) +
+                                 "; rest lengths must be non-negative and finite");
+      }
     }
-    if (!(stiffness[e] >= 0.0 && std::isfinite(stiffness[e]))) {
-      throw InputError::at(origin, 0,
-                           link + " has stiffness " + toText(stiffness[e]) +
-                               "; stiffness must be non-negative and finite");
-    }
-    if (!(restLength[e] >= 0.0 && std::isfinite(restLength[e]))) {
-      throw InputError::at(origin, 0,
-                           link + " has rest length " + toText(restLength[e]) +
-                               "; rest lengths must be non-negative and finite");
-    }
-  }
+  };
+  return {[&, firstNode] { checkNodeVector(origin, arrays.positions, firstNode, "position"); },
+          [&, firstNode] { checkNodeVector(origin, arrays.velocities, firstNode, "velocity"); },
+          masses, links};
 }
 
 }  // namespace
@@ -175,7 +184,7 @@ void Network::check(const std::string& origin) const {
             "2 per link for " + std::to_string(m) + " links");
   checkSize(origin, "rest lengths", restLength.size(), m, "one per link, as many as stiffnesses");
 
-  checkValues(origin, *this, 0, 0, n);
+  for (const auto& check : valueChecks(origin, *this, 0, 0, n)) check();
   std::int64_t next = 0;
   for (const auto& structure : structures) {
     if (structure.firstNode != next || structure.numNodes <= 0)
@@ -194,9 +203,11 @@ void Network::check(const std::string& origin) const {
 
 void checkBlock(const NetworkBlock& block, const std::string& origin,
                 const Teuchos::Comm<int>& comm) {
-  everyRankOrThrow(comm, [&] {
-    checkValues(origin, block, block.firstNode, block.firstLink, block.whole.numNodes);
-  });
+  // Each check over every rank before the next, so that the error is the one the whole
+  // network's check would raise.
+  for (const auto& check :
+       valueChecks(origin, block, block.firstNode, block.firstLink, block.whole.numNodes))
+    everyRankOrThrow(comm, check);
 }
 
 }  // namespace hooke

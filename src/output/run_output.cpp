@@ -601,6 +601,7 @@ void RunOutput::writeSummary(const RunSummary& s) const {
     json.field("steps", t.steps);
     json.field("newton_iterations", t.newton);
     json.field("linear_iterations", t.linear);
+    if (s.preconditionerBuilds >= 0) json.field("preconditioner_builds", s.preconditionerBuilds);
     json.key("wall_seconds").beginObject();
     json.field("setup", s.setupSeconds).field("assembly", t.assemblySeconds);
     json.field("linear_solve", t.linearSolveSeconds);

@@ -2,6 +2,7 @@
 
 #include "hooke/core/error.hpp"
 #include "hooke/core/interrupt.hpp"
+#include "hooke/solvers/preconditioner_reuse.hpp"
 
 #include <Kokkos_Timer.hpp>
 #include <Teuchos_CommHelpers.hpp>
@@ -308,6 +309,7 @@ void Simulation::writeOutputs(const std::string& status) {
   summary_.status = status;
   summary_.warnings = runWarnings(summary_.totals);
   summary_.effects = problem_->effectCosts();
+  if (reuse_) summary_.preconditionerBuilds = reuse_->builds();
   output_->finalState(state_);
   output_->summary(summary_);
 }

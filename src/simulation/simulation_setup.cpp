@@ -4,6 +4,7 @@
 #include "hooke/core/error.hpp"
 #include "hooke/problem/discretize.hpp"
 #include "hooke/solvers/linear_solver.hpp"
+#include "hooke/solvers/preconditioner_reuse.hpp"
 
 #include <Kokkos_Timer.hpp>
 #include <Teuchos_CommHelpers.hpp>
@@ -95,6 +96,9 @@ Simulation::Simulation(const Scene& scene, Scene* release, Teuchos::RCP<const Co
   checkSymmetry(*problem_, linear, scene.path);
   const std::string& solverFile =
       scene.linearSolverPath.empty() ? scene.path : scene.linearSolverPath;
+  // MueLu's hierarchy is kept from one Newton iteration and one step to the next until the
+  // Krylov solves say it is stale.
+  if (usesMueLu(linear)) reuse_ = Teuchos::rcp(new PreconditionerReuse);
   try {
     Teuchos::RCP<MultiVector> modes;
     if (usesMueLu(linear)) {
@@ -102,7 +106,7 @@ Simulation::Simulation(const Scene& scene, Scene* release, Teuchos::RCP<const Co
       fillOwned(x0, discretization.values.positions);
       modes = rigidBodyModes(x0);
     }
-    problem_->setLinearSolverFactory(buildLinearSolverFactory(linear, *comm, modes));
+    problem_->setLinearSolverFactory(buildLinearSolverFactory(linear, *comm, modes, reuse_));
   } catch (const InputError& e) {
     throw InputError::at(solverFile, 0, e.what());
   } catch (const std::exception& e) {
@@ -138,7 +142,7 @@ Simulation::Simulation(const Scene& scene, Scene* release, Teuchos::RCP<const Co
   errorScale_ = info.lengthScale > 0 ? info.lengthScale : std::max(1.0, info.positionScale);
   try {
     newton_ = std::make_unique<NewtonSolver>(problem_, params.sublist("Nonlinear Solver"), linear,
-                                             info.linkLengthScale);
+                                             info.linkLengthScale, reuse_);
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {

@@ -6,6 +6,7 @@
 #include "hooke/core/error.hpp"
 #include "hooke/solvers/block_gauss_seidel_factory.hpp"
 #include "hooke/solvers/eisenstat_solver.hpp"
+#include "hooke/solvers/preconditioner_reuse.hpp"
 #include "hooke/solvers/reusing_ifpack2_factory.hpp"
 
 #include <Ifpack2_Factory.hpp>
@@ -13,6 +14,7 @@
 #include <Stratimikos_MueLuHelpers.hpp>
 #include <Teuchos_AbstractFactoryStd.hpp>
 #include <Teuchos_CommHelpers.hpp>
+#include <Teuchos_LAPACK.hpp>
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_MultiVector.hpp>
 
@@ -22,12 +24,51 @@ namespace hooke {
 
 namespace {
 
-void registerPreconditioners(Stratimikos::DefaultLinearSolverBuilder& builder) {
+using MueLuFactory =
+    Thyra::MueLuPreconditionerFactory<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>;
+
+/// Stratimikos's MueLu factory, changed in one way: the hierarchy it built is kept for the
+/// Jacobians that follow until `reuse` says it has gone stale (solvers/preconditioner_reuse.hpp).
+class KeptMueLuFactory : public MueLuFactory {
+ public:
+  explicit KeptMueLuFactory(Teuchos::RCP<PreconditionerReuse> reuse) : reuse_(std::move(reuse)) {}
+
+  void initializePrec(const Teuchos::RCP<const Thyra::LinearOpSourceBase<Scalar>>& fwdOpSrc,
+                      Thyra::PreconditionerBase<Scalar>* prec,
+                      const Thyra::ESupportSolveUse use) const override {
+    const auto* held = dynamic_cast<const Thyra::DefaultPreconditioner<Scalar>*>(prec);
+    if (held && !held->getUnspecifiedPrecOp().is_null() && !reuse_->stale()) return;
+    MueLuFactory::initializePrec(fwdOpSrc, prec, use);
+    reuse_->built();
+  }
+
+ private:
+  Teuchos::RCP<PreconditionerReuse> reuse_;
+};
+
+/// Makes the factories the builder asks for, each sharing one PreconditionerReuse.
+class KeptMueLuFactories
+    : public Teuchos::AbstractFactory<Thyra::PreconditionerFactoryBase<Scalar>> {
+ public:
+  explicit KeptMueLuFactories(Teuchos::RCP<PreconditionerReuse> reuse) : reuse_(std::move(reuse)) {}
+  Teuchos::RCP<Thyra::PreconditionerFactoryBase<Scalar>> create() const override {
+    return Teuchos::rcp(new KeptMueLuFactory(reuse_));
+  }
+
+ private:
+  Teuchos::RCP<PreconditionerReuse> reuse_;
+};
+
+void registerPreconditioners(Stratimikos::DefaultLinearSolverBuilder& builder,
+                             const Teuchos::RCP<PreconditionerReuse>& reuse = Teuchos::null) {
   builder.setPreconditioningStrategyFactory(
       Teuchos::abstractFactoryStd<Thyra::PreconditionerFactoryBase<double>,
                                   ReusingIfpack2Factory>(),
       "Ifpack2");
-  Stratimikos::enableMueLu<LocalOrdinal, GlobalOrdinal, NodeType>(builder, "MueLu");
+  if (reuse.is_null())
+    Stratimikos::enableMueLu<LocalOrdinal, GlobalOrdinal, NodeType>(builder, "MueLu");
+  else
+    builder.setPreconditioningStrategyFactory(Teuchos::rcp(new KeptMueLuFactories(reuse)), "MueLu");
   builder.setPreconditioningStrategyFactory(
       Teuchos::abstractFactoryStd<Thyra::PreconditionerFactoryBase<double>,
                                   BlockGaussSeidelFactory>(),
@@ -111,31 +152,50 @@ bool usesMueLu(const Teuchos::ParameterList& params) {
 
 Teuchos::RCP<MultiVector> rigidBodyModes(const MultiVector& positions) {
   const auto& map = positions.getMap();
-  auto modes = Teuchos::rcp(new MultiVector(map, 6));
   const auto x = positions.getLocalViewHost(Tpetra::Access::ReadOnly);
   const size_t nodes = x.extent(0) / 3;
+  // The centroid, then the second moments C = sum d d^T of the offsets d from it.
   double local[4] = {0, 0, 0, static_cast<double>(nodes)}, sum[4];
   for (size_t k = 0; k < nodes; ++k)
     for (int c = 0; c < 3; ++c) local[c] += x(3 * k + c, 0);
   Teuchos::reduceAll(*map->getComm(), Teuchos::REDUCE_SUM, 4, local, sum);
+  const auto offset = [&](size_t k, int c) { return x(3 * k + c, 0) - sum[c] / sum[3]; };
+  double moments[9] = {}, C[9];
+  for (size_t k = 0; k < nodes; ++k)
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) moments[3 * a + b] += offset(k, a) * offset(k, b);
+  Teuchos::reduceAll(*map->getComm(), Teuchos::REDUCE_SUM, 9, moments, C);
+  // Rotations about C's principal axes: about axis i, sum |a_i x d|^2 = tr C - lambda_i, which
+  // is 0 for the axis of a straight chain (and every axis of a single node). Such a mode is
+  // left out: MueLu refuses a near-null space with a zero column, and one that moves the nodes
+  // by 1e-4 of their spread or less (a chain straight but for round-off) is noise to it.
+  double lambda[3], work[9];
+  int info = 0;
+  Teuchos::LAPACK<int, double>().SYEV('V', 'U', 3, C, 3, lambda, work, 9, &info);
+  const double trace = lambda[0] + lambda[1] + lambda[2];
+  std::vector<int> axes;
+  for (int i = 0; i < 3; ++i)
+    if (info == 0 && trace - lambda[i] > 1e-8 * trace) axes.push_back(i);
+  auto modes = Teuchos::rcp(new MultiVector(map, 3 + axes.size()));
   const auto m = modes->getLocalViewHost(Tpetra::Access::OverwriteAll);
   for (size_t k = 0; k < nodes; ++k) {
-    double d[3];
-    for (int c = 0; c < 3; ++c) d[c] = x(3 * k + c, 0) - sum[c] / sum[3];
+    const double d[3] = {offset(k, 0), offset(k, 1), offset(k, 2)};
     for (int c = 0; c < 3; ++c)
-      for (int j = 0; j < 6; ++j) m(3 * k + c, j) = 0;
-    for (int c = 0; c < 3; ++c) m(3 * k + c, c) = 1;  // translations
-    // rotation about axis a: e_a x d
-    m(3 * k + 1, 3) = -d[2], m(3 * k + 2, 3) = d[1];
-    m(3 * k + 0, 4) = d[2], m(3 * k + 2, 4) = -d[0];
-    m(3 * k + 0, 5) = -d[1], m(3 * k + 1, 5) = d[0];
+      for (size_t j = 0; j < m.extent(1); ++j) m(3 * k + c, j) = c == static_cast<int>(j);
+    for (size_t r = 0; r < axes.size(); ++r) {  // a x d, a the axis (column axes[r] of C)
+      const double* a = C + 3 * axes[r];
+      m(3 * k + 0, 3 + r) = a[1] * d[2] - a[2] * d[1];
+      m(3 * k + 1, 3 + r) = a[2] * d[0] - a[0] * d[2];
+      m(3 * k + 2, 3 + r) = a[0] * d[1] - a[1] * d[0];
+    }
   }
   return modes;
 }
 
 Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> buildLinearSolverFactory(
     const Teuchos::ParameterList& params, const Teuchos::Comm<int>& comm,
-    const Teuchos::RCP<MultiVector>& nearNullSpace) {
+    const Teuchos::RCP<MultiVector>& nearNullSpace,
+    const Teuchos::RCP<PreconditionerReuse>& reuse) {
   const bool distributed = comm.getSize() > 1;
   if (distributed && solverType(params) == "Amesos2")
     throw InputError(
@@ -173,7 +233,7 @@ Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> buildLinearSolverFacto
                        "SCHWARZ, ... as Ifpack2's documentation lists them)");
   }
   Stratimikos::DefaultLinearSolverBuilder builder;
-  registerPreconditioners(builder);
+  registerPreconditioners(builder, reuse);
   auto list = Teuchos::rcp(new Teuchos::ParameterList(params));
   if (nearNullSpace && usesMueLu(params)) {
     auto& muelu = list->sublist("Preconditioner Types").sublist("MueLu");

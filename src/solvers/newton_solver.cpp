@@ -81,8 +81,8 @@ Teuchos::RCP<Teuchos::ParameterList> noxParameters(const Teuchos::ParameterList&
                                                    double linearTolerance, StepProblem& problem,
                                                    const Teuchos::RCP<NewtonCounters>& counters,
                                                    const Teuchos::RCP<CrsMatrix>& jacobian,
-                                                   const IndefiniteSolver& indefinite,
-                                                   bool krylov) {
+                                                   const IndefiniteSolver& indefinite, bool krylov,
+                                                   const Teuchos::RCP<PreconditionerReuse>& reuse) {
   auto nox = Teuchos::rcp(new Teuchos::ParameterList(params.sublist("NOX")));
   setIfAbsent(*nox, "Nonlinear Solver", "Line Search Based");
   auto& direction = nox->sublist("Direction");
@@ -96,7 +96,7 @@ Teuchos::RCP<Teuchos::ParameterList> noxParameters(const Teuchos::ParameterList&
     direction.set<Teuchos::RCP<NOX::Direction::UserDefinedFactory>>(
         "User Defined Direction Factory",
         Teuchos::rcp(new TangentPolicyFactory(problem, tangentPolicy(params), forcing, counters,
-                                              jacobian, indefinite)));
+                                              jacobian, indefinite, reuse)));
   }
   auto& lineSearch = nox->sublist("Line Search");
   if (!lineSearch.isParameter("Method")) {
@@ -257,7 +257,8 @@ Teuchos::RCP<const Teuchos::ParameterList> validNonlinearSolverParameters() {
 }
 
 NewtonSolver::NewtonSolver(Teuchos::RCP<StepProblem> problem, const Teuchos::ParameterList& params,
-                           const Teuchos::ParameterList& linearSolver, double linkLength)
+                           const Teuchos::ParameterList& linearSolver, double linkLength,
+                           const Teuchos::RCP<PreconditionerReuse>& reuse)
     : problem_(std::move(problem)),
       counters_(Teuchos::rcp(new NewtonCounters)),
       W_(problem_->create_W_op()),
@@ -265,7 +266,7 @@ NewtonSolver::NewtonSolver(Teuchos::RCP<StepProblem> problem, const Teuchos::Par
       noxParams_(noxParameters(params, requestedLinearTolerance(linearSolver, 1e-10), *problem_,
                                counters_, jacobian_,
                                indefiniteSolver(params, linearSolver, *problem_->dofMap()),
-                               usesKrylovSolver(linearSolver))),
+                               usesKrylovSolver(linearSolver), reuse)),
       guess_(Teuchos::rcp(new Vector(problem_->dofMap()))),
       current_(Teuchos::rcp(new NewtonReport)) {
   noxGuess_ =

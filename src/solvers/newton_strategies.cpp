@@ -1,7 +1,10 @@
 #include "hooke/solvers/newton_strategies.hpp"
 
+#include "hooke/solvers/preconditioner_reuse.hpp"
+
 #include "hooke/core/collective.hpp"
 #include "hooke/solvers/convergence_tests.hpp"
+#include "hooke/solvers/preconditioner_reuse.hpp"
 
 #include <NOX_Abstract_Group.H>
 #include <NOX_Abstract_Vector.H>
@@ -55,13 +58,11 @@ double ForcingTerm::next(double previous, double before, double now) const {
   return std::clamp(eta, tolerance, std::max(kEtaMax, tolerance));
 }
 
-TangentPolicyDirection::TangentPolicyDirection(StepProblem& problem, TangentPolicy policy,
-                                               ForcingTerm forcing,
-                                               Teuchos::RCP<NewtonCounters> counters,
-                                               Teuchos::RCP<CrsMatrix> jacobian,
-                                               IndefiniteSolver indefinite,
-                                               const Teuchos::RCP<NOX::GlobalData>& globalData,
-                                               Teuchos::ParameterList& params)
+TangentPolicyDirection::TangentPolicyDirection(
+    StepProblem& problem, TangentPolicy policy, ForcingTerm forcing,
+    Teuchos::RCP<NewtonCounters> counters, Teuchos::RCP<CrsMatrix> jacobian,
+    IndefiniteSolver indefinite, Teuchos::RCP<PreconditionerReuse> reuse,
+    const Teuchos::RCP<NOX::GlobalData>& globalData, Teuchos::ParameterList& params)
     : problem_(problem),
       policy_(policy),
       forcing_(forcing),
@@ -69,6 +70,7 @@ TangentPolicyDirection::TangentPolicyDirection(StepProblem& problem, TangentPoli
       jacobian_(std::move(jacobian)),
       indefiniteFactory_(std::move(indefinite.factory)),
       indefiniteDirect_(indefinite.direct),
+      reuse_(std::move(reuse)),
       scratch_(Teuchos::rcp(new Vector(problem.dofMap()))),
       correction_(Teuchos::rcp(new Vector(problem.dofMap()))),
       globalData_(globalData),
@@ -92,6 +94,12 @@ std::string TangentPolicyDirection::solve(NOX::Abstract::Vector& dir, NOX::Abstr
   counters_->linearSolveConverged = false;
   capped_ = false;
   bool capped = false;
+  // A Krylov solve that breaks down or gives no usable direction may owe it to a kept
+  // preconditioner (one built from an indefinite J is not positive definite): built anew next.
+  const auto failed = [&](std::string why) {
+    if (reuse_ && !indefinite) reuse_->solved(0, 1.0, false);
+    return why;
+  };
   try {
     if (grp.computeF() != NOX::Abstract::Group::Ok) return "residual evaluation failed";
     if (grp.computeJacobian() != NOX::Abstract::Group::Ok) return "matrix assembly failed";
@@ -100,32 +108,37 @@ std::string TangentPolicyDirection::solve(NOX::Abstract::Vector& dir, NOX::Abstr
                    : grp.computeNewton(params_->sublist("Newton").sublist("Linear Solver"));
     if (!indefinite) {
       dir = grp.getNewton();
-      grp.logLastLinearSolveStats(*globalData_->getNonConstSolverStatistics());
+      auto& statistics = *globalData_->getNonConstSolverStatistics();
+      grp.logLastLinearSolveStats(statistics);
+      if (reuse_)
+        reuse_->solved(statistics.linearSolve.lastLinearSolve_NumIterations,
+                       statistics.linearSolve.lastLinearSolve_AchievedTolerance,
+                       status == NOX::Abstract::Group::Ok);
     }
     if (status == NOX::Abstract::Group::NotConverged)
       capped = true;
     else if (status != NOX::Abstract::Group::Ok)
-      return "the linear solve failed";
+      return failed("the linear solve failed");
   } catch (const RankError&) {
     throw;  // a defect on another rank (a direct solve runs on rank 0): not a breakdown
   } catch (const std::runtime_error& e) {
     // Belos's breakdowns reach here as Thyra::CatastrophicSolveFailure, Ifpack2's as
     // std::runtime_error; a logic error or bad_alloc is a defect and goes on up.
-    return std::string("the linear solve broke down: ") + e.what();
+    return failed(std::string("the linear solve broke down: ") + e.what());
   }
   correctTranslations(dir, grp);
   const double slope = dir.innerProduct(grp.getF());
-  if (!std::isfinite(slope)) return "the Newton direction is not finite";
+  if (!std::isfinite(slope)) return failed("the Newton direction is not finite");
   // With an incremental potential, a Newton step must go downhill: r . d < 0.
   if (problem_.conservative() && slope > 0)
-    return std::string(capped ? "the capped Krylov solve's" : "the Newton") +
-           " direction does not descend the incremental potential";
+    return failed(std::string(capped ? "the capped Krylov solve's" : "the Newton") +
+                  " direction does not descend the incremental potential");
   if (capped) {
     // Without a potential, a capped direction must at least reduce the linearised residual.
     if (!problem_.conservative()) {
       const auto& stats = globalData_->getSolverStatistics()->linearSolve;
       if (!(stats.lastLinearSolve_AchievedTolerance < 1))
-        return "the Krylov solve stopped at its cap without reducing the residual";
+        return failed("the Krylov solve stopped at its cap without reducing the residual");
     }
     capped_ = true;
   }
@@ -406,7 +419,7 @@ bool EnergyLineSearch::search(NOX::Abstract::Group& grp, double& step,
 Teuchos::RCP<NOX::Direction::Generic> TangentPolicyFactory::buildDirection(
     const Teuchos::RCP<NOX::GlobalData>& globalData, Teuchos::ParameterList& params) const {
   return Teuchos::rcp(new TangentPolicyDirection(problem_, policy_, forcing_, counters_, jacobian_,
-                                                 indefinite_, globalData, params));
+                                                 indefinite_, reuse_, globalData, params));
 }
 
 Teuchos::RCP<NOX::LineSearch::Generic> EnergyLineSearchFactory::buildLineSearch(

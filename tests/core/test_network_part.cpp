@@ -14,6 +14,8 @@
 #include <Teuchos_DefaultComm.hpp>
 
 #include <array>
+#include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
 
@@ -152,6 +154,39 @@ TEST(NetworkPart, AnExchangePastMpisCountsIsRefusedOnEveryRank) {
   const auto got = allToAll(*comm, std::vector<double>(comm->getSize(), comm->getRank()), counts);
   ASSERT_EQ(got.size(), static_cast<size_t>(comm->getSize()));
   for (int p = 0; p < comm->getSize(); ++p) EXPECT_EQ(got[p], p);
+}
+
+/// The error of bad values in the blocks is the whole network's, whichever ranks hold them: a
+/// bad link in the first block and a bad node in the last are reported as the node, every
+/// position before every velocity, mass and link, as Network::check reports them.
+TEST(NetworkPart, BadBlocksAreReportedAsTheWholeWouldBe) {
+  const auto comm = Teuchos::DefaultComm<int>::getComm();
+  const auto expectError = [&](const Network& net) {
+    std::string whole, blocks;
+    try {
+      net.check("net");
+    } catch (const InputError& e) {
+      whole = e.what();
+    }
+    try {
+      checkBlock(blocksOf(net, *comm), "net", *comm);
+    } catch (const InputError& e) {
+      blocks = e.what();
+    }
+    EXPECT_FALSE(whole.empty());
+    EXPECT_EQ(blocks, whole);
+  };
+  Network net = randomNetwork();
+  net.structures.clear();
+  net.restLength[0] = std::numeric_limits<double>::infinity();
+  net.positions[3 * 39 + 1] = std::nan("");
+  expectError(net);
+  net.positions[3 * 39 + 1] = 0;
+  net.masses[38] = -1;
+  net.velocities[5] = std::numeric_limits<double>::infinity();
+  expectError(net);
+  net.velocities[5] = 0;
+  expectError(net);
 }
 
 /// describe() from the blocks and from the whole agree in every bit.

@@ -1,4 +1,5 @@
 <!-- CG preconditioned by MueLu smoothed aggregation (3 dofs a node, Chebyshev smoother). The coarse solve is a relaxation, not KLU2: Amesos2 is wrong on more than one rank in Trilinos 13.2.
+     Hooke keeps the hierarchy across Newton iterations and time steps, and builds it anew only when CG's iterations per decade of residual reduction pass twice those of its first solve, or CG fails with it (summary.json's totals: preconditioner_builds).
      Use: give xml-params/linear-solver/cg-muelu.xml to the linear-solver option of hooke -->
 <ParameterList name="Linear Solver">
   <Parameter name="Linear Solver Type" type="string" value="Belos"/>

@@ -83,6 +83,9 @@ struct RunSummary {
   double setupSeconds = 0;
   /// An explicit method's largest stable step, estimated at the initial state; 0: implicit
   double stabilityLimit = 0;
+  /// The MueLu hierarchies built, each kept for the Jacobians after it until the Krylov solves
+  /// found it stale (solvers/preconditioner_reuse.hpp); -1: no preconditioner is kept.
+  int preconditionerBuilds = -1;
   Invariants initial;
   /// The step a restart continued from (-1: none); `steps` in the summary then holds the whole
   /// history, `totals` the steps of this process.

@@ -90,6 +90,7 @@ class Simulation {
   std::unique_ptr<Integrator> integrator_;
   std::unique_ptr<StepController> controller_;  ///< null: fixed steps
   std::unique_ptr<NewtonSolver> newton_;
+  Teuchos::RCP<PreconditionerReuse> reuse_;  ///< null: the preconditioner is built every solve
   std::unique_ptr<RunOutput> output_;
   State state_;
   Teuchos::RCP<Vector> predictor_, origin_, iterate_, force_, error_;

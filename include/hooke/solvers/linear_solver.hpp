@@ -14,6 +14,8 @@
 
 namespace hooke {
 
+class PreconditionerReuse;
+
 /// Hooke's default: Belos Pseudo Block CG, relative tolerance 1e-10, preconditioned by one
 /// symmetric block Gauss-Seidel sweep of Hooke's own (solvers/block_gauss_seidel.hpp: cheap,
 /// symmetric, and strong on the mass-dominated matrices of implicit mass-spring steps),
@@ -23,19 +25,22 @@ Teuchos::RCP<Teuchos::ParameterList> defaultLinearSolverParameters();
 /// Everything Stratimikos (with Ifpack2 and MueLu) accepts, with its documentation.
 Teuchos::RCP<const Teuchos::ParameterList> validLinearSolverParameters();
 
-/// The six rigid-body modes (three translations, three rotations about the centroid) of nodes
-/// at `positions`: the near-null space of a free network's stiffness, which smoothed
-/// aggregation needs to build coarse spaces that can move and turn.
+/// The rigid-body modes of nodes at `positions`: three translations, and the rotations about
+/// the centroid's principal axes that move them (two for a straight chain, none for one node):
+/// the near-null space of a free network's stiffness, which smoothed aggregation needs to build
+/// coarse spaces that can move and turn.
 Teuchos::RCP<MultiVector> rigidBodyModes(const MultiVector& positions);
 
 /// Builds the solver factory (Belos CG with Block Gauss-Seidel wrapped in EisenstatSolveFactory
 /// unless its `Eisenstat Trick` is false); throws InputError for settings Trilinos 13.2 gets wrong
 /// on more than one rank (Amesos2 direct solves, MueLu with a KLU2 coarse solve). A MueLu
 /// preconditioner is given `nearNullSpace` (when not null) as its "Nullspace" unless the list
-/// names one.
+/// names one, and keeps its hierarchy for later Jacobians as `reuse` says (when not null: the
+/// Newton solver reports its solves to the same object; else it is built at every solve).
 Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> buildLinearSolverFactory(
     const Teuchos::ParameterList& params, const Teuchos::Comm<int>& comm,
-    const Teuchos::RCP<MultiVector>& nearNullSpace = Teuchos::null);
+    const Teuchos::RCP<MultiVector>& nearNullSpace = Teuchos::null,
+    const Teuchos::RCP<PreconditionerReuse>& reuse = Teuchos::null);
 
 /// The solver for a Newton matrix on which the list's Krylov solve failed (CG breaks down where
 /// compressed springs make J indefinite): Amesos2 KLU2 when `direct` (exact; for one rank:

@@ -23,6 +23,8 @@ class Vector;
 
 namespace hooke {
 
+class PreconditionerReuse;
+
 struct NewtonCounters;
 class TrustRegionSolver;
 enum class TangentPolicy;
@@ -34,9 +36,11 @@ class NewtonSolver {
  public:
   /// `params` is the validated `Nonlinear Solver` sublist, `linearSolver` the `Linear Solver`
   /// one; `linkLength` (Network::linkLengthScale) is the length the `Update Tolerance` measures
-  /// a node near the origin against.
+  /// a node near the origin against; `reuse` (may be null) is told of every Krylov solve, for
+  /// the preconditioner the linear solver keeps (buildLinearSolverFactory).
   NewtonSolver(Teuchos::RCP<StepProblem> problem, const Teuchos::ParameterList& params,
-               const Teuchos::ParameterList& linearSolver, double linkLength);
+               const Teuchos::ParameterList& linearSolver, double linkLength,
+               const Teuchos::RCP<PreconditionerReuse>& reuse = Teuchos::null);
   ~NewtonSolver();
 
   /// Solves from the guess in x; on return x holds the last iterate (the root when converged).

@@ -53,6 +53,8 @@
 
 namespace hooke {
 
+class PreconditionerReuse;
+
 enum class TangentPolicy { Exact, Projected, OnDemand };
 
 using LinearSolverFactory = Thyra::LinearOpWithSolveFactoryBase<double>;
@@ -104,9 +106,10 @@ struct NewtonCounters {
 class TangentPolicyDirection : public NOX::Direction::Generic {
  public:
   /// `indefinite` solves J when the Krylov solve on it failed.
+  /// `reuse` (may be null) is told of every Krylov solve, for the preconditioner it keeps.
   TangentPolicyDirection(StepProblem& problem, TangentPolicy policy, ForcingTerm forcing,
                          Teuchos::RCP<NewtonCounters> counters, Teuchos::RCP<CrsMatrix> jacobian,
-                         IndefiniteSolver indefinite,
+                         IndefiniteSolver indefinite, Teuchos::RCP<PreconditionerReuse> reuse,
                          const Teuchos::RCP<NOX::GlobalData>& globalData,
                          Teuchos::ParameterList& params);
   bool reset(const Teuchos::RCP<NOX::GlobalData>& gd, Teuchos::ParameterList& params) override;
@@ -135,6 +138,7 @@ class TangentPolicyDirection : public NOX::Direction::Generic {
   Teuchos::RCP<CrsMatrix> jacobian_;  ///< the matrix the group solves with
   Teuchos::RCP<const LinearSolverFactory> indefiniteFactory_;
   bool indefiniteDirect_;
+  Teuchos::RCP<PreconditionerReuse> reuse_;
   Teuchos::RCP<const Thyra::LinearOpBase<double>> indefiniteOp_;         ///< jacobian_, for Thyra
   Teuchos::RCP<Thyra::LinearOpWithSolveBase<double>> indefiniteSolver_;  ///< GMRES
   std::unique_ptr<RootDirectSolver> direct_;  ///< KLU2, when indefiniteDirect_
@@ -178,13 +182,14 @@ class TangentPolicyFactory : public NOX::Direction::UserDefinedFactory {
  public:
   TangentPolicyFactory(StepProblem& problem, TangentPolicy policy, ForcingTerm forcing,
                        Teuchos::RCP<NewtonCounters> counters, Teuchos::RCP<CrsMatrix> jacobian,
-                       IndefiniteSolver indefinite)
+                       IndefiniteSolver indefinite, Teuchos::RCP<PreconditionerReuse> reuse)
       : problem_(problem),
         policy_(policy),
         forcing_(forcing),
         counters_(std::move(counters)),
         jacobian_(std::move(jacobian)),
-        indefinite_(std::move(indefinite)) {}
+        indefinite_(std::move(indefinite)),
+        reuse_(std::move(reuse)) {}
   Teuchos::RCP<NOX::Direction::Generic> buildDirection(
       const Teuchos::RCP<NOX::GlobalData>& gd, Teuchos::ParameterList& params) const override;
 
@@ -195,6 +200,7 @@ class TangentPolicyFactory : public NOX::Direction::UserDefinedFactory {
   Teuchos::RCP<NewtonCounters> counters_;
   Teuchos::RCP<CrsMatrix> jacobian_;
   IndefiniteSolver indefinite_;
+  Teuchos::RCP<PreconditionerReuse> reuse_;
 };
 
 class EnergyLineSearchFactory : public NOX::LineSearch::UserDefinedFactory {
