@@ -9,7 +9,7 @@
 #include <array>
 #include <memory>
 #include <numeric>
-#include <tuple>
+#include <utility>
 
 namespace hooke::io {
 
@@ -66,6 +66,40 @@ std::vector<T> bucket(const std::vector<T>& values, int width, int ranks, Dest&&
   return out;
 }
 
+/// (i, j, record, line) a spring, as the holders of their lower nodes get them.
+constexpr int kAsk = 4;
+/// Of a repeated spring: its record, i, j, its line, and the line of its pair's first spring.
+constexpr int kRepeat = 5;
+using Repeat = std::array<std::int64_t, kRepeat>;
+
+/// The repeats among the springs `held`: of each node pair, every spring but the first by
+/// record (IBAMR keeps the first); by record.
+std::vector<Repeat> repeatsAmong(const std::vector<std::int64_t>& held) {
+  const std::size_t numHeld = held.size() / kAsk;
+  const auto pairOf = [&](std::size_t a) {
+    const std::int64_t i = held[kAsk * a], j = held[kAsk * a + 1];
+    return std::make_pair(std::min(i, j), std::max(i, j));
+  };
+  std::vector<std::size_t> order(numHeld);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return std::make_pair(pairOf(a), held[kAsk * a + 2]) <
+           std::make_pair(pairOf(b), held[kAsk * b + 2]);
+  });
+  std::vector<Repeat> repeats;
+  for (std::size_t s = 1, first = 0; s < numHeld; ++s) {
+    const std::size_t a = order[s], f = order[first];
+    if (pairOf(a) != pairOf(f)) {
+      first = s;
+      continue;
+    }
+    repeats.push_back({held[kAsk * a + 2], held[kAsk * a], held[kAsk * a + 1], held[kAsk * a + 3],
+                       held[kAsk * f + 3]});
+  }
+  std::sort(repeats.begin(), repeats.end());
+  return repeats;
+}
+
 }  // namespace
 
 NetworkBlock readVertexBlock(const std::string& path, const Teuchos::Comm<int>& comm,
@@ -96,8 +130,7 @@ void readSpringBlock(const std::string& path, NetworkBlock& block, const Teuchos
   std::vector<char> keep(numRecords);
   for (std::int64_t r = 0; r < numRecords; ++r) keep[r] = field(r, 0) != field(r, 1);
 
-  // Each spring between two nodes goes to the holder of its lower node as (i, j, record, line).
-  constexpr int kAsk = 4;
+  // Each spring between two nodes goes to the holder of its lower node.
   std::vector<std::int64_t> asks;
   asks.reserve(kAsk * numRecords);
   for (std::int64_t r = 0; r < numRecords; ++r)
@@ -110,29 +143,7 @@ void readSpringBlock(const std::string& path, NetworkBlock& block, const Teuchos
   std::vector<std::int64_t>().swap(asks);
   const auto held = allToAll(comm, std::move(grouped), counts);
 
-  // The holder keeps the first spring of each pair, by record; the others are repeats.
-  const std::size_t numHeld = held.size() / kAsk;
-  const auto pairOf = [&](std::size_t a) {
-    const std::int64_t i = held[kAsk * a], j = held[kAsk * a + 1];
-    return std::make_tuple(std::min(i, j), std::max(i, j), held[kAsk * a + 2]);
-  };
-  std::vector<std::size_t> order(numHeld);
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(),
-            [&](std::size_t a, std::size_t b) { return pairOf(a) < pairOf(b); });
-  constexpr int kRepeat = 5;  // record, i, j, line, the line of the pair's first spring
-  std::vector<std::array<std::int64_t, kRepeat>> repeats;
-  for (std::size_t s = 1, first = 0; s < numHeld; ++s) {
-    const std::size_t a = order[s], f = order[first];
-    if (std::get<0>(pairOf(a)) != std::get<0>(pairOf(f)) ||
-        std::get<1>(pairOf(a)) != std::get<1>(pairOf(f))) {
-      first = s;
-      continue;
-    }
-    repeats.push_back({held[kAsk * a + 2], held[kAsk * a], held[kAsk * a + 1], held[kAsk * a + 3],
-                       held[kAsk * f + 3]});
-  }
-  std::sort(repeats.begin(), repeats.end());
+  auto repeats = repeatsAmong(held);
 
   // The first few repeats of each holder to rank 0, for its warnings; every repeat back to the
   // holder of its record, which leaves it out.
@@ -150,7 +161,7 @@ void readSpringBlock(const std::string& path, NetworkBlock& block, const Teuchos
   long long numRepeats = 0;
   Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, static_cast<long long>(repeats.size()),
                      Teuchos::outArg(numRepeats));
-  std::vector<std::array<std::int64_t, kRepeat>>().swap(repeats);
+  std::vector<Repeat>().swap(repeats);
   for (const std::int64_t record : allToAll(comm, std::move(dropped), counts))
     keep[record - firstRecord] = 0;
 
