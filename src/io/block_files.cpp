@@ -100,6 +100,16 @@ std::vector<Repeat> repeatsAmong(const std::vector<std::int64_t>& held) {
   return repeats;
 }
 
+/// Collective: this rank's block of a file of one record, `kind`, a node.
+std::vector<double> readNodeRecords(const std::string& path, Reader::Kind kind,
+                                    std::int64_t numNodes, const Teuchos::Comm<int>& comm) {
+  std::unique_ptr<Reader> reader;
+  openOnRoot(reader, path, kind, numNodes, comm, nullptr);
+  auto values = scatterRecords(reader.get(), numNodes, kind == Reader::Kind::Masses ? 1 : 3, comm);
+  onRootOrThrow(comm, [&] { reader->finish(); });
+  return values;
+}
+
 }  // namespace
 
 NetworkBlock readVertexBlock(const std::string& path, const Teuchos::Comm<int>& comm,
@@ -111,6 +121,15 @@ NetworkBlock readVertexBlock(const std::string& path, const Teuchos::Comm<int>& 
   block.positions = scatterRecords(reader.get(), block.whole.numNodes, 3, comm);
   onRootOrThrow(comm, [&] { reader->finish(); });
   return block;
+}
+
+void readMassBlock(const std::string& path, NetworkBlock& block, const Teuchos::Comm<int>& comm) {
+  block.masses = readNodeRecords(path, Reader::Kind::Masses, block.whole.numNodes, comm);
+}
+
+void readVelocityBlock(const std::string& path, NetworkBlock& block,
+                       const Teuchos::Comm<int>& comm) {
+  block.velocities = readNodeRecords(path, Reader::Kind::Velocities, block.whole.numNodes, comm);
 }
 
 void readSpringBlock(const std::string& path, NetworkBlock& block, const Teuchos::Comm<int>& comm,

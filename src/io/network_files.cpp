@@ -346,6 +346,33 @@ SpringLine parseSpring(LineTokenizer& lines, std::int64_t spring, std::int64_t n
   return s;
 }
 
+/// The count line of Hooke's mass file: one mass a node.
+void requireOneMassPer(const LineTokenizer& lines, std::int64_t count, std::int64_t numNodes) {
+  requireOnePer(lines, count, numNodes, kMass, kNode,
+                " (one mass a node; IBAMR's .mass, 'i mass kappa', is Scene/Massive Points File)");
+}
+
+/// The current line as one node's mass.
+double parseMass(const LineTokenizer& lines) {
+  if (lines.size() == 3)
+    lines.fail(
+        "a mass line must hold exactly 1 value, not 3: is this IBAMR's .mass ('i mass "
+        "kappa')? Give it as Scene/Massive Points File",
+        lines.data());
+  lines.requireValues(1, 1, "a mass line must hold exactly 1 value");
+  const double mass = lines.real(0, "mass");
+  if (mass <= 0.0) lines.fail("mass is not positive", lines.token(0));
+  return mass;
+}
+
+/// The current line as one node's velocity: vx vy vz to `v`.
+void parseVelocity(const LineTokenizer& lines, double* v) {
+  lines.requireValues(3, 3, "a velocity line must hold exactly 3 values (vx vy vz)");
+  v[0] = lines.real(0, "x velocity");
+  v[1] = lines.real(1, "y velocity");
+  v[2] = lines.real(2, "z velocity");
+}
+
 constexpr const char* kRepeatedSpring = "a repeated spring";
 
 std::string repeatedSpringMessage(std::int64_t spring, std::int64_t i, std::int64_t j,
@@ -419,7 +446,19 @@ struct RecordReader::Impl {
   LineTokenizer lines;
   Kind kind;
   std::int64_t numNodes, count = 0, next = 0;
-  const Noun& noun() const { return kind == Kind::Vertices ? kVertex : kSpring; }
+  /// Of each Kind, in its order: its records' noun, their values, and what may follow them
+  /// (IBAMR's files end where their count says; Hooke's own must hold exactly their records).
+  struct Rules {
+    Noun noun;
+    int width;
+    Trailing trailing;
+  };
+  static constexpr Rules kRules[] = {{kVertex, 3, Trailing::Ignored},
+                                     {kSpring, 5, Trailing::Ignored},
+                                     {kMass, 1, Trailing::Rejected},
+                                     {kVelocity, 3, Trailing::Rejected}};
+  const Rules& rules() const { return kRules[static_cast<int>(kind)]; }
+  const Noun& noun() const { return rules().noun; }
 };
 
 RecordReader::RecordReader(const std::string& path, Kind kind, std::int64_t numNodes,
@@ -428,6 +467,8 @@ RecordReader::RecordReader(const std::string& path, Kind kind, std::int64_t numN
   auto& lines = impl_->lines;
   lines.setSink(warnings);
   impl_->count = readCount(lines, impl_->noun());
+  if (kind == Kind::Masses) requireOneMassPer(lines, impl_->count, numNodes);
+  if (kind == Kind::Velocities) requireOnePer(lines, impl_->count, numNodes, kVelocity, kNode);
   // A count the rest of the file cannot hold would have every rank make room for records that
   // are not there: the records are read here instead, to the error that says where they end.
   if (static_cast<std::int64_t>(lines.reservation(impl_->count)) < impl_->count) {
@@ -440,29 +481,39 @@ RecordReader::~RecordReader() = default;
 
 std::int64_t RecordReader::count() const { return impl_->count; }
 
-int RecordReader::width() const { return impl_->kind == Kind::Vertices ? 3 : 5; }
+int RecordReader::width() const { return impl_->rules().width; }
 
 void RecordReader::read(std::int64_t n, double* values) {
   auto& m = *impl_;
   for (std::int64_t r = 0; r < n; ++r, ++m.next, values += width()) {
     nextRecord(m.lines, m.next, m.count, m.noun());
-    if (m.kind == Kind::Vertices) {
-      parseVertex(m.lines, values);
-      continue;
+    switch (m.kind) {
+      case Kind::Vertices:
+        parseVertex(m.lines, values);
+        break;
+      case Kind::Masses:
+        values[0] = parseMass(m.lines);
+        break;
+      case Kind::Velocities:
+        parseVelocity(m.lines, values);
+        break;
+      case Kind::Springs: {
+        const SpringLine s = parseSpring(m.lines, m.next, m.numNodes);
+        // Indices and line numbers below 2^53 are exact as doubles.
+        values[0] = static_cast<double>(s.i);
+        values[1] = static_cast<double>(s.j);
+        values[2] = s.stiffness;
+        values[3] = s.restLength;
+        values[4] = static_cast<double>(m.lines.lineNumber());
+        break;
+      }
     }
-    const SpringLine s = parseSpring(m.lines, m.next, m.numNodes);
-    // Indices and line numbers below 2^53 are exact as doubles.
-    values[0] = static_cast<double>(s.i);
-    values[1] = static_cast<double>(s.j);
-    values[2] = s.stiffness;
-    values[3] = s.restLength;
-    values[4] = static_cast<double>(m.lines.lineNumber());
   }
 }
 
 void RecordReader::finish(const std::vector<RepeatedSpring>& first, std::int64_t repeats) {
   auto& m = *impl_;
-  readTrailing(m.lines, m.count, m.noun(), Trailing::Ignored);
+  readTrailing(m.lines, m.count, m.noun(), m.rules().trailing);
   std::vector<std::pair<long, std::string>> notes;
   for (const auto& r : first)
     notes.emplace_back(r.line, repeatedSpringMessage(r.spring, r.i, r.j, r.firstLine));
@@ -473,23 +524,11 @@ void RecordReader::finish(const std::vector<RepeatedSpring>& first, std::int64_t
 std::vector<double> readMasses(std::istream& in, const std::string& name, std::int64_t numNodes) {
   LineTokenizer lines(in, name);
   const std::int64_t count = readCount(lines, kMass);
-  requireOnePer(lines, count, numNodes, kMass, kNode,
-                " (one mass a node; IBAMR's .mass, 'i mass kappa', is Scene/Massive Points File)");
+  requireOneMassPer(lines, count, numNodes);
   std::vector<double> masses;
   masses.reserve(lines.reservation(count));
-  readRecords(lines, count, kMass, Trailing::Rejected, [&](std::int64_t) {
-    if (lines.size() == 3)
-      lines.fail(
-          "a mass line must hold exactly 1 value, not 3: is this IBAMR's .mass ('i mass "
-          "kappa')? Give it as Scene/Massive Points File",
-          lines.data());
-    lines.requireValues(1, 1, "a mass line must hold exactly 1 value");
-    const double mass = lines.real(0, "mass");
-    if (mass <= 0.0) {
-      lines.fail("mass is not positive", lines.token(0));
-    }
-    masses.push_back(mass);
-  });
+  readRecords(lines, count, kMass, Trailing::Rejected,
+              [&](std::int64_t) { masses.push_back(parseMass(lines)); });
   return masses;
 }
 
@@ -506,10 +545,9 @@ std::vector<double> readVelocities(std::istream& in, const std::string& name,
   std::vector<double> velocities;
   velocities.reserve(3 * lines.reservation(count));
   readRecords(lines, count, kVelocity, Trailing::Rejected, [&](std::int64_t) {
-    lines.requireValues(3, 3, "a velocity line must hold exactly 3 values (vx vy vz)");
-    velocities.push_back(lines.real(0, "x velocity"));
-    velocities.push_back(lines.real(1, "y velocity"));
-    velocities.push_back(lines.real(2, "z velocity"));
+    double v[3];
+    parseVelocity(lines, v);
+    velocities.insert(velocities.end(), v, v + 3);
   });
   return velocities;
 }

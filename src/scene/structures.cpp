@@ -418,8 +418,7 @@ void noteUnreadStructureFiles(const ParameterList& scene, const std::string& dir
 bool readsInBlocks(const ParameterList& scene) {
   if (scene.isSublist("Structures")) return false;
   // What needs the whole network, or makes the scene an error, is rank 0's to read.
-  for (const char* key :
-       {"Cross Spring File", "Mesh File", "Massive Points File", "Mass File", "Velocity File"})
+  for (const char* key : {"Cross Spring File", "Mesh File", "Massive Points File"})
     if (!scene.get<std::string>(key).empty()) return false;
   if (scene.get<double>("Uniform Boundary Mass") >= 0) return false;
   if (scene.isSublist("Generator"))
@@ -458,8 +457,14 @@ NetworkBlock readBlock(const ParameterList& scene, const std::string& directory,
     block = readFileBlock(source, directory, comm, warnings);
   }
   applyStructureKeys(scene, source, block);
-  block.masses.assign(block.positions.size() / 3, scene.get<double>("Node Mass"));
-  block.velocities.assign(block.positions.size(), 0.0);
+  if (const auto massFile = file(scene, "Mass File", directory); !massFile.empty())
+    io::readMassBlock(massFile, block, comm);
+  else
+    block.masses.assign(block.positions.size() / 3, scene.get<double>("Node Mass"));
+  if (const auto velocityFile = file(scene, "Velocity File", directory); !velocityFile.empty())
+    io::readVelocityBlock(velocityFile, block, comm);
+  else
+    block.velocities.assign(block.positions.size(), 0.0);
   if (const auto springFile = file(scene, "Spring File", directory); !springFile.empty()) {
     long long zero = std::count(block.stiffness.begin(), block.stiffness.end(), 0.0), all = 0;
     Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, zero, Teuchos::outArg(all));
@@ -471,14 +476,17 @@ NetworkBlock readBlock(const ParameterList& scene, const std::string& directory,
   }
   if (scene.get<int>("Dimension") == 2) {
     block.whole.dimension = 2;
-    long long lifted = 0, all = 0;
+    long long off[2] = {0, 0}, all[2] = {0, 0};  // lifted, moving
     for (std::int64_t a = 0; a < block.numNodes(); ++a) {
-      lifted += block.positions[3 * a + 2] != 0;
+      off[0] += block.positions[3 * a + 2] != 0;
+      off[1] += block.velocities[3 * a + 2] != 0;
       block.positions[3 * a + 2] = 0;
+      block.velocities[3 * a + 2] = 0;
     }
-    Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, lifted, Teuchos::outArg(all));
-    if (generated && all > 0) throw liftedOffThePlane(scenePath, all, block.whole.numNodes);
-    if (all > 0 && comm.getRank() == 0) warnings.push_back(flattenedWarning(scenePath, all, 0));
+    Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, 2, off, all);
+    if (generated && all[0] > 0) throw liftedOffThePlane(scenePath, all[0], block.whole.numNodes);
+    if (all[0] + all[1] > 0 && comm.getRank() == 0)
+      warnings.push_back(flattenedWarning(scenePath, all[0], all[1]));
   }
   checkBlock(block, scenePath, comm);
   return block;

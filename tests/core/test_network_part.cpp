@@ -4,6 +4,7 @@
 
 #include "hooke/core/collective.hpp"
 #include "hooke/core/error.hpp"
+#include "hooke/io/input_file.hpp"
 #include "hooke/network/network_part.hpp"
 #include "hooke/network/partition.hpp"
 #include "hooke/scene/scene.hpp"
@@ -316,14 +317,14 @@ TEST(NetworkPart, NoRankHoldsAGeneratedNetworkAndRankZeroAReadOne) {
   }
 
   dir.write("two.vertex", "2\n0 0 0\n1 0 0\n");
-  dir.write("two.mass", "2\n1\n2\n");
+  dir.write("two.mass", "1\n0 2 1\n");  // massive points: nodes appended to the whole
   const auto read = dir.write("read.xml", test::sceneXml(R"(
     <ParameterList name="Scene"><Parameter name="Vertex File" type="string" value="two.vertex"/>
-      <Parameter name="Mass File" type="string" value="two.mass"/>
+      <Parameter name="Massive Points File" type="string" value="two.mass"/>
     </ParameterList>)"));
   const Scene fromFiles = loadScene(read, SceneOptions(), *comm);
   EXPECT_FALSE(fromFiles.block);
-  EXPECT_EQ(fromFiles.network.numNodes(), rank == 0 ? 2 : 0);
+  EXPECT_EQ(fromFiles.network.numNodes(), rank == 0 ? 3 : 0);
 }
 
 // IBAMR's vertex and spring files reach the ranks as blocks, read by rank 0 a chunk of records
@@ -364,6 +365,93 @@ TEST(NetworkPart, IbamrFilesReachTheRanksAsBlocks) {
   if (comm->getRank() == 0) {
     EXPECT_EQ(scene.warnings, warnings);
     EXPECT_EQ(warnings.size(), 11u);  // 2 of the vertex file, 9 of the spring file
+  }
+}
+
+// Hooke's mass and velocity files reach the ranks as blocks too, of a generated grid or of
+// IBAMR files: their values, a planar run's word on the z it drops, and every error are those
+// of readNetwork on the whole.
+TEST(NetworkPart, MassAndVelocityFilesReachTheRanksAsBlocks) {
+  const auto comm = Teuchos::DefaultComm<int>::getComm();
+  test::ScratchDir dir("network-part-values", *comm);
+  const auto write = [&](const std::string& name, int count, const std::string& bad, int at) {
+    std::string text = "# " + name + "\n" + std::to_string(count) + "\n";
+    for (int k = 0; k < 11; ++k) {
+      if (k == at) {
+        text += bad + "\n";
+        continue;
+      }
+      text += name == "mass" ? std::to_string(0.5 + 0.125 * k) + "\n"
+                             : std::to_string(0.25 * k) + " " + std::to_string(k % 3) + " " +
+                                   std::to_string(k % 4 == 1 ? 0.5 : 0.0) + " # v\n";
+    }
+    dir.write(name + ".txt", text);
+  };
+  std::string vertices = "11\n";
+  for (int k = 0; k < 11; ++k) vertices += std::to_string(k) + " " + std::to_string(k % 2) + "\n";
+  dir.write("net.vertex", vertices);
+  const auto scene = [&](const std::string& network, int dimension) {
+    return dir.write("values.xml", test::sceneXml(R"(
+      <ParameterList name="Scene">)" + network + R"(
+        <Parameter name="Mass File" type="string" value="mass.txt"/>
+        <Parameter name="Velocity File" type="string" value="velocity.txt"/>
+        <Parameter name="Dimension" type="int" value=")" +
+                                                  std::to_string(dimension) + R"("/>
+      </ParameterList>)"));
+  };
+  const std::string files = R"(<Parameter name="Vertex File" type="string" value="net.vertex"/>)";
+  const std::string grid = R"(<ParameterList name="Generator">
+      <Parameter name="Type" type="string" value="Chain"/>
+      <Parameter name="Nodes X" type="int" value="11"/></ParameterList>)";
+  // What loadScene makes of the scene, and what readNetwork makes of it whole: the error, or
+  // the network and rank 0's warnings.
+  const auto expectAsWhole = [&](const std::string& path) -> std::string {
+    std::string blocks, whole;
+    Scene read;
+    try {
+      read = loadScene(path, SceneOptions(), *comm);
+    } catch (const InputError& e) {
+      blocks = e.what();
+    }
+    std::vector<std::string> warnings;
+    Network expected;
+    try {
+      auto params = readSceneParameters(io::readTextFile(path), path, SceneOptions(), "");
+      expected = readNetwork(params->sublist("Scene"), dir.path(), path, warnings);
+    } catch (const InputError& e) {
+      whole = e.what();
+    }
+    EXPECT_EQ(blocks, whole);
+    comm->barrier();  // every rank has read the files before rank 0 writes the next
+    if (!whole.empty()) return whole;
+    expectBlocksOf(read, expected, *comm);
+    if (comm->getRank() == 0) {
+      EXPECT_EQ(read.warnings, warnings);
+    }
+    return "";
+  };
+  for (const auto& network : {files, grid}) {
+    for (int dimension : {3, 2}) {
+      write("mass", 11, "0.75", -1);
+      write("velocity", 11, "", -1);
+      EXPECT_EQ(expectAsWhole(scene(network, dimension)), "");
+    }
+    // Each error on the last rank's share of the file, or in its count or past its end.
+    const std::string path = scene(network, 3);
+    const std::pair<int, std::string> badMasses[] = {
+        {10, "-1"}, {9, "2 1 0.5"}, {8, "x"}, {10, "1\n1"}};
+    for (const auto& [at, bad] : badMasses) {
+      write("mass", 11, bad, at);
+      EXPECT_NE(expectAsWhole(path), "") << bad;
+    }
+    write("mass", 12, "1", -1);
+    EXPECT_NE(expectAsWhole(path).find("lists 12 masses but the scene has 11 nodes"),
+              std::string::npos);
+    write("mass", 11, "1", -1);
+    write("velocity", 11, "1 2", 10);
+    EXPECT_NE(expectAsWhole(path).find("exactly 3 values"), std::string::npos);
+    write("velocity", 10, "", -1);
+    EXPECT_NE(expectAsWhole(path), "");
   }
 }
 

@@ -66,19 +66,21 @@ SpringData readSprings(std::istream& in, const std::string& name, std::int64_t n
 SpringData readSpringFile(const std::string& path, std::int64_t numNodes,
                           Warnings* warnings = nullptr);
 
-/// Rank 0's half of reading a vertex or spring file in pieces (io/block_files.hpp): the records
-/// in file order, a chunk at a time, by the rules of readVertices and readSprings, except that
-/// repeated springs are the caller's to find and report (finish()). Throws InputError as they do.
+/// Rank 0's half of reading a vertex, spring, mass or velocity file in pieces
+/// (io/block_files.hpp): the records in file order, a chunk at a time, by the rules of
+/// readVertices, readSprings, readMasses and readVelocities, except that repeated springs are the
+/// caller's to find and report (finish()). Throws InputError as they do.
 class RecordReader {
  public:
-  enum class Kind { Vertices, Springs };
-  /// Opens `path` and reads its count; numNodes bounds a spring's node indices.
+  enum class Kind { Vertices, Springs, Masses, Velocities };
+  /// Opens `path` and reads its count; numNodes bounds a spring's node indices and is the count
+  /// a mass or velocity file must give.
   RecordReader(const std::string& path, Kind kind, std::int64_t numNodes, Warnings* warnings);
   ~RecordReader();
   std::int64_t count() const;
-  /// The next n records' values, 3 a vertex (x y z) or 5 a spring (i j stiffness rest_length
-  /// line: the 1-based line it is on; i == j for a spring from a node to itself, which is to be
-  /// left out).
+  /// The next n records' values: 3 a vertex (x y z) or a velocity (vx vy vz), 1 a mass, or 5 a
+  /// spring (i j stiffness rest_length line: the 1-based line it is on; i == j for a spring from
+  /// a node to itself, which is to be left out).
   void read(std::int64_t n, double* values);
 
   /// Of a repeated spring: its record, its nodes as written, and the lines of it and of the

@@ -41,8 +41,8 @@ Network readNetwork(const Teuchos::ParameterList& scene, const std::string& dire
 
 /// Whether the network of a validated Scene sublist can reach the ranks as blocks without any
 /// rank holding it whole (readBlock): a Chain, Cloth or Lattice generator, or one structure's
-/// Vertex File and Spring File, the scene giving nothing else that needs the whole (no other
-/// network files, no massive points).
+/// Vertex File and Spring File, with or without a Mass File and a Velocity File, the scene giving
+/// nothing else that needs the whole (no mesh, no cross springs, no massive points).
 bool readsInBlocks(const Teuchos::ParameterList& scene);
 
 /// Collective: this rank's block of readNetwork(scene, ...), bit for bit: a generator's built

@@ -22,8 +22,9 @@ struct Scene {
   /// are sent their blocks when a simulation is built (problem/discretize.hpp). Empty on every
   /// rank when `block` is set.
   Network network;
-  /// This rank's block of the network, when every rank builds its own (a generated grid:
-  /// scene/structures.hpp's readsInBlocks), so that no rank holds the whole.
+  /// This rank's block of the network, when it can reach the ranks as blocks (a generated grid,
+  /// one structure's files: scene/structures.hpp's readsInBlocks), so that no rank holds the
+  /// whole.
   std::optional<NetworkBlock> block;
   /// Every file the run reads (the XML, its data and effect files, the solver file), which no
   /// output may overwrite.
