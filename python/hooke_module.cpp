@@ -9,6 +9,7 @@
 #include "hooke/core/collective.hpp"
 #include "hooke/core/error.hpp"
 #include "hooke/core/hash.hpp"
+#include "hooke/core/mpi_start.hpp"
 #include "hooke/scene/scene.hpp"
 #include "hooke/scene/scene_parameters.hpp"
 #include "hooke/simulation/simulation.hpp"
@@ -364,6 +365,7 @@ PYBIND11_MODULE(_hooke, m) {
     static char name[] = "hooke";
     static char* args[] = {name, nullptr};
     static char** argv = args;
+    hooke::chooseLocalMpiTransport();  // unless mpi4py started MPI first
     Tpetra::initialize(&argc, &argv);
   });
   m.def("finalize", [] {

@@ -4,6 +4,7 @@ add_library(hooke
   core/collective.cpp
   core/root_stream.cpp
   core/interrupt.cpp
+  core/mpi_start.cpp
   network/network.cpp
   network/distribution.cpp
   network/network_block.cpp

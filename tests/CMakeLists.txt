@@ -47,7 +47,7 @@ endfunction()
 
 add_executable(hooke_unit_tests
   unit/test_network_files.cpp unit/test_generators.cpp unit/test_output_writers.cpp
-  unit/test_mesh_files.cpp unit/test_preconditioner_reuse.cpp
+  unit/test_mesh_files.cpp unit/test_mpi_start.cpp unit/test_preconditioner_reuse.cpp
   core/test_spring_law.cpp core/test_parameters.cpp)
 target_link_libraries(hooke_unit_tests PRIVATE hooke GTest::gtest_main hooke_warnings)
 add_test(NAME unit COMMAND hooke_unit_tests)
@@ -149,8 +149,10 @@ function(hooke_expect_error name)
     COMMAND ${Python3_EXECUTABLE} ${HOOKE_TESTS_SOURCE_DIR}/tools/expect_error.py
       --exit ${T_EXIT} ${contains} --
       ${HOOKE_MPIEXEC} ${T_RANKS} $<TARGET_FILE:hooke_app> ${T_ARGS})
+  # mpirun waits 2 s after a rank's non-zero exit before it kills the others, which have all
+  # ended by then (ExitAgreement): not a wait these tests need.
   set_tests_properties(${name} PROPERTIES LABELS cli PROCESSORS ${T_RANKS}
-    ENVIRONMENT "${HOOKE_TEST_ENV}")
+    ENVIRONMENT "${HOOKE_TEST_ENV};OMPI_MCA_odls_base_sigkill_timeout=0")
 endfunction()
 
 set(bad ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad)
@@ -491,6 +493,13 @@ add_test(NAME bench.partition
     --hooke $<TARGET_FILE:hooke_app>)
 set_tests_properties(bench.partition PROPERTIES LABELS bench PROCESSORS 2
   ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 600)
+# Hooke's start-up, its own runs only (the peers are not built here).
+add_test(NAME bench.startup
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/startup.py --size 6 --rounds 1
+    --programs hooke --hooke $<TARGET_FILE:hooke_app>
+    --runs ${CMAKE_CURRENT_BINARY_DIR}/bench-startup-runs --out ${CMAKE_CURRENT_BINARY_DIR}/bench-startup)
+set_tests_properties(bench.startup PROPERTIES LABELS bench PROCESSORS 2
+  ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 300)
 # The peers' programs are not built here (PETSc, Eigen): only the rendering of measured data.
 add_test(NAME bench.peers
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/peers.py

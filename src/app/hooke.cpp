@@ -12,6 +12,7 @@
 #include "hooke/core/collective.hpp"
 #include "hooke/core/error.hpp"
 #include "hooke/core/interrupt.hpp"
+#include "hooke/core/mpi_start.hpp"
 #include "hooke/core/version.hpp"
 #include "hooke/io/parameter_text.hpp"
 #include "hooke/scene/scene.hpp"
@@ -237,6 +238,7 @@ int main(int argc, char* argv[]) {
   int count = static_cast<int>(args.size());
   args.push_back(nullptr);
   char** kept = args.data();
+  hooke::chooseLocalMpiTransport();
   Tpetra::ScopeGuard tpetra(&count, &kept);
   // Destroyed before the guard finalizes MPI.
   hooke::ExitAgreement exitTogether;
