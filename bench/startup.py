@@ -6,12 +6,14 @@ over the rounds; then the section "Start-up" of docs/performance.md and its data
 (docs/performance/startup.json).
 
 Hooke runs twice a round: as users run it, and with Open MPI left to its cluster defaults
-(its choice among every point-to-point layer; alone, with the daemon), the share of its start-up that Hooke's choice of
-transport on one machine saves (core/mpi_start.hpp).
+(its choice among every point-to-point layer; alone, with the daemon), the share of its
+start-up that Hooke's choice of transport on one machine saves (core/mpi_start.hpp).
 
     python3 bench/startup.py                       # 30^3, 5 rounds, 1 and 2 ranks
     python3 bench/startup.py --size 50 --rounds 3
     python3 bench/startup.py --from-json docs/performance/startup.json   # re-render only
+    python3 bench/startup.py --programs hooke --generated --size 6 --rounds 1 --out /tmp/s
+                                                   # the tests: Hooke's generator, no files
 Needs the peers built (../shared/peers/Makefile: petsc-dev, libeigen3-dev) unless --programs
 hooke; and a built hooke (build/bin/hooke).
 """
@@ -25,8 +27,8 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(REPO, "tests", "tools"))
-from hooke_tools import (mpi_env, mpi_launcher, read_json, read_summary, read_text,  # noqa: E402
-                         splice, write_file, write_json)
+from hooke_tools import (lattice_scene, mpi_env, mpi_launcher, read_json,  # noqa: E402
+                         read_summary, read_text, splice, write_file, write_json)
 
 PEERS = os.path.join(os.path.dirname(REPO), "shared", "peers")
 DOC = os.path.join(REPO, "docs", "performance.md")
@@ -37,8 +39,12 @@ MASS, DT = 0.001, 1e-4  # compare.sh's node mass; a step far below the explicit 
 CLUSTER_MPI = dict(OMPI_MCA_pml="^monitoring", OMPI_MCA_ess_singleton_isolated="0")
 
 
-def scene(folder):
+def scene(folder, generated):
+    """Hooke's scene of the lattice files, or of its Lattice generator (the same network)."""
     path = os.path.join(folder, "scene.xml")
+    if generated:
+        write_file(path, lattice_scene(generated, DT, 1, quiet=True))
+        return path
     write_file(path, f"""<ParameterList name="Hooke">
   <ParameterList name="Scene">
     <Parameter name="Vertex File" type="string" value="net.vertex"/>
@@ -60,12 +66,12 @@ def scene(folder):
     return path
 
 
-def programs(folder, hooke, peers, chosen):
+def programs(folder, hooke, peers, chosen, generated):
     """label -> (ranks, command, extra environment, seconds of the steps from the output)."""
     out = lambda label: os.path.join(folder, "out", label)  # noqa: E731
     hooke_steps = lambda label: read_summary(out(label))["totals"]["wall_seconds"]["steps"]  # noqa: E731,E501
     peer_steps = lambda label: read_summary(out(label))["step_seconds"]  # noqa: E731
-    runs, xml = {}, scene(folder)
+    runs, xml = {}, scene(folder, generated)
     for ranks in (1, 2):
         for label, env in ((f"hooke-np{ranks}", {}), (f"hooke-np{ranks}-cluster-mpi", CLUSTER_MPI)):
             runs[label] = (ranks, [hooke, xml, "--output-dir", out(label)], env, hooke_steps)
@@ -83,16 +89,16 @@ def programs(folder, hooke, peers, chosen):
     return {k: v for k, v in runs.items() if k.split("-")[0] in chosen}
 
 
-def measure(size, rounds, hooke, chosen, folder):
+def measure(size, rounds, hooke, chosen, folder, generated):
     os.makedirs(folder, exist_ok=True)
-    if not os.path.exists(os.path.join(folder, "net.spring")):
+    if not generated and not os.path.exists(os.path.join(folder, "net.spring")):
         subprocess.run([sys.executable, os.path.join(PEERS, "make_lattice.py"), str(size),
                         "net"], cwd=folder, check=True, stdout=subprocess.DEVNULL)
     peers = os.path.join(REPO, "peer-runs", "bin")
     if chosen != {"hooke"}:
         os.makedirs(peers, exist_ok=True)
         subprocess.run(["make", "-s", "-C", PEERS, "OUT=" + peers, "all"], check=True)
-    runs = programs(folder, hooke, peers, chosen)
+    runs = programs(folder, hooke, peers, chosen, size if generated else 0)
     samples = {label: [] for label in runs}
     for _ in range(rounds):
         for label, (ranks, cmd, env, steps) in runs.items():
@@ -104,7 +110,7 @@ def measure(size, rounds, hooke, chosen, folder):
             wall = time.perf_counter() - start
             samples[label].append(dict(wall=wall, steps=steps(label)))
     load = read_text("/proc/loadavg").split()[:3]
-    return dict(size=size, rounds=rounds, load=" ".join(load),
+    return dict(size=size, rounds=rounds, load=" ".join(load), generated=bool(generated),
                 runs=[dict(label=label, ranks=runs[label][0], samples=s)
                       for label, s in samples.items()])
 
@@ -128,12 +134,13 @@ def table(data):
 
 def write_doc(data, doc):
     body = ("Measured by `python3 bench/startup.py` (data: `docs/performance/startup.json`): "
-            "the %d³ lattice of `../shared/peers/compare.sh`, one step of %g s (far below the "
+            "the %d³ lattice of `../shared/peers/compare.sh`%s, one step of %g s (far below the "
             "explicit limit), each program %d times round-robin; start-up is the process's wall "
             "time less its own seconds of the step, a median. `cluster-mpi`: Hooke with Open "
             "MPI's defaults for a cluster (%s), which `core/mpi_start.hpp` replaces on one "
             "machine. Load average at the end: %s.\n\n%s" % (
-                data["size"], DT, data["rounds"],
+                data["size"], " (Hooke's Lattice generator)" if data.get("generated") else "",
+                DT, data["rounds"],
                 ", ".join("%s=%s" % kv for kv in CLUSTER_MPI.items()), data["load"],
                 table(data)))
     text = read_text(doc if os.path.exists(doc) else DOC)
@@ -147,6 +154,9 @@ def main():
     parser.add_argument("--programs", nargs="+", default=["hooke", "petsc", "eigen"],
                         choices=["hooke", "petsc", "eigen"])
     parser.add_argument("--hooke", default=os.path.join(REPO, "build", "bin", "hooke"))
+    parser.add_argument("--generated", action="store_true",
+                        help="Hooke's Lattice generator instead of the lattice files (with "
+                        "--programs hooke: nothing from ../shared is needed)")
     parser.add_argument("--runs", default=os.path.join(REPO, "peer-runs", "startup"))
     parser.add_argument("--json", default=os.path.join(REPO, "docs", "performance",
                                                        "startup.json"))
@@ -157,8 +167,10 @@ def main():
     if args.from_json:
         data = read_json(args.from_json)
     else:
+        if args.generated and set(args.programs) != {"hooke"}:
+            parser.error("--generated runs Hooke alone (--programs hooke)")
         data = measure(args.size, args.rounds, os.path.abspath(args.hooke), set(args.programs),
-                       os.path.join(args.runs, "n%d" % args.size))
+                       os.path.join(args.runs, "n%d" % args.size), args.generated)
         if not args.out:
             write_json(args.json, data, indent=1)
     docs = args.out or os.path.join(REPO, "docs")

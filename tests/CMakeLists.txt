@@ -493,10 +493,11 @@ add_test(NAME bench.partition
     --hooke $<TARGET_FILE:hooke_app>)
 set_tests_properties(bench.partition PROPERTIES LABELS bench PROCESSORS 2
   ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 600)
-# Hooke's start-up, its own runs only (the peers are not built here).
+# Hooke's start-up, its own runs only, on its generator (the peers' files and programs are
+# outside the project).
 add_test(NAME bench.startup
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/startup.py --size 6 --rounds 1
-    --programs hooke --hooke $<TARGET_FILE:hooke_app>
+    --programs hooke --generated --hooke $<TARGET_FILE:hooke_app>
     --runs ${CMAKE_CURRENT_BINARY_DIR}/bench-startup-runs --out ${CMAKE_CURRENT_BINARY_DIR}/bench-startup)
 set_tests_properties(bench.startup PROPERTIES LABELS bench PROCESSORS 2
   ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 300)
