@@ -156,6 +156,13 @@ function(hooke_expect_error name)
 endfunction()
 
 set(bad ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad)
+# MueLu's direct coarse solve on two ranks: right only on levels Hooke puts on one rank, so
+# refused where the user's repartition keys would spread them again.
+hooke_expect_error(cli.muelu-direct-coarse-repartition EXIT 1 RANKS 2
+  ARGS ${CMAKE_CURRENT_SOURCE_DIR}/reference/compressed_mild/scene.xml
+       --linear-solver ${HOOKE_PARAMS_DIR}/linear-solver/cg-muelu.xml
+       --set "Linear Solver/Preconditioner Types/MueLu/repartition: start level=2"
+  CONTAINS "'repartition: start level' would change")
 hooke_expect_error(cli.exact-dashpots-with-cg EXIT 1 RANKS 1
   ARGS ${CMAKE_CURRENT_SOURCE_DIR}/reference/dashpot_beam/scene.xml
        --set "Scene/Effects/Dashpots/Tangent=Exact"

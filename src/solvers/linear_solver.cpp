@@ -20,6 +20,8 @@
 
 #include "hooke/core/types.hpp"
 
+#include <limits>
+
 namespace hooke {
 
 namespace {
@@ -112,6 +114,59 @@ bool usesEisenstatTrick(const Teuchos::ParameterList& params) {
          sgs->get<bool>(BlockGaussSeidelFactory::kEisenstat);
 }
 
+const Teuchos::ParameterList* mueLuList(const Teuchos::ParameterList& params) {
+  const auto* types = params.getPtr<Teuchos::ParameterList>("Preconditioner Types");
+  return types && types->isSublist("MueLu") ? &types->sublist("MueLu") : nullptr;
+}
+
+/// MueLu's coarse solve through Amesos2 (its default, KLU2).
+bool directCoarseSolve(const Teuchos::ParameterList& params) {
+  const auto* muelu = mueLuList(params);
+  const std::string coarse = muelu ? stringOr(*muelu, "coarse: type", "KLU2") : "KLU2";
+  return coarse == "KLU2" || coarse == "Klu" || coarse == "KLU" || coarse == "Amesos2";
+}
+
+/// A coarse solve through Amesos2 on more than one rank is right only on a level that
+/// gatherCoarseLevels puts on one rank: refused where the user's repartition keys would spread
+/// the levels again.
+void refuseSpreadCoarseLevels(const Teuchos::ParameterList& params) {
+  const auto* muelu = mueLuList(params);
+  if (!muelu) return;
+  for (auto it = muelu->begin(); it != muelu->end(); ++it)
+    if (muelu->name(it).rfind("repartition:", 0) == 0)
+      throw InputError("Linear Solver/Preconditioner Types/MueLu: 'coarse: type' = '" +
+                       stringOr(*muelu, "coarse: type", "KLU2") +
+                       "' is a direct solve through Amesos2, which is wrong on a matrix spread "
+                       "over more than one MPI rank in Trilinos 13.2; Hooke puts MueLu's coarse "
+                       "levels on one rank for it, which '" +
+                       muelu->name(it) +
+                       "' would change: leave the repartition keys out, or set 'coarse: type' "
+                       "to RELAXATION or CHEBYSHEV");
+}
+
+/// Whether MueLu makes coarse levels of a matrix of `rows` equations: not when it is within
+/// 'coarse: max size', and then its only level is the whole matrix.
+bool hasCoarseLevels(const Teuchos::ParameterList& muelu, Tpetra::global_size_t rows) {
+  const int maxSize =
+      muelu.isType<int>("coarse: max size") ? muelu.get<int>("coarse: max size") : 2000;
+  return rows > static_cast<Tpetra::global_size_t>(maxSize);
+}
+
+/// Every level of MueLu's hierarchy but the finest moved to one rank (MueLu's repartitioning
+/// to a single part, on a communicator of that rank alone), so that the coarse solve is
+/// Amesos2 on one rank: exact where a relaxation leaves the hierarchy's stiffest error, the
+/// network's near rigid motions at a large time step (1000x the explicit limit on the peers'
+/// 50^3 lattice: 389 -> 169 CG iterations for 11 Newton iterations on 2 ranks).
+void gatherCoarseLevels(Teuchos::ParameterList& muelu) {
+  muelu.set("repartition: enable", true);
+  muelu.set("repartition: start level", 1);
+  // A rank with fewer rows than this asks for repartitioning, into rows / this parts: one.
+  muelu.set("repartition: min rows per proc", std::numeric_limits<int>::max());
+  muelu.set("repartition: partitioner", "zoltan2");
+  // Of one part Zoltan2 computes nothing; an algorithm named that needs no coordinates.
+  muelu.sublist("repartition: params").set("algorithm", "scotch");
+}
+
 }  // namespace
 
 Teuchos::RCP<Teuchos::ParameterList> defaultLinearSolverParameters() {
@@ -202,17 +257,8 @@ Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> buildLinearSolverFacto
         "Linear Solver: the direct solver (Amesos2 KLU2) returns wrong solutions on more than "
         "one MPI rank in Trilinos 13.2; run it on 1 rank, or choose an iterative preset such as "
         "xml-params/linear-solver/cg-jacobi.xml");
-  if (distributed && stringOr(params, "Preconditioner Type", "None") == "MueLu") {
-    const auto* types = params.getPtr<Teuchos::ParameterList>("Preconditioner Types");
-    const std::string coarse = types && types->isSublist("MueLu")
-                                   ? stringOr(types->sublist("MueLu"), "coarse: type", "KLU2")
-                                   : "KLU2";
-    if (coarse == "KLU2" || coarse == "Klu" || coarse == "KLU" || coarse == "Amesos2")
-      throw InputError(
-          "Linear Solver/Preconditioner Types/MueLu: 'coarse: type' = '" + coarse +
-          "' is a direct solve through Amesos2, which is wrong on more than one MPI rank in "
-          "Trilinos 13.2; set 'coarse: type' to RELAXATION or CHEBYSHEV");
-  }
+  const bool gatherCoarse = distributed && usesMueLu(params) && directCoarseSolve(params);
+  if (gatherCoarse) refuseSpreadCoarseLevels(params);
   // Stratimikos offers them, but Hooke's matrices are Tpetra's; they would fail at every solve.
   for (const auto& [key, epetraOnly] :
        {std::pair{"Linear Solver Type", "AztecOO"}, std::pair{"Linear Solver Type", "Amesos"},
@@ -238,6 +284,16 @@ Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> buildLinearSolverFacto
   if (nearNullSpace && usesMueLu(params)) {
     auto& muelu = list->sublist("Preconditioner Types").sublist("MueLu");
     if (!muelu.isParameter("Nullspace")) muelu.set("Nullspace", nearNullSpace);
+  }
+  if (gatherCoarse) {
+    // A network within 'coarse: max size' has one level, the whole matrix, which on several
+    // ranks Amesos2 cannot solve: it is relaxed instead, as the finest level of any hierarchy
+    // (and so is a matrix whose size is not known here).
+    auto& muelu = list->sublist("Preconditioner Types").sublist("MueLu");
+    if (nearNullSpace && hasCoarseLevels(muelu, nearNullSpace->getGlobalLength()))
+      gatherCoarseLevels(muelu);
+    else
+      muelu.set("coarse: type", "RELAXATION");
   }
   // Stratimikos hands each Belos solver its sublist only at the first solve, after the run
   // has begun writing; its keys are checked here instead.

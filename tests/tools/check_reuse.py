@@ -2,7 +2,8 @@
 """MueLu's hierarchy is kept across Newton iterations and time steps (issue 14): on a 12^3
 lattice at 100 x the explicit time step, three steps with CG + MueLu build the hierarchy fewer
 than half as often as Newton iterates, say so in the summary (`preconditioner_builds`, absent
-from a run that keeps none), and end where the default solver ends, on 1 and 2 ranks."""
+from a run that keeps none), solve every direction by CG (its coarse solve, KLU2, on one rank)
+and end where the default solver ends, on 1 and 2 ranks."""
 import argparse
 import math
 import os
@@ -46,6 +47,12 @@ def main():
             if summary["status"] != "completed" or builds is None or not 1 <= builds < newton / 2:
                 sys.exit(f"{ranks} rank(s): {summary['status']}, {builds} builds for {newton} "
                          "Newton iterations: the hierarchy is not kept")
+            # Every direction CG's, none the indefinite solver's: a coarse solve through
+            # Amesos2 on a level spread over two ranks (wrong in Trilinos 13.2) broke CG down at
+            # every iteration but the first, and the directions were KLU2's on rank 0.
+            fallback = sum(step["indefinite_solves"] for step in summary["steps"])
+            if fallback:
+                sys.exit(f"{ranks} rank(s): {fallback} directions were not CG's")
             if not apart <= 1e-9:
                 sys.exit(f"{ranks} rank(s): {apart:.1e} of the size from the default's answer")
 
