@@ -28,7 +28,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(REPO, "tests", "tools"))
 from hooke_tools import (lattice_scene, mpi_env, mpi_launcher, read_json,  # noqa: E402
-                         read_summary, read_text, splice, write_file, write_json)
+                         read_summary, read_text, scene_xml, splice, write_file, write_json)
 
 PEERS = os.path.join(os.path.dirname(REPO), "shared", "peers")
 DOC = os.path.join(REPO, "docs", "performance.md")
@@ -45,24 +45,15 @@ def scene(folder, generated):
     if generated:
         write_file(path, lattice_scene(generated, DT, 1, quiet=True))
         return path
-    write_file(path, f"""<ParameterList name="Hooke">
-  <ParameterList name="Scene">
-    <Parameter name="Vertex File" type="string" value="net.vertex"/>
+    write_file(path, scene_xml(f"""<Parameter name="Vertex File" type="string" value="net.vertex"/>
     <Parameter name="Spring File" type="string" value="net.spring"/>
-    <Parameter name="Node Mass" type="double" value="{MASS}"/>
-  </ParameterList>
-  <ParameterList name="Time Integration">
-    <Parameter name="Time Step" type="double" value="{DT}"/>
-    <Parameter name="Number of Steps" type="int" value="1"/>
-  </ParameterList>
+    <Parameter name="Node Mass" type="double" value="{MASS}"/>""", DT, 1, """
   <ParameterList name="Nonlinear Solver">
     <Parameter name="Relative Tolerance" type="double" value="1e-10"/>
   </ParameterList>
   <ParameterList name="Output">
     <Parameter name="Progress Every" type="int" value="-1"/>
-  </ParameterList>
-</ParameterList>
-""")
+  </ParameterList>"""))
     return path
 
 
