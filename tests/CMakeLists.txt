@@ -132,6 +132,12 @@ add_test(NAME solver.muelu-kept
     --hooke $<TARGET_FILE:hooke_app> --preset ${HOOKE_PARAMS_DIR}/linear-solver/cg-muelu.xml)
 set_tests_properties(solver.muelu-kept PROPERTIES LABELS "cli;mpi" PROCESSORS 2
   ENVIRONMENT "${HOOKE_TEST_ENV}")
+# Hooke's default linear solver is chosen for the step, says so, and a scene's own is kept.
+add_test(NAME solver.default-choice
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_solver_choice.py
+    --hooke $<TARGET_FILE:hooke_app> --preset ${HOOKE_PARAMS_DIR}/linear-solver/cg-block-sgs.xml)
+set_tests_properties(solver.default-choice PROPERTIES LABELS "cli;mpi" PROCESSORS 2
+  ENVIRONMENT "${HOOKE_TEST_ENV}")
 
 function(hooke_expect_error name)
   cmake_parse_arguments(T "FAILED_RUN;KEEP_OUTPUT_DIR" "EXIT;RANKS" "CONTAINS;ARGS" ${ARGN})
@@ -507,6 +513,13 @@ add_test(NAME bench.startup
     --programs hooke --generated --hooke $<TARGET_FILE:hooke_app>
     --runs ${CMAKE_CURRENT_BINARY_DIR}/bench-startup-runs --out ${CMAKE_CURRENT_BINARY_DIR}/bench-startup)
 set_tests_properties(bench.startup PROPERTIES LABELS bench PROCESSORS 2
+  ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 300)
+# The choice of preconditioner against both, on Hooke's generator (no files from ../shared).
+add_test(NAME bench.solver-choice
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/solver_choice.py --generated
+    --sizes 6 --factors 10 --rounds 1 --hooke $<TARGET_FILE:hooke_app>
+    --out ${CMAKE_CURRENT_BINARY_DIR}/bench-solver-choice)
+set_tests_properties(bench.solver-choice PROPERTIES LABELS bench PROCESSORS 2
   ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 300)
 # The peers' programs are not built here (PETSc, Eigen): only the rendering of measured data.
 add_test(NAME bench.peers

@@ -14,26 +14,6 @@ namespace hooke {
 
 namespace {
 
-/// The largest, over the rows of A where `free` is not 0, of the row's absolute sum over its
-/// node's mass: Gershgorin's bound on the eigenvalues of M^-1 A restricted to the free dofs.
-double gershgorinBound(const CrsMatrix& A, const ScalarView& masses, const Vector& free) {
-  const auto M = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), masses);
-  const auto keep = free.getLocalViewHost(Tpetra::Access::ReadOnly);
-  const auto local = A.getLocalMatrixHost();
-  double largest = 0;
-  for (LocalOrdinal i = 0; i < static_cast<LocalOrdinal>(local.numRows()); ++i) {
-    if (keep(i, 0) == 0) continue;
-    double sum = 0;
-    for (auto e = local.graph.row_map(i); e < local.graph.row_map(i + 1); ++e)
-      sum += std::abs(local.values(e));
-    largest = std::max(largest, sum / M(i / kDim));
-  }
-  double global = 0;
-  Teuchos::reduceAll(*A.getRowMap()->getComm(), Teuchos::REDUCE_MAX, largest,
-                     Teuchos::outArg(global));
-  return global;
-}
-
 /// The least mass of a node with a free dof, over all ranks.
 double lightestFreeMass(const ScalarView& masses, const Vector& free) {
   const auto M = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), masses);
@@ -193,7 +173,7 @@ double VelocityVerlet::limitAt(const Vector& x, const Vector& origin, double tim
   // A contact adds at most its stiffness over the node's mass to the largest eigenvalue (Weyl).
   double contact = 0;
   for (const auto& effect : problem_->effects()) contact += effect->contactStiffness();
-  const double w2 = gershgorinBound(*K, problem_->masses(), free) +
+  const double w2 = problem_->frequencyBound(*K) +
                     (contact > 0 ? contact / lightestFreeMass(problem_->masses(), free) : 0.0);
   // Both matrices share one graph and layout: C is the difference of their values.
   const auto& C = damping_;
@@ -206,7 +186,7 @@ double VelocityVerlet::limitAt(const Vector& x, const Vector& origin, double tim
       "hooke::VelocityVerlet::damping", Kokkos::RangePolicy<ExecutionSpace>(0, c.extent(0)),
       KOKKOS_LAMBDA(const size_t e) { c(e) -= k(e); });
   C->fillComplete();
-  const double g = gershgorinBound(*C, problem_->masses(), free);
+  const double g = problem_->frequencyBound(*C);
   if (w2 <= 0) return g > 0 ? 2 / g : std::numeric_limits<double>::infinity();
   const double w = std::sqrt(w2), z = g / (2 * w);
   return 2 / w * (std::sqrt(1 + z * z) - z);

@@ -581,6 +581,13 @@ void RunOutput::writeSummary(const RunSummary& s) const {
     json.field("setup_seconds", s.setupSeconds);
     if (s.stabilityLimit > 0 && std::isfinite(s.stabilityLimit))
       json.field("stability_limit", s.stabilityLimit);
+    if (!s.solverChoice.preconditioner.empty()) {
+      const auto& c = s.solverChoice;
+      json.key("linear_solver_choice").beginObject();
+      json.field("preconditioner", c.preconditioner).field("reason", c.reason);
+      if (c.stepRatio > 0) json.field("step_over_explicit_limit", c.stepRatio);
+      json.field("extent_in_links", c.extent).endObject();
+    }
     if (s.restartStep >= 0) json.field("restarted_from_step", s.restartStep);
     json.key("initial");
     writeInvariants(json, s.initial);

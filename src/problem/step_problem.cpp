@@ -7,6 +7,9 @@
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_Vector.hpp>
 
+#include <algorithm>
+#include <cmath>
+
 namespace hooke {
 
 namespace {
@@ -217,6 +220,27 @@ void StepProblem::evaluate(const Vector& x, Vector* residual, CrsMatrix* jacobia
 
 void StepProblem::tangent(const Vector& x, CrsMatrix& stiffness) const {
   assemble(x, nullptr, &stiffness, false);
+}
+
+double StepProblem::frequencyBound(const CrsMatrix& A) const {
+  Vector free(dofMap());
+  free.putScalar(1.0);
+  zeroPinned(free);
+  const auto M = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), masses_);
+  const auto keep = free.getLocalViewHost(Tpetra::Access::ReadOnly);
+  const auto local = A.getLocalMatrixHost();
+  double largest = 0;
+  for (LocalOrdinal i = 0; i < static_cast<LocalOrdinal>(local.numRows()); ++i) {
+    if (keep(i, 0) == 0) continue;
+    double sum = 0;
+    for (auto e = local.graph.row_map(i); e < local.graph.row_map(i + 1); ++e)
+      sum += std::abs(local.values(e));
+    largest = std::max(largest, sum / M(i / kDim));
+  }
+  double global = 0;
+  Teuchos::reduceAll(*A.getRowMap()->getComm(), Teuchos::REDUCE_MAX, largest,
+                     Teuchos::outArg(global));
+  return global;
 }
 
 void StepProblem::assemble(const Vector& x, Vector* residual, CrsMatrix* jacobian,

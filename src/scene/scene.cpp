@@ -12,6 +12,7 @@
 
 #include <Teuchos_CommHelpers.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 
@@ -78,8 +79,8 @@ Scene makeScene(Network network, Teuchos::RCP<Teuchos::ParameterList> params,
                                  "' describes the network, which is given here (in code, or as "
                                  "arrays): only 'Scene/Effects' applies; leave it out");
   }
-  if (!params->isSublist("Linear Solver"))
-    params->set("Linear Solver", *defaultLinearSolverParameters());
+  scene.defaultLinearSolver = !params->isSublist("Linear Solver");
+  if (scene.defaultLinearSolver) params->set("Linear Solver", *defaultLinearSolverParameters());
   validateScene(*params, *validSceneParameters(), scene.path,
                 io::KeyLocator(scene.path, integersAsNumbers));
   network.check(scene.path);
@@ -90,7 +91,8 @@ Scene makeScene(Network network, Teuchos::RCP<Teuchos::ParameterList> params,
 
 Teuchos::RCP<ParameterList> readSceneParameters(const std::string& text, const std::string& path,
                                                 const SceneOptions& options,
-                                                const std::string& linearSolverText) {
+                                                const std::string& linearSolverText,
+                                                bool* leftToHooke) {
   auto [params, where, rootName] = io::parseParameterText(text, path);
   const auto valid = validSceneParameters();
   // Teuchos reads the one top-level key as the list's name, and its sublists as the scene's.
@@ -101,6 +103,11 @@ Teuchos::RCP<ParameterList> readSceneParameters(const std::string& text, const s
                              "under one key, as 'Hooke:' with '" +
                              rootName + ":' indented below");
 
+  if (leftToHooke)
+    *leftToHooke =
+        options.linearSolverFile.empty() && !params->isSublist("Linear Solver") &&
+        std::none_of(options.overrides.begin(), options.overrides.end(),
+                     [](const std::string& o) { return o.rfind("Linear Solver/", 0) == 0; });
   // Overrides of single solver keys refine the --linear-solver file's list, or Hooke's default
   // list, rather than replace it.
   if (!options.linearSolverFile.empty()) {
@@ -138,8 +145,9 @@ Scene loadScene(const std::string& path, const SceneOptions& options,
   const std::string text = readOnRoot(path);
   const std::string solverText =
       options.linearSolverFile.empty() ? std::string() : readOnRoot(options.linearSolverFile);
-  everyRankOrThrow(comm,
-                   [&] { scene.params = readSceneParameters(text, path, options, solverText); });
+  everyRankOrThrow(comm, [&] {
+    scene.params = readSceneParameters(text, path, options, solverText, &scene.defaultLinearSolver);
+  });
   const auto& params = scene.params;
   scene.warnings = planarWarnings(*params);
   for (auto& warning : unusedPreconditionerLists(params->sublist("Linear Solver")))

@@ -56,6 +56,15 @@ PartitionReport partitionReport(const DistributedNetwork& network) {
   return report;
 }
 
+/// h over the explicit stability limit 2 / w_max of the network at rest at positions x (the
+/// undamped stiffness: damping only lowers the limit).
+double stepOverExplicitLimit(StepProblem& problem, const Vector& x, double h) {
+  const auto stiffness = problem.createMatrix();
+  problem.setStep(x, x, {1.0, 0.0, 0.0});
+  problem.tangent(x, *stiffness);
+  return h * std::sqrt(problem.frequencyBound(*stiffness)) / 2;
+}
+
 /// The owned entries of v from `values`, which lists the owned nodes first, 3 values a node.
 void fillOwned(Vector& v, const std::vector<double>& values) {
   const auto view = v.getLocalViewHost(Tpetra::Access::OverwriteAll);
@@ -92,7 +101,23 @@ Simulation::Simulation(const Scene& scene, Scene* release, Teuchos::RCP<const Co
   problem_ = discretization.problem;
   const auto& effectWarnings = discretization.warnings;
   printWarnings(*comm, effectWarnings);
-  const auto& linear = params.sublist("Linear Solver");
+  const auto& time = params.sublist("Time Integration");
+  integrator_ = makeIntegrator(time, problem_);
+  dt_ = time.get<double>("Time Step");
+  const NetworkInfo& info = network_->info();
+  Vector x0(network_->dofMap());
+  fillOwned(x0, discretization.values.positions);
+  Teuchos::ParameterList linear = params.sublist("Linear Solver");
+  if (scene.defaultLinearSolver && !integrator_->isExplicit()) {
+    // From the scene's own initial positions, a restart's too, so that it continues with the
+    // solver the run began with.
+    const auto choice = chooseLinearSolver(
+        info.numNodes, info.linkLengthScale > 0 ? info.lengthScale / info.linkLengthScale : 0,
+        [&] { return stepOverExplicitLimit(*problem_, x0, integrator_->forceStep(dt_)); });
+    linear = *choice.params;
+    summary_.solverChoice = {linear.get<std::string>("Preconditioner Type"), choice.reason,
+                             choice.stepRatio, choice.extent};
+  }
   checkSymmetry(*problem_, linear, scene.path);
   const std::string& solverFile =
       scene.linearSolverPath.empty() ? scene.path : scene.linearSolverPath;
@@ -101,20 +126,13 @@ Simulation::Simulation(const Scene& scene, Scene* release, Teuchos::RCP<const Co
   if (usesMueLu(linear)) reuse_ = Teuchos::rcp(new PreconditionerReuse);
   try {
     Teuchos::RCP<MultiVector> modes;
-    if (usesMueLu(linear)) {
-      Vector x0(network_->dofMap());
-      fillOwned(x0, discretization.values.positions);
-      modes = rigidBodyModes(x0);
-    }
+    if (usesMueLu(linear)) modes = rigidBodyModes(x0);
     problem_->setLinearSolverFactory(buildLinearSolverFactory(linear, *comm, modes, reuse_));
   } catch (const InputError& e) {
     throw InputError::at(solverFile, 0, e.what());
   } catch (const std::exception& e) {
     throw InputError::at(solverFile, 0, "Linear Solver: " + trilinosReason(e.what()));
   }
-  const auto& time = params.sublist("Time Integration");
-  integrator_ = makeIntegrator(time, problem_);
-  dt_ = time.get<double>("Time Step");
   maxHalvings_ = time.get<int>("Maximum Step Halvings");
   inertialGuess_ =
       params.sublist("Nonlinear Solver").get<std::string>("Initial Guess") == "Inertial Predictor";
@@ -138,7 +156,6 @@ Simulation::Simulation(const Scene& scene, Scene* release, Teuchos::RCP<const Co
                                "Method (Backward Euler, BDF2)");
     controller_ = std::make_unique<StepController>(time.sublist("Adaptive"), dt_);
   }
-  const NetworkInfo& info = network_->info();
   errorScale_ = info.lengthScale > 0 ? info.lengthScale : std::max(1.0, info.positionScale);
   try {
     newton_ = std::make_unique<NewtonSolver>(problem_, params.sublist("Nonlinear Solver"), linear,
@@ -193,6 +210,11 @@ Simulation::Simulation(const Scene& scene, Scene* release, Teuchos::RCP<const Co
   summary_.inputWarnings.insert(summary_.inputWarnings.end(), effectWarnings.begin(),
                                 effectWarnings.end());
   summary_.parameters = scene.params;
+  if (scene.defaultLinearSolver) {
+    auto used = Teuchos::rcp(new Teuchos::ParameterList(*scene.params));
+    used->set("Linear Solver", linear);
+    summary_.parameters = used;
+  }
   summary_.method = integrator_->name();
   summary_.ranks = comm->getSize();
   summary_.threads = ExecutionSpace::concurrency();

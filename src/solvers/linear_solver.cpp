@@ -20,6 +20,7 @@
 
 #include "hooke/core/types.hpp"
 
+#include <cmath>
 #include <limits>
 
 namespace hooke {
@@ -180,6 +181,64 @@ Teuchos::RCP<Teuchos::ParameterList> defaultLinearSolverParameters() {
   belos.sublist("VerboseObject").set("Verbosity Level", "none");
   params->set("Preconditioner Type", "Block Gauss-Seidel");
   return params;
+}
+
+Teuchos::RCP<Teuchos::ParameterList> mueLuLinearSolverParameters() {
+  auto params = defaultLinearSolverParameters();
+  params->sublist("Linear Solver Types")
+      .sublist("Belos")
+      .sublist("Solver Types")
+      .sublist("Pseudo Block CG")
+      .set("Maximum Iterations", 2000);
+  params->set("Preconditioner Type", "MueLu");
+  auto& muelu = params->sublist("Preconditioner Types").sublist("MueLu");
+  muelu.set("verbosity", "none");
+  muelu.set("number of equations", 3);
+  muelu.set("multigrid algorithm", "sa");
+  muelu.set("smoother: type", "CHEBYSHEV");
+  muelu.set("max levels", 4);
+  muelu.set("coarse: max size", 500);
+  muelu.set("coarse: type", "KLU2");
+  return params;
+}
+
+LinearSolverChoice chooseLinearSolver(long long nodes, double extent,
+                                      const std::function<double()>& stepRatio) {
+  LinearSolverChoice choice;
+  choice.extent = extent;
+  choice.params = defaultLinearSolverParameters();
+  const auto number = [](double x) { return messageNumber(x, 4); };
+  const std::string sgs = "CG + block Gauss-Seidel: ";
+  const std::string pays = " (MueLu pays from " + number(kMueLuScale) + ")";
+  // s <= min(stepRatio, extent): each alone can settle the choice.
+  if (nodes < kMueLuNodes) {
+    choice.reason = sgs + std::to_string(nodes) + " nodes (MueLu pays from " +
+                    std::to_string(kMueLuNodes) + ")";
+    return choice;
+  }
+  const std::string across = number(extent) + " links across";
+  if (extent < kMueLuScale) {
+    choice.reason = sgs + "the network is " + across + pays;
+    return choice;
+  }
+  choice.stepRatio = stepRatio();
+  const std::string times = number(choice.stepRatio) + " times the explicit limit";
+  if (choice.stepRatio < kMueLuScale) {
+    choice.reason = sgs + "the step is " + times + pays;
+    return choice;
+  }
+  const double scale =
+      1 / std::sqrt(1 / (choice.stepRatio * choice.stepRatio) + 1 / (extent * extent));
+  const std::string terms =
+      "a step of " + times + " on a network " + across + ": scale " + number(scale);
+  if (scale < kMueLuScale) {
+    choice.reason = sgs + terms + pays;
+    return choice;
+  }
+  choice.params = mueLuLinearSolverParameters();
+  choice.reason = "CG + MueLu: " + terms + " (at least " + number(kMueLuScale) + "), " +
+                  std::to_string(nodes) + " nodes (at least " + std::to_string(kMueLuNodes) + ")";
+  return choice;
 }
 
 Teuchos::RCP<const Teuchos::ParameterList> validLinearSolverParameters() {

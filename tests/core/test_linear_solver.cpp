@@ -1,13 +1,15 @@
 // The Ifpack2 preconditioner factory Hooke registers keeps the symbolic set-up of a matrix
 // whose graph is fixed: a second Newton iteration on the same matrix with new values must
 // only recompute, and the result must be the preconditioner a fresh build gives for the new
-// values.
+// values. Hooke's choice of default solver follows its rule's thresholds, and the MueLu list it
+// chooses is the preset file's.
 
 #include "hooke/solvers/linear_solver.hpp"
 
 #include <gtest/gtest.h>
 #include <Ifpack2_Preconditioner.hpp>
 #include <Teuchos_DefaultComm.hpp>
+#include <Teuchos_XMLParameterListHelpers.hpp>
 #include <Thyra_BelosLinearOpWithSolve_decl.hpp>
 #include <Thyra_LinearOpWithSolveFactoryHelpers.hpp>
 #include <Thyra_TpetraThyraWrappers.hpp>
@@ -101,6 +103,51 @@ TEST(ReusingIfpack2Factory, NewValuesOnTheSameGraphOnlyRecompute) {
     z.update(-1.0, y, 1.0);
     EXPECT_GT(z.normInf(), 1e-3 * y.normInf());
   }
+}
+
+TEST(LinearSolverChoice, TheMueLuListIsThePresetFile) {
+  const auto file =
+      Teuchos::getParametersFromXmlFile(HOOKE_PARAMS_DIR "/linear-solver/cg-muelu.xml");
+  EXPECT_TRUE(Teuchos::haveSameValuesSorted(*file, *mueLuLinearSolverParameters(), true))
+      << *file << *mueLuLinearSolverParameters();
+}
+
+TEST(LinearSolverChoice, MueLuOnlyWhereEveryTermReachesItsThreshold) {
+  int estimates = 0;
+  const auto ratio = [&estimates](double r) {
+    return [&estimates, r] {
+      ++estimates;
+      return r;
+    };
+  };
+  const auto preconditioner = [](const LinearSolverChoice& c) {
+    return c.params->get<std::string>("Preconditioner Type");
+  };
+  const auto mentions = [](const LinearSolverChoice& c, const std::string& text) {
+    return c.reason.find(text) != std::string::npos;
+  };
+  const auto few = chooseLinearSolver(kMueLuNodes - 1, 1000, ratio(1000));
+  EXPECT_EQ(preconditioner(few), "Block Gauss-Seidel");
+  EXPECT_TRUE(mentions(few, "19999 nodes")) << few.reason;
+  const auto narrow = chooseLinearSolver(1000000, 0.99 * kMueLuScale, ratio(1000));
+  EXPECT_EQ(preconditioner(narrow), "Block Gauss-Seidel");
+  EXPECT_TRUE(mentions(narrow, "24.75 links across")) << narrow.reason;
+  // Neither needed the step's tangent.
+  EXPECT_EQ(estimates, 0);
+  EXPECT_EQ(few.stepRatio, 0);
+  const auto brief = chooseLinearSolver(1000000, 1000, ratio(0.99 * kMueLuScale));
+  EXPECT_EQ(preconditioner(brief), "Block Gauss-Seidel");
+  EXPECT_EQ(brief.stepRatio, 0.99 * kMueLuScale);
+  EXPECT_TRUE(mentions(brief, "24.75 times the explicit limit")) << brief.reason;
+  // Each term above the threshold, together below it: (30^-2 + 30^-2)^(-1/2) = 21.21.
+  const auto both = chooseLinearSolver(1000000, 30, ratio(30));
+  EXPECT_EQ(preconditioner(both), "Block Gauss-Seidel");
+  EXPECT_TRUE(mentions(both, "scale 21.21")) << both.reason;
+  const auto large = chooseLinearSolver(kMueLuNodes, 100, ratio(100));
+  EXPECT_EQ(preconditioner(large), "MueLu");
+  EXPECT_TRUE(mentions(large, "scale 70.71")) << large.reason;
+  EXPECT_TRUE(Teuchos::haveSameValues(*large.params, *mueLuLinearSolverParameters()));
+  EXPECT_EQ(estimates, 3);
 }
 
 }  // namespace

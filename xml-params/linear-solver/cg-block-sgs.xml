@@ -1,5 +1,7 @@
 <!-- CG preconditioned by one symmetric block Gauss-Seidel sweep over nodes (Hooke's own: 3x3 node blocks inverted, one pass
-     over the matrix a sweep; per rank on several ranks): Hooke's default, written out. With CG the sweep is applied by
+     over the matrix a sweep; per rank on several ranks): Hooke's default for small steps and small networks, written out
+     (a scene that names no linear solver gets this or cg-muelu.xml, as its summary's linear_solver_choice says; a scene
+     that names this file keeps it whatever its step). With CG the sweep is applied by
      Eisenstat's trick, which does CG's product with the matrix in the same pass; 'Eisenstat Trick' = false gives Belos
      the sweep as its preconditioner instead (the same iterations, about 1.7 times the time of a solve).
      Use: give xml-params/linear-solver/cg-block-sgs.xml to the linear-solver option of hooke -->

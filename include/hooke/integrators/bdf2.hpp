@@ -26,6 +26,8 @@ class Bdf2 final : public Integrator {
                    Vector& velocityOrigin) override;
   void advance(State& state, const Vector& solved, double dt) override;
   int localError(const State& state, const Vector& solved, double dt, Vector& error) const override;
+  /// At a constant step, h = dt (1 + w) / (1 + 2 w) with w = 1.
+  double forceStep(double dt) const override { return 2 * dt / 3; }
   std::vector<Teuchos::RCP<Vector>> history() const override { return {previousX_, previousU_}; }
   double historyDt() const override { return previousDt_; }
   void setHistoryDt(double dt) override { previousDt_ = dt; }

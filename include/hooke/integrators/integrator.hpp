@@ -40,6 +40,10 @@ class Integrator {
     return std::numeric_limits<double>::infinity();
   }
 
+  /// The h of r = M (X - Z) - h^2 F(X) in the steps of size dt the method settles into (BDF2's
+  /// first step is Backward Euler's): the step Hooke's default linear solver is chosen for.
+  virtual double forceStep(double dt) const { return dt; }
+
   /// For a step of size dt from `state`: sets the predictor Z and the velocity origin Y
   /// (U = c (X - Y) at the new time) and returns h^2, c and the new time. Called again when a
   /// solve is retried, so it must not change the history.

@@ -58,6 +58,14 @@ struct PartitionReport {
   std::vector<std::array<long long, 3>> ranks;
 };
 
+/// Hooke's choice of linear solver for a scene that names none (solvers/linear_solver.hpp's
+/// chooseLinearSolver); `preconditioner` empty: the scene named its own.
+struct SolverChoiceReport {
+  std::string preconditioner, reason;
+  double stepRatio = 0;  ///< h over the explicit stability limit; 0: not estimated
+  double extent = 0;     ///< the network's size in links
+};
+
 struct RunSummary {
   std::string scene;
   std::string commandLine;
@@ -86,6 +94,7 @@ struct RunSummary {
   /// The MueLu hierarchies built, each kept for the Jacobians after it until the Krylov solves
   /// found it stale (solvers/preconditioner_reuse.hpp); -1: no preconditioner is kept.
   int preconditionerBuilds = -1;
+  SolverChoiceReport solverChoice;
   Invariants initial;
   /// The step a restart continued from (-1: none); `steps` in the summary then holds the whole
   /// history, `totals` the steps of this process.

@@ -62,6 +62,10 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
   /// hold M I, as in J): what an explicit method's stability depends on, with no round-off
   /// against the masses.
   void tangent(const Vector& x, CrsMatrix& stiffness) const;
+  /// Gershgorin's bound on the eigenvalues of M^-1 A over the free dofs (not pinned, not a
+  /// planar run's z), the same on every rank: for A = tangent() at h^2 = 1, w_max^2 of the
+  /// network's highest frequency, which sets the explicit stability limit 2 / w_max.
+  double frequencyBound(const CrsMatrix& A) const;
 
   /// Newton's stopping measure at x, with r = r(x) (docs/robustness.md): the largest, over
   /// free nodes k and all ranks, of |r_k| / (rtol s_k), s_k = M_k |x_k - Z_k| + h^2 sum |f|,

@@ -32,10 +32,13 @@ Scene makeScene(Network network, Teuchos::RCP<Teuchos::ParameterList> params,
 /// messages), validated with every default filled in, without reading its data files or building
 /// its network. Throws InputError naming the file, the line and the value. `linearSolverText` is
 /// the text of options.linearSolverFile (read by the caller, which may be one rank of many).
+/// `leftToHooke`, when given, says whether neither the text, a file nor an override named a
+/// `Linear Solver` list or key (Scene::defaultLinearSolver).
 Teuchos::RCP<Teuchos::ParameterList> readSceneParameters(const std::string& text,
                                                          const std::string& path,
                                                          const SceneOptions& options,
-                                                         const std::string& linearSolverText = "");
+                                                         const std::string& linearSolverText = "",
+                                                         bool* leftToHooke = nullptr);
 
 /// Reads, validates and builds a scene; throws InputError naming the file, line and value.
 Scene loadScene(const std::string& path, const SceneOptions& options,

@@ -18,6 +18,10 @@ struct Scene {
   Teuchos::RCP<Teuchos::ParameterList> params;  ///< validated, every default filled in
   /// Where `Linear Solver` was written, for its messages: a --linear-solver file, or `path`.
   std::string linearSolverPath;
+  /// True when the scene names no linear solver (no `Linear Solver` list, file or key): Hooke
+  /// then chooses its preconditioner for the step (solvers/linear_solver.hpp's
+  /// chooseLinearSolver) in place of the default list `params` holds.
+  bool defaultLinearSolver = false;
   /// The whole network on rank 0, which reads or generates it; empty on the other ranks, which
   /// are sent their blocks when a simulation is built (problem/discretize.hpp). Empty on every
   /// rank when `block` is set.

@@ -9,6 +9,7 @@
 
 #include "hooke/core/tpetra.hpp"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -16,11 +17,43 @@ namespace hooke {
 
 class PreconditionerReuse;
 
-/// Hooke's default: Belos Pseudo Block CG, relative tolerance 1e-10, preconditioned by one
+/// Hooke's default list (chooseLinearSolver may take MueLu's in its place for a scene that names
+/// none): Belos Pseudo Block CG, relative tolerance 1e-10, preconditioned by one
 /// symmetric block Gauss-Seidel sweep of Hooke's own (solvers/block_gauss_seidel.hpp: cheap,
 /// symmetric, and strong on the mass-dominated matrices of implicit mass-spring steps),
 /// applied by Eisenstat's trick (solvers/eisenstat_solver.hpp).
 Teuchos::RCP<Teuchos::ParameterList> defaultLinearSolverParameters();
+
+/// xml-params/linear-solver/cg-muelu.xml's list (a test keeps the two the same): Belos Pseudo
+/// Block CG preconditioned by MueLu smoothed aggregation, 3 dofs a node, Chebyshev smoothing, a
+/// KLU2 coarse solve.
+Teuchos::RCP<Teuchos::ParameterList> mueLuLinearSolverParameters();
+
+/// Hooke's choice of linear solver for a scene that names none, and why.
+struct LinearSolverChoice {
+  Teuchos::RCP<Teuchos::ParameterList> params;  ///< defaultLinearSolverParameters() or MueLu's
+  double stepRatio = 0;  ///< h over the explicit stability limit; 0: not estimated
+  double extent = 0;     ///< the network's size in links
+  std::string reason;    ///< the rule's terms, for the summary
+};
+
+/// chooseLinearSolver's thresholds: the least nodes, and the least scale of J's conditioning,
+/// at which CG + MueLu pays.
+constexpr long long kMueLuNodes = 20000;
+constexpr double kMueLuScale = 25;
+
+/// CG + block SGS or CG + MueLu for Hooke's default, by which is cheaper a step. CG + block
+/// SGS's iterations grow as the square root of J = M + h^2 K's condition number: about h over
+/// the explicit limit 2 / w_max (the mass bounds J's spectrum below) until a step spans the
+/// network's slowest elastic mode, whose frequency is w_max over its size in links. Both
+/// together: the scale s = (stepRatio^-2 + extent^-2)^(-1/2). MueLu's iterations stay nearly
+/// constant, but its hierarchy costs a set-up and about twice the memory: it is chosen where
+/// s >= kMueLuScale and the network has kMueLuNodes nodes (measured on the peers' lattices:
+/// docs/performance.md, "Choosing the preconditioner"). `extent` is the network's
+/// bounding-box diagonal over its median link length; `stepRatio` (h / dt_explicit, for which
+/// the tangent is assembled) is called only when the other terms leave the choice open.
+LinearSolverChoice chooseLinearSolver(long long nodes, double extent,
+                                      const std::function<double()>& stepRatio);
 
 /// Everything Stratimikos (with Ifpack2 and MueLu) accepts, with its documentation.
 Teuchos::RCP<const Teuchos::ParameterList> validLinearSolverParameters();
