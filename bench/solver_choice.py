@@ -23,15 +23,15 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(REPO, "tests", "tools"))
-from hooke_tools import (lattice_scene, mpi_env, mpi_launcher, read_json,  # noqa: E402
-                         read_rows, read_summary, read_text, scene_xml, splice, write_file,
-                         write_json)
+from hooke_tools import (add_bench_options, lattice_scene, mpi_env,  # noqa: E402
+                         mpi_launcher, peer_lattice_scene, read_json, read_rows, read_summary,
+                         read_text, splice, write_file, write_json)
 
 PEERS = os.path.join(os.path.dirname(REPO), "shared", "peers")
 PRESETS = os.path.join(REPO, "xml-params", "linear-solver")
 DOC = os.path.join(REPO, "docs", "performance.md")
 BEGIN, END = "<!-- solver-choice: begin (bench/solver_choice.py) -->", "<!-- solver-choice: end -->"
-MASS, STEPS = 0.001, 2  # compare.sh's node mass
+MASS, STEPS = 0.001, 2  # compare.sh's node mass (peer_lattice_scene's)
 SOLVERS = {"sgs": "cg-block-sgs.xml", "muelu": "cg-muelu.xml", "default": None}
 
 
@@ -50,17 +50,7 @@ def scene(folder, size, dt, generated):
     path = os.path.join(folder, "scene-%r.xml" % dt)
     if generated:
         return write_file(path, lattice_scene(size, dt, STEPS, quiet=True))
-    files = f"""<Parameter name="Vertex File" type="string" value="net.vertex"/>
-    <Parameter name="Spring File" type="string" value="net.spring"/>
-    <Parameter name="Node Mass" type="double" value="{MASS}"/>"""
-    return write_file(path, scene_xml(files, dt, STEPS, """
-  <ParameterList name="Nonlinear Solver">
-    <Parameter name="Relative Tolerance" type="double" value="1e-10"/>
-  </ParameterList>
-  <ParameterList name="Output">
-    <Parameter name="VTK Every" type="int" value="0"/>
-    <Parameter name="Progress Every" type="int" value="-1"/>
-  </ParameterList>"""))
+    return write_file(path, peer_lattice_scene(dt, STEPS, frames=False))
 
 
 def run_one(folder, xml, label, ranks, preset, hooke):
@@ -169,16 +159,8 @@ def main():
     parser.add_argument("--sizes", type=int, nargs="+", default=[30, 50])
     parser.add_argument("--factors", type=float, nargs="+", default=[10, 30, 50, 100, 1000])
     parser.add_argument("--rounds", type=int, default=3)
-    parser.add_argument("--hooke", default=os.path.join(REPO, "build", "bin", "hooke"))
-    parser.add_argument("--generated", action="store_true",
-                        help="Hooke's Lattice generator instead of the lattice files (nothing "
-                        "from ../shared is needed)")
-    parser.add_argument("--runs", default=os.path.join(REPO, "peer-runs", "solver-choice"))
-    parser.add_argument("--json", default=os.path.join(REPO, "docs", "performance",
-                                                       "solver-choice.json"))
-    parser.add_argument("--from-json", help="re-render the doc from this data, run nothing")
-    parser.add_argument("--out", help="write performance.md here instead of into docs/ (the "
-                        "tests), and no data file")
+    add_bench_options(parser, REPO, "solver-choice", "Hooke's Lattice generator instead of the "
+                      "lattice files (nothing from ../shared is needed)")
     args = parser.parse_args()
     if args.from_json:
         data = read_json(args.from_json)

@@ -27,8 +27,9 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(REPO, "tests", "tools"))
-from hooke_tools import (lattice_scene, mpi_env, mpi_launcher, read_json,  # noqa: E402
-                         read_summary, read_text, scene_xml, splice, write_file, write_json)
+from hooke_tools import (add_bench_options, lattice_scene, mpi_env,  # noqa: E402
+                         mpi_launcher, peer_lattice_scene, read_json, read_summary, read_text,
+                         splice, write_file, write_json)
 
 PEERS = os.path.join(os.path.dirname(REPO), "shared", "peers")
 DOC = os.path.join(REPO, "docs", "performance.md")
@@ -45,15 +46,7 @@ def scene(folder, generated):
     if generated:
         write_file(path, lattice_scene(generated, DT, 1, quiet=True))
         return path
-    write_file(path, scene_xml(f"""<Parameter name="Vertex File" type="string" value="net.vertex"/>
-    <Parameter name="Spring File" type="string" value="net.spring"/>
-    <Parameter name="Node Mass" type="double" value="{MASS}"/>""", DT, 1, """
-  <ParameterList name="Nonlinear Solver">
-    <Parameter name="Relative Tolerance" type="double" value="1e-10"/>
-  </ParameterList>
-  <ParameterList name="Output">
-    <Parameter name="Progress Every" type="int" value="-1"/>
-  </ParameterList>"""))
+    write_file(path, peer_lattice_scene(DT, 1))
     return path
 
 
@@ -144,16 +137,8 @@ def main():
     parser.add_argument("--rounds", type=int, default=5)
     parser.add_argument("--programs", nargs="+", default=["hooke", "petsc", "eigen"],
                         choices=["hooke", "petsc", "eigen"])
-    parser.add_argument("--hooke", default=os.path.join(REPO, "build", "bin", "hooke"))
-    parser.add_argument("--generated", action="store_true",
-                        help="Hooke's Lattice generator instead of the lattice files (with "
-                        "--programs hooke: nothing from ../shared is needed)")
-    parser.add_argument("--runs", default=os.path.join(REPO, "peer-runs", "startup"))
-    parser.add_argument("--json", default=os.path.join(REPO, "docs", "performance",
-                                                       "startup.json"))
-    parser.add_argument("--from-json", help="re-render the doc from this data, run nothing")
-    parser.add_argument("--out", help="write performance.md here instead of into docs/ (the "
-                        "tests), and no data file")
+    add_bench_options(parser, REPO, "startup", "Hooke's Lattice generator instead of the "
+                      "lattice files (with --programs hooke: nothing from ../shared is needed)")
     args = parser.parse_args()
     if args.from_json:
         data = read_json(args.from_json)

@@ -163,6 +163,37 @@ def lattice_scene(n, dt, steps, effects=None, quiet=False):
     <Parameter name="Node Mass" type="double" value="0.001"/>{lists}""", dt, steps, output)
 
 
+def peer_lattice_scene(dt, steps, frames=True):
+    """The scene of ../shared/peers/compare.sh's lattice files (net.vertex and net.spring in the
+    run's folder) as compare.sh runs Hooke on them: its node mass 0.001, Newton to 1e-10, no
+    progress lines; frames=False: no VTK frames either."""
+    quiet = """
+    <Parameter name="VTK Every" type="int" value="0"/>""" if not frames else ""
+    return scene_xml("""<Parameter name="Vertex File" type="string" value="net.vertex"/>
+    <Parameter name="Spring File" type="string" value="net.spring"/>
+    <Parameter name="Node Mass" type="double" value="0.001"/>""", dt, steps, f"""
+  <ParameterList name="Nonlinear Solver">
+    <Parameter name="Relative Tolerance" type="double" value="1e-10"/>
+  </ParameterList>
+  <ParameterList name="Output">{quiet}
+    <Parameter name="Progress Every" type="int" value="-1"/>
+  </ParameterList>""")
+
+
+def add_bench_options(parser, repo, name, generated_help):
+    """A benchmark's usual options: --hooke (build/bin/hooke), --generated, --runs (its runs'
+    folder, peer-runs/`name`), --json (its data, docs/performance/`name`.json), --from-json and
+    --out."""
+    parser.add_argument("--hooke", default=os.path.join(repo, "build", "bin", "hooke"))
+    parser.add_argument("--generated", action="store_true", help=generated_help)
+    parser.add_argument("--runs", default=os.path.join(repo, "peer-runs", name))
+    parser.add_argument("--json", default=os.path.join(repo, "docs", "performance",
+                                                       name + ".json"))
+    parser.add_argument("--from-json", help="re-render the doc from this data, run nothing")
+    parser.add_argument("--out", help="write performance.md here instead of into docs/ (the "
+                        "tests), and no data file")
+
+
 def splice(text, start, end, inner):
     """`text` with what lies between the markers `start` and `end` replaced by `inner`, on lines
     of its own; a marker missing raises ValueError."""
