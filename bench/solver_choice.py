@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Choosing the preconditioner: on compare.sh's lattices (../shared/peers/make_lattice.py), at
 steps of several multiples of the explicit limit, Hooke with CG + block SGS
-(xml-params/linear-solver/cg-block-sgs.xml), with CG + MueLu (cg-muelu.xml), and with no linear
-solver named, where it chooses one of the two (solvers/linear_solver.hpp's chooseLinearSolver),
+(xml-params/linear-solver/cg-block-sgs.xml), with CG + MueLu (cg-muelu-unsmoothed.xml), and with
+no linear solver named, where it chooses one of the two (solvers/linear_solver.hpp's
+chooseLinearSolver),
 one after another on 1 and 2 ranks; then the section "Choosing the preconditioner" of
 docs/performance.md, its data (docs/performance/solver-choice.json), and whether the choice was
 the faster of the two at every point.
@@ -32,7 +33,7 @@ PRESETS = os.path.join(REPO, "xml-params", "linear-solver")
 DOC = os.path.join(REPO, "docs", "performance.md")
 BEGIN, END = "<!-- solver-choice: begin (bench/solver_choice.py) -->", "<!-- solver-choice: end -->"
 MASS, STEPS = 0.001, 2  # compare.sh's node mass (peer_lattice_scene's)
-SOLVERS = {"sgs": "cg-block-sgs.xml", "muelu": "cg-muelu.xml", "default": None}
+SOLVERS = {"sgs": "cg-block-sgs.xml", "muelu": "cg-muelu-unsmoothed.xml", "default": None}
 
 
 def explicit_limit(folder, generated):
@@ -135,7 +136,8 @@ def write_doc(data, doc):
     body = ("Measured by `python3 bench/solver_choice.py` (data: "
             "`docs/performance/solver-choice.json`): %s, %d backward-Euler steps from rest, "
             "each point's three runs round-robin, %d rounds, the median: CG + block SGS "
-            "(`cg-block-sgs.xml`), CG + MueLu (`cg-muelu.xml`), and no linear solver named, "
+            "(`cg-block-sgs.xml`), CG + MueLu (`cg-muelu-unsmoothed.xml`), and no linear solver "
+            "named, "
             "where Hooke chooses. dt / dt_explicit is compare.sh's (its Gershgorin bound, "
             "2 Σ S / m); h / dt_explicit is Hooke's, from the tangent's Gershgorin discs, "
             "which are tighter. In brackets: Newton and CG iterations of the run. "

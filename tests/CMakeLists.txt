@@ -104,7 +104,7 @@ hooke_case_test(reference.single_spring.must-fail CASE single_spring LABELS regr
 
 # Every linear-solver preset reaches the reference answer of a compressed case; the direct
 # solve only on one rank, and on two it must refuse with a message.
-foreach(preset cg-block-sgs cg-jacobi cg-sgs cg-two-stage-sgs cg-chebyshev cg-riluk cg-muelu gmres-sgs
+foreach(preset cg-block-sgs cg-jacobi cg-sgs cg-two-stage-sgs cg-chebyshev cg-riluk cg-muelu cg-muelu-unsmoothed gmres-sgs
     direct-klu2)
   set(ranks 1 2)
   if(preset STREQUAL "direct-klu2")
@@ -126,10 +126,12 @@ add_test(NAME preset.cg-muelu.straight-chain
     --set "Output/VTK Every=0")
 set_tests_properties(preset.cg-muelu.straight-chain PROPERTIES LABELS cli
   ENVIRONMENT "${HOOKE_TEST_ENV}")
-# MueLu's hierarchy is kept across Newton iterations and steps, and the answer is the default's.
+# MueLu's hierarchy (the list the default chooses) is kept across Newton iterations and steps,
+# and the answer is CG + block SGS's.
 add_test(NAME solver.muelu-kept
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_reuse.py
-    --hooke $<TARGET_FILE:hooke_app> --preset ${HOOKE_PARAMS_DIR}/linear-solver/cg-muelu.xml)
+    --hooke $<TARGET_FILE:hooke_app>
+    --preset ${HOOKE_PARAMS_DIR}/linear-solver/cg-muelu-unsmoothed.xml)
 set_tests_properties(solver.muelu-kept PROPERTIES LABELS "cli;mpi" PROCESSORS 2
   ENVIRONMENT "${HOOKE_TEST_ENV}")
 # Hooke's default linear solver is chosen for the step, says so, and a scene's own is kept.
@@ -597,18 +599,18 @@ foreach(case tied_sheet huge_dt)
   set_tests_properties(root.${case}.trust-region PROPERTIES LABELS "hard;mpi" PROCESSORS 2
     ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 300)
 endforeach()
-# CG + MueLu, its hierarchy kept across Newton iterations, on a tied sheet whose J is indefinite
-# at first (a hierarchy built from it broke CG down at every iteration after it until it was
-# built anew on failure).
-foreach(case tied_sheet)
-  add_test(NAME root.${case}.muelu
+# CG + MueLu (smoothed and plain aggregation), its hierarchy kept across Newton iterations, on a
+# tied sheet whose J is indefinite at first (a hierarchy built from it broke CG down at every
+# iteration after it until it was built anew on failure).
+foreach(preset cg-muelu cg-muelu-unsmoothed)
+  add_test(NAME root.tied_sheet.${preset}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_root.py
-      --hooke $<TARGET_FILE:hooke_app> --case ${CMAKE_CURRENT_SOURCE_DIR}/hard/${case}
+      --hooke $<TARGET_FILE:hooke_app> --case ${CMAKE_CURRENT_SOURCE_DIR}/hard/tied_sheet
       --compare-ranks --extra=--linear-solver
-      --extra=${HOOKE_PARAMS_DIR}/linear-solver/cg-muelu.xml
+      --extra=${HOOKE_PARAMS_DIR}/linear-solver/${preset}.xml
       "--launcher=${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 1"
       "--rank-launcher=${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2")
-  set_tests_properties(root.${case}.muelu PROPERTIES LABELS "hard;mpi" PROCESSORS 2
+  set_tests_properties(root.tied_sheet.${preset} PROPERTIES LABELS "hard;mpi" PROCESSORS 2
     ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 300)
 endforeach()
 add_test(NAME root.self-test

@@ -194,7 +194,9 @@ Teuchos::RCP<Teuchos::ParameterList> mueLuLinearSolverParameters() {
   auto& muelu = params->sublist("Preconditioner Types").sublist("MueLu");
   muelu.set("verbosity", "none");
   muelu.set("number of equations", 3);
-  muelu.set("multigrid algorithm", "sa");
+  // Plain aggregation: smoothed aggregation's denser coarse matrices doubled the peak memory
+  // (xml-params/linear-solver/cg-muelu-unsmoothed.xml says by how much, and what it costs).
+  muelu.set("multigrid algorithm", "unsmoothed");
   muelu.set("smoother: type", "CHEBYSHEV");
   muelu.set("max levels", 4);
   muelu.set("coarse: max size", 500);

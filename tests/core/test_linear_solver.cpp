@@ -107,7 +107,7 @@ TEST(ReusingIfpack2Factory, NewValuesOnTheSameGraphOnlyRecompute) {
 
 TEST(LinearSolverChoice, TheMueLuListIsThePresetFile) {
   const auto file =
-      Teuchos::getParametersFromXmlFile(HOOKE_PARAMS_DIR "/linear-solver/cg-muelu.xml");
+      Teuchos::getParametersFromXmlFile(HOOKE_PARAMS_DIR "/linear-solver/cg-muelu-unsmoothed.xml");
   EXPECT_TRUE(Teuchos::haveSameValuesSorted(*file, *mueLuLinearSolverParameters(), true))
       << *file << *mueLuLinearSolverParameters();
 }

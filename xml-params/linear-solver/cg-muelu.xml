@@ -1,6 +1,6 @@
-<!-- CG preconditioned by MueLu smoothed aggregation (3 dofs a node, Chebyshev smoother, a direct coarse solve): Hooke's
-     default for large steps on large networks (src/solvers/linear_solver.cpp holds this list too, and a test keeps the two
-     the same). Amesos2 is wrong on a matrix spread over more than one rank in Trilinos 13.2: on several ranks Hooke puts every level but the finest on one rank, where KLU2 is right (a relaxation there left the near rigid motions of a large time step to CG: twice the CG iterations), and relaxes the only level of a network within 'coarse: max size'.
+<!-- CG preconditioned by MueLu smoothed aggregation (3 dofs a node, Chebyshev smoother, a direct coarse solve): fewer CG
+     iterations than cg-muelu-unsmoothed.xml (the list Hooke's default takes for large steps on large networks), at about
+     twice its peak memory (1219 against 640 MiB a rank on the peers' 50^3 lattice). Amesos2 is wrong on a matrix spread over more than one rank in Trilinos 13.2: on several ranks Hooke puts every level but the finest on one rank, where KLU2 is right (a relaxation there left the near rigid motions of a large time step to CG: twice the CG iterations), and relaxes the only level of a network within 'coarse: max size'.
      Hooke keeps the hierarchy across Newton iterations and time steps, and builds it anew only when CG's iterations per decade of residual reduction pass twice those of its first solve, or CG fails with it (summary.json's totals: preconditioner_builds).
      Use: give xml-params/linear-solver/cg-muelu.xml to the linear-solver option of hooke -->
 <ParameterList name="Linear Solver">

@@ -24,9 +24,9 @@ class PreconditionerReuse;
 /// applied by Eisenstat's trick (solvers/eisenstat_solver.hpp).
 Teuchos::RCP<Teuchos::ParameterList> defaultLinearSolverParameters();
 
-/// xml-params/linear-solver/cg-muelu.xml's list (a test keeps the two the same): Belos Pseudo
-/// Block CG preconditioned by MueLu smoothed aggregation, 3 dofs a node, Chebyshev smoothing, a
-/// KLU2 coarse solve.
+/// xml-params/linear-solver/cg-muelu-unsmoothed.xml's list (a test keeps the two the same):
+/// Belos Pseudo Block CG preconditioned by MueLu plain aggregation, 3 dofs a node, Chebyshev
+/// smoothing, a KLU2 coarse solve.
 Teuchos::RCP<Teuchos::ParameterList> mueLuLinearSolverParameters();
 
 /// Hooke's choice of linear solver for a scene that names none, and why.
