@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Hooke's default linear solver is chosen for the step (issue 14, item 3): on a 30^3 lattice
 (27 000 nodes, 36 links across) CG + MueLu at 100 x the explicit limit and above, CG + block
-Gauss-Seidel at 20 x, and below 20 000 nodes whatever the step. The summary says what was
+Gauss-Seidel at 20 x, and below 20 000 nodes whatever the step; the MueLu it chooses is plain
+aggregation. The summary says what was
 chosen and why, its step ratio is Velocity Verlet's stability limit of the same network over
 the step (BDF2's h = 2 dt / 3), the same on 2 ranks, and a scene that names a linear solver
 (a list, a file, or one key) keeps it."""
@@ -46,6 +47,11 @@ def main():
             print(f"{name}: {choice}; solved with {used}")
             if used != preconditioner:
                 failures.append(f"{name}: solved with {used}, not {preconditioner}")
+            if used == "MueLu" and ratio is not None:
+                # The default's list: plain aggregation (cg-muelu-unsmoothed.xml), for memory.
+                muelu = summary["parameters"]["Linear Solver"]["Preconditioner Types"]["MueLu"]
+                if muelu.get("multigrid algorithm") != "unsmoothed":
+                    failures.append(f"{name}: MueLu's list is not plain aggregation: {muelu}")
             if ratio is None:
                 if choice is not None:
                     failures.append(f"{name}: the scene names its solver, yet Hooke chose one")

@@ -92,7 +92,11 @@ class BlockGaussSeidel : public Tpetra::Operator<Scalar, LocalOrdinal, GlobalOrd
   HostOrdinals diagonal_;     ///< per node: the diagonal block's index among its row's blocks
   HostOrdinals lowerStart_;   ///< per node: where its blocks left of the diagonal begin
   HostOrdinals lowerColumn_;  ///< per left block: its column node's first dof
-  HostValues lower_;          ///< per left block: 9 values, row-major
+  /// per left block: 9 values, row-major. A copy, since in sweep order the sweeps read half
+  /// the matrix's bytes: reading the blocks in place from the matrix's three rows a node saved
+  /// 13 % of the peak memory (536 against 619 MiB on the peers' 50^3 lattice) but took 1.2-1.6x
+  /// the solve time (the rows' upper halves come along in the same cache lines).
+  HostValues lower_;
   HostValues inverse_;        ///< per node: D_k^-1, 9 values, row-major
   HostValues block_;          ///< per node: D_k, 9 values, row-major
   HostOrdinals ghostStart_;   ///< per node: where its blocks in other ranks' columns begin
