@@ -497,6 +497,14 @@ add_test(NAME partition.shuffled
 set_tests_properties(partition.shuffled PROPERTIES LABELS "numerics;mpi" PROCESSORS 2
   ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 600)
 
+# The effects' files of node records reach the owners of their nodes (tools/check_node_files.py):
+# shuffled networks cut by coordinates end on 2 and 3 ranks where 1 rank ends, with its warnings.
+add_test(NAME partition.node-files
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_node_files.py
+    --hooke $<TARGET_FILE:hooke_app> --mpiexec ${MPIEXEC_EXECUTABLE})
+set_tests_properties(partition.node-files PROPERTIES LABELS "numerics;mpi;input" PROCESSORS 2
+  ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 300)
+
 # The benchmarks, tiny, so that they never rot (no timing is asserted).
 add_test(NAME bench.accuracy
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/accuracy.py --quick

@@ -1,8 +1,9 @@
 #include "hooke/effects/beams.hpp"
 
 #include "hooke/core/error.hpp"
-#include "hooke/io/network_files.hpp"
+#include "hooke/io/block_files.hpp"
 
+#include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_StandardParameterEntryValidators.hpp>
 
 #include <algorithm>
@@ -53,13 +54,6 @@ struct BeamAssembly {
   }
 };
 
-void warnOfZeroRigidity(const std::string& file, const std::vector<double>& rigidity,
-                        std::vector<std::string>* warnings) {
-  auto warning = io::zeroValuesWarning(file, rigidity, "beams", "rigidity",
-                                       "; Uniform Rigidity gives them one");
-  if (!warning.empty() && warnings) warnings->push_back(std::move(warning));
-}
-
 }  // namespace
 
 EffectRegistration Beams::registration() {
@@ -81,34 +75,37 @@ EffectRegistration Beams::registration() {
         return valid;
       },
       [](const EffectContext& c) { return std::make_unique<Beams>(c); }};
-  // The beams are read before the network is distributed: their ends are coupled.
+  // The beams are read before the network is distributed, as their nodes are coupled: each rank
+  // a block of each file's records, which the distribution deals to the owners of their nodes.
   registration.stencil = [](const EffectInput& input) {
     const auto files = nodeFiles(input, "File", "Beam File");
     if (files.empty())
       throw InputError(input.origin +
                        "/File: a .beam file is required (or a structure's Beam File)");
     const double uniform = input.params.get<double>("Uniform Rigidity");
-    io::BeamData beams;
-    readOnRoot(
-        input,
-        [&] {
-          for (const auto& file : files) {
-            auto some = io::readBeamFile(file.path, file.numNodes, input.warnings);
-            if (uniform >= 0) std::fill(some.rigidity.begin(), some.rigidity.end(), uniform);
-            warnOfZeroRigidity(file.path, some.rigidity, input.warnings);
-            for (auto& node : some.nodes) node += file.firstNode;
-            beams.nodes.insert(beams.nodes.end(), some.nodes.begin(), some.nodes.end());
-            beams.rigidity.insert(beams.rigidity.end(), some.rigidity.begin(), some.rigidity.end());
-            beams.curvature.insert(beams.curvature.end(), some.curvature.begin(),
-                                   some.curvature.end());
-          }
-        },
-        beams.nodes, beams.rigidity, beams.curvature);
-    Stencil stencil{3, std::move(beams.nodes), 4, {}};
-    stencil.values.reserve(4 * beams.rigidity.size());
-    for (size_t b = 0; b < beams.rigidity.size(); ++b) {
-      stencil.values.push_back(beams.rigidity[b]);
-      for (int a = 0; a < 3; ++a) stencil.values.push_back(beams.curvature[3 * b + a]);
+    const auto& comm = *input.comm;
+    Stencil stencil{3, {}, 4, {}, {}};
+    std::int64_t before = 0;  // the beams of the files before
+    for (const auto& file : files) {
+      const auto block = io::readRecordBlock(file.path, io::RecordReader::Kind::Beams,
+                                             file.numNodes, comm, input.warnings);
+      long long zero = 0;
+      for (std::size_t b = 0; b < block.values.size() / block.width; ++b) {
+        const double* beam = &block.values[block.width * b];  // prev curr next rigidity c
+        for (int a = 0; a < 3; ++a)
+          stencil.nodes.push_back(file.firstNode + static_cast<std::int64_t>(beam[a]));
+        const double rigidity = uniform >= 0 ? uniform : beam[3];
+        zero += rigidity == 0.0;
+        stencil.values.insert(stencil.values.end(), {rigidity, beam[4], beam[5], beam[6]});
+        stencil.groups.push_back(before + block.first + static_cast<std::int64_t>(b));
+      }
+      before += block.count;
+      long long zeros = 0;
+      Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, zero, Teuchos::outArg(zeros));
+      auto warning = io::zeroValuesWarning(file.path, zeros, block.count, "beams", "rigidity",
+                                           "; Uniform Rigidity gives them one");
+      if (!warning.empty() && input.warnings && comm.getRank() == 0)
+        input.warnings->push_back(std::move(warning));
     }
     return stencil;
   };

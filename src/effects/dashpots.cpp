@@ -1,10 +1,8 @@
 #include "hooke/effects/dashpots.hpp"
 
-#include "hooke/core/collective.hpp"
 #include "hooke/core/error.hpp"
-#include "hooke/core/root_stream.hpp"
 #include "hooke/effects/link_gather.hpp"
-#include "hooke/io/network_files.hpp"
+#include "hooke/io/block_files.hpp"
 
 #include <Teuchos_StandardParameterEntryValidators.hpp>
 
@@ -87,19 +85,9 @@ Dashpots::Dashpots(const EffectContext& context)
   const auto numLinks = context.network.numLinks;
   if (numLinks == 0) throw InputError(context.origin + ": the network has no links to damp");
   std::vector<double> perLink(context.local.numLocalLinks(), context.params.get<double>("Damping"));
-  if (!file.empty()) {
-    // Rank 0 reads the file whole and sends each rank its local links' values alone.
-    std::vector<double> global;
-    onRootOrThrow(*context.comm,
-                  [&] { global = io::readLinkValueFile(file, numLinks, "damping"); });
-    const RootStream links(context.comm, context.local.globalLinks(), numLinks);
-    links.scatter<double>(
-        1,
-        [&](std::int64_t first, std::vector<double>& values) {
-          std::copy_n(global.begin() + first, values.size(), values.begin());
-        },
-        [&](std::size_t a, const double* value) { perLink[a] = *value; });
-  }
+  // Rank 0 reads the file a chunk at a time and sends each rank its local links' values alone.
+  if (!file.empty())
+    perLink = io::readLinkDamping(file, context.local.globalLinks(), numLinks, *context.comm);
   damping_ = context.local.incidenceValues(perLink, "hooke::Dashpots::damping");
 }
 

@@ -46,17 +46,14 @@ PinnedNodes::PinnedNodes(const EffectContext& context) {
                        " is out of range [0, " + std::to_string(n) + ")");
     nodes_.push_back(node);
   }
-  const auto files = nodeFiles(context, "File", "Anchor File");
-  std::vector<std::int64_t> fromFiles;
-  readOnRoot(
-      context,
-      [&] {
-        for (const auto& file : files)
-          for (const auto node : io::readAnchorFile(file.path, file.numNodes, context.warnings))
-            fromFiles.push_back(file.firstNode + node);
-      },
-      fromFiles);
-  nodes_.insert(nodes_.end(), fromFiles.begin(), fromFiles.end());
+  // A file's anchors reach the owners of their nodes alone, which is where pins are looked up.
+  for (const auto& file : nodeFiles(context, "File", "Anchor File")) {
+    auto anchors = ownedRecords(context, file, io::RecordReader::Kind::Anchors);
+    const auto& values = anchors.values();
+    for (std::size_t r = 0; r < anchors.records().size(); ++r)
+      nodes_.push_back(file.firstNode + static_cast<std::int64_t>(values[anchors.width() * r]));
+    anchors.finish();
+  }
   if (const auto& box = context.params.get<Teuchos::Array<double>>("Box"); !box.empty()) {
     if (box.size() != 6 || box[0] > box[3] || box[1] > box[4] || box[2] > box[5])
       throw InputError(context.origin +

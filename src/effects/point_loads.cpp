@@ -32,18 +32,18 @@ PointLoads::PointLoads(const EffectContext& context)
     : rampTime_(context.params.get<double>("Ramp Time")) {
   const auto file = effectFile(context, "File");
   if (file.empty()) throw InputError(context.origin + "/File: a load file is required");
-  io::PointLoadData loads;
-  readOnRoot(
-      context, [&] { loads = io::readPointLoadFile(file, context.network.numNodes); }, loads.nodes,
-      loads.forces);
-  // Keep the loads on owned nodes: each load acts once, on its owner.
+  // Each load reaches the owner of its node alone, where it acts once; several loads on one node
+  // arrive in file order.
+  auto loads = ownedRecords(context, NodeFile{file, 0, context.network.numNodes},
+                            io::RecordReader::Kind::PointLoads);
+  loads.finish();
   std::vector<LocalOrdinal> nodes;
   std::vector<double> forces;
-  for (size_t i = 0; i < loads.nodes.size(); ++i) {
-    const LocalOrdinal k = context.local.ownedIndex(loads.nodes[i]);
-    if (k < 0) continue;
-    nodes.push_back(k);
-    forces.insert(forces.end(), loads.forces.begin() + 3 * i, loads.forces.begin() + 3 * i + 3);
+  const auto& values = loads.values();
+  for (std::size_t r = 0; r < loads.records().size(); ++r) {
+    const double* load = &values[loads.width() * r];
+    nodes.push_back(context.local.ownedIndex(static_cast<std::int64_t>(load[0])));
+    forces.insert(forces.end(), load + 1, load + 4);
   }
   nodes_ = toDevice<OrdinalView>(nodes, "hooke::PointLoads::nodes");
   forces_ = toDevice<DofView>(forces, "hooke::PointLoads::forces");

@@ -37,6 +37,16 @@ std::vector<NodeFile> nodeFiles(const EffectInput& input, const std::string& key
   return files;
 }
 
+io::OwnedRecords ownedRecords(const EffectContext& context, const NodeFile& file,
+                              io::RecordReader::Kind kind) {
+  const auto owners = [&](const std::vector<std::int64_t>& nodes) {
+    std::vector<std::int64_t> global(nodes);
+    for (auto& node : global) node += file.firstNode;
+    return context.local.owners(global);
+  };
+  return io::OwnedRecords(file.path, kind, file.numNodes, *context.comm, owners, context.warnings);
+}
+
 const EffectRegistry& EffectRegistry::builtIn() {
   static const EffectRegistry registry = [] {
     EffectRegistry r;

@@ -29,13 +29,17 @@ std::int64_t openOnRoot(std::unique_ptr<Reader>& reader, const std::string& path
   return count;
 }
 
-/// Collective: the values of this rank's block of `count` records, `width` a record, read by
-/// rank 0's reader a chunk at a time.
-std::vector<double> scatterRecords(Reader* reader, std::int64_t count, int width,
-                                   const Teuchos::Comm<int>& comm) {
-  const std::int64_t first = blockStart(count, comm.getSize(), comm.getRank());
-  std::vector<std::int64_t> ids(blockStart(count, comm.getSize(), comm.getRank() + 1) - first);
-  std::iota(ids.begin(), ids.end(), first);
+/// Collective: the values a record of rank 0's reader holds, on every rank.
+int widthOf(const Reader* reader, const Teuchos::Comm<int>& comm) {
+  int width = reader ? reader->width() : 0;
+  Teuchos::broadcast(comm, 0, Teuchos::outArg(width));
+  return width;
+}
+
+/// Collective: the values of this rank's records `ids` (each of them once) among `count`,
+/// `width` a record, read by rank 0's reader a chunk at a time.
+std::vector<double> scatterRecords(Reader* reader, const std::vector<std::int64_t>& ids,
+                                   std::int64_t count, int width, const Teuchos::Comm<int>& comm) {
   const RootStream stream(Teuchos::rcpFromRef(comm), ids, count);
   std::vector<double> values(ids.size() * width);
   stream.scatter<double>(
@@ -45,6 +49,15 @@ std::vector<double> scatterRecords(Reader* reader, std::int64_t count, int width
       },
       [&](std::size_t i, const double* in) { std::copy(in, in + width, &values[i * width]); });
   return values;
+}
+
+/// Collective: the values of this rank's block of `count` records.
+std::vector<double> scatterRecords(Reader* reader, std::int64_t count, int width,
+                                   const Teuchos::Comm<int>& comm) {
+  const std::int64_t first = blockStart(count, comm.getSize(), comm.getRank());
+  std::vector<std::int64_t> ids(blockStart(count, comm.getSize(), comm.getRank() + 1) - first);
+  std::iota(ids.begin(), ids.end(), first);
+  return scatterRecords(reader, ids, count, width, comm);
 }
 
 /// `values`, `width` a record, regrouped by destination: dest(r) of record r, one rank after
@@ -68,13 +81,10 @@ std::vector<T> bucket(const std::vector<T>& values, int width, int ranks, Dest&&
 
 /// (i, j, record, line) a spring, as the holders of their lower nodes get them.
 constexpr int kAsk = 4;
-/// Of a repeated spring: its record, i, j, its line, and the line of its pair's first spring.
-constexpr int kRepeat = 5;
-using Repeat = std::array<std::int64_t, kRepeat>;
 
 /// The repeats among the springs `held`: of each node pair, every spring but the first by
 /// record (IBAMR keeps the first); by record.
-std::vector<Repeat> repeatsAmong(const std::vector<std::int64_t>& held) {
+std::vector<Reader::Repeat> repeatsAmong(const std::vector<std::int64_t>& held) {
   const std::size_t numHeld = held.size() / kAsk;
   const auto pairOf = [&](std::size_t a) {
     const std::int64_t i = held[kAsk * a], j = held[kAsk * a + 1];
@@ -86,18 +96,48 @@ std::vector<Repeat> repeatsAmong(const std::vector<std::int64_t>& held) {
     return std::make_pair(pairOf(a), held[kAsk * a + 2]) <
            std::make_pair(pairOf(b), held[kAsk * b + 2]);
   });
-  std::vector<Repeat> repeats;
+  std::vector<Reader::Repeat> repeats;
   for (std::size_t s = 1, first = 0; s < numHeld; ++s) {
     const std::size_t a = order[s], f = order[first];
     if (pairOf(a) != pairOf(f)) {
       first = s;
       continue;
     }
-    repeats.push_back({held[kAsk * a + 2], held[kAsk * a], held[kAsk * a + 1], held[kAsk * a + 3],
-                       held[kAsk * f + 3]});
+    repeats.push_back({held[kAsk * a + 2], held[kAsk * a], held[kAsk * a + 1],
+                       static_cast<long>(held[kAsk * a + 3]),
+                       static_cast<long>(held[kAsk * f + 3])});
   }
-  std::sort(repeats.begin(), repeats.end());
+  std::sort(repeats.begin(), repeats.end(),
+            [](const auto& a, const auto& b) { return a.record < b.record; });
   return repeats;
+}
+
+/// Collective: rank 0's reader ends its file, told of the first few of every rank's `repeats`
+/// (each rank's by record) and of how many there are in all.
+void finishWithRepeats(Reader* reader, const std::vector<Reader::Repeat>& repeats,
+                       const Teuchos::Comm<int>& comm) {
+  constexpr int kRepeat = 5;  // record, i, j, line, first line
+  std::vector<std::int64_t> shown;
+  for (std::size_t s = 0; s < repeats.size() && s < std::size_t{kWarningsShown}; ++s) {
+    const auto& r = repeats[s];
+    shown.insert(shown.end(), {r.record, r.i, r.j, r.line, r.firstLine});
+  }
+  std::vector<long long> counts(comm.getSize(), 0);
+  counts[0] = static_cast<long long>(shown.size());
+  shown = allToAll(comm, std::move(shown), counts);
+  long long numRepeats = 0;
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, static_cast<long long>(repeats.size()),
+                     Teuchos::outArg(numRepeats));
+  onRootOrThrow(comm, [&] {
+    std::vector<Reader::Repeat> first;
+    for (std::size_t s = 0; s + kRepeat <= shown.size(); s += kRepeat)
+      first.push_back({shown[s], shown[s + 1], shown[s + 2], static_cast<long>(shown[s + 3]),
+                       static_cast<long>(shown[s + 4])});
+    std::sort(first.begin(), first.end(),
+              [](const auto& a, const auto& b) { return a.record < b.record; });
+    if (first.size() > std::size_t{kWarningsShown}) first.resize(kWarningsShown);
+    reader->finish(first, numRepeats);
+  });
 }
 
 /// Collective: this rank's block of a file of one record, `kind`, a node.
@@ -164,23 +204,13 @@ void readSpringBlock(const std::string& path, NetworkBlock& block, const Teuchos
 
   auto repeats = repeatsAmong(held);
 
-  // The first few repeats of each holder to rank 0, for its warnings; every repeat back to the
-  // holder of its record, which leaves it out.
-  std::vector<std::int64_t> shown, dropped;
-  for (std::size_t s = 0; s < repeats.size() && s < std::size_t{kWarningsShown}; ++s)
-    shown.insert(shown.end(), repeats[s].begin(), repeats[s].end());
-  counts.assign(ranks, 0);
-  counts[0] = static_cast<long long>(shown.size());
-  shown = allToAll(comm, std::move(shown), counts);
+  // Every repeat back to the holder of its record, which leaves it out.
+  std::vector<std::int64_t> dropped;
   counts.assign(ranks, 0);
   for (const auto& repeat : repeats) {
-    ++counts[blockHolder(repeat[0], count, ranks)];
-    dropped.push_back(repeat[0]);  // by record, so by its holder
+    ++counts[blockHolder(repeat.record, count, ranks)];
+    dropped.push_back(repeat.record);  // by record, so by its holder
   }
-  long long numRepeats = 0;
-  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, static_cast<long long>(repeats.size()),
-                     Teuchos::outArg(numRepeats));
-  std::vector<Repeat>().swap(repeats);
   for (const std::int64_t record : allToAll(comm, std::move(dropped), counts))
     keep[record - firstRecord] = 0;
 
@@ -213,16 +243,84 @@ void readSpringBlock(const std::string& path, NetworkBlock& block, const Teuchos
     block.restLength[l] = values[2 * l + 1];
   }
 
-  onRootOrThrow(comm, [&] {
-    std::vector<Reader::RepeatedSpring> first;
-    for (std::size_t s = 0; s + kRepeat <= shown.size(); s += kRepeat)
-      first.push_back({shown[s], shown[s + 1], shown[s + 2], static_cast<long>(shown[s + 3]),
-                       static_cast<long>(shown[s + 4])});
-    std::sort(first.begin(), first.end(),
-              [](const auto& a, const auto& b) { return a.spring < b.spring; });
-    if (first.size() > std::size_t{kWarningsShown}) first.resize(kWarningsShown);
-    reader->finish(first, numRepeats);
-  });
+  finishWithRepeats(reader.get(), repeats, comm);
+}
+
+std::vector<double> readVertexRecords(const std::string& path,
+                                      const std::vector<std::int64_t>& vertices,
+                                      const std::function<void(std::int64_t)>& checkCount,
+                                      const Teuchos::Comm<int>& comm, Warnings* warnings) {
+  std::unique_ptr<Reader> reader;
+  const std::int64_t count = openOnRoot(reader, path, Reader::Kind::Vertices, 0, comm, warnings);
+  checkCount(count);
+  auto positions = scatterRecords(reader.get(), vertices, count, 3, comm);
+  onRootOrThrow(comm, [&] { reader->finish(); });
+  return positions;
+}
+
+std::vector<double> readLinkDamping(const std::string& path, const std::vector<std::int64_t>& links,
+                                    std::int64_t numLinks, const Teuchos::Comm<int>& comm) {
+  std::unique_ptr<Reader> reader;
+  const std::int64_t count =
+      openOnRoot(reader, path, Reader::Kind::Damping, numLinks, comm, nullptr);
+  auto values = scatterRecords(reader.get(), links, count, 1, comm);
+  onRootOrThrow(comm, [&] { reader->finish(); });
+  return values;
+}
+
+RecordBlock readRecordBlock(const std::string& path, Reader::Kind kind, std::int64_t numNodes,
+                            const Teuchos::Comm<int>& comm, Warnings* warnings) {
+  std::unique_ptr<Reader> reader;
+  RecordBlock block;
+  block.count = openOnRoot(reader, path, kind, numNodes, comm, warnings);
+  block.width = widthOf(reader.get(), comm);
+  block.first = blockStart(block.count, comm.getSize(), comm.getRank());
+  block.values = scatterRecords(reader.get(), block.count, block.width, comm);
+  onRootOrThrow(comm, [&] { reader->finish(); });
+  return block;
+}
+
+OwnedRecords::OwnedRecords(const std::string& path, Reader::Kind kind, std::int64_t numNodes,
+                           const Teuchos::Comm<int>& comm, const OwnerLookup& owners,
+                           Warnings* warnings)
+    : comm_(comm) {
+  count_ = openOnRoot(reader_, path, kind, numNodes, comm, warnings);
+  const int width = width_ = widthOf(reader_.get(), comm);
+  std::vector<double> block = scatterRecords(reader_.get(), count_, width, comm);
+  const std::int64_t firstRecord = blockStart(count_, comm.getSize(), comm.getRank());
+  const auto numRecords = static_cast<std::int64_t>(block.size()) / width;
+  std::vector<std::int64_t> nodes(numRecords);
+  for (std::int64_t r = 0; r < numRecords; ++r)
+    nodes[r] = static_cast<std::int64_t>(block[width * r]);
+  const std::vector<int> owner = owners(nodes);
+  // Each record, with its index, to the owner of its node; the blocks lie in rank order, so what
+  // arrives is in file order.
+  const int wide = width + 1;
+  std::vector<double> tagged;
+  tagged.reserve(wide * numRecords);
+  for (std::int64_t r = 0; r < numRecords; ++r) {
+    tagged.insert(tagged.end(), block.begin() + width * r, block.begin() + width * (r + 1));
+    tagged.push_back(static_cast<double>(firstRecord + r));
+  }
+  std::vector<double>().swap(block);
+  std::vector<long long> counts;
+  auto grouped = bucket(
+      tagged, wide, comm.getSize(), [&](std::size_t r) { return owner[r]; }, counts);
+  std::vector<double>().swap(tagged);
+  const auto mine = allToAll(comm, std::move(grouped), counts);
+  const std::size_t numMine = mine.size() / wide;
+  values_.reserve(width * numMine);
+  records_.reserve(numMine);
+  for (std::size_t r = 0; r < numMine; ++r) {
+    values_.insert(values_.end(), mine.begin() + wide * r, mine.begin() + wide * r + width);
+    records_.push_back(static_cast<std::int64_t>(mine[wide * r + width]));
+  }
+}
+
+OwnedRecords::~OwnedRecords() = default;
+
+void OwnedRecords::finish(const std::vector<Reader::Repeat>& repeats) {
+  finishWithRepeats(reader_.get(), repeats, comm_);
 }
 
 }  // namespace hooke::io

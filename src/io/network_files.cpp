@@ -373,6 +373,102 @@ void parseVelocity(const LineTokenizer& lines, double* v) {
   v[2] = lines.real(2, "z velocity");
 }
 
+/// The current line as an anchor: its node.
+std::int64_t parseAnchor(LineTokenizer& lines, std::int64_t numNodes) {
+  noteExtraValues(lines, 1, "the node index");
+  return nodeIndex(lines, 0, numNodes);
+}
+
+/// The current line as a point load: its node, and fx fy fz to `force`.
+std::int64_t parsePointLoad(const LineTokenizer& lines, std::int64_t numNodes, double* force) {
+  lines.requireValues(4, 4, "a point load line must hold exactly 4 values (i fx fy fz)");
+  const std::int64_t node = nodeIndex(lines, 0, numNodes);
+  force[0] = lines.real(1, "x force");
+  force[1] = lines.real(2, "y force");
+  force[2] = lines.real(3, "z force");
+  return node;
+}
+
+struct TargetLine {
+  std::int64_t node;
+  double stiffness, damping;
+};
+
+/// The current line as a target; a repeat is the caller's to find.
+TargetLine parseTarget(LineTokenizer& lines, std::int64_t numNodes) {
+  lines.requireValues(2, std::numeric_limits<std::size_t>::max(),
+                      "a target line must hold 2 or 3 values (i kappa [eta])");
+  noteExtraValues(lines, 3, "i kappa eta");
+  TargetLine t;
+  t.node = nodeIndex(lines, 0, numNodes);
+  t.stiffness = lines.real(1, "stiffness (kappa)");
+  if (t.stiffness < 0.0) lines.fail("stiffness (kappa) is negative", lines.token(1));
+  t.damping = lines.size() >= 3 ? lines.real(2, "damping (eta)") : 0.0;
+  if (t.damping < 0.0) lines.fail("damping (eta) is negative", lines.token(2));
+  return t;
+}
+
+/// The current line as beam `beam`: prev curr next rigidity cx cy cz to `b` (the nodes as
+/// doubles, exact below 2^53; a curvature not given is 0).
+void parseBeam(LineTokenizer& lines, std::int64_t beam, std::int64_t numNodes, double* b) {
+  lines.requireValues(
+      4, std::numeric_limits<std::size_t>::max(),
+      "a beam line must hold at least 4 values (prev curr next rigidity [curvature])");
+  noteExtraValues(lines, 7, "prev curr next rigidity cx cy cz");
+  std::int64_t nodes[3];
+  for (int a = 0; a < 3; ++a) nodes[a] = nodeIndex(lines, a, numNodes);
+  if (nodes[1] == nodes[0] || nodes[1] == nodes[2])
+    lines.fail("beam " + std::to_string(beam) + " bends at node " + std::to_string(nodes[1]) +
+                   ", which is also one of its ends",
+               lines.data());
+  const double rigidity = lines.real(3, "rigidity");
+  if (rigidity < 0.0) lines.fail("rigidity is negative", lines.token(3));
+  // IBAMR reads NDIM components or none; a 2-D file's two mean cz = 0.
+  if (lines.size() == 5)
+    lines.fail("incomplete curvature: give 2 or 3 components, or none", lines.data());
+  for (int a = 0; a < 3; ++a) b[a] = static_cast<double>(nodes[a]);
+  b[3] = rigidity;
+  for (std::size_t a = 0; a < 3; ++a)
+    b[4 + a] = 4 + a < lines.size() ? lines.real(4 + a, "curvature") : 0.0;
+}
+
+/// A file of one value a link: what its values are called in messages, and how one is read.
+struct LinkValue {
+  explicit LinkValue(const char* what)
+      : quantity(what != nullptr && *what != '\0' ? what : "link"),
+        singular(quantity + " value"),
+        plural(quantity + " values"),
+        rule("each line must hold exactly 1 " + singular),
+        noun{singular.c_str(), plural.c_str()} {}
+  LinkValue(const LinkValue&) = delete;
+
+  /// The current line's value, >= 0.
+  double parse(const LineTokenizer& lines) const {
+    lines.requireValues(1, 1, rule.c_str());
+    const double value = lines.real(0, quantity.c_str());
+    if (value < 0.0) lines.fail(quantity + " is negative", lines.token(0));
+    return value;
+  }
+
+  const std::string quantity, singular, plural, rule;
+  const Noun noun;
+};
+
+/// The count line of a file of link values: one a link.
+void requireOneLinkValuePer(const LineTokenizer& lines, std::int64_t count, std::int64_t numLinks,
+                            const Noun& noun) {
+  requireOnePer(lines, count, numLinks, noun, kLink,
+                " (one a spring the Spring File kept, in its order, then one a massive point; "
+                "the Spring File's warnings name the springs left out)");
+}
+
+constexpr const char* kRepeatedTarget = "a repeated target";
+
+std::string repeatedTargetMessage(std::int64_t node, long firstLine) {
+  return "node " + std::to_string(node) + " has a target on line " + std::to_string(firstLine) +
+         " already; this one is skipped, as IBAMR skips it";
+}
+
 constexpr const char* kRepeatedSpring = "a repeated spring";
 
 std::string repeatedSpringMessage(std::int64_t spring, std::int64_t i, std::int64_t j,
@@ -445,6 +541,7 @@ struct RecordReader::Impl {
   std::ifstream in;
   LineTokenizer lines;
   Kind kind;
+  const LinkValue damping{"damping"};
   std::int64_t numNodes, count = 0, next = 0;
   /// Of each Kind, in its order: its records' noun, their values, and what may follow them
   /// (IBAMR's files end where their count says; Hooke's own must hold exactly their records).
@@ -453,12 +550,14 @@ struct RecordReader::Impl {
     int width;
     Trailing trailing;
   };
-  static constexpr Rules kRules[] = {{kVertex, 3, Trailing::Ignored},
-                                     {kSpring, 5, Trailing::Ignored},
-                                     {kMass, 1, Trailing::Rejected},
-                                     {kVelocity, 3, Trailing::Rejected}};
+  static constexpr Rules kRules[] = {
+      {kVertex, 3, Trailing::Ignored}, {kSpring, 5, Trailing::Ignored},
+      {kMass, 1, Trailing::Rejected},  {kVelocity, 3, Trailing::Rejected},
+      {kAnchor, 1, Trailing::Ignored}, {kPointLoad, 4, Trailing::Rejected},
+      {kTarget, 4, Trailing::Ignored}, {kBeam, 7, Trailing::Ignored},
+      {{}, 1, Trailing::Rejected}};  // damping: its noun is the LinkValue's
   const Rules& rules() const { return kRules[static_cast<int>(kind)]; }
-  const Noun& noun() const { return rules().noun; }
+  const Noun& noun() const { return kind == Kind::Damping ? damping.noun : rules().noun; }
 };
 
 RecordReader::RecordReader(const std::string& path, Kind kind, std::int64_t numNodes,
@@ -469,6 +568,8 @@ RecordReader::RecordReader(const std::string& path, Kind kind, std::int64_t numN
   impl_->count = readCount(lines, impl_->noun());
   if (kind == Kind::Masses) requireOneMassPer(lines, impl_->count, numNodes);
   if (kind == Kind::Velocities) requireOnePer(lines, impl_->count, numNodes, kVelocity, kNode);
+  if (kind == Kind::Damping)
+    requireOneLinkValuePer(lines, impl_->count, numNodes, impl_->damping.noun);
   // A count the rest of the file cannot hold would have every rank make room for records that
   // are not there: the records are read here instead, to the error that says where they end.
   if (static_cast<std::int64_t>(lines.reservation(impl_->count)) < impl_->count) {
@@ -507,17 +608,39 @@ void RecordReader::read(std::int64_t n, double* values) {
         values[4] = static_cast<double>(m.lines.lineNumber());
         break;
       }
+      case Kind::Anchors:
+        values[0] = static_cast<double>(parseAnchor(m.lines, m.numNodes));
+        break;
+      case Kind::PointLoads:
+        values[0] = static_cast<double>(parsePointLoad(m.lines, m.numNodes, values + 1));
+        break;
+      case Kind::Damping:
+        values[0] = m.damping.parse(m.lines);
+        break;
+      case Kind::Beams:
+        parseBeam(m.lines, m.next, m.numNodes, values);
+        break;
+      case Kind::Targets: {
+        const TargetLine t = parseTarget(m.lines, m.numNodes);
+        values[0] = static_cast<double>(t.node);
+        values[1] = t.stiffness;
+        values[2] = t.damping;
+        values[3] = static_cast<double>(m.lines.lineNumber());
+        break;
+      }
     }
   }
 }
 
-void RecordReader::finish(const std::vector<RepeatedSpring>& first, std::int64_t repeats) {
+void RecordReader::finish(const std::vector<Repeat>& first, std::int64_t repeats) {
   auto& m = *impl_;
   readTrailing(m.lines, m.count, m.noun(), m.rules().trailing);
+  const bool springs = m.kind == Kind::Springs;
   std::vector<std::pair<long, std::string>> notes;
   for (const auto& r : first)
-    notes.emplace_back(r.line, repeatedSpringMessage(r.spring, r.i, r.j, r.firstLine));
-  if (repeats > 0) m.lines.add(kRepeatedSpring, notes, repeats);
+    notes.emplace_back(r.line, springs ? repeatedSpringMessage(r.record, r.i, r.j, r.firstLine)
+                                       : repeatedTargetMessage(r.i, r.firstLine));
+  if (repeats > 0) m.lines.add(springs ? kRepeatedSpring : kRepeatedTarget, notes, repeats);
   m.lines.finish();
 }
 
@@ -564,18 +687,10 @@ std::vector<std::int64_t> readAnchors(std::istream& in, const std::string& name,
   const std::int64_t count = readCount(lines, kAnchor);
   std::vector<std::int64_t> anchors;
   anchors.reserve(lines.reservation(count));
-  readRecords(lines, count, kAnchor, Trailing::Ignored, [&](std::int64_t) {
-    noteExtraValues(lines, 1, "the node index");
-    anchors.push_back(nodeIndex(lines, 0, numNodes));
-  });
+  readRecords(lines, count, kAnchor, Trailing::Ignored,
+              [&](std::int64_t) { anchors.push_back(parseAnchor(lines, numNodes)); });
   lines.finish();
   return anchors;
-}
-
-std::vector<std::int64_t> readAnchorFile(const std::string& path, std::int64_t numNodes,
-                                         Warnings* warnings) {
-  std::ifstream in = openForReading(path);
-  return readAnchors(in, path, numNodes, warnings);
 }
 
 PointLoadData readPointLoads(std::istream& in, const std::string& name, std::int64_t numNodes) {
@@ -586,22 +701,11 @@ PointLoadData readPointLoads(std::istream& in, const std::string& name, std::int
   loads.nodes.reserve(reservation);
   loads.forces.reserve(3 * reservation);
   readRecords(lines, count, kPointLoad, Trailing::Rejected, [&](std::int64_t) {
-    lines.requireValues(4, 4, "a point load line must hold exactly 4 values (i fx fy fz)");
-    const std::int64_t node = nodeIndex(lines, 0, numNodes);
-    const double fx = lines.real(1, "x force");
-    const double fy = lines.real(2, "y force");
-    const double fz = lines.real(3, "z force");
-    loads.nodes.push_back(node);
-    loads.forces.push_back(fx);
-    loads.forces.push_back(fy);
-    loads.forces.push_back(fz);
+    double force[3];
+    loads.nodes.push_back(parsePointLoad(lines, numNodes, force));
+    loads.forces.insert(loads.forces.end(), force, force + 3);
   });
   return loads;
-}
-
-PointLoadData readPointLoadFile(const std::string& path, std::int64_t numNodes) {
-  std::ifstream in = openForReading(path);
-  return readPointLoads(in, path, numNodes);
 }
 
 TargetData readTargets(std::istream& in, const std::string& name, std::int64_t numNodes,
@@ -618,37 +722,19 @@ TargetData readTargets(std::istream& in, const std::string& name, std::int64_t n
   std::unordered_map<std::int64_t, long> lineOf;
   lineOf.reserve(reservation);
   readRecords(lines, count, kTarget, Trailing::Ignored, [&](std::int64_t) {
-    lines.requireValues(2, std::numeric_limits<std::size_t>::max(),
-                        "a target line must hold 2 or 3 values (i kappa [eta])");
-    noteExtraValues(lines, 3, "i kappa eta");
-    const std::int64_t node = nodeIndex(lines, 0, numNodes);
-    const double stiffness = lines.real(1, "stiffness (kappa)");
-    if (stiffness < 0.0) {
-      lines.fail("stiffness (kappa) is negative", lines.token(1));
-    }
-    const double damping = lines.size() >= 3 ? lines.real(2, "damping (eta)") : 0.0;
-    if (damping < 0.0) {
-      lines.fail("damping (eta) is negative", lines.token(2));
-    }
+    const TargetLine t = parseTarget(lines, numNodes);
     // IBAMR keeps a node's first target point and skips a repeat with a warning.
-    const auto [first, isNew] = lineOf.emplace(node, lines.lineNumber());
+    const auto [first, isNew] = lineOf.emplace(t.node, lines.lineNumber());
     if (!isNew) {
-      lines.warn("a repeated target", "node " + std::to_string(node) + " has a target on line " +
-                                          std::to_string(first->second) +
-                                          " already; this one is skipped, as IBAMR skips it");
+      lines.warn(kRepeatedTarget, repeatedTargetMessage(t.node, first->second));
       return;
     }
-    targets.nodes.push_back(node);
-    targets.stiffness.push_back(stiffness);
-    targets.damping.push_back(damping);
+    targets.nodes.push_back(t.node);
+    targets.stiffness.push_back(t.stiffness);
+    targets.damping.push_back(t.damping);
   });
   lines.finish();
   return targets;
-}
-
-TargetData readTargetFile(const std::string& path, std::int64_t numNodes, Warnings* warnings) {
-  std::ifstream in = openForReading(path);
-  return readTargets(in, path, numNodes, warnings);
 }
 
 BeamData readBeams(std::istream& in, const std::string& name, std::int64_t numNodes,
@@ -662,33 +748,14 @@ BeamData readBeams(std::istream& in, const std::string& name, std::int64_t numNo
   beams.rigidity.reserve(reservation);
   beams.curvature.reserve(3 * reservation);
   readRecords(lines, count, kBeam, Trailing::Ignored, [&](std::int64_t beam) {
-    lines.requireValues(
-        4, std::numeric_limits<std::size_t>::max(),
-        "a beam line must hold at least 4 values (prev curr next rigidity [curvature])");
-    noteExtraValues(lines, 7, "prev curr next rigidity cx cy cz");
-    std::int64_t nodes[3];
-    for (int a = 0; a < 3; ++a) nodes[a] = nodeIndex(lines, a, numNodes);
-    if (nodes[1] == nodes[0] || nodes[1] == nodes[2])
-      lines.fail("beam " + std::to_string(beam) + " bends at node " + std::to_string(nodes[1]) +
-                     ", which is also one of its ends",
-                 lines.data());
-    const double rigidity = lines.real(3, "rigidity");
-    if (rigidity < 0.0) lines.fail("rigidity is negative", lines.token(3));
-    // IBAMR reads NDIM components or none; a 2-D file's two mean cz = 0.
-    if (lines.size() == 5)
-      lines.fail("incomplete curvature: give 2 or 3 components, or none", lines.data());
-    beams.nodes.insert(beams.nodes.end(), nodes, nodes + 3);
-    beams.rigidity.push_back(rigidity);
-    for (std::size_t a = 0; a < 3; ++a)
-      beams.curvature.push_back(4 + a < lines.size() ? lines.real(4 + a, "curvature") : 0.0);
+    double b[7];
+    parseBeam(lines, beam, numNodes, b);
+    for (int a = 0; a < 3; ++a) beams.nodes.push_back(static_cast<std::int64_t>(b[a]));
+    beams.rigidity.push_back(b[3]);
+    beams.curvature.insert(beams.curvature.end(), b + 4, b + 7);
   });
   lines.finish();
   return beams;
-}
-
-BeamData readBeamFile(const std::string& path, std::int64_t numNodes, Warnings* warnings) {
-  std::ifstream in = openForReading(path);
-  return readBeams(in, path, numNodes, warnings);
 }
 
 MassivePointData readMassivePoints(std::istream& in, const std::string& name, std::int64_t numNodes,
@@ -735,34 +802,15 @@ MassivePointData readMassivePointFile(const std::string& path, std::int64_t numN
 
 std::vector<double> readLinkValues(std::istream& in, const std::string& name, std::int64_t numLinks,
                                    const char* what) {
-  const std::string quantity = what != nullptr && *what != '\0' ? what : "link";
-  const std::string singular = quantity + " value";
-  const std::string plural = quantity + " values";
-  const Noun noun{singular.c_str(), plural.c_str()};
-  const std::string rule = "each line must hold exactly 1 " + singular;
-
+  const LinkValue value(what);
   LineTokenizer lines(in, name);
-  const std::int64_t count = readCount(lines, noun);
-  requireOnePer(lines, count, numLinks, noun, kLink,
-                " (one a spring the Spring File kept, in its order, then one a massive point; "
-                "the Spring File's warnings name the springs left out)");
+  const std::int64_t count = readCount(lines, value.noun);
+  requireOneLinkValuePer(lines, count, numLinks, value.noun);
   std::vector<double> values;
   values.reserve(lines.reservation(count));
-  readRecords(lines, count, noun, Trailing::Rejected, [&](std::int64_t) {
-    lines.requireValues(1, 1, rule.c_str());
-    const double value = lines.real(0, quantity.c_str());
-    if (value < 0.0) {
-      lines.fail(quantity + " is negative", lines.token(0));
-    }
-    values.push_back(value);
-  });
+  readRecords(lines, count, value.noun, Trailing::Rejected,
+              [&](std::int64_t) { values.push_back(value.parse(lines)); });
   return values;
-}
-
-std::vector<double> readLinkValueFile(const std::string& path, std::int64_t numLinks,
-                                      const char* what) {
-  std::ifstream in = openForReading(path);
-  return readLinkValues(in, path, numLinks, what);
 }
 
 std::string zeroValuesWarning(const std::string& file, const std::vector<double>& values,

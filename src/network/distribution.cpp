@@ -47,12 +47,14 @@ DistributedNetwork::DistributedNetwork(const NetworkPart& part, NetworkInfo info
     if (!ownI) ghosts.push_back(i);
     if (!ownJ) ghosts.push_back(j);
   }
+  // A stencil's groups here are those that touch an owned node (dealStencil).
   for (const Stencil* stencil : stencils) {
     LocalStencil& group = stencils_.emplace_back();
     group.arity = stencil->arity;
     for (std::int64_t g = 0; g < stencil->numGroups(); ++g) {
       const auto first = stencil->nodes.begin() + stencil->arity * g;
-      if (std::none_of(first, first + stencil->arity, owned)) continue;
+      if (std::none_of(first, first + stencil->arity, owned))
+        throw std::logic_error("DistributedNetwork: a stencil's group touches no owned node");
       group.groups.push_back(g);
       for (auto node = first; node != first + stencil->arity; ++node)
         if (!owned(*node)) ghosts.push_back(*node);
@@ -127,6 +129,22 @@ void DistributedNetwork::buildIncidence() {
 LocalOrdinal DistributedNetwork::ownedIndex(std::int64_t node) const {
   const LocalOrdinal dof = dofMap_->getLocalElement(kDim * node);
   return dof == Teuchos::OrdinalTraits<LocalOrdinal>::invalid() ? -1 : dof / kDim;
+}
+
+std::vector<int> DistributedNetwork::owners(const std::vector<std::int64_t>& nodes) const {
+  // Each node asked once: Tpetra 13.2's directory gives wrong ranks, even -1, to a list that
+  // repeats an index (a file naming a node twice).
+  std::vector<GlobalOrdinal> dofs(nodes.size());
+  for (std::size_t a = 0; a < nodes.size(); ++a) dofs[a] = kDim * nodes[a];
+  std::sort(dofs.begin(), dofs.end());
+  dofs.erase(std::unique(dofs.begin(), dofs.end()), dofs.end());
+  std::vector<int> ofDof(dofs.size());
+  dofMap_->getRemoteIndexList(Teuchos::ArrayView<const GlobalOrdinal>(dofs),
+                              Teuchos::ArrayView<int>(ofDof));
+  std::vector<int> ranks(nodes.size());
+  for (std::size_t a = 0; a < nodes.size(); ++a)
+    ranks[a] = ofDof[std::lower_bound(dofs.begin(), dofs.end(), kDim * nodes[a]) - dofs.begin()];
+  return ranks;
 }
 
 ScalarView DistributedNetwork::incidenceValues(const std::vector<double>& perLink,

@@ -124,4 +124,33 @@ NetworkPart dealBlocks(NetworkBlock&& block, const NodeOwners& owners, const Com
   return mine;
 }
 
+Stencil dealStencil(Stencil&& share, const NetworkBlock& block, const NodeOwners& owners,
+                    const Comm& comm) {
+  const int ranks = comm.getSize();
+  if (ranks == 1) return std::move(share);
+  const int arity = share.arity;
+  const NodeLookup<int> owner(comm, block, share.nodes, owners.owner, 1);
+  // Each group once to each owner of its nodes.
+  const Sending groups = sending(share.numGroups(), ranks, [&](std::int64_t g, auto add) {
+    const auto* nodes = &share.nodes[arity * g];
+    for (int a = 0; a < arity; ++a) {
+      const int p = *owner(nodes[a]);
+      bool earlier = false;
+      for (int b = 0; b < a; ++b) earlier = earlier || *owner(nodes[b]) == p;
+      if (!earlier) add(p);
+    }
+  });
+  const auto deal = [&](auto& values, int width) {
+    auto [packed, counts] = groups.pack(values, width);
+    std::decay_t<decltype(values)>().swap(values);
+    return allToAll(comm, std::move(packed), counts);
+  };
+  // The shares lie in rank order, so what arrives, in the senders' order, is in increasing order.
+  Stencil mine{arity, {}, share.valuesPerGroup, {}, {}};
+  mine.nodes = deal(share.nodes, arity);
+  mine.values = deal(share.values, share.valuesPerGroup);
+  mine.groups = deal(share.groups, 1);
+  return mine;
+}
+
 }  // namespace hooke

@@ -15,13 +15,16 @@ Discretization discretized(NetworkBlock block, const Teuchos::ParameterList& eff
                            const Teuchos::ParameterList& distribution) {
   Discretization result;
   NetworkInfo info = describe(block, *comm);
-  const auto plan = registry.plan(effects, info, comm, directory, scenePath, &result.warnings);
+  auto plan = registry.plan(effects, info, comm, directory, scenePath, &result.warnings);
   std::vector<const Stencil*> stencils;
   for (const auto& effect : plan)
     if (effect.stencil.arity > 0) stencils.push_back(&effect.stencil);
   {
     // The blocks and their owners are let go once each rank has its part.
     const NodeOwners owners = assignOwners(block, info, distribution, comm);
+    for (auto& effect : plan)
+      if (effect.stencil.arity > 0)
+        effect.stencil = dealStencil(std::move(effect.stencil), block, owners, *comm);
     const NetworkPart part = dealBlocks(std::move(block), owners, *comm);
     NodePartition partition = orderPart(part, info, owners, distribution, comm);
     result.network = std::make_shared<const DistributedNetwork>(part, std::move(info), comm,

@@ -41,17 +41,21 @@ class Perpendicularity final : public Effect {
     EffectRegistration r{
         "Perpendicularity", "test only", [] { return Teuchos::rcp(new Teuchos::ParameterList); },
         [](const EffectContext& c) { return std::make_unique<Perpendicularity>(c); }};
-    r.stencil = [&net](const EffectInput&) {
+    r.stencil = [&net](const EffectInput& input) {
+      // Rank 0 declares every group; the distribution deals them to their nodes' owners.
+      Stencil stencil{3, {}, 0, {}, {}};
+      if (input.comm->getRank() != 0) return stencil;
       std::vector<std::vector<std::int64_t>> neighbours(net.numNodes());
       for (std::int64_t l = 0; l < net.numLinks(); ++l) {
         neighbours[net.linkNodes[2 * l]].push_back(net.linkNodes[2 * l + 1]);
         neighbours[net.linkNodes[2 * l + 1]].push_back(net.linkNodes[2 * l]);
       }
-      Stencil stencil{3, {}, 0, {}};
       for (std::int64_t j = 0; j < net.numNodes(); j += 3)
         for (size_t a = 0; a < neighbours[j].size(); ++a)
-          for (size_t b = a + 1; b < neighbours[j].size(); ++b)
+          for (size_t b = a + 1; b < neighbours[j].size(); ++b) {
+            stencil.groups.push_back(stencil.numGroups());
             stencil.nodes.insert(stencil.nodes.end(), {neighbours[j][a], j, neighbours[j][b]});
+          }
       return stencil;
     };
     return r;

@@ -4,6 +4,8 @@
 
 #include "hooke/core/collective.hpp"
 #include "hooke/core/error.hpp"
+#include "hooke/core/root_stream.hpp"
+#include "hooke/io/block_files.hpp"
 #include "hooke/io/input_file.hpp"
 #include "hooke/network/network_part.hpp"
 #include "hooke/network/partition.hpp"
@@ -452,6 +454,83 @@ TEST(NetworkPart, MassAndVelocityFilesReachTheRanksAsBlocks) {
     EXPECT_NE(expectAsWhole(path).find("exactly 3 values"), std::string::npos);
     write("velocity", 10, "", -1);
     EXPECT_NE(expectAsWhole(path), "");
+  }
+}
+
+// An effect's file of node records (anchors, point loads, targets) reaches the owners of its
+// nodes, read by rank 0 a chunk at a time: every rank gets exactly the records of the nodes it
+// owns, in file order and with their places in the file, and rank 0's warnings, or everyone's
+// error, are those of one reader reading the whole file. The owners interleave (node 7k mod P),
+// and the files hold more than two chunks' records, so that every rank reads from every chunk.
+TEST(NetworkPart, NodeRecordFilesReachTheOwnersOfTheirNodes) {
+  using Kind = io::RecordReader::Kind;
+  const auto comm = Teuchos::DefaultComm<int>::getComm();
+  const int ranks = comm->getSize(), rank = comm->getRank();
+  test::ScratchDir dir("network-part-node-records", *comm);
+  constexpr std::int64_t kNodes = 1000, kRecords = 2 * RootStream::kChunk + 17;
+  const auto owners = [&](const std::vector<std::int64_t>& nodes) {
+    std::vector<int> owner(nodes.size());
+    for (std::size_t a = 0; a < nodes.size(); ++a)
+      owner[a] = static_cast<int>((7 * nodes[a]) % ranks);
+    return owner;
+  };
+  const auto fileOf = [&](Kind kind, const std::string& bad) {
+    std::string text = "# records\n" + std::to_string(kRecords) + "\n";
+    for (std::int64_t r = 0; r < kRecords; ++r) {
+      const std::string node = std::to_string((r * 37) % kNodes);
+      if (r == kRecords - 3 && !bad.empty())
+        text += bad + "\n";
+      else if (kind == Kind::Anchors)
+        text += node + (r == 5 ? " 1 # a value beyond\n" : "\n");
+      else if (kind == Kind::PointLoads)
+        text += node + " " + std::to_string(r % 5) + " -1 0.5\n";
+      else
+        text += node + " " + std::to_string(r % 9) + (r % 2 ? " 0.25\n" : "\n");
+    }
+    return dir.write("records.txt", kind == Kind::PointLoads ? text : text + "1 2\n");
+  };
+  for (const Kind kind : {Kind::Anchors, Kind::PointLoads, Kind::Targets}) {
+    for (const std::string bad : {"", "x 1 2 3"}) {
+      const auto path = fileOf(kind, bad);
+      // One reader reading the whole file, on every rank: what the ranks' shares must add up to.
+      std::vector<double> whole;
+      io::Warnings warnings, theirs;
+      std::string error, theirError;
+      int width = 0;
+      try {
+        io::RecordReader reader(path, kind, kNodes, &warnings);
+        width = reader.width();
+        whole.resize(width * reader.count());
+        reader.read(reader.count(), whole.data());
+        reader.finish();
+      } catch (const InputError& e) {
+        error = e.what();
+      }
+      try {
+        io::OwnedRecords mine(path, kind, kNodes, *comm, owners, &theirs);
+        mine.finish();
+        ASSERT_EQ(mine.count(), kRecords);
+        ASSERT_EQ(mine.width(), width);
+        std::vector<double> expected;
+        std::vector<std::int64_t> records;
+        for (std::int64_t r = 0; r < kRecords; ++r)
+          if ((7 * static_cast<std::int64_t>(whole[width * r])) % ranks == rank) {
+            expected.insert(expected.end(), &whole[width * r], &whole[width * r] + width);
+            records.push_back(r);
+          }
+        EXPECT_EQ(mine.values(), expected);
+        EXPECT_EQ(mine.records(), records);
+      } catch (const InputError& e) {
+        theirError = e.what();
+      }
+      EXPECT_EQ(theirError, error);
+      EXPECT_EQ(error.empty(), bad.empty());
+      if (rank == 0 && error.empty()) {
+        EXPECT_EQ(theirs, warnings);
+        EXPECT_EQ(warnings.size(), kind == Kind::PointLoads ? 0u : kind == Kind::Anchors ? 2u : 1u);
+      }
+      comm->barrier();  // every rank has read the file before rank 0 writes the next
+    }
   }
 }
 

@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <fstream>
 #include <initializer_list>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -563,38 +565,163 @@ TEST(ReadLinkValues, RejectsBadFiles) {
                        {"net.damping:2: ", "damping is negative", "'-0.1'"}));
 }
 
-TEST(NetworkFiles, PathOverloadsOfTheNodeAndLinkFilesReadFilesAndNameThePath) {
+// The effects' files are read a chunk at a time (RecordReader), each error naming the path.
+TEST(RecordReader, NamesThePathOfEachFileItReads) {
   const std::string dir = ::testing::TempDir();
   const std::string anchorPath = dir + "hooke_test_net.anchor";
-  const std::string loadPath = dir + "hooke_test_net.load";
-  const std::string targetPath = dir + "hooke_test_net.target";
-  const std::string dampingPath = dir + "hooke_test_net.damping";
   std::ofstream(anchorPath) << "2\n0\n1\n";
-  std::ofstream(loadPath) << "1\n1 0 0 -1\n";
-  std::ofstream(targetPath) << "2\n0 1 0.5\n0 2\n";
-  std::ofstream(dampingPath) << "1\n0.25\n";
-
-  EXPECT_EQ(hooke::io::readAnchorFile(anchorPath, 2), (std::vector<std::int64_t>{0, 1}));
-  const PointLoadData loads = hooke::io::readPointLoadFile(loadPath, 2);
-  EXPECT_EQ(loads.nodes, (std::vector<std::int64_t>{1}));
-  EXPECT_EQ(loads.forces, (std::vector<double>{0, 0, -1}));
-  EXPECT_EQ(hooke::io::readLinkValueFile(dampingPath, 1, "damping"), (std::vector<double>{0.25}));
-  hooke::io::Warnings warnings;
-  EXPECT_EQ(hooke::io::readTargetFile(targetPath, 2, &warnings).nodes.size(), 1u);
-  ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_TRUE(mentions(warnings[0], {targetPath + ":3: ", "node 0 has a target on line 2"}));
-  EXPECT_TRUE(mentions(inputErrorOf([&] { hooke::io::readAnchorFile(anchorPath, 1); }),
+  using Kind = hooke::io::RecordReader::Kind;
+  EXPECT_TRUE(mentions(inputErrorOf([&] {
+                         hooke::io::RecordReader reader(anchorPath, Kind::Anchors, 1, nullptr);
+                         double anchor[2];
+                         reader.read(2, anchor);
+                       }),
                        {anchorPath + ":3: ", "out of range [0, 1)", "'1'"}));
-
   const std::string missing = dir + "hooke_test_no_such_file.anchor";
-  EXPECT_TRUE(mentions(inputErrorOf([&] { hooke::io::readAnchorFile(missing, 2); }),
-                       {missing, "cannot open"}));
-  EXPECT_TRUE(mentions(inputErrorOf([&] { hooke::io::readPointLoadFile(missing, 2); }),
-                       {missing, "cannot open"}));
-  EXPECT_TRUE(mentions(inputErrorOf([&] { hooke::io::readTargetFile(missing, 2); }),
-                       {missing, "cannot open"}));
-  EXPECT_TRUE(mentions(inputErrorOf([&] { hooke::io::readLinkValueFile(missing, 1, "damping"); }),
-                       {missing, "cannot open"}));
+  for (const auto kind :
+       {Kind::Anchors, Kind::PointLoads, Kind::Targets, Kind::Beams, Kind::Damping})
+    EXPECT_TRUE(mentions(inputErrorOf([&] { hooke::io::RecordReader(missing, kind, 2, nullptr); }),
+                         {missing, "cannot open"}));
+}
+
+// What RecordReader, by which rank 0 reads an effect's file of records a chunk at a time,
+// makes of a file: the records (a repeated target's left out as its caller does, IBAMR keeping a
+// node's first), the warnings, in order, or the error.
+struct Streamed {
+  std::vector<double> records;
+  hooke::io::Warnings warnings;
+  std::string error;
+};
+
+Streamed streamed(const std::string& path, hooke::io::RecordReader::Kind kind,
+                  std::int64_t numNodes) {
+  using Reader = hooke::io::RecordReader;
+  Streamed out;
+  try {
+    Reader reader(path, kind, numNodes, &out.warnings);
+    const int width = reader.width();
+    std::vector<Reader::Repeat> repeats;
+    std::map<std::int64_t, long> firstLine;
+    for (std::int64_t done = 0; done < reader.count(); done += 2) {
+      const std::int64_t n = std::min<std::int64_t>(2, reader.count() - done);
+      std::vector<double> chunk(width * n);
+      reader.read(n, chunk.data());
+      for (std::int64_t r = 0; r < n; ++r) {
+        const double* record = &chunk[width * r];
+        if (kind == Reader::Kind::Targets) {
+          const auto node = static_cast<std::int64_t>(record[0]);
+          const auto line = static_cast<long>(record[3]);
+          if (const auto [first, isNew] = firstLine.emplace(node, line); !isNew) {
+            repeats.push_back({done + r, node, 0, line, first->second});
+            continue;
+          }
+        }
+        // A target's line is for its repeat's warning, compared with the warnings.
+        out.records.insert(out.records.end(), record,
+                           record + (kind == Reader::Kind::Targets ? 3 : width));
+      }
+    }
+    const auto shown = std::min<std::size_t>(repeats.size(), hooke::io::kWarningsShown);
+    reader.finish(std::vector<Reader::Repeat>(repeats.begin(), repeats.begin() + shown),
+                  static_cast<std::int64_t>(repeats.size()));
+  } catch (const InputError& e) {
+    out = Streamed{{}, {}, e.what()};
+  }
+  return out;
+}
+
+TEST(RecordReader, ReadsTheEffectsFilesAsTheWholeFileReadersDo) {
+  using Kind = hooke::io::RecordReader::Kind;
+  const std::string path = ::testing::TempDir() + "hooke_test_records.txt";
+  const auto write = [&](const std::string& text) { std::ofstream(path) << text; };
+  int compared = 0;
+  const auto expectSame = [&](const Streamed& whole, Kind kind, std::int64_t numNodes) {
+    const Streamed chunks = streamed(path, kind, numNodes);
+    EXPECT_EQ(chunks.error, whole.error);
+    EXPECT_EQ(chunks.warnings, whole.warnings);
+    EXPECT_EQ(chunks.records, whole.records);
+    ++compared;
+  };
+  const auto wholeOf = [&](auto read) {
+    Streamed whole;
+    try {
+      std::ifstream in(path);
+      read(in, whole);
+    } catch (const InputError& e) {
+      whole.error = e.what();
+      whole.records.clear();
+      whole.warnings.clear();
+    }
+    return whole;
+  };
+  for (const std::string text : {"4 # anchors\n3\n\t0\r\n# again\n3   # again\n\n+1\n", "0\n", "",
+                                 "2 0 1\n0 1 # two\n2\n# more\n1\n", "3\n0\n\n1\n# end\n",
+                                 "2\n0\n3\n", "1\n-1\n", "1\n1.5\n"}) {
+    write(text);
+    expectSame(wholeOf([&](std::istream& in, Streamed& whole) {
+                 for (const auto node : hooke::io::readAnchors(in, path, 4, &whole.warnings))
+                   whole.records.push_back(static_cast<double>(node));
+               }),
+               Kind::Anchors, 4);
+  }
+  for (const std::string text :
+       {"# loads\n3\n\n2 0 0 -9.81 # node 2\n0\t1.5e2 -0.25 0\r\n2 1 2 3\n", "\n1.0\n",
+        "2\n0 1 2 3\n", "1\n0 1 2 3\n1 1 1 1\n", "1\n0 1 2\n", "1\n0 1 2N 3\n", "1\n0 1 2 nan\n",
+        "2\n0 0 0 0\n3 0 0 1\n"}) {
+    write(text);
+    expectSame(wholeOf([&](std::istream& in, Streamed& whole) {
+                 const auto loads = hooke::io::readPointLoads(in, path, 3);
+                 for (std::size_t l = 0; l < loads.nodes.size(); ++l) {
+                   whole.records.push_back(static_cast<double>(loads.nodes[l]));
+                   whole.records.insert(whole.records.end(), &loads.forces[3 * l],
+                                        &loads.forces[3 * l] + 3);
+                 }
+               }),
+               Kind::PointLoads, 3);
+  }
+  for (const std::string text :
+       {"3 targets\n1 10\n# c\n2 10 0 7 % IBAMR ignores the 7\n\n1 20 1\n0 5\n",
+        "# IBAMR target points\n3\n4 1e3 # eta = 0\n\n0\t25 0.5\r\n2 0 0\n",
+        "6\n1 1\n1 2\n1 3\n1 4\n1 5\n0 6\n", "2\n0 1\n", "1\n0\n", "1\n0 -5 1\n", "1\n0 5 -1e-3\n",
+        "1\n3 5\n", "1\nx 5\n"}) {
+    write(text);
+    expectSame(wholeOf([&](std::istream& in, Streamed& whole) {
+                 const auto targets = hooke::io::readTargets(in, path, 5, &whole.warnings);
+                 for (std::size_t t = 0; t < targets.nodes.size(); ++t)
+                   whole.records.insert(whole.records.end(),
+                                        {static_cast<double>(targets.nodes[t]),
+                                         targets.stiffness[t], targets.damping[t]});
+               }),
+               Kind::Targets, 5);
+  }
+  for (const std::string text :
+       {"3 # beams\n0 1 2 1.5 # idx\n1 2 3 2 0.1 -0.2 ! 2-D\n4 3 2 0 0.5 0.25 -1\n",
+        "2\n0 1 2 1 0 0 0 9\n1 2 3 1\n4 3 2 1\n", "1\n0 1 2\n", "1\n0 1 5 1\n", "1\n0 1 2 -1\n",
+        "1\n0 1 2 1 0.5\n", "1\n1 1 2 1\n", "1\n0 1 2 1 0 0 nan\n", "2\n0 1 2 1\n"}) {
+    write(text);
+    expectSame(wholeOf([&](std::istream& in, Streamed& whole) {
+                 const auto beams = hooke::io::readBeams(in, path, 5, &whole.warnings);
+                 for (std::size_t b = 0; b < beams.rigidity.size(); ++b) {
+                   for (int a = 0; a < 3; ++a)
+                     whole.records.push_back(static_cast<double>(beams.nodes[3 * b + a]));
+                   whole.records.push_back(beams.rigidity[b]);
+                   whole.records.insert(whole.records.end(), &beams.curvature[3 * b],
+                                        &beams.curvature[3 * b] + 3);
+                 }
+               }),
+               Kind::Beams, 5);
+  }
+  for (const std::string text :
+       {"# dashpot damping per link\n3\n0.5\n\n  0   # undamped\n1e2\r\n", "", "# c\n4\n1\n",
+        "1\n1\n", "2.0\n", "3\n1\n1\n", "3\n1\n1\n1\n2\n", "3\n1\n1 2\n1\n", "3\n1\nlots\n1\n",
+        "3\n1\n-0.1\n1\n"}) {
+    write(text);
+    expectSame(wholeOf([&](std::istream& in, Streamed& whole) {
+                 whole.records = hooke::io::readLinkValues(in, path, 3, "damping");
+               }),
+               Kind::Damping, 3);
+  }
+  EXPECT_EQ(compared, 44);
 }
 
 }  // namespace

@@ -6,12 +6,12 @@
 //
 // Building takes two phases, because what an effect couples decides how the network is
 // distributed: plan() asks each named effect for its stencil (the groups of nodes its terms join,
-// beyond the links: network/stencil.hpp), every rank alike; build() then makes the effects on the
-// distributed network and the Jacobian graph those stencils shaped. A new stencil is a new effect
-// file with a stencil hook and a registration line, as a new link effect is.
+// beyond the links: network/stencil.hpp), each rank for its share; build() then makes the
+// effects on the distributed network and the Jacobian graph those stencils shaped. A new stencil is
+// a new effect file with a stencil hook and a registration line, as a new link effect is.
 
-#include "hooke/core/collective.hpp"
 #include "hooke/effects/effect.hpp"
+#include "hooke/io/block_files.hpp"
 #include "hooke/network/distribution.hpp"
 
 #include <Teuchos_ParameterList.hpp>
@@ -66,22 +66,19 @@ struct NodeFile {
 std::vector<NodeFile> nodeFiles(const EffectInput& input, const std::string& key,
                                 const std::string& structureKey);
 
-/// Rank 0 runs `read`, which reads an effect's file into `vectors`; every rank then holds them
-/// (the other ranks may not see the scene's folder), or raises rank 0's error.
-template <class Read, class... Vectors>
-void readOnRoot(const EffectInput& context, Read&& read, Vectors&... vectors) {
-  const auto& comm = *context.comm;
-  onRootOrThrow(comm, std::forward<Read>(read));
-  (broadcastVector(comm, vectors), ...);
-}
+/// Collective: an effect's file of node records at the owners of their nodes
+/// (io::OwnedRecords); the file's node i is the network's node file.firstNode + i.
+io::OwnedRecords ownedRecords(const EffectContext& context, const NodeFile& file,
+                              io::RecordReader::Kind kind);
 
 struct EffectRegistration {
   std::string name;
   std::string doc;
   std::function<Teuchos::RCP<const Teuchos::ParameterList>()> validParameters;
   std::function<std::unique_ptr<Effect>(const EffectContext&)> make;
-  /// The groups of nodes it couples beyond the links; none when empty (effects over links or
-  /// single nodes). Runs on every rank; rank 0 reads any file (readOnRoot).
+  /// The groups of nodes it couples beyond the links, this rank's share of them (a block of a
+  /// file's records, io::readRecordBlock); none when empty (effects over links or single
+  /// nodes). Collective.
   std::function<Stencil(const EffectInput&)> stencil = {};
 };
 

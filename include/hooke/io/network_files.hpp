@@ -66,35 +66,49 @@ SpringData readSprings(std::istream& in, const std::string& name, std::int64_t n
 SpringData readSpringFile(const std::string& path, std::int64_t numNodes,
                           Warnings* warnings = nullptr);
 
-/// Rank 0's half of reading a vertex, spring, mass or velocity file in pieces
-/// (io/block_files.hpp): the records in file order, a chunk at a time, by the rules of
-/// readVertices, readSprings, readMasses and readVelocities, except that repeated springs are the
-/// caller's to find and report (finish()). Throws InputError as they do.
+/// Rank 0's half of reading a file in pieces (io/block_files.hpp): the records in file order, a
+/// chunk at a time, by the rules of readVertices, readSprings, readMasses, readVelocities,
+/// readAnchors, readPointLoads, readTargets, readBeams and readLinkValues, except that repeated
+/// springs and targets are the caller's to find and report (finish()). Throws InputError as they
+/// do.
 class RecordReader {
  public:
-  enum class Kind { Vertices, Springs, Masses, Velocities };
-  /// Opens `path` and reads its count; numNodes bounds a spring's node indices and is the count
-  /// a mass or velocity file must give.
+  enum class Kind {
+    Vertices,
+    Springs,
+    Masses,
+    Velocities,
+    Anchors,
+    PointLoads,
+    Targets,
+    Beams,
+    Damping  ///< readLinkValues's, of "damping"
+  };
+  /// Opens `path` and reads its count; numNodes bounds a record's node indices and is the count
+  /// a mass or velocity file must give (a damping file's: the number of links).
   RecordReader(const std::string& path, Kind kind, std::int64_t numNodes, Warnings* warnings);
   ~RecordReader();
   std::int64_t count() const;
-  /// The next n records' values: 3 a vertex (x y z) or a velocity (vx vy vz), 1 a mass, or 5 a
-  /// spring (i j stiffness rest_length line: the 1-based line it is on; i == j for a spring from
-  /// a node to itself, which is to be left out).
+  /// Values a record: 3 a vertex (x y z) or a velocity (vx vy vz), 1 a mass, 5 a spring
+  /// (i j stiffness rest_length line: the 1-based line it is on; i == j for a spring from a node
+  /// to itself, which is to be left out), 1 an anchor (i), 4 a point load (i fx fy fz) or a
+  /// target (i kappa eta line), 7 a beam (prev curr next rigidity cx cy cz), 1 a link's
+  /// damping. Indices and lines are exact as doubles below 2^53.
+  int width() const;
+  /// The next n records' values, width() a record.
   void read(std::int64_t n, double* values);
 
-  /// Of a repeated spring: its record, its nodes as written, and the lines of it and of the
-  /// first spring with the same nodes.
-  struct RepeatedSpring {
-    std::int64_t spring, i, j;
+  /// Of a repeated spring or target: its record, its nodes as written (j: a spring's other
+  /// node), and the lines of it and of the first record with the same nodes.
+  struct Repeat {
+    std::int64_t record, i, j;
     long line, firstLine;
   };
   /// After the last record: the lines beyond the records, and the warnings, in line order (the
-  /// first few repeated springs, by line, among them) then the counts of those held back.
-  void finish(const std::vector<RepeatedSpring>& first = {}, std::int64_t repeats = 0);
+  /// first few repeats, by line, among them) then the counts of those held back.
+  void finish(const std::vector<Repeat>& first = {}, std::int64_t repeats = 0);
 
  private:
-  int width() const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
@@ -112,8 +126,6 @@ std::vector<double> readVelocityFile(const std::string& path, std::int64_t numNo
 /// (pinning is idempotent) and stays listed twice.
 std::vector<std::int64_t> readAnchors(std::istream& in, const std::string& name,
                                       std::int64_t numNodes, Warnings* warnings = nullptr);
-std::vector<std::int64_t> readAnchorFile(const std::string& path, std::int64_t numNodes,
-                                         Warnings* warnings = nullptr);
 
 struct PointLoadData {
   /// Load l acts on node nodes[l] ...
@@ -125,7 +137,6 @@ struct PointLoadData {
 /// Indices must lie in [0, numNodes) and forces be finite; several loads on one node are allowed
 /// (they add).
 PointLoadData readPointLoads(std::istream& in, const std::string& name, std::int64_t numNodes);
-PointLoadData readPointLoadFile(const std::string& path, std::int64_t numNodes);
 
 struct TargetData {
   /// Node nodes[t] is tethered to its target point with stiffness[t] and damping[t].
@@ -138,8 +149,6 @@ struct TargetData {
 /// names both lines); stiffness (kappa) and damping (eta, 0 when absent) must be >= 0.
 TargetData readTargets(std::istream& in, const std::string& name, std::int64_t numNodes,
                        Warnings* warnings = nullptr);
-TargetData readTargetFile(const std::string& path, std::int64_t numNodes,
-                          Warnings* warnings = nullptr);
 
 /// One value per link, each >= 0; the count must equal numLinks. `what` names the quantity in
 /// messages (e.g. "damping" gives "damping is negative", "the number of damping values").
@@ -155,7 +164,6 @@ struct BeamData {
 /// rigidity must be >= 0; a curvature has 0, 2 or 3 components.
 BeamData readBeams(std::istream& in, const std::string& name, std::int64_t numNodes,
                    Warnings* warnings = nullptr);
-BeamData readBeamFile(const std::string& path, std::int64_t numNodes, Warnings* warnings = nullptr);
 
 struct MassivePointData {
   /// Node nodes[p] carries a massive point of mass mass[p] on a spring of stiffness[p].
@@ -173,8 +181,6 @@ MassivePointData readMassivePointFile(const std::string& path, std::int64_t numN
 
 std::vector<double> readLinkValues(std::istream& in, const std::string& name, std::int64_t numLinks,
                                    const char* what);
-std::vector<double> readLinkValueFile(const std::string& path, std::int64_t numLinks,
-                                      const char* what);
 
 /// "file: Z of N springs have zero stiffness and exert no force (IBAMR warns of it too)" and
 /// `remedy` (`records` "springs", `what` "stiffness"), or "" when no value is 0. IBAMR warns

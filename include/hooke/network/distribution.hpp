@@ -35,9 +35,9 @@ namespace hooke {
 class DistributedNetwork {
  public:
   /// Each rank passes its part (network/network_part.hpp: the nodes it owns, in `partition`'s
-  /// order there, and the links touching them), the whole network's description and the same
-  /// stencils (the effects' groups beyond the links); the ghosts' positions come from their
-  /// owners. Collective.
+  /// order there, and the links touching them), the whole network's description and its share
+  /// of each stencil (the effects' groups beyond the links that touch its nodes: dealStencil);
+  /// the ghosts' positions come from their owners. Collective.
   DistributedNetwork(const NetworkPart& part, NetworkInfo info, Teuchos::RCP<const Comm> comm,
                      const std::vector<const Stencil*>& stencils, NodePartition partition);
 
@@ -56,6 +56,9 @@ class DistributedNetwork {
 
   /// The local index of a global node if this rank owns it, else -1.
   LocalOrdinal ownedIndex(std::int64_t node) const;
+  /// Collective: the rank that owns each of `nodes` (global), asked of the map's directory, so
+  /// that no rank holds every node's owner.
+  std::vector<int> owners(const std::vector<std::int64_t>& nodes) const;
 
   /// How the nodes were shared out, with this rank's cut links (those with a ghost end).
   const NodePartition& partition() const { return partition_; }
@@ -89,7 +92,8 @@ class DistributedNetwork {
   /// A stencil's groups as this rank evaluates them: every group that touches an owned node.
   struct LocalStencil {
     int arity = 0;
-    /// Global index of each local group, increasing.
+    /// Each local group's place in the stencil passed (the rank's share, in the effect's order),
+    /// increasing.
     std::vector<std::int64_t> groups;
     /// The group's nodes as overlap node indices, arity per local group.
     std::vector<LocalOrdinal> nodes;

@@ -5,6 +5,7 @@
 
 #include "hooke/core/tpetra.hpp"
 #include "hooke/network/network_block.hpp"
+#include "hooke/network/stencil.hpp"
 
 #include <Teuchos_Comm.hpp>
 
@@ -40,5 +41,11 @@ struct NodeOwners;
 /// Collective: this rank's part, gathered from every rank's `block` (let go as it is sent), as
 /// `owners` (assignOwners on the same blocks) says.
 NetworkPart dealBlocks(NetworkBlock&& block, const NodeOwners& owners, const Comm& comm);
+
+/// Collective: the groups of an effect's stencil that touch the nodes this rank is to own, in
+/// increasing order, from every rank's `share` (let go as it is sent; shares in rank order),
+/// as `owners` (assignOwners on the blocks `block`) says.
+Stencil dealStencil(Stencil&& share, const NetworkBlock& block, const NodeOwners& owners,
+                    const Comm& comm);
 
 }  // namespace hooke
