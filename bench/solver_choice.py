@@ -3,10 +3,10 @@
 steps of several multiples of the explicit limit, Hooke with CG + block SGS
 (xml-params/linear-solver/cg-block-sgs.xml), with CG + MueLu (cg-muelu-unsmoothed.xml), and with
 no linear solver named, where it chooses one of the two (solvers/linear_solver.hpp's
-chooseLinearSolver),
+chooseLinearSolver), and at steps of 100x and more with smoothed aggregation (cg-muelu.xml),
 one after another on 1 and 2 ranks; then the section "Choosing the preconditioner" of
-docs/performance.md, its data (docs/performance/solver-choice.json), and whether the choice was
-the faster of the two at every point.
+docs/performance.md, its data (docs/performance/solver-choice.json), whether the choice was
+the faster of the two at every point, and plain against smoothed aggregation.
 
     python3 bench/solver_choice.py                          # 30^3 and 50^3, 10x ... 1000x, 3 rounds
     python3 bench/solver_choice.py --sizes 30 --factors 50 100
@@ -32,8 +32,14 @@ PEERS = os.path.join(os.path.dirname(REPO), "shared", "peers")
 PRESETS = os.path.join(REPO, "xml-params", "linear-solver")
 DOC = os.path.join(REPO, "docs", "performance.md")
 BEGIN, END = "<!-- solver-choice: begin (bench/solver_choice.py) -->", "<!-- solver-choice: end -->"
+SMOOTHED_BEGIN = "<!-- smoothed-aggregation: begin (bench/solver_choice.py) -->"
+SMOOTHED_END = "<!-- smoothed-aggregation: end -->"
 MASS, STEPS = 0.001, 2  # compare.sh's node mass (peer_lattice_scene's)
-SOLVERS = {"sgs": "cg-block-sgs.xml", "muelu": "cg-muelu-unsmoothed.xml", "default": None}
+SOLVERS = {"sgs": "cg-block-sgs.xml", "muelu": "cg-muelu-unsmoothed.xml", "default": None,
+           "smoothed": "cg-muelu.xml"}
+# Smoothed aggregation, against the plain aggregation the default takes, where the default takes
+# MueLu: at large steps only.
+SMOOTHED_FROM = 100
 
 
 def explicit_limit(folder, generated):
@@ -92,9 +98,11 @@ def measure(sizes, factors, rounds, hooke, runs_dir, generated):
             xml = scene(folder, size, factor * limit, generated)
             for ranks in (1, 2):
                 row = dict(size=size, factor=factor, ranks=ranks)
-                samples = {name: [] for name in SOLVERS}
+                solvers = {name: preset for name, preset in SOLVERS.items()
+                           if name != "smoothed" or factor >= SMOOTHED_FROM}
+                samples = {name: [] for name in solvers}
                 for _ in range(rounds):
-                    for name, preset in SOLVERS.items():
+                    for name, preset in solvers.items():
                         label = "%s-%gx-np%d" % (name, factor, ranks)
                         samples[name].append(run_one(folder, xml, label, ranks, preset, hooke))
                 row.update({name: median_run(runs) for name, runs in samples.items()})
@@ -152,8 +160,30 @@ def write_doc(data, doc):
                 data["rounds"], data["load"],
                 "\n".join(row_line(r) for r in rows), right, len(rows), min(memory),
                 max(memory)))
-    text = read_text(doc if os.path.exists(doc) else DOC)
-    write_file(doc, splice(text, BEGIN, END, body))
+    # An earlier run's copy in --out is built on, unless it predates a section.
+    base = read_text(doc) if os.path.exists(doc) else ""
+    if SMOOTHED_BEGIN not in base:
+        base = read_text(DOC)
+    text = splice(base, BEGIN, END, body)
+    write_file(doc, splice(text, SMOOTHED_BEGIN, SMOOTHED_END, smoothed_table(data)))
+
+
+def smoothed_table(data):
+    """Plain aggregation (the default's MueLu) against smoothed aggregation, where both ran."""
+    rows = [r for r in data["rows"] if "smoothed" in r]
+    lines = ["| lattice | dt / dt_explicit | ranks | smoothed: s, CG, MiB | plain: s, CG, MiB | "
+             "time ratio |", "|---|---|---|---|---|---|"]
+    for r in rows:
+        sa, pa = r["smoothed"], r["muelu"]
+        lines.append("| %d³ | %g | %d | %.2f, %d, %.0f | %.2f, %d, %.0f | %.2f |" % (
+            r["size"], r["factor"], r["ranks"], sa["s_per_step"], sa["cg"], sa["rss_mib"],
+            pa["s_per_step"], pa["cg"], pa["rss_mib"], pa["s_per_step"] / sa["s_per_step"]))
+    if not rows:
+        return "No point at dt / dt_explicit >= %d was measured." % SMOOTHED_FROM
+    return ("Measured by `python3 bench/solver_choice.py` in the same runs as the table above "
+            "(`cg-muelu.xml` a fourth configuration of the round-robin at dt / dt_explicit >= "
+            "%d): seconds a step (the median), CG iterations of the run, peak memory of a rank. "
+            "Time ratio: plain ÷ smoothed.\n\n%s" % (SMOOTHED_FROM, "\n".join(lines)))
 
 
 def main():

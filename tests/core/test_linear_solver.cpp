@@ -131,18 +131,18 @@ TEST(LinearSolverChoice, MueLuOnlyWhereEveryTermReachesItsThreshold) {
   EXPECT_TRUE(mentions(few, "19999 nodes")) << few.reason;
   const auto narrow = chooseLinearSolver(1000000, 0.99 * kMueLuScale, ratio(1000));
   EXPECT_EQ(preconditioner(narrow), "Block Gauss-Seidel");
-  EXPECT_TRUE(mentions(narrow, "24.75 links across")) << narrow.reason;
+  EXPECT_TRUE(mentions(narrow, "17.82 links across")) << narrow.reason;
   // Neither needed the step's tangent.
   EXPECT_EQ(estimates, 0);
   EXPECT_EQ(few.stepRatio, 0);
   const auto brief = chooseLinearSolver(1000000, 1000, ratio(0.99 * kMueLuScale));
   EXPECT_EQ(preconditioner(brief), "Block Gauss-Seidel");
   EXPECT_EQ(brief.stepRatio, 0.99 * kMueLuScale);
-  EXPECT_TRUE(mentions(brief, "24.75 times the explicit limit")) << brief.reason;
-  // Each term above the threshold, together below it: (30^-2 + 30^-2)^(-1/2) = 21.21.
-  const auto both = chooseLinearSolver(1000000, 30, ratio(30));
+  EXPECT_TRUE(mentions(brief, "17.82 times the explicit limit")) << brief.reason;
+  // Each term above the threshold, together below it: (20^-2 + 20^-2)^(-1/2) = 14.14.
+  const auto both = chooseLinearSolver(1000000, 20, ratio(20));
   EXPECT_EQ(preconditioner(both), "Block Gauss-Seidel");
-  EXPECT_TRUE(mentions(both, "scale 21.21")) << both.reason;
+  EXPECT_TRUE(mentions(both, "scale 14.14")) << both.reason;
   const auto large = chooseLinearSolver(kMueLuNodes, 100, ratio(100));
   EXPECT_EQ(preconditioner(large), "MueLu");
   EXPECT_TRUE(mentions(large, "scale 70.71")) << large.reason;

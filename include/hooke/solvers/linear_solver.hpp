@@ -40,14 +40,14 @@ struct LinearSolverChoice {
 /// chooseLinearSolver's thresholds: the least nodes, and the least scale of J's conditioning,
 /// at which CG + MueLu pays.
 constexpr long long kMueLuNodes = 20000;
-constexpr double kMueLuScale = 25;
+constexpr double kMueLuScale = 18;
 
 /// CG + block SGS or CG + MueLu for Hooke's default, by which is cheaper a step. CG + block
 /// SGS's iterations grow as the square root of J = M + h^2 K's condition number: about h over
 /// the explicit limit 2 / w_max (the mass bounds J's spectrum below) until a step spans the
 /// network's slowest elastic mode, whose frequency is w_max over its size in links. Both
 /// together: the scale s = (stepRatio^-2 + extent^-2)^(-1/2). MueLu's iterations stay nearly
-/// constant, but its hierarchy costs a set-up and about twice the memory: it is chosen where
+/// constant, but its hierarchy costs a set-up and up to 1.4 times the memory: it is chosen where
 /// s >= kMueLuScale and the network has kMueLuNodes nodes (measured on the peers' lattices:
 /// docs/performance.md, "Choosing the preconditioner"). `extent` is the network's
 /// bounding-box diagonal over its median link length; `stepRatio` (h / dt_explicit, for which
