@@ -246,6 +246,68 @@ void readSpringBlock(const std::string& path, NetworkBlock& block, const Teuchos
   finishWithRepeats(reader.get(), repeats, comm);
 }
 
+namespace {
+
+/// Collective: `from` (`width` values an item, this rank's run of items first, first + 1, ...
+/// of the whole's) sent to the holders of the items' blocks of `count` items, and appended to
+/// `to`. A rank's run goes to the holders in increasing order and the runs lie in rank order,
+/// so what arrives is in increasing order.
+template <class T>
+void sendOn(std::vector<T>&& from, std::int64_t first, std::int64_t count, int width,
+            std::vector<T>& to, const Teuchos::Comm<int>& comm) {
+  const int ranks = comm.getSize();
+  std::vector<long long> counts(ranks, 0);
+  const auto items = static_cast<std::int64_t>(from.size()) / width;
+  for (std::int64_t a = 0; a < items; ++a) counts[blockHolder(first + a, count, ranks)] += width;
+  const auto arrived = allToAll(comm, std::move(from), counts);
+  to.insert(to.end(), arrived.begin(), arrived.end());
+}
+
+}  // namespace
+
+NetworkBlock joinBlocks(std::vector<NetworkBlock>&& pieces, bool values,
+                        const Teuchos::Comm<int>& comm) {
+  const int ranks = comm.getSize(), rank = comm.getRank();
+  NetworkBlock joined;
+  for (const auto& piece : pieces) {
+    joined.whole.numNodes += piece.whole.numNodes;
+    joined.whole.numLinks += piece.whole.numLinks;
+  }
+  const std::int64_t numNodes = joined.whole.numNodes, numLinks = joined.whole.numLinks;
+  joined.firstNode = blockStart(numNodes, ranks, rank);
+  joined.firstLink = blockStart(numLinks, ranks, rank);
+  const auto mine =
+      static_cast<std::size_t>(blockStart(numNodes, ranks, rank + 1) - joined.firstNode);
+  const auto mineLinks =
+      static_cast<std::size_t>(blockStart(numLinks, ranks, rank + 1) - joined.firstLink);
+  // Reserved, the arrays take memory only as they fill, while the pieces are let go.
+  joined.positions.reserve(3 * mine);
+  if (values) {
+    joined.velocities.reserve(3 * mine);
+    joined.masses.reserve(mine);
+  }
+  joined.linkNodes.reserve(2 * mineLinks);
+  joined.stiffness.reserve(mineLinks);
+  joined.restLength.reserve(mineLinks);
+  // One piece, one array at a time: each arrives in increasing order after the pieces before.
+  std::int64_t nodeBase = 0, linkBase = 0;
+  for (auto& piece : pieces) {
+    const std::int64_t node = nodeBase + piece.firstNode, link = linkBase + piece.firstLink;
+    sendOn(std::move(piece.positions), node, numNodes, 3, joined.positions, comm);
+    if (values) {
+      sendOn(std::move(piece.velocities), node, numNodes, 3, joined.velocities, comm);
+      sendOn(std::move(piece.masses), node, numNodes, 1, joined.masses, comm);
+    }
+    sendOn(std::move(piece.linkNodes), link, numLinks, 2, joined.linkNodes, comm);
+    sendOn(std::move(piece.stiffness), link, numLinks, 1, joined.stiffness, comm);
+    sendOn(std::move(piece.restLength), link, numLinks, 1, joined.restLength, comm);
+    nodeBase += piece.whole.numNodes;
+    linkBase += piece.whole.numLinks;
+    piece = NetworkBlock();
+  }
+  return joined;
+}
+
 std::vector<double> readVertexRecords(const std::string& path,
                                       const std::vector<std::int64_t>& vertices,
                                       const std::function<void(std::int64_t)>& checkCount,

@@ -408,6 +408,19 @@ TargetLine parseTarget(LineTokenizer& lines, std::int64_t numNodes) {
   return t;
 }
 
+/// The current line as a massive point: i mass kappa to `p` (the node as a double, exact below
+/// 2^53); a repeat is the caller's to find.
+void parseMassivePoint(LineTokenizer& lines, std::int64_t numNodes, double* p) {
+  lines.requireValues(3, std::numeric_limits<std::size_t>::max(),
+                      "a massive point line must hold 3 values (i mass kappa)");
+  noteExtraValues(lines, 3, "i mass kappa");
+  p[0] = static_cast<double>(nodeIndex(lines, 0, numNodes));
+  p[1] = lines.real(1, "mass");
+  if (p[1] < 0.0) lines.fail("mass is negative", lines.token(1));
+  p[2] = lines.real(2, "stiffness (kappa)");
+  if (p[2] < 0.0) lines.fail("stiffness (kappa) is negative", lines.token(2));
+}
+
 /// The current line as beam `beam`: prev curr next rigidity cx cy cz to `b` (the nodes as
 /// doubles, exact below 2^53; a curvature not given is 0).
 void parseBeam(LineTokenizer& lines, std::int64_t beam, std::int64_t numNodes, double* b) {
@@ -467,6 +480,13 @@ constexpr const char* kRepeatedTarget = "a repeated target";
 std::string repeatedTargetMessage(std::int64_t node, long firstLine) {
   return "node " + std::to_string(node) + " has a target on line " + std::to_string(firstLine) +
          " already; this one is skipped, as IBAMR skips it";
+}
+
+constexpr const char* kRepeatedMassivePoint = "a repeated node";
+
+std::string repeatedMassivePointMessage(std::int64_t node, long lastLine) {
+  return "node " + std::to_string(node) + " already has a massive point on line " +
+         std::to_string(lastLine) + "; this line replaces it, as in IBAMR";
 }
 
 constexpr const char* kRepeatedSpring = "a repeated spring";
@@ -551,11 +571,12 @@ struct RecordReader::Impl {
     Trailing trailing;
   };
   static constexpr Rules kRules[] = {
-      {kVertex, 3, Trailing::Ignored}, {kSpring, 5, Trailing::Ignored},
-      {kMass, 1, Trailing::Rejected},  {kVelocity, 3, Trailing::Rejected},
-      {kAnchor, 1, Trailing::Ignored}, {kPointLoad, 4, Trailing::Rejected},
-      {kTarget, 4, Trailing::Ignored}, {kBeam, 7, Trailing::Ignored},
-      {{}, 1, Trailing::Rejected}};  // damping: its noun is the LinkValue's
+      {kVertex, 3, Trailing::Ignored},      {kSpring, 5, Trailing::Ignored},
+      {kMass, 1, Trailing::Rejected},       {kVelocity, 3, Trailing::Rejected},
+      {kAnchor, 1, Trailing::Ignored},      {kPointLoad, 4, Trailing::Rejected},
+      {kTarget, 4, Trailing::Ignored},      {kBeam, 7, Trailing::Ignored},
+      {{}, 1, Trailing::Rejected},  // damping: its noun is the LinkValue's
+      {kMassivePoint, 4, Trailing::Ignored}};
   const Rules& rules() const { return kRules[static_cast<int>(kind)]; }
   const Noun& noun() const { return kind == Kind::Damping ? damping.noun : rules().noun; }
 };
@@ -620,6 +641,10 @@ void RecordReader::read(std::int64_t n, double* values) {
       case Kind::Beams:
         parseBeam(m.lines, m.next, m.numNodes, values);
         break;
+      case Kind::MassivePoints:
+        parseMassivePoint(m.lines, m.numNodes, values);
+        values[3] = static_cast<double>(m.lines.lineNumber());
+        break;
       case Kind::Targets: {
         const TargetLine t = parseTarget(m.lines, m.numNodes);
         values[0] = static_cast<double>(t.node);
@@ -635,12 +660,16 @@ void RecordReader::read(std::int64_t n, double* values) {
 void RecordReader::finish(const std::vector<Repeat>& first, std::int64_t repeats) {
   auto& m = *impl_;
   readTrailing(m.lines, m.count, m.noun(), m.rules().trailing);
-  const bool springs = m.kind == Kind::Springs;
   std::vector<std::pair<long, std::string>> notes;
   for (const auto& r : first)
-    notes.emplace_back(r.line, springs ? repeatedSpringMessage(r.record, r.i, r.j, r.firstLine)
-                                       : repeatedTargetMessage(r.i, r.firstLine));
-  if (repeats > 0) m.lines.add(springs ? kRepeatedSpring : kRepeatedTarget, notes, repeats);
+    notes.emplace_back(
+        r.line, m.kind == Kind::Springs   ? repeatedSpringMessage(r.record, r.i, r.j, r.firstLine)
+                : m.kind == Kind::Targets ? repeatedTargetMessage(r.i, r.firstLine)
+                                          : repeatedMassivePointMessage(r.i, r.firstLine));
+  const char* category = m.kind == Kind::Springs   ? kRepeatedSpring
+                         : m.kind == Kind::Targets ? kRepeatedTarget
+                                                   : kRepeatedMassivePoint;
+  if (repeats > 0) m.lines.add(category, notes, repeats);
   m.lines.finish();
 }
 
@@ -766,29 +795,22 @@ MassivePointData readMassivePoints(std::istream& in, const std::string& name, st
   MassivePointData points;
   std::unordered_map<std::int64_t, std::pair<std::size_t, long>> where;  // node: (record, line)
   readRecords(lines, count, kMassivePoint, Trailing::Ignored, [&](std::int64_t) {
-    lines.requireValues(3, std::numeric_limits<std::size_t>::max(),
-                        "a massive point line must hold 3 values (i mass kappa)");
-    noteExtraValues(lines, 3, "i mass kappa");
-    const std::int64_t node = nodeIndex(lines, 0, numNodes);
-    const double mass = lines.real(1, "mass");
-    if (mass < 0.0) lines.fail("mass is negative", lines.token(1));
-    const double stiffness = lines.real(2, "stiffness (kappa)");
-    if (stiffness < 0.0) lines.fail("stiffness (kappa) is negative", lines.token(2));
+    double p[3];
+    parseMassivePoint(lines, numNodes, p);
+    const auto node = static_cast<std::int64_t>(p[0]);
     // IBAMR stores them by node, so a later line replaces an earlier one.
     const auto [it, fresh] = where.emplace(node, std::make_pair(points.nodes.size(), 0L));
     if (!fresh) {
-      lines.warn("a repeated node", "node " + std::to_string(node) + " already has a massive " +
-                                        "point on line " + std::to_string(it->second.second) +
-                                        "; this line replaces it, as in IBAMR");
-      points.mass[it->second.first] = mass;
-      points.stiffness[it->second.first] = stiffness;
+      lines.warn(kRepeatedMassivePoint, repeatedMassivePointMessage(node, it->second.second));
+      points.mass[it->second.first] = p[1];
+      points.stiffness[it->second.first] = p[2];
       it->second.second = lines.lineNumber();
       return;
     }
     it->second.second = lines.lineNumber();
     points.nodes.push_back(node);
-    points.mass.push_back(mass);
-    points.stiffness.push_back(stiffness);
+    points.mass.push_back(p[1]);
+    points.stiffness.push_back(p[2]);
   });
   lines.finish();
   return points;

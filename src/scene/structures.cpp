@@ -84,6 +84,18 @@ InputError noNodes(const std::string& vertexFile, const Source& source) {
           : "structure '" + source.name + "' lists no nodes; give it some or leave it out");
 }
 
+/// Collective: the same of the springs of a file read into blocks, on rank 0.
+void noteZeroStiffness(const std::string& path, const NetworkBlock& block,
+                       const std::string& remedy, const Teuchos::Comm<int>& comm,
+                       std::vector<std::string>& warnings) {
+  long long zero = std::count(block.stiffness.begin(), block.stiffness.end(), 0.0), all = 0;
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, zero, Teuchos::outArg(all));
+  if (comm.getRank() != 0) return;
+  auto warning =
+      io::zeroValuesWarning(path, all, block.whole.numLinks, "springs", "stiffness", remedy);
+  if (!warning.empty()) warnings.push_back(std::move(warning));
+}
+
 std::string zeroStiffnessRemedy(const Source& source) {
   return "; " + source.prefix + "Uniform Spring Stiffness gives them one";
 }
@@ -158,6 +170,11 @@ void addCrossSprings(const ParameterList& scene, const Source& source, const std
     network.restLength.push_back(scale * restLength);
 }
 
+std::string looseMassivePoints(long long loose) {
+  return "Scene: " + std::to_string(loose) + " massive point" + (loose == 1 ? " has" : "s have") +
+         " zero stiffness: tied to nothing, they move on their own";
+}
+
 /// IBAMR's massive points (PenaltyIBMethod): a node of mass m on a zero-rest-length spring of
 /// stiffness kappa to each structure node that has one, at the node's position and velocity.
 /// They are appended, so the structures keep their node and spring numbers.
@@ -196,10 +213,7 @@ void addMassivePoints(const std::vector<Source>& list, const std::string& direct
     ++network.numMassivePoints;
     loose += stiffness[i] == 0;
   }
-  if (loose > 0)
-    warnings.push_back("Scene: " + std::to_string(loose) + " massive point" +
-                       (loose == 1 ? " has" : "s have") +
-                       " zero stiffness: tied to nothing, they move on their own");
+  if (loose > 0) warnings.push_back(looseMassivePoints(loose));
 }
 
 InputError liftedOffThePlane(const std::string& scenePath, long long lifted, std::int64_t nodes) {
@@ -416,27 +430,120 @@ void noteUnreadStructureFiles(const ParameterList& scene, const std::string& dir
 }
 
 bool readsInBlocks(const ParameterList& scene) {
-  if (scene.isSublist("Structures")) return false;
   // What needs the whole network, or makes the scene an error, is rank 0's to read.
-  for (const char* key : {"Cross Spring File", "Mesh File", "Massive Points File"})
-    if (!scene.get<std::string>(key).empty()) return false;
-  if (scene.get<double>("Uniform Boundary Mass") >= 0) return false;
+  for (const auto& source : sources(scene)) {
+    const auto& keys = *source.keys;
+    if (!keys.get<std::string>("Mesh File").empty()) return false;
+    if (!scene.isSublist("Generator") && keys.get<std::string>("Vertex File").empty()) return false;
+  }
   if (scene.isSublist("Generator"))
     return io::generatesInBlocks(scene.sublist("Generator")) && !hasFiles(scene);
-  return !scene.get<std::string>("Vertex File").empty();
+  return true;
 }
 
 namespace {
 
-/// A structure's files, as blocks: readStructure's network of the files, less its keys.
-NetworkBlock readFileBlock(const Source& source, const std::string& directory,
-                           const Teuchos::Comm<int>& comm, std::vector<std::string>& warnings) {
+/// A structure's files as blocks, with its keys: readStructure's network of them.
+NetworkBlock readStructureBlock(const ParameterList& scene, const Source& source,
+                                const std::string& directory, const Teuchos::Comm<int>& comm,
+                                std::vector<std::string>& warnings) {
   const auto vertexFile = file(*source.keys, "Vertex File", directory);
   NetworkBlock block = io::readVertexBlock(vertexFile, comm, &warnings);
   if (block.whole.numNodes == 0) throw noNodes(vertexFile, source);
-  if (const auto springFile = file(*source.keys, "Spring File", directory); !springFile.empty())
-    io::readSpringBlock(springFile, block, comm, &warnings);
+  const auto springFile = file(*source.keys, "Spring File", directory);
+  if (!springFile.empty()) io::readSpringBlock(springFile, block, comm, &warnings);
+  applyStructureKeys(scene, source, block);
+  if (!springFile.empty())
+    noteZeroStiffness(springFile, block, zeroStiffnessRemedy(source), comm, warnings);
   return block;
+}
+
+}  // namespace
+
+namespace {
+
+/// Collective: addMassivePoints on blocks. Each structure's Massive Points File is read a chunk
+/// at a time, each record sent to the holder of its node; the points are numbered in node order
+/// by a prefix count, and the blocks joined again with them (io::joinBlocks).
+void addMassivePointBlocks(const std::vector<Source>& list, const std::string& directory,
+                           NetworkBlock& block, const Teuchos::Comm<int>& comm,
+                           std::vector<std::string>& warnings) {
+  const int ranks = comm.getSize();
+  const std::int64_t n = block.whole.numNodes, here = block.numNodes();
+  const auto& structures = block.whole.structures;
+  std::vector<double> mass(here, 0.0), stiffness(here, 0.0);
+  for (std::size_t s = 0; s < list.size(); ++s) {
+    const auto& keys = *list[s].keys;
+    const std::int64_t first = structures.empty() ? 0 : structures[s].firstNode;
+    const std::int64_t count = structures.empty() ? n : structures[s].numNodes;
+    if (const auto path = file(keys, "Massive Points File", directory); !path.empty()) {
+      io::OwnedRecords points(
+          path, io::RecordReader::Kind::MassivePoints, count, comm,
+          [&](const std::vector<std::int64_t>& nodes) {
+            std::vector<int> holder(nodes.size());
+            for (std::size_t a = 0; a < nodes.size(); ++a)
+              holder[a] = blockHolder(first + nodes[a], n, ranks);
+            return holder;
+          },
+          &warnings);
+      // In file order, so a later line replaces an earlier one, as in IBAMR.
+      std::vector<long> lineOf(here, 0);
+      std::vector<io::RecordReader::Repeat> repeats;
+      const auto& values = points.values();
+      for (std::size_t r = 0; r < points.records().size(); ++r) {
+        const double* p = &values[4 * r];
+        const auto node = static_cast<std::int64_t>(p[0]);
+        const std::int64_t a = first + node - block.firstNode;
+        const auto line = static_cast<long>(p[3]);
+        if (lineOf[a] != 0) repeats.push_back({points.records()[r], node, 0, line, lineOf[a]});
+        lineOf[a] = line;
+        mass[a] = p[1];
+        stiffness[a] = p[2];
+      }
+      points.finish(repeats);
+    }
+    // The structure's nodes in this block.
+    const std::int64_t from = std::max(first, block.firstNode) - block.firstNode;
+    const std::int64_t to = std::min(first + count, block.firstNode + here) - block.firstNode;
+    if (const double m = keys.get<double>("Uniform Boundary Mass"); m >= 0)
+      for (std::int64_t a = from; a < to; ++a) mass[a] = m;
+    if (const double kappa = keys.get<double>("Uniform Boundary Mass Stiffness"); kappa >= 0)
+      for (std::int64_t a = from; a < to; ++a) stiffness[a] = kappa;
+  }
+  NetworkBlock points;
+  long long mine = 0, loose = 0, upTo = 0, all[2] = {0, 0};
+  for (std::int64_t a = 0; a < here; ++a) mine += mass[a] != 0;
+  Teuchos::scan(comm, Teuchos::REDUCE_SUM, mine, Teuchos::outArg(upTo));
+  points.firstNode = points.firstLink = upTo - mine;
+  for (std::int64_t a = 0; a < here; ++a) {
+    if (mass[a] == 0) continue;
+    const std::int64_t point = n + points.firstNode + points.numNodes();
+    points.positions.insert(points.positions.end(), &block.positions[3 * a],
+                            &block.positions[3 * a + 3]);
+    points.velocities.insert(points.velocities.end(), &block.velocities[3 * a],
+                             &block.velocities[3 * a + 3]);
+    points.masses.push_back(mass[a]);
+    points.linkNodes.insert(points.linkNodes.end(), {block.firstNode + a, point});
+    points.stiffness.push_back(stiffness[a]);
+    points.restLength.push_back(0.0);
+    loose += stiffness[a] == 0;
+  }
+  const long long counts[2] = {mine, loose};
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, 2, counts, all);
+  if (all[1] > 0 && comm.getRank() == 0) warnings.push_back(looseMassivePoints(all[1]));
+  if (all[0] == 0) return;
+  points.whole.numNodes = points.whole.numLinks = all[0];
+  NetworkInfo whole = std::move(block.whole);
+  std::vector<NetworkBlock> pieces;
+  pieces.push_back(std::move(block));
+  pieces.push_back(std::move(points));
+  pieces.front().whole.numNodes = whole.numNodes;
+  pieces.front().whole.numLinks = whole.numLinks;
+  block = io::joinBlocks(std::move(pieces), true, comm);
+  whole.numNodes = block.whole.numNodes;
+  whole.numLinks = block.whole.numLinks;
+  whole.numMassivePoints = all[0];
+  block.whole = std::move(whole);
 }
 
 }  // namespace
@@ -444,19 +551,48 @@ NetworkBlock readFileBlock(const Source& source, const std::string& directory,
 NetworkBlock readBlock(const ParameterList& scene, const std::string& directory,
                        const std::string& scenePath, const Teuchos::Comm<int>& comm,
                        std::vector<std::string>& warnings) {
-  const Source source = sources(scene).front();
+  const auto list = sources(scene);
   const bool generated = scene.isSublist("Generator");
-  NetworkBlock block;
+  // Each structure's blocks, then each cross spring file's, as readNetwork appends them.
+  std::vector<NetworkBlock> pieces;
   if (generated) {
     // A machine holds its ranks' blocks: on a cluster, a grid no one machine could hold.
     const double share = static_cast<double>(ranksOnThisMachine(comm)) / comm.getSize();
+    NetworkBlock grid;
     everyRankOrThrow(comm, [&] {
-      block = io::generateBlock(scene.sublist("Generator"), comm.getSize(), comm.getRank(), share);
+      grid = io::generateBlock(scene.sublist("Generator"), comm.getSize(), comm.getRank(), share);
     });
+    applyStructureKeys(scene, list.front(), grid);
+    pieces.push_back(std::move(grid));
   } else {
-    block = readFileBlock(source, directory, comm, warnings);
+    for (const auto& source : list)
+      pieces.push_back(readStructureBlock(scene, source, directory, comm, warnings));
   }
-  applyStructureKeys(scene, source, block);
+  auto structures = listStructures(scene, directory);
+  std::int64_t numNodes = 0;
+  for (std::size_t s = 0; s < pieces.size(); ++s) {
+    for (auto& node : pieces[s].linkNodes) node += numNodes;
+    if (!structures.empty()) {
+      structures[s].firstNode = numNodes;
+      structures[s].numNodes = pieces[s].whole.numNodes;
+    }
+    numNodes += pieces[s].whole.numNodes;
+  }
+  for (const auto& source : list) {
+    const auto path = file(*source.keys, "Cross Spring File", directory);
+    if (path.empty()) continue;
+    NetworkBlock cross;
+    cross.whole.numNodes = numNodes;
+    io::readSpringBlock(path, cross, comm, &warnings);
+    noteZeroStiffness(path, cross, "", comm, warnings);
+    const double scale = scene.get<double>("Length Scale Factor");
+    for (double& restLength : cross.restLength) restLength *= scale;
+    cross.whole.numNodes = 0;  // its springs join the structures' nodes; it adds none
+    pieces.push_back(std::move(cross));
+  }
+  NetworkBlock block = pieces.size() == 1 ? std::move(pieces.front())
+                                          : io::joinBlocks(std::move(pieces), false, comm);
+  block.whole.structures = std::move(structures);
   if (const auto massFile = file(scene, "Mass File", directory); !massFile.empty())
     io::readMassBlock(massFile, block, comm);
   else
@@ -465,15 +601,6 @@ NetworkBlock readBlock(const ParameterList& scene, const std::string& directory,
     io::readVelocityBlock(velocityFile, block, comm);
   else
     block.velocities.assign(block.positions.size(), 0.0);
-  if (const auto springFile = file(scene, "Spring File", directory); !springFile.empty()) {
-    long long zero = std::count(block.stiffness.begin(), block.stiffness.end(), 0.0), all = 0;
-    Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, zero, Teuchos::outArg(all));
-    if (comm.getRank() == 0) {
-      auto warning = io::zeroValuesWarning(springFile, all, block.whole.numLinks, "springs",
-                                           "stiffness", zeroStiffnessRemedy(source));
-      if (!warning.empty()) warnings.push_back(std::move(warning));
-    }
-  }
   if (scene.get<int>("Dimension") == 2) {
     block.whole.dimension = 2;
     long long off[2] = {0, 0}, all[2] = {0, 0};  // lifted, moving
@@ -488,6 +615,7 @@ NetworkBlock readBlock(const ParameterList& scene, const std::string& directory,
     if (all[0] + all[1] > 0 && comm.getRank() == 0)
       warnings.push_back(flattenedWarning(scenePath, all[0], all[1]));
   }
+  addMassivePointBlocks(list, directory, block, comm, warnings);
   checkBlock(block, scenePath, comm);
   return block;
 }

@@ -621,15 +621,12 @@ TEST(Structures, NumberEachStructuresNodesAfterThePreviousOnes) {
           file("Massive Points File", "all.mass") +
           effects(file("File", "all.beam"), file("File", "all.target"), file("File", "all.anchor")),
       1e-2, 5);
-  if (comm->getRank() == 0) {  // the reader's structures, on the rank that reads
-    const auto& structures = several.network.structures;
-    ASSERT_EQ(structures.size(), 2u);
-    EXPECT_EQ(structures[0].name, "a");
-    EXPECT_EQ(structures[1].name, "b");
-    EXPECT_EQ(structures[1].firstNode, 3);
-    EXPECT_EQ(structures[1].numNodes, 2);
-  }
   const Network net = test::wholeNetwork(several, *comm), all = test::wholeNetwork(one, *comm);
+  ASSERT_EQ(net.structures.size(), 2u);
+  EXPECT_EQ(net.structures[0].name, "a");
+  EXPECT_EQ(net.structures[1].name, "b");
+  EXPECT_EQ(net.structures[1].firstNode, 3);
+  EXPECT_EQ(net.structures[1].numNodes, 2);
   EXPECT_EQ(net.numNodes(), 6);
   EXPECT_EQ(net.numMassivePoints, 1);
   EXPECT_EQ(net.linkNodes, all.linkNodes);

@@ -257,6 +257,43 @@ void expectBlocksOf(const Scene& scene, const Network& expected, const Comm& com
   EXPECT_EQ(joined.restLength, expected.restLength);
   EXPECT_EQ(joined.dimension, expected.dimension);
   EXPECT_EQ(describe(NetworkBlock(*scene.block), comm).fingerprint, expected.fingerprint());
+  EXPECT_EQ(joined.numMassivePoints, expected.numMassivePoints);
+  ASSERT_EQ(joined.structures.size(), expected.structures.size());
+  for (std::size_t s = 0; s < expected.structures.size(); ++s) {
+    EXPECT_EQ(joined.structures[s].name, expected.structures[s].name);
+    EXPECT_EQ(joined.structures[s].firstNode, expected.structures[s].firstNode);
+    EXPECT_EQ(joined.structures[s].numNodes, expected.structures[s].numNodes);
+    EXPECT_EQ(joined.structures[s].effectFiles, expected.structures[s].effectFiles);
+  }
+}
+
+/// What loadScene makes of the scene at `path` (in `directory`), and what readNetwork makes of
+/// it whole, must agree: the error, or the network and rank 0's warnings. Returns the error.
+std::string expectReadAsWhole(const std::string& path, const std::string& directory,
+                              const Comm& comm) {
+  std::string blocks, whole;
+  Scene read;
+  try {
+    read = loadScene(path, SceneOptions(), comm);
+  } catch (const InputError& e) {
+    blocks = e.what();
+  }
+  std::vector<std::string> warnings;
+  Network expected;
+  try {
+    auto params = readSceneParameters(io::readTextFile(path), path, SceneOptions(), "");
+    expected = readNetwork(params->sublist("Scene"), directory, path, warnings);
+  } catch (const InputError& e) {
+    whole = e.what();
+  }
+  EXPECT_EQ(blocks, whole);
+  comm.barrier();  // every rank has read the files before rank 0 writes the next
+  if (!whole.empty()) return whole;
+  expectBlocksOf(read, expected, comm);
+  if (comm.getRank() == 0) {
+    EXPECT_EQ(read.warnings, warnings);
+  }
+  return "";
 }
 
 // What bounds each rank's memory: no rank holds the whole of a generated grid, and rank 0 alone
@@ -318,11 +355,10 @@ TEST(NetworkPart, NoRankHoldsAGeneratedNetworkAndRankZeroAReadOne) {
         << e.what();
   }
 
-  dir.write("two.vertex", "2\n0 0 0\n1 0 0\n");
-  dir.write("two.mass", "1\n0 2 1\n");  // massive points: nodes appended to the whole
+  dir.write("two.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nl 1 2 3\n");  // a mesh is read whole
   const auto read = dir.write("read.xml", test::sceneXml(R"(
-    <ParameterList name="Scene"><Parameter name="Vertex File" type="string" value="two.vertex"/>
-      <Parameter name="Massive Points File" type="string" value="two.mass"/>
+    <ParameterList name="Scene"><Parameter name="Mesh File" type="string" value="two.obj"/>
+      <Parameter name="Uniform Spring Stiffness" type="double" value="1"/>
     </ParameterList>)"));
   const Scene fromFiles = loadScene(read, SceneOptions(), *comm);
   EXPECT_FALSE(fromFiles.block);
@@ -405,32 +441,8 @@ TEST(NetworkPart, MassAndVelocityFilesReachTheRanksAsBlocks) {
   const std::string grid = R"(<ParameterList name="Generator">
       <Parameter name="Type" type="string" value="Chain"/>
       <Parameter name="Nodes X" type="int" value="11"/></ParameterList>)";
-  // What loadScene makes of the scene, and what readNetwork makes of it whole: the error, or
-  // the network and rank 0's warnings.
-  const auto expectAsWhole = [&](const std::string& path) -> std::string {
-    std::string blocks, whole;
-    Scene read;
-    try {
-      read = loadScene(path, SceneOptions(), *comm);
-    } catch (const InputError& e) {
-      blocks = e.what();
-    }
-    std::vector<std::string> warnings;
-    Network expected;
-    try {
-      auto params = readSceneParameters(io::readTextFile(path), path, SceneOptions(), "");
-      expected = readNetwork(params->sublist("Scene"), dir.path(), path, warnings);
-    } catch (const InputError& e) {
-      whole = e.what();
-    }
-    EXPECT_EQ(blocks, whole);
-    comm->barrier();  // every rank has read the files before rank 0 writes the next
-    if (!whole.empty()) return whole;
-    expectBlocksOf(read, expected, *comm);
-    if (comm->getRank() == 0) {
-      EXPECT_EQ(read.warnings, warnings);
-    }
-    return "";
+  const auto expectAsWhole = [&](const std::string& path) {
+    return expectReadAsWhole(path, dir.path(), *comm);
   };
   for (const auto& network : {files, grid}) {
     for (int dimension : {3, 2}) {
@@ -455,6 +467,123 @@ TEST(NetworkPart, MassAndVelocityFilesReachTheRanksAsBlocks) {
     write("velocity", 10, "", -1);
     EXPECT_NE(expectAsWhole(path), "");
   }
+}
+
+// Several structures, and cross springs between them, reach the ranks as blocks too: each
+// structure's files are read into blocks of their own, then joined (io::joinBlocks) into the
+// network's, so that on 2 and 3 ranks a rank's block straddles structures. Values, structures,
+// rank 0's warnings and every error are readNetwork's of the whole.
+TEST(NetworkPart, SeveralStructuresReachTheRanksAsBlocks) {
+  const auto comm = Teuchos::DefaultComm<int>::getComm();
+  test::ScratchDir dir("network-part-structures", *comm);
+  const auto vertices = [](int n, int at, const std::string& bad) {
+    std::string text = std::to_string(n) + "\n";
+    for (int k = 0; k < n; ++k)
+      text += k == at ? bad + "\n"
+                      : std::to_string(0.5 * k) + " " + std::to_string(k % 4) + " " +
+                            std::to_string(0.25 * (k % 3)) + (k == 2 ? " 7 # extra\n" : "\n");
+    return text;
+  };
+  std::string chain = "14\n";  // 12 springs along b, a repeat and a spring to itself
+  for (int k = 0; k < 12; ++k)
+    chain += std::to_string(k) + " " + std::to_string(k + 1) + " " + std::to_string(k % 3) + " " +
+             std::to_string(0.5 + 0.125 * k) + "\n";
+  chain += "3 2 1 1\n6 6 1 1\n";
+  // Massive points on a's nodes, one given three times (a later line replaces the point), one
+  // of no mass (none), one on no spring; on each of c's nodes, on no spring.
+  const std::string goodMass = "6\n4 1 1\n0 2 0\n4 3 3\n1 0 1\n4 0.5 2 # last\n2 1 1\n";
+  const auto writeFiles = [&](const std::string& bSprings, const std::string& aCross,
+                              const std::string& cVertices, const std::string& aMass) {
+    dir.write("a.mass", aMass);
+    dir.write("a.vertex", vertices(5, -1, ""));
+    dir.write("a.spring", "7\n0 1 1 1\n1 2 2 1\n2 3 0 1\n3 4 1 2\n1 0 5 5\n4 0 1 1\n2 2 1 1\n");
+    dir.write("b.vertex", vertices(13, -1, ""));
+    dir.write("b.spring", bSprings);
+    dir.write("c.vertex", cVertices);
+    dir.write("a.xspring", aCross);
+    dir.write("c.xspring", "2\n18 0 1 1\n1 19 1 1.5\n");
+    dir.write(
+        "mass.txt", "20\n" + [] {
+          std::string m;
+          for (int k = 0; k < 20; ++k) m += std::to_string(0.5 + 0.0625 * k) + "\n";
+          return m;
+        }());
+    dir.write(
+        "velocity.txt", "20\n" + [] {
+          std::string v;
+          for (int k = 0; k < 20; ++k)
+            v += "1 " + std::to_string(k % 5) + " " + (k % 2 ? "1" : "0") + "\n";
+          return v;
+        }());
+  };
+  const std::string goodCross =
+      "7\n0 5 1 1\n4 17 2 0.5\n5 0 3 3\n18 19 0 1\n7 7 1 1\n19 3 1 2\n12 6 1 1 9 # more\n";
+  const auto scene = [&](int dimension, bool valueFiles) {
+    const std::string values = valueFiles ? R"(
+        <Parameter name="Mass File" type="string" value="mass.txt"/>
+        <Parameter name="Velocity File" type="string" value="velocity.txt"/>)"
+                                          : R"(
+        <Parameter name="Node Mass" type="double" value="0.25"/>)";
+    return dir.write("structures.xml", test::sceneXml(R"xml(
+      <ParameterList name="Scene">
+        <ParameterList name="Structures">
+          <ParameterList name="a">
+            <Parameter name="Vertex File" type="string" value="a.vertex"/>
+            <Parameter name="Spring File" type="string" value="a.spring"/>
+            <Parameter name="Cross Spring File" type="string" value="a.xspring"/>
+            <Parameter name="Massive Points File" type="string" value="a.mass"/>
+          </ParameterList>
+          <ParameterList name="b">
+            <Parameter name="Vertex File" type="string" value="b.vertex"/>
+            <Parameter name="Spring File" type="string" value="b.spring"/>
+            <Parameter name="Uniform Spring Stiffness" type="double" value="2"/>
+            <Parameter name="Uniform Boundary Mass Stiffness" type="double" value="3"/>
+          </ParameterList>
+          <ParameterList name="c">
+            <Parameter name="Vertex File" type="string" value="c.vertex"/>
+            <Parameter name="Cross Spring File" type="string" value="c.xspring"/>
+            <Parameter name="Uniform Boundary Mass" type="double" value="0.75"/>
+          </ParameterList>
+        </ParameterList>
+        <Parameter name="Length Scale Factor" type="double" value="0.5"/>
+        <Parameter name="Position Shift" type="Array(double)" value="{1, -2, 3}"/>
+      )xml" + values + R"(
+        <Parameter name="Dimension" type="int" value=")" +
+                                                      std::to_string(dimension) + R"("/>
+      </ParameterList>)"));
+  };
+  writeFiles(chain, goodCross, vertices(2, -1, ""), goodMass);
+  for (int dimension : {3, 2})
+    for (bool valueFiles : {false, true}) {
+      const auto path = scene(dimension, valueFiles);
+      EXPECT_EQ(expectReadAsWhole(path, dir.path(), *comm), "");
+      const Scene read = loadScene(path, SceneOptions(), *comm);
+      ASSERT_TRUE(read.block);
+      // 20 nodes and 5 massive points (3 of a's, 2 of c's); 5 springs of a's, 12 of b's, 5 of
+      // a's cross springs, 2 of c's and 5 to massive points.
+      EXPECT_EQ(read.block->whole.numNodes, 25);
+      EXPECT_EQ(read.block->whole.numMassivePoints, 5);
+      EXPECT_EQ(read.block->whole.numLinks, 29);
+      if (comm->getRank() == 0) {
+        EXPECT_GE(read.warnings.size(), 6u);
+      }
+      comm->barrier();
+    }
+  // Errors in the last structure's file, in a structure's springs (past its own nodes), in a
+  // cross spring file (past all nodes), and a structure with no nodes.
+  const auto path = scene(3, true);
+  writeFiles(chain, goodCross, vertices(2, 1, "1 nan 2"), goodMass);
+  EXPECT_NE(expectReadAsWhole(path, dir.path(), *comm).find("c.vertex"), std::string::npos);
+  writeFiles(chain.substr(0, chain.size() - 8) + "6 13 1 1\n", goodCross, vertices(2, -1, ""),
+             goodMass);
+  EXPECT_NE(expectReadAsWhole(path, dir.path(), *comm).find("b.spring"), std::string::npos);
+  writeFiles(chain, "2\n0 5 1 1\n3 20 1 1\n", vertices(2, -1, ""), goodMass);
+  EXPECT_NE(expectReadAsWhole(path, dir.path(), *comm).find("a.xspring"), std::string::npos);
+  writeFiles(chain, goodCross, vertices(2, -1, ""), "2\n0 1 1\n5 1 1\n");
+  EXPECT_NE(expectReadAsWhole(path, dir.path(), *comm).find("a.mass:3"), std::string::npos);
+  writeFiles(chain, goodCross, "0\n", goodMass);
+  EXPECT_NE(expectReadAsWhole(path, dir.path(), *comm).find("structure 'c' lists no nodes"),
+            std::string::npos);
 }
 
 // An effect's file of node records (anchors, point loads, targets) reaches the owners of its

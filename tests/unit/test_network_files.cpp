@@ -578,8 +578,8 @@ TEST(RecordReader, NamesThePathOfEachFileItReads) {
                        }),
                        {anchorPath + ":3: ", "out of range [0, 1)", "'1'"}));
   const std::string missing = dir + "hooke_test_no_such_file.anchor";
-  for (const auto kind :
-       {Kind::Anchors, Kind::PointLoads, Kind::Targets, Kind::Beams, Kind::Damping})
+  for (const auto kind : {Kind::Anchors, Kind::PointLoads, Kind::Targets, Kind::Beams,
+                          Kind::Damping, Kind::MassivePoints})
     EXPECT_TRUE(mentions(inputErrorOf([&] { hooke::io::RecordReader(missing, kind, 2, nullptr); }),
                          {missing, "cannot open"}));
 }
@@ -602,6 +602,7 @@ Streamed streamed(const std::string& path, hooke::io::RecordReader::Kind kind,
     const int width = reader.width();
     std::vector<Reader::Repeat> repeats;
     std::map<std::int64_t, long> firstLine;
+    std::map<std::int64_t, std::size_t> placeOf;  // a massive point's record, by node
     for (std::int64_t done = 0; done < reader.count(); done += 2) {
       const std::int64_t n = std::min<std::int64_t>(2, reader.count() - done);
       std::vector<double> chunk(width * n);
@@ -616,9 +617,24 @@ Streamed streamed(const std::string& path, hooke::io::RecordReader::Kind kind,
             continue;
           }
         }
+        if (kind == Reader::Kind::MassivePoints) {
+          // A later line replaces the node's point in place; the repeat names the last line.
+          const auto node = static_cast<std::int64_t>(record[0]);
+          const auto line = static_cast<long>(record[3]);
+          const auto [last, isNew] = firstLine.emplace(node, line);
+          if (!isNew) {
+            repeats.push_back({done + r, node, 0, line, last->second});
+            last->second = line;
+            std::copy(record + 1, record + 3, &out.records[placeOf[node] + 1]);
+            continue;
+          }
+          placeOf[node] = out.records.size();
+        }
         // A target's line is for its repeat's warning, compared with the warnings.
-        out.records.insert(out.records.end(), record,
-                           record + (kind == Reader::Kind::Targets ? 3 : width));
+        out.records.insert(
+            out.records.end(), record,
+            record +
+                (kind == Reader::Kind::Targets || kind == Reader::Kind::MassivePoints ? 3 : width));
       }
     }
     const auto shown = std::min<std::size_t>(repeats.size(), hooke::io::kWarningsShown);
@@ -721,7 +737,21 @@ TEST(RecordReader, ReadsTheEffectsFilesAsTheWholeFileReadersDo) {
                }),
                Kind::Damping, 3);
   }
-  EXPECT_EQ(compared, 44);
+  for (const std::string text :
+       {"4 # massive points\n0 1 2\n2 0.5 0 # no spring\n\n0 3 4 % replaces the first\n0 5 6\n",
+        "7\n1 1 1\n1 2 2\n1 3 3\n1 4 4\n1 5 5\n1 6 6\n1 7 7\n", "2\n0 1 2 9\n1 1 1\n# end\n",
+        "1\n0 1\n", "1\n0 -1 1\n", "1\n0 1 -1\n", "1\n3 1 1\n", "1\n0 nan 1\n", "3\n0 1 1\n",
+        "1\n0 1 1\n2 2 2\n"}) {
+    write(text);
+    expectSame(wholeOf([&](std::istream& in, Streamed& whole) {
+                 const auto points = hooke::io::readMassivePoints(in, path, 3, &whole.warnings);
+                 for (std::size_t p = 0; p < points.nodes.size(); ++p)
+                   whole.records.insert(whole.records.end(), {static_cast<double>(points.nodes[p]),
+                                                              points.mass[p], points.stiffness[p]});
+               }),
+               Kind::MassivePoints, 3);
+  }
+  EXPECT_EQ(compared, 54);
 }
 
 }  // namespace

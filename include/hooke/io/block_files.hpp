@@ -5,9 +5,11 @@
 // (core/root_stream.hpp). A repeated spring (IBAMR keeps the first spring of a node pair) is
 // found by the holder of its lower node's block, to which every spring is sent; the springs
 // kept are numbered in file order and dealt out in blocks again.
+// Several structures' blocks, each read by itself, are joined into the network's (joinBlocks).
 // The effects' files of node records reach the owners of their nodes the same way
-// (OwnedRecords). Blocks, errors and rank 0's warnings (their text and order) are those of
-// readVertexFile, readSpringFile, readMassFile, readVelocityFile, readAnchors, readPointLoads and
+// (OwnedRecords), and so do massive points the holders of their nodes' blocks. Blocks, errors
+// and rank 0's warnings (their text and order) are those of readVertexFile, readSpringFile,
+// readMassFile, readVelocityFile, readMassivePointFile, readAnchors, readPointLoads and
 // readTargets on the whole files.
 
 #include "hooke/io/network_files.hpp"
@@ -39,6 +41,15 @@ void readVelocityBlock(const std::string& path, NetworkBlock& block,
 /// block.whole.numNodes. Warnings on rank 0.
 void readSpringBlock(const std::string& path, NetworkBlock& block, const Teuchos::Comm<int>& comm,
                      Warnings* warnings);
+
+/// Collective: pieces read one after another into blocks of their own (each structure's vertex
+/// and spring files, a cross spring file), joined into the blocks of one network. Piece p's
+/// nodes (its whole.numNodes, positions.size() / 3 of them on this rank from its firstNode)
+/// follow those of the pieces before it, as do its links; its linkNodes already number the
+/// joined network's nodes. Carries positions and, with `values`, velocities and masses; sets
+/// only the whole's sizes. The pieces are let go as they are sent.
+NetworkBlock joinBlocks(std::vector<NetworkBlock>&& pieces, bool values,
+                        const Teuchos::Comm<int>& comm);
 
 /// Collective: x y z of each of this rank's `vertices` (indices of the file's records, each
 /// once) of a vertex file; `checkCount(count)` runs on every rank once the file's count is known,

@@ -82,7 +82,8 @@ class RecordReader {
     PointLoads,
     Targets,
     Beams,
-    Damping  ///< readLinkValues's, of "damping"
+    Damping,  ///< readLinkValues's, of "damping"
+    MassivePoints
   };
   /// Opens `path` and reads its count; numNodes bounds a record's node indices and is the count
   /// a mass or velocity file must give (a damping file's: the number of links).
@@ -93,13 +94,15 @@ class RecordReader {
   /// (i j stiffness rest_length line: the 1-based line it is on; i == j for a spring from a node
   /// to itself, which is to be left out), 1 an anchor (i), 4 a point load (i fx fy fz) or a
   /// target (i kappa eta line), 7 a beam (prev curr next rigidity cx cy cz), 1 a link's
-  /// damping. Indices and lines are exact as doubles below 2^53.
+  /// damping, 4 a massive point (i mass kappa line). Indices and lines are exact as doubles below
+  /// 2^53.
   int width() const;
   /// The next n records' values, width() a record.
   void read(std::int64_t n, double* values);
 
-  /// Of a repeated spring or target: its record, its nodes as written (j: a spring's other
-  /// node), and the lines of it and of the first record with the same nodes.
+  /// Of a repeated spring, target or massive point: its record, its nodes as written (j: a
+  /// spring's other node), and the lines of it and of the first record with the same nodes (of a
+  /// massive point, which replaces the one before it: of the last).
   struct Repeat {
     std::int64_t record, i, j;
     long line, firstLine;

@@ -27,7 +27,7 @@ struct Scene {
   /// rank when `block` is set.
   Network network;
   /// This rank's block of the network, when it can reach the ranks as blocks (a generated grid,
-  /// one structure's files: scene/structures.hpp's readsInBlocks), so that no rank holds the
+  /// IBAMR structures' files: scene/structures.hpp's readsInBlocks), so that no rank holds the
   /// whole.
   std::optional<NetworkBlock> block;
   /// Every file the run reads (the XML, its data and effect files, the solver file), which no
