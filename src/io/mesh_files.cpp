@@ -20,28 +20,34 @@ namespace hooke::io {
 namespace {
 
 /// The whitespace-separated words of a text file with the line each is on: VTK's legacy format
-/// lets a record run over several lines.
+/// lets a record run over several lines. Read a line at a time, so that the text is never held
+/// whole.
 class Words {
  public:
-  explicit Words(const std::string& path) : path_(path) {
-    auto in = openTextFile(path);
-    for (std::string line; std::getline(in, line);) {
-      bytes_ += line.size() + 1;
-      lines_.push_back(line);
+  explicit Words(const std::string& path) : path_(path), in_(openTextFile(path)) {
+    // The bytes the lines hold, each with its newline (a last line without one counted so too).
+    const std::streamoff start = in_.tellg();
+    in_.seekg(0, std::ios::end);
+    const std::streamoff end = in_.tellg();
+    bytes_ = static_cast<std::size_t>(end - start);
+    if (end > start) {
+      in_.seekg(end - 1);
+      if (in_.get() != '\n') ++bytes_;
     }
+    in_.seekg(start);
   }
   /// The next line's text, whole (for VTK's header lines); false at the end.
   bool nextLine(std::string& text) {
-    if (line_ >= lines_.size()) return false;
-    text = lines_[line_++];
+    if (!std::getline(in_, text)) return false;
+    ++line_;
     words_.clear();
     return true;
   }
   /// The next word, or "" at the end of the file.
   std::string next() {
     while (words_.empty()) {
-      if (line_ >= lines_.size()) return "";
-      std::istringstream in(lines_[line_]);
+      if (!std::getline(in_, text_)) return "";
+      std::istringstream in(text_);
       for (std::string word; in >> word;) words_.push_back(word);
       std::reverse(words_.begin(), words_.end());
       wordLine_ = static_cast<long>(++line_);
@@ -84,7 +90,8 @@ class Words {
 
  private:
   std::string path_;
-  std::vector<std::string> lines_;
+  std::ifstream in_;
+  std::string text_;  ///< the line being read
   std::size_t line_ = 0, bytes_ = 0;
   std::vector<std::string> words_;
   long wordLine_ = 0;
@@ -106,12 +113,26 @@ struct Cells {
   std::vector<std::pair<std::int64_t, std::int64_t>> edges;
   std::array<std::vector<std::int64_t>, 4> points, offsets = {{{0}, {0}, {0}, {0}}};
   std::array<bool, 4> tetrahedraOnly = {{true, true, true, true}};
+  std::size_t compactAt = std::size_t{1} << 20;
+
+  /// The edges sorted by (i, j), each once.
+  void uniqueEdges() {
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  }
 
   void add(int dimension, const std::vector<std::int64_t>& cell,
            const std::vector<std::pair<int, int>>& cellEdges, bool tetrahedron) {
     for (const auto& [a, b] : cellEdges)
       if (cell[a] != cell[b])
         edges.emplace_back(std::min(cell[a], cell[b]), std::max(cell[a], cell[b]));
+    // Neighbouring cells share edges (a tetrahedral mesh's about five times each): the list is
+    // made unique whenever it has doubled, so that it holds about the mesh's edges, not its
+    // cells' edges.
+    if (edges.size() >= compactAt) {
+      uniqueEdges();
+      compactAt = std::max(compactAt, 2 * edges.size());
+    }
     auto& p = points[dimension];
     p.insert(p.end(), cell.begin(), cell.end());
     offsets[dimension].push_back(static_cast<std::int64_t>(p.size()));
@@ -593,8 +614,7 @@ Mesh readMeshFile(const std::string& path) {
     std::sort(points.begin(), points.end());
     points.erase(std::unique(points.begin(), points.end()), points.end());
   }
-  std::sort(cells.edges.begin(), cells.edges.end());
-  cells.edges.erase(std::unique(cells.edges.begin(), cells.edges.end()), cells.edges.end());
+  cells.uniqueEdges();
   for (const auto& [i, j] : cells.edges) {
     mesh.edges.push_back(i);
     mesh.edges.push_back(j);

@@ -458,10 +458,6 @@ NetworkBlock readStructureBlock(const ParameterList& scene, const Source& source
   return block;
 }
 
-}  // namespace
-
-namespace {
-
 /// Collective: addMassivePoints on blocks. Each structure's Massive Points File is read a chunk
 /// at a time, each record sent to the holder of its node; the points are numbered in node order
 /// by a prefix count, and the blocks joined again with them (io::joinBlocks).
@@ -533,12 +529,10 @@ void addMassivePointBlocks(const std::vector<Source>& list, const std::string& d
   if (all[1] > 0 && comm.getRank() == 0) warnings.push_back(looseMassivePoints(all[1]));
   if (all[0] == 0) return;
   points.whole.numNodes = points.whole.numLinks = all[0];
-  NetworkInfo whole = std::move(block.whole);
+  NetworkInfo whole = block.whole;
   std::vector<NetworkBlock> pieces;
   pieces.push_back(std::move(block));
   pieces.push_back(std::move(points));
-  pieces.front().whole.numNodes = whole.numNodes;
-  pieces.front().whole.numLinks = whole.numLinks;
   block = io::joinBlocks(std::move(pieces), true, comm);
   whole.numNodes = block.whole.numNodes;
   whole.numLinks = block.whole.numLinks;

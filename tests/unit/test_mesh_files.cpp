@@ -7,6 +7,7 @@
 #include <fstream>
 #include <numeric>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hooke/core/error.hpp"
@@ -170,6 +171,46 @@ TEST(MeshFiles, PolyDataLinesLumpTheirLength) {
   EXPECT_EQ(share, (std::vector<double>{1.0, 2.5, 1.5}));
 }
 
+// A grid of n^3 points, each cube cut into the six tetrahedra around its diagonal (Kuhn's),
+// gives more than 2^20 edges of cells, so the reader makes its list unique on the way: the
+// mesh's edges are still each once and sorted, as many as the grid has (its lines, one diagonal
+// a square, one a cube), and the lumped volumes add up to the cube's.
+TEST(MeshFiles, ALargeGridOfTetrahedraHasEachEdgeOnce) {
+  constexpr int n = 34;
+  const auto at = [](int i, int j, int k) { return std::to_string((i * n + j) * n + k); };
+  std::string text = std::string(kVtkHeader) + "POINTS " + std::to_string(n * n * n) + " double\n";
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k)
+        text += std::to_string(i) + " " + std::to_string(j) + " " + std::to_string(k) + "\n";
+  constexpr int kCubes = (n - 1) * (n - 1) * (n - 1);
+  text += "CELLS " + std::to_string(6 * kCubes) + " " + std::to_string(30 * kCubes) + "\n";
+  const int kTets[6][4] = {{0, 1, 3, 7}, {0, 1, 5, 7}, {0, 2, 3, 7},
+                           {0, 2, 6, 7}, {0, 4, 5, 7}, {0, 4, 6, 7}};
+  for (int i = 0; i + 1 < n; ++i)
+    for (int j = 0; j + 1 < n; ++j)
+      for (int k = 0; k + 1 < n; ++k)
+        for (const auto& tet : kTets) {
+          text += "4";
+          for (const int corner : tet)  // a corner's bits: its offsets in i, j and k
+            text += " " + at(i + (corner & 1), j + ((corner >> 1) & 1), k + (corner >> 2));
+          text += "\n";
+        }
+  text += "CELL_TYPES " + std::to_string(6 * kCubes) + "\n";
+  for (int c = 0; c < 6 * kCubes; ++c) text += "10\n";
+  const auto mesh = readMeshFile(meshFile("grid.vtk", text));
+  ASSERT_GT(36 * kCubes, 1 << 20);
+  const std::size_t lines = 3 * n * n * (n - 1), squares = 3 * n * (n - 1) * (n - 1);
+  EXPECT_EQ(mesh.edges.size(), 2 * (lines + squares + kCubes));
+  bool sorted = true;
+  for (std::size_t e = 2; e < mesh.edges.size(); e += 2)
+    sorted = sorted && std::make_pair(mesh.edges[e - 2], mesh.edges[e - 1]) <
+                           std::make_pair(mesh.edges[e], mesh.edges[e + 1]);
+  EXPECT_TRUE(sorted);
+  const auto share = lumpedMeasure(mesh, mesh.positions, "grid.vtk");
+  EXPECT_NEAR(std::accumulate(share.begin(), share.end(), 0.0), kCubes, 1e-9 * kCubes);
+}
+
 TEST(MeshFiles, MalformedMeshesAreRefusedWithTheirLine) {
   const std::string cube = cubeVtk();
   const auto with = [&](const std::string& from, const std::string& to) {
@@ -211,6 +252,14 @@ TEST(MeshFiles, MalformedMeshesAreRefusedWithTheirLine) {
                        "untyped.vtk:15: CELLS without CELL_TYPES"));
   EXPECT_TRUE(mentions(errorOf(meshFile("huge.vtk", with("POINTS 8", "POINTS 4000000000000"))),
                        "huge.vtk:5: the file says 4000000000000 points, more than its"));
+  // The bytes its lines hold, each with its newline: a last line without one, and a byte-order
+  // mark, are counted as they are read.
+  const std::string huge = with("POINTS 8", "POINTS 4000000000000");
+  const auto bytes = [](std::size_t n) { return " " + std::to_string(n) + " bytes can hold"; };
+  EXPECT_TRUE(mentions(errorOf(meshFile("huge.vtk", huge)), bytes(huge.size())));
+  EXPECT_TRUE(
+      mentions(errorOf(meshFile("cut.vtk", huge.substr(0, huge.size() - 1))), bytes(huge.size())));
+  EXPECT_TRUE(mentions(errorOf(meshFile("bom.vtk", "\xef\xbb\xbf" + huge)), bytes(huge.size())));
   EXPECT_TRUE(mentions(errorOf(meshFile("mesh.stl", "solid x\n")),
                        "legacy VTK file (.vtk), a Gmsh file (.msh) or a"));
 }
