@@ -330,14 +330,26 @@ std::vector<double> readLinkDamping(const std::string& path, const std::vector<s
   return values;
 }
 
-RecordBlock readRecordBlock(const std::string& path, Reader::Kind kind, std::int64_t numNodes,
+namespace {
+
+/// Collective: rank 0 opens the file of records in `reader`, and every rank is sent its block.
+RecordBlock openRecordBlock(std::unique_ptr<Reader>& reader, const std::string& path,
+                            Reader::Kind kind, std::int64_t numNodes,
                             const Teuchos::Comm<int>& comm, Warnings* warnings) {
-  std::unique_ptr<Reader> reader;
   RecordBlock block;
   block.count = openOnRoot(reader, path, kind, numNodes, comm, warnings);
   block.width = widthOf(reader.get(), comm);
   block.first = blockStart(block.count, comm.getSize(), comm.getRank());
   block.values = scatterRecords(reader.get(), block.count, block.width, comm);
+  return block;
+}
+
+}  // namespace
+
+RecordBlock readRecordBlock(const std::string& path, Reader::Kind kind, std::int64_t numNodes,
+                            const Teuchos::Comm<int>& comm, Warnings* warnings) {
+  std::unique_ptr<Reader> reader;
+  RecordBlock block = openRecordBlock(reader, path, kind, numNodes, comm, warnings);
   onRootOrThrow(comm, [&] { reader->finish(); });
   return block;
 }
@@ -346,10 +358,11 @@ OwnedRecords::OwnedRecords(const std::string& path, Reader::Kind kind, std::int6
                            const Teuchos::Comm<int>& comm, const OwnerLookup& owners,
                            Warnings* warnings)
     : comm_(comm) {
-  count_ = openOnRoot(reader_, path, kind, numNodes, comm, warnings);
-  const int width = width_ = widthOf(reader_.get(), comm);
-  std::vector<double> block = scatterRecords(reader_.get(), count_, width, comm);
-  const std::int64_t firstRecord = blockStart(count_, comm.getSize(), comm.getRank());
+  RecordBlock read = openRecordBlock(reader_, path, kind, numNodes, comm, warnings);
+  count_ = read.count;
+  const int width = width_ = read.width;
+  const std::int64_t firstRecord = read.first;
+  std::vector<double> block = std::move(read.values);
   const auto numRecords = static_cast<std::int64_t>(block.size()) / width;
   std::vector<std::int64_t> nodes(numRecords);
   for (std::int64_t r = 0; r < numRecords; ++r)
