@@ -14,6 +14,7 @@ add_library(hooke
   io/network_files.cpp
   io/block_files.cpp
   io/generators.cpp
+  io/nearest_neighbours.cpp
   io/mesh_files.cpp
   io/parameter_text.cpp
   scene/scene_parameters.cpp

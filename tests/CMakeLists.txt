@@ -58,7 +58,7 @@ hooke_mpi_test(test_numerics RANKS 1 2 SOURCES
   core/test_effects.cpp core/test_integrator_order.cpp core/test_linear_solver.cpp
   core/test_block_gauss_seidel.cpp)
 hooke_mpi_test(test_rank_agreement RANKS 2 SOURCES core/test_rank_agreement.cpp LABELS regression)
-hooke_mpi_test(test_network_part RANKS 1 2 3 SOURCES core/test_network_part.cpp)
+hooke_mpi_test(test_network_part RANKS 1 2 3 4 SOURCES core/test_network_part.cpp)
 hooke_mpi_test(test_root_stream RANKS 1 2 3 SOURCES core/test_root_stream.cpp)
 
 # hooke_case_test(name CASE case [RANKS n] [LABELS ...] [EXTRA hooke arguments...]): hooke on

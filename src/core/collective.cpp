@@ -7,6 +7,7 @@
 #include <Teuchos_DefaultMpiComm.hpp>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <iostream>
 #include <limits>
@@ -121,6 +122,17 @@ template <>
 MPI_Datatype mpiType<double>() {
   return MPI_DOUBLE;
 }
+template <>
+MPI_Datatype mpiType<std::array<double, 3>>() {
+  // Committed once, on the first exchange of triples; MPI_Finalize frees it.
+  static const MPI_Datatype triple = [] {
+    MPI_Datatype type;
+    MPI_Type_contiguous(3, MPI_DOUBLE, &type);
+    MPI_Type_commit(&type);
+    return type;
+  }();
+  return triple;
+}
 
 template <class T>
 std::vector<T> allToAll(const Teuchos::Comm<int>& comm, std::vector<T> values,
@@ -169,6 +181,10 @@ template std::vector<long long> allToAll(const Teuchos::Comm<int>&, std::vector<
                                          const std::vector<long long>&, std::vector<long long>*);
 template std::vector<double> allToAll(const Teuchos::Comm<int>&, std::vector<double>,
                                       const std::vector<long long>&, std::vector<long long>*);
+template std::vector<std::array<double, 3>> allToAll(const Teuchos::Comm<int>&,
+                                                     std::vector<std::array<double, 3>>,
+                                                     const std::vector<long long>&,
+                                                     std::vector<long long>*);
 
 int ranksOnThisMachine(const Teuchos::Comm<int>& comm) {
   const auto* mpi = dynamic_cast<const Teuchos::MpiComm<int>*>(&comm);

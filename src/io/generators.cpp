@@ -1,5 +1,7 @@
 #include "hooke/io/generators.hpp"
 
+#include <Teuchos_CommHelpers.hpp>
+#include <Teuchos_DefaultSerialComm.hpp>
 #include <Teuchos_StandardParameterEntryValidators.hpp>
 #include <algorithm>
 #include <array>
@@ -8,13 +10,16 @@
 #include <limits>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <unistd.h>
 
+#include "hooke/core/collective.hpp"
 #include "hooke/core/error.hpp"
+#include "hooke/io/nearest_neighbours.hpp"
 
 namespace hooke::io {
 
@@ -42,44 +47,6 @@ Teuchos::RCP<Teuchos::EnhancedNumberValidator<T>> atLeast(T min) {
   auto validator = Teuchos::rcp(new Teuchos::EnhancedNumberValidator<T>());
   validator->setMin(min);
   return validator;
-}
-
-Network withNodes(std::int64_t numNodes) {
-  Network network;
-  network.positions.assign(3 * numNodes, 0.0);
-  network.velocities.assign(3 * numNodes, 0.0);
-  network.masses.assign(numNodes, 1.0);
-  return network;
-}
-
-void addLink(Network& network, std::int64_t i, std::int64_t j, double stiffness) {
-  network.linkNodes.push_back(i);
-  network.linkNodes.push_back(j);
-  network.stiffness.push_back(stiffness);
-}
-
-double squaredDistance(const std::vector<double>& x, std::int64_t i, std::int64_t j) {
-  double sum = 0.0;
-  for (std::int64_t axis = 0; axis < 3; ++axis) {
-    const double d = x[3 * i + axis] - x[3 * j + axis];
-    sum += d * d;
-  }
-  return sum;
-}
-
-void setRestLengths(Network& network, double factor) {
-  network.restLength.resize(network.stiffness.size());
-  for (std::size_t l = 0; l < network.restLength.size(); ++l) {
-    network.restLength[l] =
-        factor * std::sqrt(squaredDistance(network.positions, network.linkNodes[2 * l],
-                                           network.linkNodes[2 * l + 1]));
-  }
-}
-
-void jitter(Network& network, double amount, UnitRandom& random) {
-  for (double& x : network.positions) {
-    x += (2.0 * random() - 1.0) * amount;
-  }
 }
 
 using GridIndex = std::array<std::int64_t, 3>;
@@ -154,125 +121,6 @@ class Grid {
   double spacing_;
   std::vector<Group> groups_;
 };
-
-/// The pairs (i, j), i < j, sorted, where j is among the k nearest points to i or i among the k
-/// nearest to j; ties go to the lower index. Points are binned into a uniform grid of cells that
-/// hold about k/2 points each, and each search grows ring by ring around the point's cell until no
-/// unsearched cell can hold a nearer point, which keeps the cost near O(N k) instead of O(N^2).
-std::vector<std::pair<std::int64_t, std::int64_t>> nearestNeighbourPairs(
-    const std::vector<double>& x, std::int64_t numPoints, std::int64_t k, double side) {
-  const double pointsPerCell = std::max(1.0, 0.5 * static_cast<double>(k));
-  const std::int64_t g = std::max<std::int64_t>(
-      1, static_cast<std::int64_t>(std::cbrt(static_cast<double>(numPoints) / pointsPerCell)));
-  const double cellSize = side / static_cast<double>(g);
-  const auto cellIndex = [&](std::int64_t point) {
-    GridIndex cell;
-    for (std::int64_t axis = 0; axis < 3; ++axis) {
-      cell[axis] = std::clamp<std::int64_t>(
-          static_cast<std::int64_t>(x[3 * point + axis] / cellSize), 0, g - 1);
-    }
-    return cell;
-  };
-  const auto cellId = [g](const GridIndex& cell) { return cell[0] + g * (cell[1] + g * cell[2]); };
-
-  // Counting sort of the points by cell: cell c holds members[cellStart[c] .. cellStart[c+1]).
-  std::vector<std::int64_t> cellStart(g * g * g + 1, 0);
-  for (std::int64_t p = 0; p < numPoints; ++p) {
-    ++cellStart[cellId(cellIndex(p)) + 1];
-  }
-  for (std::size_t c = 1; c < cellStart.size(); ++c) {
-    cellStart[c] += cellStart[c - 1];
-  }
-  std::vector<std::int64_t> members(numPoints);
-  std::vector<std::int64_t> fill(cellStart.begin(), cellStart.end() - 1);
-  for (std::int64_t p = 0; p < numPoints; ++p) {
-    members[fill[cellId(cellIndex(p))]++] = p;
-  }
-
-  std::vector<std::pair<std::int64_t, std::int64_t>> pairs;
-  pairs.reserve(numPoints * k);
-  std::vector<std::pair<double, std::int64_t>> candidates;
-  for (std::int64_t p = 0; p < numPoints; ++p) {
-    const GridIndex c = cellIndex(p);
-    candidates.clear();
-    for (std::int64_t r = 0;; ++r) {
-      GridIndex lo;
-      GridIndex hi;
-      // Every unsearched point lies beyond a face of the searched block that has cells behind it.
-      double reach = std::numeric_limits<double>::infinity();
-      for (std::int64_t axis = 0; axis < 3; ++axis) {
-        lo[axis] = std::max<std::int64_t>(0, c[axis] - r);
-        hi[axis] = std::min<std::int64_t>(g - 1, c[axis] + r);
-        const double coordinate = x[3 * p + axis];
-        if (lo[axis] > 0) {
-          reach = std::min(reach, coordinate - static_cast<double>(lo[axis]) * cellSize);
-        }
-        if (hi[axis] < g - 1) {
-          reach = std::min(reach, static_cast<double>(hi[axis] + 1) * cellSize - coordinate);
-        }
-      }
-      GridIndex cell;
-      for (cell[2] = lo[2]; cell[2] <= hi[2]; ++cell[2]) {
-        for (cell[1] = lo[1]; cell[1] <= hi[1]; ++cell[1]) {
-          for (cell[0] = lo[0]; cell[0] <= hi[0]; ++cell[0]) {
-            const std::int64_t ring = std::max(
-                {std::abs(cell[0] - c[0]), std::abs(cell[1] - c[1]), std::abs(cell[2] - c[2])});
-            if (ring != r) {
-              continue;  // searched in an earlier ring
-            }
-            const std::int64_t id = cellId(cell);
-            for (std::int64_t m = cellStart[id]; m < cellStart[id + 1]; ++m) {
-              if (members[m] != p) {
-                candidates.emplace_back(squaredDistance(x, p, members[m]), members[m]);
-              }
-            }
-          }
-        }
-      }
-      if (static_cast<std::int64_t>(candidates.size()) >= k) {
-        std::nth_element(candidates.begin(), candidates.begin() + (k - 1), candidates.end());
-        if (candidates[k - 1].first <= reach * reach) {
-          break;
-        }
-      }
-    }
-    for (std::int64_t i = 0; i < k; ++i) {
-      const std::int64_t q = candidates[i].second;
-      pairs.emplace_back(std::min(p, q), std::max(p, q));
-    }
-  }
-  std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-  return pairs;
-}
-
-Network randomNetwork(std::int64_t numNodes, std::int64_t neighbours, double spacing,
-                      double stiffness, double maxStiffness, UnitRandom& random) {
-  if (maxStiffness > 0.0 && !(stiffness > 0.0 && stiffness <= maxStiffness)) {
-    std::ostringstream message;
-    message
-        << "a log-uniform stiffness needs 0 < Stiffness <= Maximum Stiffness, found Stiffness = "
-        << stiffness << " and Maximum Stiffness = " << maxStiffness;
-    throw InputError::at(kOrigin, 0, message.str());
-  }
-  Network network = withNodes(numNodes);
-  const double side = spacing * std::cbrt(static_cast<double>(numNodes));
-  for (double& x : network.positions) {
-    x = side * random();
-  }
-  for (const auto& [i, j] : nearestNeighbourPairs(network.positions, numNodes,
-                                                  std::min(neighbours, numNodes - 1), side)) {
-    addLink(network, i, j, stiffness);
-  }
-  if (maxStiffness > 0.0) {
-    const double logMin = std::log(stiffness);
-    const double logRange = std::log(maxStiffness) - logMin;
-    for (double& s : network.stiffness) {
-      s = std::exp(logMin + random() * logRange);
-    }
-  }
-  return network;
-}
 
 }  // namespace
 
@@ -382,14 +230,92 @@ Grid gridOf(const Teuchos::ParameterList& generator, double share) {
               diagonalStiffness);
 }
 
-}  // namespace
-
-bool generatesInBlocks(const Teuchos::ParameterList& generator) {
-  return typeOf(generator) != GeneratorType::RandomNetwork;
+/// Adds Position Jitter to the block's positions, if any: the draws of its nodes once
+/// `drawsBefore` (those of the whole network's coordinates and stiffnesses) are skipped.
+void jitter(const Teuchos::ParameterList& generator, std::uint64_t drawsBefore,
+            NetworkBlock& block) {
+  const double fraction = generator.get<double>("Position Jitter");
+  if (!(fraction > 0.0)) return;
+  const double amount = fraction * generator.get<double>("Spacing");
+  UnitRandom random(static_cast<std::uint64_t>(generator.get<int>("Seed")));
+  random.skip(drawsBefore + 3 * static_cast<std::uint64_t>(block.firstNode));
+  for (double& x : block.positions) x += (2.0 * random() - 1.0) * amount;
 }
 
-NetworkBlock generateBlock(const Teuchos::ParameterList& generator, int ranks, int rank,
-                           double machineShare) {
+/// Collective: this rank's block of a Random Network. Its coordinates are drawn node by node
+/// (the draws of the nodes before skipped), its links found among every rank's points
+/// (nearest_neighbours.hpp), numbered in order and dealt to the blocks of the links, and each
+/// link's stiffness drawn after every coordinate, the links before it skipped.
+NetworkBlock randomBlock(const Teuchos::ParameterList& generator, const Teuchos::Comm<int>& comm,
+                         double machineShare) {
+  const std::int64_t n = generator.get<int>("Number of Nodes");
+  const std::int64_t k = std::min<std::int64_t>(generator.get<int>("Neighbours"), n - 1);
+  const double stiffness = generator.get<double>("Stiffness");
+  const double maxStiffness = generator.get<double>("Maximum Stiffness");
+  if (maxStiffness > 0.0 && !(stiffness > 0.0 && stiffness <= maxStiffness)) {
+    std::ostringstream message;
+    message
+        << "a log-uniform stiffness needs 0 < Stiffness <= Maximum Stiffness, found Stiffness = "
+        << stiffness << " and Maximum Stiffness = " << maxStiffness;
+    throw InputError::at(kOrigin, 0, message.str());
+  }
+  checkFitsInMemory(static_cast<double>(n), static_cast<double>(n * k), machineShare);
+  const int ranks = comm.getSize(), rank = comm.getRank();
+  const auto seed = static_cast<std::uint64_t>(generator.get<int>("Seed"));
+  NetworkBlock block;
+  block.whole.numNodes = n;
+  block.firstNode = blockStart(n, ranks, rank);
+  const std::int64_t numNodes = blockStart(n, ranks, rank + 1) - block.firstNode;
+  const double side = generator.get<double>("Spacing") * std::cbrt(static_cast<double>(n));
+  UnitRandom random(seed);
+  random.skip(3 * static_cast<std::uint64_t>(block.firstNode));
+  block.positions.resize(3 * numNodes);
+  for (double& x : block.positions) x = side * random();
+
+  // The pairs, numbered in order, to the blocks of the links.
+  auto pairs = nearestNeighbourPairs(block.positions, n, k, side, comm).pairs;
+  const auto found = static_cast<long long>(pairs.size());
+  long long upTo = 0, numLinks = 0;
+  Teuchos::scan(comm, Teuchos::REDUCE_SUM, found, Teuchos::outArg(upTo));
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, found, Teuchos::outArg(numLinks));
+  std::vector<long long> counts(ranks, 0);
+  for (long long link = upTo - found; link < upTo; ++link)
+    ++counts[blockHolder(link, numLinks, ranks)];
+  pairs = allToAll(comm, std::move(pairs), counts);
+  block.whole.numLinks = numLinks;
+  block.firstLink = blockStart(numLinks, ranks, rank);
+  block.linkNodes.reserve(2 * pairs.size());
+  block.restLength.reserve(pairs.size());
+  const double factor = generator.get<double>("Rest Length Factor");
+  for (const auto& [i, j, squared] : pairs) {
+    block.linkNodes.insert(block.linkNodes.end(),
+                           {static_cast<std::int64_t>(i), static_cast<std::int64_t>(j)});
+    block.restLength.push_back(factor * std::sqrt(squared));
+  }
+  std::vector<std::array<double, 3>>().swap(pairs);
+
+  block.stiffness.assign(block.restLength.size(), stiffness);
+  std::uint64_t draws = 3 * static_cast<std::uint64_t>(n);
+  if (maxStiffness > 0.0) {
+    UnitRandom draw(seed);
+    draw.skip(draws + static_cast<std::uint64_t>(block.firstLink));
+    const double logMin = std::log(stiffness);
+    const double logRange = std::log(maxStiffness) - logMin;
+    for (double& s : block.stiffness) s = std::exp(logMin + draw() * logRange);
+    draws += static_cast<std::uint64_t>(numLinks);
+  }
+  block.velocities.assign(3 * numNodes, 0.0);
+  block.masses.assign(numNodes, 1.0);
+  jitter(generator, draws, block);
+  return block;
+}
+
+}  // namespace
+
+NetworkBlock generateGridBlock(const Teuchos::ParameterList& generator, int ranks, int rank,
+                               double machineShare) {
+  if (typeOf(generator) == GeneratorType::RandomNetwork)
+    throw std::invalid_argument("generateGridBlock: a Random Network is built by generateBlock");
   const Grid grid = gridOf(generator, machineShare);
   NetworkBlock block;
   block.whole.numNodes = grid.numNodes();
@@ -421,30 +347,20 @@ NetworkBlock generateBlock(const Teuchos::ParameterList& generator, int ranks, i
     }
     block.restLength.push_back(factor * std::sqrt(squared));
   }
-  if (const double jitter = generator.get<double>("Position Jitter"); jitter > 0.0) {
-    const double amount = jitter * generator.get<double>("Spacing");
-    UnitRandom random(static_cast<std::uint64_t>(generator.get<int>("Seed")));
-    random.skip(3 * static_cast<std::uint64_t>(block.firstNode));
-    for (double& x : block.positions) x += (2.0 * random() - 1.0) * amount;
-  }
+  jitter(generator, 0, block);
   return block;
+}
+
+NetworkBlock generateBlock(const Teuchos::ParameterList& generator, const Teuchos::Comm<int>& comm,
+                           double machineShare) {
+  if (typeOf(generator) == GeneratorType::RandomNetwork)
+    return randomBlock(generator, comm, machineShare);
+  return generateGridBlock(generator, comm.getSize(), comm.getRank(), machineShare);
 }
 
 Network generateNetwork(const Teuchos::ParameterList& generator) {
   Network network;
-  if (generatesInBlocks(generator)) {
-    moveArrays(generateBlock(generator, 1, 0), network);
-  } else {
-    const double nodes = generator.get<int>("Number of Nodes");
-    checkFitsInMemory(nodes, nodes * generator.get<int>("Neighbours"), 1.0);
-    UnitRandom random(static_cast<std::uint64_t>(generator.get<int>("Seed")));
-    network = randomNetwork(generator.get<int>("Number of Nodes"), generator.get<int>("Neighbours"),
-                            generator.get<double>("Spacing"), generator.get<double>("Stiffness"),
-                            generator.get<double>("Maximum Stiffness"), random);
-    setRestLengths(network, generator.get<double>("Rest Length Factor"));
-    if (const double amount = generator.get<double>("Position Jitter"); amount > 0.0)
-      jitter(network, amount * generator.get<double>("Spacing"), random);
-  }
+  moveArrays(generateBlock(generator, Teuchos::SerialComm<int>()), network);
   network.check("generator");
   return network;
 }

@@ -436,9 +436,7 @@ bool readsInBlocks(const ParameterList& scene) {
     if (!keys.get<std::string>("Mesh File").empty()) return false;
     if (!scene.isSublist("Generator") && keys.get<std::string>("Vertex File").empty()) return false;
   }
-  if (scene.isSublist("Generator"))
-    return io::generatesInBlocks(scene.sublist("Generator")) && !hasFiles(scene);
-  return true;
+  return !scene.isSublist("Generator") || !hasFiles(scene);
 }
 
 namespace {
@@ -552,12 +550,11 @@ NetworkBlock readBlock(const ParameterList& scene, const std::string& directory,
   if (generated) {
     // A machine holds its ranks' blocks: on a cluster, a grid no one machine could hold.
     const double share = static_cast<double>(ranksOnThisMachine(comm)) / comm.getSize();
-    NetworkBlock grid;
-    everyRankOrThrow(comm, [&] {
-      grid = io::generateBlock(scene.sublist("Generator"), comm.getSize(), comm.getRank(), share);
-    });
-    applyStructureKeys(scene, list.front(), grid);
-    pieces.push_back(std::move(grid));
+    NetworkBlock built;
+    everyRankOrThrow(comm,
+                     [&] { built = io::generateBlock(scene.sublist("Generator"), comm, share); });
+    applyStructureKeys(scene, list.front(), built);
+    pieces.push_back(std::move(built));
   } else {
     for (const auto& source : list)
       pieces.push_back(readStructureBlock(scene, source, directory, comm, warnings));

@@ -6,6 +6,7 @@
 // against the same rebuilt triangles and Tpetra's product with A, and CG through it against CG
 // with the sweep as Belos's preconditioner.
 
+#include "hooke/network/network_block.hpp"
 #include "hooke/problem/discretize.hpp"
 #include "hooke/solvers/block_gauss_seidel.hpp"
 #include "hooke/solvers/linear_solver.hpp"
@@ -130,8 +131,8 @@ class BlockGaussSeidelTest : public ::testing::Test {
     </ParameterList>)xml"));
     scene_ = std::make_unique<Scene>(loadScene(xml, SceneOptions(), *comm_));
     Discretization discretization =
-        discretize(scene_->network, scene_->params->sublist("Scene").sublist("Effects"), comm_,
-                   dir_->path(), xml);
+        discretize(NetworkBlock(*scene_->block),
+                   scene_->params->sublist("Scene").sublist("Effects"), comm_, dir_->path(), xml);
     network_ = std::move(discretization.network);
     problem_ = discretization.problem;
     x_ = Teuchos::rcp(new Vector(network_->dofMap()));

@@ -1,12 +1,14 @@
 // The network reaches the ranks as blocks (rank 0 sends each its own), is described from them,
-// and each rank is dealt its part from every rank's block. Run on 1, 2 and 3 ranks: every rank
+// and each rank is dealt its part from every rank's block. Run on 1 to 4 ranks: every rank
 // checks what it holds against its own copy of the same network, which rank 0 alone passes on.
 
 #include "hooke/core/collective.hpp"
 #include "hooke/core/error.hpp"
 #include "hooke/core/root_stream.hpp"
 #include "hooke/io/block_files.hpp"
+#include "hooke/io/generators.hpp"
 #include "hooke/io/input_file.hpp"
+#include "hooke/io/nearest_neighbours.hpp"
 #include "hooke/network/network_part.hpp"
 #include "hooke/network/partition.hpp"
 #include "hooke/scene/scene.hpp"
@@ -15,12 +17,16 @@
 
 #include <gtest/gtest.h>
 #include <Teuchos_DefaultComm.hpp>
+#include <Teuchos_ParameterList.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 #include <random>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace {
 
@@ -296,9 +302,9 @@ std::string expectReadAsWhole(const std::string& path, const std::string& direct
   return "";
 }
 
-// What bounds each rank's memory: no rank holds the whole of a generated grid, and rank 0 alone
-// holds a network read from files.
-TEST(NetworkPart, NoRankHoldsAGeneratedNetworkAndRankZeroAReadOne) {
+// What bounds each rank's memory: no rank holds the whole of a generated network, and rank 0
+// alone holds a mesh.
+TEST(NetworkPart, NoRankHoldsAGeneratedNetworkAndRankZeroAMesh) {
   const auto comm = Teuchos::DefaultComm<int>::getComm();
   const int rank = comm->getRank(), ranks = comm->getSize();
   test::ScratchDir dir("network-part", *comm);
@@ -317,6 +323,18 @@ TEST(NetworkPart, NoRankHoldsAGeneratedNetworkAndRankZeroAReadOne) {
             blockStart(1000, ranks, rank + 1) - blockStart(1000, ranks, rank));
   EXPECT_EQ(scene.block->numLinks(), scene.block->whole.numLinks / ranks +
                                          (rank < scene.block->whole.numLinks % ranks ? 1 : 0));
+
+  // So does a Random Network, whose links depend on all its points.
+  const auto random = dir.write("random.xml", test::sceneXml(R"(
+    <ParameterList name="Scene">
+      <ParameterList name="Generator"><Parameter name="Type" type="string" value="Random Network"/>
+      </ParameterList>
+    </ParameterList>)"));
+  const Scene randomScene = loadScene(random, SceneOptions(), *comm);
+  EXPECT_EQ(randomScene.network.numNodes() + randomScene.network.numLinks(), 0);
+  ASSERT_TRUE(randomScene.block);
+  EXPECT_EQ(randomScene.block->numNodes(),
+            blockStart(500, ranks, rank + 1) - blockStart(500, ranks, rank));
 
   // The scene's own keys reach each block as they reach the whole network.
   const auto keyed = dir.write("keyed.xml", test::sceneXml(R"xml(
@@ -363,6 +381,112 @@ TEST(NetworkPart, NoRankHoldsAGeneratedNetworkAndRankZeroAReadOne) {
   const Scene fromFiles = loadScene(read, SceneOptions(), *comm);
   EXPECT_FALSE(fromFiles.block);
   EXPECT_EQ(fromFiles.network.numNodes(), rank == 0 ? 3 : 0);
+}
+
+Teuchos::ParameterList randomGenerator(int nodes, int neighbours, int seed) {
+  Teuchos::ParameterList generator("Generator");
+  generator.set("Type", "Random Network");
+  generator.set("Number of Nodes", nodes);
+  generator.set("Neighbours", neighbours);
+  generator.set("Seed", seed);
+  return generator;
+}
+
+/// Brute force: i, j and |x_i - x_j|^2 of the pairs (i, j), i < j, of `x`'s points whose i lies
+/// in this rank's block, where either is among the other's k nearest (ties to the lower index).
+std::vector<std::array<double, 3>> nearestPairsOf(const std::vector<double>& x, std::int64_t k,
+                                                  const Comm& comm) {
+  const auto n = static_cast<std::int64_t>(x.size() / 3);
+  const std::int64_t first = blockStart(n, comm.getSize(), comm.getRank());
+  const std::int64_t end = blockStart(n, comm.getSize(), comm.getRank() + 1);
+  const auto squaredDistance = [&x](std::int64_t i, std::int64_t j) {
+    double sum = 0.0;
+    for (int c = 0; c < 3; ++c)
+      sum += (x[3 * i + c] - x[3 * j + c]) * (x[3 * i + c] - x[3 * j + c]);
+    return sum;
+  };
+  std::vector<std::array<double, 3>> pairs;
+  for (std::int64_t p = 0; p < n; ++p) {
+    std::vector<std::pair<double, std::int64_t>> byDistance;
+    for (std::int64_t q = 0; q < n; ++q)
+      if (q != p) byDistance.emplace_back(squaredDistance(p, q), q);
+    std::sort(byDistance.begin(), byDistance.end());
+    for (std::int64_t a = 0; a < k; ++a) {
+      const auto [i, j] = std::minmax(p, byDistance[a].second);
+      if (i >= first && i < end)
+        pairs.push_back({static_cast<double>(i), static_cast<double>(j), squaredDistance(i, j)});
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  return pairs;
+}
+
+// A Random Network's links depend on all its points, yet no rank holds them all: each rank's
+// block is the slice of the network one rank builds, bit for bit, on any number of ranks (more
+// ranks than nodes too), and its links are the nearest neighbours brute force finds, even where
+// a point's halo had to grow.
+TEST(NetworkPart, ARandomNetworkIsBuiltInBlocksAsOneRankBuildsIt) {
+  const auto comm = Teuchos::DefaultComm<int>::getComm();
+  const int rank = comm->getRank(), ranks = comm->getSize();
+  struct Case {
+    int nodes, neighbours, seed;
+    double spacing, maxStiffness, jitter, factor;
+  };
+  for (const Case& c :
+       {Case{2, 1, 1, 1.0, 0.0, 0.0, 1.0}, Case{3, 5, 2, 1.0, 0.0, 0.1, 1.0},
+        Case{40, 39, 3, 1.0, 0.0, 0.0, 1.0}, Case{300, 6, 4, 0.5, 1e3, 0.2, 0.8},
+        Case{2000, 12, 5, 1.0, 0.0, 0.0, 1.0}, Case{5000, 3, 6, 2.0, 5e3, 0.05, 1.1}}) {
+    auto generator = randomGenerator(c.nodes, c.neighbours, c.seed);
+    generator.set("Spacing", c.spacing);
+    generator.set("Maximum Stiffness", c.maxStiffness);
+    generator.set("Position Jitter", c.jitter);
+    generator.set("Rest Length Factor", c.factor);
+    generator.validateParametersAndSetDefaults(*io::validGeneratorParameters());
+    const Network whole = io::generateNetwork(generator);
+    const NetworkBlock block = io::generateBlock(generator, *comm);
+    SCOPED_TRACE(std::to_string(c.nodes) + " nodes, " + std::to_string(c.neighbours) +
+                 " neighbours");
+    EXPECT_EQ(block.whole.numNodes, whole.numNodes());
+    EXPECT_EQ(block.whole.numLinks, whole.numLinks());
+    EXPECT_EQ(block.firstNode, blockStart(whole.numNodes(), ranks, rank));
+    ASSERT_EQ(block.firstLink, blockStart(whole.numLinks(), ranks, rank));
+    const auto slice = [](const std::vector<auto>& of, std::int64_t first, std::int64_t count) {
+      return std::vector(of.begin() + first, of.begin() + first + count);
+    };
+    const std::int64_t nodes = blockStart(whole.numNodes(), ranks, rank + 1) - block.firstNode;
+    const std::int64_t links = blockStart(whole.numLinks(), ranks, rank + 1) - block.firstLink;
+    EXPECT_EQ(block.positions, slice(whole.positions, 3 * block.firstNode, 3 * nodes));
+    EXPECT_EQ(block.velocities, slice(whole.velocities, 3 * block.firstNode, 3 * nodes));
+    EXPECT_EQ(block.masses, slice(whole.masses, block.firstNode, nodes));
+    EXPECT_EQ(block.linkNodes, slice(whole.linkNodes, 2 * block.firstLink, 2 * links));
+    EXPECT_EQ(block.stiffness, slice(whole.stiffness, block.firstLink, links));
+    EXPECT_EQ(block.restLength, slice(whole.restLength, block.firstLink, links));
+  }
+
+  // Two dense clusters at the ends of a long box, and two points far from both just past the
+  // slabs' boundaries of 2, 3 and 4 ranks: the halo a uniform density would need is far too
+  // narrow for those two, whose halos must grow.
+  int mostRounds = 0;
+  for (const int k : {1, 2, 4, 9}) {
+    std::mt19937_64 draw(static_cast<unsigned>(k));
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::vector<double> x(3 * 600);
+    for (std::size_t a = 0; a < x.size(); a += 3) {
+      x[a] = (a % 2 == 0 ? 0.05 : 7.7) + 0.25 * unit(draw);
+      x[a + 1] = 0.1 * unit(draw);
+      x[a + 2] = 0.1 * unit(draw);
+    }
+    x[3 * 100] = 4.01;
+    x[3 * 377] = 8.0 / 3.0 + 0.01;
+    const std::int64_t first = blockStart(600, ranks, rank);
+    const std::vector<double> mine(x.begin() + 3 * first,
+                                   x.begin() + 3 * blockStart(600, ranks, rank + 1));
+    const auto found = io::nearestNeighbourPairs(mine, 600, k, 8.0, *comm);
+    EXPECT_EQ(found.pairs, nearestPairsOf(x, k, *comm)) << k << " neighbours";
+    mostRounds = std::max(mostRounds, found.haloRounds);
+  }
+  EXPECT_EQ(mostRounds > 1, ranks > 1);
 }
 
 // IBAMR's vertex and spring files reach the ranks as blocks, read by rank 0 a chunk of records

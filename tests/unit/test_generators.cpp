@@ -267,7 +267,7 @@ TEST(Generators, BlocksOfAGridAreItsSlices) {
     for (int ranks : {1, 2, 3, 7}) {
       Network joined;
       for (int rank = 0; rank < ranks; ++rank) {
-        const auto block = hooke::io::generateBlock(generator, ranks, rank);
+        const auto block = hooke::io::generateGridBlock(generator, ranks, rank);
         EXPECT_EQ(block.whole.numNodes, whole.numNodes());
         EXPECT_EQ(block.whole.numLinks, whole.numLinks());
         EXPECT_EQ(block.firstNode, joined.numNodes());
@@ -290,7 +290,6 @@ TEST(Generators, BlocksOfAGridAreItsSlices) {
       EXPECT_EQ(joined.restLength, whole.restLength);
     }
   }
-  EXPECT_FALSE(hooke::io::generatesInBlocks(validated(randomNetwork(10, 3, 1))));
 }
 
 // A machine is asked to hold only its ranks' share: a grid of 10^9 nodes, far beyond this
@@ -298,12 +297,12 @@ TEST(Generators, BlocksOfAGridAreItsSlices) {
 TEST(Generators, AMachineHoldsItsRanksShareOfAGrid) {
   const auto lattice = validated(grid("Lattice", 1000, 1000, 1000));
   try {
-    hooke::io::generateBlock(lattice, 1, 0);
+    hooke::io::generateGridBlock(lattice, 1, 0);
     ADD_FAILURE() << "a lattice of 10^9 nodes was built on one machine";
   } catch (const hooke::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("needs about"), std::string::npos) << e.what();
   }
-  const auto block = hooke::io::generateBlock(lattice, 1000000, 7, 1e-3);
+  const auto block = hooke::io::generateGridBlock(lattice, 1000000, 7, 1e-3);
   EXPECT_EQ(block.whole.numNodes, 1000000000);
   EXPECT_EQ(block.whole.numLinks, 3 * 1000000 * std::int64_t{999});
   EXPECT_EQ(block.firstNode, 7000);

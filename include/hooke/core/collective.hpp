@@ -83,7 +83,7 @@ void receiveVector(const Teuchos::Comm<int>& comm, int from, std::vector<T>& val
 /// them to rank p; returns what the ranks sent this one, in the order of their ranks (on one
 /// rank, `values` itself), and sets `received` (if given) to how many came from each. Throws
 /// std::length_error on every rank when more than MPI's int counts would go to or come from
-/// one rank.
+/// one rank. T: int, long, long long, double, std::array<double, 3>.
 template <class T>
 std::vector<T> allToAll(const Teuchos::Comm<int>& comm, std::vector<T> values,
                         const std::vector<long long>& counts,

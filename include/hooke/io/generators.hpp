@@ -23,6 +23,7 @@
 // only when Position Jitter > 0). Doubles are made from the raw 64-bit draws, not by <random>'s
 // distributions, so a seed gives the same network with every standard library.
 
+#include <Teuchos_Comm.hpp>
 #include <Teuchos_ParameterList.hpp>
 #include <Teuchos_RCP.hpp>
 
@@ -38,16 +39,19 @@ Teuchos::RCP<const Teuchos::ParameterList> validGeneratorParameters();
 /// validators cannot see (a log-uniform range that is empty or starts at 0).
 Network generateNetwork(const Teuchos::ParameterList& generator);
 
-/// Whether each rank can build its own block of `generator`'s network (generateBlock): a
-/// Chain, Cloth or Lattice, not a Random Network, whose links depend on all its points.
-bool generatesInBlocks(const Teuchos::ParameterList& generator);
-
-/// Rank `rank`'s block (of `ranks`) of generateNetwork(generator), bit for bit, its `whole`
-/// holding the sizes; built from the nodes' and links' indices alone (the jitter's draws
-/// skipped to the block's first node). `generator` as for generateNetwork, and
-/// generatesInBlocks. `machineShare`: the part of the whole that the ranks on this machine
-/// build, which must fit in its memory (else InputError, before anything is allocated).
-NetworkBlock generateBlock(const Teuchos::ParameterList& generator, int ranks, int rank,
+/// Collective: this rank's block of generateNetwork(generator), bit for bit whatever the ranks,
+/// its `whole` holding the sizes. A Chain, Cloth or Lattice is built from the nodes' and links'
+/// indices alone (generateGridBlock); a Random Network's links are found among every rank's
+/// points without any rank holding them all (nearest_neighbours.hpp). The draws of the nodes
+/// and links before the block's are skipped. `machineShare`: the part of the whole that the
+/// ranks on this machine build, which must fit in its memory (else InputError, on every rank,
+/// before anything is allocated).
+NetworkBlock generateBlock(const Teuchos::ParameterList& generator, const Teuchos::Comm<int>& comm,
                            double machineShare = 1.0);
+
+/// Rank `rank`'s block (of `ranks`) of a Chain, Cloth or Lattice, built without communication:
+/// generateBlock's on a communicator of `ranks`.
+NetworkBlock generateGridBlock(const Teuchos::ParameterList& generator, int ranks, int rank,
+                               double machineShare = 1.0);
 
 }  // namespace hooke::io

@@ -3,7 +3,7 @@
 // its nodes and one of its links, in the input's order (rank p of P holds nodes blockStart(n, P,
 // p) to blockStart(n, P, p + 1) - 1, and the links likewise), and every rank knows the sizes
 // and shape of the whole. Rank 0 cuts its whole network into blocks (scatterBlocks), or each
-// rank builds its own (a generated grid, io/generators.hpp), so no rank need hold the whole.
+// rank builds its own (a generator, io/generators.hpp), so no rank need hold the whole.
 // What is computed from the whole (NetworkInfo) is computed from the blocks, bit for bit.
 
 #include "hooke/network/network.hpp"

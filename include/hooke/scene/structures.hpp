@@ -40,16 +40,16 @@ Network readNetwork(const Teuchos::ParameterList& scene, const std::string& dire
                     const std::string& scenePath, std::vector<std::string>& warnings);
 
 /// Whether the network of a validated Scene sublist can reach the ranks as blocks without any
-/// rank holding it whole (readBlock): a Chain, Cloth or Lattice generator, or the Vertex and
-/// Spring Files of one structure or several, with their cross springs and massive points, with
-/// or without a Mass File and a Velocity File; not a mesh or a random network.
+/// rank holding it whole (readBlock): a generator, or the Vertex and Spring Files of one
+/// structure or several, with their cross springs and massive points, with or without a Mass
+/// File and a Velocity File; not a mesh.
 bool readsInBlocks(const Teuchos::ParameterList& scene);
 
 /// Collective: this rank's block of readNetwork(scene, ...), bit for bit: a generator's built
-/// by this rank alone, files read by rank 0 a chunk of records at a time (io/block_files.hpp),
-/// each structure's and each cross spring file's into blocks of their own, then joined into the
-/// network's, and the massive points after them; readsInBlocks(scene) must hold. Errors as
-/// readNetwork's, on every rank; its warnings, in their order, on rank 0.
+/// by every rank for itself, files read by rank 0 a chunk of records at a time
+/// (io/block_files.hpp), each structure's and each cross spring file's into blocks of their own,
+/// then joined into the network's, and the massive points after them; readsInBlocks(scene) must
+/// hold. Errors as readNetwork's, on every rank; its warnings, in their order, on rank 0.
 NetworkBlock readBlock(const Teuchos::ParameterList& scene, const std::string& directory,
                        const std::string& scenePath, const Teuchos::Comm<int>& comm,
                        std::vector<std::string>& warnings);

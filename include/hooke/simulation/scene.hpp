@@ -26,7 +26,7 @@ struct Scene {
   /// are sent their blocks when a simulation is built (problem/discretize.hpp). Empty on every
   /// rank when `block` is set.
   Network network;
-  /// This rank's block of the network, when it can reach the ranks as blocks (a generated grid,
+  /// This rank's block of the network, when it can reach the ranks as blocks (a generator,
   /// IBAMR structures' files: scene/structures.hpp's readsInBlocks), so that no rank holds the
   /// whole.
   std::optional<NetworkBlock> block;
