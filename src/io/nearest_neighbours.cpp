@@ -123,7 +123,8 @@ void nearestAmong(const std::vector<double>& x, const std::vector<std::int64_t>&
       if (reach == kInfinity) break;  // the whole grid searched
       if (static_cast<std::int64_t>(candidates.size()) >= k) {
         std::nth_element(candidates.begin(), candidates.begin() + (k - 1), candidates.end());
-        if (candidates[k - 1].first <= reach * reach) break;
+        // Strictly nearer: an unsearched point just as far, of a lower index, would come first.
+        if (candidates[k - 1].first < reach * reach) break;
       }
     }
     const auto count = std::min<std::int64_t>(k, static_cast<std::int64_t>(candidates.size()));

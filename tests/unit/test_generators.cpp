@@ -398,6 +398,33 @@ TEST(Generators, RandomNetworkLinksEachNodeToItsNearestNeighbours) {
   expectRestLengthsAreInitialLengths(network);
 }
 
+// The links are exactly the pairs brute force finds, ties to the lower index, at any scale: at
+// a Spacing of 1e-300 squared distances underflow to 0 and every point ties with every other
+// (the search before this one stopped there after its first ring, most of its links wrong).
+TEST(Generators, RandomNetworkLinksAreTheNearestPairsAtAnyScale) {
+  for (const double spacing : {1e-300, 1e-162, 1.0, 1e150}) {
+    Teuchos::ParameterList generator = randomNetwork(300, 6, 11);
+    generator.set("Spacing", spacing);
+    const Network network = generate(generator);
+    const auto& x = network.positions;
+    std::set<std::pair<std::int64_t, std::int64_t>> expected;
+    for (std::int64_t p = 0; p < 300; ++p) {
+      std::vector<std::pair<double, std::int64_t>> byDistance;
+      for (std::int64_t q = 0; q < 300; ++q) {
+        double sum = 0.0;
+        for (int c = 0; c < 3; ++c)
+          sum += (x[3 * p + c] - x[3 * q + c]) * (x[3 * p + c] - x[3 * q + c]);
+        if (q != p) byDistance.emplace_back(sum, q);
+      }
+      std::sort(byDistance.begin(), byDistance.end());
+      for (int a = 0; a < 6; ++a) expected.insert(std::minmax(p, byDistance[a].second));
+    }
+    const auto links = undirectedLinks(network);
+    EXPECT_EQ(std::set(links.begin(), links.end()), expected) << "Spacing " << spacing;
+    EXPECT_EQ(links.size(), expected.size());
+  }
+}
+
 TEST(Generators, RandomNetworkWithMoreNeighboursThanNodesIsComplete) {
   const Network network = generate(randomNetwork(5, 10, 1));
   EXPECT_EQ(network.numLinks(), 5 * 4 / 2);
