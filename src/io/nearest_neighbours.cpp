@@ -34,11 +34,12 @@ double squaredDistance(const double* a, const double* b) {
 using Candidate = std::pair<double, std::int64_t>;
 
 /// Visits the k nearest of the points `x` (x y z each) to each of `queries` (indices of x's
-/// points, in turn), ties to the lower index: visit(q, nearest, count, kth) with count = k of
-/// them, or all the others if fewer, and kth the k-th (an infinite distance if fewer). The points
-/// are binned into a uniform grid of cells over their bounding box that hold about k/2 points each,
-/// and each search grows ring by ring around the query's cell until no unsearched cell can hold a
-/// nearer point, which keeps the cost near O(N k) instead of O(N^2).
+/// points, each once; visited in the order of their cells), ties to the lower index: visit(q,
+/// nearest, count, kth) with count = k of them, or all the others if fewer, and kth the k-th (an
+/// infinite distance if fewer). The points are binned into a uniform grid of cells over their
+/// bounding box that hold about k/2 points each, and each search grows ring by ring around the
+/// query's cell until no unsearched cell can hold a nearer point, which keeps the cost near O(N k)
+/// instead of O(N^2).
 template <class Visit>
 void nearestAmong(const std::vector<double>& x, const std::vector<std::int64_t>& queries,
                   std::int64_t k, Visit&& visit) {
@@ -84,12 +85,20 @@ void nearestAmong(const std::vector<double>& x, const std::vector<std::int64_t>&
   std::vector<std::int64_t> members(numPoints);
   std::vector<std::int64_t> fill(cellStart.begin(), cellStart.end() - 1);
   for (std::int64_t p = 0; p < numPoints; ++p) members[fill[cellId(cellIndex(p))]++] = p;
+  // The points in cell order, so that a cell's lie side by side in memory.
+  std::vector<double> sorted(3 * numPoints);
+  for (std::int64_t m = 0; m < numPoints; ++m) std::copy_n(&x[3 * members[m]], 3, &sorted[3 * m]);
 
-  std::vector<Candidate> candidates;
-  for (std::size_t q = 0; q < queries.size(); ++q) {
-    const std::int64_t p = queries[q];
+  // The queries cell by cell, so that consecutive searches read the same cells.
+  std::vector<std::int64_t> queryOf(numPoints, -1);
+  for (std::size_t q = 0; q < queries.size(); ++q)
+    queryOf[queries[q]] = static_cast<std::int64_t>(q);
+  std::vector<Candidate> nearest;  // the k nearest found so far, a heap with the k-th first
+  for (std::int64_t n = 0; n < numPoints; ++n) {
+    const std::int64_t p = members[n], q = queryOf[p];
+    if (q < 0) continue;
     const Cell c = cellIndex(p);
-    candidates.clear();
+    nearest.clear();
     for (std::int64_t r = 0;; ++r) {
       Cell from, to;
       // Every unsearched point lies beyond a face of the searched block that has cells behind it.
@@ -114,26 +123,28 @@ void nearestAmong(const std::vector<double>& x, const std::vector<std::int64_t>&
             if (ring != r) continue;  // searched in an earlier ring
             const std::int64_t id = cellId(cell);
             for (std::int64_t m = cellStart[id]; m < cellStart[id + 1]; ++m) {
-              if (members[m] != p)
-                candidates.emplace_back(squaredDistance(&x[3 * p], &x[3 * members[m]]), members[m]);
+              if (members[m] == p) continue;
+              const Candidate candidate{squaredDistance(&x[3 * p], &sorted[3 * m]), members[m]};
+              if (static_cast<std::int64_t>(nearest.size()) < k) {
+                nearest.push_back(candidate);
+                std::push_heap(nearest.begin(), nearest.end());
+              } else if (candidate < nearest.front()) {
+                std::pop_heap(nearest.begin(), nearest.end());
+                nearest.back() = candidate;
+                std::push_heap(nearest.begin(), nearest.end());
+              }
             }
           }
         }
       }
       if (reach == kInfinity) break;  // the whole grid searched
-      if (static_cast<std::int64_t>(candidates.size()) >= k) {
-        std::nth_element(candidates.begin(), candidates.begin() + (k - 1), candidates.end());
-        // Strictly nearer: an unsearched point just as far, of a lower index, would come first.
-        if (candidates[k - 1].first < reach * reach) break;
-      }
+      // Strictly nearer: an unsearched point just as far, of a lower index, would come first.
+      if (static_cast<std::int64_t>(nearest.size()) == k && nearest.front().first < reach * reach)
+        break;
     }
-    const auto count = std::min<std::int64_t>(k, static_cast<std::int64_t>(candidates.size()));
-    Candidate kth{kInfinity, 0};
-    if (count == k) {
-      std::nth_element(candidates.begin(), candidates.begin() + (k - 1), candidates.end());
-      kth = candidates[k - 1];
-    }
-    visit(q, candidates.data(), count, kth);
+    const auto count = static_cast<std::int64_t>(nearest.size());
+    visit(static_cast<std::size_t>(q), nearest.data(), count,
+          count == k ? nearest.front() : Candidate{kInfinity, 0});
   }
 }
 
