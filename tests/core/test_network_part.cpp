@@ -451,7 +451,7 @@ TEST(NetworkPart, ARandomNetworkIsBuiltInBlocksAsOneRankBuildsIt) {
     EXPECT_EQ(block.whole.numLinks, whole.numLinks());
     EXPECT_EQ(block.firstNode, blockStart(whole.numNodes(), ranks, rank));
     ASSERT_EQ(block.firstLink, blockStart(whole.numLinks(), ranks, rank));
-    const auto slice = [](const std::vector<auto>& of, std::int64_t first, std::int64_t count) {
+    const auto slice = [](const auto& of, std::int64_t first, std::int64_t count) {
       return std::vector(of.begin() + first, of.begin() + first + count);
     };
     const std::int64_t nodes = blockStart(whole.numNodes(), ranks, rank + 1) - block.firstNode;
