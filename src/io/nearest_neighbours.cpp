@@ -284,7 +284,8 @@ NeighbourPairs nearestNeighbourPairs(const std::vector<double>& x, std::int64_t 
   for (const auto& pair : pairs)
     ++counts[blockHolder(static_cast<std::int64_t>(pair[0]), numPoints, ranks)];
   pairs = allToAll(comm, std::move(pairs), counts);
-  sortOnce();
+  // The senders' sorted runs interleave; on one rank the pairs came back as they were.
+  if (ranks > 1) sortOnce();
   return found;
 }
 
