@@ -1,23 +1,29 @@
 #include "hooke/io/mesh_files.hpp"
 
-#include "hooke/core/error.hpp"
 #include "hooke/io/input_file.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cctype>
 #include <cerrno>
-#include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <map>
+#include <fstream>
+#include <optional>
 #include <sstream>
 #include <unordered_map>
-#include <utility>
 
 namespace hooke::io {
 
 namespace {
+
+/// Where a reader of words stands: the line it is in (where the line begins, and how many lines
+/// come before it) and how many of that line's words it has read. A second reader opened there
+/// reads on from the same word, so that a section read once to check it can be read again
+/// alongside another (VTK gives a cell's points and its type in sections of their own).
+struct Mark {
+  std::streamoff offset = 0;
+  std::size_t linesBefore = 0, wordsRead = 0;
+};
 
 /// The whitespace-separated words of a text file with the line each is on: VTK's legacy format
 /// lets a record run over several lines. Read a line at a time, so that the text is never held
@@ -36,6 +42,17 @@ class Words {
     }
     in_.seekg(start);
   }
+  /// A second reader of `path`, from where `mark` (another reader's) stood.
+  Words(const std::string& path, const Mark& mark) : Words(path) {
+    if (mark.offset < 0) {  // the first reader was at the file's end
+      in_.seekg(0, std::ios::end);
+      in_.get();
+      return;
+    }
+    in_.seekg(mark.offset);
+    line_ = mark.linesBefore;
+    for (std::size_t k = 0; k < mark.wordsRead; ++k) next();
+  }
   /// The next line's text, whole (for VTK's header lines); false at the end.
   bool nextLine(std::string& text) {
     if (!std::getline(in_, text)) return false;
@@ -46,15 +63,22 @@ class Words {
   /// The next word, or "" at the end of the file.
   std::string next() {
     while (words_.empty()) {
+      lineStart_ = in_.tellg();
       if (!std::getline(in_, text_)) return "";
       std::istringstream in(text_);
       for (std::string word; in >> word;) words_.push_back(word);
       std::reverse(words_.begin(), words_.end());
       wordLine_ = static_cast<long>(++line_);
+      wordsRead_ = 0;
     }
     std::string word = std::move(words_.back());
     words_.pop_back();
+    ++wordsRead_;
     return word;
+  }
+  Mark mark() {
+    if (words_.empty()) return {in_.tellg(), line_, 0};
+    return {lineStart_, static_cast<std::size_t>(wordLine_ - 1), wordsRead_};
   }
   double real() {
     const std::string word = next();
@@ -64,6 +88,7 @@ class Words {
     if (!std::isfinite(value)) throw error("a coordinate is not finite", word);
     return value;
   }
+  std::array<double, 3> point() { return {real(), real(), real()}; }
   std::int64_t integer(const char* what, bool negative = false) {
     const std::string word = next();
     char* end = nullptr;
@@ -87,12 +112,14 @@ class Words {
   InputError error(const std::string& message, const std::string& text = std::string()) const {
     return InputError::at(path_, wordLine_ ? wordLine_ : static_cast<long>(line_), message, text);
   }
+  const std::string& path() const { return path_; }
 
  private:
   std::string path_;
   std::ifstream in_;
   std::string text_;  ///< the line being read
-  std::size_t line_ = 0, bytes_ = 0;
+  std::size_t line_ = 0, bytes_ = 0, wordsRead_ = 0;
+  std::streamoff lineStart_ = 0;
   std::vector<std::string> words_;
   long wordLine_ = 0;
 };
@@ -108,109 +135,89 @@ std::string upper(std::string text) {
   return text;
 }
 
-/// What a mesh is made of while it is read: its cells by dimension, to keep the highest.
-struct Cells {
-  std::vector<std::pair<std::int64_t, std::int64_t>> edges;
-  std::array<std::vector<std::int64_t>, 4> points, offsets = {{{0}, {0}, {0}, {0}}};
-  std::array<bool, 4> tetrahedraOnly = {{true, true, true, true}};
-  std::size_t compactAt = std::size_t{1} << 20;
-
-  /// The edges sorted by (i, j), each once.
-  void uniqueEdges() {
-    std::sort(edges.begin(), edges.end());
-    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  }
-
-  void add(int dimension, const std::vector<std::int64_t>& cell,
-           const std::vector<std::pair<int, int>>& cellEdges, bool tetrahedron) {
-    for (const auto& [a, b] : cellEdges)
-      if (cell[a] != cell[b])
-        edges.emplace_back(std::min(cell[a], cell[b]), std::max(cell[a], cell[b]));
-    // Neighbouring cells share edges (a tetrahedral mesh's about five times each): the list is
-    // made unique whenever it has doubled, so that it holds about the mesh's edges, not its
-    // cells' edges.
-    if (edges.size() >= compactAt) {
-      uniqueEdges();
-      compactAt = std::max(compactAt, 2 * edges.size());
+/// A group's points as its cells name them, made unique whenever the list has doubled: a
+/// physical volume names each point of a tetrahedral mesh about twenty times.
+class GroupPoints {
+ public:
+  void add(const std::vector<std::int64_t>& cell) {
+    points_.insert(points_.end(), cell.begin(), cell.end());
+    if (points_.size() >= compactAt_) {
+      unique();
+      compactAt_ = std::max(compactAt_, 2 * points_.size());
     }
-    auto& p = points[dimension];
-    p.insert(p.end(), cell.begin(), cell.end());
-    offsets[dimension].push_back(static_cast<std::int64_t>(p.size()));
-    if (dimension == 3 && !tetrahedron) tetrahedraOnly[3] = false;
   }
+  std::vector<std::int64_t> take() {
+    unique();
+    return std::move(points_);
+  }
+
+ private:
+  void unique() {
+    std::sort(points_.begin(), points_.end());
+    points_.erase(std::unique(points_.begin(), points_.end()), points_.end());
+  }
+  std::vector<std::int64_t> points_;
+  std::size_t compactAt_ = std::size_t{1} << 16;
 };
 
-std::vector<std::pair<int, int>> cycle(std::size_t n) {
-  std::vector<std::pair<int, int>> edges;
-  for (std::size_t i = 0; i < n; ++i)
-    edges.emplace_back(static_cast<int>(i), static_cast<int>((i + 1) % n));
-  return edges;
-}
-
-std::vector<std::pair<int, int>> chain(std::size_t n) {
-  std::vector<std::pair<int, int>> edges;
-  for (std::size_t i = 0; i + 1 < n; ++i)
-    edges.emplace_back(static_cast<int>(i), static_cast<int>(i + 1));
-  return edges;
-}
-
-/// One VTK cell of `type` with its points (VTK's numbering of the cell's points); throws for a
-/// type Hooke does not read.
-void addVtkCell(Cells& cells, int type, const std::vector<std::int64_t>& cell, const Words& words) {
+/// Whether a VTK cell of `type` with `points` has edges (vertices have none), and its shape;
+/// throws for a type Hooke does not read or a cell with the wrong number of points.
+bool vtkShape(int type, std::size_t points, const Words& words, CellShape& shape) {
   const auto need = [&](std::size_t n, const char* name) {
-    if (cell.size() != n)
+    if (points != n)
       throw words.error(std::string("a ") + name + " has " + std::to_string(n) + " points, not " +
-                        std::to_string(cell.size()));
+                        std::to_string(points));
   };
   switch (type) {
     case 1:  // vertex
     case 2:  // poly-vertex
-      return;
+      return false;
     case 3:
       need(2, "line");
-      return cells.add(1, cell, chain(2), false);
+      shape = CellShape::Polyline;
+      return true;
     case 4:
-      return cells.add(1, cell, chain(cell.size()), false);
+      shape = CellShape::Polyline;
+      return true;
     case 5:
       need(3, "triangle");
-      return cells.add(2, cell, cycle(3), false);
+      shape = CellShape::Polygon;
+      return true;
     case 7:
-      return cells.add(2, cell, cycle(cell.size()), false);
+      shape = CellShape::Polygon;
+      return true;
     case 9:
       need(4, "quad");
-      return cells.add(2, cell, cycle(4), false);
+      shape = CellShape::Polygon;
+      return true;
     case 10:
       need(4, "tetrahedron");
-      return cells.add(3, cell, {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}, true);
+      shape = CellShape::Tetrahedron;
+      return true;
     case 12:
       need(8, "hexahedron");
-      return cells.add(3, cell,
-                       {{0, 1},
-                        {1, 2},
-                        {2, 3},
-                        {3, 0},
-                        {4, 5},
-                        {5, 6},
-                        {6, 7},
-                        {7, 4},
-                        {0, 4},
-                        {1, 5},
-                        {2, 6},
-                        {3, 7}},
-                       false);
+      shape = CellShape::Hexahedron;
+      return true;
     case 13:
       need(6, "wedge");
-      return cells.add(
-          3, cell, {{0, 1}, {1, 2}, {2, 0}, {3, 4}, {4, 5}, {5, 3}, {0, 3}, {1, 4}, {2, 5}}, false);
+      shape = CellShape::Wedge;
+      return true;
     case 14:
       need(5, "pyramid");
-      return cells.add(3, cell, {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {0, 4}, {1, 4}, {2, 4}, {3, 4}},
-                       false);
+      shape = CellShape::Pyramid;
+      return true;
     default:
       throw words.error("VTK cell type " + std::to_string(type) +
                         " is not one Hooke reads (lines 3, 4; polygons 5, 7, 9; solids 10, 12, "
                         "13, 14)");
   }
+}
+
+/// One VTK cell of `type` with its points (VTK's numbering of the cell's points) to `sink`.
+void addVtkCell(MeshSink& sink, int type, const std::vector<std::int64_t>& cell,
+                const Words& words) {
+  CellShape shape{};
+  if (vtkShape(type, cell.size(), words, shape)) sink.cell(shape, cell);
 }
 
 /// A point index of a cell, checked.
@@ -223,49 +230,89 @@ std::int64_t cellPoint(Words& words, std::int64_t numPoints) {
   return index;
 }
 
-/// VTK 5.1's cells: "OFFSETS type", `offsets` offsets, "CONNECTIVITY type", `size` indices.
-std::vector<std::vector<std::int64_t>> readVtkOffsets(Words& words, std::int64_t offsets,
-                                                      std::int64_t size, std::int64_t numPoints) {
-  words.plausible(offsets + size, 1, "offsets and indices");
-  if (upper(words.next()) != "OFFSETS") throw words.error("expected OFFSETS (VTK 5.1's cells)");
-  words.next();  // the integer type
-  std::vector<std::int64_t> offset(static_cast<std::size_t>(offsets));
-  for (std::size_t k = 0; k < offset.size(); ++k) {
-    offset[k] = words.integer("an offset");
-    if ((k == 0 && offset[k] != 0) || (k > 0 && offset[k] < offset[k - 1]))
-      throw words.error("offsets must start at 0 and not decrease", std::to_string(offset[k]));
+/// A block of VTK cells (after "CELLS count size", or POLYGONS, LINES, VERTICES), checked as it
+/// is first read, then read again a cell at a time from where it lies in the file, as often as
+/// needed: its points need not be held while its types, which follow it, are read.
+class VtkCellSection {
+ public:
+  /// Reads `words` past the block, checking every number: `count` cells, each "n i j k ..."
+  /// (`size` numbers in all), or in VTK 5.1's layout (`newLayout`) `count` offsets, then `size`
+  /// point indices.
+  VtkCellSection(Words& words, std::int64_t count, std::int64_t size, std::int64_t numPoints,
+                 bool newLayout)
+      : newLayout_(newLayout), numPoints_(numPoints) {
+    if (newLayout) {
+      words.plausible(count + size, 1, "offsets and indices");
+      if (upper(words.next()) != "OFFSETS") throw words.error("expected OFFSETS (VTK 5.1's cells)");
+      words.next();  // the integer type
+      offsets_ = words.mark();
+      std::int64_t last = 0;
+      for (std::int64_t k = 0; k < count; ++k) {
+        const auto offset = words.integer("an offset");
+        if ((k == 0 && offset != 0) || (k > 0 && offset < last))
+          throw words.error("offsets must start at 0 and not decrease", std::to_string(offset));
+        last = offset;
+      }
+      if (count == 0 || last != size)
+        throw words.error("the last offset must be the connectivity's size, " +
+                          std::to_string(size));
+      if (upper(words.next()) != "CONNECTIVITY")
+        throw words.error("expected CONNECTIVITY after the OFFSETS");
+      words.next();  // the integer type
+      points_ = words.mark();
+      for (std::int64_t k = 0; k < size; ++k) cellPoint(words, numPoints);
+      count_ = count - 1;
+    } else {
+      words.plausible(count, 2, "cells");
+      points_ = words.mark();
+      std::int64_t read = 0;
+      for (std::int64_t c = 0; c < count; ++c) {
+        const auto n = words.integer("the number of points of a cell");
+        for (std::int64_t k = 0; k < n; ++k) cellPoint(words, numPoints);
+        read += 1 + n;
+      }
+      if (read != size)
+        throw words.error("the cells hold " + std::to_string(read) +
+                          " numbers, the list's size says " + std::to_string(size));
+      count_ = count;
+    }
   }
-  if (offset.empty() || offset.back() != size)
-    throw words.error("the last offset must be the connectivity's size, " + std::to_string(size));
-  if (upper(words.next()) != "CONNECTIVITY")
-    throw words.error("expected CONNECTIVITY after the OFFSETS");
-  words.next();  // the integer type
-  std::vector<std::vector<std::int64_t>> cells(offset.size() - 1);
-  for (std::size_t c = 0; c < cells.size(); ++c)
-    for (auto k = offset[c]; k < offset[c + 1]; ++k)
-      cells[c].push_back(cellPoint(words, numPoints));
-  return cells;
-}
 
-/// Reads `count` cells of a connectivity block ("n i j k ..." each), checking every index.
-std::vector<std::vector<std::int64_t>> readVtkConnectivity(Words& words, std::int64_t count,
-                                                           std::int64_t size,
-                                                           std::int64_t numPoints) {
-  words.plausible(count, 2, "cells");
-  std::vector<std::vector<std::int64_t>> cells(static_cast<std::size_t>(count));
-  std::int64_t read = 0;
-  for (auto& cell : cells) {
-    const auto n = words.integer("the number of points of a cell");
-    for (std::int64_t k = 0; k < n; ++k) cell.push_back(cellPoint(words, numPoints));
-    read += 1 + static_cast<std::int64_t>(cell.size());
+  std::int64_t count() const { return count_; }
+
+  /// `each(cell)` for each cell in turn, its points read again from the file at `path`.
+  template <class Each>
+  void forEach(const std::string& path, Each&& each) const {
+    Words points(path, points_);
+    std::optional<Words> offsets;
+    std::int64_t offset = 0;
+    if (newLayout_) {
+      offsets.emplace(path, offsets_);
+      offset = offsets->integer("an offset");
+    }
+    std::vector<std::int64_t> cell;
+    for (std::int64_t c = 0; c < count_; ++c) {
+      std::int64_t n = 0;
+      if (newLayout_) {
+        const auto next = offsets->integer("an offset");
+        n = next - offset;
+        offset = next;
+      } else {
+        n = points.integer("the number of points of a cell");
+      }
+      cell.resize(static_cast<std::size_t>(n));
+      for (auto& p : cell) p = cellPoint(points, numPoints_);
+      each(cell);
+    }
   }
-  if (read != size)
-    throw words.error("the cells hold " + std::to_string(read) + " numbers, the list's size says " +
-                      std::to_string(size));
-  return cells;
-}
 
-void readVtk(const std::string& path, Mesh& mesh, Cells& cells) {
+ private:
+  bool newLayout_;
+  std::int64_t numPoints_, count_ = 0;
+  Mark offsets_, points_;
+};
+
+void readVtk(const std::string& path, MeshSink& sink) {
   Words words(path);
   std::string line;
   if (!words.nextLine(line) || line.rfind("# vtk DataFile", 0) != 0)
@@ -277,7 +324,7 @@ void readVtk(const std::string& path, Mesh& mesh, Cells& cells) {
     throw InputError::at(path, 3, "Hooke reads ASCII legacy VTK files, not BINARY ones", line);
   std::string dataset;
   std::int64_t numPoints = -1;
-  std::vector<std::vector<std::int64_t>> unstructured;
+  std::optional<VtkCellSection> unstructured;  // CELLS, waiting for their CELL_TYPES
   long cellsLine = 0;
   for (std::string word = words.next(); !word.empty(); word = words.next()) {
     const std::string key = upper(word);
@@ -286,32 +333,35 @@ void readVtk(const std::string& path, Mesh& mesh, Cells& cells) {
       if (dataset != "UNSTRUCTURED_GRID" && dataset != "POLYDATA")
         throw words.error("Hooke reads VTK's UNSTRUCTURED_GRID and POLYDATA datasets", dataset);
     } else if (key == "POINTS") {
+      if (numPoints >= 0) throw words.error("the file gives POINTS twice; a mesh has one set");
       numPoints = words.integer("the number of points");
       words.plausible(numPoints, 3, "points");
       words.next();  // the type: float or double, read as double either way
-      mesh.positions.resize(static_cast<std::size_t>(3 * numPoints));
-      for (double& x : mesh.positions) x = words.real();
+      sink.beginPoints(numPoints);
+      for (std::int64_t p = 0; p < numPoints; ++p) sink.point(words.point());
     } else if (key == "CELLS" || key == "POLYGONS" || key == "LINES" || key == "VERTICES") {
       if (numPoints < 0) throw words.error(key + " before POINTS");
       const auto count = words.integer("the number of cells");
       const auto size = words.integer("the size of the cell list");
-      auto block = newLayout ? readVtkOffsets(words, count, size, numPoints)
-                             : readVtkConnectivity(words, count, size, numPoints);
+      VtkCellSection section(words, count, size, numPoints, newLayout);
       if (key == "CELLS") {
-        unstructured = std::move(block);
+        unstructured.emplace(std::move(section));
         cellsLine = words.line();
       } else {
-        for (const auto& cell : block)
-          addVtkCell(cells, key == "POLYGONS" ? 7 : key == "LINES" ? 4 : 2, cell, words);
+        const int type = key == "POLYGONS" ? 7 : key == "LINES" ? 4 : 2;
+        section.forEach(path, [&](const auto& cell) { addVtkCell(sink, type, cell, words); });
       }
     } else if (key == "CELL_TYPES") {
       const auto count = words.integer("the number of cell types");
-      if (count != static_cast<std::int64_t>(unstructured.size()))
+      const std::int64_t cells = unstructured ? unstructured->count() : 0;
+      if (count != cells)
         throw words.error("CELL_TYPES lists " + std::to_string(count) + " types for " +
-                          std::to_string(unstructured.size()) + " CELLS");
-      for (const auto& cell : unstructured)
-        addVtkCell(cells, static_cast<int>(words.integer("a cell type")), cell, words);
-      unstructured.clear();
+                          std::to_string(cells) + " CELLS");
+      if (unstructured)
+        unstructured->forEach(path, [&](const auto& cell) {
+          addVtkCell(sink, static_cast<int>(words.integer("a cell type")), cell, words);
+        });
+      unstructured.reset();
     } else if (key == "POINT_DATA" || key == "CELL_DATA") {
       break;  // data arrays come after the geometry; Hooke reads none of them
     } else if (key == "FIELD") {
@@ -337,9 +387,48 @@ void readVtk(const std::string& path, Mesh& mesh, Cells& cells) {
     }
   }
   if (numPoints < 0) throw InputError::at(path, 0, "no POINTS in the VTK file");
-  if (!unstructured.empty())
+  if (unstructured && unstructured->count() > 0)
     throw InputError::at(path, cellsLine, "CELLS without CELL_TYPES: the cells' types are missing");
 }
+
+/// Gmsh's node tags as the points they name, in the order the nodes come. Gmsh numbers a mesh's
+/// nodes 1, 2, ..., N as a rule, which needs no map; a map is built the first time a tag does
+/// not follow the one before.
+class NodeTags {
+ public:
+  /// Whether `n` tags from `first` on would follow those so far.
+  bool follows(std::int64_t first) const { return !mapped_ && (count_ == 0 || first == end()); }
+  /// Tags first, ..., first + n - 1, which follow those so far.
+  void addRun(std::int64_t first, std::int64_t n) {
+    if (count_ == 0) first_ = first;
+    count_ += n;
+  }
+  void add(std::int64_t tag, const Words& words) {
+    if (follows(tag)) return addRun(tag, 1);
+    if (!mapped_) {
+      for (std::int64_t k = 0; k < count_; ++k) map_.emplace(first_ + k, k);
+      mapped_ = true;
+    }
+    if (!map_.emplace(tag, count_).second)
+      throw words.error("node " + std::to_string(tag) + " is given twice", std::to_string(tag));
+    ++count_;
+  }
+  std::int64_t point(std::int64_t tag, const Words& words) const {
+    if (!mapped_ && tag >= first_ && tag < end()) return tag - first_;
+    const auto found = map_.find(tag);
+    if (found == map_.end())
+      throw words.error("node " + std::to_string(tag) + " is not among the mesh's $Nodes",
+                        std::to_string(tag));
+    return found->second;
+  }
+  std::int64_t count() const { return count_; }
+
+ private:
+  std::int64_t end() const { return first_ + count_; }
+  std::int64_t first_ = 0, count_ = 0;
+  bool mapped_ = false;
+  std::unordered_map<std::int64_t, std::int64_t> map_;
+};
 
 /// Gmsh's first-order element types as VTK's cell types (the same order of their points).
 int vtkTypeOfGmsh(std::int64_t type, const Words& words) {
@@ -391,31 +480,26 @@ std::size_t pointsOf(int type) {
 
 /// Gmsh's ASCII format, 2.2 or 4.1: the nodes (by tag, numbered in the order they come) and
 /// the elements; other sections (physical names, entities, data) are skipped.
-void readGmsh(const std::string& path, Mesh& mesh, Cells& cells) {
+MeshGroups readGmsh(const std::string& path, MeshSink& sink) {
   Words words(path);
   std::map<std::int64_t, std::string> names;  // physical tag -> name
   std::map<std::pair<std::int64_t, std::int64_t>, std::vector<std::int64_t>> physical;  // 4.1
-  std::map<std::int64_t, std::vector<std::int64_t>> members;  // physical tag -> points
-  std::unordered_map<std::int64_t, std::int64_t> index;       // node tag -> point
-  const auto point = [&](std::int64_t tag) {
-    const auto found = index.find(tag);
-    if (found == index.end())
-      throw words.error("node " + std::to_string(tag) + " is not among the mesh's $Nodes",
-                        std::to_string(tag));
-    return found->second;
+  std::map<std::int64_t, GroupPoints> members;  // physical tag -> points
+  NodeTags tags;
+  bool nodes = false;
+  const auto beginNodes = [&](std::int64_t count) {
+    if (nodes) throw words.error("the file has a second $Nodes section; a mesh has one");
+    nodes = true;
+    words.plausible(count, 4, "nodes");
+    sink.beginPoints(count);
   };
-  const auto addNode = [&](std::int64_t tag) {
-    if (!index.emplace(tag, static_cast<std::int64_t>(index.size())).second)
-      throw words.error("node " + std::to_string(tag) + " is given twice", std::to_string(tag));
-    for (int a = 0; a < 3; ++a) mesh.positions.push_back(words.real());
-  };
+  std::vector<std::int64_t> cell;
   const auto addElement = [&](std::int64_t gmshType, const std::vector<std::int64_t>& groups) {
     const int type = vtkTypeOfGmsh(gmshType, words);
-    std::vector<std::int64_t> cell(pointsOf(type));
-    for (auto& p : cell) p = point(words.integer("a node tag"));
-    addVtkCell(cells, type, cell, words);
-    for (const auto group : groups)
-      members[group].insert(members[group].end(), cell.begin(), cell.end());
+    cell.resize(pointsOf(type));
+    for (auto& p : cell) p = tags.point(words.integer("a node tag"), words);
+    addVtkCell(sink, type, cell, words);
+    for (const auto group : groups) members[group].add(cell);
   };
   std::string version;
   for (std::string section = words.next(); !section.empty(); section = words.next()) {
@@ -444,20 +528,26 @@ void readGmsh(const std::string& path, Mesh& mesh, Cells& cells) {
         for (std::int64_t e = 0; e < counts[dimension]; ++e) {
           const auto tag = words.integer("an entity tag");
           for (int k = 0; k < (dimension == 0 ? 3 : 6); ++k) words.real();  // its box
-          auto& tags = physical[{dimension, tag}];
+          auto& physicalTags = physical[{dimension, tag}];
           for (auto n = words.integer("the number of physical tags"); n > 0; --n)
-            tags.push_back(std::abs(words.integer("a physical tag", true)));  // sign: orientation
+            physicalTags.push_back(
+                std::abs(words.integer("a physical tag", true)));  // sign: orientation
           if (dimension > 0)
             for (auto n = words.integer("the number of bounding entities"); n > 0; --n)
               words.next();
         }
     } else if (section == "$Nodes" && version == "2.2") {
       auto n = words.integer("the number of nodes");
-      words.plausible(n, 4, "nodes");
-      for (; n > 0; --n) addNode(words.integer("a node tag"));
+      beginNodes(n);
+      for (; n > 0; --n) {
+        tags.add(words.integer("a node tag"), words);
+        sink.point(words.point());
+      }
     } else if (section == "$Nodes") {
       const auto blocks = words.integer("the number of node blocks");
-      for (int k = 0; k < 3; ++k) words.integer("the node counts");
+      const auto count = words.integer("the node counts");
+      for (int k = 0; k < 2; ++k) words.integer("the node counts");
+      beginNodes(count);
       for (std::int64_t b = 0; b < blocks; ++b) {
         words.next();  // the entity's dimension
         words.next();  // its tag
@@ -465,21 +555,45 @@ void readGmsh(const std::string& path, Mesh& mesh, Cells& cells) {
         const auto n = words.integer("the number of nodes in the block");
         words.plausible(n, 4, "nodes");
         if (parametric) throw words.error("parametric nodes are not read; export without them");
-        std::vector<std::int64_t> tags(static_cast<std::size_t>(n));
-        for (auto& tag : tags) tag = words.integer("a node tag");
-        for (const auto tag : tags) addNode(tag);
+        if (n > count - tags.count())
+          throw words.error("the $Nodes section says it has " + std::to_string(count) +
+                            " nodes; its blocks have more");
+        // The block's tags, then their coordinates: read twice where the tags do not follow
+        // each other, once to find that out, then beside the coordinates.
+        const Mark mark = words.mark();
+        std::int64_t first = 0;
+        bool run = true;
+        for (std::int64_t k = 0; k < n; ++k) {
+          const auto tag = words.integer("a node tag");
+          if (k == 0) first = tag;
+          run = run && tag == first + k;
+        }
+        if (run && tags.follows(first)) {
+          tags.addRun(first, n);
+          for (std::int64_t k = 0; k < n; ++k) sink.point(words.point());
+        } else {
+          Words again(path, mark);
+          for (std::int64_t k = 0; k < n; ++k) {
+            tags.add(again.integer("a node tag"), again);
+            sink.point(words.point());
+          }
+        }
       }
+      if (tags.count() != count)
+        throw words.error("the $Nodes section says it has " + std::to_string(count) +
+                          " nodes; its blocks have " + std::to_string(tags.count()));
     } else if (section == "$Elements" && version == "2.2") {
       auto elements = words.integer("the number of elements");
       words.plausible(elements, 4, "elements");
+      std::vector<std::int64_t> group;
       for (; elements > 0; --elements) {
         words.integer("an element tag");
         const auto type = words.integer("an element type");
         // The first tag is the element's physical group (0: none).
-        std::vector<std::int64_t> group;
-        for (auto tags = words.integer("the number of tags"), k = tags; k > 0; --k) {
+        group.clear();
+        for (auto count = words.integer("the number of tags"), k = count; k > 0; --k) {
           const auto tag = words.integer("a tag");
-          if (k == tags && tag > 0) group.push_back(tag);
+          if (k == count && tag > 0) group.push_back(tag);
         }
         addElement(type, group);
       }
@@ -510,10 +624,13 @@ void readGmsh(const std::string& path, Mesh& mesh, Cells& cells) {
     }
   }
   if (version.empty()) throw InputError::at(path, 1, "not a Gmsh file: no $MeshFormat");
+  if (!nodes) sink.beginPoints(0);
+  MeshGroups groups;
   for (auto& [tag, points] : members) {
     const auto name = names.find(tag);
-    mesh.groups[name == names.end() ? std::to_string(tag) : name->second] = std::move(points);
+    groups[name == names.end() ? std::to_string(tag) : name->second] = points.take();
   }
+  return groups;
 }
 
 /// An OBJ index ("7", "7/2", "7//3", "-1") as a 0-based point index.
@@ -534,154 +651,262 @@ std::int64_t objIndex(const std::string& word, std::int64_t numPoints, const std
   return index;
 }
 
-void readObj(const std::string& path, Mesh& mesh, Cells& cells) {
+/// Each line of an OBJ file, comments cut off, to `each(line, words, kind)`.
+template <class Each>
+void forEachObjLine(const std::string& path, Each&& each) {
   auto in = openTextFile(path);
   std::string text;
-  std::vector<std::string> groups;  // the faces' and lines' groups (g), from here on
   for (long line = 1; std::getline(in, text); ++line) {
     std::istringstream words(text.substr(0, text.find('#')));
     std::string kind;
-    if (!(words >> kind)) continue;
-    const auto numPoints = static_cast<std::int64_t>(mesh.positions.size() / 3);
+    if (words >> kind) each(line, words, kind);
+  }
+}
+
+/// OBJ gives its vertex count nowhere: a first pass counts them.
+MeshGroups readObj(const std::string& path, MeshSink& sink) {
+  std::int64_t vertices = 0;
+  forEachObjLine(
+      path, [&](long, std::istringstream&, const std::string& kind) { vertices += kind == "v"; });
+  sink.beginPoints(vertices);
+  std::map<std::string, GroupPoints> members;
+  std::vector<std::string> groups;  // the faces' and lines' groups (g), from here on
+  std::int64_t numPoints = 0;       // so far
+  std::vector<std::int64_t> cell;
+  forEachObjLine(path, [&](long line, std::istringstream& words, const std::string& kind) {
     if (kind == "v") {
-      for (int a = 0; a < 3; ++a) {
+      std::array<double, 3> x{};
+      for (double& value : x) {
         std::string word;
         words >> word;
         char* end = nullptr;
-        const double value = std::strtod(word.c_str(), &end);
+        value = std::strtod(word.c_str(), &end);
         if (word.empty() || *end != '\0')
           throw InputError::at(path, line, "a vertex needs three numbers", word);
         if (!std::isfinite(value)) throw InputError::at(path, line, "not finite", word);
-        mesh.positions.push_back(value);
       }
+      sink.point(x);
+      ++numPoints;
     } else if (kind == "f" || kind == "l") {
-      std::vector<std::int64_t> cell;
+      cell.clear();
       for (std::string word; words >> word;) cell.push_back(objIndex(word, numPoints, path, line));
       const bool face = kind == "f";
       if (cell.size() < (face ? 3u : 2u))
         throw InputError::at(
             path, line,
             face ? "a face needs 3 vertices or more" : "a line needs 2 vertices or more");
-      cells.add(face ? 2 : 1, cell, face ? cycle(cell.size()) : chain(cell.size()), false);
-      for (const auto& group : groups)
-        mesh.groups[group].insert(mesh.groups[group].end(), cell.begin(), cell.end());
+      sink.cell(face ? CellShape::Polygon : CellShape::Polyline, cell);
+      for (const auto& group : groups) members[group].add(cell);
     } else if (kind == "g") {
       groups.clear();
       for (std::string name; words >> name;) groups.push_back(name);
     }
-    // Texture coordinates, normals, groups, materials and smoothing carry no mechanics.
-  }
+    // Texture coordinates, normals, materials and smoothing carry no mechanics.
+  });
+  MeshGroups taken;
+  for (auto& [name, points] : members) taken[name] = points.take();
+  return taken;
 }
 
-double distance(const std::vector<double>& x, std::int64_t i, std::int64_t j) {
-  double sum = 0;
-  for (int a = 0; a < 3; ++a) sum += (x[3 * i + a] - x[3 * j + a]) * (x[3 * i + a] - x[3 * j + a]);
-  return std::sqrt(sum);
-}
+/// The edges of each shape but polylines and polygons, as pairs of the cell's points.
+constexpr std::pair<int, int> kTetrahedron[] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+constexpr std::pair<int, int> kHexahedron[] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
+                                               {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+constexpr std::pair<int, int> kWedge[] = {{0, 1}, {1, 2}, {2, 0}, {3, 4}, {4, 5},
+                                          {5, 3}, {0, 3}, {1, 4}, {2, 5}};
+constexpr std::pair<int, int> kPyramid[] = {{0, 1}, {1, 2}, {2, 3}, {3, 0},
+                                            {0, 4}, {1, 4}, {2, 4}, {3, 4}};
 
-/// (b − a) × (c − a) of points a, b, c of `x`.
-std::array<double, 3> cross(const std::vector<double>& x, std::int64_t a, std::int64_t b,
-                            std::int64_t c) {
-  std::array<double, 3> u{}, v{};
-  for (int k = 0; k < 3; ++k) {
-    u[k] = x[3 * b + k] - x[3 * a + k];
-    v[k] = x[3 * c + k] - x[3 * a + k];
+/// The mesh whole, as the parser finds it.
+class WholeMesh final : public MeshSink {
+ public:
+  explicit WholeMesh(Mesh& mesh) : mesh_(mesh) {}
+  void beginPoints(std::int64_t count) override {
+    mesh_.positions.reserve(3 * static_cast<std::size_t>(count));
   }
-  return {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-}
+  void point(const std::array<double, 3>& x) override {
+    mesh_.positions.insert(mesh_.positions.end(), x.begin(), x.end());
+  }
+  void cell(CellShape shape, const std::vector<std::int64_t>& points) override {
+    cells.add(shape, points.data(), points.size(), counts_[dimensionOf(shape)]++);
+  }
+  MeshCells cells;
+
+ private:
+  Mesh& mesh_;
+  std::array<std::int64_t, 4> counts_{};
+};
 
 }  // namespace
 
-Mesh readMeshFile(const std::string& path) {
+int dimensionOf(CellShape shape) {
+  switch (shape) {
+    case CellShape::Polyline:
+      return 1;
+    case CellShape::Polygon:
+      return 2;
+    default:
+      return 3;
+  }
+}
+
+void MeshCells::add(CellShape shape, const std::int64_t* points, std::size_t count,
+                    std::int64_t index) {
+  const auto edge = [&](std::size_t a, std::size_t b) {
+    if (points[a] != points[b])
+      edges_.emplace_back(std::min(points[a], points[b]), std::max(points[a], points[b]));
+  };
+  const auto table = [&](const auto& pairs) {
+    for (const auto& [a, b] : pairs) edge(a, b);
+  };
+  switch (shape) {
+    case CellShape::Polyline:
+      for (std::size_t k = 0; k + 1 < count; ++k) edge(k, k + 1);
+      break;
+    case CellShape::Polygon:
+      for (std::size_t k = 0; k < count; ++k) edge(k, (k + 1) % count);
+      break;
+    case CellShape::Tetrahedron:
+      table(kTetrahedron);
+      break;
+    case CellShape::Hexahedron:
+      table(kHexahedron);
+      break;
+    case CellShape::Wedge:
+      table(kWedge);
+      break;
+    case CellShape::Pyramid:
+      table(kPyramid);
+      break;
+  }
+  // Neighbouring cells share edges (a tetrahedral mesh's about five times each).
+  if (edges_.size() >= compactAt_) {
+    uniqueEdges();
+    compactAt_ = std::max(compactAt_, 2 * edges_.size());
+  }
+  const int dimension = dimensionOf(shape);
+  auto& p = points_[dimension];
+  p.insert(p.end(), points, points + count);
+  offsets_[dimension].push_back(static_cast<std::int64_t>(p.size()));
+  indices_[dimension].push_back(index);
+  if (dimension == 3 && shape != CellShape::Tetrahedron) tetrahedraOnly_ = false;
+}
+
+std::vector<std::pair<std::int64_t, std::int64_t>>& MeshCells::uniqueEdges() {
+  std::sort(edges_.begin(), edges_.end());
+  edges_.erase(std::unique(edges_.begin(), edges_.end()), edges_.end());
+  return edges_;
+}
+
+void MeshCells::take(int dimension, std::vector<std::int64_t>& points,
+                     std::vector<std::int64_t>& offsets, std::vector<std::int64_t>& indices) {
+  points = std::move(points_[dimension]);
+  offsets = std::move(offsets_[dimension]);
+  indices = std::move(indices_[dimension]);
+}
+
+MeshGroups parseMeshFile(const std::string& path, MeshSink& sink) {
   std::string extension = std::filesystem::path(path).extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  Mesh mesh;
-  Cells cells;
+  // The points a sink is told of, to refuse a mesh without any.
+  class Counting final : public MeshSink {
+   public:
+    explicit Counting(MeshSink& sink) : sink_(sink) {}
+    void beginPoints(std::int64_t count) override {
+      count_ = count;
+      sink_.beginPoints(count);
+    }
+    void point(const std::array<double, 3>& x) override { sink_.point(x); }
+    void cell(CellShape shape, const std::vector<std::int64_t>& points) override {
+      sink_.cell(shape, points);
+    }
+    std::int64_t count_ = 0;
+
+   private:
+    MeshSink& sink_;
+  } counting(sink);
+  MeshGroups groups;
   if (extension == ".vtk")
-    readVtk(path, mesh, cells);
+    readVtk(path, counting);
   else if (extension == ".obj")
-    readObj(path, mesh, cells);
+    groups = readObj(path, counting);
   else if (extension == ".msh")
-    readGmsh(path, mesh, cells);
+    groups = readGmsh(path, counting);
   else
     throw InputError::at(path, 0,
                          "a mesh file is a legacy VTK file (.vtk), a Gmsh file (.msh) or a "
                          "Wavefront OBJ file (.obj)",
                          extension);
-  if (mesh.positions.empty()) throw InputError::at(path, 0, "the mesh has no points");
-  for (auto& [name, points] : mesh.groups) {
-    std::sort(points.begin(), points.end());
-    points.erase(std::unique(points.begin(), points.end()), points.end());
-  }
-  cells.uniqueEdges();
-  for (const auto& [i, j] : cells.edges) {
+  if (counting.count_ == 0) throw InputError::at(path, 0, "the mesh has no points");
+  return groups;
+}
+
+Mesh readMeshFile(const std::string& path) {
+  Mesh mesh;
+  WholeMesh whole(mesh);
+  mesh.groups = parseMeshFile(path, whole);
+  for (const auto& [i, j] : whole.cells.uniqueEdges()) {
     mesh.edges.push_back(i);
     mesh.edges.push_back(j);
-    mesh.edgeLengths.push_back(distance(mesh.positions, i, j));
+    const double *a = &mesh.positions[3 * i], *b = &mesh.positions[3 * j];
+    double sum = 0;
+    for (int c = 0; c < 3; ++c) sum += (a[c] - b[c]) * (a[c] - b[c]);
+    mesh.edgeLengths.push_back(std::sqrt(sum));
   }
   for (int d = 3; d >= 1; --d)
-    if (cells.offsets[d].size() > 1) {
-      mesh.cellDimension = d;
-      mesh.cellPoints = std::move(cells.points[d]);
-      mesh.cellOffsets = std::move(cells.offsets[d]);
-      if (d == 3 && !cells.tetrahedraOnly[3]) mesh.cellDimension = -3;
+    if (whole.cells.has(d)) {
+      std::vector<std::int64_t> indices;
+      whole.cells.take(d, mesh.cellPoints, mesh.cellOffsets, indices);
+      mesh.cellDimension = d == 3 && !whole.cells.tetrahedraOnly() ? -3 : d;
       break;
     }
   return mesh;
 }
 
-std::vector<double> lumpedMeasure(const Mesh& mesh, const std::vector<double>& positions,
-                                  const std::string& path) {
-  if (mesh.cellDimension == -3)
+void checkLumpable(int cellDimension, const std::string& path) {
+  if (cellDimension == -3)
     throw InputError::at(path, 0,
                          "lumped masses of solid cells other than tetrahedra are not computed; "
                          "give the mesh's nodes a Node Mass or a Mass File instead");
-  if (mesh.cellDimension == 0)
+  if (cellDimension == 0)
     throw InputError::at(path, 0, "the mesh has no cells to lump masses from");
+}
+
+InputError zeroMeasure(const std::string& path, std::int64_t cell, int dimension) {
+  return InputError::at(path, 0,
+                        "cell " + std::to_string(cell) + " (counting from 0) has zero " +
+                            (dimension == 1   ? "length"
+                             : dimension == 2 ? "area"
+                                              : "volume") +
+                            ": its points' lumped masses would be wrong");
+}
+
+InputError inNoCell(const std::string& path, std::int64_t point) {
+  return InputError::at(
+      path, 0,
+      "point " + std::to_string(point) +
+          " (counting from 0) belongs to no cell, so it has no lumped mass; give the mesh's "
+          "nodes a Node Mass instead");
+}
+
+std::vector<double> lumpedMeasure(const Mesh& mesh, const std::vector<double>& positions,
+                                  const std::string& path) {
+  checkLumpable(mesh.cellDimension, path);
   std::vector<double> share(positions.size() / 3, 0.0);
-  const auto& p = mesh.cellPoints;
+  const auto x = [&](std::int64_t i) { return &positions[3 * i]; };
   for (std::size_t c = 0; c + 1 < mesh.cellOffsets.size(); ++c) {
     const auto begin = static_cast<std::size_t>(mesh.cellOffsets[c]);
     const auto n = static_cast<std::size_t>(mesh.cellOffsets[c + 1]) - begin;
-    // Each simplex's measure shared equally by its points: a polyline by its segments, a
-    // polygon by its fan of triangles, a tetrahedron whole.
-    double measure = 0;
-    const auto lump = [&](double part, std::initializer_list<std::int64_t> points) {
-      measure += part;
-      for (const auto point : points) share[point] += part / static_cast<double>(points.size());
-    };
-    if (mesh.cellDimension == 1) {
-      for (std::size_t k = 0; k + 1 < n; ++k)
-        lump(distance(positions, p[begin + k], p[begin + k + 1]), {p[begin + k], p[begin + k + 1]});
-    } else if (mesh.cellDimension == 2) {
-      for (std::size_t k = 1; k + 1 < n; ++k) {
-        const auto t = cross(positions, p[begin], p[begin + k], p[begin + k + 1]);
-        lump(0.5 * std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]),
-             {p[begin], p[begin + k], p[begin + k + 1]});
-      }
-    } else {
-      const auto t = cross(positions, p[begin], p[begin + 1], p[begin + 2]);
-      double volume = 0;
-      for (int a = 0; a < 3; ++a)
-        volume += t[a] * (positions[3 * p[begin + 3] + a] - positions[3 * p[begin] + a]);
-      lump(std::abs(volume) / 6, {p[begin], p[begin + 1], p[begin + 2], p[begin + 3]});
-    }
-    if (!(measure > 0))
-      throw InputError::at(path, 0,
-                           "cell " + std::to_string(c) + " (counting from 0) has zero " +
-                               (mesh.cellDimension == 1   ? "length"
-                                : mesh.cellDimension == 2 ? "area"
-                                                          : "volume") +
-                               ": its points' lumped masses would be wrong");
+    const double measure = lumpCell(mesh.cellDimension, mesh.cellPoints.data() + begin, n, x,
+                                    [&](double part, const std::int64_t* points, int count) {
+                                      for (int k = 0; k < count; ++k)
+                                        share[points[k]] += part / static_cast<double>(count);
+                                    });
+    if (!(measure > 0)) throw zeroMeasure(path, static_cast<std::int64_t>(c), mesh.cellDimension);
   }
   for (std::size_t i = 0; i < share.size(); ++i)
-    if (share[i] == 0)
-      throw InputError::at(
-          path, 0,
-          "point " + std::to_string(i) +
-              " (counting from 0) belongs to no cell, so it has no lumped mass; give the mesh's "
-              "nodes a Node Mass instead");
+    if (share[i] == 0) throw inNoCell(path, static_cast<std::int64_t>(i));
   return share;
 }
 
