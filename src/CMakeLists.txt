@@ -16,6 +16,7 @@ add_library(hooke
   io/generators.cpp
   io/nearest_neighbours.cpp
   io/mesh_files.cpp
+  io/mesh_blocks.cpp
   io/parameter_text.cpp
   scene/scene_parameters.cpp
   scene/validation.cpp

@@ -41,44 +41,45 @@ class Words {
       if (in_.get() != '\n') ++bytes_;
     }
     in_.seekg(start);
+    offset_ = start;
   }
   /// A second reader of `path`, from where `mark` (another reader's) stood.
   Words(const std::string& path, const Mark& mark) : Words(path) {
-    if (mark.offset < 0) {  // the first reader was at the file's end
-      in_.seekg(0, std::ios::end);
-      in_.get();
-      return;
-    }
     in_.seekg(mark.offset);
+    offset_ = mark.offset;
     line_ = mark.linesBefore;
     for (std::size_t k = 0; k < mark.wordsRead; ++k) next();
   }
   /// The next line's text, whole (for VTK's header lines); false at the end.
   bool nextLine(std::string& text) {
-    if (!std::getline(in_, text)) return false;
-    ++line_;
+    if (!readLine(text)) return false;
     words_.clear();
+    at_ = 0;
     return true;
   }
   /// The next word, or "" at the end of the file.
   std::string next() {
-    while (words_.empty()) {
-      lineStart_ = in_.tellg();
-      if (!std::getline(in_, text_)) return "";
-      std::istringstream in(text_);
-      for (std::string word; in >> word;) words_.push_back(word);
-      std::reverse(words_.begin(), words_.end());
-      wordLine_ = static_cast<long>(++line_);
-      wordsRead_ = 0;
+    while (at_ == words_.size()) {
+      lineStart_ = offset_;
+      if (!readLine(text_)) return "";
+      // The words as `>>` finds them: runs of characters other than the C locale's spaces.
+      words_.clear();
+      at_ = 0;
+      for (std::size_t k = 0; k < text_.size();) {
+        k = text_.find_first_not_of(kSpaces, k);
+        if (k == std::string::npos) break;
+        const std::size_t end = std::min(text_.find_first_of(kSpaces, k), text_.size());
+        words_.emplace_back(k, end - k);
+        k = end;
+      }
+      wordLine_ = static_cast<long>(line_);
     }
-    std::string word = std::move(words_.back());
-    words_.pop_back();
-    ++wordsRead_;
-    return word;
+    const auto [first, length] = words_[at_++];
+    return text_.substr(first, length);
   }
-  Mark mark() {
-    if (words_.empty()) return {in_.tellg(), line_, 0};
-    return {lineStart_, static_cast<std::size_t>(wordLine_ - 1), wordsRead_};
+  Mark mark() const {
+    if (at_ == words_.size()) return {offset_, line_, 0};
+    return {lineStart_, static_cast<std::size_t>(wordLine_ - 1), at_};
   }
   double real() {
     const std::string word = next();
@@ -115,12 +116,23 @@ class Words {
   const std::string& path() const { return path_; }
 
  private:
+  static constexpr const char* kSpaces = " \t\n\v\f\r";
+
+  /// The next line, counted and its bytes (with its newline) added to where the next begins.
+  bool readLine(std::string& text) {
+    if (!std::getline(in_, text)) return false;
+    ++line_;
+    offset_ += static_cast<std::streamoff>(text.size() + 1);
+    return true;
+  }
+
   std::string path_;
   std::ifstream in_;
   std::string text_;  ///< the line being read
-  std::size_t line_ = 0, bytes_ = 0, wordsRead_ = 0;
-  std::streamoff lineStart_ = 0;
-  std::vector<std::string> words_;
+  std::size_t line_ = 0, bytes_ = 0;
+  std::streamoff offset_ = 0, lineStart_ = 0;  ///< where the next line, and the last, begin
+  std::vector<std::pair<std::size_t, std::size_t>> words_;  ///< the line's: first, length
+  std::size_t at_ = 0;                                      ///< the next of words_
   long wordLine_ = 0;
 };
 

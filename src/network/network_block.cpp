@@ -181,20 +181,24 @@ NetworkInfo shapeOf(const Network& global) {
   return shape;
 }
 
+void broadcastInfo(NetworkInfo& info, const Teuchos::Comm<int>& comm) {
+  Writer out;
+  if (comm.getRank() == 0) infoFields(out, info);
+  broadcastVector(comm, out.data);
+  if (comm.getRank() == 0) return;
+  info = NetworkInfo();
+  Reader in{out.data};
+  infoFields(in, info);
+}
+
 namespace {
 
 /// scatterBlocks, `global` let go on rank 0 (`release`) or copied from.
 NetworkBlock scattered(const Network& global, Network* release, const Teuchos::Comm<int>& comm) {
   const int rank = comm.getRank(), ranks = comm.getSize();
-  Writer out;
-  if (rank == 0) {
-    const NetworkInfo shape = shapeOf(global);
-    infoFields(out, shape);
-  }
-  broadcastVector(comm, out.data);
   NetworkBlock block;
-  Reader in{out.data};
-  infoFields(in, block.whole);
+  if (rank == 0) block.whole = shapeOf(global);
+  broadcastInfo(block.whole, comm);
   const auto n = block.whole.numNodes, m = block.whole.numLinks;
   block.firstNode = blockStart(n, ranks, rank);
   block.firstLink = blockStart(m, ranks, rank);

@@ -5,6 +5,7 @@
 #include "hooke/io/block_files.hpp"
 #include "hooke/io/generators.hpp"
 #include "hooke/io/input_file.hpp"
+#include "hooke/io/mesh_blocks.hpp"
 #include "hooke/io/mesh_files.hpp"
 #include "hooke/io/network_files.hpp"
 
@@ -12,8 +13,10 @@
 #include <Teuchos_StandardParameterEntryValidators.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <limits>
+#include <map>
 
 namespace hooke {
 
@@ -430,11 +433,12 @@ void noteUnreadStructureFiles(const ParameterList& scene, const std::string& dir
 }
 
 bool readsInBlocks(const ParameterList& scene) {
-  // What needs the whole network, or makes the scene an error, is rank 0's to read.
+  // What makes the scene an error is rank 0's to read.
   for (const auto& source : sources(scene)) {
     const auto& keys = *source.keys;
-    if (!keys.get<std::string>("Mesh File").empty()) return false;
-    if (!scene.isSublist("Generator") && keys.get<std::string>("Vertex File").empty()) return false;
+    if (!scene.isSublist("Generator") && keys.get<std::string>("Vertex File").empty() &&
+        keys.get<std::string>("Mesh File").empty())
+      return false;
   }
   return !scene.isSublist("Generator") || !hasFiles(scene);
 }
@@ -445,10 +449,22 @@ namespace {
 NetworkBlock readStructureBlock(const ParameterList& scene, const Source& source,
                                 const std::string& directory, const Teuchos::Comm<int>& comm,
                                 std::vector<std::string>& warnings) {
-  const auto vertexFile = file(*source.keys, "Vertex File", directory);
+  const auto& keys = *source.keys;
+  if (const auto meshFile = file(keys, "Mesh File", directory); !meshFile.empty()) {
+    auto mesh = io::readMeshBlock(meshFile, comm);
+    NetworkBlock block = std::move(mesh.network);
+    block.stiffness.assign(block.restLength.size(), keys.get<double>("Uniform Spring Stiffness"));
+    applyStructureKeys(scene, source, block);
+    if (const double density = keys.get<double>("Mesh Density"); density > 0) {
+      block.masses = io::lumpedMeasure(mesh.cells, block, meshFile, comm);
+      for (double& mass : block.masses) mass *= density;
+    }
+    return block;
+  }
+  const auto vertexFile = file(keys, "Vertex File", directory);
   NetworkBlock block = io::readVertexBlock(vertexFile, comm, &warnings);
   if (block.whole.numNodes == 0) throw noNodes(vertexFile, source);
-  const auto springFile = file(*source.keys, "Spring File", directory);
+  const auto springFile = file(keys, "Spring File", directory);
   if (!springFile.empty()) io::readSpringBlock(springFile, block, comm, &warnings);
   applyStructureKeys(scene, source, block);
   if (!springFile.empty())
@@ -560,6 +576,7 @@ NetworkBlock readBlock(const ParameterList& scene, const std::string& directory,
       pieces.push_back(readStructureBlock(scene, source, directory, comm, warnings));
   }
   auto structures = listStructures(scene, directory);
+  std::map<std::string, std::vector<std::int64_t>> groups;
   std::int64_t numNodes = 0;
   for (std::size_t s = 0; s < pieces.size(); ++s) {
     for (auto& node : pieces[s].linkNodes) node += numNodes;
@@ -567,8 +584,24 @@ NetworkBlock readBlock(const ParameterList& scene, const std::string& directory,
       structures[s].firstNode = numNodes;
       structures[s].numNodes = pieces[s].whole.numNodes;
     }
+    for (const auto& [name, nodes] : pieces[s].whole.nodeGroups) {
+      auto& group = groups[list[s].name.empty() ? name : list[s].name + "/" + name];
+      for (const auto node : nodes) group.push_back(numNodes + node);
+    }
     numNodes += pieces[s].whole.numNodes;
   }
+  // A mesh's nodes come with their lumped masses, or NaN where the scene's masses are to be
+  // theirs; the other structures' nodes with NaN, so that the masses join as the positions do.
+  const bool meshes = std::any_of(list.begin(), list.end(), [](const Source& source) {
+    return !source.keys->get<std::string>("Mesh File").empty();
+  });
+  if (meshes)
+    for (auto& piece : pieces) {
+      const auto here = piece.positions.size() / 3;
+      if (piece.masses.size() != here)
+        piece.masses.assign(here, std::numeric_limits<double>::quiet_NaN());
+      piece.velocities.assign(3 * here, 0.0);
+    }
   for (const auto& source : list) {
     const auto path = file(*source.keys, "Cross Spring File", directory);
     if (path.empty()) continue;
@@ -582,12 +615,17 @@ NetworkBlock readBlock(const ParameterList& scene, const std::string& directory,
     pieces.push_back(std::move(cross));
   }
   NetworkBlock block = pieces.size() == 1 ? std::move(pieces.front())
-                                          : io::joinBlocks(std::move(pieces), false, comm);
+                                          : io::joinBlocks(std::move(pieces), meshes, comm);
   block.whole.structures = std::move(structures);
+  block.whole.nodeGroups = std::move(groups);
+  std::vector<double> lumped;
+  if (meshes) lumped = std::move(block.masses);
   if (const auto massFile = file(scene, "Mass File", directory); !massFile.empty())
     io::readMassBlock(massFile, block, comm);
   else
     block.masses.assign(block.positions.size() / 3, scene.get<double>("Node Mass"));
+  for (std::size_t a = 0; a < lumped.size(); ++a)
+    if (!std::isnan(lumped[a])) block.masses[a] = lumped[a];
   if (const auto velocityFile = file(scene, "Velocity File", directory); !velocityFile.empty())
     io::readVelocityBlock(velocityFile, block, comm);
   else

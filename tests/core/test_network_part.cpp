@@ -8,6 +8,8 @@
 #include "hooke/io/block_files.hpp"
 #include "hooke/io/generators.hpp"
 #include "hooke/io/input_file.hpp"
+#include "hooke/io/mesh_blocks.hpp"
+#include "hooke/io/mesh_files.hpp"
 #include "hooke/io/nearest_neighbours.hpp"
 #include "hooke/network/network_part.hpp"
 #include "hooke/network/partition.hpp"
@@ -24,6 +26,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -264,6 +267,7 @@ void expectBlocksOf(const Scene& scene, const Network& expected, const Comm& com
   EXPECT_EQ(joined.dimension, expected.dimension);
   EXPECT_EQ(describe(NetworkBlock(*scene.block), comm).fingerprint, expected.fingerprint());
   EXPECT_EQ(joined.numMassivePoints, expected.numMassivePoints);
+  EXPECT_EQ(scene.block->whole.nodeGroups, expected.nodeGroups);
   ASSERT_EQ(joined.structures.size(), expected.structures.size());
   for (std::size_t s = 0; s < expected.structures.size(); ++s) {
     EXPECT_EQ(joined.structures[s].name, expected.structures[s].name);
@@ -302,9 +306,8 @@ std::string expectReadAsWhole(const std::string& path, const std::string& direct
   return "";
 }
 
-// What bounds each rank's memory: no rank holds the whole of a generated network, and rank 0
-// alone holds a mesh.
-TEST(NetworkPart, NoRankHoldsAGeneratedNetworkAndRankZeroAMesh) {
+// What bounds each rank's memory: no rank holds the whole of a generated network or of a mesh.
+TEST(NetworkPart, NoRankHoldsAGeneratedNetworkOrAMeshWhole) {
   const auto comm = Teuchos::DefaultComm<int>::getComm();
   const int rank = comm->getRank(), ranks = comm->getSize();
   test::ScratchDir dir("network-part", *comm);
@@ -373,14 +376,262 @@ TEST(NetworkPart, NoRankHoldsAGeneratedNetworkAndRankZeroAMesh) {
         << e.what();
   }
 
-  dir.write("two.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nl 1 2 3\n");  // a mesh is read whole
+  dir.write("two.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nl 1 2 3\n");
   const auto read = dir.write("read.xml", test::sceneXml(R"(
     <ParameterList name="Scene"><Parameter name="Mesh File" type="string" value="two.obj"/>
       <Parameter name="Uniform Spring Stiffness" type="double" value="1"/>
     </ParameterList>)"));
   const Scene fromFiles = loadScene(read, SceneOptions(), *comm);
-  EXPECT_FALSE(fromFiles.block);
-  EXPECT_EQ(fromFiles.network.numNodes(), rank == 0 ? 3 : 0);
+  ASSERT_TRUE(fromFiles.block);
+  EXPECT_EQ(fromFiles.network.numNodes(), 0);
+  EXPECT_EQ(fromFiles.block->numNodes(),
+            blockStart(3, ranks, rank + 1) - blockStart(3, ranks, rank));
+  EXPECT_EQ(fromFiles.block->whole.numLinks, 2);
+}
+
+/// A jittered grid of n^3 points, each cube cut into the six tetrahedra around its diagonal,
+/// with the triangles of its bottom face beside them, as legacy VTK (5.1's layout with
+/// `newLayout`): sums of lumped volumes that depend on their order.
+std::string tetrahedralGridVtk(int n, bool newLayout) {
+  const auto at = [n](int i, int j, int k) {
+    return static_cast<std::int64_t>((i * n + j) * n + k);
+  };
+  std::ostringstream text;
+  text.precision(17);
+  text << "# vtk DataFile Version " << (newLayout ? "5.1" : "3.0")
+       << "\ngrid\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS " << n * n * n << " double\n";
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k)
+        text << i + 0.1 * std::sin(7 * i + 3 * j + k) << " " << j + 0.1 * std::cos(i + 5 * j) << " "
+             << k + 0.1 * std::sin(2 * i + j + 11 * k) << "\n";
+  std::vector<std::vector<std::int64_t>> cells;
+  std::vector<int> types;
+  const int kTets[6][4] = {{0, 1, 3, 7}, {0, 1, 5, 7}, {0, 2, 3, 7},
+                           {0, 2, 6, 7}, {0, 4, 5, 7}, {0, 4, 6, 7}};
+  for (int i = 0; i + 1 < n; ++i)
+    for (int j = 0; j + 1 < n; ++j) {
+      cells.push_back({at(i, j, 0), at(i + 1, j, 0), at(i + 1, j + 1, 0)});
+      cells.push_back({at(i, j, 0), at(i + 1, j + 1, 0), at(i, j + 1, 0)});
+      types.insert(types.end(), {5, 5});
+      for (int k = 0; k + 1 < n; ++k)
+        for (const auto& tet : kTets) {
+          cells.emplace_back();
+          for (const int corner : tet)
+            cells.back().push_back(
+                at(i + (corner & 1), j + ((corner >> 1) & 1), k + (corner >> 2)));
+          types.push_back(10);
+        }
+    }
+  std::size_t size = 0;
+  for (const auto& cell : cells) size += cell.size();
+  if (newLayout) {
+    text << "CELLS " << cells.size() + 1 << " " << size << "\nOFFSETS vtktypeint64\n0";
+    std::size_t offset = 0;
+    for (const auto& cell : cells) text << " " << (offset += cell.size());
+    text << "\nCONNECTIVITY vtktypeint64\n";
+    for (const auto& cell : cells)
+      for (const auto p : cell) text << p << " ";
+  } else {
+    text << "CELLS " << cells.size() << " " << size + cells.size() << "\n";
+    for (const auto& cell : cells) {
+      text << cell.size();
+      for (const auto p : cell) text << " " << p;
+      text << "\n";
+    }
+  }
+  text << "\nCELL_TYPES " << types.size() << "\n";
+  for (const int type : types) text << type << "\n";
+  return text.str();
+}
+
+/// Rank r's slice [from(r), to(r)) of `whole`, `width` values an item.
+template <class T>
+std::vector<T> sliceOf(const std::vector<T>& whole, std::int64_t count, int width,
+                       const Comm& comm) {
+  const auto first = blockStart(count, comm.getSize(), comm.getRank());
+  const auto end = blockStart(count, comm.getSize(), comm.getRank() + 1);
+  return std::vector<T>(whole.begin() + width * first, whole.begin() + width * end);
+}
+
+// A mesh read into blocks (rank 0 parsing, the others given points and cells as it reads) is
+// the mesh read whole, bit for bit: each rank's points, edges, edge lengths, groups and lumped
+// measures are its slice of readMeshFile's, with the cells dealt one chunk after another to each
+// rank in turn (a chunk of 7 numbers is about one cell) and lumped a cell a round, or all dealt
+// to rank 0 and lumped in one round (the defaults), in every format, and its errors are
+// readMeshFile's.
+TEST(NetworkPart, AMeshIsReadIntoBlocksAsItIsReadWhole) {
+  const auto comm = Teuchos::DefaultComm<int>::getComm();
+  test::ScratchDir dir("network-part-meshes", *comm);
+  const std::vector<std::pair<std::string, std::string>> meshes = {
+      {"grid.vtk", tetrahedralGridVtk(6, false)},
+      {"grid51.vtk", tetrahedralGridVtk(5, true)},
+      // Tags that do not follow each other, groups by name and by tag, and a point (Gmsh 15).
+      {"tags.msh",
+       "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$PhysicalNames\n1\n2 4 \"top face\"\n"
+       "$EndPhysicalNames\n$Nodes\n6\n10 0 0 0\n20 1 0 0\n30 1 1 0.25\n5 0 1 0\n7 0.5 0.5 1\n"
+       "8 3 3 3\n$EndNodes\n$Elements\n6\n1 2 2 4 1 10 20 30\n2 2 2 4 1 10 30 5\n"
+       "3 2 2 0 1 10 20 7\n4 2 2 9 1 20 30 7\n5 15 2 9 9 8\n6 1 2 3 3 8 7\n$EndElements\n"},
+      // Two blocks of nodes whose tags follow each other, and an element block of a group.
+      {"runs.msh",
+       "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Entities\n0 0 1 0\n1 0 0 0 1 1 0 1 3 0\n"
+       "$EndEntities\n$Nodes\n2 5 1 5\n2 1 0 3\n1\n2\n3\n0 0 0\n1 0 0\n1 1 0.5\n2 1 0 2\n4\n5\n"
+       "0 1 0\n2 2 0.25\n$EndNodes\n$Elements\n1 3 1 3\n2 1 2 3\n1 1 2 3\n2 1 3 4\n3 2 3 5\n"
+       "$EndElements\n"},
+      {"quads.obj",
+       "v 0 0 0\nv 1 0 0\nv 1 1 0.1\nv 0 1 0\nv 2 0 0.3\nv 2 1 0\ng left\nf 1 2 3 4\n"
+       "g right both\nf 2 -1 -3 3\nf 2/1 5/2 6//3\n"},
+      {"rod.vtk",
+       "# vtk DataFile Version 3.0\nrod\nASCII\nDATASET POLYDATA\nPOINTS 5 double\n"
+       "0 0 0 2 0 0 2 3 0 2 3 1 5 5 5\nLINES 2 7\n3 0 1 2\n2 2 3\nVERTICES 1 2\n1 4\n"},
+      {"hex.vtk",
+       "# vtk DataFile Version 3.0\nhex\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 8 float\n"
+       "0 0 0 1 0 0 1 1 0 0 1 0 0 0 1 1 0 1 1 1 1 0 1 1\nCELLS 1 9\n8 0 1 2 3 4 5 6 7\n"
+       "CELL_TYPES 1\n12\n"},
+      {"flat.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 2 2 0\nf 1 2 3\nf 1 3 4\n"},
+      {"bad.vtk",
+       "# vtk DataFile Version 3.0\nbad\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 float\n"
+       "0 0 0 1 0 0 0 1 0 0 0 1\nCELLS 1 5\n4 0 1 2 4\nCELL_TYPES 1\n10\n"},
+      {"none.obj", "# nothing\n"}};
+  for (const auto& [name, text] : meshes) {
+    const auto path = dir.write(name, text);
+    std::string wholeError, wholeLumpError;
+    io::Mesh whole;
+    std::vector<double> share;
+    try {
+      whole = io::readMeshFile(path);
+      try {
+        share = io::lumpedMeasure(whole, whole.positions, path);
+      } catch (const InputError& e) {
+        wholeLumpError = e.what();
+      }
+    } catch (const InputError& e) {
+      wholeError = e.what();
+    }
+    for (const std::int64_t chunk : {std::int64_t{7}, io::kMeshChunk}) {
+      SCOPED_TRACE(name + ", chunk " + std::to_string(chunk));
+      io::MeshBlock mesh;
+      try {
+        mesh = io::readMeshBlock(path, *comm, chunk);
+      } catch (const InputError& e) {
+        EXPECT_EQ(e.what(), wholeError);
+        continue;
+      }
+      ASSERT_EQ(wholeError, "");
+      const auto& block = mesh.network;
+      const auto n = static_cast<std::int64_t>(whole.positions.size() / 3);
+      const auto m = static_cast<std::int64_t>(whole.edgeLengths.size());
+      EXPECT_EQ(block.whole.numNodes, n);
+      EXPECT_EQ(block.whole.numLinks, m);
+      EXPECT_EQ(block.firstNode, blockStart(n, comm->getSize(), comm->getRank()));
+      EXPECT_EQ(block.firstLink, blockStart(m, comm->getSize(), comm->getRank()));
+      EXPECT_EQ(block.positions, sliceOf(whole.positions, n, 3, *comm));
+      EXPECT_EQ(block.linkNodes, sliceOf(whole.edges, m, 2, *comm));
+      EXPECT_EQ(block.restLength, sliceOf(whole.edgeLengths, m, 1, *comm));
+      EXPECT_EQ(block.whole.nodeGroups, whole.groups);
+      EXPECT_EQ(mesh.cells.dimension, whole.cellDimension);
+      try {
+        // Rounds of one cell, or of all.
+        const auto lumped = io::lumpedMeasure(mesh.cells, block, path, *comm,
+                                              chunk == io::kMeshChunk ? io::kLumpRound : 1);
+        ASSERT_EQ(wholeLumpError, "");
+        EXPECT_EQ(lumped, sliceOf(share, n, 1, *comm));
+      } catch (const InputError& e) {
+        EXPECT_EQ(e.what(), wholeLumpError);
+      }
+    }
+  }
+  // The cases above that must fail do, whole.
+  const auto errorOf = [&](const std::string& name) {
+    try {
+      const auto mesh = io::readMeshFile(dir.path() + "/" + name);
+      io::lumpedMeasure(mesh, mesh.positions, name);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(errorOf("hex.vtk").find("other than tetrahedra"), std::string::npos);
+  EXPECT_NE(errorOf("flat.obj").find("cell 1 (counting from 0) has zero area"), std::string::npos);
+  EXPECT_NE(errorOf("bad.vtk").find("point index 4 is out of range"), std::string::npos);
+  EXPECT_NE(errorOf("none.obj").find("the mesh has no points"), std::string::npos);
+  EXPECT_NE(errorOf("rod.vtk").find("point 4 (counting from 0) belongs to no cell"),
+            std::string::npos);
+}
+
+// A scene's meshes reach the ranks as blocks with the scene's keys applied as to the mesh read
+// whole: scaled and shifted, lumped masses where a structure has a Mesh Density, the groups
+// named by structure, beside a structure of IBAMR files; errors as the
+// whole's.
+TEST(NetworkPart, ScenesOfMeshesReachTheRanksAsBlocks) {
+  const auto comm = Teuchos::DefaultComm<int>::getComm();
+  test::ScratchDir dir("network-part-mesh-scenes", *comm);
+  dir.write("grid.vtk", tetrahedralGridVtk(5, false));
+  dir.write("cloth.obj",
+            "v 0 0 0\nv 1 0 0\nv 1 1 0.1\nv 0 1 0\nv 2 0 0.3\nv 2 1 0\ng edge\nl 1 4\n"
+            "g cloth\nf 1 2 3 4\nf 2 5 6 3\n");
+  dir.write("a.vertex", "3\n0 0 0\n1 0 0\n2 0.5 0\n");
+  dir.write("a.spring", "2\n0 1 1 1\n1 2 1 1\n");
+  dir.write("mass.txt", [] {
+    std::string m = "134\n";
+    for (int k = 0; k < 134; ++k) m += std::to_string(0.5 + 0.0625 * k) + "\n";
+    return m;
+  }());
+  const auto scene = [&](bool lumped, const std::string& sceneKeys) {
+    const std::string clothKeys =
+        lumped ? R"(<Parameter name="Mesh Density" type="double" value="0.5"/>)" : "";
+    const std::string gridKeys =
+        lumped ? R"(<Parameter name="Mesh Density" type="double" value="1000"/>)" : "";
+    return dir.write("meshes.xml", test::sceneXml(R"xml(
+      <ParameterList name="Scene">
+        <ParameterList name="Structures">
+          <ParameterList name="cloth">
+            <Parameter name="Mesh File" type="string" value="cloth.obj"/>
+            <Parameter name="Uniform Spring Stiffness" type="double" value="3"/>)xml" +
+                                                  clothKeys + R"xml(
+          </ParameterList>
+          <ParameterList name="a">
+            <Parameter name="Vertex File" type="string" value="a.vertex"/>
+            <Parameter name="Spring File" type="string" value="a.spring"/>
+          </ParameterList>
+          <ParameterList name="grid">
+            <Parameter name="Mesh File" type="string" value="grid.vtk"/>
+            <Parameter name="Uniform Spring Stiffness" type="double" value="2"/>)xml" +
+                                                  gridKeys + R"xml(
+          </ParameterList>
+        </ParameterList>
+        <Parameter name="Length Scale Factor" type="double" value="0.3"/>
+        <Parameter name="Position Shift" type="Array(double)" value="{1, -2, 0.5}"/>)xml" +
+                                                  sceneKeys + R"(
+      </ParameterList>)"));
+  };
+  const std::string massFile = R"(<Parameter name="Mass File" type="string" value="mass.txt"/>)";
+  const std::string planar = R"(<Parameter name="Dimension" type="int" value="2"/>)";
+  for (const auto& [lumped, sceneKeys] :
+       {std::pair{true, std::string()}, std::pair{false, massFile}, std::pair{true, planar},
+        std::pair{false, std::string()}}) {
+    const auto path = scene(lumped, sceneKeys);
+    EXPECT_EQ(expectReadAsWhole(path, dir.path(), *comm), "");
+    const Scene read = loadScene(path, SceneOptions(), *comm);
+    ASSERT_TRUE(read.block);
+    EXPECT_EQ(read.block->whole.numNodes, 6 + 3 + 125);
+    EXPECT_EQ(read.block->whole.nodeGroups.count("cloth/edge"), 1u);
+  }
+  // A degenerate cell, lumped; a point of the grid in no cell, lumped.
+  dir.write("cloth.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 4\n");
+  EXPECT_NE(expectReadAsWhole(scene(true, ""), dir.path(), *comm).find("cloth.obj: cell 0"),
+            std::string::npos);
+  dir.write("cloth.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 4\n");
+  EXPECT_NE(expectReadAsWhole(scene(true, ""), dir.path(), *comm).find("point 2 (counting from 0)"),
+            std::string::npos);
+  dir.write("cloth.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  dir.write("grid.vtk", tetrahedralGridVtk(3, true));
+  EXPECT_EQ(expectReadAsWhole(scene(true, ""), dir.path(), *comm), "");
+  dir.write(
+      "grid.vtk",
+      "# vtk DataFile Version 3.0\ngrid\nASCII\nDATASET POLYDATA\nPOINTS 2 float\n0 0 0 1 nan 0\n");
+  EXPECT_NE(expectReadAsWhole(scene(true, ""), dir.path(), *comm).find("grid.vtk:6"),
+            std::string::npos);
 }
 
 Teuchos::ParameterList randomGenerator(int nodes, int neighbours, int seed) {

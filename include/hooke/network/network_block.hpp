@@ -52,6 +52,9 @@ int blockHolder(std::int64_t item, std::int64_t count, int ranks);
 /// carries of the whole.
 NetworkInfo shapeOf(const Network& global);
 
+/// Collective: rank 0's `info` to every rank.
+void broadcastInfo(NetworkInfo& info, const Teuchos::Comm<int>& comm);
+
 /// Collective: the blocks of rank 0's `global` (the others' is not read), each rank sent its
 /// own, a message at a time.
 NetworkBlock scatterBlocks(const Network& global, const Teuchos::Comm<int>& comm);

@@ -40,14 +40,16 @@ Network readNetwork(const Teuchos::ParameterList& scene, const std::string& dire
                     const std::string& scenePath, std::vector<std::string>& warnings);
 
 /// Whether the network of a validated Scene sublist can reach the ranks as blocks without any
-/// rank holding it whole (readBlock): a generator, or the Vertex and Spring Files of one
-/// structure or several, with their cross springs and massive points, with or without a Mass
-/// File and a Velocity File; not a mesh.
+/// rank holding it whole (readBlock): a generator, or the Vertex and Spring Files or a Mesh File
+/// of each of one structure or several, with their cross springs and massive points, with or
+/// without a Mass File and a Velocity File. Not a scene that gives no nodes, whose error
+/// readNetwork gives.
 bool readsInBlocks(const Teuchos::ParameterList& scene);
 
 /// Collective: this rank's block of readNetwork(scene, ...), bit for bit: a generator's built
 /// by every rank for itself, files read by rank 0 a chunk of records at a time
-/// (io/block_files.hpp), each structure's and each cross spring file's into blocks of their own,
+/// (io/block_files.hpp, io/mesh_blocks.hpp), each structure's and each cross spring file's into
+/// blocks of their own,
 /// then joined into the network's, and the massive points after them; readsInBlocks(scene) must
 /// hold. Errors as readNetwork's, on every rank; its warnings, in their order, on rank 0.
 NetworkBlock readBlock(const Teuchos::ParameterList& scene, const std::string& directory,

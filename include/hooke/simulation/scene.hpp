@@ -22,13 +22,12 @@ struct Scene {
   /// then chooses its preconditioner for the step (solvers/linear_solver.hpp's
   /// chooseLinearSolver) in place of the default list `params` holds.
   bool defaultLinearSolver = false;
-  /// The whole network on rank 0, which reads or generates it; empty on the other ranks, which
-  /// are sent their blocks when a simulation is built (problem/discretize.hpp). Empty on every
-  /// rank when `block` is set.
+  /// The whole network on rank 0, when a program builds it (makeScene); empty on the
+  /// other ranks, which are sent their blocks when a simulation is built
+  /// (problem/discretize.hpp). Empty on every rank when `block` is set.
   Network network;
-  /// This rank's block of the network, when it can reach the ranks as blocks (a generator,
-  /// IBAMR structures' files: scene/structures.hpp's readsInBlocks), so that no rank holds the
-  /// whole.
+  /// This rank's block of the network a scene file describes (a generator, IBAMR structures'
+  /// files, meshes: scene/structures.hpp's readsInBlocks), so that no rank holds the whole.
   std::optional<NetworkBlock> block;
   /// Every file the run reads (the XML, its data and effect files, the solver file), which no
   /// output may overwrite.
