@@ -313,10 +313,22 @@ NodeLookup<T>::NodeLookup(const Teuchos::Comm<int>& comm, const NetworkBlock& bl
                           const std::vector<std::int64_t>& nodes, const std::vector<T>& values,
                           int width)
     : first_(block.firstNode), count_(block.numNodes()), values_(values), width_(width) {
-  for (const auto node : nodes)
-    if (node < first_ || node >= first_ + count_) remote_.push_back(node);
-  std::sort(remote_.begin(), remote_.end());
-  remote_.erase(std::unique(remote_.begin(), remote_.end()), remote_.end());
+  // Made unique whenever the list has doubled: a mesh's cells name each point many times.
+  const auto unique = [&] {
+    std::sort(remote_.begin(), remote_.end());
+    remote_.erase(std::unique(remote_.begin(), remote_.end()), remote_.end());
+  };
+  std::size_t compactAt = std::size_t{1} << 16;
+  for (const auto node : nodes) {
+    if (node >= first_ && node < first_ + count_) continue;
+    remote_.push_back(node);
+    if (remote_.size() >= compactAt) {
+      unique();
+      compactAt = std::max(compactAt, 2 * remote_.size());
+    }
+  }
+  unique();
+  remote_.shrink_to_fit();
   const int ranks = comm.getSize();
   if (ranks == 1) return;
   // In increasing order, the nodes asked of each holder follow those asked of the one before.

@@ -43,8 +43,9 @@ inline constexpr std::int64_t kMeshChunk = std::int64_t{1} << 18;
 MeshBlock readMeshBlock(const std::string& path, const Teuchos::Comm<int>& comm,
                         std::int64_t chunk = kMeshChunk);
 
-/// Cells whose lumped parts the ranks exchange at a time: 24 MB of a tetrahedral mesh's parts.
-inline constexpr std::int64_t kLumpRound = std::int64_t{1} << 18;
+/// Cells whose lumped parts the ranks exchange at a time: 6 MB of a tetrahedral mesh's parts,
+/// which may all go to one rank (the holder of the points of neighbouring cells).
+inline constexpr std::int64_t kLumpRound = std::int64_t{1} << 16;
 
 /// Collective: lumpedMeasure of the mesh, for `block`'s points, at its positions (after
 /// scaling), summed point by point in the order of the cells, `round` cells (by index) at a
