@@ -516,6 +516,11 @@ add_test(NAME bench.partition
     --hooke $<TARGET_FILE:hooke_app>)
 set_tests_properties(bench.partition PROPERTIES LABELS bench PROCESSORS 2
   ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 600)
+add_test(NAME bench.mesh-reading
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/mesh_reading.py --quick
+    --hooke $<TARGET_FILE:hooke_app>)
+set_tests_properties(bench.mesh-reading PROPERTIES LABELS bench PROCESSORS 2
+  ENVIRONMENT "${HOOKE_TEST_ENV}" TIMEOUT 300)
 # Hooke's start-up, its own runs only, on its generator (the peers' files and programs are
 # outside the project).
 add_test(NAME bench.startup

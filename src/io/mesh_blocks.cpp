@@ -1,7 +1,6 @@
 #include "hooke/io/mesh_blocks.hpp"
 
 #include "hooke/core/collective.hpp"
-#include "hooke/io/mesh_files.hpp"
 
 #include <Teuchos_CommHelpers.hpp>
 
@@ -163,7 +162,7 @@ std::vector<std::pair<std::int64_t, std::int64_t>> edgesOfMyPoints(MeshCells& ce
 }  // namespace
 
 MeshBlock readMeshBlock(const std::string& path, const Teuchos::Comm<int>& comm,
-                        std::int64_t chunk) {
+                        const GroupFilter& keep, std::int64_t chunk) {
   const int rank = comm.getRank(), ranks = comm.getSize();
   Share share;
   std::exception_ptr failure;
@@ -172,7 +171,7 @@ MeshBlock readMeshBlock(const std::string& path, const Teuchos::Comm<int>& comm,
   if (rank == 0) {
     Dealer dealer(comm, share, chunk);
     try {
-      block.whole.nodeGroups = parseMeshFile(path, dealer);
+      block.whole.nodeGroups = parseMeshFile(path, dealer, keep);
     } catch (...) {
       failure = std::current_exception();
     }
@@ -187,8 +186,10 @@ MeshBlock readMeshBlock(const std::string& path, const Teuchos::Comm<int>& comm,
   const std::int64_t n = block.whole.numNodes;
   block.firstNode = blockStart(n, ranks, rank);
   const std::int64_t here = blockStart(n, ranks, rank + 1) - block.firstNode;
-  if (static_cast<std::int64_t>(share.positions.size()) != 3 * here)
-    throw std::logic_error("readMeshBlock: a rank was given points not of its block");
+  everyRankOrThrow(comm, [&] {
+    if (static_cast<std::int64_t>(share.positions.size()) != 3 * here)
+      throw std::logic_error("readMeshBlock: a rank was given points not of its block");
+  });
   block.positions = std::move(share.positions);
   block.masses.assign(static_cast<std::size_t>(here), std::numeric_limits<double>::quiet_NaN());
 

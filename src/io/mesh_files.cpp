@@ -492,11 +492,16 @@ std::size_t pointsOf(int type) {
 
 /// Gmsh's ASCII format, 2.2 or 4.1: the nodes (by tag, numbered in the order they come) and
 /// the elements; other sections (physical names, entities, data) are skipped.
-MeshGroups readGmsh(const std::string& path, MeshSink& sink) {
+MeshGroups readGmsh(const std::string& path, MeshSink& sink, const GroupFilter& keep) {
   Words words(path);
   std::map<std::int64_t, std::string> names;  // physical tag -> name
   std::map<std::pair<std::int64_t, std::int64_t>, std::vector<std::int64_t>> physical;  // 4.1
   std::map<std::int64_t, GroupPoints> members;  // physical tag -> points
+  // A group's name as far as the file has said: $PhysicalNames comes before the elements.
+  const auto nameOf = [&](std::int64_t tag) {
+    const auto name = names.find(tag);
+    return name == names.end() ? std::to_string(tag) : name->second;
+  };
   NodeTags tags;
   bool nodes = false;
   const auto beginNodes = [&](std::int64_t count) {
@@ -511,7 +516,10 @@ MeshGroups readGmsh(const std::string& path, MeshSink& sink) {
     cell.resize(pointsOf(type));
     for (auto& p : cell) p = tags.point(words.integer("a node tag"), words);
     addVtkCell(sink, type, cell, words);
-    for (const auto group : groups) members[group].add(cell);
+    for (const auto group : groups) {
+      auto& points = members[group];
+      if (keep(nameOf(group))) points.add(cell);
+    }
   };
   std::string version;
   for (std::string section = words.next(); !section.empty(); section = words.next()) {
@@ -639,8 +647,12 @@ MeshGroups readGmsh(const std::string& path, MeshSink& sink) {
   if (!nodes) sink.beginPoints(0);
   MeshGroups groups;
   for (auto& [tag, points] : members) {
-    const auto name = names.find(tag);
-    groups[name == names.end() ? std::to_string(tag) : name->second] = points.take();
+    auto& group = groups[nameOf(tag)] = points.take();
+    if (group.empty() && keep(nameOf(tag)))
+      throw InputError::at(path, 0,
+                           "the group '" + nameOf(tag) +
+                               "' is named in $PhysicalNames after its elements; Hooke reads a "
+                               "group's name before its elements (as Gmsh writes them)");
   }
   return groups;
 }
@@ -676,7 +688,7 @@ void forEachObjLine(const std::string& path, Each&& each) {
 }
 
 /// OBJ gives its vertex count nowhere: a first pass counts them.
-MeshGroups readObj(const std::string& path, MeshSink& sink) {
+MeshGroups readObj(const std::string& path, MeshSink& sink, const GroupFilter& keep) {
   std::int64_t vertices = 0;
   forEachObjLine(
       path, [&](long, std::istringstream&, const std::string& kind) { vertices += kind == "v"; });
@@ -708,7 +720,10 @@ MeshGroups readObj(const std::string& path, MeshSink& sink) {
             path, line,
             face ? "a face needs 3 vertices or more" : "a line needs 2 vertices or more");
       sink.cell(face ? CellShape::Polygon : CellShape::Polyline, cell);
-      for (const auto& group : groups) members[group].add(cell);
+      for (const auto& group : groups) {
+        auto& points = members[group];
+        if (keep(group)) points.add(cell);
+      }
     } else if (kind == "g") {
       groups.clear();
       for (std::string name; words >> name;) groups.push_back(name);
@@ -817,7 +832,7 @@ void MeshCells::take(int dimension, std::vector<std::int64_t>& points,
   indices = std::move(indices_[dimension]);
 }
 
-MeshGroups parseMeshFile(const std::string& path, MeshSink& sink) {
+MeshGroups parseMeshFile(const std::string& path, MeshSink& sink, const GroupFilter& keep) {
   std::string extension = std::filesystem::path(path).extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -842,9 +857,9 @@ MeshGroups parseMeshFile(const std::string& path, MeshSink& sink) {
   if (extension == ".vtk")
     readVtk(path, counting);
   else if (extension == ".obj")
-    groups = readObj(path, counting);
+    groups = readObj(path, counting, keep);
   else if (extension == ".msh")
-    groups = readGmsh(path, counting);
+    groups = readGmsh(path, counting, keep);
   else
     throw InputError::at(path, 0,
                          "a mesh file is a legacy VTK file (.vtk), a Gmsh file (.msh) or a "
@@ -854,10 +869,10 @@ MeshGroups parseMeshFile(const std::string& path, MeshSink& sink) {
   return groups;
 }
 
-Mesh readMeshFile(const std::string& path) {
+Mesh readMeshFile(const std::string& path, const GroupFilter& keep) {
   Mesh mesh;
   WholeMesh whole(mesh);
-  mesh.groups = parseMeshFile(path, whole);
+  mesh.groups = parseMeshFile(path, whole, keep);
   for (const auto& [i, j] : whole.cells.uniqueEdges()) {
     mesh.edges.push_back(i);
     mesh.edges.push_back(j);

@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <set>
 
 namespace hooke {
 
@@ -103,6 +104,23 @@ std::string zeroStiffnessRemedy(const Source& source) {
   return "; " + source.prefix + "Uniform Spring Stiffness gives them one";
 }
 
+/// The groups of a structure's mesh that Scene/Effects/Pinned Nodes/Mesh Groups names (with
+/// Structures, as '<structure>/<group>'): the only ones whose points are kept.
+io::GroupFilter pinnedGroups(const ParameterList& scene, const Source& source) {
+  std::set<std::string> names;
+  if (scene.isSublist("Effects") && scene.sublist("Effects").isSublist("Pinned Nodes")) {
+    const auto& pinned = scene.sublist("Effects").sublist("Pinned Nodes");
+    if (pinned.isParameter("Mesh Groups"))
+      for (const auto& name : pinned.get<Teuchos::Array<std::string>>("Mesh Groups")) {
+        if (source.name.empty())
+          names.insert(name);
+        else if (name.rfind(source.name + "/", 0) == 0)
+          names.insert(name.substr(source.name.size() + 1));
+      }
+  }
+  return [names](const std::string& group) { return names.count(group) > 0; };
+}
+
 /// One structure's nodes and springs, numbered from 0.
 Network readStructure(const ParameterList& scene, const Source& source,
                       const std::string& directory, const std::string& scenePath,
@@ -115,7 +133,7 @@ Network readStructure(const ParameterList& scene, const Source& source,
   if (!meshFile.empty()) {
     // The scene's validation checked the keys that go with a mesh.
     const double stiffness = keys.get<double>("Uniform Spring Stiffness");
-    const auto mesh = io::readMeshFile(meshFile);
+    const auto mesh = io::readMeshFile(meshFile, pinnedGroups(scene, source));
     part.positions = mesh.positions;
     part.linkNodes = mesh.edges;
     part.nodeGroups = mesh.groups;
@@ -451,7 +469,7 @@ NetworkBlock readStructureBlock(const ParameterList& scene, const Source& source
                                 std::vector<std::string>& warnings) {
   const auto& keys = *source.keys;
   if (const auto meshFile = file(keys, "Mesh File", directory); !meshFile.empty()) {
-    auto mesh = io::readMeshBlock(meshFile, comm);
+    auto mesh = io::readMeshBlock(meshFile, comm, pinnedGroups(scene, source));
     NetworkBlock block = std::move(mesh.network);
     block.stiffness.assign(block.restLength.size(), keys.get<double>("Uniform Spring Stiffness"));
     applyStructureKeys(scene, source, block);

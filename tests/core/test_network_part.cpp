@@ -512,7 +512,7 @@ TEST(NetworkPart, AMeshIsReadIntoBlocksAsItIsReadWhole) {
       SCOPED_TRACE(name + ", chunk " + std::to_string(chunk));
       io::MeshBlock mesh;
       try {
-        mesh = io::readMeshBlock(path, *comm, chunk);
+        mesh = io::readMeshBlock(path, *comm, io::allGroups, chunk);
       } catch (const InputError& e) {
         EXPECT_EQ(e.what(), wholeError);
         continue;
@@ -561,8 +561,8 @@ TEST(NetworkPart, AMeshIsReadIntoBlocksAsItIsReadWhole) {
 
 // A scene's meshes reach the ranks as blocks with the scene's keys applied as to the mesh read
 // whole: scaled and shifted, lumped masses where a structure has a Mesh Density, the groups
-// named by structure, beside a structure of IBAMR files; errors as the
-// whole's.
+// named by structure (only the pinned one's points kept), beside a structure of IBAMR files; errors
+// as the whole's.
 TEST(NetworkPart, ScenesOfMeshesReachTheRanksAsBlocks) {
   const auto comm = Teuchos::DefaultComm<int>::getComm();
   test::ScratchDir dir("network-part-mesh-scenes", *comm);
@@ -601,8 +601,11 @@ TEST(NetworkPart, ScenesOfMeshesReachTheRanksAsBlocks) {
           </ParameterList>
         </ParameterList>
         <Parameter name="Length Scale Factor" type="double" value="0.3"/>
-        <Parameter name="Position Shift" type="Array(double)" value="{1, -2, 0.5}"/>)xml" +
-                                                  sceneKeys + R"(
+        <Parameter name="Position Shift" type="Array(double)" value="{1, -2, 0.5}"/>
+        <ParameterList name="Effects"><ParameterList name="Pinned Nodes">
+          <Parameter name="Mesh Groups" type="Array(string)" value="{cloth/edge}"/>
+        </ParameterList></ParameterList>)xml" + sceneKeys +
+                                                  R"(
       </ParameterList>)"));
   };
   const std::string massFile = R"(<Parameter name="Mass File" type="string" value="mass.txt"/>)";
@@ -615,7 +618,9 @@ TEST(NetworkPart, ScenesOfMeshesReachTheRanksAsBlocks) {
     const Scene read = loadScene(path, SceneOptions(), *comm);
     ASSERT_TRUE(read.block);
     EXPECT_EQ(read.block->whole.numNodes, 6 + 3 + 125);
-    EXPECT_EQ(read.block->whole.nodeGroups.count("cloth/edge"), 1u);
+    // The group pinned keeps its points, the other is listed by name.
+    EXPECT_EQ(read.block->whole.nodeGroups.at("cloth/edge"), (std::vector<std::int64_t>{0, 3}));
+    EXPECT_TRUE(read.block->whole.nodeGroups.at("cloth/cloth").empty());
   }
   // A degenerate cell, lumped; a point of the grid in no cell, lumped.
   dir.write("cloth.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 4\n");

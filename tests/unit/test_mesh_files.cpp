@@ -134,6 +134,35 @@ TEST(MeshFiles, GmshFilesInBothFormatsReadAsTheVtkCube) {
                        "node 10 is given twice"));
 }
 
+// Only the groups a scene pins keep their points (a physical volume names every point); the
+// others are listed, empty, so that a wrong name is told what there is.
+TEST(MeshFiles, OnlyTheGroupsAskedForKeepTheirPoints) {
+  const auto tagTwo = [](const std::string& name) { return name == "2"; };
+  const auto gmsh = readMeshFile(meshFile("cube22.msh", cubeMsh22()), tagTwo);
+  EXPECT_EQ(gmsh.groups.at("2"), (std::vector<std::int64_t>{0, 1, 2, 3}));
+  EXPECT_TRUE(gmsh.groups.at("cube").empty());
+  EXPECT_EQ(gmsh.edges, readMeshFile(meshFile("cube22.msh", cubeMsh22())).edges);
+  const auto obj = readMeshFile(
+      meshFile("groups.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\ng a b\nf 1 2 3\ng b\nf 1 3 4\n"),
+      [](const std::string& name) { return name == "b"; });
+  EXPECT_TRUE(obj.groups.at("a").empty());
+  EXPECT_EQ(obj.groups.at("b"), (std::vector<std::int64_t>{0, 1, 2, 3}));
+  // A group named only after its elements cannot be told apart from an unnamed one as they
+  // come: asked for, it is refused rather than found empty.
+  std::string late = cubeMsh22();
+  const std::string names = "$PhysicalNames\n1\n3 1 \"cube\"\n$EndPhysicalNames\n";
+  late.erase(late.find(names), names.size());
+  late += names;
+  const auto path = meshFile("late.msh", late);
+  EXPECT_EQ(readMeshFile(path).groups.at("cube").size(), 8u);
+  try {
+    readMeshFile(path, [](const std::string& name) { return name == "cube"; });
+    ADD_FAILURE() << "a group named after its elements was taken";
+  } catch (const hooke::InputError& e) {
+    EXPECT_TRUE(mentions(e.what(), "the group 'cube' is named in $PhysicalNames after its"));
+  }
+}
+
 TEST(MeshFiles, VtkFiveOneOffsetsReadAsTheOlderLayout) {
   const auto vtk = readMeshFile(meshFile("cube.vtk", cubeVtk()));
   const auto mesh = readMeshFile(

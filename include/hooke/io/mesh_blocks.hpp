@@ -5,9 +5,11 @@
 // ranks then find the edges together: each goes to the holder of its lower point, where the
 // edges are made unique, numbered in order and dealt to the link blocks. A point's lumped mass
 // is summed in the order of the cells, as readMeshFile's is, so that the blocks are those of
-// the mesh read whole, bit for bit. What rank 0 still holds whole: the groups (every rank's, as
-// NetworkInfo's), and Gmsh's map of node tags where the tags do not follow each other.
+// the mesh read whole, bit for bit. What rank 0 still holds whole: the groups a scene pins
+// (every rank's, as NetworkInfo's), and Gmsh's map of node tags where the tags do not follow
+// each other.
 
+#include "hooke/io/mesh_files.hpp"
 #include "hooke/network/network_block.hpp"
 
 #include <Teuchos_Comm.hpp>
@@ -37,11 +39,11 @@ struct MeshBlock {
 /// Cell records rank 0 sends a rank at a time: about 2 MB.
 inline constexpr std::int64_t kMeshChunk = std::int64_t{1} << 18;
 
-/// Collective: this rank's block of readMeshFile(path), bit for bit. `chunk`: the numbers of
+/// Collective: this rank's block of readMeshFile(path, keep), bit for bit. `chunk`: the numbers of
 /// cell records (a shape, an index, a count and the points of each cell) sent a rank at a time.
 /// Rank 0's InputError (readMeshFile's) is raised on every rank.
 MeshBlock readMeshBlock(const std::string& path, const Teuchos::Comm<int>& comm,
-                        std::int64_t chunk = kMeshChunk);
+                        const GroupFilter& keep = allGroups, std::int64_t chunk = kMeshChunk);
 
 /// Cells whose lumped parts the ranks exchange at a time: 6 MB of a tetrahedral mesh's parts,
 /// which may all go to one rank (the holder of the points of neighbouring cells).

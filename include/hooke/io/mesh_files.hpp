@@ -18,6 +18,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <utility>
@@ -28,6 +29,11 @@ namespace hooke::io {
 /// The points of each named part of a mesh, sorted, each once: Gmsh's physical groups (by name,
 /// or by tag where unnamed) and OBJ's groups (g); for Pinned Nodes/Mesh Groups.
 using MeshGroups = std::map<std::string, std::vector<std::int64_t>>;
+
+/// Which groups' points to keep (by name): a Gmsh mesh's physical volume names every point, and
+/// only the groups a scene pins are needed. The others are listed with no points.
+using GroupFilter = std::function<bool(const std::string& name)>;
+inline bool allGroups(const std::string&) { return true; }
 
 struct Mesh {
   std::vector<double> positions;    ///< 3 per point
@@ -44,7 +50,7 @@ struct Mesh {
 /// Reads `path` (.vtk, .msh or .obj, by its extension). Throws InputError naming the file, the line
 /// and the value for anything malformed, an index out of range, a non-finite coordinate or a
 /// cell type it does not know.
-Mesh readMeshFile(const std::string& path);
+Mesh readMeshFile(const std::string& path, const GroupFilter& keep = allGroups);
 
 /// Each point's share of its cells' measure (length, area or volume of the cells of the
 /// highest dimension), at `positions` (the mesh's after scaling): each simplex (a polyline's
@@ -77,9 +83,10 @@ class MeshSink {
 };
 
 /// Reads `path` (as readMeshFile) into `sink` and returns its groups. Holds none of the points
-/// or cells itself, only what the groups need (and a map of Gmsh's node tags to points where
-/// the tags do not follow each other). Throws InputError as readMeshFile does.
-MeshGroups parseMeshFile(const std::string& path, MeshSink& sink);
+/// or cells itself, only what the groups `keep` needs (and a map of Gmsh's node tags to points
+/// where the tags do not follow each other). Throws InputError as readMeshFile does.
+MeshGroups parseMeshFile(const std::string& path, MeshSink& sink,
+                         const GroupFilter& keep = allGroups);
 
 /// A mesh's cells as they arrive: the edges of all of them, each once (the list made unique
 /// whenever it has doubled, so that it holds about the mesh's edges, not its cells' edges), and
