@@ -113,8 +113,9 @@ def memory_table(runs, baseline):
             f"{(per + R + baseline) / 2**30:.1f} GiB a rank, a halo of {halo:.2g} nodes "
             f"({halo * 24 / 2**20:.1f} MiB a CG iteration a rank, one Import per SpMV), "
             f"whether it is generated or read from IBAMR's files (one structure or several, with "
-            f"cross springs and massive points) or from a mesh. The effects' files (targets, anchors, point "
-            f"loads, beams) reach the owners of their nodes the same way (issue 19).")
+            f"cross springs and massive points) or from a mesh. The effects' files (targets, "
+            f"anchors, point loads, beams) reach the owners of their nodes the same way (issue "
+            f"19).")
     return "\n".join(lines)
 
 
