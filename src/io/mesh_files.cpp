@@ -409,7 +409,10 @@ void readVtk(const std::string& path, MeshSink& sink) {
 class NodeTags {
  public:
   /// Whether `n` tags from `first` on would follow those so far.
-  bool follows(std::int64_t first) const { return !mapped_ && (count_ == 0 || first == end()); }
+  bool follows(std::int64_t first) const {
+    // Tags are >= 0, so first - count_ cannot overflow where first_ + count_ might.
+    return !mapped_ && (count_ == 0 || first - count_ == first_);
+  }
   /// Tags first, ..., first + n - 1, which follow those so far.
   void addRun(std::int64_t first, std::int64_t n) {
     if (count_ == 0) first_ = first;
@@ -426,7 +429,7 @@ class NodeTags {
     ++count_;
   }
   std::int64_t point(std::int64_t tag, const Words& words) const {
-    if (!mapped_ && tag >= first_ && tag < end()) return tag - first_;
+    if (!mapped_ && tag >= first_ && tag - first_ < count_) return tag - first_;
     const auto found = map_.find(tag);
     if (found == map_.end())
       throw words.error("node " + std::to_string(tag) + " is not among the mesh's $Nodes",
@@ -436,7 +439,6 @@ class NodeTags {
   std::int64_t count() const { return count_; }
 
  private:
-  std::int64_t end() const { return first_ + count_; }
   std::int64_t first_ = 0, count_ = 0;
   bool mapped_ = false;
   std::unordered_map<std::int64_t, std::int64_t> map_;
@@ -586,7 +588,7 @@ MeshGroups readGmsh(const std::string& path, MeshSink& sink, const GroupFilter& 
         for (std::int64_t k = 0; k < n; ++k) {
           const auto tag = words.integer("a node tag");
           if (k == 0) first = tag;
-          run = run && tag == first + k;
+          run = run && tag - k == first;
         }
         if (run && tags.follows(first)) {
           tags.addRun(first, n);

@@ -132,6 +132,13 @@ TEST(MeshFiles, GmshFilesInBothFormatsReadAsTheVtkCube) {
                        "formats 2.2 and 4.1"));
   EXPECT_TRUE(mentions(errorOf(meshFile("twice.msh", with(cubeMsh41(), "60\n70", "60\n10"))),
                        "node 10 is given twice"));
+  // Tags up to the largest a 64-bit integer holds, following each other.
+  const auto top = readMeshFile(meshFile(
+      "top.msh",
+      "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n3\n9223372036854775805 0 0 0\n"
+      "9223372036854775806 1 0 0\n9223372036854775807 0 1 0\n$EndNodes\n$Elements\n1\n"
+      "1 2 0 9223372036854775807 9223372036854775805 9223372036854775806\n$EndElements\n"));
+  EXPECT_EQ(top.edges, (std::vector<std::int64_t>{0, 1, 0, 2, 1, 2}));
 }
 
 // Only the groups a scene pins keep their points (a physical volume names every point); the
