@@ -43,7 +43,9 @@ ASCII, formats 2.2 and 4.1, first-order elements) or a Wavefront OBJ file (`.obj
 tetrahedra, hexahedra, wedges, pyramids) one spring of the edge's length, stiffness `Uniform
 Spring Stiffness`; with `Mesh Density` the nodes' masses are lumped from the lines', polygons' or
 tetrahedra's length, area or volume. `Pinned Nodes/Box` picks a mesh's boundary by position,
-`Pinned Nodes/Mesh Groups` by name (Gmsh's physical groups, OBJ's `g` groups).
+`Pinned Nodes/Mesh Groups` by name (Gmsh's physical groups, named in `$PhysicalNames` before
+the elements as Gmsh writes them, and OBJ's `g` groups). A file gives its points once (one
+`POINTS`, one `$Nodes`).
 A chain of three nodes, two springs of stiffness 100 and rest length 1:
 
 ```
