@@ -273,17 +273,8 @@ NetworkBlock randomBlock(const Teuchos::ParameterList& generator, const Teuchos:
   for (double& x : block.positions) x = side * random();
 
   // The pairs, numbered in order, to the blocks of the links.
-  auto pairs = nearestNeighbourPairs(block.positions, n, k, side, comm).pairs;
-  const auto found = static_cast<long long>(pairs.size());
-  long long upTo = 0, numLinks = 0;
-  Teuchos::scan(comm, Teuchos::REDUCE_SUM, found, Teuchos::outArg(upTo));
-  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, found, Teuchos::outArg(numLinks));
-  std::vector<long long> counts(ranks, 0);
-  for (long long link = upTo - found; link < upTo; ++link)
-    ++counts[blockHolder(link, numLinks, ranks)];
-  pairs = allToAll(comm, std::move(pairs), counts);
-  block.whole.numLinks = numLinks;
-  block.firstLink = blockStart(numLinks, ranks, rank);
+  auto pairs =
+      dealToLinkBlocks(nearestNeighbourPairs(block.positions, n, k, side, comm).pairs, block, comm);
   block.linkNodes.reserve(2 * pairs.size());
   block.restLength.reserve(pairs.size());
   const double factor = generator.get<double>("Rest Length Factor");
@@ -302,7 +293,7 @@ NetworkBlock randomBlock(const Teuchos::ParameterList& generator, const Teuchos:
     const double logMin = std::log(stiffness);
     const double logRange = std::log(maxStiffness) - logMin;
     for (double& s : block.stiffness) s = std::exp(logMin + draw() * logRange);
-    draws += static_cast<std::uint64_t>(numLinks);
+    draws += static_cast<std::uint64_t>(block.whole.numLinks);
   }
   block.velocities.assign(3 * numNodes, 0.0);
   block.masses.assign(numNodes, 1.0);

@@ -207,16 +207,7 @@ MeshBlock readMeshBlock(const std::string& path, const Teuchos::Comm<int>& comm,
       for (int c = 0; c < 3; ++c) sum += (a[c] - b[c]) * (a[c] - b[c]);
       links[e] = {static_cast<double>(i), static_cast<double>(j), std::sqrt(sum)};
     }
-    const auto found = static_cast<long long>(links.size());
-    long long upTo = 0, numLinks = 0;
-    Teuchos::scan(comm, Teuchos::REDUCE_SUM, found, Teuchos::outArg(upTo));
-    Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, found, Teuchos::outArg(numLinks));
-    std::vector<long long> counts(ranks, 0);
-    for (long long link = upTo - found; link < upTo; ++link)
-      ++counts[blockHolder(link, numLinks, ranks)];
-    links = allToAll(comm, std::move(links), counts);
-    block.whole.numLinks = numLinks;
-    block.firstLink = blockStart(numLinks, ranks, rank);
+    links = dealToLinkBlocks(std::move(links), block, comm);
     block.linkNodes.reserve(2 * links.size());
     block.restLength.reserve(links.size());
     for (const auto& [i, j, length] : links) {

@@ -181,6 +181,22 @@ NetworkInfo shapeOf(const Network& global) {
   return shape;
 }
 
+std::vector<std::array<double, 3>> dealToLinkBlocks(std::vector<std::array<double, 3>> links,
+                                                    NetworkBlock& block,
+                                                    const Teuchos::Comm<int>& comm) {
+  const int ranks = comm.getSize();
+  const auto found = static_cast<long long>(links.size());
+  long long upTo = 0, numLinks = 0;
+  Teuchos::scan(comm, Teuchos::REDUCE_SUM, found, Teuchos::outArg(upTo));
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, found, Teuchos::outArg(numLinks));
+  std::vector<long long> counts(ranks, 0);
+  for (long long link = upTo - found; link < upTo; ++link)
+    ++counts[blockHolder(link, numLinks, ranks)];
+  block.whole.numLinks = numLinks;
+  block.firstLink = blockStart(numLinks, ranks, comm.getRank());
+  return allToAll(comm, std::move(links), counts);
+}
+
 void broadcastInfo(NetworkInfo& info, const Teuchos::Comm<int>& comm) {
   Writer out;
   if (comm.getRank() == 0) infoFields(out, info);

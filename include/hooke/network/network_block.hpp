@@ -10,6 +10,7 @@
 
 #include <Teuchos_Comm.hpp>
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -51,6 +52,14 @@ int blockHolder(std::int64_t item, std::int64_t count, int ranks);
 /// The sizes, dimension, massive points, structures and groups of `global`: what a block
 /// carries of the whole.
 NetworkInfo shapeOf(const Network& global);
+
+/// Collective: the links each rank found, numbered in the order of the ranks (each rank's in
+/// its order), dealt to the blocks of the links: sets block.whole.numLinks and block.firstLink
+/// and returns this rank's block of them. A link is its two nodes and a value, as doubles (node
+/// indices are exact in a double up to 2^53), so that it travels in one piece.
+std::vector<std::array<double, 3>> dealToLinkBlocks(std::vector<std::array<double, 3>> links,
+                                                    NetworkBlock& block,
+                                                    const Teuchos::Comm<int>& comm);
 
 /// Collective: rank 0's `info` to every rank.
 void broadcastInfo(NetworkInfo& info, const Teuchos::Comm<int>& comm);
