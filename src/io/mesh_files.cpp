@@ -16,18 +16,19 @@ namespace hooke::io {
 
 namespace {
 
-/// Where a reader of words stands: the line it is in (where the line begins, and how many lines
-/// come before it) and how many of that line's words it has read. A second reader opened there
-/// reads on from the same word, so that a section read once to check it can be read again
-/// alongside another (VTK gives a cell's points and its type in sections of their own).
+/// Where a reader of words stands: the byte after the last word it read, and the newlines
+/// before it. A second reader opened there reads on from the same word, so that a section read
+/// once to check it can be read again alongside another (VTK gives a cell's points and its type
+/// in sections of their own).
 struct Mark {
   std::streamoff offset = 0;
-  std::size_t linesBefore = 0, wordsRead = 0;
+  std::size_t newlines = 0;
 };
 
 /// The whitespace-separated words of a text file with the line each is on: VTK's legacy format
-/// lets a record run over several lines. Read a line at a time, so that the text is never held
-/// whole.
+/// lets a record run over several lines. Read a character at a time from the stream's buffer,
+/// so that neither the text nor a line of it is held (a file may be one line), and a second
+/// reader starts where a Mark says at no cost.
 class Words {
  public:
   explicit Words(const std::string& path) : path_(path), in_(openTextFile(path)) {
@@ -41,46 +42,45 @@ class Words {
       if (in_.get() != '\n') ++bytes_;
     }
     in_.seekg(start);
-    offset_ = start;
   }
   /// A second reader of `path`, from where `mark` (another reader's) stood.
   Words(const std::string& path, const Mark& mark) : Words(path) {
     in_.seekg(mark.offset);
-    offset_ = mark.offset;
-    line_ = mark.linesBefore;
-    for (std::size_t k = 0; k < mark.wordsRead; ++k) next();
+    newlines_ = mark.newlines;
+    midLine_ = true;
   }
-  /// The next line's text, whole (for VTK's header lines); false at the end.
+  /// The next line's text, whole (for VTK's header lines; the rest of a line whose words have
+  /// been read is passed over); false at the end.
   bool nextLine(std::string& text) {
-    if (!readLine(text)) return false;
-    words_.clear();
-    at_ = 0;
+    if (midLine_) {
+      std::string rest;
+      if (!std::getline(in_, rest)) return false;
+      ++newlines_;
+    }
+    midLine_ = false;
+    if (!std::getline(in_, text)) return false;
+    ++newlines_;
     return true;
   }
   /// The next word, or "" at the end of the file.
   std::string next() {
-    while (at_ == words_.size()) {
-      lineStart_ = offset_;
-      if (!readLine(text_)) return "";
-      // The words as `>>` finds them: runs of characters other than the C locale's spaces.
-      words_.clear();
-      at_ = 0;
-      for (std::size_t k = 0; k < text_.size();) {
-        k = text_.find_first_not_of(kSpaces, k);
-        if (k == std::string::npos) break;
-        const std::size_t end = std::min(text_.find_first_of(kSpaces, k), text_.size());
-        words_.emplace_back(k, end - k);
-        k = end;
+    auto* buffer = in_.rdbuf();
+    using Traits = std::char_traits<char>;
+    int c = buffer->sgetc();
+    for (; c != Traits::eof() && isSpace(c); c = buffer->snextc())
+      if (c == '\n') {
+        ++newlines_;
+        midLine_ = false;
       }
-      wordLine_ = static_cast<long>(line_);
-    }
-    const auto [first, length] = words_[at_++];
-    return text_.substr(first, length);
+    std::string word;
+    for (; c != Traits::eof() && !isSpace(c); c = buffer->snextc())
+      word.push_back(Traits::to_char_type(c));
+    if (word.empty()) return word;
+    wordLine_ = static_cast<long>(newlines_ + 1);
+    midLine_ = true;
+    return word;
   }
-  Mark mark() const {
-    if (at_ == words_.size()) return {offset_, line_, 0};
-    return {lineStart_, static_cast<std::size_t>(wordLine_ - 1), at_};
-  }
+  Mark mark() { return {in_.tellg(), newlines_}; }
   double real() {
     const std::string word = next();
     char* end = nullptr;
@@ -111,28 +111,21 @@ class Words {
                   std::to_string(bytes_) + " bytes can hold");
   }
   InputError error(const std::string& message, const std::string& text = std::string()) const {
-    return InputError::at(path_, wordLine_ ? wordLine_ : static_cast<long>(line_), message, text);
+    return InputError::at(path_, wordLine_ ? wordLine_ : static_cast<long>(newlines_), message,
+                          text);
   }
   const std::string& path() const { return path_; }
 
  private:
-  static constexpr const char* kSpaces = " \t\n\v\f\r";
-
-  /// The next line, counted and its bytes (with its newline) added to where the next begins.
-  bool readLine(std::string& text) {
-    if (!std::getline(in_, text)) return false;
-    ++line_;
-    offset_ += static_cast<std::streamoff>(text.size() + 1);
-    return true;
+  /// The C locale's spaces, which `>>` skips.
+  static bool isSpace(int c) {
+    return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r';
   }
 
   std::string path_;
   std::ifstream in_;
-  std::string text_;  ///< the line being read
-  std::size_t line_ = 0, bytes_ = 0;
-  std::streamoff offset_ = 0, lineStart_ = 0;  ///< where the next line, and the last, begin
-  std::vector<std::pair<std::size_t, std::size_t>> words_;  ///< the line's: first, length
-  std::size_t at_ = 0;                                      ///< the next of words_
+  std::size_t newlines_ = 0, bytes_ = 0;
+  bool midLine_ = false;  ///< a word of the current line has been read
   long wordLine_ = 0;
 };
 
@@ -540,7 +533,13 @@ MeshGroups readGmsh(const std::string& path, MeshSink& sink, const GroupFilter& 
         const auto tag = words.integer("a physical tag");
         std::string name = words.next();
         // A quoted name may hold spaces.
-        while (name.size() < 2 || name.back() != '"') name += " " + words.next();
+        if (name.empty() || name.front() != '"')
+          throw words.error("a physical name is quoted (\"name\")", name);
+        while (name.size() < 2 || name.back() != '"') {
+          const std::string more = words.next();
+          if (more.empty()) throw words.error("a physical name's closing quote is missing", name);
+          name += " " + more;
+        }
         names[tag] = name.substr(1, name.size() - 2);
       }
     } else if (section == "$Entities") {

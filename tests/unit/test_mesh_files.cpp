@@ -132,6 +132,9 @@ TEST(MeshFiles, GmshFilesInBothFormatsReadAsTheVtkCube) {
                        "formats 2.2 and 4.1"));
   EXPECT_TRUE(mentions(errorOf(meshFile("twice.msh", with(cubeMsh41(), "60\n70", "60\n10"))),
                        "node 10 is given twice"));
+  EXPECT_TRUE(
+      mentions(errorOf(meshFile("quote.msh", with(cubeMsh22(), "3 1 \"cube\"", "3 1 \"cube"))),
+               "a physical name's closing quote is missing"));
   // Tags up to the largest a 64-bit integer holds, following each other.
   const auto top = readMeshFile(meshFile(
       "top.msh",
