@@ -114,7 +114,6 @@ class Words {
     return InputError::at(path_, wordLine_ ? wordLine_ : static_cast<long>(newlines_), message,
                           text);
   }
-  const std::string& path() const { return path_; }
 
  private:
   /// The C locale's spaces, which `>>` skips.
