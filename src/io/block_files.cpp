@@ -60,25 +60,6 @@ std::vector<double> scatterRecords(Reader* reader, std::int64_t count, int width
   return scatterRecords(reader, ids, count, width, comm);
 }
 
-/// `values`, `width` a record, regrouped by destination: dest(r) of record r, one rank after
-/// another, with the counts for allToAll.
-template <class T, class Dest>
-std::vector<T> bucket(const std::vector<T>& values, int width, int ranks, Dest&& dest,
-                      std::vector<long long>& counts) {
-  const std::size_t records = values.size() / width;
-  counts.assign(ranks, 0);
-  std::vector<int> to(records);
-  for (std::size_t r = 0; r < records; ++r) counts[to[r] = dest(r)] += width;
-  std::vector<long long> at(ranks, 0);
-  std::partial_sum(counts.begin(), counts.end() - 1, at.begin() + 1);
-  std::vector<T> out(values.size());
-  for (std::size_t r = 0; r < records; ++r) {
-    std::copy_n(&values[r * width], width, &out[at[to[r]]]);
-    at[to[r]] += width;
-  }
-  return out;
-}
-
 /// (i, j, record, line) a spring, as the holders of their lower nodes get them.
 constexpr int kAsk = 4;
 

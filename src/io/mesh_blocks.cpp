@@ -202,10 +202,7 @@ MeshBlock readMeshBlock(const std::string& path, const Teuchos::Comm<int>& comm,
     std::vector<std::array<double, 3>> links(edges.size());
     for (std::size_t e = 0; e < edges.size(); ++e) {
       const auto [i, j] = edges[e];
-      const double *a = x(i), *b = x(j);
-      double sum = 0;
-      for (int c = 0; c < 3; ++c) sum += (a[c] - b[c]) * (a[c] - b[c]);
-      links[e] = {static_cast<double>(i), static_cast<double>(j), std::sqrt(sum)};
+      links[e] = {static_cast<double>(i), static_cast<double>(j), distance(x(i), x(j))};
     }
     links = dealToLinkBlocks(std::move(links), block, comm);
     block.linkNodes.reserve(2 * links.size());
@@ -246,8 +243,8 @@ std::vector<double> lumpedMeasure(const CellBlock& cells, const NetworkBlock& bl
   // with their cells' indices, come in the order of the cells round after round and need be
   // held only for a round's cells.
   std::vector<double> share(block.positions.size() / 3, 0.0);
-  std::vector<std::array<double, 3>> parts, sorted;
-  std::vector<long long> counts(ranks), at(ranks);
+  std::vector<std::array<double, 3>> parts;
+  std::vector<long long> counts;
   constexpr auto kNone = std::numeric_limits<long long>::max();
   std::size_t c = 0;
   for (long long from = 0; from < all; from += round) {
@@ -270,16 +267,10 @@ std::vector<double> lumpedMeasure(const CellBlock& cells, const NetworkBlock& bl
     Teuchos::reduceAll(comm, Teuchos::REDUCE_MIN, empty, Teuchos::outArg(first));
     if (first != kNone) throw zeroMeasure(path, first, cells.dimension);
     // To the holders of the points, in order within each holder's part.
-    const auto holder = [&](const std::array<double, 3>& part) {
-      return blockHolder(static_cast<std::int64_t>(part[0]), n, ranks);
+    const auto holder = [&](std::size_t r) {
+      return blockHolder(static_cast<std::int64_t>(parts[r][0]), n, ranks);
     };
-    std::fill(counts.begin(), counts.end(), 0);
-    for (const auto& part : parts) ++counts[holder(part)];
-    at[0] = 0;
-    for (int r = 1; r < ranks; ++r) at[r] = at[r - 1] + counts[r - 1];
-    sorted.resize(parts.size());
-    for (const auto& part : parts) sorted[at[holder(part)]++] = part;
-    sorted = allToAll(comm, std::move(sorted), counts);
+    auto sorted = allToAll(comm, bucket(parts, 1, ranks, holder, counts), counts);
     // A cell lies on one rank, which sent its parts in order: sorted stably by point and cell,
     // each point's parts are added as readMeshFile's loop adds them.
     std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) {

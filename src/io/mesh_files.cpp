@@ -876,10 +876,7 @@ Mesh readMeshFile(const std::string& path, const GroupFilter& keep) {
   for (const auto& [i, j] : whole.cells.uniqueEdges()) {
     mesh.edges.push_back(i);
     mesh.edges.push_back(j);
-    const double *a = &mesh.positions[3 * i], *b = &mesh.positions[3 * j];
-    double sum = 0;
-    for (int c = 0; c < 3; ++c) sum += (a[c] - b[c]) * (a[c] - b[c]);
-    mesh.edgeLengths.push_back(std::sqrt(sum));
+    mesh.edgeLengths.push_back(distance(&mesh.positions[3 * i], &mesh.positions[3 * j]));
   }
   for (int d = 3; d >= 1; --d)
     if (whole.cells.has(d)) {

@@ -7,7 +7,9 @@
 
 #include <Teuchos_Comm.hpp>
 
+#include <algorithm>
 #include <exception>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -88,6 +90,25 @@ template <class T>
 std::vector<T> allToAll(const Teuchos::Comm<int>& comm, std::vector<T> values,
                         const std::vector<long long>& counts,
                         std::vector<long long>* received = nullptr);
+
+/// `values`, `width` a record, regrouped by destination for allToAll: dest(r) of record r, one
+/// rank after another, each rank's in their order; `counts` set to the values for each.
+template <class T, class Dest>
+std::vector<T> bucket(const std::vector<T>& values, int width, int ranks, Dest&& dest,
+                      std::vector<long long>& counts) {
+  const std::size_t records = values.size() / width;
+  counts.assign(ranks, 0);
+  std::vector<int> to(records);
+  for (std::size_t r = 0; r < records; ++r) counts[to[r] = dest(r)] += width;
+  std::vector<long long> at(ranks, 0);
+  std::partial_sum(counts.begin(), counts.end() - 1, at.begin() + 1);
+  std::vector<T> out(values.size());
+  for (std::size_t r = 0; r < records; ++r) {
+    std::copy_n(&values[r * width], width, &out[at[to[r]]]);
+    at[to[r]] += width;
+  }
+  return out;
+}
 
 /// Collective: how many ranks of `comm` share this rank's machine (and its memory).
 int ranksOnThisMachine(const Teuchos::Comm<int>& comm);

@@ -120,6 +120,13 @@ void checkLumpable(int cellDimension, const std::string& path);
 InputError zeroMeasure(const std::string& path, std::int64_t cell, int dimension);
 InputError inNoCell(const std::string& path, std::int64_t point);
 
+/// |a − b| of two points' x y z: an edge's length, which both readers compute alike.
+inline double distance(const double* a, const double* b) {
+  double sum = 0;
+  for (int c = 0; c < 3; ++c) sum += (a[c] - b[c]) * (a[c] - b[c]);
+  return std::sqrt(sum);
+}
+
 /// The simplices of one cell of `dimension` (1 a polyline, 2 a polygon, 3 a tetrahedron) with
 /// points p[0], ..., p[count - 1], at coordinates x(i) (x y z of point i): `lump(measure, points,
 /// n)` for each simplex, in order, with its measure and its n points. Returns the cell's measure.
@@ -144,10 +151,7 @@ double lumpCell(int dimension, const std::int64_t* p, std::size_t count, const P
   };
   if (dimension == 1) {
     for (std::size_t k = 0; k + 1 < count; ++k) {
-      const double *a = x(p[k]), *b = x(p[k + 1]);
-      double sum = 0;
-      for (int c = 0; c < 3; ++c) sum += (a[c] - b[c]) * (a[c] - b[c]);
-      simplex(std::sqrt(sum), {p[k], p[k + 1]}, 2);
+      simplex(distance(x(p[k]), x(p[k + 1])), {p[k], p[k + 1]}, 2);
     }
   } else if (dimension == 2) {
     for (std::size_t k = 1; k + 1 < count; ++k) {
