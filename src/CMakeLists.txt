@@ -24,6 +24,7 @@ add_library(hooke
   scene/scene.cpp
   scene/structures.cpp
   assembly/jacobian_graph.cpp
+  assembly/block_jacobian.cpp
   effects/registry.cpp
   effects/springs.cpp
   effects/gravity.cpp
@@ -37,6 +38,7 @@ add_library(hooke
   problem/discretize.cpp
   solvers/linear_solver.cpp
   solvers/block_gauss_seidel.cpp
+  solvers/newton_matrix.cpp
   solvers/newton_solver.cpp
   solvers/convergence_tests.cpp
   solvers/newton_strategies.cpp

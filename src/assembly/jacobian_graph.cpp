@@ -69,88 +69,128 @@ ColumnNodes columnNodesOf(const DistributedNetwork& network) {
 }  // namespace
 
 LocalOrdinal JacobianGraph::blockOffset(LocalOrdinal k, LocalOrdinal n) const {
-  const auto first = columnNodes.begin() + columnStart[k];
-  const auto last = columnNodes.begin() + columnStart[k + 1];
+  const auto first = columnNode.data() + firstBlock(k);
+  const auto last = columnNode.data() + firstBlock(k + 1);
   const auto it = std::lower_bound(first, last, n);
   if (it == last || *it != n)
     throw std::logic_error("hooke: the Jacobian graph has no block for this node pair");
-  return kDim * static_cast<LocalOrdinal>(it - first);
+  return static_cast<LocalOrdinal>(it - first);
+}
+
+Teuchos::RCP<const CrsGraph> JacobianGraph::pointGraph() const {
+  if (!pointGraph_.is_null()) return pointGraph_;
+  // Rows: three per owned node, each with three entries per column node.
+  using LocalGraph = CrsGraph::local_graph_device_type;
+  const size_t numOwned = firstBlock.extent(0) - 1;
+  const size_t numRows = kDim * numOwned;
+  LocalGraph::row_map_type::non_const_type rowPtr("hooke::rowPtr", numRows + 1);
+  auto rowPtrHost = Kokkos::create_mirror_view(rowPtr);
+  rowPtrHost(0) = 0;
+  for (size_t k = 0; k < numOwned; ++k)
+    for (int a = 0; a < kDim; ++a)
+      rowPtrHost(kDim * k + a + 1) =
+          rowPtrHost(kDim * k + a) + kDim * (firstBlock(k + 1) - firstBlock(k));
+  LocalGraph::entries_type::non_const_type columns("hooke::columns", rowPtrHost(numRows));
+  auto columnsHost = Kokkos::create_mirror_view(columns);
+  for (size_t k = 0; k < numOwned; ++k)
+    for (int a = 0; a < kDim; ++a) {
+      size_t e = rowPtrHost(kDim * k + a);
+      for (size_t c = firstBlock(k); c < firstBlock(k + 1); ++c)
+        for (int b = 0; b < kDim; ++b) columnsHost(e++) = kDim * columnNode(c) + b;
+    }
+  Kokkos::deep_copy(rowPtr, rowPtrHost);
+  Kokkos::deep_copy(columns, columnsHost);
+  // This constructor views our arrays as they are and returns a fill-complete graph, so the
+  // layout's offsets index the matrix's values directly.
+  pointGraph_ =
+      Teuchos::rcp(new CrsGraph(LocalGraph(columns, rowPtr), rowMap, columnMap, rowMap, rowMap));
+  const auto stored = pointGraph_->getLocalGraphHost();
+  if (stored.entries.extent(0) != columnsHost.extent(0) ||
+      stored.row_map(numRows) != rowPtrHost(numRows))
+    throw std::logic_error("hooke: Tpetra repacked the Jacobian graph; block offsets are invalid");
+  return pointGraph_;
 }
 
 JacobianGraph buildJacobianGraph(const DistributedNetwork& network) {
   const LocalOrdinal numOwned = network.numOwnedNodes();
   JacobianGraph result;
+  result.rowMap = network.dofMap();
+  result.columnMap = network.overlapDofMap();
+  result.importer = network.overlapImport();
   {
     ColumnNodes columns = columnNodesOf(network);
-    result.columnStart = std::move(columns.start);
-    result.columnNodes = std::move(columns.nodes);
     result.linkBlocksOnly = columns.linkBlocksOnly;
+    result.layout.firstBlock = Kokkos::View<size_t*, DeviceType>("hooke::firstBlock", numOwned + 1);
+    result.layout.columnNode = OrdinalView("hooke::columnNode", columns.nodes.size());
+    result.firstBlock = Kokkos::create_mirror_view(result.layout.firstBlock);
+    result.columnNode = Kokkos::create_mirror_view(result.layout.columnNode);
+    for (LocalOrdinal k = 0; k <= numOwned; ++k) result.firstBlock(k) = columns.start[k];
+    for (size_t c = 0; c < columns.nodes.size(); ++c) result.columnNode(c) = columns.nodes[c];
   }
-  const auto& columnStart = result.columnStart;
-  const auto& columnNodes = result.columnNodes;
+  Kokkos::deep_copy(result.layout.firstBlock, result.firstBlock);
+  Kokkos::deep_copy(result.layout.columnNode, result.columnNode);
+  const auto& firstBlock = result.firstBlock;
   const auto count = [&](LocalOrdinal k) {
-    return static_cast<LocalOrdinal>(columnStart[k + 1] - columnStart[k]);
+    return static_cast<LocalOrdinal>(firstBlock(k + 1) - firstBlock(k));
   };
 
-  // Rows: three per owned node, each with three entries per column node.
-  using LocalGraph = CrsGraph::local_graph_device_type;
-  const size_t numRows = kDim * static_cast<size_t>(numOwned);
-  LocalGraph::row_map_type::non_const_type rowPtr("hooke::rowPtr", numRows + 1);
-  auto rowPtrHost = Kokkos::create_mirror_view(rowPtr);
-  rowPtrHost(0) = 0;
-  for (LocalOrdinal k = 0; k < numOwned; ++k)
-    for (int a = 0; a < kDim; ++a)
-      rowPtrHost(kDim * k + a + 1) = rowPtrHost(kDim * k + a) + kDim * count(k);
-  LocalGraph::entries_type::non_const_type columns("hooke::columns", rowPtrHost(numRows));
-  auto columnsHost = Kokkos::create_mirror_view(columns);
-
-  // The layout's mirrors: where each node's rows start, their length, the diagonal block and
-  // the block of each link end.
-  BlockLayout layout;
-  layout.rowStart = Kokkos::View<size_t*, DeviceType>("hooke::rowStart", numOwned);
-  layout.rowLength = OrdinalView("hooke::rowLength", numOwned);
-  layout.diagonal = OrdinalView("hooke::diagonal", numOwned);
+  // What the two layouts share: each node's blocks, its diagonal's place and the block of each
+  // link end. Then where the blocks are: point rows, three rows of 3 count(k) entries a node;
+  // lower blocks, those left of the diagonal, the diagonal and the ghost columns', 9 values each.
+  BlockLayout& point = result.layout;
+  point.blocks = OrdinalView("hooke::blocks", numOwned);
+  point.diagonal = OrdinalView("hooke::diagonal", numOwned);
   const auto incidenceStart =
       Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), network.incidence().start);
   const auto incidenceOther =
       Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), network.incidence().other);
-  layout.endBlock = OrdinalView("hooke::endBlock", incidenceOther.extent(0));
-  auto rowStart = Kokkos::create_mirror_view(layout.rowStart);
-  auto rowLength = Kokkos::create_mirror_view(layout.rowLength);
-  auto diagonal = Kokkos::create_mirror_view(layout.diagonal);
-  auto endBlock = Kokkos::create_mirror_view(layout.endBlock);
+  point.endBlock = OrdinalView("hooke::endBlock", incidenceOther.extent(0));
+  auto blocks = Kokkos::create_mirror_view(point.blocks);
+  auto diagonal = Kokkos::create_mirror_view(point.diagonal);
+  auto endBlock = Kokkos::create_mirror_view(point.endBlock);
+  BlockLayout lower = point;
+  point.base = Kokkos::View<size_t*, DeviceType>("hooke::pointBase", numOwned);
+  point.rowStride = OrdinalView("hooke::pointRowStride", numOwned);
+  point.kept = OrdinalView("hooke::pointKept", numOwned);
+  lower.base = Kokkos::View<size_t*, DeviceType>("hooke::lowerBase", numOwned);
+  lower.rowStride = OrdinalView("hooke::lowerRowStride", numOwned);
+  lower.kept = OrdinalView("hooke::lowerKept", numOwned);
+  lower.blockStep = kDim * kDim;
+  auto pointBase = Kokkos::create_mirror_view(point.base);
+  auto pointStride = Kokkos::create_mirror_view(point.rowStride);
+  auto pointKept = Kokkos::create_mirror_view(point.kept);
+  auto lowerBase = Kokkos::create_mirror_view(lower.base);
+  auto lowerStride = Kokkos::create_mirror_view(lower.rowStride);
+  auto lowerKept = Kokkos::create_mirror_view(lower.kept);
 
+  size_t stored = 0;
   for (LocalOrdinal k = 0; k < numOwned; ++k) {
-    rowStart(k) = rowPtrHost(kDim * k);
-    rowLength(k) = kDim * count(k);
+    blocks(k) = count(k);
     diagonal(k) = result.blockOffset(k, k);
-    for (int a = 0; a < kDim; ++a) {
-      size_t e = rowPtrHost(kDim * k + a);
-      for (LocalOrdinal c = 0; c < count(k); ++c)
-        for (int b = 0; b < kDim; ++b)
-          columnsHost(e++) = kDim * columnNodes[columnStart[k] + c] + b;
-    }
+    pointBase(k) = kDim * kDim * firstBlock(k);
+    pointStride(k) = kDim * count(k);
+    pointKept(k) = diagonal(k) + 1;
+    LocalOrdinal ghost = diagonal(k) + 1;
+    while (ghost < count(k) && result.columnNode(firstBlock(k) + ghost) < numOwned) ++ghost;
+    lowerBase(k) = kDim * kDim * stored;
+    lowerStride(k) = kDim;
+    lowerKept(k) = ghost;
+    stored += static_cast<size_t>(diagonal(k) + 1 + count(k) - ghost);
   }
+  result.lowerBlocks = stored;
   for (LocalOrdinal k = 0; k < numOwned; ++k)
     for (LocalOrdinal i = incidenceStart(k); i < incidenceStart(k + 1); ++i)
       endBlock(i) = result.blockOffset(k, incidenceOther(i));
-  Kokkos::deep_copy(rowPtr, rowPtrHost);
-  Kokkos::deep_copy(columns, columnsHost);
-  Kokkos::deep_copy(layout.rowStart, rowStart);
-  Kokkos::deep_copy(layout.rowLength, rowLength);
-  Kokkos::deep_copy(layout.diagonal, diagonal);
-  Kokkos::deep_copy(layout.endBlock, endBlock);
-
-  // This constructor views our arrays as they are and returns a fill-complete graph, so the
-  // offsets above index the matrix's values directly.
-  result.graph =
-      Teuchos::rcp(new CrsGraph(LocalGraph(columns, rowPtr), network.dofMap(),
-                                network.overlapDofMap(), network.dofMap(), network.dofMap()));
-  const auto stored = result.graph->getLocalGraphHost();
-  if (stored.entries.extent(0) != columnsHost.extent(0) ||
-      stored.row_map(numRows) != rowPtrHost(numRows))
-    throw std::logic_error("hooke: Tpetra repacked the Jacobian graph; block offsets are invalid");
-  result.layout = layout;
+  Kokkos::deep_copy(point.blocks, blocks);
+  Kokkos::deep_copy(point.diagonal, diagonal);
+  Kokkos::deep_copy(point.endBlock, endBlock);
+  Kokkos::deep_copy(point.base, pointBase);
+  Kokkos::deep_copy(point.rowStride, pointStride);
+  Kokkos::deep_copy(point.kept, pointKept);
+  Kokkos::deep_copy(lower.base, lowerBase);
+  Kokkos::deep_copy(lower.rowStride, lowerStride);
+  Kokkos::deep_copy(lower.kept, lowerKept);
+  result.lowerLayout = lower;
   return result;
 }
 

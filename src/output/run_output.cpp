@@ -588,6 +588,7 @@ void RunOutput::writeSummary(const RunSummary& s) const {
       if (c.stepRatio > 0) json.field("step_over_explicit_limit", c.stepRatio);
       json.field("extent_in_links", c.extent).endObject();
     }
+    if (!s.newtonMatrix.empty()) json.field("newton_matrix", s.newtonMatrix);
     if (s.restartStep >= 0) json.field("restarted_from_step", s.restartStep);
     json.key("initial");
     writeInvariants(json, s.initial);

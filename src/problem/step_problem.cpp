@@ -1,5 +1,7 @@
 #include "hooke/problem/step_problem.hpp"
 
+#include "hooke/assembly/block_jacobian.hpp"
+
 #include <Kokkos_Timer.hpp>
 #include <Teuchos_CommHelpers.hpp>
 #include <Thyra_TpetraLinearOp.hpp>
@@ -33,7 +35,6 @@ StepProblem::StepProblem(std::shared_ptr<const DistributedNetwork> shared,
                          std::vector<std::unique_ptr<Effect>> effects)
     : network_(std::move(shared)),
       graph_(std::move(graph)),
-      columns_(graph_.graph->getLocalGraphDevice().entries),
       masses_(toDevice<ScalarView>(values.masses, "hooke::masses")),
       effects_(std::move(effects)),
       predictor_(Teuchos::rcp(new Vector(network_->dofMap()))),
@@ -150,9 +151,9 @@ ConstDofView StepProblem::overlapPositions(const Vector& x) const {
   return column(*overlap_);
 }
 
-void StepProblem::constrainPinned(const DofView& r, const ValuesView& values) const {
+void StepProblem::constrainPinned(const DofView& r, const ValuesView& values,
+                                  const BlockLayout& layout) const {
   const auto pinned = isPinned_;
-  const auto layout = graph_.layout;
   const auto M = masses_;
   const LocalOrdinal numOwned = network_->numOwnedNodes();
   const bool tangent = values.extent(0) > 0;
@@ -162,28 +163,27 @@ void StepProblem::constrainPinned(const DofView& r, const ValuesView& values) co
         if (!pinned(k)) return;
         for (int a = 0; a < kDim; ++a) r(kDim * k + a) = 0.0;
         if (!tangent) return;
-        const size_t start = layout.rowStart(k), length = layout.rowLength(k);
-        for (size_t e = start; e < start + kDim * length; ++e) values(e) = 0.0;
+        const double zero[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+        for (LocalOrdinal c = 0; c < layout.blocks(k); ++c)
+          layout.setBlock(values, k, c, 1.0, zero);
         layout.addDiagonal<Writers::Single>(values, k, M(k));
       });
   if (!tangent) return;
-  // Columns: a free node's block coupling it to a pinned node, by a link or a stencil. Every
-  // block of row 3k starts at a column 3n (the dofs of node n) of the overlap map.
-  const auto columns = columns_;
+  // Columns: a free node's block coupling it to a pinned node, by a link or a stencil.
   Kokkos::parallel_for(
       "hooke::StepProblem::pinnedColumns", Kokkos::RangePolicy<ExecutionSpace>(0, numOwned),
       KOKKOS_LAMBDA(const LocalOrdinal k) {
         if (pinned(k)) return;
         const double zero[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
-        const size_t start = layout.rowStart(k);
-        for (LocalOrdinal offset = 0; offset < layout.rowLength(k); offset += kDim)
-          if (pinned(columns(start + offset) / kDim)) layout.setBlock(values, k, offset, 1.0, zero);
+        const size_t first = layout.firstBlock(k);
+        for (LocalOrdinal c = 0; c < layout.blocks(k); ++c)
+          if (pinned(layout.columnNode(first + c))) layout.setBlock(values, k, c, 1.0, zero);
       });
 }
 
-void StepProblem::constrainPlane(const DofView& r, const ValuesView& values) const {
+void StepProblem::constrainPlane(const DofView& r, const ValuesView& values,
+                                 const BlockLayout& layout) const {
   const auto pinned = isPinned_;
-  const auto layout = graph_.layout;
   const auto M = masses_;
   const bool tangent = values.extent(0) > 0;
   Kokkos::parallel_for(
@@ -194,11 +194,12 @@ void StepProblem::constrainPlane(const DofView& r, const ValuesView& values) con
         r(kDim * k + 2) = 0.0;
         if (!tangent) return;
         // Row z: only M on the diagonal. Rows x, y: no z column in any block.
-        const size_t start = layout.rowStart(k), length = layout.rowLength(k);
-        for (size_t e = start + 2 * length; e < start + 3 * length; ++e) values(e) = 0.0;
-        for (LocalOrdinal offset = 0; offset < layout.rowLength(k); offset += kDim)
-          for (int a = 0; a < 2; ++a) values(start + a * length + offset + 2) = 0.0;
-        values(start + 2 * length + layout.diagonal(k) + 2) = M(k);
+        for (LocalOrdinal c = 0; c < layout.blocks(k); ++c) {
+          if (!layout.stored(k, c)) continue;
+          for (int b = 0; b < kDim; ++b) layout.at(values, k, c, 2, b) = 0.0;
+          for (int a = 0; a < 2; ++a) layout.at(values, k, c, a, 2) = 0.0;
+        }
+        layout.at(values, k, layout.diagonal(k), 2, 2) = M(k);
       });
 }
 
@@ -215,35 +216,58 @@ AssemblyTargets StepProblem::targetsAt(const Vector& x) const {
 }
 
 void StepProblem::evaluate(const Vector& x, Vector* residual, CrsMatrix* jacobian) const {
-  assemble(x, residual, jacobian, true);
+  assemble(x, residual, {jacobian, nullptr}, true);
+}
+
+void StepProblem::evaluate(const Vector& x, Vector* residual, BlockJacobian& jacobian) const {
+  assemble(x, residual, {nullptr, &jacobian}, true);
 }
 
 void StepProblem::tangent(const Vector& x, CrsMatrix& stiffness) const {
-  assemble(x, nullptr, &stiffness, false);
+  assemble(x, nullptr, {&stiffness, nullptr}, false);
+}
+
+void StepProblem::tangent(const Vector& x, BlockJacobian& stiffness) const {
+  assemble(x, nullptr, {nullptr, &stiffness}, false);
 }
 
 double StepProblem::frequencyBound(const CrsMatrix& A) const {
+  Vector sums(dofMap());
+  {
+    const auto w = sums.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    const auto local = A.getLocalMatrixHost();
+    for (LocalOrdinal i = 0; i < static_cast<LocalOrdinal>(local.numRows()); ++i) {
+      double sum = 0;
+      for (auto e = local.graph.row_map(i); e < local.graph.row_map(i + 1); ++e)
+        sum += std::abs(local.values(e));
+      w(i, 0) = sum;
+    }
+  }
+  return frequencyBound(sums);
+}
+
+double StepProblem::frequencyBound(const BlockJacobian& A) const {
+  Vector sums(dofMap());
+  A.absoluteRowSums(sums);
+  return frequencyBound(sums);
+}
+
+double StepProblem::frequencyBound(const Vector& rowSums) const {
   Vector free(dofMap());
   free.putScalar(1.0);
   zeroPinned(free);
   const auto M = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), masses_);
   const auto keep = free.getLocalViewHost(Tpetra::Access::ReadOnly);
-  const auto local = A.getLocalMatrixHost();
+  const auto sums = rowSums.getLocalViewHost(Tpetra::Access::ReadOnly);
   double largest = 0;
-  for (LocalOrdinal i = 0; i < static_cast<LocalOrdinal>(local.numRows()); ++i) {
-    if (keep(i, 0) == 0) continue;
-    double sum = 0;
-    for (auto e = local.graph.row_map(i); e < local.graph.row_map(i + 1); ++e)
-      sum += std::abs(local.values(e));
-    largest = std::max(largest, sum / M(i / kDim));
-  }
+  for (size_t i = 0; i < sums.extent(0); ++i)
+    if (keep(i, 0) != 0) largest = std::max(largest, sums(i, 0) / M(i / kDim));
   double global = 0;
-  Teuchos::reduceAll(*A.getRowMap()->getComm(), Teuchos::REDUCE_MAX, largest,
-                     Teuchos::outArg(global));
+  Teuchos::reduceAll(*network_->comm(), Teuchos::REDUCE_MAX, largest, Teuchos::outArg(global));
   return global;
 }
 
-void StepProblem::assemble(const Vector& x, Vector* residual, CrsMatrix* jacobian,
+void StepProblem::assemble(const Vector& x, Vector* residual, MatrixTarget jacobian,
                            bool inertia) const {
   Kokkos::Timer timer;
   AssemblyTargets targets = targetsAt(x);
@@ -274,15 +298,19 @@ void StepProblem::assemble(const Vector& x, Vector* residual, CrsMatrix* jacobia
   };
   // When the first effect writes every entry of J's owned rows, J is not zeroed first and the
   // masses are added after it (the same sums, in the same order).
-  const bool firstWrites = jacobian && graph_.linkBlocksOnly && !effects_.empty() &&
-                           effects_.front()->writesLinkBlocks();
-  if (jacobian) {
-    jacobian->resumeFill();
-    targets.values = jacobian->getLocalMatrixDevice().values;
-    if (!firstWrites) {
-      jacobian->setAllToScalar(0.0);
-      if (inertia) addMassDiagonal();
-    }
+  const bool wanted = jacobian.points || jacobian.blocks;
+  const bool firstWrites =
+      wanted && graph_.linkBlocksOnly && !effects_.empty() && effects_.front()->writesLinkBlocks();
+  if (jacobian.points) {
+    jacobian.points->resumeFill();
+    targets.values = jacobian.points->getLocalMatrixDevice().values;
+  } else if (jacobian.blocks) {
+    targets.values = jacobian.blocks->values();
+    targets.layout = graph_.lowerLayout;
+  }
+  if (wanted && !firstWrites) {
+    Kokkos::deep_copy(targets.values, 0.0);
+    if (inertia) addMassDiagonal();
   }
   // One fence, at the end. The host execution spaces Hooke is built for (Serial, OpenMP) return
   // from a kernel when it is done, so each effect's timer reads its kernels' time without a fence
@@ -298,13 +326,13 @@ void StepProblem::assemble(const Vector& x, Vector* residual, CrsMatrix* jacobia
     ++effectCosts_[e].evaluations;
     if (targets.overwrite && inertia) addMassDiagonal();
   }
-  if (numPinnedGlobal_ > 0) constrainPinned(targets.residual, targets.values);
-  if (planar_) constrainPlane(targets.residual, targets.values);
-  if (jacobian) jacobian->fillComplete();
+  if (numPinnedGlobal_ > 0) constrainPinned(targets.residual, targets.values, targets.layout);
+  if (planar_) constrainPlane(targets.residual, targets.values, targets.layout);
+  if (jacobian.points) jacobian.points->fillComplete();
   Kokkos::fence();
 
   const double seconds = timer.seconds();
-  if (jacobian) {
+  if (wanted) {
     stats_.jacobianSeconds += seconds;
     ++stats_.jacobians;
   } else {
@@ -382,7 +410,11 @@ Stiffening StepProblem::stiffening(const Vector& before, const Vector& after) co
 }
 
 Teuchos::RCP<CrsMatrix> StepProblem::createMatrix() const {
-  return Teuchos::rcp(new CrsMatrix(graph_.graph));
+  return Teuchos::rcp(new CrsMatrix(graph_.pointGraph()));
+}
+
+Teuchos::RCP<BlockJacobian> StepProblem::createBlockJacobian() const {
+  return Teuchos::rcp(new BlockJacobian(graph_));
 }
 
 double StepProblem::potentialEnergy(const Vector& x, double time) const {
@@ -434,7 +466,11 @@ MEB::InArgs<double> StepProblem::createInArgs() const {
 }
 
 Teuchos::RCP<Thyra::LinearOpBase<double>> StepProblem::create_W_op() const {
-  Teuchos::RCP<Tpetra::Operator<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>> op = createMatrix();
+  Teuchos::RCP<Tpetra::Operator<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>> op;
+  if (storage_ == JacobianStorage::LowerBlocks)
+    op = createBlockJacobian();
+  else
+    op = createMatrix();
   return Thyra::tpetraLinearOp<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>(space_, space_, op);
 }
 
@@ -457,11 +493,12 @@ void StepProblem::evalModelImpl(const MEB::InArgs<double>& inArgs,
   const auto W = outArgs.get_W_op();
   const Teuchos::RCP<Vector> residual =
       Teuchos::nonnull(f) ? Extract::getTpetraVector(f) : Teuchos::null;
-  const Teuchos::RCP<CrsMatrix> jacobian =
-      Teuchos::nonnull(W)
-          ? Teuchos::rcp_dynamic_cast<CrsMatrix>(Extract::getTpetraOperator(W), true)
-          : Teuchos::null;
-  evaluate(*x, residual.get(), jacobian.get());
+  const auto op = Teuchos::nonnull(W) ? Extract::getTpetraOperator(W) : Teuchos::null;
+  const auto blocks = Teuchos::rcp_dynamic_cast<BlockJacobian>(op);
+  if (!blocks.is_null())
+    evaluate(*x, residual.get(), *blocks);
+  else
+    evaluate(*x, residual.get(), Teuchos::rcp_dynamic_cast<CrsMatrix>(op, true).get());
 }
 
 }  // namespace hooke

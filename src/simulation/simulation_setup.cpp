@@ -1,5 +1,6 @@
 #include "hooke/simulation/simulation.hpp"
 
+#include "hooke/assembly/block_jacobian.hpp"
 #include "hooke/core/collective.hpp"
 #include "hooke/core/error.hpp"
 #include "hooke/problem/discretize.hpp"
@@ -20,6 +21,11 @@
 namespace hooke {
 
 namespace {
+
+bool symmetricTangents(const StepProblem& problem) {
+  return std::all_of(problem.effects().begin(), problem.effects().end(),
+                     [](const auto& effect) { return effect->symmetricTangent(); });
+}
 
 /// CG needs a symmetric matrix; an effect with an unsymmetric tangent needs another solver.
 void checkSymmetry(const StepProblem& problem, const Teuchos::ParameterList& linear,
@@ -59,8 +65,15 @@ PartitionReport partitionReport(const DistributedNetwork& network) {
 /// h over the explicit stability limit 2 / w_max of the network at rest at positions x (the
 /// undamped stiffness: damping only lowers the limit).
 double stepOverExplicitLimit(StepProblem& problem, const Vector& x, double h) {
-  const auto stiffness = problem.createMatrix();
   problem.setStep(x, x, {1.0, 0.0, 0.0});
+  // The lower blocks give the same bound in half the memory of a point matrix, which a run
+  // on them never holds.
+  if (symmetricTangents(problem)) {
+    const auto stiffness = problem.createBlockJacobian();
+    problem.tangent(x, *stiffness);
+    return h * std::sqrt(problem.frequencyBound(*stiffness)) / 2;
+  }
+  const auto stiffness = problem.createMatrix();
   problem.tangent(x, *stiffness);
   return h * std::sqrt(problem.frequencyBound(*stiffness)) / 2;
 }
@@ -119,6 +132,12 @@ Simulation::Simulation(const Scene& scene, Scene* release, Teuchos::RCP<const Co
                              choice.stepRatio, choice.extent};
   }
   checkSymmetry(*problem_, linear, scene.path);
+  // Eisenstat's trick reads only the lower blocks: Newton's matrix is then those alone.
+  if (usesEisenstatTrick(linear) && symmetricTangents(*problem_))
+    problem_->setJacobianStorage(JacobianStorage::LowerBlocks);
+  if (!integrator_->isExplicit())
+    summary_.newtonMatrix =
+        problem_->jacobianStorage() == JacobianStorage::LowerBlocks ? "lower blocks" : "point rows";
   const std::string& solverFile =
       scene.linearSolverPath.empty() ? scene.path : scene.linearSolverPath;
   // MueLu's hierarchy is kept from one Newton iteration and one step to the next until the

@@ -35,7 +35,8 @@ inline void scatterTransposed(const double* blocks, const LocalOrdinal* columns,
 }
 }  // namespace
 
-BlockGaussSeidel::BlockGaussSeidel(Teuchos::RCP<const Matrix> matrix) : matrix_(std::move(matrix)) {
+BlockGaussSeidel::BlockGaussSeidel(Teuchos::RCP<const Matrix> matrix)
+    : op_(matrix), matrix_(std::move(matrix)) {
   const auto fail = [](const std::string& why) {
     throw std::invalid_argument(
         "Block Gauss-Seidel needs Hooke's matrix layout (three rows a node, one column pattern "
@@ -54,11 +55,12 @@ BlockGaussSeidel::BlockGaussSeidel(Teuchos::RCP<const Matrix> matrix) : matrix_(
   for (LocalOrdinal i = 0; i < numRows; ++i)
     if (columnMap.getGlobalElement(i) != rowMap.getGlobalElement(i))
       fail("the column map does not begin with the rows, in their order");
+  columnMap_ = matrix_->getColMap();
+  importer_ = matrix_->getGraph()->getImporter();
   nodes_ = numRows / kDim;
-  diagonal_ = HostOrdinals("hooke::BlockGaussSeidel::diagonal", nodes_);
-  lowerStart_ = HostOrdinals("hooke::BlockGaussSeidel::lowerStart", nodes_ + 1);
+  blocks_.start = HostOrdinals("hooke::BlockGaussSeidel::start", nodes_ + 1);
+  blocks_.lower = HostOrdinals("hooke::BlockGaussSeidel::lower", nodes_);
   ghostFirst_ = HostOrdinals("hooke::BlockGaussSeidel::ghostFirst", nodes_);
-  ghostStart_ = HostOrdinals("hooke::BlockGaussSeidel::ghostStart", nodes_ + 1);
   // The owned dofs come first in the column map, in row order (checked above): a column below
   // numRows is the row of the same local index, and the ghost columns come after them.
   for (LocalOrdinal k = 0; k < nodes_; ++k) {
@@ -69,7 +71,7 @@ BlockGaussSeidel::BlockGaussSeidel(Teuchos::RCP<const Matrix> matrix) : matrix_(
       if (rows(kDim * k + a + 1) - rows(kDim * k + a) != length)
         fail("node " + std::to_string(k) + "'s rows differ in length");
     const LocalOrdinal blocks = static_cast<LocalOrdinal>(length / kDim);
-    diagonal_(k) = -1;
+    LocalOrdinal diagonal = -1;
     ghostFirst_(k) = blocks;
     LocalOrdinal previous = -1;
     for (LocalOrdinal c = 0; c < blocks; ++c) {
@@ -81,59 +83,68 @@ BlockGaussSeidel::BlockGaussSeidel(Teuchos::RCP<const Matrix> matrix) : matrix_(
         for (int b = 0; b < kDim; ++b)
           if (columns(rows(kDim * k + a) + kDim * c + b) != first + b)
             fail("node " + std::to_string(k) + "'s rows have different column patterns");
-      if (first == kDim * k) diagonal_(k) = c;
+      if (first == kDim * k) diagonal = c;
       if (first >= numRows && ghostFirst_(k) == blocks) ghostFirst_(k) = c;
     }
-    if (diagonal_(k) < 0) fail("node " + std::to_string(k) + " has no diagonal block");
-    lowerStart_(k + 1) = lowerStart_(k) + diagonal_(k);
-    ghostStart_(k + 1) = ghostStart_(k) + blocks - ghostFirst_(k);
+    if (diagonal < 0) fail("node " + std::to_string(k) + " has no diagonal block");
+    blocks_.lower(k) = diagonal;
+    blocks_.start(k + 1) = blocks_.start(k) + diagonal + 1 + blocks - ghostFirst_(k);
   }
-  ghostColumn_ = HostOrdinals("hooke::BlockGaussSeidel::ghostColumn", ghostStart_(nodes_));
-  for (LocalOrdinal k = 0; k < nodes_; ++k)
-    for (LocalOrdinal g = ghostStart_(k); g < ghostStart_(k + 1); ++g)
-      ghostColumn_(g) = columns(rows(kDim * k) + kDim * (ghostFirst_(k) + g - ghostStart_(k)));
-  ghost_ = HostValues("hooke::BlockGaussSeidel::ghost",
-                      kBlock * static_cast<size_t>(ghostStart_(nodes_)));
-  lowerColumn_ = HostOrdinals("hooke::BlockGaussSeidel::lowerColumn", lowerStart_(nodes_));
-  for (LocalOrdinal k = 0; k < nodes_; ++k)
-    for (LocalOrdinal c = 0; c < diagonal_(k); ++c)
-      lowerColumn_(lowerStart_(k) + c) = columns(rows(kDim * k) + kDim * c);
-  lower_ = HostValues("hooke::BlockGaussSeidel::lower",
-                      kBlock * static_cast<size_t>(lowerStart_(nodes_)));
+  blocks_.column = HostOrdinals("hooke::BlockGaussSeidel::column", blocks_.start(nodes_));
+  for (LocalOrdinal k = 0; k < nodes_; ++k) {
+    LocalOrdinal e = blocks_.start(k);
+    const auto blocks = static_cast<LocalOrdinal>((rows(kDim * k + 1) - rows(kDim * k)) / kDim);
+    for (LocalOrdinal c = 0; c < blocks; ++c)
+      if (c <= blocks_.lower(k) || c >= ghostFirst_(k))
+        blocks_.column(e++) = columns(rows(kDim * k) + kDim * c);
+  }
+  blocks_.values = HostValues("hooke::BlockGaussSeidel::values",
+                              kBlock * static_cast<size_t>(blocks_.start(nodes_)));
   inverse_ = HostValues("hooke::BlockGaussSeidel::inverse", kBlock * static_cast<size_t>(nodes_));
-  block_ = HostValues("hooke::BlockGaussSeidel::block", kBlock * static_cast<size_t>(nodes_));
   scatter_.resize(static_cast<size_t>(numRows));
+}
+
+BlockGaussSeidel::BlockGaussSeidel(Teuchos::RCP<const BlockJacobian> jacobian, InPlace)
+    : op_(jacobian),
+      columnMap_(jacobian->columnMap()),
+      importer_(jacobian->importer()),
+      nodes_(static_cast<LocalOrdinal>(jacobian->blocks().lower.extent(0))),
+      blocks_(jacobian->blocks()),
+      inverse_("hooke::BlockGaussSeidel::inverse", kBlock * static_cast<size_t>(nodes_)) {
+  scatter_.resize(kDim * static_cast<size_t>(nodes_));
 }
 
 void BlockGaussSeidel::compute() {
   computed_ = false;
+  if (!matrix_.is_null()) {
+    const auto local = matrix_->getLocalMatrixHost();
+    const auto rows = local.graph.row_map;
+    const auto values = local.values;
+    for (LocalOrdinal k = 0; k < nodes_; ++k) {
+      LocalOrdinal e = blocks_.start(k);
+      const auto blocks = static_cast<LocalOrdinal>((rows(kDim * k + 1) - rows(kDim * k)) / kDim);
+      for (LocalOrdinal c = 0; c < blocks; ++c) {
+        if (c > blocks_.lower(k) && c < ghostFirst_(k)) continue;
+        for (int a = 0; a < kDim; ++a)
+          for (int b = 0; b < kDim; ++b)
+            blocks_.values(kBlock * static_cast<size_t>(e) + kDim * a + b) =
+                values(rows(kDim * k + a) + kDim * c + b);
+        ++e;
+      }
+    }
+  }
   GlobalOrdinal singular = std::numeric_limits<GlobalOrdinal>::max();
-  const auto local = matrix_->getLocalMatrixHost();
-  const auto rows = local.graph.row_map;
-  const auto values = local.values;
   for (LocalOrdinal k = 0; k < nodes_; ++k) {
-    for (LocalOrdinal c = 0; c < diagonal_(k); ++c)
-      for (int a = 0; a < kDim; ++a)
-        for (int b = 0; b < kDim; ++b)
-          lower_(kBlock * static_cast<size_t>(lowerStart_(k) + c) + kDim * a + b) =
-              values(rows(kDim * k + a) + kDim * c + b);
-    for (LocalOrdinal g = ghostStart_(k); g < ghostStart_(k + 1); ++g)
-      for (int a = 0; a < kDim; ++a)
-        for (int b = 0; b < kDim; ++b)
-          ghost_(kBlock * static_cast<size_t>(g) + kDim * a + b) =
-              values(rows(kDim * k + a) + kDim * (ghostFirst_(k) + g - ghostStart_(k)) + b);
+    const double* D = diagonalBlock(k);
     double d[kDim][kDim];
     for (int a = 0; a < kDim; ++a)
-      for (int b = 0; b < kDim; ++b) {
-        d[a][b] = values(rows(kDim * k + a) + kDim * diagonal_(k) + b);
-        block_(kBlock * static_cast<size_t>(k) + kDim * a + b) = d[a][b];
-      }
+      for (int b = 0; b < kDim; ++b) d[a][b] = D[kDim * a + b];
     const double c00 = d[1][1] * d[2][2] - d[1][2] * d[2][1];
     const double c01 = d[1][2] * d[2][0] - d[1][0] * d[2][2];
     const double c02 = d[1][0] * d[2][1] - d[1][1] * d[2][0];
     const double det = d[0][0] * c00 + d[0][1] * c01 + d[0][2] * c02;
     if (!(std::abs(det) > 0) || !std::isfinite(det)) {
-      const GlobalOrdinal node = matrix_->getRowMap()->getGlobalElement(kDim * k) / kDim;
+      const GlobalOrdinal node = op_->getRangeMap()->getGlobalElement(kDim * k) / kDim;
       singular = std::min(singular, node);
       continue;
     }
@@ -151,7 +162,8 @@ void BlockGaussSeidel::compute() {
   // Every rank learns of a singular block, so that all of them fail the solve (one rank alone
   // throwing left the others waiting in the next collective).
   GlobalOrdinal first = singular;
-  Teuchos::reduceAll(*matrix_->getComm(), Teuchos::REDUCE_MIN, singular, Teuchos::outArg(first));
+  Teuchos::reduceAll(*op_->getRangeMap()->getComm(), Teuchos::REDUCE_MIN, singular,
+                     Teuchos::outArg(first));
   if (first != std::numeric_limits<GlobalOrdinal>::max())
     throw std::runtime_error("Block Gauss-Seidel: the diagonal block of node " +
                              std::to_string(first) + " is singular");
@@ -160,22 +172,23 @@ void BlockGaussSeidel::compute() {
 
 void BlockGaussSeidel::forward(const double* b, const double* t, const double* ghosts,
                                double* y) const {
-  const double* blocks = lower_.data();
-  const LocalOrdinal* columns = lowerColumn_.data();
+  const double* values = blocks_.values.data();
+  const LocalOrdinal* columns = blocks_.column.data();
   for (LocalOrdinal k = 0; k < nodes_; ++k) {
+    const LocalOrdinal diagonal = blocks_.start(k) + blocks_.lower(k);
     double s[kDim] = {b[kDim * k], b[kDim * k + 1], b[kDim * k + 2]};
     double p[kDim];
     if (t) {
-      multiply(&block_(kBlock * static_cast<size_t>(k)), t + kDim * k, p);
+      multiply(values + kBlock * static_cast<size_t>(diagonal), t + kDim * k, p);
       for (int a = 0; a < kDim; ++a) s[a] -= p[a];
     }
     if (ghosts)
-      for (LocalOrdinal g = ghostStart_(k); g < ghostStart_(k + 1); ++g) {
-        multiply(&ghost_(kBlock * static_cast<size_t>(g)), ghosts + ghostColumn_(g), p);
+      for (LocalOrdinal g = diagonal + 1; g < blocks_.start(k + 1); ++g) {
+        multiply(values + kBlock * static_cast<size_t>(g), ghosts + columns[g], p);
         for (int a = 0; a < kDim; ++a) s[a] += p[a];
       }
-    for (LocalOrdinal e = lowerStart_(k); e < lowerStart_(k + 1); ++e) {
-      multiply(blocks + kBlock * static_cast<size_t>(e), y + columns[e], p);
+    for (LocalOrdinal e = blocks_.start(k); e < diagonal; ++e) {
+      multiply(values + kBlock * static_cast<size_t>(e), y + columns[e], p);
       for (int a = 0; a < kDim; ++a) s[a] -= p[a];
     }
     multiply(&inverse_(kBlock * static_cast<size_t>(k)), s, y + kDim * k);
@@ -189,8 +202,8 @@ void BlockGaussSeidel::backward(const double* v, double* t) const {
     const double s[kDim] = {v[kDim * k] - sum[kDim * k], v[kDim * k + 1] - sum[kDim * k + 1],
                             v[kDim * k + 2] - sum[kDim * k + 2]};
     multiply(&inverse_(kBlock * static_cast<size_t>(k)), s, t + kDim * k);
-    scatterTransposed(lower_.data(), lowerColumn_.data(), lowerStart_(k), lowerStart_(k + 1),
-                      t + kDim * k, sum);
+    scatterTransposed(blocks_.values.data(), blocks_.column.data(), blocks_.start(k),
+                      blocks_.start(k) + blocks_.lower(k), t + kDim * k, sum);
   }
 }
 
@@ -204,8 +217,8 @@ void BlockGaussSeidel::sweep(const double* b, double* z) const {
     double correction[kDim];
     multiply(&inverse_(kBlock * static_cast<size_t>(k)), sum + kDim * k, correction);
     for (int a = 0; a < kDim; ++a) z[kDim * k + a] -= correction[a];
-    scatterTransposed(lower_.data(), lowerColumn_.data(), lowerStart_(k), lowerStart_(k + 1),
-                      z + kDim * k, sum);
+    scatterTransposed(blocks_.values.data(), blocks_.column.data(), blocks_.start(k),
+                      blocks_.start(k) + blocks_.lower(k), z + kDim * k, sum);
   }
 }
 
@@ -248,17 +261,16 @@ void BlockGaussSeidel::upperSolve(const MV& X, MV& Y) const {
 void BlockGaussSeidel::diagonalProduct(const MV& X, MV& Y) const {
   columns(X, Y, [&](const double* x, double* y) {
     for (LocalOrdinal k = 0; k < nodes_; ++k)
-      multiply(&block_(kBlock * static_cast<size_t>(k)), x + kDim * k, y + kDim * k);
+      multiply(diagonalBlock(k), x + kDim * k, y + kDim * k);
   });
 }
 
 void BlockGaussSeidel::transformedProduct(const MV& X, MV& Y) const {
   if (!computed_) throw std::logic_error("BlockGaussSeidel: applied before compute()");
-  const auto importer = matrix_->getGraph()->getImporter();
+  const auto& importer = importer_;
   if (owned_.is_null() || owned_->getNumVectors() != X.getNumVectors()) {
-    owned_ = Teuchos::rcp(new MV(matrix_->getRowMap(), X.getNumVectors(), false));
-    if (!importer.is_null())
-      overlap_ = Teuchos::rcp(new MV(matrix_->getColMap(), X.getNumVectors(), false));
+    owned_ = Teuchos::rcp(new MV(op_->getDomainMap(), X.getNumVectors(), false));
+    if (!importer.is_null()) overlap_ = Teuchos::rcp(new MV(columnMap_, X.getNumVectors(), false));
   }
   upperSolve(X, *owned_);
   // C t needs t at the ghost nodes: the one halo exchange of an iteration, as in a product

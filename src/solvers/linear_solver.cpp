@@ -101,20 +101,6 @@ std::string solverType(const Teuchos::ParameterList& params) {
   return stringOr(params, "Linear Solver Type", "Belos");
 }
 
-/// Belos CG with block Gauss-Seidel, and the trick not turned off.
-bool usesEisenstatTrick(const Teuchos::ParameterList& params) {
-  if (solverType(params) != "Belos" ||
-      stringOr(params, "Preconditioner Type", "None") != "Block Gauss-Seidel")
-    return false;
-  const auto* belos = sublistAt(params, "Linear Solver Types/Belos");
-  const std::string krylov =
-      belos ? stringOr(*belos, "Solver Type", "Pseudo Block GMRES") : "Pseudo Block GMRES";
-  if (krylov != "Pseudo Block CG" && krylov != "Block CG") return false;
-  const auto* sgs = sublistAt(params, "Preconditioner Types/Block Gauss-Seidel");
-  return !sgs || !sgs->isParameter(BlockGaussSeidelFactory::kEisenstat) ||
-         sgs->get<bool>(BlockGaussSeidelFactory::kEisenstat);
-}
-
 const Teuchos::ParameterList* mueLuList(const Teuchos::ParameterList& params) {
   const auto* types = params.getPtr<Teuchos::ParameterList>("Preconditioner Types");
   return types && types->isSublist("MueLu") ? &types->sublist("MueLu") : nullptr;
@@ -260,6 +246,19 @@ std::vector<std::string> unusedPreconditionerLists(const Teuchos::ParameterList&
                          " is given but not used: 'Preconditioner Type' is '" + chosen +
                          "' (set it to '" + types->name(it) + "' to use that list)");
   return warnings;
+}
+
+bool usesEisenstatTrick(const Teuchos::ParameterList& params) {
+  if (solverType(params) != "Belos" ||
+      stringOr(params, "Preconditioner Type", "None") != "Block Gauss-Seidel")
+    return false;
+  const auto* belos = sublistAt(params, "Linear Solver Types/Belos");
+  const std::string krylov =
+      belos ? stringOr(*belos, "Solver Type", "Pseudo Block GMRES") : "Pseudo Block GMRES";
+  if (krylov != "Pseudo Block CG" && krylov != "Block CG") return false;
+  const auto* sgs = sublistAt(params, "Preconditioner Types/Block Gauss-Seidel");
+  return !sgs || !sgs->isParameter(BlockGaussSeidelFactory::kEisenstat) ||
+         sgs->get<bool>(BlockGaussSeidelFactory::kEisenstat);
 }
 
 bool usesMueLu(const Teuchos::ParameterList& params) {

@@ -80,7 +80,7 @@ void setIfAbsent(Teuchos::ParameterList& list, const std::string& name, const st
 Teuchos::RCP<Teuchos::ParameterList> noxParameters(const Teuchos::ParameterList& params,
                                                    double linearTolerance, StepProblem& problem,
                                                    const Teuchos::RCP<NewtonCounters>& counters,
-                                                   const Teuchos::RCP<CrsMatrix>& jacobian,
+                                                   const Teuchos::RCP<NewtonMatrix>& jacobian,
                                                    const IndefiniteSolver& indefinite, bool krylov,
                                                    const Teuchos::RCP<PreconditionerReuse>& reuse) {
   auto nox = Teuchos::rcp(new Teuchos::ParameterList(params.sublist("NOX")));
@@ -262,7 +262,7 @@ NewtonSolver::NewtonSolver(Teuchos::RCP<StepProblem> problem, const Teuchos::Par
     : problem_(std::move(problem)),
       counters_(Teuchos::rcp(new NewtonCounters)),
       W_(problem_->create_W_op()),
-      jacobian_(Teuchos::rcp_dynamic_cast<CrsMatrix>(Extract::getTpetraOperator(W_), true)),
+      jacobian_(Teuchos::rcp(new NewtonMatrix(*problem_, Extract::getTpetraOperator(W_)))),
       noxParams_(noxParameters(params, requestedLinearTolerance(linearSolver, 1e-10), *problem_,
                                counters_, jacobian_,
                                indefiniteSolver(params, linearSolver, *problem_->dofMap()),
@@ -379,12 +379,12 @@ NewtonReport NewtonSolver::attempt(bool tight, bool allowIndefinite) {
 bool NewtonSolver::atSaddle(const Vector& x) {
   const bool wasProjected = problem_->projectedTangent();
   problem_->setProjectedTangent(false);
-  problem_->evaluate(x, nullptr, jacobian_.get());
+  jacobian_->assemble(x, nullptr);
   problem_->setProjectedTangent(wasProjected);
   const auto& map = problem_->dofMap();
   Vector diagonal(map), weight(map), inverse(map), r(map), z(map), p(map), q(map);
-  jacobian_->getLocalDiagCopy(diagonal);
-  absoluteRowSums(*jacobian_, weight);
+  jacobian_->diagonal(diagonal);
+  jacobian_->absoluteRowSums(weight);
   // A negative diagonal entry is negative curvature along its unit vector.
   z.update(1.0, diagonal, kCurvatureTolerance, weight, 0.0);  // D + tol W
   if (z.dot(z) > 0) {

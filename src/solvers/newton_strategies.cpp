@@ -60,7 +60,7 @@ double ForcingTerm::next(double previous, double before, double now) const {
 
 TangentPolicyDirection::TangentPolicyDirection(
     StepProblem& problem, TangentPolicy policy, ForcingTerm forcing,
-    Teuchos::RCP<NewtonCounters> counters, Teuchos::RCP<CrsMatrix> jacobian,
+    Teuchos::RCP<NewtonCounters> counters, Teuchos::RCP<NewtonMatrix> jacobian,
     IndefiniteSolver indefinite, Teuchos::RCP<PreconditionerReuse> reuse,
     const Teuchos::RCP<NOX::GlobalData>& globalData, Teuchos::ParameterList& params)
     : problem_(problem),
@@ -180,6 +180,9 @@ NOX::Abstract::Group::ReturnType TangentPolicyDirection::solveIndefinite(
           ? forcing_.tolerance
           : params_->sublist("Newton").sublist("Linear Solver").get("Tolerance", 1e-10);
   const double rNorm = rt->norm2();
+  const auto xt = Extract::getConstTpetraVector(
+      dynamic_cast<const NOX::Thyra::Vector&>(grp.getX()).getThyraRCPVector());
+  const Teuchos::RCP<CrsMatrix> J = jacobian_->points(*xt);
   int iterations = 1;
   double achieved = HUGE_VAL;
   if (indefiniteDirect_) {
@@ -187,7 +190,7 @@ NOX::Abstract::Group::ReturnType TangentPolicyDirection::solveIndefinite(
     // ||r + J d|| is checked and improved by iterative refinement on the same factors: LU
     // without scaling loses digits on matrices whose entries span many decades (a 1e12
     // penalty beside unit masses).
-    if (!direct_) direct_ = std::make_unique<RootDirectSolver>(jacobian_, indefiniteFactory_);
+    if (!direct_) direct_ = std::make_unique<RootDirectSolver>(J, indefiniteFactory_);
     direct_->factor();
     direct_->solve(*rt, *dt);
     dt->scale(-1.0);
@@ -203,7 +206,7 @@ NOX::Abstract::Group::ReturnType TangentPolicyDirection::solveIndefinite(
   } else {
     if (!indefiniteSolver_) {
       indefiniteOp_ = Thyra::tpetraLinearOp<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>(
-          problem_.get_x_space(), problem_.get_f_space(), jacobian_);
+          problem_.get_x_space(), problem_.get_f_space(), J);
       indefiniteSolver_ = indefiniteFactory_->createOp();
     }
     // J's values are new at every iteration: the solver is preconditioned again.

@@ -4,7 +4,6 @@
 #include "hooke/solvers/convergence_tests.hpp"
 
 #include <Kokkos_Timer.hpp>
-#include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_Vector.hpp>
 
 #include <algorithm>
@@ -19,23 +18,9 @@ constexpr double kLinearFloor = 1e-10;  // the tightest relative CG residual ask
 constexpr double kAccept = 1e-4;        // the smallest actual / predicted decrease taken
 }  // namespace
 
-void absoluteRowSums(const CrsMatrix& jacobian, Vector& w) {
-  const auto matrix = jacobian.getLocalMatrixDevice();
-  const auto rows = matrix.graph.row_map;
-  const auto values = matrix.values;
-  const auto v =
-      Kokkos::subview(w.getLocalViewDevice(Tpetra::Access::OverwriteAll), Kokkos::ALL(), 0);
-  Kokkos::parallel_for(
-      "hooke::absoluteRowSums", Kokkos::RangePolicy<ExecutionSpace>(0, v.extent(0)),
-      KOKKOS_LAMBDA(const LocalOrdinal i) {
-        double sum = 0;
-        for (auto e = rows(i); e < rows(i + 1); ++e) sum += Kokkos::Experimental::fabs(values(e));
-        v(i) = sum;
-      });
-}
-
-TrustRegionSolver::TrustRegionSolver(const StepProblem& problem, Teuchos::RCP<CrsMatrix> jacobian,
-                                     double rtol, double utol, double length, int maxIterations)
+TrustRegionSolver::TrustRegionSolver(const StepProblem& problem,
+                                     Teuchos::RCP<NewtonMatrix> jacobian, double rtol, double utol,
+                                     double length, int maxIterations)
     : problem_(problem),
       jacobian_(std::move(jacobian)),
       rtol_(rtol),
@@ -50,7 +35,7 @@ NewtonReport TrustRegionSolver::solve(Vector& x) const {
   Vector r(map), w(map), inverse(map), s(map), p(map), q(map), res(map), z(map), trial(map),
       rTrial(map), ws(map), wp(map);
   problem_.enforcePins(x);
-  problem_.evaluate(x, &r, jacobian_.get());
+  jacobian_->assemble(x, &r);
   double energy = problem_.incrementalPotential(x);
   const double r0 = r.norm2();
   report.residualNorms.push_back(r0);
@@ -67,7 +52,7 @@ NewtonReport TrustRegionSolver::solve(Vector& x) const {
                        " iterations (Nonlinear Solver/Trust-Region Iterations)";
       break;
     }
-    absoluteRowSums(*jacobian_, w);
+    jacobian_->absoluteRowSums(w);
     inverse.reciprocal(w);
     const double rNorm = r.norm2();
     // The first region holds the preconditioned gradient step; later ones follow the model's
@@ -154,7 +139,7 @@ NewtonReport TrustRegionSolver::solve(Vector& x) const {
       Tpetra::deep_copy(x, trial);
       Tpetra::deep_copy(r, rTrial);
       energy = trialEnergy;
-      problem_.evaluate(x, nullptr, jacobian_.get());
+      jacobian_->assemble(x, nullptr);
     }
     report.residualNorms.push_back(r.norm2());
     ws.elementWiseMultiply(1.0, w, x, 0.0);

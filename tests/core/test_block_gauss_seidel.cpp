@@ -4,12 +4,15 @@
 // Newton matrix of a random network in tension (its 3x3 blocks well conditioned, so round-off
 // stays small), with pins and ghosts (1 and 2 ranks). Then Eisenstat's trick: its products
 // against the same rebuilt triangles and Tpetra's product with A, and CG through it against CG
-// with the sweep as Belos's preconditioner.
+// with the sweep as Belos's preconditioner. Last, the lower blocks a run on them keeps
+// (assembly/block_jacobian.hpp) against the point matrix: the same blocks bit for bit, its
+// product, row sums and bound, and the same sweeps in place as on the point matrix's copy.
 
 #include "hooke/network/network_block.hpp"
 #include "hooke/problem/discretize.hpp"
 #include "hooke/solvers/block_gauss_seidel.hpp"
 #include "hooke/solvers/linear_solver.hpp"
+#include "hooke/solvers/newton_matrix.hpp"
 #include "scene_fixture.hpp"
 
 #include <gtest/gtest.h>
@@ -335,6 +338,91 @@ TEST_F(BlockGaussSeidelTest, CgWithTheTrickStartsFromTheGuessItIsGiven) {
   EXPECT_EQ(solved.status.solveStatus, Thyra::SOLVE_STATUS_CONVERGED);
   EXPECT_LE(solved.residual, 1e-8);
   EXPECT_NEAR(solved.status.achievedTol, solved.residual, 1e-6 * solved.residual);
+}
+
+TEST_F(BlockGaussSeidelTest, TheLowerBlocksAreThePointMatrixsBlocks) {
+  const auto blocks = problem_->createBlockJacobian();
+  problem_->evaluate(*x_, nullptr, *blocks);
+  const auto local = J_->getLocalMatrixHost();
+  const auto& b = blocks->blocks();
+  const LocalOrdinal nodes = local.numRows() / 3;
+  ASSERT_EQ(b.lower.extent(0), static_cast<size_t>(nodes));
+  // entry(k, a, column) of the point matrix, or NaN where it has no such entry.
+  const auto point = [&](LocalOrdinal row, LocalOrdinal column) {
+    for (auto e = local.graph.row_map(row); e < local.graph.row_map(row + 1); ++e)
+      if (local.graph.entries(e) == column) return local.values(e);
+    return std::nan("");
+  };
+  int mismatches = 0, ghosts = 0;
+  double asymmetry = 0, largest = 0;
+  size_t stored = 0, entries = 0;
+  for (LocalOrdinal k = 0; k < nodes; ++k) {
+    for (LocalOrdinal e = b.start(k); e < b.start(k + 1); ++e, ++stored) {
+      ghosts += b.column(e) >= local.numRows();
+      for (int a = 0; a < 3; ++a)
+        for (int c = 0; c < 3; ++c) {
+          const double value = b.values(9 * e + 3 * a + c);
+          mismatches += !(value == point(3 * k + a, b.column(e) + c));
+          // Left of the diagonal: the block right of it in the column's rows is its
+          // transpose, to round-off (a link law's block is symmetric to an ulp or two).
+          if (e < b.start(k) + b.lower(k))
+            asymmetry = std::max(asymmetry, std::abs(value - point(b.column(e) + c, 3 * k + a)));
+          largest = std::max(largest, std::abs(value));
+        }
+    }
+    entries += local.graph.row_map(3 * k + 1) - local.graph.row_map(3 * k);
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(largest, 0);
+  EXPECT_LT(asymmetry, 1e-15 * largest);
+  // Stored: the blocks left of the diagonal (half of the owned off-diagonal ones), the
+  // diagonal and the ghost columns'.
+  EXPECT_EQ(2 * (stored - nodes - ghosts) + nodes + ghosts, entries / 3);
+  if (comm_->getSize() > 1) {
+    int anyGhosts = 0;
+    Teuchos::reduceAll(*comm_, Teuchos::REDUCE_MAX, ghosts > 0 ? 1 : 0, Teuchos::outArg(anyGhosts));
+    EXPECT_EQ(anyGhosts, 1);
+  }
+
+  // The product, Gershgorin's row sums and the bound from them, against the point matrix's.
+  const Vector v = wave(0.83);
+  Vector Jv(network_->dofMap()), Bv(network_->dofMap());
+  J_->apply(v, Jv);
+  blocks->apply(v, Bv);
+  EXPECT_LT(relativeDifference(values(Bv), values(Jv), *comm_), 1e-14);
+  const Vector other = wave(1.13);
+  expectScaledAndAliasedApply(*blocks, v, Bv, other);
+  Vector pointSums(network_->dofMap()), blockSums(network_->dofMap());
+  absoluteRowSums(*J_, pointSums);
+  blocks->absoluteRowSums(blockSums);
+  EXPECT_LT(relativeDifference(values(blockSums), values(pointSums), *comm_), 1e-14);
+  const double bound = problem_->frequencyBound(*J_);
+  EXPECT_GT(bound, 0);
+  EXPECT_NEAR(problem_->frequencyBound(*blocks), bound, 1e-14 * bound);
+
+  // The sweeps in place on the store are the sweeps on the point matrix's copy, bit for bit.
+  BlockGaussSeidel copied(J_), inPlace(blocks, BlockGaussSeidel::InPlace{});
+  copied.compute();
+  inPlace.compute();
+  Vector z1(network_->dofMap()), z2(network_->dofMap());
+  const auto same = [&](const char* what) {
+    const auto a = values(z1), c = values(z2);
+    int differ = 0;
+    for (size_t i = 0; i < a.size(); ++i) differ += !(a[i] == c[i]);
+    EXPECT_EQ(differ, 0) << what;
+  };
+  copied.apply(v, z1);
+  inPlace.apply(v, z2);
+  same("sweep");
+  copied.lowerSolve(v, z1);
+  inPlace.lowerSolve(v, z2);
+  same("lower solve");
+  copied.upperSolve(v, z1);
+  inPlace.upperSolve(v, z2);
+  same("upper solve");
+  copied.transformedProduct(v, z1);
+  inPlace.transformedProduct(v, z2);
+  same("transformed product");
 }
 
 }  // namespace

@@ -5,7 +5,8 @@ Gauss-Seidel at 20 x, and below 20 000 nodes whatever the step; the MueLu it cho
 aggregation. The summary says what was
 chosen and why, its step ratio is Velocity Verlet's stability limit of the same network over
 the step (BDF2's h = 2 dt / 3), the same on 2 ranks, and a scene that names a linear solver
-(a list, a file, or one key) keeps it."""
+(a list, a file, or one key) keeps it. Newton's matrix is the lower blocks alone where the
+solve is CG with block SGS by Eisenstat's trick, point rows otherwise (`newton_matrix`)."""
 import argparse
 import math
 import os
@@ -41,12 +42,17 @@ def main():
                 sys.exit(f"{name}: {summary['status']}")
             return summary
 
-        def expect(name, summary, preconditioner, ratio=None):
+        def expect(name, summary, preconditioner, ratio=None, matrix=None):
             choice = summary.get("linear_solver_choice")
             used = summary["parameters"]["Linear Solver"]["Preconditioner Type"]
-            print(f"{name}: {choice}; solved with {used}")
+            stored = summary.get("newton_matrix")
+            print(f"{name}: {choice}; solved with {used} on {stored}")
             if used != preconditioner:
                 failures.append(f"{name}: solved with {used}, not {preconditioner}")
+            if matrix is None:
+                matrix = "lower blocks" if preconditioner == "Block Gauss-Seidel" else "point rows"
+            if stored != matrix:
+                failures.append(f"{name}: Newton's matrix is {stored}, not {matrix}")
             if used == "MueLu" and ratio is not None:
                 # The default's list: plain aggregation (cg-muelu-unsmoothed.xml), for memory.
                 muelu = summary["parameters"]["Linear Solver"]["Preconditioner Types"]["MueLu"]
@@ -91,6 +97,10 @@ def main():
         expect("key", run("key", 30, 100 * limit, 0, extra=key), "Block Gauss-Seidel")
         preset = ["--linear-solver", args.preset]
         expect("file", run("file", 30, 100 * limit, 0, extra=preset), "Block Gauss-Seidel")
+        plain = key + ["--set", "Linear Solver/Preconditioner Types/Block Gauss-Seidel/"
+                       "Eisenstat Trick=false"]
+        expect("no-trick", run("no-trick", 30, 20 * limit, 0, extra=plain), "Block Gauss-Seidel",
+               matrix="point rows")
 
     if failures:
         sys.exit("\n".join(failures))

@@ -7,30 +7,44 @@
 #include "hooke/network/distribution.hpp"
 
 #include <Tpetra_CrsGraph_decl.hpp>
-#include <Tpetra_CrsMatrix_decl.hpp>
 
 namespace hooke {
 
 struct JacobianGraph {
-  Teuchos::RCP<const CrsGraph> graph;  ///< fill-complete; rows = owned dofs, columns = overlap dofs
+  /// Where the blocks are in a Tpetra::CrsMatrix's values (point rows: every block stored).
   BlockLayout layout;
+  /// Where they are in a BlockJacobian's store (lower blocks: left of the diagonal, diagonal,
+  /// ghost columns; assembly/block_jacobian.hpp), and how many blocks that store holds.
+  BlockLayout lowerLayout;
+  size_t lowerBlocks = 0;
   /// Every block couples a node to itself or to a link neighbour: what an effect over all the
   /// links writes (Effect::writesLinkBlocks) is then the whole of the owned rows.
   bool linkBlocksOnly = true;
+  /// The rows (owned dofs) and columns (overlap dofs, owned first in row order).
+  Teuchos::RCP<const Map> rowMap, columnMap;
+  /// rowMap -> columnMap: the ghost columns' values from their owners.
+  Teuchos::RCP<const Import> importer;
 
-  /// In-row offset, in owned node k's rows, of the block of overlap node n (host; for effects
+  /// The point graph of a Tpetra::CrsMatrix (fill-complete; rows = owned dofs, columns =
+  /// overlap dofs), built when first asked for: a run whose Newton matrix is a BlockJacobian
+  /// never holds it (a 4-byte column index a matrix entry).
+  Teuchos::RCP<const CrsGraph> pointGraph() const;
+
+  /// The index, among owned node k's blocks, of the block of overlap node n (host; for effects
   /// that precompute where their stencils' blocks are). Throws std::logic_error when there is
   /// no such block.
   LocalOrdinal blockOffset(LocalOrdinal k, LocalOrdinal n) const;
 
-  /// Per owned node k, its column nodes (overlap indices, increasing) are
-  /// columnNodes[columnStart[k]] ... columnNodes[columnStart[k + 1] - 1].
-  std::vector<size_t> columnStart;
-  std::vector<LocalOrdinal> columnNodes;
+  /// Host views of layout.firstBlock and layout.columnNode (the same arrays on a host backend).
+  Kokkos::View<size_t*, DeviceType>::HostMirror firstBlock;
+  OrdinalView::HostMirror columnNode;
+
+ private:
+  mutable Teuchos::RCP<const CrsGraph> pointGraph_;
 };
 
-/// Builds the graph (rows owned dofs, columns the overlap dofs in overlap order) and the block
-/// layout for the network's local links and stencils.
+/// Builds the block pattern (rows the owned nodes, columns the overlap nodes in overlap order)
+/// and both block layouts for the network's local links and stencils.
 JacobianGraph buildJacobianGraph(const DistributedNetwork& network);
 
 /// A stencil laid out for kernels over owned nodes that gather the terms of each node's groups,
@@ -44,7 +58,7 @@ struct StencilLayout {
   OrdinalView group, role;
   /// (local group, a): the overlap node at place a.
   Kokkos::View<LocalOrdinal**, DeviceType> nodes;
-  /// (membership, a): the in-row offset, in k's rows, of the block of the node at place a.
+  /// (membership, a): the index, among k's blocks, of the block of the node at place a.
   Kokkos::View<LocalOrdinal**, DeviceType> blocks;
 };
 

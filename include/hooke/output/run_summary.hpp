@@ -95,6 +95,9 @@ struct RunSummary {
   /// found it stale (solvers/preconditioner_reuse.hpp); -1: no preconditioner is kept.
   int preconditionerBuilds = -1;
   SolverChoiceReport solverChoice;
+  /// What Newton's matrix is stored as (StepProblem::JacobianStorage): "lower blocks" or
+  /// "point rows"; empty for an explicit method.
+  std::string newtonMatrix;
   Invariants initial;
   /// The step a restart continued from (-1: none); `steps` in the summary then holds the whole
   /// history, `totals` the steps of this process.

@@ -22,6 +22,13 @@
 
 namespace hooke {
 
+class BlockJacobian;
+
+/// What the Newton matrix NOX's group solves with is: a Tpetra::CrsMatrix, which every solver
+/// takes, or a BlockJacobian, the lower blocks alone, which only CG with block SGS by
+/// Eisenstat's trick takes (assembly/block_jacobian.hpp), with about half the memory.
+enum class JacobianStorage { PointRows, LowerBlocks };
+
 /// Wall time and counts of the evaluations, accumulated since the last reset().
 struct AssemblyStats {
   double residualSeconds = 0, jacobianSeconds = 0;
@@ -56,16 +63,25 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
   void setLinearSolverFactory(
       const Teuchos::RCP<const Thyra::LinearOpWithSolveFactoryBase<double>>& factory);
 
+  /// What create_W_op() creates (PointRows unless set). LowerBlocks only where every effect's
+  /// tangent is symmetric and the solver is CG with block SGS by Eisenstat's trick.
+  void setJacobianStorage(JacobianStorage storage) { storage_ = storage; }
+  JacobianStorage jacobianStorage() const { return storage_; }
+
   /// r(x) into `residual` and/or J(x) into `jacobian` (either may be null).
   void evaluate(const Vector& x, Vector* residual, CrsMatrix* jacobian) const;
+  /// The same, J into a BlockJacobian's blocks.
+  void evaluate(const Vector& x, Vector* residual, BlockJacobian& jacobian) const;
   /// h^2 K(x) alone into `stiffness`, without the masses (pinned rows and a planar run's z rows
   /// hold M I, as in J): what an explicit method's stability depends on, with no round-off
   /// against the masses.
   void tangent(const Vector& x, CrsMatrix& stiffness) const;
+  void tangent(const Vector& x, BlockJacobian& stiffness) const;
   /// Gershgorin's bound on the eigenvalues of M^-1 A over the free dofs (not pinned, not a
   /// planar run's z), the same on every rank: for A = tangent() at h^2 = 1, w_max^2 of the
   /// network's highest frequency, which sets the explicit stability limit 2 / w_max.
   double frequencyBound(const CrsMatrix& A) const;
+  double frequencyBound(const BlockJacobian& A) const;
 
   /// Newton's stopping measure at x, with r = r(x) (docs/robustness.md): the largest, over
   /// free nodes k and all ranks, of |r_k| / (rtol s_k), s_k = M_k |x_k - Z_k| + h^2 sum |f|,
@@ -84,8 +100,10 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
   /// 1 for each pinned owned node, 0 for a free one, in the owned nodes' order.
   const std::vector<double>& pinnedFlags() const { return pinnedFlags_; }
 
-  /// A new matrix on the shared graph.
+  /// A new matrix on the shared graph (built on the first call).
   Teuchos::RCP<CrsMatrix> createMatrix() const;
+  /// A new store of the lower blocks.
+  Teuchos::RCP<BlockJacobian> createBlockJacobian() const;
 
   /// The sum over all ranks of the effects' potential energy at x and time.
   double potentialEnergy(const Vector& x, double time) const;
@@ -138,17 +156,25 @@ class StepProblem : public Thyra::StateFuncModelEvaluatorBase<double> {
   /// z among them to zero.
   void setPinned(const DofView& v, LocalOrdinal nodes, bool zero, bool plane) const;
   /// Pinned rows: zero residual, mass on the diagonal, no coupling in rows or columns.
-  void constrainPinned(const DofView& residual, const ValuesView& values) const;
+  void constrainPinned(const DofView& residual, const ValuesView& values,
+                       const BlockLayout& layout) const;
+  /// The matrix an assembly fills, one or none of the two.
+  struct MatrixTarget {
+    CrsMatrix* points;
+    BlockJacobian* blocks;
+  };
   /// evaluate(), with the mass terms only when `inertia`.
-  void assemble(const Vector& x, Vector* residual, CrsMatrix* jacobian, bool inertia) const;
+  void assemble(const Vector& x, Vector* residual, MatrixTarget jacobian, bool inertia) const;
   /// A planar run's z dofs, held like pinned ones: zero residual, mass on the diagonal, no
   /// coupling to x or y.
-  void constrainPlane(const DofView& residual, const ValuesView& values) const;
+  void constrainPlane(const DofView& residual, const ValuesView& values,
+                      const BlockLayout& layout) const;
+  /// Gershgorin's bound from the absolute row sums of A.
+  double frequencyBound(const Vector& rowSums) const;
 
   std::shared_ptr<const DistributedNetwork> network_;
   JacobianGraph graph_;
-  /// Local column index of every entry of J (the graph's), for the pinned-column pass.
-  Kokkos::View<const LocalOrdinal*, DeviceType> columns_;
+  JacobianStorage storage_ = JacobianStorage::PointRows;
   ScalarView masses_;
   std::vector<std::unique_ptr<Effect>> effects_;
   Teuchos::RCP<Vector> predictor_, overlap_, originOverlap_;

@@ -27,6 +27,7 @@
 // sweeps, one pass over the matrix an iteration where a product and a sweep make two.
 // (solvers/eisenstat_solver.hpp maps the right-hand side and the solution in and out.)
 
+#include "hooke/assembly/block_jacobian.hpp"
 #include "hooke/core/tpetra.hpp"
 
 #include <Tpetra_CrsMatrix_decl.hpp>
@@ -44,18 +45,23 @@ class BlockGaussSeidel : public Tpetra::Operator<Scalar, LocalOrdinal, GlobalOrd
   using MapType = Map;
 
   /// Checks that `matrix` has Hooke's node-triplet layout (throws std::invalid_argument if not)
-  /// and finds, per node, where its diagonal block and its ghost columns begin. `compute()`
-  /// must follow before the first apply.
+  /// and lays out a copy of its blocks left of the diagonal, on it and in ghost columns, which
+  /// compute() fills. `compute()` must follow before the first apply.
   explicit BlockGaussSeidel(Teuchos::RCP<const Matrix> matrix);
+  /// Sweeps `jacobian`'s own blocks, in place (the tag keeps Teuchos::RCP's converting
+  /// constructor from making a CrsMatrix a candidate here).
+  struct InPlace {};
+  BlockGaussSeidel(Teuchos::RCP<const BlockJacobian> jacobian, InPlace);
 
-  /// Inverts the diagonal blocks of the matrix's current values; throws std::runtime_error
-  /// naming the node whose block is singular or not finite.
+  /// Inverts the diagonal blocks of the matrix's current values (copied first from a
+  /// CrsMatrix); throws std::runtime_error naming the node whose block is singular or not finite.
   void compute();
 
-  const Matrix& matrix() const { return *matrix_; }
+  /// The matrix A the sweeps split.
+  const Operator& op() const { return *op_; }
 
-  Teuchos::RCP<const MapType> getDomainMap() const override { return matrix_->getDomainMap(); }
-  Teuchos::RCP<const MapType> getRangeMap() const override { return matrix_->getRangeMap(); }
+  Teuchos::RCP<const MapType> getDomainMap() const override { return op_->getDomainMap(); }
+  Teuchos::RCP<const MapType> getRangeMap() const override { return op_->getRangeMap(); }
   bool hasTransposeApply() const override { return true; }  // M is symmetric when A is
 
   /// Y = beta Y + alpha M^-1 X.
@@ -74,9 +80,12 @@ class BlockGaussSeidel : public Tpetra::Operator<Scalar, LocalOrdinal, GlobalOrd
   void diagonalProduct(const MV& X, MV& Y) const;
 
  private:
-  using HostOrdinals = Kokkos::View<LocalOrdinal*, Kokkos::HostSpace>;
-  using HostValues = Kokkos::View<double*, Kokkos::HostSpace>;
+  using HostOrdinals = LowerBlocks::HostOrdinals;
+  using HostValues = LowerBlocks::HostValues;
 
+  const double* diagonalBlock(LocalOrdinal k) const {
+    return &blocks_.values(kDim * kDim * static_cast<size_t>(blocks_.start(k) + blocks_.lower(k)));
+  }
   /// z = M^-1 b for one column, z and b of length 3 n (not aliased).
   void sweep(const double* b, double* z) const;
   /// y = (D + L)^-1 (b - D t + (C t)), the terms in t left out where t is null.
@@ -87,22 +96,19 @@ class BlockGaussSeidel : public Tpetra::Operator<Scalar, LocalOrdinal, GlobalOrd
   template <class Each>
   void columns(const MV& X, MV& Y, Each each) const;
 
-  Teuchos::RCP<const Matrix> matrix_;
+  Teuchos::RCP<const Operator> op_;
+  /// The CrsMatrix whose blocks compute() copies, or null when the blocks are a
+  /// BlockJacobian's. A copy, since in sweep order the sweeps read half the matrix's bytes:
+  /// reading the blocks in place from the matrix's three rows a node saved 13 % of the peak
+  /// memory (536 against 619 MiB on the peers' 50^3 lattice) but took 1.2-1.6x the solve time
+  /// (the rows' upper halves come along in the same cache lines).
+  Teuchos::RCP<const CrsMatrix> matrix_;
+  Teuchos::RCP<const Map> columnMap_;
+  Teuchos::RCP<const Import> importer_;  ///< null where the rank has no ghost columns
   LocalOrdinal nodes_ = 0;
-  HostOrdinals diagonal_;     ///< per node: the diagonal block's index among its row's blocks
-  HostOrdinals lowerStart_;   ///< per node: where its blocks left of the diagonal begin
-  HostOrdinals lowerColumn_;  ///< per left block: its column node's first dof
-  /// per left block: 9 values, row-major. A copy, since in sweep order the sweeps read half
-  /// the matrix's bytes: reading the blocks in place from the matrix's three rows a node saved
-  /// 13 % of the peak memory (536 against 619 MiB on the peers' 50^3 lattice) but took 1.2-1.6x
-  /// the solve time (the rows' upper halves come along in the same cache lines).
-  HostValues lower_;
-  HostValues inverse_;        ///< per node: D_k^-1, 9 values, row-major
-  HostValues block_;          ///< per node: D_k, 9 values, row-major
-  HostOrdinals ghostStart_;   ///< per node: where its blocks in other ranks' columns begin
-  HostOrdinals ghostFirst_;   ///< per node: the index of its first such block in its row
-  HostOrdinals ghostColumn_;  ///< per ghost block: its column node's first dof (column map)
-  HostValues ghost_;          ///< per ghost block: 9 values, row-major
+  LowerBlocks blocks_;
+  HostOrdinals ghostFirst_;  ///< with a copy, per node: its first ghost column's block in its rows
+  HostValues inverse_;       ///< per node: D_k^-1, 9 values, row-major
   mutable std::vector<double> scatter_;  ///< the backward sweep's sums (U z)_k
   /// The transformed product's t = (D + U)^-1 v, and t on the column map for C t (only where
   /// the rank has ghosts).

@@ -38,7 +38,7 @@ class BlockGaussSeidelFactory : public Thyra::PreconditionerFactoryBase<Scalar> 
     auto sgs = held.is_null()
                    ? Teuchos::null
                    : Teuchos::rcp_dynamic_cast<BlockGaussSeidel>(held->getTpetraOperator());
-    if (sgs.is_null() || &sgs->matrix() != matrix.get() || !matrix->isStaticGraph()) {
+    if (sgs.is_null() || &sgs->op() != matrix.get() || !matrix->isStaticGraph()) {
       sgs = Teuchos::rcp(new BlockGaussSeidel(matrix));
       sgs->compute();
       defaultPrec->initializeUnspecified(

@@ -38,11 +38,16 @@ class EisenstatSolve : public Thyra::LinearOpWithSolveBase<Scalar> {
       Thyra::TpetraOperatorVectorExtraction<Scalar, LocalOrdinal, GlobalOrdinal, NodeType>;
   using Factory = Thyra::LinearOpWithSolveFactoryBase<Scalar>;
 
-  /// Hooke's Jacobian, or null for another operator.
-  static Teuchos::RCP<const CrsMatrix> matrixOf(const Thyra::LinearOpBase<Scalar>& op) {
+  /// Hooke's Jacobian (a BlockJacobian or a CrsMatrix), or null for another operator.
+  static Teuchos::RCP<const BlockGaussSeidel::Operator> matrixOf(
+      const Thyra::LinearOpBase<Scalar>& op) {
     const auto* thyra = dynamic_cast<const ThyraOp*>(&op);
-    return thyra ? Teuchos::rcp_dynamic_cast<const CrsMatrix>(thyra->getConstTpetraOperator())
-                 : Teuchos::null;
+    if (!thyra) return Teuchos::null;
+    const auto tpetra = thyra->getConstTpetraOperator();
+    if (!Teuchos::rcp_dynamic_cast<const BlockJacobian>(tpetra).is_null() ||
+        !Teuchos::rcp_dynamic_cast<const CrsMatrix>(tpetra).is_null())
+      return tpetra;
+    return Teuchos::null;
   }
 
   /// Takes the matrix's new values; the layout is checked and the inner solver built once for a
@@ -51,10 +56,15 @@ class EisenstatSolve : public Thyra::LinearOpWithSolveBase<Scalar> {
                   const Factory& inner) {
     const auto matrix = matrixOf(*source->getOp());
     TEUCHOS_TEST_FOR_EXCEPTION(matrix.is_null(), std::logic_error,
-                               "Eisenstat's trick: not a Tpetra::CrsMatrix");
+                               "Eisenstat's trick: not Hooke's BlockJacobian or a CrsMatrix");
     source_ = source;
-    if (sgs_.is_null() || &sgs_->matrix() != matrix.get() || !matrix->isStaticGraph()) {
-      sgs_ = Teuchos::rcp(new BlockGaussSeidel(matrix));
+    const auto crs = Teuchos::rcp_dynamic_cast<const CrsMatrix>(matrix);
+    if (sgs_.is_null() || &sgs_->op() != matrix.get() ||
+        (!crs.is_null() && !crs->isStaticGraph())) {
+      const auto blocks = Teuchos::rcp_dynamic_cast<const BlockJacobian>(matrix);
+      sgs_ = blocks.is_null()
+                 ? Teuchos::rcp(new BlockGaussSeidel(crs))
+                 : Teuchos::rcp(new BlockGaussSeidel(blocks, BlockGaussSeidel::InPlace{}));
       const auto product = [&](BlockGaussSeidelProduct::Kind kind) {
         return Thyra::createConstLinearOp(Teuchos::RCP<const BlockGaussSeidel::Operator>(
             Teuchos::rcp(new BlockGaussSeidelProduct(sgs_, kind))));
@@ -117,7 +127,7 @@ class EisenstatSolve : public Thyra::LinearOpWithSolveBase<Scalar> {
       if (start && *std::max_element(norms.begin(), norms.end()) == 0) {
         Tpetra::deep_copy(r, *b);  // NOX's zero guess: no product needed
       } else {
-        sgs_->matrix().apply(*x, r);
+        sgs_->op().apply(*x, r);
         r.update(1.0, *b, -1.0);
       }
       r.norm2(norms);

@@ -87,6 +87,10 @@ Teuchos::RCP<Thyra::LinearOpWithSolveFactoryBase<double>> buildIndefiniteSolverF
 /// `Preconditioner Type` is chosen): their keys would otherwise be ignored without a word.
 std::vector<std::string> unusedPreconditionerLists(const Teuchos::ParameterList& params);
 
+/// Whether the list is Belos CG with block Gauss-Seidel and the trick not turned off, so that
+/// the solve reads only the lower blocks of J (EisenstatSolveFactory).
+bool usesEisenstatTrick(const Teuchos::ParameterList& params);
+
 /// Whether the list's preconditioner is MueLu.
 bool usesMueLu(const Teuchos::ParameterList& params);
 

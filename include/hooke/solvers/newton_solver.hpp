@@ -3,6 +3,7 @@
 // problem's Thyra model, with the linear solves of the `Linear Solver` list.
 
 #include "hooke/problem/step_problem.hpp"
+#include "hooke/solvers/newton_matrix.hpp"
 #include "hooke/solvers/newton_report.hpp"
 
 #include <Teuchos_ParameterList.hpp>
@@ -65,7 +66,7 @@ class NewtonSolver {
   Teuchos::RCP<StepProblem> problem_;
   Teuchos::RCP<NewtonCounters> counters_;
   Teuchos::RCP<Thyra::LinearOpBase<double>> W_;  ///< the Newton matrix, refilled in place
-  Teuchos::RCP<CrsMatrix> jacobian_;             ///< W_'s matrix
+  Teuchos::RCP<NewtonMatrix> jacobian_;          ///< W_, for Hooke's own solvers
   Teuchos::RCP<Teuchos::ParameterList> noxParams_;
   Teuchos::RCP<Vector> guess_;
   std::unique_ptr<TrustRegionSolver> trustRegion_;  ///< null when turned off

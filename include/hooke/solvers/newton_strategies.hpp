@@ -40,6 +40,7 @@
 // round-off, the step is judged by the residual instead.
 
 #include "hooke/problem/step_problem.hpp"
+#include "hooke/solvers/newton_matrix.hpp"
 #include "hooke/solvers/root_direct_solver.hpp"
 
 #include <NOX_Abstract_Group.H>
@@ -108,7 +109,7 @@ class TangentPolicyDirection : public NOX::Direction::Generic {
   /// `indefinite` solves J when the Krylov solve on it failed.
   /// `reuse` (may be null) is told of every Krylov solve, for the preconditioner it keeps.
   TangentPolicyDirection(StepProblem& problem, TangentPolicy policy, ForcingTerm forcing,
-                         Teuchos::RCP<NewtonCounters> counters, Teuchos::RCP<CrsMatrix> jacobian,
+                         Teuchos::RCP<NewtonCounters> counters, Teuchos::RCP<NewtonMatrix> jacobian,
                          IndefiniteSolver indefinite, Teuchos::RCP<PreconditionerReuse> reuse,
                          const Teuchos::RCP<NOX::GlobalData>& globalData,
                          Teuchos::ParameterList& params);
@@ -135,11 +136,11 @@ class TangentPolicyDirection : public NOX::Direction::Generic {
   double eta_ = 0;       ///< this iteration's forcing term
   bool capped_ = false;  ///< the last solve's Krylov method stopped at its cap
   Teuchos::RCP<NewtonCounters> counters_;
-  Teuchos::RCP<CrsMatrix> jacobian_;  ///< the matrix the group solves with
+  Teuchos::RCP<NewtonMatrix> jacobian_;  ///< the matrix the group solves with
   Teuchos::RCP<const LinearSolverFactory> indefiniteFactory_;
   bool indefiniteDirect_;
   Teuchos::RCP<PreconditionerReuse> reuse_;
-  Teuchos::RCP<const Thyra::LinearOpBase<double>> indefiniteOp_;         ///< jacobian_, for Thyra
+  Teuchos::RCP<const Thyra::LinearOpBase<double>> indefiniteOp_;  ///< J as a CrsMatrix, for Thyra
   Teuchos::RCP<Thyra::LinearOpWithSolveBase<double>> indefiniteSolver_;  ///< GMRES
   std::unique_ptr<RootDirectSolver> direct_;  ///< KLU2, when indefiniteDirect_
   Teuchos::RCP<Vector> scratch_, correction_;
@@ -181,7 +182,7 @@ class EnergyLineSearch : public NOX::LineSearch::Generic {
 class TangentPolicyFactory : public NOX::Direction::UserDefinedFactory {
  public:
   TangentPolicyFactory(StepProblem& problem, TangentPolicy policy, ForcingTerm forcing,
-                       Teuchos::RCP<NewtonCounters> counters, Teuchos::RCP<CrsMatrix> jacobian,
+                       Teuchos::RCP<NewtonCounters> counters, Teuchos::RCP<NewtonMatrix> jacobian,
                        IndefiniteSolver indefinite, Teuchos::RCP<PreconditionerReuse> reuse)
       : problem_(problem),
         policy_(policy),
@@ -198,7 +199,7 @@ class TangentPolicyFactory : public NOX::Direction::UserDefinedFactory {
   TangentPolicy policy_;
   ForcingTerm forcing_;
   Teuchos::RCP<NewtonCounters> counters_;
-  Teuchos::RCP<CrsMatrix> jacobian_;
+  Teuchos::RCP<NewtonMatrix> jacobian_;
   IndefiniteSolver indefinite_;
   Teuchos::RCP<PreconditionerReuse> reuse_;
 };

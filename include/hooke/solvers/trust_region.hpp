@@ -8,6 +8,7 @@
 // iterates still go downhill, to a minimum of E and so to a root of the step.
 
 #include "hooke/core/tpetra.hpp"
+#include "hooke/solvers/newton_matrix.hpp"
 #include "hooke/solvers/newton_report.hpp"
 
 #include <Teuchos_RCP.hpp>
@@ -16,16 +17,12 @@ namespace hooke {
 
 class StepProblem;
 
-/// w_i = sum_j |J_ij|: positive where J's row is not empty, the scale its curvature is
-/// measured against.
-void absoluteRowSums(const CrsMatrix& jacobian, Vector& w);
-
 class TrustRegionSolver {
  public:
-  /// `jacobian` is a matrix on the problem's graph, overwritten; `rtol`, `utol` and `length`
+  /// `jacobian` is the Newton matrix, overwritten; `rtol`, `utol` and `length`
   /// are the Newton stopping tests' (StepProblem::convergenceRatio, and the update test:
   /// `Update Tolerance` against the median link length), `maxIterations` the cap on iterations.
-  TrustRegionSolver(const StepProblem& problem, Teuchos::RCP<CrsMatrix> jacobian, double rtol,
+  TrustRegionSolver(const StepProblem& problem, Teuchos::RCP<NewtonMatrix> jacobian, double rtol,
                     double utol, double length, int maxIterations);
 
   /// Solves from the guess in x (pins enforced on it); on return x holds the last accepted
@@ -34,7 +31,7 @@ class TrustRegionSolver {
 
  private:
   const StepProblem& problem_;
-  Teuchos::RCP<CrsMatrix> jacobian_;
+  Teuchos::RCP<NewtonMatrix> jacobian_;
   double rtol_, utol_, length_;
   int maxIterations_;
 };
