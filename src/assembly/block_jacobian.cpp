@@ -5,6 +5,7 @@
 #include <Tpetra_Vector.hpp>
 
 #include <cmath>
+#include <utility>
 
 namespace hooke {
 
@@ -23,24 +24,27 @@ BlockJacobian::BlockJacobian(const JacobianGraph& graph)
       values_("hooke::BlockJacobian::values", kBlock * graph.lowerBlocks) {
   if (columnMap_->getNodeNumElements() > rowMap_->getNodeNumElements()) importer_ = graph.importer;
   const BlockLayout& layout = graph.lowerLayout;
-  const LocalOrdinal nodes = static_cast<LocalOrdinal>(graph.firstBlock.extent(0)) - 1;
-  const auto base = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), layout.base);
+  const auto nodes = static_cast<LocalOrdinal>(graph.firstBlock.extent(0)) - 1;
   const auto diagonal = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), layout.diagonal);
   const auto kept = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), layout.kept);
+  const auto all = Kokkos::create_mirror_view(Kokkos::HostSpace(), values_);
+  const size_t offDiagonal = graph.lowerBlocks - nodes;
+  using Range = std::pair<size_t, size_t>;
+  blocks_.diagonal = Kokkos::subview(all, Range(0, kBlock * nodes));
+  blocks_.values = Kokkos::subview(all, Range(kBlock * nodes, kBlock * graph.lowerBlocks));
   blocks_.start = LowerBlocks::HostOrdinals("hooke::BlockJacobian::start", nodes + 1);
   blocks_.lower = LowerBlocks::HostOrdinals("hooke::BlockJacobian::lower", nodes);
-  blocks_.column = LowerBlocks::HostOrdinals("hooke::BlockJacobian::column", graph.lowerBlocks);
-  blocks_.values = Kokkos::create_mirror_view(Kokkos::HostSpace(), values_);
+  blocks_.column = LowerBlocks::HostOrdinals("hooke::BlockJacobian::column", offDiagonal);
+  LocalOrdinal e = 0;
   for (LocalOrdinal k = 0; k < nodes; ++k) {
-    blocks_.start(k) = static_cast<LocalOrdinal>(base(k) / kBlock);
+    blocks_.start(k) = e;
     blocks_.lower(k) = diagonal(k);
-    LocalOrdinal e = blocks_.start(k);
     const auto count = static_cast<LocalOrdinal>(graph.firstBlock(k + 1) - graph.firstBlock(k));
     for (LocalOrdinal c = 0; c < count; ++c)
-      if (c <= diagonal(k) || c >= kept(k))
+      if (c < diagonal(k) || c >= kept(k))
         blocks_.column(e++) = kDim * graph.columnNode(graph.firstBlock(k) + c);
   }
-  blocks_.start(nodes) = static_cast<LocalOrdinal>(graph.lowerBlocks);
+  blocks_.start(nodes) = e;
 }
 
 void BlockJacobian::apply(const MultiVector& X, MultiVector& Y, Teuchos::ETransp, Scalar alpha,
@@ -60,19 +64,22 @@ void BlockJacobian::apply(const MultiVector& X, MultiVector& Y, Teuchos::ETransp
     const LocalOrdinal nodes = static_cast<LocalOrdinal>(b.lower.extent(0));
     for (size_t j = 0; j < X.getNumVectors(); ++j)
       for (LocalOrdinal k = 0; k < nodes; ++k) {
-        const LocalOrdinal diagonal = b.start(k) + b.lower(k);
-        double sum[kDim] = {0, 0, 0};
+        const LocalOrdinal ghost = b.start(k) + b.lower(k);
+        const double* D = &b.diagonal(kBlock * static_cast<size_t>(k));
+        const double* xk = &x(kDim * k, j);
+        double sum[kDim];
+        for (int a = 0; a < kDim; ++a)
+          sum[a] = D[kDim * a] * xk[0] + D[kDim * a + 1] * xk[1] + D[kDim * a + 2] * xk[2];
         for (LocalOrdinal e = b.start(k); e < b.start(k + 1); ++e) {
           const double* B = &b.values(kBlock * static_cast<size_t>(e));
           const LocalOrdinal c = b.column(e);
-          const double* in = e > diagonal ? &halo(c, j) : &x(c, j);
+          const double* in = e >= ghost ? &halo(c, j) : &x(c, j);
           for (int a = 0; a < kDim; ++a)
             sum[a] += B[kDim * a] * in[0] + B[kDim * a + 1] * in[1] + B[kDim * a + 2] * in[2];
           // A block left of the diagonal, transposed, is the one right of it in row c.
-          if (e < diagonal)
+          if (e < ghost)
             for (int a = 0; a < kDim; ++a)
-              y(c + a, j) += B[a] * x(kDim * k, j) + B[kDim + a] * x(kDim * k + 1, j) +
-                             B[2 * kDim + a] * x(kDim * k + 2, j);
+              y(c + a, j) += B[a] * xk[0] + B[kDim + a] * xk[1] + B[2 * kDim + a] * xk[2];
         }
         for (int a = 0; a < kDim; ++a) y(kDim * k + a, j) += sum[a];
       }
@@ -85,7 +92,11 @@ void BlockJacobian::absoluteRowSums(Vector& w) const {
   const auto out = w.getLocalViewHost(Tpetra::Access::ReadWrite);
   const auto& b = blocks_;
   const LocalOrdinal nodes = static_cast<LocalOrdinal>(b.lower.extent(0));
-  for (LocalOrdinal k = 0; k < nodes; ++k)
+  for (LocalOrdinal k = 0; k < nodes; ++k) {
+    for (int a = 0; a < kDim; ++a)
+      for (int c = 0; c < kDim; ++c)
+        out(kDim * k + a, 0) +=
+            std::abs(b.diagonal(kBlock * static_cast<size_t>(k) + kDim * a + c));
     for (LocalOrdinal e = b.start(k); e < b.start(k + 1); ++e) {
       const double* B = &b.values(kBlock * static_cast<size_t>(e));
       for (int a = 0; a < kDim; ++a)
@@ -94,6 +105,7 @@ void BlockJacobian::absoluteRowSums(Vector& w) const {
           if (e < b.start(k) + b.lower(k)) out(b.column(e) + c, 0) += std::abs(B[kDim * a + c]);
         }
     }
+  }
 }
 
 }  // namespace hooke

@@ -136,60 +136,42 @@ JacobianGraph buildJacobianGraph(const DistributedNetwork& network) {
 
   // What the two layouts share: each node's blocks, its diagonal's place and the block of each
   // link end. Then where the blocks are: point rows, three rows of 3 count(k) entries a node;
-  // lower blocks, those left of the diagonal, the diagonal and the ghost columns', 9 values each.
+  // lower blocks, every diagonal block, then per node those left of the diagonal and the ghost
+  // columns', 9 values each.
   BlockLayout& point = result.layout;
-  point.blocks = OrdinalView("hooke::blocks", numOwned);
   point.diagonal = OrdinalView("hooke::diagonal", numOwned);
   const auto incidenceStart =
       Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), network.incidence().start);
   const auto incidenceOther =
       Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), network.incidence().other);
   point.endBlock = OrdinalView("hooke::endBlock", incidenceOther.extent(0));
-  auto blocks = Kokkos::create_mirror_view(point.blocks);
   auto diagonal = Kokkos::create_mirror_view(point.diagonal);
   auto endBlock = Kokkos::create_mirror_view(point.endBlock);
   BlockLayout lower = point;
-  point.base = Kokkos::View<size_t*, DeviceType>("hooke::pointBase", numOwned);
-  point.rowStride = OrdinalView("hooke::pointRowStride", numOwned);
-  point.kept = OrdinalView("hooke::pointKept", numOwned);
+  lower.lowerBlocks = true;
   lower.base = Kokkos::View<size_t*, DeviceType>("hooke::lowerBase", numOwned);
-  lower.rowStride = OrdinalView("hooke::lowerRowStride", numOwned);
   lower.kept = OrdinalView("hooke::lowerKept", numOwned);
-  lower.blockStep = kDim * kDim;
-  auto pointBase = Kokkos::create_mirror_view(point.base);
-  auto pointStride = Kokkos::create_mirror_view(point.rowStride);
-  auto pointKept = Kokkos::create_mirror_view(point.kept);
-  auto lowerBase = Kokkos::create_mirror_view(lower.base);
-  auto lowerStride = Kokkos::create_mirror_view(lower.rowStride);
-  auto lowerKept = Kokkos::create_mirror_view(lower.kept);
+  auto base = Kokkos::create_mirror_view(lower.base);
+  auto kept = Kokkos::create_mirror_view(lower.kept);
 
-  size_t stored = 0;
+  constexpr size_t kBlock = kDim * kDim;
+  size_t offDiagonal = 0;  // the lower blocks' blocks after the diagonal ones
   for (LocalOrdinal k = 0; k < numOwned; ++k) {
-    blocks(k) = count(k);
     diagonal(k) = result.blockOffset(k, k);
-    pointBase(k) = kDim * kDim * firstBlock(k);
-    pointStride(k) = kDim * count(k);
-    pointKept(k) = diagonal(k) + 1;
     LocalOrdinal ghost = diagonal(k) + 1;
     while (ghost < count(k) && result.columnNode(firstBlock(k) + ghost) < numOwned) ++ghost;
-    lowerBase(k) = kDim * kDim * stored;
-    lowerStride(k) = kDim;
-    lowerKept(k) = ghost;
-    stored += static_cast<size_t>(diagonal(k) + 1 + count(k) - ghost);
+    base(k) = kBlock * (numOwned + offDiagonal);
+    kept(k) = ghost;
+    offDiagonal += static_cast<size_t>(diagonal(k) + count(k) - ghost);
   }
-  result.lowerBlocks = stored;
+  result.lowerBlocks = numOwned + offDiagonal;
   for (LocalOrdinal k = 0; k < numOwned; ++k)
     for (LocalOrdinal i = incidenceStart(k); i < incidenceStart(k + 1); ++i)
       endBlock(i) = result.blockOffset(k, incidenceOther(i));
-  Kokkos::deep_copy(point.blocks, blocks);
   Kokkos::deep_copy(point.diagonal, diagonal);
   Kokkos::deep_copy(point.endBlock, endBlock);
-  Kokkos::deep_copy(point.base, pointBase);
-  Kokkos::deep_copy(point.rowStride, pointStride);
-  Kokkos::deep_copy(point.kept, pointKept);
-  Kokkos::deep_copy(lower.base, lowerBase);
-  Kokkos::deep_copy(lower.rowStride, lowerStride);
-  Kokkos::deep_copy(lower.kept, lowerKept);
+  Kokkos::deep_copy(lower.base, base);
+  Kokkos::deep_copy(lower.kept, kept);
   result.lowerLayout = lower;
   return result;
 }

@@ -164,8 +164,7 @@ void StepProblem::constrainPinned(const DofView& r, const ValuesView& values,
         for (int a = 0; a < kDim; ++a) r(kDim * k + a) = 0.0;
         if (!tangent) return;
         const double zero[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
-        for (LocalOrdinal c = 0; c < layout.blocks(k); ++c)
-          layout.setBlock(values, k, c, 1.0, zero);
+        for (LocalOrdinal c = 0; c < layout.count(k); ++c) layout.setBlock(values, k, c, 1.0, zero);
         layout.addDiagonal<Writers::Single>(values, k, M(k));
       });
   if (!tangent) return;
@@ -176,7 +175,7 @@ void StepProblem::constrainPinned(const DofView& r, const ValuesView& values,
         if (pinned(k)) return;
         const double zero[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
         const size_t first = layout.firstBlock(k);
-        for (LocalOrdinal c = 0; c < layout.blocks(k); ++c)
+        for (LocalOrdinal c = 0; c < layout.count(k); ++c)
           if (pinned(layout.columnNode(first + c))) layout.setBlock(values, k, c, 1.0, zero);
       });
 }
@@ -194,7 +193,7 @@ void StepProblem::constrainPlane(const DofView& r, const ValuesView& values,
         r(kDim * k + 2) = 0.0;
         if (!tangent) return;
         // Row z: only M on the diagonal. Rows x, y: no z column in any block.
-        for (LocalOrdinal c = 0; c < layout.blocks(k); ++c) {
+        for (LocalOrdinal c = 0; c < layout.count(k); ++c) {
           if (!layout.stored(k, c)) continue;
           for (int b = 0; b < kDim; ++b) layout.at(values, k, c, 2, b) = 0.0;
           for (int a = 0; a < 2; ++a) layout.at(values, k, c, a, 2) = 0.0;

@@ -88,16 +88,18 @@ BlockGaussSeidel::BlockGaussSeidel(Teuchos::RCP<const Matrix> matrix)
     }
     if (diagonal < 0) fail("node " + std::to_string(k) + " has no diagonal block");
     blocks_.lower(k) = diagonal;
-    blocks_.start(k + 1) = blocks_.start(k) + diagonal + 1 + blocks - ghostFirst_(k);
+    blocks_.start(k + 1) = blocks_.start(k) + diagonal + blocks - ghostFirst_(k);
   }
   blocks_.column = HostOrdinals("hooke::BlockGaussSeidel::column", blocks_.start(nodes_));
   for (LocalOrdinal k = 0; k < nodes_; ++k) {
     LocalOrdinal e = blocks_.start(k);
     const auto blocks = static_cast<LocalOrdinal>((rows(kDim * k + 1) - rows(kDim * k)) / kDim);
     for (LocalOrdinal c = 0; c < blocks; ++c)
-      if (c <= blocks_.lower(k) || c >= ghostFirst_(k))
+      if (c < blocks_.lower(k) || c >= ghostFirst_(k))
         blocks_.column(e++) = columns(rows(kDim * k) + kDim * c);
   }
+  blocks_.diagonal =
+      HostValues("hooke::BlockGaussSeidel::diagonal", kBlock * static_cast<size_t>(nodes_));
   blocks_.values = HostValues("hooke::BlockGaussSeidel::values",
                               kBlock * static_cast<size_t>(blocks_.start(nodes_)));
   inverse_ = HostValues("hooke::BlockGaussSeidel::inverse", kBlock * static_cast<size_t>(nodes_));
@@ -125,11 +127,11 @@ void BlockGaussSeidel::compute() {
       const auto blocks = static_cast<LocalOrdinal>((rows(kDim * k + 1) - rows(kDim * k)) / kDim);
       for (LocalOrdinal c = 0; c < blocks; ++c) {
         if (c > blocks_.lower(k) && c < ghostFirst_(k)) continue;
+        double* to = c == blocks_.lower(k) ? &blocks_.diagonal(kBlock * static_cast<size_t>(k))
+                                           : &blocks_.values(kBlock * static_cast<size_t>(e++));
         for (int a = 0; a < kDim; ++a)
           for (int b = 0; b < kDim; ++b)
-            blocks_.values(kBlock * static_cast<size_t>(e) + kDim * a + b) =
-                values(rows(kDim * k + a) + kDim * c + b);
-        ++e;
+            to[kDim * a + b] = values(rows(kDim * k + a) + kDim * c + b);
       }
     }
   }
@@ -175,19 +177,19 @@ void BlockGaussSeidel::forward(const double* b, const double* t, const double* g
   const double* values = blocks_.values.data();
   const LocalOrdinal* columns = blocks_.column.data();
   for (LocalOrdinal k = 0; k < nodes_; ++k) {
-    const LocalOrdinal diagonal = blocks_.start(k) + blocks_.lower(k);
+    const LocalOrdinal ghost = blocks_.start(k) + blocks_.lower(k);
     double s[kDim] = {b[kDim * k], b[kDim * k + 1], b[kDim * k + 2]};
     double p[kDim];
     if (t) {
-      multiply(values + kBlock * static_cast<size_t>(diagonal), t + kDim * k, p);
+      multiply(diagonalBlock(k), t + kDim * k, p);
       for (int a = 0; a < kDim; ++a) s[a] -= p[a];
     }
     if (ghosts)
-      for (LocalOrdinal g = diagonal + 1; g < blocks_.start(k + 1); ++g) {
+      for (LocalOrdinal g = ghost; g < blocks_.start(k + 1); ++g) {
         multiply(values + kBlock * static_cast<size_t>(g), ghosts + columns[g], p);
         for (int a = 0; a < kDim; ++a) s[a] += p[a];
       }
-    for (LocalOrdinal e = blocks_.start(k); e < diagonal; ++e) {
+    for (LocalOrdinal e = blocks_.start(k); e < ghost; ++e) {
       multiply(values + kBlock * static_cast<size_t>(e), y + columns[e], p);
       for (int a = 0; a < kDim; ++a) s[a] -= p[a];
     }

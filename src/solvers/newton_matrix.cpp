@@ -50,11 +50,9 @@ void NewtonMatrix::diagonal(Vector& d) const {
   }
   const auto& b = blocks_->blocks();
   const auto out = d.getLocalViewHost(Tpetra::Access::OverwriteAll);
-  for (size_t k = 0; k < b.lower.extent(0); ++k) {
-    const size_t block = b.start(k) + b.lower(k);
+  for (size_t k = 0; k < b.lower.extent(0); ++k)
     for (int a = 0; a < kDim; ++a)
-      out(kDim * k + a, 0) = b.values(kDim * kDim * block + (kDim + 1) * a);
-  }
+      out(kDim * k + a, 0) = b.diagonal(kDim * kDim * k + (kDim + 1) * a);
 }
 
 void NewtonMatrix::absoluteRowSums(Vector& w) const {

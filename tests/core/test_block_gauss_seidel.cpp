@@ -357,6 +357,9 @@ TEST_F(BlockGaussSeidelTest, TheLowerBlocksAreThePointMatrixsBlocks) {
   double asymmetry = 0, largest = 0;
   size_t stored = 0, entries = 0;
   for (LocalOrdinal k = 0; k < nodes; ++k) {
+    for (int a = 0; a < 3; ++a)
+      for (int c = 0; c < 3; ++c)
+        mismatches += !(b.diagonal(9 * k + 3 * a + c) == point(3 * k + a, 3 * k + c));
     for (LocalOrdinal e = b.start(k); e < b.start(k + 1); ++e, ++stored) {
       ghosts += b.column(e) >= local.numRows();
       for (int a = 0; a < 3; ++a)
@@ -375,9 +378,9 @@ TEST_F(BlockGaussSeidelTest, TheLowerBlocksAreThePointMatrixsBlocks) {
   EXPECT_EQ(mismatches, 0);
   EXPECT_GT(largest, 0);
   EXPECT_LT(asymmetry, 1e-15 * largest);
-  // Stored: the blocks left of the diagonal (half of the owned off-diagonal ones), the
-  // diagonal and the ghost columns'.
-  EXPECT_EQ(2 * (stored - nodes - ghosts) + nodes + ghosts, entries / 3);
+  // Stored apart from the diagonal: the blocks left of it (half of the owned off-diagonal ones)
+  // and the ghost columns'.
+  EXPECT_EQ(2 * (stored - ghosts) + nodes + ghosts, entries / 3);
   if (comm_->getSize() > 1) {
     int anyGhosts = 0;
     Teuchos::reduceAll(*comm_, Teuchos::REDUCE_MAX, ghosts > 0 ? 1 : 0, Teuchos::outArg(anyGhosts));

@@ -1,6 +1,6 @@
 #pragma once
 // The Newton matrix as CG with block SGS by Eisenstat's trick reads it, and no more: per owned
-// node, its 3x3 blocks left of the diagonal, its diagonal block and its blocks of ghost columns
+// node, its diagonal block, its 3x3 blocks left of the diagonal and its blocks of ghost columns
 // (JacobianGraph::lowerLayout). The blocks right of the diagonal are the transposes of those
 // left of it, since every effect's tangent is symmetric where the step problem uses this
 // matrix (StepProblem::setJacobianStorage).
@@ -22,14 +22,16 @@ namespace hooke {
 struct LowerBlocks {
   using HostOrdinals = Kokkos::View<LocalOrdinal*, Kokkos::HostSpace>;
   using HostValues = Kokkos::View<double*, Kokkos::HostSpace>;
-  /// Per owned node k, and one past the last: its first block.
+  /// Per owned node k: its diagonal block, 9 values from 9 k, row-major.
+  HostValues diagonal;
+  /// Per owned node k, and one past the last: its first off-diagonal block.
   HostOrdinals start;
-  /// Per owned node: how many of its blocks are left of the diagonal. Its diagonal block is
-  /// start(k) + lower(k); the blocks of its ghost columns follow it, up to start(k + 1).
+  /// Per owned node: how many of its off-diagonal blocks are left of the diagonal; the blocks
+  /// of its ghost columns follow them, up to start(k + 1).
   HostOrdinals lower;
-  /// Per block: the first dof of its column node (a local index of the column map).
+  /// Per off-diagonal block: the first dof of its column node (a local index of the column map).
   HostOrdinals column;
-  /// Per block: its 9 values, row-major.
+  /// Per off-diagonal block: its 9 values, row-major.
   HostValues values;
 };
 

@@ -7,12 +7,14 @@
 // right of it, then the ghosts), and its three rows hold one 3x3 block for each.
 //
 // Point rows: the three rows of k have the same columns, three for each column node, so row
-// 3k+a starts at base(k) + a * rowStride(k), and the block of column node c starts at the same
-// in-row offset 3 c in all three rows.
+// 3k+a starts at 9 firstBlock(k) + a * rowStride(k), and the block of column node c starts at
+// the same in-row offset 3 c in all three rows.
 // Lower blocks: only the blocks CG with block SGS by Eisenstat's trick reads are stored, 9
-// values each, row-major, node after node: those left of the diagonal, the diagonal, those of
-// ghost columns. Those right of the diagonal are the left ones' transposes (every effect's
-// tangent is symmetric where this storage is used) and are not written.
+// values each, row-major: every node's diagonal block first, node after node, then per node its
+// blocks left of the diagonal and those of its ghost columns. Those right of the diagonal are
+// the left ones' transposes (every effect's tangent is symmetric where this storage is used)
+// and are not written. The diagonal blocks apart, since the sweeps and CG's preconditioner D
+// stream them by themselves: interleaved with the rest, D's product took 7 % of a 50^3 run.
 //
 // Why precompute: a measured prototype spent 96 % of its matrix fill in sumIntoValues' search
 // for the column in 57-entry rows. With the offsets, a link's contribution is nine plain adds.
@@ -29,36 +31,44 @@ namespace hooke {
 enum class Writers { Single, Shared };
 
 struct BlockLayout {
-  /// Per owned node k: index in the values array of entry (0, 0) of its first block.
-  Kokkos::View<size_t*, DeviceType> base;
-  /// Per owned node: the distance in the values array from a block's row a to its row a + 1.
-  OrdinalView rowStride;
-  /// Per owned node: how many column nodes (blocks) its rows have, stored or not.
-  OrdinalView blocks;
   /// Per owned node: the index of its own (diagonal) block among them.
   OrdinalView diagonal;
-  /// Per owned node: the first block after the diagonal that is stored (with lower blocks, the
-  /// first ghost column's; with point rows, diagonal + 1: every block is).
-  OrdinalView kept;
   /// Per incidence entry i of owned node k (DistributedNetwork::Incidence): the index, among
   /// k's blocks, of the block of the link's other end. In incidence order, so that gathers read
   /// it in sequence.
   OrdinalView endBlock;
-  /// Per owned node k, the overlap node of its block c is columnNode(firstBlock(k) + c).
+  /// Per owned node k, and one past the last: its first block's place among all nodes'
+  /// blocks; the overlap node of its block c is columnNode(firstBlock(k) + c).
   Kokkos::View<size_t*, DeviceType> firstBlock;
   OrdinalView columnNode;
-  /// The distance in the values array from one stored block of a node to the next (3 in point
-  /// rows, 9 in lower blocks).
-  LocalOrdinal blockStep = kDim;
 
+  /// Which of the two the values array is.
+  bool lowerBlocks = false;
+  /// Lower blocks, per owned node: where entry (0, 0) of its first off-diagonal block is, and
+  /// its first block after the diagonal that is stored (its first ghost column's). Point rows
+  /// need neither: node k's rows start at 9 firstBlock(k), and every block is stored.
+  Kokkos::View<size_t*, DeviceType> base;
+  OrdinalView kept;
+
+  /// How many column nodes (blocks) node k's rows have, stored or not.
+  KOKKOS_INLINE_FUNCTION LocalOrdinal count(LocalOrdinal k) const {
+    return static_cast<LocalOrdinal>(firstBlock(k + 1) - firstBlock(k));
+  }
   /// Whether block c of node k has a place in the values array.
   KOKKOS_INLINE_FUNCTION bool stored(LocalOrdinal k, LocalOrdinal c) const {
-    return c <= diagonal(k) || c >= kept(k);
+    return !lowerBlocks || c <= diagonal(k) || c >= kept(k);
   }
   /// Where entry (0, 0) of stored block c of node k is.
   KOKKOS_INLINE_FUNCTION size_t entry(LocalOrdinal k, LocalOrdinal c) const {
-    const LocalOrdinal place = c <= diagonal(k) ? c : c - (kept(k) - diagonal(k) - 1);
-    return base(k) + static_cast<size_t>(blockStep) * place;
+    constexpr size_t kBlock = kDim * kDim;
+    if (!lowerBlocks) return kBlock * firstBlock(k) + kDim * static_cast<size_t>(c);
+    if (c == diagonal(k)) return kBlock * static_cast<size_t>(k);
+    const LocalOrdinal place = c < diagonal(k) ? c : c - kept(k) + diagonal(k);
+    return base(k) + kBlock * static_cast<size_t>(place);
+  }
+  /// The distance in the values array from a block's row a to its row a + 1 at node k.
+  KOKKOS_INLINE_FUNCTION size_t rowStride(LocalOrdinal k) const {
+    return lowerBlocks ? kDim : kDim * static_cast<size_t>(count(k));
   }
 
   /// Adds s * B to block c of node k's rows (B row-major); nothing where it is not stored.
@@ -87,7 +97,7 @@ struct BlockLayout {
   /// Entry (a, b) of stored block c of node k.
   KOKKOS_INLINE_FUNCTION double& at(const ValuesView& values, LocalOrdinal k, LocalOrdinal c, int a,
                                     int b) const {
-    return values(entry(k, c) + a * static_cast<size_t>(rowStride(k)) + b);
+    return values(entry(k, c) + a * rowStride(k) + b);
   }
 
   /// Adds s to the three diagonal entries of node k's own block.

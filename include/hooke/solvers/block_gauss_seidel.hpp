@@ -84,7 +84,7 @@ class BlockGaussSeidel : public Tpetra::Operator<Scalar, LocalOrdinal, GlobalOrd
   using HostValues = LowerBlocks::HostValues;
 
   const double* diagonalBlock(LocalOrdinal k) const {
-    return &blocks_.values(kDim * kDim * static_cast<size_t>(blocks_.start(k) + blocks_.lower(k)));
+    return &blocks_.diagonal(kDim * kDim * static_cast<size_t>(k));
   }
   /// z = M^-1 b for one column, z and b of length 3 n (not aliased).
   void sweep(const double* b, double* z) const;
