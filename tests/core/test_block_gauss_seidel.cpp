@@ -25,6 +25,7 @@
 
 #include <array>
 #include <cmath>
+#include <functional>
 #include <utility>
 
 namespace {
@@ -407,25 +408,21 @@ TEST_F(BlockGaussSeidelTest, TheLowerBlocksAreThePointMatrixsBlocks) {
   BlockGaussSeidel copied(J_), inPlace(blocks, BlockGaussSeidel::InPlace{});
   copied.compute();
   inPlace.compute();
-  Vector z1(network_->dofMap()), z2(network_->dofMap());
-  const auto same = [&](const char* what) {
+  using Product = std::function<void(const BlockGaussSeidel&, Vector&)>;
+  const auto same = [&](const char* what, const Product& product) {
+    Vector z1(network_->dofMap()), z2(network_->dofMap());
+    product(copied, z1);
+    product(inPlace, z2);
     const auto a = values(z1), c = values(z2);
     int differ = 0;
     for (size_t i = 0; i < a.size(); ++i) differ += !(a[i] == c[i]);
     EXPECT_EQ(differ, 0) << what;
   };
-  copied.apply(v, z1);
-  inPlace.apply(v, z2);
-  same("sweep");
-  copied.lowerSolve(v, z1);
-  inPlace.lowerSolve(v, z2);
-  same("lower solve");
-  copied.upperSolve(v, z1);
-  inPlace.upperSolve(v, z2);
-  same("upper solve");
-  copied.transformedProduct(v, z1);
-  inPlace.transformedProduct(v, z2);
-  same("transformed product");
+  same("sweep", [&](const BlockGaussSeidel& p, Vector& z) { p.apply(v, z); });
+  same("lower solve", [&](const BlockGaussSeidel& p, Vector& z) { p.lowerSolve(v, z); });
+  same("upper solve", [&](const BlockGaussSeidel& p, Vector& z) { p.upperSolve(v, z); });
+  same("transformed product",
+       [&](const BlockGaussSeidel& p, Vector& z) { p.transformedProduct(v, z); });
 }
 
 }  // namespace

@@ -31,7 +31,7 @@ namespace hooke {
 enum class Writers { Single, Shared };
 
 struct BlockLayout {
-  /// Per owned node: the index of its own (diagonal) block among them.
+  /// Per owned node: the index of its own (diagonal) block among its blocks.
   OrdinalView diagonal;
   /// Per incidence entry i of owned node k (DistributedNetwork::Incidence): the index, among
   /// k's blocks, of the block of the link's other end. In incidence order, so that gathers read
